@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.25)
+project(ooe VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(OOE_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(OOE_BUILD_TESTS "Build the tests" ON)
+option(OOE_BUILD_BENCH "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra)
+if(OOE_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# Our RelWithDebInfo-like Release: optimised, asserts on (they guard against bugs, not input).
+set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+
+include(cmake/OoeVersion.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs dnn)
+find_package(Bullet REQUIRED)
+find_package(assimp REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(octomap QUIET)
+
+if(OOE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+# ooe_add_tests(<module> <target-to-link> <sources...>): one gtest binary per module, test names
+# prefixed "<module>." so `ctest -R '^mapping'` runs one module's tests.
+function(ooe_add_tests module lib)
+  if(NOT OOE_BUILD_TESTS)
+    return()
+  endif()
+  set(target ooe_${module}_tests)
+  add_executable(${target} ${ARGN})
+  target_link_libraries(${target} PRIVATE ${lib} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE OOE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
+                       WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+endfunction()
+
+add_subdirectory(common)
+add_subdirectory(sim)
+add_subdirectory(detection)
+add_subdirectory(mapping)
+add_subdirectory(planners)
+add_subdirectory(scenarios)
+add_subdirectory(analysis)
+add_subdirectory(runner)
+if(OOE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

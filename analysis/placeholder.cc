@@ -1,0 +1,1 @@
+// Replaced by the analysis code (issue 7).

@@ -1,0 +1,33 @@
+#pragma once
+// Conventions every Config struct in ooe follows (see DEVELOPERS.md "Style"):
+//  - defaults in the declaration, units in field names, one comment per field;
+//  - `bool isValid(std::string* why) const` whose message names the broken field;
+//  - `template <class V> void visit(V& v)` listing every field as v("name", field, "comment"), and
+//    nested configs as v.section("name", sub). Core modules never parse files: scenarios/ walks this
+//    list to read YAML, and to print the resolved scenario.
+// Helpers for isValid():
+
+#include <string>
+
+namespace ooe {
+
+// Sets *why (when given) to "<field>: <message>" and returns false, for one-line isValid checks:
+//   if (range_m <= 0) return invalid(why, "range_m", "must be > 0");
+inline bool invalid(std::string* why, const std::string& field, const std::string& message) {
+  if (why != nullptr) *why = field + ": " + message;
+  return false;
+}
+
+// Prefixes a nested config's message with its section name ("camera.range_m: must be > 0").
+inline bool invalidNested(std::string* why, const std::string& section, const std::string& inner) {
+  if (why != nullptr) *why = section + "." + inner;
+  return false;
+}
+
+}  // namespace ooe
+
+// The visitor protocol, implemented by scenarios/ (YAML read + resolved-YAML write):
+//   v("name", field, "comment")   field: double, int, bool, uint64_t, std::string,
+//                                  std::vector<double>, std::vector<std::string>
+//   v.section("name", sub)         sub: a nested Config with its own visit()
+//   v.list("name", vec)            vec: std::vector<Config>, each element with visit()

@@ -1,0 +1,71 @@
+#include "detection/config.h"
+
+#include <utility>
+
+#include "common/config.h"
+
+namespace ooe::detection {
+
+bool GroundTruthConfig::isValid(std::string* why) const {
+  if (min_visible_px < 1) return invalid(why, "min_visible_px", "must be >= 1");
+  if (!(max_distance_m > 0)) return invalid(why, "max_distance_m", "must be > 0");
+  for (auto [name, p] : {std::pair{"miss_probability_near", miss_probability_near},
+                         std::pair{"miss_probability_far", miss_probability_far}}) {
+    if (!(p >= 0 && p <= 1)) return invalid(why, name, "must be in [0, 1]");
+  }
+  if (!(jitter_center_px >= 0)) return invalid(why, "jitter_center_px", "must be >= 0");
+  if (!(jitter_size_frac >= 0 && jitter_size_frac < 1))
+    return invalid(why, "jitter_size_frac", "must be in [0, 1)");
+  if (!(false_positives_per_frame >= 0))
+    return invalid(why, "false_positives_per_frame", "must be >= 0");
+  return true;
+}
+
+bool ColorClassConfig::isValid(std::string* why) const {
+  if (class_name.empty()) return invalid(why, "class_name", "must not be empty");
+  if (hsv_min.size() != 3) return invalid(why, "hsv_min", "must have 3 values (H, S, V)");
+  if (hsv_max.size() != 3) return invalid(why, "hsv_max", "must have 3 values (H, S, V)");
+  for (int i = 0; i < 3; ++i) {
+    if (hsv_min[i] > hsv_max[i]) return invalid(why, "hsv_min", "must not exceed hsv_max");
+  }
+  return true;
+}
+
+bool ColorConfig::isValid(std::string* why) const {
+  if (classes.empty()) return invalid(why, "classes", "needs at least one colour class");
+  for (size_t i = 0; i < classes.size(); ++i) {
+    std::string inner;
+    if (!classes[i].isValid(&inner))
+      return invalidNested(why, "classes[" + std::to_string(i) + "]", inner);
+  }
+  if (min_area_px < 1) return invalid(why, "min_area_px", "must be >= 1");
+  return true;
+}
+
+bool DnnConfig::isValid(std::string* why) const {
+  if (input_size_px < 32 || input_size_px % 32 != 0)
+    return invalid(why, "input_size_px", "must be a multiple of 32, >= 32");
+  if (!(confidence_threshold >= 0 && confidence_threshold <= 1))
+    return invalid(why, "confidence_threshold", "must be in [0, 1]");
+  if (!(nms_threshold >= 0 && nms_threshold <= 1))
+    return invalid(why, "nms_threshold", "must be in [0, 1]");
+  if (class_names.empty()) return invalid(why, "class_names", "must list at least one class");
+  return true;
+}
+
+bool DetectorConfig::isValid(std::string* why) const {
+  std::string inner;
+  if (type == "ground_truth") {
+    if (!ground_truth.isValid(&inner)) return invalidNested(why, "ground_truth", inner);
+  } else if (type == "color") {
+    if (!color.isValid(&inner)) return invalidNested(why, "color", inner);
+  } else if (type == "dnn") {
+    if (!dnn.isValid(&inner)) return invalidNested(why, "dnn", inner);
+    if (dnn.model_path.empty()) return invalid(why, "dnn.model_path", "is required for type dnn");
+  } else {
+    return invalid(why, "type", "must be ground_truth, color or dnn, got '" + type + "'");
+  }
+  return true;
+}
+
+}  // namespace ooe::detection

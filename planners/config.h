@@ -1,0 +1,64 @@
+#pragma once
+// Config of the planners (paper §III-D, Table I and III; spec/planners.md). Conventions:
+// common/config.h. One struct for all planners: fields a planner does not use are ignored by it.
+
+#include <string>
+
+namespace ooe::planners {
+
+struct PlannerConfig {
+  // Shared.
+  double v_max_m_s = 1.0;            // Segment cost uses the vehicle limits (Table I).
+  double a_max_m_s2 = 1.0;           // Max. acceleration (Table I).
+  double yaw_rate_max_rad_s = 1.6;   // Max. yaw rate (Table I).
+  double collision_radius_m = 0.4;   // Traversability clearance (Table I).
+  double ceiling_m = 2.25;           // Flight ceiling (paper §IV-A).
+  double floor_m = 0.5;              // Lowest allowed flight height.
+  double clearing_radius_m = 0.8;    // Unobserved space counts as free this close to the start.
+  double camera_range_m = 4.0;       // d_max^planner (Table I).
+  double edge_length_m = 1.5;        // l_max (Table I).
+  double ray_subsampling = 3.0;      // f_sub (Table III).
+  int samples_per_step = 30;         // Tree expansion budget per planning step (counts, not time).
+  // "ours" / "volumetric" (Schmid et al. 2020 + paper gain).
+  int local_sampling_count = 10;     // n_local (Table III).
+  double local_sampling_radius_m = 1.5;  // r_local (Table III).
+  double updating_radius_m = 3.0;    // r_update (Table III).
+  double object_gain_factor = 3000.0;  // beta of eq. (5) (Table III); 0 for "volumetric".
+  std::string value = "relative";    // Value computer: relative | exponential.
+  double discount_lambda = 3.0;      // lambda for "ours" (Table III), used by "exponential".
+  // "aeos" (Dang et al. 2018 on Bircher et al. 2016).
+  double aeos_lambda = 0.5;          // Distance discount lambda (Table III).
+  double aeos_gamma = 0.3;           // Object term weight gamma (Table III).
+  double aeos_tau = 1e5;             // Resolution factor tau (Table III).
+  int aeos_n_init = 15;              // Min. tree size per step.
+  int aeos_n_max = 200;              // Max. tree size before "no gain".
+
+  bool isValid(std::string* why) const;
+  template <class V>
+  void visit(V& v) {
+    v("v_max_m_s", v_max_m_s, "max. velocity for segment cost [m/s]");
+    v("a_max_m_s2", a_max_m_s2, "max. acceleration for segment cost [m/s^2]");
+    v("yaw_rate_max_rad_s", yaw_rate_max_rad_s, "max. yaw rate [rad/s]");
+    v("collision_radius_m", collision_radius_m, "traversability clearance [m]");
+    v("ceiling_m", ceiling_m, "flight ceiling [m]");
+    v("floor_m", floor_m, "lowest flight height [m]");
+    v("clearing_radius_m", clearing_radius_m, "unobserved counts as free this close to start [m]");
+    v("camera_range_m", camera_range_m, "planner camera range d_max [m]");
+    v("edge_length_m", edge_length_m, "max. tree edge length l_max [m]");
+    v("ray_subsampling", ray_subsampling, "ray sub-sampling factor f_sub");
+    v("samples_per_step", samples_per_step, "tree samples per planning step");
+    v("local_sampling_count", local_sampling_count, "n_local");
+    v("local_sampling_radius_m", local_sampling_radius_m, "r_local [m]");
+    v("updating_radius_m", updating_radius_m, "r_update [m]");
+    v("object_gain_factor", object_gain_factor, "beta, eq. (5)");
+    v("value", value, "value computer: relative | exponential");
+    v("discount_lambda", discount_lambda, "lambda for the exponential value");
+    v("aeos_lambda", aeos_lambda, "AEOS distance discount lambda");
+    v("aeos_gamma", aeos_gamma, "AEOS object term weight gamma");
+    v("aeos_tau", aeos_tau, "AEOS resolution factor tau");
+    v("aeos_n_init", aeos_n_init, "AEOS min. nodes per step");
+    v("aeos_n_max", aeos_n_max, "AEOS max. nodes before no-gain");
+  }
+};
+
+}  // namespace ooe::planners

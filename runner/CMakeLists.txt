@@ -1,0 +1,17 @@
+add_library(ooe_runner
+  cli/args.cc
+  provenance.cc)
+add_library(ooe::runner ALIAS ooe_runner)
+target_link_libraries(ooe_runner PUBLIC ooe::scenarios ooe::analysis ooe::sim ooe::detection
+                      ooe::mapping ooe::planners ooe::common)
+target_include_directories(ooe_runner PUBLIC ${PROJECT_BINARY_DIR}/generated)
+add_dependencies(ooe_runner ooe_version_header)
+
+# The `ooe` command: one file per subcommand under cli/, each registering itself.
+file(GLOB OOE_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_*.cc)
+add_executable(ooe cli/main.cc ${OOE_COMMAND_SOURCES})
+target_link_libraries(ooe PRIVATE ooe::runner)
+set_target_properties(ooe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+ooe_add_tests(runner ooe::runner
+  tests/args_test.cc)

@@ -1,0 +1,108 @@
+#include "runner/cli/args.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <sstream>
+
+#include "common/status.h"
+
+namespace ooe::cli {
+
+Args::Args(int argc, char** argv, const std::vector<std::string>& flags) {
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "-h") a = "--help";
+    if (a.rfind("--", 0) == 0 && a.size() > 2) {
+      std::string key = a.substr(2);
+      const size_t eq = key.find('=');
+      if (eq != std::string::npos) {
+        options_[key.substr(0, eq)] = key.substr(eq + 1);
+      } else if (std::find(flags.begin(), flags.end(), key) != flags.end() || key == "help") {
+        options_[key] = "true";
+      } else {
+        if (i + 1 >= argc) throw InputError("option --" + key + " needs a value");
+        options_[key] = argv[++i];
+      }
+    } else {
+      positionals_.push_back(a);
+    }
+  }
+}
+
+bool Args::has(const std::string& key) const { return options_.count(key) > 0; }
+
+std::optional<std::string> Args::get(const std::string& key) const {
+  auto it = options_.find(key);
+  if (it == options_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string Args::getOr(const std::string& key, const std::string& fallback) const {
+  return get(key).value_or(fallback);
+}
+
+std::string Args::require(const std::string& key) const {
+  auto v = get(key);
+  if (!v) throw InputError("missing required option --" + key);
+  return *v;
+}
+
+double Args::getDouble(const std::string& key, double fallback) const {
+  auto v = get(key);
+  if (!v) return fallback;
+  char* end = nullptr;
+  errno = 0;
+  const double d = std::strtod(v->c_str(), &end);
+  if (end == v->c_str() || *end != '\0' || errno != 0)
+    throw InputError("option --" + key + ": '" + *v + "' is not a number");
+  return d;
+}
+
+int64_t Args::getInt(const std::string& key, int64_t fallback) const {
+  auto v = get(key);
+  if (!v) return fallback;
+  char* end = nullptr;
+  errno = 0;
+  const long long n = std::strtoll(v->c_str(), &end, 10);
+  if (end == v->c_str() || *end != '\0' || errno != 0)
+    throw InputError("option --" + key + ": '" + *v + "' is not an integer");
+  return n;
+}
+
+std::string Args::positional(size_t i, const std::string& what) const {
+  if (i >= positionals_.size()) throw InputError("missing argument " + what);
+  return positionals_[i];
+}
+
+void Args::allowOnly(const std::vector<std::string>& known) const {
+  for (const auto& [key, value] : options_) {
+    if (key == "help") continue;
+    if (std::find(known.begin(), known.end(), key) == known.end())
+      throw InputError("unknown option --" + key);
+  }
+}
+
+std::vector<double> parseNumberList(const std::string& text, size_t count, const std::string& what) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    char* end = nullptr;
+    const double d = std::strtod(item.c_str(), &end);
+    if (item.empty() || end == item.c_str() || *end != '\0')
+      throw InputError(what + ": '" + item + "' is not a number in '" + text + "'");
+    out.push_back(d);
+  }
+  if (out.size() != count)
+    throw InputError(what + ": expected " + std::to_string(count) + " comma-separated numbers, got '" +
+                     text + "'");
+  return out;
+}
+
+std::vector<Command>& commandRegistry() {
+  static std::vector<Command> registry;
+  return registry;
+}
+
+}  // namespace ooe::cli

@@ -1,0 +1,52 @@
+// The `ooe` command. Subcommands live one per file in runner/cli/cmd_*.cc and register themselves.
+// Exit codes: 0 success, 2 bad input (message names file, line, key), 1 internal failure.
+
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "common/status.h"
+#include "ooe_version.h"
+#include "runner/cli/args.h"
+
+namespace {
+
+void printUsage() {
+  auto& reg = ooe::cli::commandRegistry();
+  std::sort(reg.begin(), reg.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+  std::printf(
+      "ooe %s (%s): benchmarks object-oriented exploration for aerial robots.\n\n"
+      "usage: ooe <command> [options]    (ooe <command> --help for its options)\n\ncommands:\n",
+      OOE_VERSION, OOE_GIT_HASH);
+  for (const auto& c : reg) std::printf("  %-10s %s\n", c.name.c_str(), c.summary.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
+      std::string(argv[1]) == "help") {
+    printUsage();
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string name = argv[1];
+  if (name == "--version") {
+    std::printf("ooe %s %s\n", OOE_VERSION, OOE_GIT_HASH);
+    return 0;
+  }
+  for (const auto& c : ooe::cli::commandRegistry()) {
+    if (c.name != name) continue;
+    try {
+      return c.run(argc - 1, argv + 1);
+    } catch (const ooe::InputError& e) {
+      std::fprintf(stderr, "ooe %s: error: %s\n", name.c_str(), e.what());
+      return 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "ooe %s: internal error: %s\n", name.c_str(), e.what());
+      return 1;
+    }
+  }
+  std::fprintf(stderr, "ooe: unknown command '%s' (see ooe --help)\n", name.c_str());
+  return 2;
+}

@@ -1,0 +1,34 @@
+#include "runner/provenance.h"
+
+#include <unistd.h>
+
+#include <ctime>
+#include <fstream>
+
+#include "ooe_version.h"
+
+namespace ooe::runner {
+
+Provenance currentProvenance() {
+  Provenance p;
+  p.version = OOE_VERSION;
+  p.git_hash = OOE_GIT_HASH;
+  char host[256] = {0};
+  if (gethostname(host, sizeof(host) - 1) == 0) p.host = host;
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const size_t colon = line.find(':');
+      if (colon != std::string::npos) p.cpu = line.substr(colon + 2);
+      break;
+    }
+  }
+  const std::time_t now = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  p.date_utc = buf;
+  return p;
+}
+
+}  // namespace ooe::runner

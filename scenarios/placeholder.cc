@@ -1,0 +1,1 @@
+// Replaced by the scenario loader (issue 2).

@@ -1,0 +1,54 @@
+#pragma once
+// Configs of the simulator (renderer, depth noise, vehicle). See common/config.h for conventions.
+
+#include <string>
+
+namespace ooe::sim {
+
+struct DepthNoiseConfig {
+  bool enabled = false;              // Off by default: the paper's simulator gives clean depth.
+  double sigma_at_1m_m = 0.002;      // Stereo-like sigma(z) = sigma_at_1m_m * z^2 (RealSense D435-like).
+  double dropout_probability = 0.0;  // Probability that a pixel returns no depth.
+
+  bool isValid(std::string* why) const;
+  template <class V>
+  void visit(V& v) {
+    v("enabled", enabled, "add seeded depth noise");
+    v("sigma_at_1m_m", sigma_at_1m_m, "depth noise sigma at 1 m; grows with z^2 [m]");
+    v("dropout_probability", dropout_probability, "probability a pixel returns no depth");
+  }
+};
+
+struct RendererConfig {
+  int llvmpipe_threads = 1;  // LP_NUM_THREADS for Mesa's llvmpipe: 1, so parallel trials do not fight.
+  bool cull_objects_outside_view = true;  // Skip drawing objects whose bounds are out of the frustum.
+
+  bool isValid(std::string* why) const;
+  template <class V>
+  void visit(V& v) {
+    v("llvmpipe_threads", llvmpipe_threads, "llvmpipe worker threads (LP_NUM_THREADS)");
+    v("cull_objects_outside_view", cull_objects_outside_view, "skip objects out of the frustum");
+  }
+};
+
+struct VehicleConfig {
+  double v_max_m_s = 1.0;             // Max. velocity (Table I).
+  double a_max_m_s2 = 1.0;            // Max. acceleration (Table I).
+  double yaw_rate_max_rad_s = 1.6;    // Max. yaw rate (Table I).
+  double collision_radius_m = 0.4;    // Collision radius (Table I); true collisions use it too.
+  double controller_rate_hz = 100.0;  // Rate at which the flown trajectory is sampled.
+  std::string trajectory = "trapezoidal";  // "trapezoidal" or "min_snap" (Ceres-optimised duration).
+
+  bool isValid(std::string* why) const;
+  template <class V>
+  void visit(V& v) {
+    v("v_max_m_s", v_max_m_s, "max. velocity [m/s]");
+    v("a_max_m_s2", a_max_m_s2, "max. acceleration [m/s^2]");
+    v("yaw_rate_max_rad_s", yaw_rate_max_rad_s, "max. yaw rate [rad/s]");
+    v("collision_radius_m", collision_radius_m, "vehicle collision sphere radius [m]");
+    v("controller_rate_hz", controller_rate_hz, "trajectory sampling rate [Hz]");
+    v("trajectory", trajectory, "trajectory generator: trapezoidal | min_snap");
+  }
+};
+
+}  // namespace ooe::sim

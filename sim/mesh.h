@@ -1,0 +1,45 @@
+#pragma once
+// Triangle meshes: loaded from any assimp format and written with assimp's exporter.
+// Convention: Z up, metres (ROS). Triangles wind counter-clockwise seen from outside (outward
+// normals), which the renderer's back-face culling relies on.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "common/geometry.h"
+
+namespace ooe::sim {
+
+struct TriangleMesh {
+  std::vector<Eigen::Vector3f> vertices;
+  std::vector<Eigen::Vector3f> normals;    // Per vertex; may be empty (renderer uses face normals).
+  std::vector<Eigen::Vector3i> triangles;  // Indices into vertices, CCW from outside.
+
+  size_t numTriangles() const { return triangles.size(); }
+  AlignedBox bounds() const;
+  void append(const TriangleMesh& other);
+  void transform(const Transformation& T);
+};
+
+struct MeshImportOptions {
+  std::string up_axis = "z";  // Source up axis: z (ROS) or y (glTF, Collada defaults, many tools).
+  double scale = 1.0;         // Multiplies coordinates (e.g. 0.01 for centimetres).
+
+  bool isValid(std::string* why) const;
+  template <class V>
+  void visit(V& v) {
+    v("up_axis", up_axis, "source up axis: z | y");
+    v("scale", scale, "coordinate scale to metres");
+  }
+};
+
+// Loads every mesh in the file, flattened with node transforms, converted to Z up and metres.
+// Throws ooe::InputError naming the file for a missing, unreadable or empty file.
+TriangleMesh loadMesh(const std::string& path, const MeshImportOptions& options = {});
+// Writes with assimp's exporter; the format follows the extension (.obj, .ply, .stl).
+// Throws ooe::InputError on failure.
+void saveMesh(const TriangleMesh& mesh, const std::string& path);
+
+}  // namespace ooe::sim
