@@ -1,0 +1,93 @@
+#pragma once
+// One interface for every planner (spec/planners.md). The runner calls plan() whenever the vehicle
+// reaches the end of its current segment.
+//
+// CONTRACT (written by the lead; the planners issue fills it in and may add): the runner relies on
+// these declarations.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "common/geometry.h"
+#include "common/rng.h"
+#include "planners/config.h"
+
+namespace ooe::mapping {
+class SemanticMap;
+}
+
+namespace ooe::planners {
+
+// ξ = position + yaw; pitch and roll are zero for planning.
+struct Viewpoint {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  double yaw_rad = 0.0;
+};
+
+// The path to fly next: waypoints from the current viewpoint (first) to the goal (last), joined by
+// straight lines; the vehicle turns to each waypoint's yaw while flying to it.
+struct Segment {
+  std::vector<Viewpoint> waypoints;
+  double cost_s = 0.0;  // Estimated flight time.
+};
+
+enum class PlanStatus {
+  kOk,         // segment is valid.
+  kExhausted,  // Nothing left worth exploring: the trial ends as `exhausted`.
+  kFailed,     // Could not plan this step (e.g. no traversable sample); the runner may retry.
+};
+
+struct PlanStats {
+  int samples_drawn = 0;
+  int nodes_in_tree = 0;
+  double best_value = 0.0;
+  double best_gain_expl = 0.0;  // Gain breakdown of the chosen node (eq. 3).
+  double best_gain_obj = 0.0;   // eq. (4).
+  double time_ms = 0.0;         // Wall time of this step (reported, never used for decisions).
+  double sampling_ms = 0.0;     // Breakdown.
+  double collision_ms = 0.0;
+  double gain_ms = 0.0;
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kFailed;
+  std::string message;
+  Segment segment;
+  PlanStats stats;
+};
+
+struct PlannerInput {
+  const mapping::SemanticMap* map = nullptr;
+  Viewpoint current;
+  double time_s = 0.0;
+};
+
+// What a planner is built with: its config, the exploration bounds, the start position (clearing
+// radius) and a seed derived from the trial's master seed.
+struct PlannerContext {
+  PlannerConfig config;
+  AlignedBox bounds_W;
+  Eigen::Vector3d start_W = Eigen::Vector3d::Zero();
+  uint64_t seed = 0;
+};
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  virtual std::string name() const = 0;
+  virtual PlanResult plan(const PlannerInput& input) = 0;
+};
+
+// Factory by name: "ours", "volumetric", "aeos", and whatever a user registers.
+using PlannerFactory = std::function<std::unique_ptr<Planner>(const PlannerContext&)>;
+void registerPlanner(const std::string& name, PlannerFactory factory);
+std::vector<std::string> plannerNames();
+// Throws InputError for an unknown name (listing the known ones).
+std::unique_ptr<Planner> makePlanner(const std::string& name, const PlannerContext& context);
+
+}  // namespace ooe::planners
