@@ -1,4 +1,5 @@
 add_library(ooe_sim
-  config.cc)
+  config.cc
+  mesh.cc)
 add_library(ooe::sim ALIAS ooe_sim)
-target_link_libraries(ooe_sim PUBLIC ooe::common)
+target_link_libraries(ooe_sim PUBLIC ooe::common PRIVATE assimp::assimp)
