@@ -1,9 +1,11 @@
 add_library(ooe_runner
   cli/args.cc
-  provenance.cc)
+  provenance.cc
+  io.cc
+  sweep.cc)
 add_library(ooe::runner ALIAS ooe_runner)
 target_link_libraries(ooe_runner PUBLIC ooe::scenarios ooe::analysis ooe::sim ooe::detection
-                      ooe::mapping ooe::planners ooe::common)
+                      ooe::mapping ooe::planners ooe::common nlohmann_json::nlohmann_json)
 target_include_directories(ooe_runner PUBLIC ${PROJECT_BINARY_DIR}/generated)
 add_dependencies(ooe_runner ooe_version_header)
 
@@ -14,4 +16,5 @@ target_link_libraries(ooe PRIVATE ooe::runner)
 set_target_properties(ooe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 ooe_add_tests(runner ooe::runner
-  tests/args_test.cc)
+  tests/args_test.cc
+  tests/sweep_test.cc)

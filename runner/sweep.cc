@@ -1,0 +1,417 @@
+#include "runner/sweep.h"
+
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <deque>
+#include <filesystem>
+#include <set>
+#include <thread>
+
+#include "common/status.h"
+#include "runner/provenance.h"
+
+namespace ooe::runner {
+namespace fs = std::filesystem;
+using scenarios::TrialSpec;
+
+namespace {
+
+Json provenanceJson(const Provenance& p) {
+  Json j = Json::object();
+  j["version"] = p.version;
+  j["git_hash"] = p.git_hash;
+  j["host"] = p.host;
+  j["cpu"] = p.cpu;
+  j["date_utc"] = p.date_utc;
+  return j;
+}
+
+Json keysOf(const std::vector<TrialSpec>& trials) {
+  Json keys = Json::array();
+  for (const auto& t : trials) keys.push_back(trialKey(t));
+  return keys;
+}
+
+// The parts of a manifest that identify a sweep (not when or where it ran).
+bool sameSweep(const Json& a, const Json& b) {
+  for (const char* k : {"sweep", "scenarios", "grid"}) {
+    if (!a.contains(k) || !b.contains(k) || a[k] != b[k]) return false;
+  }
+  return true;
+}
+
+std::string formatDuration(double s) {
+  if (s < 0) s = 0;
+  const long total = static_cast<long>(s + 0.5);
+  char buf[32];
+  if (total >= 3600) {
+    std::snprintf(buf, sizeof(buf), "%ldh%02ldm", total / 3600, (total / 60) % 60);
+  } else {
+    std::snprintf(buf, sizeof(buf), "%ldm%02lds", total / 60, total % 60);
+  }
+  return buf;
+}
+
+bool isEmptyDir(const fs::path& p) {
+  std::error_code ec;
+  return !fs::exists(p, ec) || (fs::is_directory(p, ec) && fs::is_empty(p, ec));
+}
+
+void writeFailed(const TrialSpec& spec, const SweepPlan& plan, const std::string& dir,
+                 const std::string& message, double wall_s) {
+  static const Json kEmpty = Json::object();
+  const auto it = plan.failed_skeleton.find(spec.scenario_path);
+  writeJsonAtomic(dir + "/trial.json",
+                  failedTrialJson(spec, it == plan.failed_skeleton.end() ? kEmpty : it->second,
+                                  message, wall_s));
+}
+
+// Body of a worker process: runs one trial, records exceptions, never returns.
+[[noreturn]] void runChild(const TrialSpec& spec, const std::string& dir, const SweepPlan& plan,
+                           const TrialFunction& trial, pid_t parent) {
+  // Die with the sweep: a killed sweep must leave no orphan trial that finishes later.
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(3);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  int code = 0;
+  try {
+    try {
+      trial(spec, dir);
+      if (!trialComplete(dir + "/trial.json")) {
+        writeFailed(spec, plan, dir, "the trial returned without writing trial.json", elapsed());
+      }
+    } catch (const std::exception& e) {
+      writeFailed(spec, plan, dir, std::string("exception: ") + e.what(), elapsed());
+    } catch (...) {
+      writeFailed(spec, plan, dir, "unknown exception", elapsed());
+    }
+  } catch (...) {
+    code = 4;  // Could not even record the failure; the parent will.
+  }
+  std::fflush(nullptr);
+  ::_exit(code);
+}
+
+class Progress {
+ public:
+  Progress(bool enabled, int total, int skipped)
+      : enabled_(enabled), total_(total), skipped_(skipped), t0_(clock::now()) {}
+  void update(int done, int failed, int running, bool final = false) {
+    if (!enabled_) return;
+    const double elapsed = std::chrono::duration<double>(clock::now() - t0_).count();
+    const int remaining = total_ - skipped_ - done;
+    std::string eta = "?";
+    if (done > 0) eta = formatDuration(elapsed / done * remaining);
+    std::fprintf(stderr, "\r\033[Ksweep: %d/%d done%s, %d failed, %d running, %s elapsed, ETA %s",
+                 done + skipped_, total_,
+                 skipped_ > 0 ? (" (" + std::to_string(skipped_) + " resumed)").c_str() : "",
+                 failed, running, formatDuration(elapsed).c_str(), eta.c_str());
+    if (final) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  bool enabled_;
+  int total_, skipped_;
+  clock::time_point t0_;
+};
+
+}  // namespace
+
+int SweepReport::failed() const {
+  const auto it = by_status.find("failed");
+  return it == by_status.end() ? 0 : it->second;
+}
+
+ShardSpec parseShard(const std::string& text, const std::string& what) {
+  ShardSpec s;
+  const size_t slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    size_t n1 = 0, n2 = 0;
+    s.index = std::stoi(text.substr(0, slash), &n1);
+    s.count = std::stoi(text.substr(slash + 1), &n2);
+    if (n1 != slash || n2 != text.size() - slash - 1) throw std::invalid_argument("trailing");
+  } catch (const std::exception&) {
+    throw InputError(what + ": expected I/N (e.g. 2/8), got '" + text + "'");
+  }
+  if (s.count < 1 || s.index < 1 || s.index > s.count) {
+    throw InputError(what + ": need 1 <= I <= N, got '" + text + "'");
+  }
+  return s;
+}
+
+std::vector<TrialSpec> shardTrials(const std::vector<TrialSpec>& grid, const ShardSpec& shard) {
+  std::vector<TrialSpec> out;
+  for (size_t i = 0; i < grid.size(); ++i) {
+    if (static_cast<int>(i % shard.count) == shard.index - 1) out.push_back(grid[i]);
+  }
+  return out;
+}
+
+std::string trialKey(const TrialSpec& spec) {
+  return spec.scenario_name + "/" + spec.planner + "/" + std::to_string(spec.seed);
+}
+
+std::string trialDir(const std::string& out_dir, const TrialSpec& spec) {
+  return out_dir + "/trials/" + trialKey(spec);
+}
+
+bool trialComplete(const std::string& path, std::string* status) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return false;
+  try {
+    const Json j = readJson(path);
+    if (!j.is_object() || !j.contains("format") || !j.contains("status") ||
+        !j["status"].is_string()) {
+      return false;
+    }
+    if (status != nullptr) *status = j["status"].get<std::string>();
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+Json comparableTrialJson(const Json& trial) {
+  Json j = trial;
+  j.erase("timing");
+  if (j.contains("provenance") && j["provenance"].is_object()) {
+    for (const char* k : {"date_utc", "host", "cpu"}) j["provenance"].erase(k);
+  }
+  return j;
+}
+
+Json failedTrialJson(const TrialSpec& spec, const Json& skeleton, const std::string& message,
+                     double wall_s) {
+  Json j = Json::object();
+  j["format"] = "ooe.trial/1";
+  j["scenario"] = spec.scenario_name;
+  j["scenario_path"] = spec.scenario_path;
+  j["planner"] = spec.planner;
+  j["seed"] = spec.seed;
+  j["status"] = "failed";
+  j["message"] = message;
+  for (const auto& [k, v] : skeleton.items()) {
+    if (!j.contains(k) && k != "provenance" && k != "timing") j[k] = v;
+  }
+  j["provenance"] = provenanceJson(currentProvenance());
+  Json timing = Json::object();
+  timing["wall_s"] = wall_s;
+  j["timing"] = timing;
+  return j;
+}
+
+SweepReport runSweep(const SweepPlan& plan, const TrialFunction& trial,
+                     const SweepOptions& options) {
+  if (options.out_dir.empty()) throw InputError("--out: an output folder is required");
+  if (options.jobs < 1) throw InputError("--jobs: must be >= 1");
+  const auto t0 = std::chrono::steady_clock::now();
+  SweepReport report;
+  report.grid = static_cast<int>(plan.grid.size());
+  const std::vector<TrialSpec> mine = shardTrials(plan.grid, options.shard);
+  report.in_shard = static_cast<int>(mine.size());
+
+  // Manifest: identifies the sweep; a resumed run must be the same sweep.
+  Json manifest = Json::object();
+  manifest["format"] = "ooe.manifest/1";
+  manifest["provenance"] = provenanceJson(currentProvenance());
+  manifest["sweep"] = plan.sweep;
+  Json shard = Json::object();
+  shard["index"] = options.shard.index;
+  shard["count"] = options.shard.count;
+  manifest["shard"] = shard;
+  manifest["scenarios"] = plan.scenarios;
+  manifest["grid"] = keysOf(plan.grid);
+  manifest["trials"] = keysOf(mine);
+  const std::string manifest_path = options.out_dir + "/manifest.json";
+  std::error_code ec;
+  const bool had_manifest = fs::exists(manifest_path, ec);
+  if (had_manifest && !options.overwrite) {
+    if (!options.resume) {
+      throw InputError(options.out_dir +
+                       ": already holds a sweep (manifest.json); pass --resume "
+                       "to continue it or choose another --out");
+    }
+    const Json old = readJson(manifest_path);
+    if (!sameSweep(old, manifest) || old.value("shard", Json()) != manifest["shard"]) {
+      throw InputError(manifest_path + ": a different sweep (or shard) than " +
+                       plan.sweep.value("source_path", std::string("this one")) +
+                       "; resume needs the same sweep file, configs and shard");
+    }
+  } else if (!had_manifest && !options.resume && !options.overwrite &&
+             !isEmptyDir(options.out_dir + "/trials")) {
+    throw InputError(options.out_dir +
+                     ": trials/ already holds results; pass --resume or choose "
+                     "another --out");
+  }
+  if (!had_manifest || options.overwrite) writeJsonAtomic(manifest_path, manifest);
+
+  std::deque<TrialSpec> queue;
+  for (const auto& t : mine) {
+    std::string status;
+    if ((options.resume && !options.overwrite) &&
+        trialComplete(trialDir(options.out_dir, t) + "/trial.json", &status) &&
+        !(options.retry_failed && status == "failed")) {
+      ++report.skipped;
+      continue;
+    }
+    queue.push_back(t);
+  }
+
+  const bool show = options.progress < 0 ? ::isatty(2) != 0 : options.progress > 0;
+  Progress progress(show, report.in_shard, report.skipped);
+  struct Running {
+    TrialSpec spec;
+    std::string dir;
+    std::chrono::steady_clock::time_point start;
+  };
+  std::map<pid_t, Running> running;
+  int done = 0;
+  const pid_t self = ::getpid();
+  progress.update(0, 0, 0);
+  auto last_refresh = std::chrono::steady_clock::now();
+
+  while (!queue.empty() || !running.empty()) {
+    while (!queue.empty() && static_cast<int>(running.size()) < options.jobs) {
+      TrialSpec spec = queue.front();
+      queue.pop_front();
+      const std::string dir = trialDir(options.out_dir, spec);
+      fs::remove_all(dir);  // A rerun starts clean (no half-written files of a killed run).
+      fs::create_directories(dir);
+      std::fflush(nullptr);  // Buffered output must not be written twice.
+      const pid_t pid = ::fork();
+      if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+      if (pid == 0) runChild(spec, dir, plan, trial, self);
+      running[pid] = Running{spec, dir, std::chrono::steady_clock::now()};
+    }
+    int wstatus = 0;
+    const pid_t pid = ::waitpid(-1, &wstatus, WNOHANG);
+    if (pid < 0 && errno != EINTR) throw std::runtime_error("waitpid failed");
+    if (pid <= 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (std::chrono::steady_clock::now() - last_refresh > std::chrono::seconds(1)) {
+        progress.update(done, report.failed(), static_cast<int>(running.size()));
+        last_refresh = std::chrono::steady_clock::now();
+      }
+      continue;
+    }
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const Running r = it->second;
+    running.erase(it);
+    std::string status;
+    const std::string json_path = r.dir + "/trial.json";
+    if (!trialComplete(json_path, &status)) {
+      std::string why;
+      if (WIFSIGNALED(wstatus)) {
+        const int sig = WTERMSIG(wstatus);
+        why = "worker killed by signal " + std::to_string(sig) + " (" + ::strsignal(sig) + ")";
+      } else {
+        why = "worker exited with code " + std::to_string(WEXITSTATUS(wstatus)) +
+              " without writing trial.json";
+      }
+      writeFailed(
+          r.spec, plan, r.dir, why,
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - r.start).count());
+      status = "failed";
+    }
+    ++report.by_status[status];
+    ++report.ran;
+    ++done;
+    progress.update(done, report.failed(), static_cast<int>(running.size()));
+  }
+  progress.update(done, report.failed(), 0, true);
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return report;
+}
+
+MergeReport mergeSweeps(const std::string& out_dir, const std::vector<std::string>& dirs) {
+  if (dirs.empty()) throw InputError("merge: give at least one sweep folder to merge");
+  std::error_code ec;
+  std::vector<Json> manifests;
+  for (const auto& d : dirs) {
+    if (fs::exists(out_dir, ec) && fs::exists(d, ec) && fs::equivalent(out_dir, d, ec)) {
+      throw InputError("merge: the output folder " + out_dir + " is also an input");
+    }
+    manifests.push_back(readJson(d + "/manifest.json"));
+    if (!sameSweep(manifests.front(), manifests.back())) {
+      throw InputError(d + "/manifest.json: a different sweep than " + dirs.front() +
+                       " (sweep, scenarios or grid differ)");
+    }
+  }
+  const Json& ref = manifests.front();
+  const std::string out_manifest = out_dir + "/manifest.json";
+  Json merged_from = Json::array();
+  if (fs::exists(out_manifest, ec)) {
+    const Json old = readJson(out_manifest);
+    if (!sameSweep(old, ref)) {
+      throw InputError(out_manifest + ": the output folder holds a different sweep");
+    }
+    if (old.contains("merged_from")) merged_from = old["merged_from"];
+  }
+
+  MergeReport report;
+  for (size_t i = 0; i < dirs.size(); ++i) {
+    for (const auto& key_json : ref["grid"]) {
+      const std::string key = key_json.get<std::string>();
+      const std::string src = dirs[i] + "/trials/" + key;
+      if (!trialComplete(src + "/trial.json")) continue;
+      const std::string dst = out_dir + "/trials/" + key;
+      if (trialComplete(dst + "/trial.json")) {
+        if (comparableTrialJson(readJson(src + "/trial.json")) !=
+            comparableTrialJson(readJson(dst + "/trial.json"))) {
+          throw InputError("merge: trial " + key + " differs between " + src + " and " + dst);
+        }
+        ++report.identical_duplicates;
+        continue;
+      }
+      const std::string tmp = dst + ".merge-tmp";
+      fs::remove_all(tmp);
+      fs::remove_all(dst);  // An incomplete leftover.
+      fs::create_directories(fs::path(dst).parent_path());
+      fs::copy(src, tmp, fs::copy_options::recursive);
+      fs::rename(tmp, dst);
+      ++report.copied;
+    }
+    Json from = Json::object();
+    from["dir"] = fs::absolute(dirs[i]).lexically_normal().string();
+    from["shard"] = manifests[i].value("shard", Json());
+    from["provenance"] = manifests[i].value("provenance", Json());
+    merged_from.push_back(from);
+  }
+
+  Json trials = Json::array();
+  for (const auto& key_json : ref["grid"]) {
+    const std::string key = key_json.get<std::string>();
+    if (trialComplete(out_dir + "/trials/" + key + "/trial.json")) {
+      trials.push_back(key);
+    } else {
+      report.missing.push_back(key);
+    }
+  }
+  Json manifest = Json::object();
+  manifest["format"] = "ooe.manifest/1";
+  manifest["provenance"] = provenanceJson(currentProvenance());
+  manifest["sweep"] = ref["sweep"];
+  manifest["shard"] = nullptr;
+  manifest["merged_from"] = merged_from;
+  manifest["scenarios"] = ref["scenarios"];
+  manifest["grid"] = ref["grid"];
+  manifest["trials"] = trials;
+  manifest["missing"] = report.missing;
+  writeJsonAtomic(out_manifest, manifest);
+  return report;
+}
+
+}  // namespace ooe::runner

@@ -1,0 +1,104 @@
+#pragma once
+// Sweeps (issue 7 item 2): a grid of trials run in parallel worker processes, resumable, shardable
+// over a cluster job array, with a manifest.json of provenance and resolved configs, and merge of
+// shard folders. Results layout: docs/results-format.md.
+//
+// Each trial runs in its own fork()ed child: a crash, abort or exception in one trial is recorded
+// as a `failed` trial.json (by the child for exceptions, by the parent for signals and bad exits)
+// and the sweep goes on. Children die with the parent (PR_SET_PDEATHSIG), so a killed sweep leaves
+// no stray trial writing behind it; `resume` then reruns exactly the trials without a complete
+// trial.json.
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "runner/io.h"
+#include "scenarios/sweep.h"
+
+namespace ooe::runner {
+
+// What a trial function reports back (informational: the parent reads trial.json).
+struct TrialOutcome {
+  std::string status = "completed";  // completed | collided | exhausted | failed
+  std::string message;
+};
+
+// Runs one trial into `dir` (it exists and is empty) and writes dir/trial.json last, atomically.
+// May throw: the exception's message is recorded in a failed trial.json.
+using TrialFunction =
+    std::function<TrialOutcome(const scenarios::TrialSpec& spec, const std::string& dir)>;
+
+// Everything the sweep machinery needs besides the trial function; planSweep() builds it from a
+// sweep file, tests build it by hand.
+struct SweepPlan {
+  std::vector<scenarios::TrialSpec> grid;  // The whole grid, in expandTrials() order.
+  Json sweep = Json::object();             // The sweep spec, for the manifest.
+  Json scenarios = Json::object();         // Scenario name -> fully resolved YAML text.
+  // Scenario path -> the scenario-level keys of a trial.json (scenario, objects, found with null
+  // times, config, ...), used to fill the trial.json of a trial that failed before writing one.
+  std::map<std::string, Json> failed_skeleton;
+};
+
+struct ShardSpec {
+  int index = 1;  // 1-based.
+  int count = 1;
+  bool operator==(const ShardSpec&) const = default;
+};
+
+// Parses "I/N" (1 <= I <= N); throws InputError naming `what`.
+ShardSpec parseShard(const std::string& text, const std::string& what = "--shard");
+// The trials of one shard: grid index % count == index - 1 (deterministic, balanced).
+std::vector<scenarios::TrialSpec> shardTrials(const std::vector<scenarios::TrialSpec>& grid,
+                                              const ShardSpec& shard);
+
+struct SweepOptions {
+  std::string out_dir;
+  int jobs = 1;               // Worker processes at once.
+  bool resume = false;        // Skip trials whose trial.json is complete (failed ones included).
+  bool retry_failed = false;  // With resume: rerun trials whose trial.json says failed.
+  bool overwrite = false;     // Rerun every trial and replace the manifest (`ooe run`).
+  ShardSpec shard;
+  int progress = -1;  // Progress line on stderr: -1 when stderr is a TTY, 0 off, 1 on.
+};
+
+struct SweepReport {
+  int grid = 0;                          // Trials in the whole grid.
+  int in_shard = 0;                      // Trials of this shard.
+  int skipped = 0;                       // Already complete (resume).
+  int ran = 0;                           // Run now.
+  std::map<std::string, int> by_status;  // Status counts of the trials run now.
+  double wall_s = 0;
+  int failed() const;
+};
+
+// "<scenario>/<planner>/<seed>": the trial's key and its folder under trials/.
+std::string trialKey(const scenarios::TrialSpec& spec);
+std::string trialDir(const std::string& out_dir, const scenarios::TrialSpec& spec);
+// True when `path` holds a parseable trial.json with a format and a status (written last).
+bool trialComplete(const std::string& path, std::string* status = nullptr);
+// The part of a trial.json that must be byte-identical between runs of the same trial: without
+// `timing` and without provenance date, host and cpu.
+Json comparableTrialJson(const Json& trial);
+// The trial.json of a trial that failed before writing its own.
+Json failedTrialJson(const scenarios::TrialSpec& spec, const Json& skeleton,
+                     const std::string& message, double wall_s);
+
+// Runs the shard's trials. Throws InputError when out_dir already holds another sweep (or any
+// results without resume/overwrite).
+SweepReport runSweep(const SweepPlan& plan, const TrialFunction& trial,
+                     const SweepOptions& options);
+
+struct MergeReport {
+  int copied = 0;                    // Trial folders copied.
+  int identical_duplicates = 0;      // Present in several inputs with equal trial.json: kept once.
+  std::vector<std::string> missing;  // Grid keys no input has.
+};
+
+// Joins shard folders into out_dir: copies trial folders (atomically: copy + rename), refuses
+// (InputError) inputs of different sweeps and duplicates whose comparable trial.json differ, and
+// writes a manifest of the union.
+MergeReport mergeSweeps(const std::string& out_dir, const std::vector<std::string>& dirs);
+
+}  // namespace ooe::runner

@@ -1,0 +1,290 @@
+#include "runner/sweep.h"
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+#include "common/status.h"
+
+namespace ooe::runner {
+namespace {
+namespace fs = std::filesystem;
+using scenarios::TrialSpec;
+
+class TempDir {
+ public:
+  TempDir() {
+    std::string tmpl = (fs::temp_directory_path() / "ooe_sweep_test_XXXXXX").string();
+    path_ = ::mkdtemp(tmpl.data());
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  std::string operator/(const std::string& sub) const { return path_ + "/" + sub; }
+  const std::string& str() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+SweepPlan makePlan(const std::vector<std::string>& planners, int seeds) {
+  SweepPlan plan;
+  for (const auto& p : planners) {
+    for (int s = 1; s <= seeds; ++s) {
+      plan.grid.push_back(TrialSpec{"/nowhere/toy.yaml", "toy", p, static_cast<uint64_t>(s)});
+    }
+  }
+  plan.sweep["source_path"] = "/nowhere/toy_sweep.yaml";
+  plan.sweep["planners"] = planners;
+  plan.sweep["seeds"] = seeds;
+  plan.scenarios["toy"] = "name: toy\n";
+  Json skeleton = Json::object();
+  skeleton["objects"] = Json::array({Json{{"id", "person_0"}}});
+  skeleton["found"] = Json::array({Json{{"id", "person_0"}, {"time_s", nullptr}}});
+  plan.failed_skeleton["/nowhere/toy.yaml"] = skeleton;
+  return plan;
+}
+
+// A deterministic fake trial: its results depend only on the spec.
+TrialOutcome fakeTrial(const TrialSpec& spec, const std::string& dir) {
+  std::ofstream(dir + "/trajectory.csv") << "time_s,x\n0," << spec.seed << "\n";
+  Json j = Json::object();
+  j["format"] = "ooe.trial/1";
+  j["scenario"] = spec.scenario_name;
+  j["planner"] = spec.planner;
+  j["seed"] = spec.seed;
+  j["status"] = "completed";
+  j["value"] = static_cast<double>(spec.seed) / 3.0;
+  j["timing"] = Json{{"wall_s", static_cast<double>(::getpid())}};  // Differs between runs.
+  writeJsonAtomic(dir + "/trial.json", j);
+  return {};
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(Sweep, ParseShardAndPartition) {
+  EXPECT_EQ(parseShard("2/3"), (ShardSpec{2, 3}));
+  for (const char* bad : {"0/3", "4/3", "a/b", "1/", "/3", "1/3x", "13"}) {
+    EXPECT_THROW(parseShard(bad), InputError) << bad;
+  }
+  const SweepPlan plan = makePlan({"a", "b"}, 5);
+  std::multiset<std::string> all;
+  for (int i = 1; i <= 3; ++i) {
+    const auto part = shardTrials(plan.grid, {i, 3});
+    EXPECT_GE(part.size(), 3u);  // 10 trials over 3 shards: 4, 3, 3.
+    for (const auto& t : part) all.insert(trialKey(t));
+  }
+  ASSERT_EQ(all.size(), plan.grid.size());
+  for (const auto& t : plan.grid) EXPECT_EQ(all.count(trialKey(t)), 1u);
+}
+
+TEST(Sweep, AtomicWriteLeavesOnlyTheFile) {
+  TempDir tmp;
+  writeFileAtomic(tmp / "sub/x.txt", "hello");
+  writeFileAtomic(tmp / "sub/x.txt", "world");
+  EXPECT_EQ(readAll(tmp / "sub/x.txt"), "world");
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(tmp / "sub")) {
+    (void)e;
+    ++files;
+  }
+  EXPECT_EQ(files, 1);
+}
+
+TEST(Sweep, ThrowingAndCrashingTrialsAreRecordedAsFailed) {
+  TempDir tmp;
+  const SweepPlan plan = makePlan({"ours", "aeos"}, 4);
+  const TrialFunction fn = [](const TrialSpec& spec, const std::string& dir) {
+    if (spec.seed == 2) throw std::runtime_error("boom in seed 2");
+    if (spec.seed == 3) std::abort();
+    return fakeTrial(spec, dir);
+  };
+  SweepOptions opt;
+  opt.out_dir = tmp.str();
+  opt.jobs = 2;
+  opt.progress = 0;
+  const SweepReport rep = runSweep(plan, fn, opt);
+  EXPECT_EQ(rep.ran, 8);
+  EXPECT_EQ(rep.failed(), 4);
+  EXPECT_EQ(rep.by_status.at("completed"), 4);
+  for (const auto& t : plan.grid) {
+    std::string status;
+    const std::string path = trialDir(tmp.str(), t) + "/trial.json";
+    ASSERT_TRUE(trialComplete(path, &status)) << path;
+    const Json j = readJson(path);
+    EXPECT_EQ(j["planner"], t.planner);
+    EXPECT_EQ(j["seed"], t.seed);
+    if (t.seed == 2 || t.seed == 3) {
+      EXPECT_EQ(status, "failed");
+      const std::string msg = j["message"];
+      EXPECT_NE(msg.find(t.seed == 2 ? "boom in seed 2" : "signal 6"), std::string::npos) << msg;
+      EXPECT_TRUE(j.contains("objects"));  // From the skeleton: analysis can count it.
+      EXPECT_TRUE(j["found"][0]["time_s"].is_null());
+      EXPECT_TRUE(j["timing"].contains("wall_s"));
+    } else {
+      EXPECT_EQ(status, "completed");
+    }
+  }
+  const Json manifest = readJson(tmp / "manifest.json");
+  EXPECT_EQ(manifest["format"], "ooe.manifest/1");
+  EXPECT_EQ(manifest["grid"].size(), 8u);
+  EXPECT_EQ(manifest["scenarios"]["toy"], "name: toy\n");
+  EXPECT_FALSE(manifest["provenance"]["git_hash"].get<std::string>().empty());
+}
+
+TEST(Sweep, ResumeSkipsCompleteTrialsAndRefusesAnotherSweep) {
+  TempDir tmp;
+  const SweepPlan plan = makePlan({"ours"}, 3);
+  SweepOptions opt;
+  opt.out_dir = tmp.str();
+  opt.progress = 0;
+  EXPECT_EQ(runSweep(plan, fakeTrial, opt).ran, 3);
+  EXPECT_THROW(runSweep(plan, fakeTrial, opt), InputError);  // No --resume: refuse, lose nothing.
+  opt.resume = true;
+  // Make one trial incomplete: a resumed sweep reruns exactly that one.
+  fs::remove(trialDir(tmp.str(), plan.grid[1]) + "/trial.json");
+  const SweepReport rep = runSweep(plan, fakeTrial, opt);
+  EXPECT_EQ(rep.skipped, 2);
+  EXPECT_EQ(rep.ran, 1);
+  EXPECT_TRUE(trialComplete(trialDir(tmp.str(), plan.grid[1]) + "/trial.json"));
+  // Another sweep in the same folder is refused.
+  EXPECT_THROW(runSweep(makePlan({"ours"}, 4), fakeTrial, opt), InputError);
+  opt.shard = {1, 2};
+  EXPECT_THROW(runSweep(plan, fakeTrial, opt), InputError);
+}
+
+TEST(Sweep, KilledSweepResumesWithEveryTrialExactlyOnce) {
+  TempDir tmp;
+  const SweepPlan plan = makePlan({"ours", "aeos"}, 6);
+  const std::string log1 = tmp / "log1.txt", log2 = tmp / "log2.txt";
+  const std::string out = tmp / "out";
+  // Each run of a trial appends its key to the log, then takes a while.
+  const auto slowTrial = [](const std::string& log) {
+    return [log](const TrialSpec& spec, const std::string& dir) {
+      const std::string line = trialKey(spec) + "\n";
+      const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+      EXPECT_EQ(::write(fd, line.data(), line.size()), static_cast<ssize_t>(line.size()));
+      ::close(fd);
+      std::this_thread::sleep_for(std::chrono::milliseconds(150));
+      return fakeTrial(spec, dir);
+    };
+  };
+  SweepOptions opt;
+  opt.out_dir = out;
+  opt.jobs = 2;
+  opt.progress = 0;
+  std::fflush(nullptr);
+  const pid_t sweeper = ::fork();
+  ASSERT_GE(sweeper, 0);
+  if (sweeper == 0) {
+    runSweep(plan, slowTrial(log1), opt);
+    ::_exit(0);
+  }
+  const auto countComplete = [&] {
+    int n = 0;
+    for (const auto& t : plan.grid) n += trialComplete(trialDir(out, t) + "/trial.json");
+    return n;
+  };
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (countComplete() < 4 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_EQ(::kill(sweeper, SIGKILL), 0);
+  int ws = 0;
+  ASSERT_EQ(::waitpid(sweeper, &ws, 0), sweeper);
+  ASSERT_TRUE(WIFSIGNALED(ws));
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));  // Workers die with the sweep.
+  std::map<std::string, std::string> before;
+  for (const auto& t : plan.grid) {
+    const std::string p = trialDir(out, t) + "/trial.json";
+    if (trialComplete(p)) before[trialKey(t)] = readAll(p);
+  }
+  ASSERT_GE(before.size(), 4u);
+  ASSERT_LT(before.size(), plan.grid.size()) << "the sweep finished before it was killed";
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(countComplete(), static_cast<int>(before.size())) << "an orphan worker kept running";
+
+  opt.resume = true;
+  const SweepReport rep = runSweep(plan, slowTrial(log2), opt);
+  EXPECT_EQ(rep.skipped, static_cast<int>(before.size()));
+  EXPECT_EQ(rep.ran + rep.skipped, static_cast<int>(plan.grid.size()));
+  std::multiset<std::string> rerun;
+  std::ifstream in(log2);
+  for (std::string line; std::getline(in, line);) rerun.insert(line);
+  for (const auto& t : plan.grid) {
+    const std::string key = trialKey(t);
+    const std::string p = trialDir(out, t) + "/trial.json";
+    ASSERT_TRUE(trialComplete(p)) << key;
+    if (before.count(key)) {
+      EXPECT_EQ(rerun.count(key), 0u) << key << " ran again";
+      EXPECT_EQ(readAll(p), before[key]) << key << " was rewritten";
+    } else {
+      EXPECT_EQ(rerun.count(key), 1u) << key;
+    }
+  }
+  EXPECT_EQ(rerun.size(), plan.grid.size() - before.size());
+}
+
+TEST(Sweep, ShardsMergedEqualTheUnshardedSweep) {
+  TempDir tmp;
+  const SweepPlan plan = makePlan({"ours", "aeos", "volumetric"}, 3);
+  SweepOptions opt;
+  opt.progress = 0;
+  opt.jobs = 2;
+  opt.out_dir = tmp / "all";
+  runSweep(plan, fakeTrial, opt);
+  std::vector<std::string> shard_dirs;
+  size_t sum = 0;
+  for (int i = 1; i <= 3; ++i) {
+    opt.out_dir = tmp / ("shard" + std::to_string(i));
+    opt.shard = {i, 3};
+    const SweepReport r = runSweep(plan, fakeTrial, opt);
+    sum += r.ran;
+    shard_dirs.push_back(opt.out_dir);
+  }
+  EXPECT_EQ(sum, plan.grid.size());
+  const std::string merged = tmp / "merged";
+  const MergeReport m = mergeSweeps(merged, shard_dirs);
+  EXPECT_EQ(m.copied, static_cast<int>(plan.grid.size()));
+  EXPECT_TRUE(m.missing.empty());
+  for (const auto& t : plan.grid) {
+    const std::string a = trialDir(tmp / "all", t), b = trialDir(merged, t);
+    EXPECT_EQ(comparableTrialJson(readJson(a + "/trial.json")),
+              comparableTrialJson(readJson(b + "/trial.json")));
+    EXPECT_EQ(readAll(a + "/trajectory.csv"), readAll(b + "/trajectory.csv"));
+  }
+  const Json ma = readJson(tmp / "all/manifest.json"), mm = readJson(merged + "/manifest.json");
+  EXPECT_EQ(ma["grid"], mm["grid"]);
+  EXPECT_EQ(ma["trials"], mm["trials"]);
+  EXPECT_EQ(ma["scenarios"], mm["scenarios"]);
+  EXPECT_EQ(mm["merged_from"].size(), 3u);
+
+  // Merging the same shards again keeps one copy of each; a differing duplicate is refused.
+  EXPECT_EQ(mergeSweeps(merged, shard_dirs).identical_duplicates,
+            static_cast<int>(plan.grid.size()));
+  const std::string victim = trialDir(shard_dirs[0], plan.grid[0]) + "/trial.json";
+  Json j = readJson(victim);
+  j["value"] = 42.0;
+  writeJsonAtomic(victim, j);
+  EXPECT_THROW(mergeSweeps(merged, shard_dirs), InputError);
+  // Folders of another sweep are refused.
+  opt.out_dir = tmp / "other";
+  opt.shard = {};
+  runSweep(makePlan({"ours"}, 2), fakeTrial, opt);
+  EXPECT_THROW(mergeSweeps(tmp / "merged2", {shard_dirs[1], tmp / "other"}), InputError);
+}
+
+}  // namespace
+}  // namespace ooe::runner
