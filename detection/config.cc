@@ -9,15 +9,30 @@ namespace ooe::detection {
 bool GroundTruthConfig::isValid(std::string* why) const {
   if (min_visible_px < 1) return invalid(why, "min_visible_px", "must be >= 1");
   if (!(max_distance_m > 0)) return invalid(why, "max_distance_m", "must be > 0");
-  for (auto [name, p] : {std::pair{"miss_probability_near", miss_probability_near},
-                         std::pair{"miss_probability_far", miss_probability_far}}) {
+  if (!(near_distance_m >= 0 && near_distance_m < max_distance_m))
+    return invalid(why, "near_distance_m", "must be in [0, max_distance_m)");
+  for (auto [name, p] :
+       {std::pair{"miss_probability_near", miss_probability_near},
+        std::pair{"miss_probability_far", miss_probability_far},
+        std::pair{"occlusion_miss_gain", occlusion_miss_gain},
+        std::pair{"confidence_max", confidence_max},
+        std::pair{"confidence_visibility_weight", confidence_visibility_weight},
+        std::pair{"confidence_distance_drop", confidence_distance_drop},
+        std::pair{"false_positive_confidence_min", false_positive_confidence_min},
+        std::pair{"false_positive_confidence_max", false_positive_confidence_max}}) {
     if (!(p >= 0 && p <= 1)) return invalid(why, name, "must be in [0, 1]");
   }
   if (!(jitter_center_px >= 0)) return invalid(why, "jitter_center_px", "must be >= 0");
   if (!(jitter_size_frac >= 0 && jitter_size_frac < 1))
     return invalid(why, "jitter_size_frac", "must be in [0, 1)");
-  if (!(false_positives_per_frame >= 0))
-    return invalid(why, "false_positives_per_frame", "must be >= 0");
+  if (!(false_positives_per_frame >= 0 && false_positives_per_frame <= 100))
+    return invalid(why, "false_positives_per_frame", "must be in [0, 100]");
+  if (false_positive_min_px < 1) return invalid(why, "false_positive_min_px", "must be >= 1");
+  if (false_positive_max_px < false_positive_min_px)
+    return invalid(why, "false_positive_max_px", "must be >= false_positive_min_px");
+  if (false_positive_confidence_max < false_positive_confidence_min)
+    return invalid(why, "false_positive_confidence_max",
+                   "must be >= false_positive_confidence_min");
   return true;
 }
 
@@ -26,6 +41,11 @@ bool ColorClassConfig::isValid(std::string* why) const {
   if (hsv_min.size() != 3) return invalid(why, "hsv_min", "must have 3 values (H, S, V)");
   if (hsv_max.size() != 3) return invalid(why, "hsv_max", "must have 3 values (H, S, V)");
   for (int i = 0; i < 3; ++i) {
+    const double hi = i == 0 ? 180 : 255;
+    if (!(hsv_min[i] >= 0 && hsv_min[i] <= hi))
+      return invalid(why, "hsv_min", "H must be in [0, 180], S and V in [0, 255]");
+    if (!(hsv_max[i] >= 0 && hsv_max[i] <= hi))
+      return invalid(why, "hsv_max", "H must be in [0, 180], S and V in [0, 255]");
     if (hsv_min[i] > hsv_max[i]) return invalid(why, "hsv_min", "must not exceed hsv_max");
   }
   return true;
@@ -39,6 +59,11 @@ bool ColorConfig::isValid(std::string* why) const {
       return invalidNested(why, "classes[" + std::to_string(i) + "]", inner);
   }
   if (min_area_px < 1) return invalid(why, "min_area_px", "must be >= 1");
+  if (open_kernel_px < 0 || open_kernel_px > 31)
+    return invalid(why, "open_kernel_px", "must be in [0, 31]");
+  if (close_kernel_px < 0 || close_kernel_px > 31)
+    return invalid(why, "close_kernel_px", "must be in [0, 31]");
+  if (!(area_scale_px > 0)) return invalid(why, "area_scale_px", "must be > 0");
   return true;
 }
 
@@ -50,6 +75,10 @@ bool DnnConfig::isValid(std::string* why) const {
   if (!(nms_threshold >= 0 && nms_threshold <= 1))
     return invalid(why, "nms_threshold", "must be in [0, 1]");
   if (class_names.empty()) return invalid(why, "class_names", "must list at least one class");
+  for (const auto& name : class_names) {
+    if (name.empty() || name.front() == ':' || name.back() == ':')
+      return invalid(why, "class_names", "entries are 'name' or 'name:scenario_class'");
+  }
   return true;
 }
 

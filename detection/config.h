@@ -6,32 +6,62 @@
 
 namespace ooe::detection {
 
+// Noise model of the ground-truth detector (detection/ground_truth_detector.h documents it in
+// full). Defaults resemble a mid-size YOLO (YOLOv4 at 416 px) on a person 1-4 m away in a 320 x 200
+// frame: a few percent misses up close, more with distance and occlusion, boxes within ~2 px, rare
+// ghosts.
 struct GroundTruthConfig {
-  bool noise = true;                   // Master switch of the noise model below.
-  int min_visible_px = 40;             // Fewer visible pixels: not detectable.
-  double max_distance_m = 6.0;         // Farther objects: not detectable.
-  double miss_probability_near = 0.05;  // Miss probability at 1 m, unoccluded.
-  double miss_probability_far = 0.4;    // Miss probability at max_distance_m.
-  double jitter_center_px = 2.0;        // Box centre jitter sigma.
-  double jitter_size_frac = 0.05;       // Box size jitter sigma, fraction of size.
+  bool noise = true;        // Master switch of the random parts (misses, jitter, false positives).
+  int min_visible_px = 40;  // Fewer visible pixels: not detectable (always applied; 1 = off).
+  double max_distance_m = 6.0;   // Farther objects: not detectable (always applied).
+  double near_distance_m = 1.0;  // Distance at which miss_probability_near applies.
+  double miss_probability_near =
+      0.05;                            // Miss probability at near_distance_m or closer, unoccluded.
+  double miss_probability_far = 0.25;  // Miss probability at max_distance_m, unoccluded.
+  double occlusion_miss_gain = 0.5;    // Extra miss probability per unit of hidden fraction.
+  double jitter_center_px = 2.0;       // Box centre jitter sigma.
+  double jitter_size_frac = 0.05;      // Box size jitter sigma, fraction of size.
+  double confidence_max = 0.95;        // Confidence of a near, fully visible object.
+  double confidence_visibility_weight =
+      0.5;                                  // Share of the confidence that scales with visibility.
+  double confidence_distance_drop = 0.3;    // Fractional confidence drop from near to max distance.
   double false_positives_per_frame = 0.01;  // Expected background false positives per frame.
+  std::string false_positive_class;         // Class of false positives (empty: the first class).
+  int false_positive_min_px = 8;            // False-positive box side, min.
+  int false_positive_max_px = 48;           // False-positive box side, max.
+  double false_positive_confidence_min = 0.25;  // False-positive confidence, uniform from ...
+  double false_positive_confidence_max = 0.5;   // ... to this.
 
   bool isValid(std::string* why) const;
   template <class V>
   void visit(V& v) {
-    v("noise", noise, "enable the noise model");
+    v("noise", noise, "enable the random parts of the noise model");
     v("min_visible_px", min_visible_px, "min. visible pixels to be detectable");
     v("max_distance_m", max_distance_m, "max. distance to be detectable [m]");
-    v("miss_probability_near", miss_probability_near, "miss probability at 1 m, unoccluded");
+    v("near_distance_m", near_distance_m, "distance of miss_probability_near [m]");
+    v("miss_probability_near", miss_probability_near, "miss probability near, unoccluded");
     v("miss_probability_far", miss_probability_far, "miss probability at max_distance_m");
+    v("occlusion_miss_gain", occlusion_miss_gain, "extra miss probability per hidden fraction");
     v("jitter_center_px", jitter_center_px, "box centre jitter sigma [px]");
     v("jitter_size_frac", jitter_size_frac, "box size jitter sigma [fraction]");
+    v("confidence_max", confidence_max, "confidence of a near, fully visible object");
+    v("confidence_visibility_weight", confidence_visibility_weight,
+      "share of confidence scaled by visible fraction");
+    v("confidence_distance_drop", confidence_distance_drop,
+      "fractional confidence drop from near to max distance");
     v("false_positives_per_frame", false_positives_per_frame, "expected false positives per frame");
+    v("false_positive_class", false_positive_class, "class of false positives (empty: first)");
+    v("false_positive_min_px", false_positive_min_px, "false-positive box side min. [px]");
+    v("false_positive_max_px", false_positive_max_px, "false-positive box side max. [px]");
+    v("false_positive_confidence_min", false_positive_confidence_min,
+      "false-positive confidence min.");
+    v("false_positive_confidence_max", false_positive_confidence_max,
+      "false-positive confidence max.");
   }
 };
 
 struct ColorClassConfig {
-  std::string class_name = "person";  // Class reported for this colour range.
+  std::string class_name = "person";             // Class reported for this colour range.
   std::vector<double> hsv_min = {5, 150, 120};   // Lower HSV bound (OpenCV ranges: H 0-180).
   std::vector<double> hsv_max = {20, 255, 255};  // Upper HSV bound.
 
@@ -46,23 +76,35 @@ struct ColorClassConfig {
 
 struct ColorConfig {
   std::vector<ColorClassConfig> classes = {ColorClassConfig{}};  // One entry per colour class.
-  int min_area_px = 30;  // Smaller blobs are dropped.
+  int min_area_px = 30;                                          // Smaller blobs are dropped.
+  int open_kernel_px = 3;        // Morphological opening (removes speckles); 0 or 1 = off.
+  int close_kernel_px = 5;       // Morphological closing (bridges shading gaps); 0 or 1 = off.
+  double area_scale_px = 300.0;  // Confidence area term 1 - exp(-area / area_scale_px).
 
   bool isValid(std::string* why) const;
   template <class V>
   void visit(V& v) {
     v.list("classes", classes);
     v("min_area_px", min_area_px, "min. blob area [px]");
+    v("open_kernel_px", open_kernel_px, "opening kernel size [px] (<= 1: off)");
+    v("close_kernel_px", close_kernel_px, "closing kernel size [px] (<= 1: off)");
+    v("area_scale_px", area_scale_px, "confidence area scale [px]");
   }
 };
 
 struct DnnConfig {
-  std::string model_path;   // Darknet .weights or .onnx file.
-  std::string config_path;  // Darknet .cfg (empty for ONNX).
-  int input_size_px = 416;  // Network input (square, letterboxed).
+  std::string model_path;              // Darknet .weights or .onnx file.
+  std::string config_path;             // Darknet .cfg (empty for ONNX).
+  int input_size_px = 416;             // Network input (square, letterboxed).
   double confidence_threshold = 0.25;  // Drop boxes below.
   double nms_threshold = 0.45;         // NMS IoU threshold.
-  std::vector<std::string> class_names = {"person"};  // COCO class names kept, in scenario order.
+  // Model class names kept, each "name" or "name:scenario_class" (mapped to that scenario class).
+  std::vector<std::string> class_names = {"person"};
+  std::vector<std::string>
+      model_class_names;             // The model's classes in output order; empty: COCO 80.
+  bool normalized_boxes = true;      // Box columns in [0, 1] of the input (Darknet); else pixels.
+  bool multiply_objectness = false;  // Score = objectness * class score (most ONNX exports);
+                                     // false: class scores already include it (OpenCV Darknet).
 
   bool isValid(std::string* why) const;
   template <class V>
@@ -72,7 +114,10 @@ struct DnnConfig {
     v("input_size_px", input_size_px, "network input size [px]");
     v("confidence_threshold", confidence_threshold, "min. confidence");
     v("nms_threshold", nms_threshold, "NMS IoU threshold");
-    v("class_names", class_names, "COCO class names kept");
+    v("class_names", class_names, "model class names kept (name or name:scenario_class)");
+    v("model_class_names", model_class_names, "model classes in output order (empty: COCO)");
+    v("normalized_boxes", normalized_boxes, "box outputs normalised to [0, 1] (Darknet)");
+    v("multiply_objectness", multiply_objectness, "multiply class scores by objectness");
   }
 };
 

@@ -1,0 +1,50 @@
+#pragma once
+// The detector interface (paper §III-B): one RGB(-D) frame in, bounding boxes
+// {x, y, w, h (pixels), class, confidence} out, the input of the Wavefront Raycast.
+// Three implementations, chosen by name from the scenario's `detector:` section:
+//   ground_truth  boxes from the instance-id image plus a seeded noise model
+//   (ground_truth_detector.h) color         HSV thresholding + morphology + connected components
+//   (color_detector.h) dnn           OpenCV dnn running a Darknet YOLO or an ONNX model
+//   (dnn_detector.h)
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/detection_types.h"
+#include "common/frame.h"
+#include "common/geometry.h"
+#include "detection/config.h"
+
+namespace ooe::detection {
+
+// What a detector knows about the scenario (never the simulator itself).
+struct DetectorContext {
+  std::vector<std::string> classes = {"person"};  // Scenario class list; class ids are indices.
+  std::vector<int> object_class_ids;  // Class id of object k (instance id k + 2, common/frame.h).
+  uint64_t seed = 0;  // Derived from the trial seed (e.g. deriveSeed(s, "detector")).
+  // Optional, ground_truth only: world-frame bounds of object k, used to estimate how much of an
+  // object is hidden (occluded or outside the image). Empty: only in-box occlusion is estimated.
+  std::vector<AlignedBox> object_bounds_W;
+};
+
+class Detector {
+ public:
+  virtual ~Detector();
+  virtual std::string name() const = 0;
+  // Not const: the noisy detectors advance their seeded generator.
+  virtual Detections detect(const Frame& frame) = 0;
+};
+
+// The detector named by config.type. Throws ooe::InputError for an invalid config, a class that is
+// not in context.classes, or missing / unreadable DNN files (naming the path and the key, e.g.
+// `detector.dnn.model_path`).
+std::unique_ptr<Detector> makeDetector(const DetectorConfig& config,
+                                       const DetectorContext& context);
+
+// Index of `name` in context.classes; throws InputError "<key>: class '<name>' is not one of the
+// scenario's classes" when absent.
+int classIdOf(const DetectorContext& context, const std::string& name, const std::string& key);
+
+}  // namespace ooe::detection
