@@ -1,0 +1,46 @@
+#pragma once
+// `ooe analyze DIR`: read the trials, recompute found times from the checkpoints, compute the
+// statistics, write DIR/summary.csv and DIR/stats.json (atomically).
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "analysis/results.h"
+#include "analysis/stats.h"
+
+namespace ooe::analysis {
+
+struct AnalyzeOptions {
+  bool from_checkpoints = true;  // Recompute from the checkpoint maps (false: trial.json times).
+};
+
+struct Analysis {
+  std::string dir;
+  std::vector<TrialRecord> trials;     // Sorted by trial.json path.
+  std::vector<TrialOutcome> outcomes;  // One per trial, same order (points into trials).
+  std::vector<ScenarioStats> stats;
+  nlohmann::json manifest;  // DIR/manifest.json or null.
+  std::vector<std::string> warnings;
+
+  Analysis() = default;
+  Analysis(const Analysis&) = delete;  // outcomes point into trials.
+  Analysis& operator=(const Analysis&) = delete;
+};
+
+// Throws InputError for a folder without trials or with malformed trial.json / checkpoints.
+std::unique_ptr<Analysis> analyzeDir(const std::string& dir, const AnalyzeOptions& options = {});
+
+// summary.csv text: scenario,planner,seed,status,object_id,class,found,time_s (time_s empty when
+// not found; failed trials get found=false rows).
+std::string summaryCsv(const Analysis& a);
+
+// The provenance block of stats.json: the sweep's manifest provenance when present, else the first
+// trial's, plus `analysis` (given by the caller: the ooe that ran the analysis).
+nlohmann::json analysisProvenance(const Analysis& a, const nlohmann::json& analysis_provenance);
+
+// Writes DIR/summary.csv and DIR/stats.json.
+void writeAnalysis(const Analysis& a, const nlohmann::json& analysis_provenance);
+
+}  // namespace ooe::analysis

@@ -1,1 +1,0 @@
-// Replaced by the analysis code (issue 7).

@@ -1,0 +1,241 @@
+#include "analysis/results.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "analysis/io.h"
+#include "common/status.h"
+
+namespace ooe::analysis {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+[[noreturn]] void bad(const std::string& file, const std::string& field, const std::string& why) {
+  throw InputError(file + ": field '" + field + "': " + why);
+}
+
+const json* member(const json& j, const char* key) {
+  if (!j.is_object()) return nullptr;
+  const auto it = j.find(key);
+  if (it == j.end() || it->is_null()) return nullptr;
+  return &*it;
+}
+
+std::string getString(const json& j, const char* key, const std::string& file, bool required,
+                      const std::string& fallback = "") {
+  const json* v = member(j, key);
+  if (v == nullptr) {
+    if (required) bad(file, key, "missing");
+    return fallback;
+  }
+  if (!v->is_string()) bad(file, key, "must be a string");
+  return v->get<std::string>();
+}
+
+double getNumber(const json& j, const char* key, const std::string& file, bool required,
+                 double fallback = 0) {
+  const json* v = member(j, key);
+  if (v == nullptr) {
+    if (required) bad(file, key, "missing");
+    return fallback;
+  }
+  if (!v->is_number()) bad(file, key, "must be a number");
+  return v->get<double>();
+}
+
+Eigen::Vector3d getVec3(const json& j, const char* key, const std::string& file,
+                        const std::string& where) {
+  const json* v = member(j, key);
+  if (v == nullptr || !v->is_array() || v->size() != 3) bad(file, where + key, "must be [x, y, z]");
+  Eigen::Vector3d out;
+  for (int i = 0; i < 3; ++i) {
+    if (!(*v)[i].is_number()) bad(file, where + key, "must be [x, y, z] numbers");
+    out[i] = (*v)[i].get<double>();
+  }
+  return out;
+}
+
+std::vector<FoundEntry> getFound(const json& j, const char* key, const std::string& file) {
+  std::vector<FoundEntry> out;
+  const json* arr = member(j, key);
+  if (arr == nullptr) return out;
+  if (!arr->is_array()) bad(file, key, "must be an array");
+  for (size_t i = 0; i < arr->size(); ++i) {
+    const json& e = (*arr)[i];
+    if (e.is_null()) continue;  // A failed trial's entries may be null.
+    const std::string where = std::string(key) + "[" + std::to_string(i) + "].";
+    if (!e.is_object()) bad(file, where, "must be an object");
+    FoundEntry f;
+    f.id = getString(e, "id", file, true);
+    const json* t = member(e, "time_s");
+    if (t != nullptr) {
+      if (!t->is_number()) bad(file, where + "time_s", "must be a number or null");
+      f.time_s = t->get<double>();
+    }
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+}  // namespace
+
+TrialRecord readTrial(const std::string& path) {
+  const std::string text = readFile(path);
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(path + ": invalid JSON: " + e.what());
+  }
+  if (!j.is_object()) throw InputError(path + ": not a JSON object");
+  const std::string format = getString(j, "format", path, true);
+  if (format != "ooe.trial/1")
+    bad(path, "format", "expected \"ooe.trial/1\", got \"" + format + "\"");
+
+  TrialRecord t;
+  t.path = path;
+  t.dir = fs::path(path).parent_path().string();
+  t.scenario = getString(j, "scenario", path, true);
+  t.planner = getString(j, "planner", path, true);
+  {
+    const json* s = member(j, "seed");
+    if (s == nullptr || !s->is_number_integer()) bad(path, "seed", "must be an integer");
+    t.seed = s->get<long long>();
+  }
+  t.status = getString(j, "status", path, true);
+  static const char* kStatuses[] = {"completed", "collided", "exhausted", "failed"};
+  if (std::find(std::begin(kStatuses), std::end(kStatuses), t.status) == std::end(kStatuses)) {
+    bad(path, "status", "unknown status \"" + t.status + "\"");
+  }
+  t.message = getString(j, "message", path, false);
+  if (const json* p = member(j, "provenance")) t.provenance = *p;
+  if (t.failed()) {
+    // A failed trial fills what it could; read it leniently.
+    t.mission_s = getNumber(j, "mission_s", path, false);
+    t.sim_time_s = getNumber(j, "sim_time_s", path, false);
+  } else {
+    t.mission_s = getNumber(j, "mission_s", path, true);
+    t.sim_time_s = getNumber(j, "sim_time_s", path, true);
+    if (!(t.mission_s > 0)) bad(path, "mission_s", "must be > 0");
+  }
+  t.path_length_m = getNumber(j, "path_length_m", path, false);
+  t.found_min_voxels = static_cast<int>(getNumber(j, "found_min_voxels", path, !t.failed(), 20));
+  if (t.found_min_voxels < 1) bad(path, "found_min_voxels", "must be >= 1");
+
+  if (const json* objs = member(j, "objects")) {
+    if (!objs->is_array()) bad(path, "objects", "must be an array");
+    for (size_t i = 0; i < objs->size(); ++i) {
+      const json& o = (*objs)[i];
+      const std::string where = "objects[" + std::to_string(i) + "].";
+      ObjectInfo info;
+      info.id = getString(o, "id", path, true);
+      info.cls = getString(o, "class", path, true);
+      const json* cid = member(o, "class_id");
+      if (cid == nullptr || !cid->is_number_integer()) bad(path, where + "class_id", "integer");
+      info.class_id = cid->get<int>();
+      info.gt_box_W.min = getVec3(o, "gt_box_min", path, where);
+      info.gt_box_W.max = getVec3(o, "gt_box_max", path, where);
+      if ((info.gt_box_W.max.array() < info.gt_box_W.min.array()).any()) {
+        bad(path, where + "gt_box_max", "must be >= gt_box_min");
+      }
+      t.objects.push_back(std::move(info));
+    }
+  } else if (!t.failed()) {
+    bad(path, "objects", "missing");
+  }
+  t.found = getFound(j, "found", path);
+  t.found_checkpoints = getFound(j, "found_checkpoints", path);
+  if (const json* cps = member(j, "checkpoints")) {
+    if (!cps->is_array()) bad(path, "checkpoints", "must be an array");
+    for (const json& c : *cps) {
+      CheckpointRef r;
+      r.time_s = getNumber(c, "time_s", path, true);
+      r.file = getString(c, "file", path, true);
+      t.checkpoints.push_back(std::move(r));
+    }
+    std::stable_sort(t.checkpoints.begin(), t.checkpoints.end(),
+                     [](const auto& a, const auto& b) { return a.time_s < b.time_s; });
+  }
+  return t;
+}
+
+std::vector<std::string> findTrialFiles(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw InputError(dir + ": not a directory");
+  std::vector<std::string> out;
+  for (auto it =
+           fs::recursive_directory_iterator(dir, fs::directory_options::skip_permission_denied);
+       it != fs::recursive_directory_iterator(); ++it) {
+    if (it->is_regular_file() && it->path().filename() == "trial.json") {
+      out.push_back(it->path().string());
+    }
+    // Never descend into our own outputs or checkpoints.
+    if (it->is_directory()) {
+      const auto name = it->path().filename();
+      if (name == "checkpoints" || name == "report") it.disable_recursion_pending();
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<TrialRecord> readResults(const std::string& dir) {
+  const auto files = findTrialFiles(dir);
+  if (files.empty()) throw InputError(dir + ": no trial.json found (is it a results folder?)");
+  std::vector<TrialRecord> out;
+  out.reserve(files.size());
+  for (const auto& f : files) out.push_back(readTrial(f));
+  return out;
+}
+
+json readManifest(const std::string& dir) {
+  const fs::path p = fs::path(dir) / "manifest.json";
+  std::error_code ec;
+  if (!fs::exists(p, ec)) return nullptr;
+  try {
+    return json::parse(readFile(p.string()));
+  } catch (const json::parse_error& e) {
+    throw InputError(p.string() + ": invalid JSON: " + e.what());
+  }
+}
+
+std::vector<TrajectorySample> readTrajectory(const std::string& path) {
+  std::istringstream in(readFile(path));
+  std::vector<TrajectorySample> out;
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    if (line_no == 1 && line.find("time") != std::string::npos) continue;  // Header.
+    double v[5];
+    std::istringstream ls(line);
+    std::string cell;
+    int n = 0;
+    while (n < 5 && std::getline(ls, cell, ',')) {
+      char* end = nullptr;
+      v[n] = std::strtod(cell.c_str(), &end);
+      if (end == cell.c_str() || !std::isfinite(v[n])) {
+        throw InputError(path + ":" + std::to_string(line_no) + ": not a number: '" + cell + "'");
+      }
+      ++n;
+    }
+    if (n < 4) {
+      throw InputError(path + ":" + std::to_string(line_no) + ": expected time_s,x,y,z,yaw_rad");
+    }
+    TrajectorySample s;
+    s.time_s = v[0];
+    s.p_W = {v[1], v[2], v[3]};
+    s.yaw_rad = n == 5 ? v[4] : 0.0;
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace ooe::analysis

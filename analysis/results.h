@@ -1,0 +1,74 @@
+#pragma once
+// Reading a results folder (docs/results-format.md): trial.json files found recursively, in sorted
+// order, so every output of `ooe analyze` is deterministic. Failed trials are kept (counted and
+// listed) but carry no times.
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/geometry.h"
+
+namespace ooe::analysis {
+
+struct ObjectInfo {
+  std::string id;       // "person_0".
+  std::string cls;      // Class name, "person".
+  int class_id = 0;     // Class index as the map labels it.
+  AlignedBox gt_box_W;  // Ground-truth box used for scoring.
+};
+
+struct FoundEntry {
+  std::string id;
+  std::optional<double> time_s;  // Empty: never found.
+};
+
+struct CheckpointRef {
+  double time_s = 0;
+  std::string file;  // Relative to the trial folder, as written in trial.json.
+};
+
+struct TrialRecord {
+  std::string path;  // trial.json path.
+  std::string dir;   // Its folder (checkpoints and trajectory.csv are relative to it).
+  std::string scenario;
+  std::string planner;
+  long long seed = 0;
+  std::string status;  // completed | collided | exhausted | failed.
+  std::string message;
+  double mission_s = 0;
+  double sim_time_s = 0;
+  double path_length_m = 0;
+  int found_min_voxels = 20;
+  std::vector<ObjectInfo> objects;
+  std::vector<FoundEntry> found;              // Online, every frame.
+  std::vector<FoundEntry> found_checkpoints;  // At checkpoints (the paper's offline method).
+  std::vector<CheckpointRef> checkpoints;     // Sorted by time.
+  nlohmann::json provenance;                  // As written by the runner (may be null).
+
+  bool failed() const { return status == "failed"; }
+};
+
+// Parses one trial.json. Throws InputError naming the file and the field for malformed content.
+TrialRecord readTrial(const std::string& path);
+
+// All trial.json under dir (dir itself included), sorted by path. Throws InputError if dir does not
+// exist.
+std::vector<std::string> findTrialFiles(const std::string& dir);
+
+// readTrial() on every findTrialFiles(dir). Throws InputError when there is none.
+std::vector<TrialRecord> readResults(const std::string& dir);
+
+// The sweep's manifest.json, or null when absent.
+nlohmann::json readManifest(const std::string& dir);
+
+// Trajectory samples from trajectory.csv (time_s,x,y,z,yaw_rad; header line optional).
+struct TrajectorySample {
+  double time_s = 0;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  double yaw_rad = 0;
+};
+std::vector<TrajectorySample> readTrajectory(const std::string& path);
+
+}  // namespace ooe::analysis

@@ -1,0 +1,294 @@
+#include "analysis/stats.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "common/status.h"
+
+namespace ooe::analysis {
+
+using nlohmann::json;
+
+bool censoredLess(const CensoredTime& a, const CensoredTime& b) {
+  if (a.censored != b.censored) return b.censored;  // Observed < censored.
+  if (a.censored) return false;                     // Censored tie with each other.
+  return a.value_s < b.value_s;
+}
+
+namespace {
+// -1, 0, +1 in the censored-last order.
+int compare(const CensoredTime& a, const CensoredTime& b) {
+  if (censoredLess(a, b)) return -1;
+  if (censoredLess(b, a)) return 1;
+  return 0;
+}
+}  // namespace
+
+CensoredTime timeToFindK(const std::vector<std::optional<double>>& found_times_s, int k,
+                         double mission_s) {
+  std::vector<double> t;
+  for (const auto& f : found_times_s) {
+    if (f && *f <= mission_s) t.push_back(*f);
+  }
+  if (k < 1 || static_cast<size_t>(k) > t.size()) return {mission_s, true};
+  std::sort(t.begin(), t.end());
+  return {t[static_cast<size_t>(k - 1)], false};
+}
+
+double quantileType7(std::vector<double> values, double p) {
+  if (values.empty()) throw std::invalid_argument("quantileType7: empty sample");
+  std::sort(values.begin(), values.end());
+  const double h = (static_cast<double>(values.size()) - 1.0) * std::clamp(p, 0.0, 1.0);
+  const size_t j = static_cast<size_t>(std::floor(h));
+  if (j + 1 >= values.size()) return values.back();
+  return values[j] + (h - static_cast<double>(j)) * (values[j + 1] - values[j]);
+}
+
+BoxStats boxStats(const std::vector<CensoredTime>& times) {
+  BoxStats b;
+  b.n = static_cast<int>(times.size());
+  if (times.empty()) return b;
+  std::vector<double> v;
+  double sum = 0;
+  for (const auto& t : times) {
+    v.push_back(t.value_s);
+    sum += t.value_s;
+    if (t.censored) ++b.censored;
+  }
+  b.min = *std::min_element(v.begin(), v.end());
+  b.max = *std::max_element(v.begin(), v.end());
+  b.q1 = quantileType7(v, 0.25);
+  b.median = quantileType7(v, 0.5);
+  b.q3 = quantileType7(v, 0.75);
+  b.mean = sum / static_cast<double>(v.size());
+  return b;
+}
+
+namespace {
+
+// Exact two-sided p of U (no ties): counts of U over all C(n, n_a) arrangements are the
+// coefficients of the Gaussian binomial prod_{i=1..n_a} (1 - q^{n_b + i}) / (1 - q^i).
+double exactP(int n_a, int n_b, double u) {
+  const int max_u = n_a * n_b;
+  std::vector<double> c(static_cast<size_t>(max_u) + 1, 0.0);
+  c[0] = 1.0;
+  for (int i = 1; i <= n_a; ++i) {
+    const int m = n_b + i;
+    for (int j = max_u; j >= m; --j) c[j] -= c[j - m];  // Multiply by (1 - q^m).
+    for (int j = i; j <= max_u; ++j) c[j] += c[j - i];  // Divide by (1 - q^i).
+  }
+  double total = 0, le = 0, ge = 0;
+  for (int j = 0; j <= max_u; ++j) {
+    total += c[j];
+    if (j <= u + 1e-9) le += c[j];
+    if (j >= u - 1e-9) ge += c[j];
+  }
+  return std::min(1.0, 2.0 * std::min(le, ge) / total);
+}
+
+}  // namespace
+
+MannWhitney mannWhitneyU(const std::vector<CensoredTime>& a, const std::vector<CensoredTime>& b) {
+  if (a.empty() || b.empty()) throw std::invalid_argument("mannWhitneyU: empty sample");
+  MannWhitney r;
+  r.n_a = static_cast<int>(a.size());
+  r.n_b = static_cast<int>(b.size());
+  const double na = r.n_a, nb = r.n_b, n = na + nb;
+  // U_a by pair counting (equals R_a - n_a (n_a + 1) / 2 with average ranks).
+  long long greater = 0, less = 0;
+  for (const auto& x : a) {
+    for (const auto& y : b) {
+      const int c = compare(x, y);
+      if (c > 0) ++greater;
+      if (c < 0) ++less;
+    }
+  }
+  const double ties_ab = na * nb - static_cast<double>(greater + less);
+  r.u_a = static_cast<double>(greater) + 0.5 * ties_ab;
+  r.u_b = na * nb - r.u_a;
+  r.cliffs_delta = static_cast<double>(greater - less) / (na * nb);
+
+  // Tie groups in the pooled sample.
+  std::vector<CensoredTime> pooled(a);
+  pooled.insert(pooled.end(), b.begin(), b.end());
+  std::sort(pooled.begin(), pooled.end(), censoredLess);
+  double tie_term = 0;
+  bool any_tie = false;
+  for (size_t i = 0; i < pooled.size();) {
+    size_t j = i + 1;
+    while (j < pooled.size() && compare(pooled[i], pooled[j]) == 0) ++j;
+    const double t = static_cast<double>(j - i);
+    if (t > 1) any_tie = true;
+    tie_term += t * t * t - t;
+    i = j;
+  }
+  if (!any_tie && r.n_a <= 30 && r.n_b <= 30) {
+    r.exact = true;
+    r.p = exactP(r.n_a, r.n_b, r.u_a);
+    return r;
+  }
+  const double var = na * nb / 12.0 * ((n + 1.0) - tie_term / (n * (n - 1.0)));
+  if (!(var > 0)) {  // Every value tied: no evidence of a difference.
+    r.z = 0;
+    r.p = 1;
+    return r;
+  }
+  r.z = std::max(0.0, std::abs(r.u_a - na * nb / 2.0) - 0.5) / std::sqrt(var);
+  r.p = std::min(1.0, std::erfc(r.z / std::sqrt(2.0)));
+  return r;
+}
+
+std::vector<ScenarioStats> computeStats(const std::vector<TrialOutcome>& outcomes) {
+  // scenario -> planner -> outcomes (std::map: sorted by name, deterministic).
+  std::map<std::string, std::map<std::string, std::vector<const TrialOutcome*>>> groups;
+  for (const auto& o : outcomes) groups[o.trial->scenario][o.trial->planner].push_back(&o);
+
+  std::vector<ScenarioStats> out;
+  for (const auto& [scenario, planners] : groups) {
+    ScenarioStats s;
+    s.scenario = scenario;
+    const TrialRecord* ref = nullptr;
+    for (const auto& [name, list] : planners) {
+      for (const auto* o : list) {
+        if (o->trial->failed()) continue;
+        if (ref == nullptr) {
+          ref = o->trial;
+          continue;
+        }
+        if (o->trial->objects.size() != ref->objects.size()) {
+          throw InputError(o->trial->path + ": has " + std::to_string(o->trial->objects.size()) +
+                           " objects but " + ref->path + " of the same scenario has " +
+                           std::to_string(ref->objects.size()));
+        }
+        if (std::abs(o->trial->mission_s - ref->mission_s) > 1e-9) {
+          throw InputError(o->trial->path + ": mission_s differs from " + ref->path +
+                           " of the same scenario");
+        }
+      }
+    }
+    s.num_objects = ref != nullptr ? static_cast<int>(ref->objects.size()) : 0;
+    s.mission_s = ref != nullptr ? ref->mission_s : 0;
+    const int K = s.num_objects;
+    for (const auto& [name, list] : planners) {
+      PlannerStats p;
+      p.planner = name;
+      p.times.resize(static_cast<size_t>(K));
+      for (const auto* o : list) {
+        ++p.trials;
+        const auto& st = o->trial->status;
+        if (o->trial->failed()) {
+          ++p.failed;
+          p.failed_trials.push_back(o->trial->path);
+          continue;
+        }
+        if (st == "collided") ++p.collided;
+        if (st == "exhausted") ++p.exhausted;
+        p.seeds.push_back(o->trial->seed);
+        bool all = K > 0;
+        for (int k = 1; k <= K; ++k) {
+          const auto t = timeToFindK(o->found.times_s, k, s.mission_s);
+          p.times[static_cast<size_t>(k - 1)].push_back(t);
+          if (k == K && t.censored) all = false;
+        }
+        if (all) ++p.found_all;
+      }
+      for (int k = 1; k <= K; ++k) p.box.push_back(boxStats(p.times[static_cast<size_t>(k - 1)]));
+      s.planners.push_back(std::move(p));
+    }
+    for (size_t i = 0; i < s.planners.size(); ++i) {
+      for (size_t j = i + 1; j < s.planners.size(); ++j) {
+        for (int k = 1; k <= K; ++k) {
+          const auto& ta = s.planners[i].times[static_cast<size_t>(k - 1)];
+          const auto& tb = s.planners[j].times[static_cast<size_t>(k - 1)];
+          if (ta.empty() || tb.empty()) continue;
+          s.comparisons.push_back(
+              {s.planners[i].planner, s.planners[j].planner, k, mannWhitneyU(ta, tb)});
+        }
+      }
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+json statsToJson(const std::vector<ScenarioStats>& stats, const json& provenance) {
+  json j = json::object();
+  j["format"] = "ooe.stats/1";
+  j["definitions"] = {
+      {"time_to_find_k", "k-th smallest found time; censored at mission_s when fewer than k found"},
+      {"quantiles", "type 7 (linear interpolation, R default), censored values at mission_s"},
+      {"mann_whitney",
+       "two-sided; censored ranked last (tied); average ranks; exact when no ties "
+       "and n <= 30 per sample, else normal approximation with tie and continuity "
+       "correction"},
+      {"cliffs_delta", "(#(a>b) - #(a<b)) / (n_a n_b); positive: planner_a takes longer"}};
+  json scenarios = json::array();
+  for (const auto& s : stats) {
+    json js = json::object();
+    js["scenario"] = s.scenario;
+    js["num_objects"] = s.num_objects;
+    js["mission_s"] = s.mission_s;
+    json planners = json::array();
+    for (const auto& p : s.planners) {
+      json jp = json::object();
+      jp["planner"] = p.planner;
+      jp["trials"] = p.trials;
+      jp["failed"] = p.failed;
+      jp["failed_trials"] = p.failed_trials;
+      jp["collided"] = p.collided;
+      jp["exhausted"] = p.exhausted;
+      jp["found_all"] = p.found_all;
+      jp["seeds"] = p.seeds;
+      json ks = json::array();
+      for (size_t k = 0; k < p.box.size(); ++k) {
+        const auto& b = p.box[k];
+        json jk = json::object();
+        jk["k"] = k + 1;
+        jk["n"] = b.n;
+        jk["censored"] = b.censored;
+        jk["min_s"] = b.min;
+        jk["q1_s"] = b.q1;
+        jk["median_s"] = b.median;
+        jk["q3_s"] = b.q3;
+        jk["max_s"] = b.max;
+        jk["mean_s"] = b.mean;
+        json times = json::array(), cens = json::array();
+        for (const auto& t : p.times[k]) {
+          times.push_back(t.value_s);
+          cens.push_back(t.censored);
+        }
+        jk["times_s"] = times;
+        jk["censored_flags"] = cens;
+        ks.push_back(jk);
+      }
+      jp["k"] = ks;
+      planners.push_back(jp);
+    }
+    js["planners"] = planners;
+    json comps = json::array();
+    for (const auto& c : s.comparisons) {
+      json jc = json::object();
+      jc["planner_a"] = c.planner_a;
+      jc["planner_b"] = c.planner_b;
+      jc["k"] = c.k;
+      jc["n_a"] = c.test.n_a;
+      jc["n_b"] = c.test.n_b;
+      jc["u_a"] = c.test.u_a;
+      jc["u_b"] = c.test.u_b;
+      jc["z"] = c.test.z;
+      jc["p"] = c.test.p;
+      jc["method"] = c.test.exact ? "exact" : "normal";
+      jc["cliffs_delta"] = c.test.cliffs_delta;
+      comps.push_back(jc);
+    }
+    js["comparisons"] = comps;
+    scenarios.push_back(js);
+  }
+  j["scenarios"] = scenarios;
+  j["provenance"] = provenance;
+  return j;
+}
+
+}  // namespace ooe::analysis

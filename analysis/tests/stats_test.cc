@@ -1,0 +1,103 @@
+#include "analysis/stats.h"
+
+#include <gtest/gtest.h>
+
+namespace ooe::analysis {
+namespace {
+
+CensoredTime obs(double t) { return {t, false}; }
+CensoredTime cens(double mission_s) { return {mission_s, true}; }
+
+TEST(Stats, TimeToFindKIsKthSmallestCensoredAtMission) {
+  const std::vector<std::optional<double>> f = {90.0, std::nullopt, 30.0};
+  EXPECT_DOUBLE_EQ(timeToFindK(f, 1, 900).value_s, 30.0);
+  EXPECT_FALSE(timeToFindK(f, 1, 900).censored);
+  EXPECT_DOUBLE_EQ(timeToFindK(f, 2, 900).value_s, 90.0);
+  const auto k3 = timeToFindK(f, 3, 900);
+  EXPECT_TRUE(k3.censored);
+  EXPECT_DOUBLE_EQ(k3.value_s, 900.0);
+}
+
+TEST(Stats, QuantilesType7ByHand) {
+  // {1,2,3,4}: h = 3p; Q(.25) = 1 + .75 = 1.75, Q(.5) = 2.5, Q(.75) = 3 + .25 = 3.25.
+  EXPECT_DOUBLE_EQ(quantileType7({4, 1, 3, 2}, 0.25), 1.75);
+  EXPECT_DOUBLE_EQ(quantileType7({4, 1, 3, 2}, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(quantileType7({4, 1, 3, 2}, 0.75), 3.25);
+  EXPECT_DOUBLE_EQ(quantileType7({7}, 0.75), 7.0);
+  const auto b = boxStats({obs(60), cens(900), obs(30)});
+  EXPECT_EQ(b.n, 3);
+  EXPECT_EQ(b.censored, 1);
+  EXPECT_DOUBLE_EQ(b.min, 30);
+  EXPECT_DOUBLE_EQ(b.median, 60);
+  EXPECT_DOUBLE_EQ(b.q1, 45);   // h = 0.5.
+  EXPECT_DOUBLE_EQ(b.q3, 480);  // h = 1.5: 60 + 0.5 (900 - 60).
+  EXPECT_DOUBLE_EQ(b.max, 900);
+}
+
+TEST(Stats, MannWhitneyExactNoTies) {
+  // a = {1,2,3}, b = {4,5}: U_a = 0; P(U <= 0) = 1 / C(5,2) = 0.1; two-sided p = 0.2.
+  const auto r = mannWhitneyU({obs(1), obs(2), obs(3)}, {obs(4), obs(5)});
+  EXPECT_TRUE(r.exact);
+  EXPECT_DOUBLE_EQ(r.u_a, 0);
+  EXPECT_DOUBLE_EQ(r.u_b, 6);
+  EXPECT_NEAR(r.p, 0.2, 1e-12);
+  EXPECT_DOUBLE_EQ(r.cliffs_delta, -1.0);
+  // a = {1,3}, b = {2,4}: U_a = 1; U over 6 arrangements = {0,1,2,2,3,4}; p = 2 * 2/6.
+  const auto s = mannWhitneyU({obs(1), obs(3)}, {obs(2), obs(4)});
+  EXPECT_DOUBLE_EQ(s.u_a, 1);
+  EXPECT_NEAR(s.p, 2.0 / 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(s.cliffs_delta, -0.5);
+  // Symmetric: swapping the samples swaps U and flips delta, same p.
+  const auto t = mannWhitneyU({obs(2), obs(4)}, {obs(1), obs(3)});
+  EXPECT_DOUBLE_EQ(t.u_a, 3);
+  EXPECT_NEAR(t.p, s.p, 1e-12);
+  EXPECT_DOUBLE_EQ(t.cliffs_delta, 0.5);
+}
+
+TEST(Stats, MannWhitneyTiesAndCensoredByHand) {
+  // a = {10, 20, 20, C}, b = {20, 30, C, C} (C censored at 900, ranked last, tied).
+  // Pooled ranks: 10 -> 1; 20,20,20 -> 3; 30 -> 5; C,C,C -> 7. R_a = 1+3+3+7 = 14,
+  // U_a = 14 - 4*5/2 = 4, U_b = 12. Ties: two groups of 3 -> sum(t^3 - t) = 48.
+  // sigma^2 = 16/12 (9 - 48/56) = 10.857142857; z = (|4 - 8| - 0.5) / sigma = 1.0622097127;
+  // p = erfc(z / sqrt 2) = 0.2881404915. delta = (2 - 10) / 16 = -0.5.
+  const auto r = mannWhitneyU({obs(10), obs(20), obs(20), cens(900)},
+                              {obs(20), obs(30), cens(900), cens(900)});
+  EXPECT_FALSE(r.exact);
+  EXPECT_DOUBLE_EQ(r.u_a, 4);
+  EXPECT_DOUBLE_EQ(r.u_b, 12);
+  EXPECT_NEAR(r.z, 1.0622097127, 1e-9);
+  EXPECT_NEAR(r.p, 0.2881404915, 1e-9);
+  EXPECT_DOUBLE_EQ(r.cliffs_delta, -0.5);
+}
+
+TEST(Stats, CensoredRanksAboveAnObservedTimeAtMissionLength) {
+  // An object found exactly at the mission end beats one never found.
+  const auto r = mannWhitneyU({obs(900)}, {cens(900)});
+  EXPECT_DOUBLE_EQ(r.u_a, 0);
+  EXPECT_DOUBLE_EQ(r.cliffs_delta, -1);
+  // All values tied: no evidence, p = 1.
+  const auto all = mannWhitneyU({cens(900), cens(900)}, {cens(900)});
+  EXPECT_DOUBLE_EQ(all.u_a, 1);
+  EXPECT_DOUBLE_EQ(all.p, 1.0);
+  EXPECT_DOUBLE_EQ(all.cliffs_delta, 0);
+}
+
+TEST(Stats, LargeSeparatedSamplesAreSignificant) {
+  std::vector<CensoredTime> fast, slow;
+  for (int i = 0; i < 30; ++i) {
+    fast.push_back(obs(100 + i));
+    slow.push_back(i < 20 ? cens(900) : obs(600 + i));
+  }
+  const auto r = mannWhitneyU(fast, slow);
+  EXPECT_FALSE(r.exact);  // Ties among the censored.
+  EXPECT_DOUBLE_EQ(r.u_a, 0);
+  EXPECT_LT(r.p, 1e-6);
+  EXPECT_DOUBLE_EQ(r.cliffs_delta, -1);
+  const auto e = mannWhitneyU({obs(1), obs(2), obs(3), obs(4), obs(5)},
+                              {obs(6), obs(7), obs(8), obs(9), obs(10)});
+  EXPECT_TRUE(e.exact);
+  EXPECT_NEAR(e.p, 2.0 / 252.0, 1e-12);  // 2 / C(10,5).
+}
+
+}  // namespace
+}  // namespace ooe::analysis
