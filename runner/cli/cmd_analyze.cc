@@ -1,0 +1,72 @@
+// `ooe analyze DIR`: found times recomputed from the checkpoints (paper §IV-A), summary.csv and
+// stats.json in DIR.
+#include <cstdio>
+
+#include "analysis/analyze.h"
+#include "runner/cli/args.h"
+#include "runner/provenance.h"
+
+namespace {
+
+nlohmann::json provenanceJson() {
+  const auto p = ooe::runner::currentProvenance();
+  return {{"version", p.version},
+          {"git_hash", p.git_hash},
+          {"host", p.host},
+          {"cpu", p.cpu},
+          {"date_utc", p.date_utc}};
+}
+
+int runAnalyze(int argc, char** argv) {
+  ooe::cli::Args args(argc, argv, {"help", "from-trial-json", "quiet"});
+  if (args.has("help")) {
+    std::printf(
+        "usage: ooe analyze DIR [--from-trial-json] [--quiet]\n\n"
+        "Reads every trial.json under DIR (a sweep folder or an `ooe run --out` folder), "
+        "recomputes\n"
+        "each object's found time offline from the checkpoint maps (first checkpoint with >=\n"
+        "found_min_voxels labelled voxels of its class inside its ground-truth box, paper IV-A), "
+        "and\n"
+        "writes DIR/summary.csv (one row per trial x object) and DIR/stats.json (per scenario,\n"
+        "planner and k: median, quartiles (type 7), min, max of the time to find k objects "
+        "censored\n"
+        "at the mission length; runs that found all; Mann-Whitney U and Cliff's delta between\n"
+        "planners). Failed trials are counted and listed, not used for times.\n\n"
+        "  --from-trial-json  take found times from trial.json found_checkpoints instead of maps\n"
+        "  --quiet            no per-planner summary on stdout\n");
+    return 0;
+  }
+  args.allowOnly({"help", "from-trial-json", "quiet"});
+  const std::string dir = args.positional(0, "DIR");
+  ooe::analysis::AnalyzeOptions opt;
+  opt.from_checkpoints = !args.has("from-trial-json");
+  const auto a = ooe::analysis::analyzeDir(dir, opt);
+  for (const auto& w : a->warnings) std::fprintf(stderr, "ooe analyze: warning: %s\n", w.c_str());
+  ooe::analysis::writeAnalysis(*a, provenanceJson());
+  if (!args.has("quiet")) {
+    std::printf("%zu trials in %s\n", a->trials.size(), dir.c_str());
+    for (const auto& s : a->stats) {
+      std::printf("scenario %s (%d objects, mission %.0f s)\n", s.scenario.c_str(), s.num_objects,
+                  s.mission_s);
+      for (const auto& p : s.planners) {
+        std::printf("  %-12s trials %d (failed %d)  found all %d  median time to find k [s]:",
+                    p.planner.c_str(), p.trials, p.failed, p.found_all);
+        for (const auto& b : p.box) std::printf(" %.1f%s", b.median, b.censored ? "*" : "");
+        std::printf("\n");
+      }
+      for (const auto& c : s.comparisons) {
+        std::printf("  %s vs %s, k=%d: U=%.1f p=%.4g (%s) delta=%.3f\n", c.planner_a.c_str(),
+                    c.planner_b.c_str(), c.k, c.test.u_a, c.test.p,
+                    c.test.exact ? "exact" : "normal", c.test.cliffs_delta);
+      }
+    }
+    std::printf("wrote %s/summary.csv and %s/stats.json  (* = some runs censored)\n", dir.c_str(),
+                dir.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+OOE_REGISTER_COMMAND(analyze, "found times from checkpoints, summary.csv and stats.json",
+                     runAnalyze);
