@@ -1,5 +1,15 @@
 add_library(ooe_scenarios
-  placeholder.cc)
+  maze.cc
+  objects.cc
+  scenario.cc
+  sweep.cc
+  yaml_io.cc)
 add_library(ooe::scenarios ALIAS ooe_scenarios)
 target_link_libraries(ooe_scenarios PUBLIC ooe::sim ooe::detection ooe::mapping ooe::planners
                       ooe::common yaml-cpp)
+
+ooe_add_tests(scenarios ooe::scenarios
+  tests/maze_test.cc
+  tests/mesh_test.cc
+  tests/scenario_test.cc
+  tests/sweep_test.cc)

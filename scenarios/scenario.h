@@ -1,7 +1,8 @@
 #pragma once
 // A scenario: everything one trial needs, read from one YAML file (spec/experiment.md).
-// scenarios/ is the only YAML reader in ooe; every section maps onto a module's Config struct through
-// its visit() list (common/config.h), so defaults live in one place: the Config declarations.
+// scenarios/ is the only YAML reader in ooe; every section maps onto a module's Config struct
+// through its visit() list (common/config.h), so defaults live in one place: the Config
+// declarations.
 
 #include <cstdint>
 #include <string>
@@ -20,14 +21,15 @@ namespace ooe::scenarios {
 
 // Parameters of the seeded perfect-maze generator (paper §IV-A: 20 x 20 x 2.5 m, no roof).
 struct MazeConfig {
-  uint64_t seed = 1;        // Generator seed (independent of the trial seed).
-  int rows = 8;             // Cells along y.
-  int cols = 8;             // Cells along x.
-  double cell_m = 2.5;      // Cell pitch (wall centre to wall centre).
-  double wall_m = 0.2;      // Wall thickness.
-  double height_m = 2.5;    // Wall height.
-  double extra_openings = 0.1;  // Fraction of interior walls removed after the perfect maze (loops).
-  bool floor = true;        // Add a floor slab at z = 0.
+  uint64_t seed = 1;      // Generator seed (independent of the trial seed).
+  int rows = 8;           // Cells along y.
+  int cols = 8;           // Cells along x.
+  double cell_m = 2.5;    // Cell pitch (wall centre to wall centre).
+  double wall_m = 0.2;    // Wall thickness.
+  double height_m = 2.5;  // Wall height.
+  double extra_openings =
+      0.1;            // Fraction of interior walls removed after the perfect maze (loops).
+  bool floor = true;  // Add a floor slab at z = 0.
 
   bool isValid(std::string* why) const;
   template <class V>
@@ -44,10 +46,10 @@ struct MazeConfig {
 };
 
 struct WorldSpec {
-  std::string type = "maze";   // "maze" (generated) or "mesh" (a file loaded by assimp).
-  std::string mesh;            // Mesh path for type mesh (relative to the scenario file).
+  std::string type = "maze";      // "maze" (generated) or "mesh" (a file loaded by assimp).
+  std::string mesh;               // Mesh path for type mesh (relative to the scenario file).
   sim::MeshImportOptions import;  // Up axis and scale of that mesh.
-  MazeConfig maze;             // Generator parameters for type maze.
+  MazeConfig maze;                // Generator parameters for type maze.
   std::vector<double> color_rgb = {0.75, 0.75, 0.72};  // World colour, linear RGB in [0, 1].
 
   template <class V>
@@ -61,14 +63,14 @@ struct WorldSpec {
 };
 
 struct ObjectSpec {
-  std::string id = "person";        // Unique name, used in results.
+  std::string id = "person";          // Unique name, used in results.
   std::string class_name = "person";  // Must be in Scenario::classes.
-  std::string mesh;                 // Mesh path; empty: the default human figure.
-  sim::MeshImportOptions import;    // Up axis and scale of that mesh.
-  double height_m = 1.75;           // The mesh is scaled to this height and stood on z = position z.
-  std::vector<double> position_m = {0, 0, 0};  // Foot point (x, y, z) in world frame.
-  double yaw_deg = 0.0;             // Heading about world z.
-  std::vector<double> color_rgb = {1.0, 0.45, 0.0};  // High-visibility orange, RGB in [0, 1].
+  std::string mesh;                   // Mesh path; empty: the default human figure.
+  sim::MeshImportOptions import;      // Up axis and scale of that mesh.
+  double height_m = 1.75;  // The mesh is scaled to this height and stood on z = position z.
+  std::vector<double> position_m = {0, 0, 0};           // Foot point (x, y, z) in world frame.
+  double yaw_deg = 0.0;                                 // Heading about world z.
+  std::vector<double> color_rgb = {1.0, 0.45, 0.0};     // High-visibility orange, RGB in [0, 1].
   std::vector<double> gt_box_size_m = {1.0, 1.0, 2.0};  // Scoring volume, centred on x, y (paper).
 
   template <class V>
@@ -86,19 +88,19 @@ struct ObjectSpec {
 };
 
 struct Scenario {
-  std::string name = "scenario";   // Used in results paths.
-  std::string source_path;         // The file it came from (not a YAML key).
+  std::string name = "scenario";                  // Used in results paths.
+  std::string source_path;                        // The file it came from (not a YAML key).
   std::vector<std::string> classes = {"person"};  // Class ids are indices into this list.
   WorldSpec world;
   std::vector<ObjectSpec> objects;
   std::vector<double> bounds_min_m = {0, 0, 0};      // Exploration bounds, min corner.
   std::vector<double> bounds_max_m = {20, 20, 2.5};  // Exploration bounds, max corner.
   std::vector<double> start_m = {1.25, 1.25, 1.2};   // Start position.
-  double start_yaw_deg = 0.0;                         // Start heading.
-  double mission_s = 900.0;                           // Mission length (15 min, paper §IV-A).
-  double checkpoint_period_s = 30.0;                  // Map checkpoint period (paper §IV-A).
-  bool stop_when_all_found = false;                   // Off for paper runs (full 15 min).
-  int found_min_voxels = 20;                          // n_vox (paper §IV-A).
+  double start_yaw_deg = 0.0;                        // Start heading.
+  double mission_s = 900.0;                          // Mission length (15 min, paper §IV-A).
+  double checkpoint_period_s = 30.0;                 // Map checkpoint period (paper §IV-A).
+  bool stop_when_all_found = false;                  // Off for paper runs (full 15 min).
+  int found_min_voxels = 20;                         // n_vox (paper §IV-A).
   CameraConfig camera;
   sim::DepthNoiseConfig depth_noise;
   sim::RendererConfig renderer;
@@ -145,17 +147,18 @@ struct LoadedObject {
 };
 
 struct LoadedWorld {
-  sim::TriangleMesh world_mesh_W;   // Maze or user mesh, world frame.
+  sim::TriangleMesh world_mesh_W;  // Maze or user mesh, world frame.
   Rgb8 world_color;
   std::vector<LoadedObject> objects;
   std::vector<AlignedBox> wall_boxes_W;  // For generated mazes: each wall as a box (else empty).
 };
 
-// Reads and validates a scenario file. Throws InputError "FILE:LINE: KEY: message" for unknown keys,
-// wrong types, invalid values (Config::isValid), missing meshes, a start pose outside the bounds or
-// inside a wall.
+// Reads and validates a scenario file. Throws InputError "FILE:LINE: KEY: message" for unknown
+// keys, wrong types, invalid values (Config::isValid), missing meshes, a start pose outside the
+// bounds or inside a wall.
 Scenario loadScenario(const std::string& path);
-// Builds the meshes of a scenario (generates the maze, loads meshes). Throws InputError naming the file.
+// Builds the meshes of a scenario (generates the maze, loads meshes). Throws InputError naming the
+// file.
 LoadedWorld loadWorld(const Scenario& scenario);
 // The fully resolved scenario (every default filled in) as YAML.
 std::string toYaml(const Scenario& scenario);

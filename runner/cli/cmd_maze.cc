@@ -1,0 +1,140 @@
+// `ooe maze`: writes a seeded maze mesh and, optionally, a scenario file with people in it (issue
+// 2).
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "common/status.h"
+#include "runner/cli/args.h"
+#include "scenarios/maze.h"
+#include "scenarios/scenario.h"
+#include "scenarios/scenario_io.h"
+#include "sim/mesh.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ooe::InputError;
+
+constexpr const char* kHelp =
+    "usage: ooe maze --seed N [--rows R --cols C --cell-m S --wall-m T --height-m H\n"
+    "                [--extra-openings F] [--no-floor]] [--out FILE.{obj,ply,stl}]\n"
+    "                [--scenario-out FILE.yaml [--people K] [--name NAME]]\n"
+    "\n"
+    "Generates a seeded perfect maze (every cell reachable; --extra-openings removes that "
+    "fraction\n"
+    "of the remaining interior walls to make loops) with a floor and no roof, Z up, metres.\n"
+    "Defaults are the paper's maze: 8 x 8 cells of 2.5 m, walls 0.2 m thick and 2.5 m high,\n"
+    "extra openings 0.1. Corridors must be at least 2 m wide.\n"
+    "  --out FILE           mesh written with assimp's exporter (format from the extension)\n"
+    "  --scenario-out FILE  a complete scenario (world: this maze, generated in memory) with K\n"
+    "                       people (default 4) in distinct cells away from the start cell (0, 0)\n"
+    "  --name NAME          scenario name (default: the file's stem)\n"
+    "Same arguments give byte-identical files.\n";
+
+// Writes via a temporary file in the same folder and a rename, so readers never see half a file.
+template <class WriteFn>
+void writeAtomically(const std::string& path, WriteFn write) {
+  const fs::path p(path);
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  const fs::path tmp = dir / (".tmp-" + std::to_string(::getpid()) + "-" + p.stem().string() +
+                              p.extension().string());
+  try {
+    write(tmp.string());
+  } catch (...) {
+    fs::remove(tmp, ec);
+    throw;
+  }
+  fs::rename(tmp, p, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw InputError(path + ": cannot write: " + ec.message());
+  }
+}
+
+int runMaze(int argc, char** argv) {
+  ooe::cli::Args args(argc, argv, {"help", "no-floor"});
+  if (args.has("help")) {
+    std::printf("%s", kHelp);
+    return 0;
+  }
+  args.allowOnly({"help", "seed", "rows", "cols", "cell-m", "wall-m", "height-m", "extra-openings",
+                  "no-floor", "out", "scenario-out", "people", "name"});
+  if (!args.has("out") && !args.has("scenario-out")) {
+    throw InputError("maze: give --out FILE and/or --scenario-out FILE (see ooe maze --help)");
+  }
+  const std::string seed_text = args.require("seed");
+  if (seed_text.empty() || seed_text[0] == '-') throw InputError("--seed: must be >= 0");
+  ooe::scenarios::MazeConfig maze_config;
+  maze_config.seed = static_cast<uint64_t>(args.getInt("seed", 1));
+  maze_config.rows = static_cast<int>(args.getInt("rows", maze_config.rows));
+  maze_config.cols = static_cast<int>(args.getInt("cols", maze_config.cols));
+  maze_config.cell_m = args.getDouble("cell-m", maze_config.cell_m);
+  maze_config.wall_m = args.getDouble("wall-m", maze_config.wall_m);
+  maze_config.height_m = args.getDouble("height-m", maze_config.height_m);
+  maze_config.extra_openings = args.getDouble("extra-openings", maze_config.extra_openings);
+  maze_config.floor = !args.has("no-floor");
+  std::string why;
+  if (!maze_config.isValid(&why)) throw InputError("maze: " + why);
+
+  const ooe::scenarios::Maze maze = ooe::scenarios::generateMaze(maze_config);
+  const ooe::AlignedBox b = maze.mesh_W.bounds();
+  if (const auto out = args.get("out")) {
+    writeAtomically(*out, [&](const std::string& tmp) { ooe::sim::saveMesh(maze.mesh_W, tmp); });
+    std::printf(
+        "wrote %s: %d x %d cells, %zu wall boxes, %zu triangles, bounds (%g, %g, %g) - "
+        "(%g, %g, %g)\n",
+        out->c_str(), maze_config.rows, maze_config.cols, maze.wall_boxes_W.size(),
+        maze.mesh_W.numTriangles(), b.min.x(), b.min.y(), b.min.z(), b.max.x(), b.max.y(),
+        b.max.z());
+  }
+  if (const auto out = args.get("scenario-out")) {
+    const int people = static_cast<int>(args.getInt("people", 4));
+    ooe::scenarios::Scenario s;
+    s.name = args.getOr("name", fs::path(*out).stem().string());
+    s.world.type = "maze";
+    s.world.maze = maze_config;
+    const double W = maze_config.cols * maze_config.cell_m;
+    const double H = maze_config.rows * maze_config.cell_m;
+    s.bounds_min_m = {0.0, 0.0, 0.0};
+    s.bounds_max_m = {W, H, maze_config.height_m};
+    const Eigen::Vector2d c0 = maze.cellCenter(0, 0);
+    s.start_m = {c0.x(), c0.y(), std::min(1.2, 0.5 * maze_config.height_m)};
+    const auto placements = ooe::scenarios::placePeople(maze, people, 0, 0);
+    for (size_t i = 0; i < placements.size(); ++i) {
+      ooe::scenarios::ObjectSpec o;
+      o.id = "person_" + std::to_string(i + 1);
+      o.class_name = "person";
+      o.position_m = {placements[i].foot_W.x(), placements[i].foot_W.y(), 0.0};
+      o.yaw_deg = placements[i].yaw_deg;
+      s.objects.push_back(o);
+    }
+    std::string yaml = ooe::scenarios::toYaml(s);
+    // Check what we write: it must load (validation included) as a scenario.
+    ooe::scenarios::parseScenario(yaml, *out, fs::absolute(*out).parent_path().string());
+    writeAtomically(*out, [&](const std::string& tmp) {
+      std::ofstream f(tmp, std::ios::binary);
+      f << yaml;
+      f.close();
+      if (!f) throw InputError(*out + ": cannot write");
+    });
+    std::printf("wrote %s: scenario '%s' with %zu people\n", out->c_str(), s.name.c_str(),
+                placements.size());
+    for (size_t i = 0; i < placements.size(); ++i) {
+      std::printf("  %s: cell (%d, %d), foot (%.3f, %.3f, 0), yaw %.1f deg\n",
+                  s.objects[i].id.c_str(), placements[i].row, placements[i].col,
+                  placements[i].foot_W.x(), placements[i].foot_W.y(), placements[i].yaw_deg);
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+OOE_REGISTER_COMMAND(maze, "generate a seeded maze mesh (and a scenario with people in it)",
+                     runMaze);

@@ -1,0 +1,155 @@
+#include "scenarios/objects.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <mutex>
+
+#include "common/status.h"
+
+namespace ooe::scenarios {
+
+namespace {
+
+// Appends a closed box (CCW from outside, face normals).
+void addBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, sim::TriangleMesh* mesh) {
+  for (int f = 0; f < 6; ++f) {
+    const int a = f / 2;
+    const bool positive = f % 2 == 1;
+    int u = (a + 1) % 3, v = (a + 2) % 3;
+    if (!positive) std::swap(u, v);
+    Eigen::Vector3f n = Eigen::Vector3f::Zero();
+    n[a] = positive ? 1.f : -1.f;
+    const int base = static_cast<int>(mesh->vertices.size());
+    const double us[4] = {lo[u], hi[u], hi[u], lo[u]};
+    const double vs[4] = {lo[v], lo[v], hi[v], hi[v]};
+    for (int k = 0; k < 4; ++k) {
+      Eigen::Vector3d p;
+      p[a] = positive ? hi[a] : lo[a];
+      p[u] = us[k];
+      p[v] = vs[k];
+      mesh->vertices.push_back(p.cast<float>());
+      mesh->normals.push_back(n);
+    }
+    mesh->triangles.emplace_back(base, base + 1, base + 2);
+    mesh->triangles.emplace_back(base, base + 2, base + 3);
+  }
+}
+
+struct Cache {
+  std::mutex mutex;
+  std::map<std::string, std::pair<sim::TriangleMesh, bool>> meshes;  // path -> (mesh, fallback).
+};
+
+Cache& cache() {
+  static Cache c;
+  return c;
+}
+
+}  // namespace
+
+sim::TriangleMesh boxHumanoid() {
+  sim::TriangleMesh m;
+  // Normalised to height 1 (proportions of a standing adult), facing +x.
+  addBox({-0.06, -0.14, 0.0}, {0.06, -0.03, 0.47}, &m);   // Left leg.
+  addBox({-0.06, 0.03, 0.0}, {0.06, 0.14, 0.47}, &m);     // Right leg.
+  addBox({-0.09, -0.17, 0.47}, {0.09, 0.17, 0.82}, &m);   // Torso.
+  addBox({-0.05, -0.25, 0.45}, {0.05, -0.17, 0.80}, &m);  // Left arm.
+  addBox({-0.05, 0.17, 0.45}, {0.05, 0.25, 0.80}, &m);    // Right arm.
+  addBox({-0.05, -0.04, 0.82}, {0.05, 0.04, 0.86}, &m);   // Neck.
+  addBox({-0.07, -0.065, 0.86}, {0.07, 0.065, 1.0}, &m);  // Head.
+  return m;
+}
+
+sim::TriangleMesh defaultPersonMesh(const std::string& path) {
+  Cache& c = cache();
+  std::lock_guard<std::mutex> lock(c.mutex);
+  auto it = c.meshes.find(path);
+  if (it != c.meshes.end()) return it->second.first;
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    std::fprintf(stderr,
+                 "ooe: note: %s not found (Debian package assimp-testmodels); people use a simple "
+                 "humanoid made of boxes\n",
+                 path.c_str());
+    sim::TriangleMesh m = boxHumanoid();
+    c.meshes.emplace(path, std::make_pair(m, true));
+    return m;
+  }
+  sim::MeshImportOptions options;
+  options.up_axis = "y";  // assimp returns Collada scenes Y up.
+  sim::TriangleMesh m = loadMesh(path, options);
+  // human.zae faces +z (Collada, Y up), which is -y after the Y-up conversion: turn it to face +x.
+  m = standMesh(std::move(m), 1.0, Eigen::Vector3d::Zero(), M_PI / 2);
+  c.meshes.emplace(path, std::make_pair(m, false));
+  return m;
+}
+
+bool defaultPersonIsFallback(const std::string& path) {
+  Cache& c = cache();
+  std::lock_guard<std::mutex> lock(c.mutex);
+  auto it = c.meshes.find(path);
+  return it != c.meshes.end() && it->second.second;
+}
+
+sim::TriangleMesh standMesh(sim::TriangleMesh mesh, double height_m, const Eigen::Vector3d& foot_W,
+                            double yaw_rad) {
+  const AlignedBox b = mesh.bounds();
+  const double h = b.size().z();
+  if (!(h > 0)) throw InputError("mesh has zero height; cannot scale it to height_m");
+  const double k = height_m / h;
+  // Foot point of the source: centre of x, y extents, lowest z.
+  const Eigen::Vector3d foot_src(b.center().x(), b.center().y(), b.min.z());
+  // p_W = foot_W + k * Rz(yaw) * (p - foot_src). Uniform scale keeps the winding.
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  Transformation T = Transformation::Identity();
+  T.linear() = k * R;
+  T.translation() = foot_W - k * R * foot_src;
+  mesh.transform(T);
+  return mesh;
+}
+
+double pointTriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                             const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return (p - a).norm();
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return (p - b).norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double v = d1 / (d1 - d3);
+    return (p - (a + v * ab)).norm();
+  }
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return (p - c).norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double w = d2 / (d2 - d6);
+    return (p - (a + w * ac)).norm();
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return (p - (b + w * (c - b))).norm();
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  const double v = vb * denom, w = vc * denom;
+  return (p - (a + ab * v + ac * w)).norm();
+}
+
+double distanceToMesh(const sim::TriangleMesh& mesh, const Eigen::Vector3d& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& t : mesh.triangles) {
+    best = std::min(best, pointTriangleDistance(p, mesh.vertices[t[0]].cast<double>(),
+                                                mesh.vertices[t[1]].cast<double>(),
+                                                mesh.vertices[t[2]].cast<double>()));
+  }
+  return best;
+}
+
+}  // namespace ooe::scenarios

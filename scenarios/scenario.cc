@@ -1,0 +1,331 @@
+// Scenario files (issue 2 item 4): YAML -> Scenario with defaults, validation and world building.
+#include "scenarios/scenario.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "common/config.h"
+#include "common/status.h"
+#include "scenarios/maze.h"
+#include "scenarios/objects.h"
+#include "scenarios/scenario_io.h"
+#include "scenarios/yaml_io.h"
+
+namespace ooe::scenarios {
+
+namespace fs = std::filesystem;
+using yamlio::ErrorSink;
+using yamlio::lineOfKey;
+
+bool MazeConfig::isValid(std::string* why) const {
+  if (rows < 1 || rows > 500) return invalid(why, "rows", "must be in [1, 500]");
+  if (cols < 1 || cols > 500) return invalid(why, "cols", "must be in [1, 500]");
+  if (!(cell_m > 0)) return invalid(why, "cell_m", "must be > 0");
+  if (!(wall_m > 0)) return invalid(why, "wall_m", "must be > 0");
+  if (!(height_m > 0)) return invalid(why, "height_m", "must be > 0");
+  if (!(extra_openings >= 0 && extra_openings <= 1)) {
+    return invalid(why, "extra_openings", "must be in [0, 1]");
+  }
+  // Corridors at least 2 m wide so a 0.4 m-radius vehicle can turn (the edge cells are narrowest:
+  // a full outer wall and half an interior wall).
+  const double corridor = cell_m - 1.5 * wall_m;
+  if (rows > 1 && cols > 1 && corridor < 2.0) {
+    return invalid(why, "cell_m",
+                   "corridors must be >= 2 m wide: cell_m - 1.5 * wall_m = " +
+                       std::to_string(corridor) + " m");
+  }
+  if (cell_m - 2 * wall_m < 2.0 && (rows == 1 || cols == 1)) {
+    return invalid(why, "cell_m", "corridors must be >= 2 m wide (cell_m - 2 * wall_m)");
+  }
+  return true;
+}
+
+AlignedBox Scenario::bounds() const {
+  AlignedBox b;
+  b.min = Eigen::Vector3d(bounds_min_m[0], bounds_min_m[1], bounds_min_m[2]);
+  b.max = Eigen::Vector3d(bounds_max_m[0], bounds_max_m[1], bounds_max_m[2]);
+  return b;
+}
+
+Transformation Scenario::startPose() const {
+  return poseFromXyzYaw(start_m[0], start_m[1], start_m[2], start_yaw_deg * M_PI / 180.0);
+}
+
+namespace {
+
+std::string fmt3(const std::vector<double>& v) {
+  std::ostringstream s;
+  s << "(";
+  for (size_t i = 0; i < v.size(); ++i) s << (i ? ", " : "") << v[i];
+  s << ")";
+  return s.str();
+}
+
+// 0-based line of a dotted key path ("objects[1].class", "world.mesh") in the root, best effort.
+int lineOfPath(const YAML::Node& root, const std::string& path) {
+  YAML::Node node = root;
+  int line = -1;
+  std::stringstream ss(path);
+  std::string part;
+  while (std::getline(ss, part, '.')) {
+    std::string key = part;
+    int index = -1;
+    const size_t br = part.find('[');
+    if (br != std::string::npos) {
+      key = part.substr(0, br);
+      index = std::stoi(part.substr(br + 1));
+    }
+    if (!node.IsMap()) break;
+    const int l = lineOfKey(node, key);
+    if (l >= 0) line = l;
+    const YAML::Node& cn = node;
+    YAML::Node child = cn[key];
+    if (!child.IsDefined()) break;
+    if (index >= 0) {
+      if (!child.IsSequence() || index >= static_cast<int>(child.size())) break;
+      child = child[index];
+      if (child.Mark().line >= 0) line = child.Mark().line;
+    }
+    node = child;
+  }
+  return line;
+}
+
+bool validRgb(const std::vector<double>& v) {
+  if (v.size() != 3) return false;
+  for (double x : v) {
+    if (!(x >= 0 && x <= 1)) return false;
+  }
+  return true;
+}
+
+Rgb8 toRgb8(const std::vector<double>& v) {
+  auto c = [](double x) {
+    return static_cast<uint8_t>(std::lround(std::clamp(x, 0.0, 1.0) * 255));
+  };
+  return Rgb8{c(v[0]), c(v[1]), c(v[2])};
+}
+
+std::string resolvePath(const std::string& p, const std::string& base_dir) {
+  if (p.empty()) return p;
+  fs::path path(p);
+  if (path.is_relative()) path = fs::path(base_dir) / path;
+  return path.lexically_normal().string();
+}
+
+bool validName(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) {
+      return false;
+    }
+  }
+  return s != "." && s != "..";
+}
+
+// The world mesh for validation and loadWorld: the maze (with its wall boxes) or the user mesh.
+void buildWorldMesh(const Scenario& s, sim::TriangleMesh* mesh, std::vector<AlignedBox>* walls) {
+  if (s.world.type == "maze") {
+    Maze maze = generateMaze(s.world.maze);
+    *mesh = std::move(maze.mesh_W);
+    *walls = std::move(maze.wall_boxes_W);
+  } else {
+    *mesh = sim::loadMesh(s.world.mesh, s.world.import);
+    walls->clear();
+  }
+}
+
+void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink) {
+  auto err = [&](const std::string& key, const std::string& msg) {
+    sink->add(lineOfPath(root, key), key, msg);
+  };
+  if (!validName(s.name)) err("name", "must be non-empty and use only letters, digits, _ - .");
+  if (s.classes.empty()) err("classes", "must list at least one class");
+  std::set<std::string> classes;
+  for (const auto& c : s.classes) {
+    if (c.empty()) err("classes", "class names must be non-empty");
+    if (!classes.insert(c).second) err("classes", "duplicate class '" + c + "'");
+  }
+  // World.
+  if (s.world.type != "maze" && s.world.type != "mesh") {
+    err("world.type", "must be maze or mesh, got '" + s.world.type + "'");
+  }
+  bool world_ok = s.world.type == "maze";
+  if (s.world.type == "mesh") {
+    std::error_code ec;
+    if (s.world.mesh.empty()) {
+      err("world.mesh", "required for world type mesh");
+    } else if (!fs::is_regular_file(s.world.mesh, ec)) {
+      err("world.mesh", "mesh file not found: " + s.world.mesh);
+    } else {
+      world_ok = true;
+    }
+  }
+  if (!validRgb(s.world.color_rgb)) err("world.color_rgb", "must be 3 numbers in [0, 1]");
+  // Objects.
+  std::set<std::string> ids;
+  for (size_t i = 0; i < s.objects.size(); ++i) {
+    const ObjectSpec& o = s.objects[i];
+    const std::string k = "objects[" + std::to_string(i) + "]";
+    if (!validName(o.id)) err(k + ".id", "must be non-empty and use only letters, digits, _ - .");
+    if (!ids.insert(o.id).second) err(k + ".id", "duplicate object id '" + o.id + "'");
+    if (!classes.count(o.class_name)) {
+      err(k + ".class", "'" + o.class_name + "' is not one of classes");
+    }
+    std::error_code ec;
+    if (!o.mesh.empty() && !fs::is_regular_file(o.mesh, ec)) {
+      err(k + ".mesh", "mesh file not found: " + o.mesh);
+    }
+    if (!(o.height_m > 0)) err(k + ".height_m", "must be > 0");
+    if (o.position_m.size() != 3) err(k + ".position_m", "must be 3 numbers (x, y, z)");
+    if (!validRgb(o.color_rgb)) err(k + ".color_rgb", "must be 3 numbers in [0, 1]");
+    if (o.gt_box_size_m.size() != 3 ||
+        !(o.gt_box_size_m[0] > 0 && o.gt_box_size_m[1] > 0 && o.gt_box_size_m[2] > 0)) {
+      err(k + ".gt_box_size_m", "must be 3 numbers > 0");
+    }
+  }
+  // Bounds, start, mission.
+  bool geometry_ok = true;
+  if (s.bounds_min_m.size() != 3) err("bounds_min_m", "must be 3 numbers"), geometry_ok = false;
+  if (s.bounds_max_m.size() != 3) err("bounds_max_m", "must be 3 numbers"), geometry_ok = false;
+  if (s.start_m.size() != 3) err("start_m", "must be 3 numbers (x, y, z)"), geometry_ok = false;
+  if (geometry_ok) {
+    for (int a = 0; a < 3; ++a) {
+      if (!(s.bounds_min_m[a] < s.bounds_max_m[a])) {
+        err("bounds_max_m", "must exceed bounds_min_m on every axis: min " + fmt3(s.bounds_min_m) +
+                                ", max " + fmt3(s.bounds_max_m));
+        geometry_ok = false;
+        break;
+      }
+    }
+  }
+  if (geometry_ok &&
+      !s.bounds().contains(Eigen::Vector3d(s.start_m[0], s.start_m[1], s.start_m[2]))) {
+    err("start_m", fmt3(s.start_m) + " is outside the bounds " + fmt3(s.bounds_min_m) + " - " +
+                       fmt3(s.bounds_max_m));
+    geometry_ok = false;
+  }
+  if (!(s.mission_s > 0)) err("mission_s", "must be > 0");
+  if (!(s.checkpoint_period_s > 0)) err("checkpoint_period_s", "must be > 0");
+  if (s.found_min_voxels < 1) err("found_min_voxels", "must be >= 1");
+
+  // Start clearance against the world's triangles (a start inside a wall is an error).
+  if (!sink->errors.empty() || !geometry_ok || !world_ok) return;
+  sim::TriangleMesh mesh;
+  std::vector<AlignedBox> walls;
+  try {
+    buildWorldMesh(s, &mesh, &walls);
+  } catch (const InputError& e) {
+    err("world.mesh", e.what());
+    return;
+  }
+  const Eigen::Vector3d p(s.start_m[0], s.start_m[1], s.start_m[2]);
+  for (const auto& w : walls) {
+    if (w.contains(p)) {
+      err("start_m", fmt3(s.start_m) + " is inside a wall");
+      return;
+    }
+  }
+  const double d = distanceToMesh(mesh, p);
+  const double r = s.vehicle.collision_radius_m;
+  if (d < r) {
+    std::ostringstream m;
+    m << fmt3(s.start_m) << " is " << d << " m from the world mesh, closer than "
+      << "vehicle.collision_radius_m = " << r << " m (inside or against a wall)";
+    err("start_m", m.str());
+  }
+  for (size_t i = 0; i < s.objects.size(); ++i) {
+    const auto& o = s.objects[i];
+    const Eigen::Vector3d q(o.position_m[0], o.position_m[1], o.position_m[2] + 0.5 * o.height_m);
+    for (const auto& w : walls) {
+      if (w.contains(q)) {
+        err("objects[" + std::to_string(i) + "].position_m", fmt3(o.position_m) + " is in a wall");
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Scenario parseScenario(const std::string& yaml_text, const std::string& file,
+                       const std::string& base_dir) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+  }
+  return readScenarioNode(root, file, base_dir);
+}
+
+Scenario readScenarioNode(const YAML::Node& root, const std::string& file,
+                          const std::string& base_dir) {
+  ErrorSink sink{file, {}};
+  if (!root.IsDefined() || root.IsNull()) throw InputError(file + ": scenario file is empty");
+  if (!root.IsMap()) throw InputError(file + ":1: expected a mapping of scenario keys");
+  Scenario s;
+  yamlio::readConfig(root, "", &s, &sink);
+  if (!sink.errors.empty()) throw InputError(sink.joined());
+  s.source_path = file;
+  s.world.mesh = resolvePath(s.world.mesh, base_dir);
+  for (auto& o : s.objects) o.mesh = resolvePath(o.mesh, base_dir);
+  validateScenario(s, root, &sink);
+  if (!sink.errors.empty()) throw InputError(sink.joined());
+  return s;
+}
+
+Scenario loadScenario(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw InputError(path + ": scenario file not found");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(path + ": cannot read scenario file");
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+  }
+  const std::string base = fs::absolute(path, ec).parent_path().string();
+  Scenario s = readScenarioNode(root, path, base);
+  return s;
+}
+
+LoadedWorld loadWorld(const Scenario& s) {
+  LoadedWorld w;
+  buildWorldMesh(s, &w.world_mesh_W, &w.wall_boxes_W);
+  w.world_color = toRgb8(s.world.color_rgb);
+  for (const auto& o : s.objects) {
+    LoadedObject lo;
+    lo.id = o.id;
+    lo.class_name = o.class_name;
+    lo.class_id = static_cast<int>(std::find(s.classes.begin(), s.classes.end(), o.class_name) -
+                                   s.classes.begin());
+    if (lo.class_id >= static_cast<int>(s.classes.size())) {
+      throw InputError(s.source_path + ": objects: class '" + o.class_name + "' of '" + o.id +
+                       "' is not one of classes");
+    }
+    const Eigen::Vector3d foot(o.position_m[0], o.position_m[1], o.position_m[2]);
+    sim::TriangleMesh m = o.mesh.empty() ? defaultPersonMesh() : sim::loadMesh(o.mesh, o.import);
+    lo.mesh_W = standMesh(std::move(m), o.height_m, foot, o.yaw_deg * M_PI / 180.0);
+    lo.color = toRgb8(o.color_rgb);
+    const Eigen::Vector3d half(0.5 * o.gt_box_size_m[0], 0.5 * o.gt_box_size_m[1], 0.0);
+    lo.gt_box_W.min = foot - half;
+    lo.gt_box_W.max = foot + half + Eigen::Vector3d(0, 0, o.gt_box_size_m[2]);
+    w.objects.push_back(std::move(lo));
+  }
+  return w;
+}
+
+std::string toYaml(const Scenario& scenario) {
+  Scenario copy = scenario;  // visit() takes non-const references.
+  std::string out = "# ooe scenario, resolved: every field with its value (defaults filled in).\n";
+  if (!scenario.source_path.empty()) out += "# source: " + scenario.source_path + "\n";
+  return out + yamlio::writeConfig(copy);
+}
+
+}  // namespace ooe::scenarios

@@ -1,0 +1,23 @@
+#pragma once
+// Lower-level scenario reading, for sweeps (overrides) and tests: parse from text or a YAML node.
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+#include "scenarios/scenario.h"
+
+namespace ooe::scenarios {
+
+// Reads and validates a scenario from YAML text; `file` names it in errors, relative mesh paths
+// resolve against base_dir. Throws InputError as loadScenario does.
+Scenario parseScenario(const std::string& yaml_text, const std::string& file,
+                       const std::string& base_dir);
+// The same from a parsed node.
+Scenario readScenarioNode(const YAML::Node& root, const std::string& file,
+                          const std::string& base_dir);
+// Deep merge: mappings merge key by key (recursively), anything else in `top` replaces `base`.
+// Returns a new node; neither input is modified.
+YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& top);
+
+}  // namespace ooe::scenarios
