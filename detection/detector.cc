@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include "common/status.h"
+#include "detection/color_detector.h"
+#include "detection/dnn_detector.h"
 #include "detection/ground_truth_detector.h"
 
 namespace ooe::detection {
@@ -22,7 +24,9 @@ std::unique_ptr<Detector> makeDetector(const DetectorConfig& config,
   if (!config.isValid(&why)) throw InputError("detector." + why);
   if (config.type == "ground_truth")
     return std::make_unique<GroundTruthDetector>(config.ground_truth, context);
-  throw InputError("detector.type: '" + config.type + "' is not available yet in this build");
+  if (config.type == "color") return std::make_unique<ColorDetector>(config.color, context);
+  if (config.type == "dnn") return std::make_unique<DnnDetector>(config.dnn, context);
+  throw InputError("detector.type: unknown detector '" + config.type + "'");
 }
 
 }  // namespace ooe::detection

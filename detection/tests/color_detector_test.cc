@@ -1,0 +1,229 @@
+#include "detection/color_detector.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/rng.h"
+#include "common/status.h"
+#include "detection/ground_truth_detector.h"
+#include "detection/tests/test_frames.h"
+
+#ifdef OOE_DETECTION_TEST_SIM
+#include "sim/mesh.h"
+#include "sim/renderer.h"
+#endif
+
+namespace ooe::detection {
+namespace {
+
+using testing::blankFrame;
+
+// Lambert-like shading: the base colour scaled by a factor, plus seeded per-pixel noise.
+Rgb8 shade(Rgb8 base, double factor, Rng& rng, double noise = 6.0) {
+  auto ch = [&](uint8_t c) {
+    const double v = c * factor + noise * standardNormal(rng);
+    return static_cast<uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+  };
+  return Rgb8{ch(base.r), ch(base.g), ch(base.b)};
+}
+
+// A grey, noisy, vertically shaded world (walls and floor of a maze).
+Frame backgroundFrame(uint64_t seed) {
+  Frame f = blankFrame();
+  Rng rng = makeRng(seed, "background");
+  for (int r = 0; r < f.rgb.height(); ++r)
+    for (int c = 0; c < f.rgb.width(); ++c)
+      f.rgb.at(c, r) = shade(Rgb8{191, 191, 184}, 0.5 + 0.5 * r / f.rgb.height(), rng);
+  return f;
+}
+
+// An orange humanoid (head, torso, arms, legs) standing in the frame: ellipses and rectangles,
+// shaded by a horizontal "light" gradient across the body, written into rgb and instance ids.
+void drawHumanoid(Frame* f, int cx, int top, int height, uint64_t seed) {
+  Rng rng = makeRng(seed, "humanoid");
+  const Rgb8 orange{255, 115, 0};  // The scenario default colour (1.0, 0.45, 0.0).
+  const double s = height / 100.0;
+  auto inside = [&](double u, double v) {
+    const double x = (u - cx) / s, y = (v - top) / s;  // Body units: 100 tall.
+    const bool head = std::pow(x / 6.5, 2) + std::pow((y - 7) / 7.5, 2) <= 1;
+    const bool torso = std::abs(x) <= 11 && y >= 15 && y <= 52;
+    const bool arms = std::abs(x) >= 12 && std::abs(x) <= 16 && y >= 17 && y <= 50;
+    const bool legs = std::abs(x) >= 1.5 && std::abs(x) <= 10 && y > 52 && y <= 100;
+    return head || torso || arms || legs;
+  };
+  for (int r = 0; r < f->rgb.height(); ++r)
+    for (int c = 0; c < f->rgb.width(); ++c) {
+      if (!inside(c + 0.5, r + 0.5)) continue;
+      const double lambert = 0.62 + 0.38 * std::cos(0.9 * (c + 0.5 - cx) / (16 * s));
+      f->rgb.at(c, r) = shade(orange, lambert, rng);
+      f->instance_ids.at(c, r) = instanceIdOfObject(0);
+      f->depth_m.at(c, r) = 3.0f;
+    }
+}
+
+Detection truthBox(const Frame& f) {
+  GroundTruthConfig c;
+  c.noise = false;
+  c.min_visible_px = 1;
+  GroundTruthDetector gt(c, DetectorContext{});
+  const Detections d = gt.detect(f);
+  EXPECT_EQ(d.size(), 1u);
+  return d.empty() ? Detection{} : d[0];
+}
+
+TEST(Color, FindsAnOrangeHumanoidWithHighIoU) {
+  ColorDetector det(ColorConfig{}, DetectorContext{});
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    Frame f = backgroundFrame(seed);
+    drawHumanoid(&f, 60 + 40 * static_cast<int>(seed), 30 + 5 * static_cast<int>(seed),
+                 70 + 10 * static_cast<int>(seed), seed);
+    const Detection truth = truthBox(f);
+    const Detections d = det.detect(f);
+    ASSERT_EQ(d.size(), 1u) << "seed " << seed;
+    EXPECT_GE(iou(d[0], truth), 0.7) << "seed " << seed;
+    EXPECT_EQ(d[0].class_name, "person");
+    EXPECT_GT(d[0].confidence, 0.5);
+    EXPECT_LE(d[0].confidence, 1.0);
+  }
+}
+
+TEST(Color, NoBoxWithoutAPerson) {
+  ColorDetector det(ColorConfig{}, DetectorContext{});
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    Frame f = backgroundFrame(seed);
+    // Distractors outside the orange range: a dark red-brown door, a pale yellow sign, sky blue.
+    Rng rng = makeRng(seed, "distractors");
+    for (int r = 40; r < 140; ++r)
+      for (int c = 20; c < 70; ++c) f.rgb.at(c, r) = shade(Rgb8{110, 30, 20}, 1.0, rng);
+    for (int r = 20; r < 50; ++r)
+      for (int c = 200; c < 260; ++c) f.rgb.at(c, r) = shade(Rgb8{240, 230, 140}, 1.0, rng);
+    for (int r = 150; r < 190; ++r)
+      for (int c = 120; c < 300; ++c) f.rgb.at(c, r) = shade(Rgb8{90, 160, 230}, 1.0, rng);
+    EXPECT_TRUE(det.detect(f).empty()) << "seed " << seed;
+  }
+}
+
+TEST(Color, SmallBlobsAreDroppedAndConfidenceGrowsWithArea) {
+  ColorConfig c;
+  c.min_area_px = 50;
+  ColorDetector det(c, DetectorContext{});
+  Frame f = blankFrame();
+  Rng rng = makeRng(1, "blobs");
+  auto square = [&](int c0, int r0, int side) {
+    for (int r = r0; r < r0 + side; ++r)
+      for (int col = c0; col < c0 + side; ++col) f.rgb.at(col, r) = shade({255, 115, 0}, 1, rng, 0);
+  };
+  square(10, 10, 6);    // 36 px: dropped.
+  square(100, 10, 10);  // 100 px.
+  square(200, 10, 30);  // 900 px.
+  const Detections d = det.detect(f);
+  ASSERT_EQ(d.size(), 2u);
+  const Detection& small = d[0].w < d[1].w ? d[0] : d[1];
+  const Detection& big = d[0].w < d[1].w ? d[1] : d[0];
+  EXPECT_EQ(small.x, 100);
+  EXPECT_EQ(small.w, 10);
+  EXPECT_EQ(big.x, 200);
+  EXPECT_EQ(big.h, 30);
+  EXPECT_LT(small.confidence, big.confidence);
+  // Full squares: fill = 1, confidence = 1 - exp(-area / area_scale_px).
+  EXPECT_NEAR(big.confidence, 1 - std::exp(-900 / c.area_scale_px), 1e-9);
+}
+
+TEST(Color, TwoColourClassesGiveTwoClasses) {
+  ColorConfig c;
+  ColorClassConfig blue;
+  blue.class_name = "backpack";
+  blue.hsv_min = {100, 150, 100};
+  blue.hsv_max = {130, 255, 255};
+  c.classes.push_back(blue);
+  DetectorContext ctx;
+  ctx.classes = {"person", "backpack"};
+  ColorDetector det(c, ctx);
+  Frame f = backgroundFrame(3);
+  drawHumanoid(&f, 100, 40, 100, 3);
+  for (int r = 60; r < 90; ++r)
+    for (int col = 220; col < 250; ++col) f.rgb.at(col, r) = Rgb8{20, 60, 230};
+  const Detections d = det.detect(f);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d[0].class_id, 0);
+  EXPECT_EQ(d[1].class_id, 1);
+  EXPECT_EQ(d[1].class_name, "backpack");
+  EXPECT_EQ(d[1].x, 220);
+  EXPECT_EQ(d[1].w, 30);
+}
+
+TEST(Color, UnknownClassIsAnInputErrorNamingTheKey) {
+  ColorConfig c;
+  c.classes[0].class_name = "victim";
+  try {
+    ColorDetector det(c, DetectorContext{});
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("detector.color.classes[0].class_name"),
+              std::string::npos);
+  }
+}
+
+#ifdef OOE_DETECTION_TEST_SIM
+// A quad facing -x (CCW seen from the camera looking along +x) or +z (a floor).
+sim::TriangleMesh quad(Eigen::Vector3f a, Eigen::Vector3f b, Eigen::Vector3f c, Eigen::Vector3f d) {
+  sim::TriangleMesh m;
+  m.vertices = {a, b, c, d};
+  m.triangles = {Eigen::Vector3i(0, 1, 2), Eigen::Vector3i(0, 2, 3)};
+  return m;
+}
+
+sim::TriangleMesh humanMesh() {
+  sim::MeshImportOptions opt;
+  opt.up_axis = "y";
+  sim::TriangleMesh m = sim::loadMesh("/usr/share/assimp/models/Collada/human.zae", opt);
+  AlignedBox b = m.bounds();
+  const Eigen::Vector3d size = b.size();
+  // Scale to 1.75 m tall, feet on z = 0, centred at (3, 0).
+  const double s = 1.75 / size.z();
+  Transformation T = Transformation::Identity();
+  T.linear() *= s;
+  T.translation() = Eigen::Vector3d(3.0, 0.0, 0.0) -
+                    s * Eigen::Vector3d(b.center().x(), b.center().y(), b.min.z());
+  m.transform(T);
+  return m;
+}
+
+Frame renderScene(bool with_person) {
+  // Maze-grey wall 6 m ahead and a floor; camera 1.2 m high looking along +x.
+  const Rgb8 grey{191, 191, 184};
+  sim::TriangleMesh world = quad({6, 5, 0}, {6, -5, 0}, {6, -5, 3}, {6, 5, 3});
+  world.append(quad({-1, -5, 0}, {7, -5, 0}, {7, 5, 0}, {-1, 5, 0}));
+  std::vector<std::pair<sim::TriangleMesh, Rgb8>> objects;
+  if (with_person) objects.push_back({humanMesh(), Rgb8{255, 115, 0}});
+  const sim::Scene scene = sim::makeScene(world, grey, objects);
+  CameraConfig cam;
+  sim::RendererConfig rc;
+  rc.llvmpipe_threads = 1;
+  sim::Renderer renderer(scene, cam, rc);
+  return renderer.render(poseFromXyzYaw(0, 0, 1.2, 0) * cam.T_B_C());
+}
+
+TEST(Color, RenderedOrangePersonOverlapsTheGroundTruthBox) {
+  const Frame f = renderScene(true);
+  const Detection truth = truthBox(f);
+  ASSERT_GT(truth.h, 50) << "the person should stand tall in the view";
+  ColorDetector det(ColorConfig{}, DetectorContext{});
+  const Detections d = det.detect(f);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_GE(iou(d[0], truth), 0.7)
+      << "colour box " << d[0].x << "," << d[0].y << " " << d[0].w << "x" << d[0].h << " truth "
+      << truth.x << "," << truth.y << " " << truth.w << "x" << truth.h;
+}
+
+TEST(Color, RenderedFrameWithoutPersonHasNoBox) {
+  const Frame f = renderScene(false);
+  ColorDetector det(ColorConfig{}, DetectorContext{});
+  EXPECT_TRUE(det.detect(f).empty());
+}
+#endif
+
+}  // namespace
+}  // namespace ooe::detection
