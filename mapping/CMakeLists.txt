@@ -1,4 +1,16 @@
 add_library(ooe_mapping
-  config.cc)
+  checkpoint.cc
+  config.cc
+  esdf.cc
+  ply.cc
+  semantic_map.cc
+  wavefront.cc)
 add_library(ooe::mapping ALIAS ooe_mapping)
-target_link_libraries(ooe_mapping PUBLIC ooe::common)
+target_link_libraries(ooe_mapping PUBLIC ooe::common PRIVATE ZLIB::ZLIB)
+
+ooe_add_tests(mapping ooe::mapping
+  tests/test_scenes.cc
+  tests/tsdf_test.cc
+  tests/esdf_test.cc
+  tests/wavefront_test.cc
+  tests/checkpoint_test.cc)

@@ -17,6 +17,18 @@ bool MapConfig::isValid(std::string* why) const {
     return invalid(why, "gradient_threshold", "must be in [-1, 1]");
   if (!(confidence_alpha >= 0 && confidence_alpha <= 1))
     return invalid(why, "confidence_alpha", "must be in [0, 1]");
+  if (weighting != "inverse_square" && weighting != "constant")
+    return invalid(why, "weighting", "must be inverse_square or constant, got '" + weighting + "'");
+  if (pixel_stride < 0 || pixel_stride > 64)
+    return invalid(why, "pixel_stride", "must be in [0, 64]");
+  if (!(esdf_fixed_band_voxels >= 0.5 && esdf_fixed_band_voxels <= truncation_voxels))
+    return invalid(why, "esdf_fixed_band_voxels", "must be in [0.5, truncation_voxels]");
+  if (gradient_test != "similar" && gradient_test != "as_written")
+    return invalid(why, "gradient_test",
+                   "must be similar or as_written, got '" + gradient_test + "'");
+  if (!(frontier_projection_max_m >= 0))
+    return invalid(why, "frontier_projection_max_m", "must be >= 0");
+  if (wavefront_max_voxels < 1) return invalid(why, "wavefront_max_voxels", "must be >= 1");
   return true;
 }
 

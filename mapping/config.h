@@ -1,5 +1,6 @@
 #pragma once
-// Config of the semantic volumetric map (paper §III-C, Table I and II). Conventions: common/config.h.
+// Config of the semantic volumetric map (paper §III-C, Table I and II). Conventions:
+// common/config.h.
 
 #include <string>
 
@@ -15,6 +16,12 @@ struct MapConfig {
   double esdf_max_distance_m = 2.0;  // ESDF propagation limit.
   double gradient_threshold = 0.4;   // g_TH of eq. (2) (Table II).
   double confidence_alpha = 0.4;     // Confidence update factor alpha (Table II).
+  std::string weighting = "inverse_square";  // TSDF ray weight: inverse_square (1/z^2) | constant.
+  int pixel_stride = 0;  // Integrate every k-th pixel in u and v; 0: auto from r, f, range.
+  double esdf_fixed_band_voxels = 1.0;      // ESDF copies the TSDF where |d| <= this many voxels.
+  std::string gradient_test = "similar";    // Eq. (2): similar (g_c.g_w >= g_TH) | as_written (<).
+  double frontier_projection_max_m = 10.0;  // Fig. 2: how far a frontier label is projected [m].
+  int wavefront_max_voxels = 20000;  // Safety cap on the voxels one detection's BFS may label.
 
   bool isValid(std::string* why) const;
   template <class V>
@@ -28,6 +35,13 @@ struct MapConfig {
     v("esdf_max_distance_m", esdf_max_distance_m, "ESDF propagation limit [m]");
     v("gradient_threshold", gradient_threshold, "g_TH, eq. (2)");
     v("confidence_alpha", confidence_alpha, "confidence update factor alpha");
+    v("weighting", weighting, "TSDF ray weight: inverse_square | constant");
+    v("pixel_stride", pixel_stride, "integrate every k-th pixel; 0 = auto");
+    v("esdf_fixed_band_voxels", esdf_fixed_band_voxels, "ESDF fixed band half-width [voxels]");
+    v("gradient_test", gradient_test, "eq. (2) test: similar | as_written");
+    v("frontier_projection_max_m", frontier_projection_max_m,
+      "max projection distance of frontier labels [m]");
+    v("wavefront_max_voxels", wavefront_max_voxels, "cap on voxels labelled per detection");
   }
 };
 

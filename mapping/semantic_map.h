@@ -1,7 +1,7 @@
 #pragma once
-// The semantic volumetric map (paper §III-C; spec/mapping.md): Voxblox-style TSDF + incremental ESDF
-// over hashed voxel blocks, plus a semantic layer (label, confidence, object direction) filled by the
-// Wavefront Raycast (Algorithm 1).
+// The semantic volumetric map (paper §III-C; spec/mapping.md): Voxblox-style TSDF + incremental
+// ESDF over hashed voxel blocks, plus a semantic layer (label, confidence, object direction) filled
+// by the Wavefront Raycast (Algorithm 1).
 //
 // CONTRACT (written by the lead before implementation; the mapping issue fills it in and may add):
 // other modules (planners, runner, analysis) rely on exactly these declarations.
@@ -12,13 +12,55 @@
 //   free     : observed and not occupied.
 // Surface voxel: occupied with at least one free 26-neighbour. Map-frontier voxel: unknown with at
 // least one free 26-neighbour (paper §III-C).
+//
+// Choices (issue 4), used everywhere in this module:
+//  - Layout: blocks of n^3 voxels (n = voxels_per_side) in one hash map keyed by block index; each
+//    block holds the TSDF, ESDF and (allocated on first label) semantic layer as flat arrays in the
+//    same voxel order. Blocks are never freed while the map lives. Queries cache the last block
+//    (thread_local, so concurrent const queries from several threads are safe).
+//  - Occupied: observed (weight > 1e-4) and TSDF distance d <= +r/2 (r = voxel size): the voxel
+//    holding the zero crossing and every observed voxel behind it (inside the truncation band).
+//  - TSDF: projective distance along the ray, weighted running average, clamped to +-truncation
+//    (truncation_voxels * r), weight capped at max_weight, weight 1/z^2 (z = depth of the pixel) or
+//    1, linear drop-off for d < -r down to 0 at -truncation. Integrator "fast": sampled pixels are
+//    cast from truncation behind the surface back to the camera and stop at the first voxel already
+//    updated in this scan (a stamp grid around the camera); "merged": sampled pixels whose end
+//    point lies in the same voxel are bundled (mean point, summed weight) into one ray cast to the
+//    camera. Pixels are sampled every pixel_stride pixels (auto: the largest stride whose rays are
+//    still < r/2 apart at the camera's range). No-return pixels (depth 0) carve free space up to
+//    range_m only when carve_no_return is set (default off: they leave space unknown).
+//  - ESDF: incremental (Voxblox-style) from the voxels the TSDF updated this frame: fixed band
+//    |d| <= esdf_fixed_band_voxels * r copies the TSDF; raise (reset of the parent subtree) and
+//    lower (bucketed label-correcting queue) wavefronts over 26 neighbours, quasi-Euclidean steps
+//    r, sqrt2 r, sqrt3 r, up to esdf_max_distance_m; positive (free) and negative (inside) sides
+//    propagate separately. Only observed voxels carry an ESDF value. rebuildEsdf() computes the
+//    same field from scratch (the tests compare the two). distance() is the nearest voxel's value;
+//    gradient() central differences (one-sided where a neighbour is unobserved), normalised.
+//  - Eq. (2): the paper writes g_c . g_w < g_TH, which keeps *dissimilar* normals and would
+//  propagate
+//    through the floor; its stated intent is "similar gradient". gradient_test = "similar"
+//    (default) uses g_c . g_w >= g_TH; "as_written" uses the paper's literal '<'. Tests check both
+//    on a box standing on a floor.
+//  - Labels: one label per voxel (class_id + 1). Same class: conf += alpha (conf_det - conf). Other
+//    class: the new detection replaces label, confidence and direction when conf_det > conf, else
+//    the voxel is left unchanged. Labelling stores c_m - x_W and whether the voxel was a
+//    map-frontier.
+//  - Map growth (Fig. 2), after every integrate(): a labelled surface voxel that became free is
+//  reset;
+//    a labelled frontier voxel that became occupied stays (it is now on the mapped object, flagged
+//    surface); one that became free (or lost its free neighbours) is projected along its stored
+//    direction, up to frontier_projection_max_m, onto the first surface or map-frontier voxel,
+//    which inherits label, confidence and direction when it is unlabelled; then the old voxel is
+//    reset.
+//  - Checkpoint: magic "OOEMAP\r\n", version, voxel size, block size, config, then a zlib stream of
+//    the TSDF blocks (sorted, byte-planar floats) and the labelled voxels, with a CRC-32. The ESDF
+//    is not stored: load() rebuilds it with rebuildEsdf().
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "common/detection_types.h"
 #include "common/frame.h"
@@ -41,10 +83,27 @@ struct LabelledVoxel {
   bool frontier = false;  // True: a labelled map-frontier voxel; false: a labelled surface voxel.
 };
 
+// What a label() call found for one voxel.
+struct VoxelLabel {
+  int label = 0;  // class_id + 1, 0 unlabelled.
+  float confidence = 0;
+  Eigen::Vector3d direction_W = Eigen::Vector3d::Zero();  // c_m - x(t_det).
+  bool frontier = false;  // Labelled as map-frontier voxel (else surface).
+};
+
+struct IntegrateStats {
+  int pixel_stride = 1;         // Pixel sub-sampling used.
+  int rays_cast = 0;            // Rays actually traversed.
+  int voxels_updated = 0;       // TSDF voxel updates this frame.
+  int esdf_voxels_changed = 0;  // ESDF voxels lowered or raised this frame.
+  int labels_moved = 0;         // Fig. 2 frontier labels projected.
+  int labels_reset = 0;         // Labelled voxels reset.
+};
+
 struct LabelStats {
-  int detections_used = 0;      // Detections whose ray found a v_center.
-  int detections_dropped = 0;   // No surface / frontier voxel within range.
-  int voxels_labelled = 0;      // Voxels labelled or updated this call.
+  int detections_used = 0;     // Detections whose ray found a v_center.
+  int detections_dropped = 0;  // No surface / frontier voxel within range.
+  int voxels_labelled = 0;     // Voxels labelled or updated this call.
 };
 
 class SemanticMap {
@@ -60,8 +119,8 @@ class SemanticMap {
   // TSDF integration of the frame's depth at T_W_C, then the incremental ESDF update, then the
   // Fig. 2 re-projection of labelled map-frontier voxels that stopped being frontier.
   void integrate(const Frame& frame);
-  // Wavefront Raycast (Algorithm 1) for each detection seen from camera pose T_W_C while the vehicle
-  // was at x_W (the direction vector stored is c_m - x_W).
+  // Wavefront Raycast (Algorithm 1) for each detection seen from camera pose T_W_C while the
+  // vehicle was at x_W (the direction vector stored is c_m - x_W).
   LabelStats label(const Detections& detections, const PinholeCamera& camera,
                    const Transformation& T_W_C, const Eigen::Vector3d& x_W);
 
@@ -86,6 +145,21 @@ class SemanticMap {
   std::vector<Eigen::Vector3d> occupiedVoxelCenters() const;
   size_t numBlocks() const;
   size_t memoryBytes() const;
+
+  // Additions (mapping engineer).
+  // TSDF of a voxel; false when unobserved.
+  bool tsdf(const VoxelIndex& index, double* distance_m, double* weight) const;
+  // ESDF value stored in a voxel; false when it carries none.
+  bool esdfDistance(const VoxelIndex& index, double* distance_m) const;
+  // Semantic data of a voxel; false when unlabelled.
+  bool voxelLabel(const VoxelIndex& index, VoxelLabel* out) const;
+  // Recomputes the whole ESDF from the TSDF (batch), discarding the incremental state.
+  void rebuildEsdf();
+  // Indices of all observed voxels, sorted (z, y, x) — for tests and analysis.
+  std::vector<VoxelIndex> observedVoxels() const;
+  const IntegrateStats& lastIntegrateStats() const;
+  // Pixel stride integrate() uses for this camera.
+  int pixelStride(const PinholeCamera& camera) const;
 
   // Checkpoints: versioned, compressed binary file (issue 4 item 7). Written atomically.
   Status save(const std::string& path) const;

@@ -1,0 +1,368 @@
+// Checkpoints: versioned, zlib-compressed binary map files (issue 4 item 7).
+//
+// File layout (little-endian):
+//   char[8]  magic "OOEMAP\r\n"
+//   u32      format version (kVersion)
+//   f64      voxel size [m]
+//   u32      voxels per block side
+//   u64      payload size, uncompressed
+//   u64      payload size, compressed
+//   u32      CRC-32 of the uncompressed payload
+//   payload (zlib):
+//     u32 config field count, then per field: str name, u8 type (0 double, 1 int, 2 bool, 3 str),
+//     value u32 TSDF block count, then per block (sorted by index): i32 x, y, z; n^3 distances and
+//     n^3
+//         weights as f32, each array stored byte-planar (all first bytes, then all second bytes,
+//         ...) so that zlib finds the redundancy of the float exponents
+//     u32 labelled voxel count, then per voxel (sorted): i32 x, y, z; u16 label; u8 frontier;
+//         f32 confidence; f32 direction x, y, z
+// The ESDF is not stored: load() rebuilds it (rebuildEsdf()).
+
+#include <unistd.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "common/status.h"
+#include "mapping/map_impl.h"
+
+namespace ooe::mapping {
+
+namespace {
+
+constexpr char kMagic[8] = {'O', 'O', 'E', 'M', 'A', 'P', '\r', '\n'};
+constexpr uint32_t kVersion = 1;
+constexpr size_t kHeaderBytes = 8 + 4 + 8 + 4 + 8 + 8 + 4;
+
+class Writer {
+ public:
+  template <class T>
+  void put(const T& v) {
+    const size_t at = buf.size();
+    buf.resize(at + sizeof(T));
+    std::memcpy(buf.data() + at, &v, sizeof(T));
+  }
+  void putString(const std::string& s) {
+    put(static_cast<uint32_t>(s.size()));
+    buf.insert(buf.end(), s.begin(), s.end());
+  }
+  // Byte-planar float array.
+  void putPlanar(const float* v, size_t count) {
+    const size_t at = buf.size();
+    buf.resize(at + 4 * count);
+    for (size_t i = 0; i < count; ++i) {
+      uint8_t b[4];
+      std::memcpy(b, &v[i], 4);
+      for (int k = 0; k < 4; ++k) buf[at + k * count + i] = b[k];
+    }
+  }
+  std::vector<uint8_t> buf;
+};
+
+class Reader {
+ public:
+  Reader(const uint8_t* data, size_t size, const std::string& path)
+      : data_(data), size_(size), path_(path) {}
+  void need(size_t n, const char* what) const {
+    if (size_ - pos_ < n)
+      throw InputError(path_ + ": corrupt map file: payload ends inside " + std::string(what));
+  }
+  template <class T>
+  T get(const char* what) {
+    need(sizeof(T), what);
+    T v;
+    std::memcpy(&v, data_ + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return v;
+  }
+  std::string getString(const char* what) {
+    const uint32_t n = get<uint32_t>(what);
+    need(n, what);
+    std::string s(reinterpret_cast<const char*>(data_ + pos_), n);
+    pos_ += n;
+    return s;
+  }
+  void getPlanar(float* v, size_t count, const char* what) {
+    need(4 * count, what);
+    for (size_t i = 0; i < count; ++i) {
+      uint8_t b[4];
+      for (int k = 0; k < 4; ++k) b[k] = data_[pos_ + k * count + i];
+      std::memcpy(&v[i], b, 4);
+    }
+    pos_ += 4 * count;
+  }
+  bool atEnd() const { return pos_ == size_; }
+
+ private:
+  const uint8_t* data_;
+  size_t size_;
+  size_t pos_ = 0;
+  std::string path_;
+};
+
+// Writes every MapConfig field through its visit() list.
+struct ConfigWriter {
+  Writer* w;
+  uint32_t count = 0;
+  void operator()(const char* name, double& v, const char*) {
+    w->putString(name);
+    w->put<uint8_t>(0);
+    w->put(v);
+    ++count;
+  }
+  void operator()(const char* name, int& v, const char*) {
+    w->putString(name);
+    w->put<uint8_t>(1);
+    w->put<int32_t>(v);
+    ++count;
+  }
+  void operator()(const char* name, bool& v, const char*) {
+    w->putString(name);
+    w->put<uint8_t>(2);
+    w->put<uint8_t>(v ? 1 : 0);
+    ++count;
+  }
+  void operator()(const char* name, std::string& v, const char*) {
+    w->putString(name);
+    w->put<uint8_t>(3);
+    w->putString(v);
+    ++count;
+  }
+};
+
+// Assigns one stored field by name (unknown names from other builds are ignored).
+struct ConfigSetter {
+  std::string name;
+  uint8_t type;
+  double d = 0;
+  int32_t i = 0;
+  bool b = false;
+  std::string s;
+  bool matched = false;
+  void operator()(const char* n, double& v, const char*) {
+    if (name == n && type == 0) v = d, matched = true;
+  }
+  void operator()(const char* n, int& v, const char*) {
+    if (name == n && type == 1) v = i, matched = true;
+  }
+  void operator()(const char* n, bool& v, const char*) {
+    if (name == n && type == 2) v = b, matched = true;
+  }
+  void operator()(const char* n, std::string& v, const char*) {
+    if (name == n && type == 3) v = s, matched = true;
+  }
+};
+
+struct Header {
+  uint32_t version;
+  double voxel_size;
+  uint32_t voxels_per_side;
+  uint64_t raw_size, comp_size;
+  uint32_t crc;
+};
+
+}  // namespace
+
+Status SemanticMap::save(const std::string& path) const {
+  const Impl& m = *impl_;
+  Writer w;
+  {
+    // Count first (the visitor needs a mutable config).
+    MapConfig c = m.config;
+    Writer fields;
+    ConfigWriter cw{&fields};
+    c.visit(cw);
+    w.put<uint32_t>(cw.count);
+    w.buf.insert(w.buf.end(), fields.buf.begin(), fields.buf.end());
+  }
+  std::vector<const Block*> sorted;
+  for (const auto& [key, b] : m.blocks) {
+    bool any = false;
+    for (const TsdfVoxel& t : b->tsdf)
+      if (t.weight > 0.f) {
+        any = true;
+        break;
+      }
+    if (any) sorted.push_back(b.get());
+  }
+  std::sort(sorted.begin(), sorted.end(), [](const Block* a, const Block* b) {
+    return packIndex(a->index) < packIndex(b->index);
+  });
+  w.put<uint32_t>(static_cast<uint32_t>(sorted.size()));
+  std::vector<float> tmp(m.n3);
+  for (const Block* b : sorted) {
+    w.put<int32_t>(b->index.x());
+    w.put<int32_t>(b->index.y());
+    w.put<int32_t>(b->index.z());
+    for (int i = 0; i < m.n3; ++i) tmp[i] = b->tsdf[i].distance;
+    w.putPlanar(tmp.data(), m.n3);
+    for (int i = 0; i < m.n3; ++i) tmp[i] = b->tsdf[i].weight;
+    w.putPlanar(tmp.data(), m.n3);
+  }
+  std::vector<LabelledVoxel> labelled = labelledVoxels();
+  w.put<uint32_t>(static_cast<uint32_t>(labelled.size()));
+  for (const LabelledVoxel& lv : labelled) {
+    const SemanticVoxel* s = m.semanticAt(lv.index);
+    w.put<int32_t>(lv.index.x());
+    w.put<int32_t>(lv.index.y());
+    w.put<int32_t>(lv.index.z());
+    w.put<uint16_t>(s->label);
+    w.put<uint8_t>(s->frontier);
+    w.put<float>(s->confidence);
+    for (float d : s->direction) w.put<float>(d);
+  }
+
+  uLongf comp_size = compressBound(w.buf.size());
+  std::vector<uint8_t> comp(comp_size);
+  if (compress2(comp.data(), &comp_size, w.buf.data(), w.buf.size(), 6) != Z_OK)
+    return Status::Internal(path + ": zlib compression failed");
+  const uint32_t crc =
+      static_cast<uint32_t>(crc32(0L, w.buf.data(), static_cast<uInt>(w.buf.size())));
+
+  Writer head;
+  for (char c : kMagic) head.put(c);
+  head.put<uint32_t>(kVersion);
+  head.put<double>(m.r);
+  head.put<uint32_t>(static_cast<uint32_t>(m.n));
+  head.put<uint64_t>(w.buf.size());
+  head.put<uint64_t>(comp_size);
+  head.put<uint32_t>(crc);
+
+  const std::string tmp_path = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp_path, std::ios::binary | std::ios::trunc);
+    if (!out) return Status::Invalid(path + ": cannot open " + tmp_path + " for writing");
+    out.write(reinterpret_cast<const char*>(head.buf.data()),
+              static_cast<std::streamsize>(head.buf.size()));
+    out.write(reinterpret_cast<const char*>(comp.data()), static_cast<std::streamsize>(comp_size));
+    out.close();
+    if (!out) {
+      std::remove(tmp_path.c_str());
+      return Status::Invalid(path + ": write failed");
+    }
+  }
+  if (std::rename(tmp_path.c_str(), path.c_str()) != 0) {
+    std::remove(tmp_path.c_str());
+    return Status::Invalid(path + ": cannot rename " + tmp_path + " into place");
+  }
+  return Status::Ok();
+}
+
+SemanticMap SemanticMap::load(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open map file");
+  std::vector<uint8_t> file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (file.size() < 8 || std::memcmp(file.data(), kMagic, 8) != 0)
+    throw InputError(path + ": not an ooe map file (bad magic)");
+  if (file.size() < kHeaderBytes)
+    throw InputError(path + ": truncated map file (header is " + std::to_string(file.size()) +
+                     " of " + std::to_string(kHeaderBytes) + " bytes)");
+  Reader hr(file.data() + 8, kHeaderBytes - 8, path);
+  Header h;
+  h.version = hr.get<uint32_t>("header");
+  if (h.version > kVersion)
+    throw InputError(path + ": map format version " + std::to_string(h.version) +
+                     " is newer than this ooe supports (version " + std::to_string(kVersion) +
+                     "); use a newer ooe");
+  if (h.version == 0) throw InputError(path + ": corrupt map file (version 0)");
+  h.voxel_size = hr.get<double>("header");
+  h.voxels_per_side = hr.get<uint32_t>("header");
+  h.raw_size = hr.get<uint64_t>("header");
+  h.comp_size = hr.get<uint64_t>("header");
+  h.crc = hr.get<uint32_t>("header");
+  if (file.size() - kHeaderBytes < h.comp_size)
+    throw InputError(path + ": truncated map file (" + std::to_string(file.size() - kHeaderBytes) +
+                     " of " + std::to_string(h.comp_size) + " payload bytes)");
+  if (file.size() - kHeaderBytes > h.comp_size)
+    throw InputError(path + ": corrupt map file (trailing bytes after the payload)");
+  if (h.raw_size > (uint64_t{1} << 34))
+    throw InputError(path + ": corrupt map file (implausible payload size)");
+  std::vector<uint8_t> raw(h.raw_size);
+  uLongf raw_size = h.raw_size;
+  if (uncompress(raw.data(), &raw_size, file.data() + kHeaderBytes, h.comp_size) != Z_OK ||
+      raw_size != h.raw_size)
+    throw InputError(path + ": corrupt map file (compressed payload does not decode)");
+  if (static_cast<uint32_t>(crc32(0L, raw.data(), static_cast<uInt>(raw.size()))) != h.crc)
+    throw InputError(path + ": corrupt map file (CRC mismatch)");
+
+  Reader r(raw.data(), raw.size(), path);
+  MapConfig config;
+  const uint32_t fields = r.get<uint32_t>("config");
+  if (fields > 1000) throw InputError(path + ": corrupt map file (config field count)");
+  for (uint32_t f = 0; f < fields; ++f) {
+    ConfigSetter s;
+    s.name = r.getString("config");
+    s.type = r.get<uint8_t>("config");
+    switch (s.type) {
+      case 0:
+        s.d = r.get<double>("config");
+        break;
+      case 1:
+        s.i = r.get<int32_t>("config");
+        break;
+      case 2:
+        s.b = r.get<uint8_t>("config") != 0;
+        break;
+      case 3:
+        s.s = r.getString("config");
+        break;
+      default:
+        throw InputError(path + ": corrupt map file (config field type)");
+    }
+    config.visit(s);
+  }
+  std::string why;
+  if (!config.isValid(&why)) throw InputError(path + ": stored map config invalid: " + why);
+  if (config.voxel_size_m != h.voxel_size ||
+      static_cast<uint32_t>(config.voxels_per_side) != h.voxels_per_side)
+    throw InputError(path + ": corrupt map file (header and config disagree on the layout)");
+
+  SemanticMap map(config);
+  Impl& m = *map.impl_;
+  const uint32_t num_blocks = r.get<uint32_t>("block count");
+  std::vector<float> dist(m.n3), weight(m.n3);
+  for (uint32_t k = 0; k < num_blocks; ++k) {
+    BlockIndex bi;
+    bi.x() = r.get<int32_t>("block index");
+    bi.y() = r.get<int32_t>("block index");
+    bi.z() = r.get<int32_t>("block index");
+    if ((bi.array().abs() > (1 << 19)).any())
+      throw InputError(path + ": corrupt map file (block index out of range)");
+    r.getPlanar(dist.data(), m.n3, "TSDF block");
+    r.getPlanar(weight.data(), m.n3, "TSDF block");
+    Block* b = m.allocate(bi);
+    for (int i = 0; i < m.n3; ++i) {
+      if (!std::isfinite(dist[i]) || !std::isfinite(weight[i]) || weight[i] < 0)
+        throw InputError(path + ": corrupt map file (non-finite TSDF value)");
+      b->tsdf[i].distance = dist[i];
+      b->tsdf[i].weight = weight[i];
+    }
+  }
+  const uint32_t num_labelled = r.get<uint32_t>("label count");
+  for (uint32_t k = 0; k < num_labelled; ++k) {
+    Eigen::Vector3i v;
+    v.x() = r.get<int32_t>("labelled voxel");
+    v.y() = r.get<int32_t>("labelled voxel");
+    v.z() = r.get<int32_t>("labelled voxel");
+    if ((v.array().abs() > (1 << 20) - 64).any())
+      throw InputError(path + ": corrupt map file (voxel index out of range)");
+    SemanticVoxel s;
+    s.label = r.get<uint16_t>("labelled voxel");
+    s.frontier = r.get<uint8_t>("labelled voxel");
+    s.confidence = r.get<float>("labelled voxel");
+    for (float& d : s.direction) d = r.get<float>("labelled voxel");
+    if (s.label == 0) throw InputError(path + ": corrupt map file (label 0 stored)");
+    SemanticVoxel* t = m.semanticW(v);
+    if (t->label == 0) ++m.findW(m.blockOf(v))->num_labelled;
+    *t = s;
+  }
+  if (!r.atEnd()) throw InputError(path + ": corrupt map file (unread payload bytes)");
+  m.batchEsdf();
+  return map;
+}
+
+}  // namespace ooe::mapping

@@ -1,0 +1,189 @@
+// Incremental ESDF (Voxblox-style raise / lower wavefronts, 26-connectivity, quasi-Euclidean steps)
+// and its batch rebuild. See semantic_map.h for the definition of the field.
+
+#include <algorithm>
+#include <cmath>
+
+#include "mapping/map_impl.h"
+
+namespace ooe::mapping {
+
+namespace {
+
+inline float signOf(float d) { return d >= 0.f ? 1.f : -1.f; }
+
+}  // namespace
+
+void SemanticMap::Impl::pushOpen(const Eigen::Vector3i& v, EsdfVoxel* e) {
+  if (e->in_queue) return;
+  if (buckets.empty()) {
+    // Bucket width r / 2 over [0, max]: near-Dijkstra order; correctness does not depend on it
+    // (label-correcting: a voxel is re-queued whenever its value drops).
+    const int nb = static_cast<int>(std::ceil(max_dist / (0.5 * r))) + 2;
+    buckets.resize(nb);
+  }
+  int k = static_cast<int>(std::fabs(e->distance) / (0.5f * static_cast<float>(r)));
+  k = std::clamp(k, 0, static_cast<int>(buckets.size()) - 1);
+  e->in_queue = 1;
+  buckets[k].push_back(v);
+}
+
+void SemanticMap::Impl::processRaise() {
+  // Reset the parent subtree of every raised voxel; neighbours that keep a valid value go to the
+  // lower queue so that they flow back into the reset region.
+  const Neighbours& nb = neighbours();
+  size_t head = 0;
+  while (head < raise.size()) {
+    const Eigen::Vector3i v = raise[head++];
+    for (int k = 0; k < 26; ++k) {
+      const Eigen::Vector3i u = v + nb.offset[k];
+      Block* b = findW(blockOf(u));
+      if (b == nullptr) continue;
+      EsdfVoxel& e = b->esdf[linearOf(u)];
+      if (!e.observed) continue;
+      if (!e.fixed && e.parent == 25 - k) {
+        e.distance = signOf(e.distance) * max_dist;
+        e.parent = kNoParent;
+        raise.push_back(u);
+        ++stats.esdf_voxels_changed;
+      } else {
+        pushOpen(u, &e);
+      }
+    }
+  }
+  raise.clear();
+}
+
+int SemanticMap::Impl::processOpen() {
+  const Neighbours& nb = neighbours();
+  int changed = 0;
+  for (;;) {
+    // Lowest non-empty bucket first. A voxel lowered while queued stays in its old (higher) bucket,
+    // so its neighbours may land below the current bucket: always rescan from the bottom.
+    size_t bi = 0;
+    while (bi < buckets.size() && buckets[bi].empty()) ++bi;
+    if (bi == buckets.size()) break;
+    {
+      std::vector<Eigen::Vector3i> cur;
+      cur.swap(buckets[bi]);
+      for (const Eigen::Vector3i& v : cur) {
+        Block* bv = findW(blockOf(v));
+        EsdfVoxel& ev = bv->esdf[linearOf(v)];
+        ev.in_queue = 0;
+        const float s = signOf(ev.distance);
+        const float dv = std::fabs(ev.distance);
+        if (dv >= max_dist) continue;
+        for (int k = 0; k < 26; ++k) {
+          const Eigen::Vector3i u = v + nb.offset[k];
+          Block* b = findW(blockOf(u));
+          if (b == nullptr) continue;
+          EsdfVoxel& e = b->esdf[linearOf(u)];
+          if (!e.observed || e.fixed || signOf(e.distance) != s) continue;
+          const float cand = dv + nb.step[k] * static_cast<float>(r);
+          if (cand < std::fabs(e.distance) - 1e-6f && cand <= max_dist) {
+            e.distance = s * cand;
+            e.parent = static_cast<uint8_t>(25 - k);
+            ++changed;
+            pushOpen(u, &e);
+          }
+        }
+      }
+    }
+  }
+  return changed;
+}
+
+void SemanticMap::Impl::updateEsdf() {
+  const Neighbours& nb = neighbours();
+  for (const Eigen::Vector3i& v : updated) {
+    Block* b = findW(blockOf(v));
+    if (b == nullptr) continue;
+    const int lin = linearOf(v);
+    const TsdfVoxel& t = b->tsdf[lin];
+    if (t.weight <= kWeightEpsilon) continue;
+    EsdfVoxel& e = b->esdf[lin];
+    const float d = t.distance;
+    const float s = signOf(d);
+    if (std::fabs(d) <= band) {
+      // Fixed band: copies the TSDF.
+      if (!e.observed) {
+        e.observed = 1;
+        e.fixed = 1;
+        e.parent = kNoParent;
+        e.distance = d;
+        pushOpen(v, &e);
+        ++stats.esdf_voxels_changed;
+      } else if (!e.fixed || e.distance != d) {
+        const bool raised = signOf(e.distance) != s || std::fabs(d) > std::fabs(e.distance);
+        e.fixed = 1;
+        e.parent = kNoParent;
+        e.distance = d;
+        if (raised) raise.push_back(v);
+        pushOpen(v, &e);
+        ++stats.esdf_voxels_changed;
+      }
+      continue;
+    }
+    if (!e.observed) {
+      // Newly observed outside the band: take the best value from its neighbours, then spread.
+      e.observed = 1;
+      e.fixed = 0;
+      e.parent = kNoParent;
+      e.distance = s * max_dist;
+      for (int k = 0; k < 26; ++k) {
+        const Eigen::Vector3i u = v + nb.offset[k];
+        Block* bu = findW(blockOf(u));
+        if (bu == nullptr) continue;
+        const EsdfVoxel& n = bu->esdf[linearOf(u)];
+        if (!n.observed || signOf(n.distance) != s) continue;
+        const float cand = std::fabs(n.distance) + nb.step[k] * static_cast<float>(r);
+        if (cand < std::fabs(e.distance) - 1e-6f && cand <= max_dist) {
+          e.distance = s * cand;
+          e.parent = static_cast<uint8_t>(k);
+        }
+      }
+      pushOpen(v, &e);
+      ++stats.esdf_voxels_changed;
+    } else if (e.fixed || signOf(e.distance) != s) {
+      // Left the band or changed side: reset it and the values derived from it.
+      e.fixed = 0;
+      e.parent = kNoParent;
+      e.distance = s * max_dist;
+      raise.push_back(v);
+      ++stats.esdf_voxels_changed;
+    }
+  }
+  processRaise();
+  stats.esdf_voxels_changed += processOpen();
+}
+
+void SemanticMap::Impl::batchEsdf() {
+  raise.clear();
+  for (auto& q : buckets) q.clear();
+  std::vector<const Block*> sorted;
+  for (auto& [key, b] : blocks) sorted.push_back(b.get());
+  std::sort(sorted.begin(), sorted.end(), [](const Block* a, const Block* b) {
+    return packIndex(a->index) < packIndex(b->index);
+  });
+  for (const Block* cb : sorted) {
+    Block* b = const_cast<Block*>(cb);
+    const Eigen::Vector3i base = b->index * n;
+    for (int i = 0; i < n3; ++i) {
+      const TsdfVoxel& t = b->tsdf[i];
+      EsdfVoxel& e = b->esdf[i];
+      e = EsdfVoxel{};
+      if (t.weight <= kWeightEpsilon) continue;
+      e.observed = 1;
+      if (std::fabs(t.distance) <= band) {
+        e.fixed = 1;
+        e.distance = t.distance;
+        pushOpen(base + Eigen::Vector3i(i & mask, (i >> shift) & mask, i >> (2 * shift)), &e);
+      } else {
+        e.distance = signOf(t.distance) * max_dist;
+      }
+    }
+  }
+  processOpen();
+}
+
+}  // namespace ooe::mapping

@@ -1,0 +1,235 @@
+#pragma once
+// Private to mapping/: the layers behind SemanticMap (see semantic_map.h for the choices).
+
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <set>
+#include <unordered_map>
+#include <vector>
+
+#include "mapping/semantic_map.h"
+
+namespace ooe::mapping {
+
+using BlockIndex = Eigen::Vector3i;
+
+struct TsdfVoxel {
+  float distance = 0.f;
+  float weight = 0.f;
+};
+
+inline constexpr uint8_t kNoParent = 255;
+
+struct EsdfVoxel {
+  float distance = 0.f;  // Signed: > 0 outside (free side), < 0 inside.
+  uint8_t observed = 0;
+  uint8_t fixed = 0;           // In the fixed band: copies the TSDF.
+  uint8_t parent = kNoParent;  // Neighbour (kNeighbours index) this value was derived from.
+  uint8_t in_queue = 0;        // In the lower queue.
+};
+
+struct SemanticVoxel {
+  uint16_t label = 0;  // class_id + 1.
+  uint8_t frontier = 0;
+  float confidence = 0.f;
+  float direction[3] = {0.f, 0.f, 0.f};
+};
+
+struct Block {
+  BlockIndex index;
+  std::vector<TsdfVoxel> tsdf;
+  std::vector<EsdfVoxel> esdf;
+  std::vector<SemanticVoxel> semantic;  // Empty until the block's first label.
+  int num_labelled = 0;
+};
+
+// 21 bits per axis: indices in [-2^20, 2^20).
+inline uint64_t packIndex(const Eigen::Vector3i& i) {
+  constexpr int64_t kOff = 1 << 20;
+  return (static_cast<uint64_t>(i.x() + kOff) << 42) | (static_cast<uint64_t>(i.y() + kOff) << 21) |
+         static_cast<uint64_t>(i.z() + kOff);
+}
+inline Eigen::Vector3i unpackIndex(uint64_t k) {
+  constexpr int64_t kOff = 1 << 20;
+  constexpr uint64_t kMask = (1u << 21) - 1;
+  return Eigen::Vector3i(static_cast<int>(static_cast<int64_t>((k >> 42) & kMask) - kOff),
+                         static_cast<int>(static_cast<int64_t>((k >> 21) & kMask) - kOff),
+                         static_cast<int>(static_cast<int64_t>(k & kMask) - kOff));
+}
+
+struct KeyHash {
+  size_t operator()(uint64_t x) const {
+    x += 0x9E3779B97F4A7C15ull;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+    return static_cast<size_t>(x ^ (x >> 31));
+  }
+};
+
+// The 26 neighbour offsets in lexicographic order; the opposite of k is 25 - k.
+struct Neighbours {
+  std::array<Eigen::Vector3i, 26> offset;
+  std::array<float, 26> step;  // Length in voxels: 1, sqrt2, sqrt3.
+  Neighbours() {
+    int k = 0;
+    for (int x = -1; x <= 1; ++x)
+      for (int y = -1; y <= 1; ++y)
+        for (int z = -1; z <= 1; ++z) {
+          if (x == 0 && y == 0 && z == 0) continue;
+          offset[k] = Eigen::Vector3i(x, y, z);
+          step[k] = std::sqrt(static_cast<float>(x * x + y * y + z * z));
+          ++k;
+        }
+  }
+};
+const Neighbours& neighbours();
+
+struct SemanticMap::Impl {
+  explicit Impl(const MapConfig& c);
+
+  MapConfig config;
+  double r = 0.2, inv_r = 5.0;
+  int n = 16, shift = 4, mask = 15, n3 = 4096;
+  float trunc = 0.6f;
+  float half_voxel = 0.1f;
+  float band = 0.2f;
+  float max_dist = 2.f;
+  uint64_t uid = 0;  // Changes whenever a block is allocated (invalidates lookup caches).
+
+  std::unordered_map<uint64_t, std::unique_ptr<Block>, KeyHash> blocks;
+  std::set<uint64_t> semantic_blocks;  // Blocks with a semantic layer, in key order.
+
+  // Writer-side block cache.
+  mutable uint64_t wc_uid = 0, wc_key = 0;
+  mutable Block* wc_block = nullptr;
+
+  // Per-scan stamp grid around the camera (fast integrator) and the list of voxels updated.
+  std::vector<uint32_t> stamp;
+  uint32_t stamp_id = 0;
+  int stamp_half = 0, stamp_side = 0;
+  Eigen::Vector3i stamp_origin = Eigen::Vector3i::Zero();
+  std::vector<Eigen::Vector3i> updated;
+
+  // ESDF queues.
+  std::vector<std::vector<Eigen::Vector3i>> buckets;
+  std::vector<Eigen::Vector3i> raise;
+  IntegrateStats stats;
+
+  // Indexing.
+  BlockIndex blockOf(const Eigen::Vector3i& v) const {
+    return BlockIndex(v.x() >> shift, v.y() >> shift, v.z() >> shift);
+  }
+  int linearOf(const Eigen::Vector3i& v) const {
+    return (v.x() & mask) + n * ((v.y() & mask) + n * (v.z() & mask));
+  }
+  Eigen::Vector3i indexOf(const Eigen::Vector3d& p) const {
+    return Eigen::Vector3i(static_cast<int>(std::floor(p.x() * inv_r)),
+                           static_cast<int>(std::floor(p.y() * inv_r)),
+                           static_cast<int>(std::floor(p.z() * inv_r)));
+  }
+  Eigen::Vector3d centerOf(const Eigen::Vector3i& v) const {
+    return (v.cast<double>() + Eigen::Vector3d::Constant(0.5)) * r;
+  }
+
+  // Lookups. find() uses a thread_local cache (const readers); findW() the writer cache.
+  const Block* find(const BlockIndex& b) const;
+  Block* findW(const BlockIndex& b) const;
+  Block* allocate(const BlockIndex& b);
+
+  const TsdfVoxel* tsdfAt(const Eigen::Vector3i& v) const {
+    const Block* b = find(blockOf(v));
+    return b ? &b->tsdf[linearOf(v)] : nullptr;
+  }
+  VoxelClass classOf(const Eigen::Vector3i& v) const {
+    const TsdfVoxel* t = tsdfAt(v);
+    if (t == nullptr || t->weight <= kWeightEpsilon) return VoxelClass::kUnknown;
+    return t->distance <= half_voxel ? VoxelClass::kOccupied : VoxelClass::kFree;
+  }
+  bool hasFreeNeighbour(const Eigen::Vector3i& v) const;
+  bool isSurface(const Eigen::Vector3i& v) const {
+    return classOf(v) == VoxelClass::kOccupied && hasFreeNeighbour(v);
+  }
+  bool isFrontier(const Eigen::Vector3i& v) const {
+    return classOf(v) == VoxelClass::kUnknown && hasFreeNeighbour(v);
+  }
+  const EsdfVoxel* esdfAt(const Eigen::Vector3i& v) const {
+    const Block* b = find(blockOf(v));
+    return b ? &b->esdf[linearOf(v)] : nullptr;
+  }
+  const SemanticVoxel* semanticAt(const Eigen::Vector3i& v) const {
+    const Block* b = find(blockOf(v));
+    if (b == nullptr || b->semantic.empty()) return nullptr;
+    return &b->semantic[linearOf(v)];
+  }
+  SemanticVoxel* semanticW(const Eigen::Vector3i& v);  // Allocates the semantic layer.
+  void resetLabel(const Eigen::Vector3i& v);
+  bool gradientAt(const Eigen::Vector3i& v, Eigen::Vector3d* g) const;
+
+  // TSDF.
+  int strideFor(const PinholeCamera& camera) const;
+  void beginScan(const Eigen::Vector3i& origin, double range_m);
+  // Returns true if v was not yet stamped this scan (and stamps it).
+  bool stampVoxel(const Eigen::Vector3i& v, bool* inside);
+  void updateTsdf(const Eigen::Vector3i& v, float sdf, float w);
+  void integrateFast(const Frame& frame);
+  void integrateMerged(const Frame& frame);
+  float dropoffWeight(float sdf, float w) const;
+
+  // ESDF.
+  void pushOpen(const Eigen::Vector3i& v, EsdfVoxel* e);
+  void processRaise();
+  int processOpen();
+  void updateEsdf();
+  void batchEsdf();
+
+  // Semantic.
+  void updateLabelsAfterGrowth();
+
+  static constexpr float kWeightEpsilon = 1e-4f;
+};
+
+// Amanatides-Woo traversal of the voxels from a to b (world points), inclusive. f(VoxelIndex)
+// returns false to stop.
+template <class F>
+void traverseVoxels(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double inv_r, F&& f) {
+  const Eigen::Vector3d s = a * inv_r, e = b * inv_r;
+  Eigen::Vector3i cur(static_cast<int>(std::floor(s.x())), static_cast<int>(std::floor(s.y())),
+                      static_cast<int>(std::floor(s.z())));
+  const Eigen::Vector3i end(static_cast<int>(std::floor(e.x())),
+                            static_cast<int>(std::floor(e.y())),
+                            static_cast<int>(std::floor(e.z())));
+  const Eigen::Vector3d d = e - s;
+  Eigen::Vector3i step;
+  Eigen::Vector3d t_max, t_delta;
+  for (int i = 0; i < 3; ++i) {
+    if (d[i] > 0) {
+      step[i] = 1;
+      t_delta[i] = 1.0 / d[i];
+      t_max[i] = (cur[i] + 1 - s[i]) * t_delta[i];
+    } else if (d[i] < 0) {
+      step[i] = -1;
+      t_delta[i] = -1.0 / d[i];
+      t_max[i] = (s[i] - cur[i]) * t_delta[i];
+    } else {
+      step[i] = 0;
+      t_delta[i] = 0;
+      t_max[i] = 2.0;  // Never.
+    }
+  }
+  const int max_steps = (end - cur).cwiseAbs().sum() + 1;
+  for (int k = 0; k <= max_steps; ++k) {
+    if (!f(static_cast<const Eigen::Vector3i&>(cur))) return;
+    if (cur == end) return;
+    int axis = 0;
+    if (t_max[1] < t_max[axis]) axis = 1;
+    if (t_max[2] < t_max[axis]) axis = 2;
+    if (t_max[axis] > 1.0) return;
+    cur[axis] += step[axis];
+    t_max[axis] += t_delta[axis];
+  }
+}
+
+}  // namespace ooe::mapping

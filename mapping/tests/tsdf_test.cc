@@ -1,0 +1,167 @@
+// TSDF integration against analytic signed distances (plane, sphere).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mapping/semantic_map.h"
+#include "mapping/tests/test_scenes.h"
+
+namespace ooe::mapping {
+namespace {
+
+using test::lookAt;
+using test::paperCamera;
+using test::render;
+using test::Scene;
+
+// Checks |tsdf - true| <= one voxel over the observed voxels of the truncation band whose viewing
+// angle (ray from the camera vs the surface normal) is below max_angle_deg.
+struct BandCheck {
+  int checked = 0;
+  int failed = 0;
+  double worst = 0;
+};
+
+BandCheck checkBand(const SemanticMap& map, const Scene& scene,
+                    const std::vector<Eigen::Vector3d>& cams, double max_angle_deg) {
+  BandCheck c;
+  const double trunc = map.config().truncation_voxels * map.voxelSize();
+  for (const VoxelIndex& v : map.observedVoxels()) {
+    const Eigen::Vector3d p = map.centerOf(v);
+    const double truth = scene.signedDistance(p);
+    if (std::abs(truth) > trunc) continue;
+    // Numerical normal of the true field.
+    const double h = 1e-4;
+    Eigen::Vector3d g;
+    for (int i = 0; i < 3; ++i) {
+      Eigen::Vector3d e = Eigen::Vector3d::Zero();
+      e[i] = h;
+      g[i] = (scene.signedDistance(p + e) - scene.signedDistance(p - e)) / (2 * h);
+    }
+    bool grazing = false;
+    for (const Eigen::Vector3d& cam : cams) {
+      const double cos_angle = std::abs(g.normalized().dot((p - cam).normalized()));
+      if (cos_angle < std::cos(max_angle_deg * M_PI / 180)) grazing = true;
+    }
+    if (grazing) continue;
+    double d = 0;
+    EXPECT_TRUE(map.tsdf(v, &d, nullptr));
+    const double err = std::abs(d - truth);
+    ++c.checked;
+    c.worst = std::max(c.worst, err);
+    if (err > map.voxelSize() + 1e-6) {
+      ++c.failed;
+      ADD_FAILURE() << "voxel " << p.transpose() << " truth " << truth << " tsdf " << d;
+    }
+  }
+  return c;
+}
+
+class TsdfTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TsdfTest, PlaneWithinOneVoxelFreeBeforeUnknownBehind) {
+  MapConfig config;
+  config.integrator = GetParam();
+  SemanticMap map(config);
+  Scene scene;
+  scene.planes.push_back({Eigen::Vector3d(-1, 0, 0), -3.05});  // Wall x = 3.05, facing -x.
+  const Eigen::Vector3d cam(0.03, 0.01, 1.0);
+  map.integrate(render(scene, paperCamera(), lookAt(cam, cam + Eigen::Vector3d::UnitX())));
+  EXPECT_GT(map.lastIntegrateStats().rays_cast, 0);
+  EXPECT_LT(map.lastIntegrateStats().rays_cast, 320 * 200 / 4);  // Pixels are sub-sampled.
+  // Projective distances overestimate |d| by 1/cos(angle) at oblique view: check within 30 deg.
+  const BandCheck c = checkBand(map, scene, {cam}, 30.0);
+  EXPECT_GT(c.checked, 500);
+  EXPECT_EQ(c.failed, 0) << "worst " << c.worst;
+  // Free space along the optical axis, up to the band; unknown behind the band and behind the
+  // camera.
+  for (double x = 0.5; x < 3.05 - 0.6 - 0.2; x += 0.1)
+    EXPECT_EQ(map.voxelClass(Eigen::Vector3d(x, 0.01, 1.0)), VoxelClass::kFree) << x;
+  EXPECT_EQ(map.voxelClass(Eigen::Vector3d(3.1, 0.01, 1.0)), VoxelClass::kOccupied);
+  for (double x = 3.05 + 0.6 + 0.2; x < 6; x += 0.2)
+    EXPECT_EQ(map.voxelClass(Eigen::Vector3d(x, 0.01, 1.0)), VoxelClass::kUnknown) << x;
+  EXPECT_EQ(map.voxelClass(Eigen::Vector3d(-1.0, 0.0, 1.0)), VoxelClass::kUnknown);
+  // Outside the field of view (80 deg wide): a point at 60 deg to the side.
+  EXPECT_EQ(map.voxelClass(Eigen::Vector3d(1.0, 1.8, 1.0)), VoxelClass::kUnknown);
+  EXPECT_TRUE(map.isSurface(map.indexOf(Eigen::Vector3d(3.1, 0.01, 1.0))));
+}
+
+TEST_P(TsdfTest, SphereFromSeveralViewsWithinOneVoxel) {
+  MapConfig config;
+  config.integrator = GetParam();
+  SemanticMap map(config);
+  Scene scene;
+  scene.spheres.push_back({Eigen::Vector3d(3.0, 0.0, 1.0), 1.0});
+  std::vector<Eigen::Vector3d> cams;
+  for (int k = -2; k <= 2; ++k) {
+    const double a = k * 0.12;
+    cams.push_back(Eigen::Vector3d(3.0 - 2.8 * std::cos(a), 2.8 * std::sin(a), 1.2));
+  }
+  for (const auto& c : cams)
+    map.integrate(render(scene, paperCamera(), lookAt(c, scene.spheres[0].center)));
+  // Projective distances are wrong at grazing angles (silhouettes): check the band where every
+  // camera sees the surface within 40 deg of its normal.
+  const BandCheck c = checkBand(map, scene, cams, 40.0);
+  EXPECT_GT(c.checked, 25);
+  EXPECT_EQ(c.failed, 0) << "worst " << c.worst;
+  // Inside the sphere beyond the band: unknown; centre of the sphere never observed.
+  EXPECT_EQ(map.voxelClass(Eigen::Vector3d(3.0, 0.0, 1.0)), VoxelClass::kUnknown);
+  EXPECT_EQ(map.voxelClass(Eigen::Vector3d(1.0, 0.0, 1.1)), VoxelClass::kFree);
+}
+
+INSTANTIATE_TEST_SUITE_P(Integrators, TsdfTest, ::testing::Values("fast", "merged"));
+
+TEST(Tsdf, NoReturnPixelsCarveOnlyWhenConfigured) {
+  Scene empty;  // Nothing within range: every pixel is a no-return.
+  const Eigen::Vector3d cam(0, 0, 1);
+  const auto frame = render(empty, paperCamera(), lookAt(cam, cam + Eigen::Vector3d::UnitX()));
+  {
+    SemanticMap map(MapConfig{});
+    map.integrate(frame);
+    EXPECT_EQ(map.voxelClass(Eigen::Vector3d(2, 0, 1)), VoxelClass::kUnknown);
+    EXPECT_EQ(map.numBlocks(), 0u);
+  }
+  {
+    MapConfig config;
+    config.carve_no_return = true;
+    SemanticMap map(config);
+    map.integrate(frame);
+    EXPECT_EQ(map.voxelClass(Eigen::Vector3d(2, 0, 1)), VoxelClass::kFree);
+    EXPECT_EQ(map.voxelClass(Eigen::Vector3d(3.7, 0, 1)), VoxelClass::kFree);
+    EXPECT_EQ(map.voxelClass(Eigen::Vector3d(4.5, 0, 1)), VoxelClass::kUnknown);
+  }
+}
+
+TEST(Tsdf, WeightIsCappedAndConstantWeightingCounts) {
+  MapConfig config;
+  config.weighting = "constant";
+  config.max_weight = 3.0;
+  SemanticMap map(config);
+  Scene scene;
+  scene.planes.push_back({Eigen::Vector3d(-1, 0, 0), -2.05});
+  const Eigen::Vector3d cam(0.03, 0.01, 1.0);
+  const auto frame = render(scene, paperCamera(), lookAt(cam, cam + Eigen::Vector3d::UnitX()));
+  map.integrate(frame);
+  double w = 0;
+  ASSERT_TRUE(map.tsdf(map.indexOf(Eigen::Vector3d(1.0, 0.01, 1.0)), nullptr, &w));
+  EXPECT_FLOAT_EQ(w, 1.0);  // Fast integrator: one update per voxel and scan.
+  for (int i = 0; i < 5; ++i) map.integrate(frame);
+  ASSERT_TRUE(map.tsdf(map.indexOf(Eigen::Vector3d(1.0, 0.01, 1.0)), nullptr, &w));
+  EXPECT_FLOAT_EQ(w, 3.0);
+}
+
+TEST(Tsdf, ConfigValidationNamesTheField) {
+  MapConfig c;
+  c.voxels_per_side = 12;
+  std::string why;
+  EXPECT_FALSE(c.isValid(&why));
+  EXPECT_NE(why.find("voxels_per_side"), std::string::npos);
+  c = MapConfig{};
+  c.gradient_test = "bogus";
+  EXPECT_FALSE(c.isValid(&why));
+  EXPECT_NE(why.find("gradient_test"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ooe::mapping

@@ -1,0 +1,174 @@
+// Semantic layer: the Wavefront Raycast (paper Algorithm 1, eq. 1-2) and the map-growth update of
+// labelled map-frontier voxels (Fig. 2).
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <unordered_set>
+
+#include "mapping/map_impl.h"
+
+namespace ooe::mapping {
+
+namespace {
+
+enum class Kind { kSurface, kFrontier };
+
+// Label update of one voxel (one label per voxel; see semantic_map.h).
+void applyLabel(SemanticVoxel* s, Block* b, int label, float conf_det, float alpha,
+                const Eigen::Vector3d& dir, bool frontier) {
+  if (s->label == 0) {
+    s->label = static_cast<uint16_t>(label);
+    s->confidence = conf_det;
+    ++b->num_labelled;
+  } else if (s->label == label) {
+    s->confidence += alpha * (conf_det - s->confidence);
+  } else if (conf_det > s->confidence) {
+    s->label = static_cast<uint16_t>(label);
+    s->confidence = conf_det;
+  } else {
+    return;  // A weaker detection of another class leaves the voxel as it is.
+  }
+  s->direction[0] = static_cast<float>(dir.x());
+  s->direction[1] = static_cast<float>(dir.y());
+  s->direction[2] = static_cast<float>(dir.z());
+  s->frontier = frontier ? 1 : 0;
+}
+
+}  // namespace
+
+LabelStats SemanticMap::label(const Detections& detections, const PinholeCamera& camera,
+                              const Transformation& T_W_C, const Eigen::Vector3d& x_W) {
+  Impl& m = *impl_;
+  LabelStats stats;
+  const Transformation T_C_W = T_W_C.inverse();
+  const Eigen::Vector3d o = T_W_C.translation();
+  const Neighbours& nb = neighbours();
+  const bool similar = m.config.gradient_test == "similar";
+  const double g_th = m.config.gradient_threshold;
+  const float alpha = static_cast<float>(m.config.confidence_alpha);
+  for (const Detection& det : detections) {
+    // 1. One ray through the bbox centre, walked from the camera: v_center is the first surface or
+    //    map-frontier voxel within range.
+    const Eigen::Vector3d d_W =
+        T_W_C.linear() * camera.rayDirection(Eigen::Vector2d(det.centerU(), det.centerV()));
+    const Eigen::Vector3d end = o + d_W * (camera.rangeM() + m.trunc);
+    Eigen::Vector3i v_center;
+    bool found = false;
+    Kind kind = Kind::kSurface;
+    traverseVoxels(o, end, m.inv_r, [&](const Eigen::Vector3i& v) {
+      const VoxelClass c = m.classOf(v);
+      if (c == VoxelClass::kFree) return true;
+      if (!m.hasFreeNeighbour(v)) return true;
+      v_center = v;
+      kind = c == VoxelClass::kOccupied ? Kind::kSurface : Kind::kFrontier;
+      found = true;
+      return false;
+    });
+    if (!found) {
+      ++stats.detections_dropped;
+      continue;
+    }
+    ++stats.detections_used;
+    Eigen::Vector3d g_center = Eigen::Vector3d::Zero();
+    const bool has_g_center = kind == Kind::kSurface && m.gradientAt(v_center, &g_center);
+
+    // 2. Breadth-first wavefront over 26-neighbours.
+    std::unordered_set<uint64_t, KeyHash> visited;
+    std::vector<Eigen::Vector3i> result;
+    std::deque<Eigen::Vector3i> queue;
+    queue.push_back(v_center);
+    visited.insert(packIndex(v_center));
+    while (!queue.empty() && static_cast<int>(result.size()) < m.config.wavefront_max_voxels) {
+      const Eigen::Vector3i p = queue.front();
+      queue.pop_front();
+      result.push_back(p);
+      for (int k = 0; k < 26; ++k) {
+        const Eigen::Vector3i w = p + nb.offset[k];
+        if (!visited.insert(packIndex(w)).second) continue;  // Marked visited when examined.
+        // Eq. (1): re-projection of the centre into the image must fall in the bbox.
+        Eigen::Vector2d uv;
+        if (!camera.project(T_C_W * m.centerOf(w), &uv)) continue;
+        if (!det.contains(uv.x(), uv.y())) continue;
+        if (kind == Kind::kSurface) {
+          if (!m.isSurface(w)) continue;
+          Eigen::Vector3d g_w;
+          if (!has_g_center || !m.gradientAt(w, &g_w)) continue;
+          // Eq. (2). "similar": g_c . g_w >= g_TH (the stated intent: no propagation through the
+          // floor or the back side); "as_written": the paper's literal g_c . g_w < g_TH.
+          const double dot = g_center.dot(g_w);
+          if (similar ? !(dot >= g_th) : !(dot < g_th)) continue;
+        } else {
+          if (!m.isFrontier(w)) continue;
+        }
+        queue.push_back(w);
+      }
+    }
+
+    // 3. Label the result, update confidences, store c_m - x(t_det).
+    for (const Eigen::Vector3i& v : result) {
+      SemanticVoxel* s = m.semanticW(v);
+      Block* b = m.findW(m.blockOf(v));
+      applyLabel(s, b, det.class_id + 1, static_cast<float>(det.confidence), alpha,
+                 m.centerOf(v) - x_W, kind == Kind::kFrontier);
+      ++stats.voxels_labelled;
+    }
+  }
+  return stats;
+}
+
+void SemanticMap::Impl::updateLabelsAfterGrowth() {
+  // Fig. 2. Every labelled voxel is checked (labels are few); blocks in key order: deterministic.
+  std::vector<Eigen::Vector3i> labelled;
+  for (uint64_t key : semantic_blocks) {
+    const Block* b = blocks.at(key).get();
+    if (b->num_labelled == 0) continue;
+    const Eigen::Vector3i base = b->index * n;
+    for (int i = 0; i < n3; ++i)
+      if (b->semantic[i].label != 0)
+        labelled.push_back(base + Eigen::Vector3i(i & mask, (i >> shift) & mask, i >> (2 * shift)));
+  }
+  for (const Eigen::Vector3i& v : labelled) {
+    Block* b = findW(blockOf(v));
+    SemanticVoxel& s = b->semantic[linearOf(v)];
+    if (s.label == 0) continue;
+    const VoxelClass c = classOf(v);
+    if (!s.frontier) {
+      if (c == VoxelClass::kFree) {
+        resetLabel(v);
+        ++stats.labels_reset;
+      }
+      continue;
+    }
+    if (c == VoxelClass::kOccupied) {
+      s.frontier = 0;  // The frontier turned into the mapped object's surface: keep the label.
+      continue;
+    }
+    if (c == VoxelClass::kUnknown && hasFreeNeighbour(v)) continue;  // Still a frontier.
+    // Project along the stored direction onto the first surface or map-frontier voxel.
+    const SemanticVoxel src = s;
+    resetLabel(v);
+    ++stats.labels_reset;
+    Eigen::Vector3d dir(src.direction[0], src.direction[1], src.direction[2]);
+    const double len = dir.norm();
+    if (!(len > 1e-9) || config.frontier_projection_max_m <= 0) continue;
+    dir /= len;
+    const Eigen::Vector3d start = centerOf(v);
+    const Eigen::Vector3d end = start + dir * config.frontier_projection_max_m;
+    traverseVoxels(start, end, inv_r, [&](const Eigen::Vector3i& u) {
+      if (u == v) return true;
+      const VoxelClass cu = classOf(u);
+      if (cu == VoxelClass::kFree || !hasFreeNeighbour(u)) return true;
+      SemanticVoxel* t = semanticW(u);
+      if (t->label == 0) {
+        *t = src;
+        t->frontier = cu == VoxelClass::kUnknown ? 1 : 0;
+        ++findW(blockOf(u))->num_labelled;
+        ++stats.labels_moved;
+      }
+      return false;
+    });
+  }
+}
+
+}  // namespace ooe::mapping
