@@ -8,30 +8,42 @@ namespace ooe::planners {
 
 struct PlannerConfig {
   // Shared.
-  double v_max_m_s = 1.0;            // Segment cost uses the vehicle limits (Table I).
-  double a_max_m_s2 = 1.0;           // Max. acceleration (Table I).
-  double yaw_rate_max_rad_s = 1.6;   // Max. yaw rate (Table I).
-  double collision_radius_m = 0.4;   // Traversability clearance (Table I).
-  double ceiling_m = 2.25;           // Flight ceiling (paper §IV-A).
-  double floor_m = 0.5;              // Lowest allowed flight height.
-  double clearing_radius_m = 0.8;    // Unobserved space counts as free this close to the start.
-  double camera_range_m = 4.0;       // d_max^planner (Table I).
-  double edge_length_m = 1.5;        // l_max (Table I).
-  double ray_subsampling = 3.0;      // f_sub (Table III).
-  int samples_per_step = 30;         // Tree expansion budget per planning step (counts, not time).
+  double v_max_m_s = 1.0;           // Segment cost uses the vehicle limits (Table I).
+  double a_max_m_s2 = 1.0;          // Max. acceleration (Table I).
+  double yaw_rate_max_rad_s = 1.6;  // Max. yaw rate (Table I).
+  double collision_radius_m = 0.4;  // Traversability clearance (Table I).
+  double ceiling_m = 2.25;          // Flight ceiling (paper §IV-A).
+  double floor_m = 0.5;             // Lowest allowed flight height.
+  double clearing_radius_m = 0.8;   // Unobserved space counts as free this close to the start.
+  double camera_range_m = 4.0;      // d_max^planner (Table I).
+  double edge_length_m = 1.5;       // l_max (Table I).
+  double ray_subsampling = 3.0;     // f_sub (Table III).
+  int samples_per_step = 30;        // Tree expansion budget per planning step (counts, not time).
+  double camera_h_fov_deg = 80.0;   // Planner camera horizontal FoV (Table I).
+  double camera_v_fov_deg = 50.0;   // Planner camera vertical FoV (Table I).
+  int camera_width_px = 320;        // Image width, for the focal length f_x (AEOS resolution term).
+  int camera_height_px = 200;       // Image height, for f_y.
+  double check_step_m = 0.05;       // Traversability check spacing along a segment (spec).
+  int yaw_directions = 12;  // Candidate yaws per viewpoint, evenly spaced (spec: 12 x 30 deg).
+  double min_edge_length_m = 0.5;    // Shorter extensions are rejected (spec, step 1).
+  double crop_margin_m = 0.3;        // Blocked extensions are cropped this far before the block.
+  double min_node_distance_m = 1.0;  // No new node this close to an existing one.
+  double rewire_radius_m = 1.6;      // RRT* neighbourhood radius.
+  int rewire_max_neighbours = 20;    // RRT* neighbourhood size cap.
   // "ours" / "volumetric" (Schmid et al. 2020 + paper gain).
-  int local_sampling_count = 10;     // n_local (Table III).
+  int local_sampling_count = 10;         // n_local (Table III).
   double local_sampling_radius_m = 1.5;  // r_local (Table III).
-  double updating_radius_m = 3.0;    // r_update (Table III).
-  double object_gain_factor = 3000.0;  // beta of eq. (5) (Table III); 0 for "volumetric".
-  std::string value = "relative";    // Value computer: relative | exponential.
-  double discount_lambda = 3.0;      // lambda for "ours" (Table III), used by "exponential".
+  double updating_radius_m = 3.0;        // r_update (Table III).
+  double object_gain_factor = 3000.0;    // beta of eq. (5) (Table III); 0 for "volumetric".
+  std::string value = "relative";        // Value computer: relative | exponential.
+  double discount_lambda = 3.0;          // lambda for "ours" (Table III), used by "exponential".
   // "aeos" (Dang et al. 2018 on Bircher et al. 2016).
-  double aeos_lambda = 0.5;          // Distance discount lambda (Table III).
-  double aeos_gamma = 0.3;           // Object term weight gamma (Table III).
-  double aeos_tau = 1e5;             // Resolution factor tau (Table III).
-  int aeos_n_init = 15;              // Min. tree size per step.
-  int aeos_n_max = 200;              // Max. tree size before "no gain".
+  double aeos_lambda = 0.5;     // Distance discount lambda (Table III).
+  double aeos_gamma = 0.3;      // Object term weight gamma (Table III).
+  double aeos_tau = 1e5;        // Resolution factor tau (Table III).
+  int aeos_n_init = 15;         // Min. tree size per step.
+  int aeos_n_max = 200;         // Max. tree size before "no gain".
+  int aeos_max_samples = 2000;  // Sample cap per step (rejected samples add no node).
 
   bool isValid(std::string* why) const;
   template <class V>
@@ -47,6 +59,17 @@ struct PlannerConfig {
     v("edge_length_m", edge_length_m, "max. tree edge length l_max [m]");
     v("ray_subsampling", ray_subsampling, "ray sub-sampling factor f_sub");
     v("samples_per_step", samples_per_step, "tree samples per planning step");
+    v("camera_h_fov_deg", camera_h_fov_deg, "planner camera horizontal FoV [deg]");
+    v("camera_v_fov_deg", camera_v_fov_deg, "planner camera vertical FoV [deg]");
+    v("camera_width_px", camera_width_px, "image width for f_x [px]");
+    v("camera_height_px", camera_height_px, "image height for f_y [px]");
+    v("check_step_m", check_step_m, "traversability check spacing [m]");
+    v("yaw_directions", yaw_directions, "candidate yaws per viewpoint");
+    v("min_edge_length_m", min_edge_length_m, "min. tree edge length [m]");
+    v("crop_margin_m", crop_margin_m, "crop blocked edges this far before the block [m]");
+    v("min_node_distance_m", min_node_distance_m, "min. distance between tree nodes [m]");
+    v("rewire_radius_m", rewire_radius_m, "RRT* neighbourhood radius [m]");
+    v("rewire_max_neighbours", rewire_max_neighbours, "RRT* neighbourhood size cap");
     v("local_sampling_count", local_sampling_count, "n_local");
     v("local_sampling_radius_m", local_sampling_radius_m, "r_local [m]");
     v("updating_radius_m", updating_radius_m, "r_update [m]");
@@ -58,6 +81,7 @@ struct PlannerConfig {
     v("aeos_tau", aeos_tau, "AEOS resolution factor tau");
     v("aeos_n_init", aeos_n_init, "AEOS min. nodes per step");
     v("aeos_n_max", aeos_n_max, "AEOS max. nodes before no-gain");
+    v("aeos_max_samples", aeos_max_samples, "AEOS sample cap per step");
   }
 };
 

@@ -5,13 +5,12 @@
 // CONTRACT (written by the lead; the planners issue fills it in and may add): the runner relies on
 // these declarations.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "common/geometry.h"
 #include "common/rng.h"
@@ -52,6 +51,10 @@ struct PlanStats {
   double sampling_ms = 0.0;     // Breakdown.
   double collision_ms = 0.0;
   double gain_ms = 0.0;
+  // Added by the planners issue: work counts and what the step did.
+  int gain_evaluations = 0;  // Vis(xi) casts this step.
+  int collision_checks = 0;  // Traversability point checks this step.
+  std::string action;        // "tree" (tree segment), "rotate", "backtrack" (RotateReverse).
 };
 
 struct PlanResult {
@@ -61,8 +64,13 @@ struct PlanResult {
   PlanStats stats;
 };
 
+class MapView;  // planners/map_view.h
+
 struct PlannerInput {
   const mapping::SemanticMap* map = nullptr;
+  // Optional (added by the planners issue): when set, planners read this instead of `map` (unit
+  // tests and benchmarks on planners/grid_map.h). Otherwise plan() wraps `map`.
+  const MapView* view = nullptr;
   Viewpoint current;
   double time_s = 0.0;
 };

@@ -1,0 +1,81 @@
+#include "planners/planner.h"
+
+#include <map>
+#include <mutex>
+
+#include "common/status.h"
+#include "planners/aeos_planner.h"
+#include "planners/rrt_star_planner.h"
+
+namespace ooe::planners {
+
+namespace {
+std::map<std::string, PlannerFactory>& registry() {
+  static std::map<std::string, PlannerFactory> r;
+  return r;
+}
+std::mutex& registryMutex() {
+  static std::mutex m;
+  return m;
+}
+
+void checkConfig(const std::string& name, const PlannerContext& context) {
+  std::string why;
+  if (!context.config.isValid(&why))
+    throw InputError("planner '" + name + "': invalid config: " + why);
+  if (!((context.bounds_W.max.array() > context.bounds_W.min.array()).all()))
+    throw InputError("planner '" + name + "': exploration bounds are empty");
+}
+
+// Built-ins are registered on first use (static registrars in a static library can be dropped by
+// the linker). A user planner: one file with its class, plus one registerPlanner() call.
+void registerBuiltinPlanners() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    registry()["ours"] = [](const PlannerContext& c) -> std::unique_ptr<Planner> {
+      return std::make_unique<RrtStarPlanner>("ours", c);
+    };
+    registry()["volumetric"] = [](const PlannerContext& c) -> std::unique_ptr<Planner> {
+      PlannerContext v = c;
+      v.config.object_gain_factor = 0.0;  // beta = 0: pure exploration (Schmid et al.).
+      return std::make_unique<RrtStarPlanner>("volumetric", v);
+    };
+    registry()["aeos"] = [](const PlannerContext& c) -> std::unique_ptr<Planner> {
+      return std::make_unique<AeosPlanner>(c);
+    };
+  });
+}
+}  // namespace
+
+void registerPlanner(const std::string& name, PlannerFactory factory) {
+  std::lock_guard<std::mutex> lock(registryMutex());
+  registerBuiltinPlanners();
+  registry()[name] = std::move(factory);
+}
+
+std::vector<std::string> plannerNames() {
+  std::lock_guard<std::mutex> lock(registryMutex());
+  registerBuiltinPlanners();
+  std::vector<std::string> names;
+  for (const auto& [name, f] : registry()) names.push_back(name);
+  return names;
+}
+
+std::unique_ptr<Planner> makePlanner(const std::string& name, const PlannerContext& context) {
+  PlannerFactory factory;
+  {
+    std::lock_guard<std::mutex> lock(registryMutex());
+    registerBuiltinPlanners();
+    auto it = registry().find(name);
+    if (it == registry().end()) {
+      std::string known;
+      for (const auto& [n, f] : registry()) known += (known.empty() ? "" : ", ") + n;
+      throw InputError("unknown planner '" + name + "' (known: " + known + ")");
+    }
+    factory = it->second;
+  }
+  checkConfig(name, context);
+  return factory(context);
+}
+
+}  // namespace ooe::planners

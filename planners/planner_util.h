@@ -1,0 +1,48 @@
+#pragma once
+// Small pieces shared by the planner implementations.
+
+#include <chrono>
+#include <memory>
+
+#include "planners/map_view.h"
+#include "planners/planner.h"
+#include "planners/semantic_map_view.h"
+
+namespace ooe::planners {
+
+// The map a step reads: input.view when set, else an adapter over input.map (owned by *holder).
+inline const MapView* resolveView(const PlannerInput& input, std::unique_ptr<MapView>* holder) {
+  if (input.view != nullptr) return input.view;
+  if (input.map == nullptr) return nullptr;
+  *holder = makeSemanticMapView(*input.map);
+  return holder->get();
+}
+
+// Adds the elapsed wall time to a millisecond counter on destruction (reporting only).
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double* ms) : ms_(ms), t0_(std::chrono::steady_clock::now()) {}
+  ~ScopedTimer() {
+    *ms_ +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0_).count();
+  }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  double* ms_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+// A rotate-in-place segment at the current viewpoint.
+inline Segment rotateSegment(const PlannerConfig& config, const Viewpoint& current, double dyaw) {
+  Segment s;
+  s.waypoints.push_back(current);
+  Viewpoint goal = current;
+  goal.yaw_rad = wrapAngle(current.yaw_rad + dyaw);
+  s.waypoints.push_back(goal);
+  s.cost_s = std::abs(dyaw) / config.yaw_rate_max_rad_s;
+  return s;
+}
+
+}  // namespace ooe::planners

@@ -1,0 +1,417 @@
+#include "planners/rrt_star_planner.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+#include "planners/planner_util.h"
+
+namespace ooe::planners {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kMaxRotations = 4;  // Quarter turns in place before back-tracking (RotateReverse).
+}  // namespace
+
+RrtStarPlanner::RrtStarPlanner(std::string name, const PlannerContext& context)
+    : name_(std::move(name)),
+      context_(context),
+      config_(context_.config),
+      beta_(context_.config.object_gain_factor),
+      relative_(context_.config.value == "relative"),
+      rng_(makeRng(context.seed, "planner_" + name_)),
+      trav_(context_.config, context_.bounds_W, context_.start_W),
+      grid_(1.0) {}
+
+int RrtStarPlanner::newNode(const Eigen::Vector3d& p, double yaw) {
+  int id;
+  if (!free_.empty()) {
+    id = free_.back();
+    free_.pop_back();
+  } else {
+    id = static_cast<int>(nodes_.size());
+    nodes_.emplace_back();
+    positions_.emplace_back();
+  }
+  Node& n = nodes_[id];
+  n = Node{};
+  n.pos = p;
+  n.yaw = yaw;
+  n.alive = true;
+  positions_[id] = p;
+  grid_.insert(id, p);
+  ++live_;
+  return id;
+}
+
+void RrtStarPlanner::freeNode(int id) {
+  grid_.remove(id, positions_[id]);
+  nodes_[id].alive = false;
+  nodes_[id].children.clear();
+  free_.push_back(id);
+  --live_;
+}
+
+void RrtStarPlanner::killSubtree(int id) {
+  std::vector<int> stack{id};
+  while (!stack.empty()) {
+    const int n = stack.back();
+    stack.pop_back();
+    for (int c : nodes_[n].children) stack.push_back(c);
+    freeNode(n);
+  }
+}
+
+void RrtStarPlanner::detach(int child) {
+  const int p = nodes_[child].parent;
+  if (p >= 0) {
+    auto& ch = nodes_[p].children;
+    ch.erase(std::find(ch.begin(), ch.end(), child));
+  }
+  nodes_[child].parent = -1;
+}
+
+double RrtStarPlanner::edgeCost(int from, int to) const {
+  return segmentTime(config_, (nodes_[to].pos - nodes_[from].pos).norm(),
+                     wrapAngle(nodes_[to].yaw - nodes_[from].yaw));
+}
+
+void RrtStarPlanner::attach(int child, int parent) {
+  nodes_[child].parent = parent;
+  nodes_[parent].children.push_back(child);
+  nodes_[child].edge_cost = edgeCost(parent, child);
+}
+
+void RrtStarPlanner::pathSums(int id, double* g, double* c) const {
+  *g = 0;
+  *c = 0;
+  for (int n = id; n >= 0 && n != root_; n = nodes_[n].parent) {
+    *g += nodes_[n].gain;
+    *c += nodes_[n].edge_cost;
+  }
+}
+
+double RrtStarPlanner::pathValue(double g, double c) const {
+  if (relative_) return c > 0 ? g / c : 0.0;  // Schmid's "global normalized gain".
+  return g * std::exp(-config_.discount_lambda * c);
+}
+
+bool RrtStarPlanner::isAncestor(int a, int b) const {
+  for (int n = b; n >= 0; n = nodes_[n].parent)
+    if (n == a) return true;
+  return false;
+}
+
+void RrtStarPlanner::evaluateGain(int id, PlanStats* stats) {
+  ScopedTimer t(&stats->gain_ms);
+  Node& n = nodes_[id];
+  caster_->castPanorama(cache_, n.pos);
+  VisCounts c;
+  n.yaw = caster_->bestYaw(config_.yaw_directions, beta_, &c);
+  n.gain_expl = c.unknown;                  // eq. (3)
+  n.gain_obj = c.labelled_frontier;         // eq. (4)
+  n.gain = c.unknown + beta_ * n.gain_obj;  // eq. (5)
+  ++stats->gain_evaluations;
+}
+
+void RrtStarPlanner::recheckTree(PlanStats* stats) {
+  ScopedTimer t(&stats->collision_ms);
+  std::vector<int> stack{root_};
+  while (!stack.empty()) {
+    const int p = stack.back();
+    stack.pop_back();
+    const std::vector<int> children = nodes_[p].children;
+    for (int c : children) {
+      if (trav_.isSegmentTraversable(*map_, nodes_[p].pos, nodes_[c].pos)) {
+        nodes_[c].edge_cost = edgeCost(p, c);
+        stack.push_back(c);
+      } else {
+        detach(c);
+        killSubtree(c);
+      }
+    }
+  }
+}
+
+void RrtStarPlanner::reevaluateGains(const Eigen::Vector3d& p, PlanStats* stats) {
+  const std::vector<int> near =
+      grid_.within(p, config_.updating_radius_m, positions_, std::numeric_limits<int>::max());
+  for (int id : near) {
+    if (id == root_) continue;
+    const double yaw = nodes_[id].yaw;
+    evaluateGain(id, stats);
+    // The yaw change alters the edge costs in and out of this node.
+    if (nodes_[id].yaw != yaw) {
+      if (nodes_[id].parent >= 0) nodes_[id].edge_cost = edgeCost(nodes_[id].parent, id);
+      for (int c : nodes_[id].children) nodes_[c].edge_cost = edgeCost(id, c);
+    }
+  }
+}
+
+void RrtStarPlanner::expandOnce(PlanStats* stats) {
+  ++stats->samples_drawn;
+  Eigen::Vector3d goal;
+  const AlignedBox& b = context_.bounds_W;
+  const double z_lo = std::max(b.min.z(), config_.floor_m);
+  const double z_hi = std::min(b.max.z(), config_.ceiling_m);
+  {
+    ScopedTimer t(&stats->sampling_ms);
+    if (local_left_ > 0) {
+      // Uniform direction on the shell of radius r_local around the root.
+      --local_left_;
+      const double u = 2.0 * uniform01(rng_) - 1.0;
+      const double phi = 2.0 * kPi * uniform01(rng_);
+      const double s = std::sqrt(std::max(0.0, 1.0 - u * u));
+      goal = nodes_[root_].pos + config_.local_sampling_radius_m *
+                                     Eigen::Vector3d(s * std::cos(phi), s * std::sin(phi), u);
+    } else {
+      goal = Eigen::Vector3d(uniform(rng_, b.min.x(), b.max.x()),
+                             uniform(rng_, b.min.y(), b.max.y()), uniform(rng_, z_lo, z_hi));
+    }
+  }
+  int from;
+  Eigen::Vector3d p;
+  {
+    ScopedTimer t(&stats->sampling_ms);
+    from = grid_.nearest(goal, positions_);
+    if (from < 0) return;
+    p = nodes_[from].pos;
+  }
+  Eigen::Vector3d d = goal - p;
+  double len = d.norm();
+  if (len < 1e-9) return;
+  d /= len;
+  len = std::min(len, config_.edge_length_m);
+  if (len < config_.min_edge_length_m) return;
+  goal = p + len * d;
+  {
+    ScopedTimer t(&stats->collision_ms);
+    const double f = trav_.firstBlocked(*map_, p, goal);
+    if (f < 1.0) {
+      len = f * len - config_.crop_margin_m;
+      if (len < config_.min_edge_length_m) return;
+      goal = p + len * d;
+    }
+  }
+  {
+    ScopedTimer t(&stats->sampling_ms);
+    double d2 = 0;
+    grid_.nearest(goal, positions_, &d2);
+    if (d2 < config_.min_node_distance_m * config_.min_node_distance_m) return;
+  }
+  const int id = newNode(goal, 0.0);
+  evaluateGain(id, stats);
+
+  // RRT* parent choice: the neighbour giving the new node the best path value.
+  std::vector<int> neigh =
+      grid_.within(goal, config_.rewire_radius_m, positions_, config_.rewire_max_neighbours + 1);
+  neigh.erase(std::remove(neigh.begin(), neigh.end(), id), neigh.end());
+  if (std::find(neigh.begin(), neigh.end(), from) == neigh.end()) neigh.push_back(from);
+  int best_parent = -1;
+  double best_value = -std::numeric_limits<double>::infinity();
+  for (int q : neigh) {
+    double g, c;
+    pathSums(q, &g, &c);
+    const double cost = segmentTime(config_, (goal - nodes_[q].pos).norm(),
+                                    wrapAngle(nodes_[id].yaw - nodes_[q].yaw));
+    const double v = pathValue(g + nodes_[id].gain, c + cost);
+    if (v <= best_value) continue;
+    if (q != from) {
+      ScopedTimer t(&stats->collision_ms);
+      if (!trav_.isSegmentTraversable(*map_, nodes_[q].pos, goal)) continue;
+    }
+    best_value = v;
+    best_parent = q;
+  }
+  assert(best_parent >= 0);  // `from` is always feasible.
+  attach(id, best_parent);
+
+  // Rewire neighbours through the new node where that raises their path value.
+  double g_new, c_new;
+  pathSums(id, &g_new, &c_new);
+  for (int q : neigh) {
+    if (q == root_ || q == best_parent || isAncestor(q, id)) continue;
+    double g, c;
+    pathSums(q, &g, &c);
+    const double cost = segmentTime(config_, (nodes_[q].pos - goal).norm(),
+                                    wrapAngle(nodes_[q].yaw - nodes_[id].yaw));
+    if (pathValue(g_new + nodes_[q].gain, c_new + cost) <= pathValue(g, c) + 1e-12) continue;
+    {
+      ScopedTimer t(&stats->collision_ms);
+      if (!trav_.isSegmentTraversable(*map_, goal, nodes_[q].pos)) continue;
+    }
+    detach(q);
+    attach(q, id);
+  }
+}
+
+void RrtStarPlanner::computeValues() {
+  // Pre-order walk with path sums, then children before parents for the subtree maximum.
+  std::vector<int> order;
+  std::vector<std::pair<double, double>> sums(nodes_.size(), {0.0, 0.0});
+  std::vector<int> stack{root_};
+  while (!stack.empty()) {
+    const int n = stack.back();
+    stack.pop_back();
+    order.push_back(n);
+    for (int c : nodes_[n].children) {
+      sums[c] = {sums[n].first + nodes_[c].gain, sums[n].second + nodes_[c].edge_cost};
+      stack.push_back(c);
+    }
+  }
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    Node& n = nodes_[*it];
+    n.value = *it == root_ ? 0.0 : pathValue(sums[*it].first, sums[*it].second);
+    for (int c : n.children) n.value = std::max(n.value, nodes_[c].value);
+  }
+}
+
+void RrtStarPlanner::changeRoot(int id) {
+  const int old = root_;
+  detach(id);
+  const std::vector<int> others = nodes_[old].children;
+  for (int o : others) {
+    detach(o);
+    if (trav_.isSegmentTraversable(*map_, nodes_[id].pos, nodes_[o].pos)) {
+      attach(o, id);
+    } else {
+      killSubtree(o);
+    }
+  }
+  freeNode(old);
+  root_ = id;
+  nodes_[id].edge_cost = 0;
+  local_left_ = config_.local_sampling_count;
+}
+
+PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
+  PlanResult result;
+  PlanStats& stats = result.stats;
+  ScopedTimer total(&stats.time_ms);
+  std::unique_ptr<MapView> holder;
+  map_ = resolveView(input, &holder);
+  if (map_ == nullptr) {
+    result.status = PlanStatus::kFailed;
+    result.message = "no map: PlannerInput has neither view nor a linked SemanticMap";
+    return result;
+  }
+  if (!cache_ready_) {
+    caster_ = std::make_unique<VisibilityCaster>(config_, context_.bounds_W, map_->voxelSize());
+    cache_.reset(map_, context_.bounds_W);
+    cache_ready_ = true;
+  }
+  cache_.beginStep(map_);
+  const int checks0 = trav_.checks();
+  const Viewpoint& cur = input.current;
+
+  // 1. Keep the tree: root at the vehicle.
+  if (root_ < 0) {
+    root_ = newNode(cur.position, cur.yaw_rad);
+    local_left_ = config_.local_sampling_count;
+  } else if ((nodes_[root_].pos - cur.position).norm() > config_.min_edge_length_m) {
+    // The vehicle is not where the last segment ended (aborted segment): new root here.
+    const int r = newNode(cur.position, cur.yaw_rad);
+    const int old = root_;
+    const std::vector<int> others = nodes_[old].children;
+    for (int o : others) {
+      detach(o);
+      if (trav_.isSegmentTraversable(*map_, cur.position, nodes_[o].pos)) {
+        attach(o, r);
+      } else {
+        killSubtree(o);
+      }
+    }
+    freeNode(old);
+    root_ = r;
+    local_left_ = config_.local_sampling_count;
+  } else {
+    grid_.remove(root_, positions_[root_]);
+    nodes_[root_].pos = positions_[root_] = cur.position;
+    grid_.insert(root_, cur.position);
+  }
+  nodes_[root_].yaw = cur.yaw_rad;
+  nodes_[root_].gain = nodes_[root_].gain_expl = nodes_[root_].gain_obj = 0;
+  recheckTree(&stats);
+  reevaluateGains(cur.position, &stats);
+
+  // 2. Expand by a fixed sample budget.
+  for (int i = 0; i < config_.samples_per_step; ++i) expandOnce(&stats);
+
+  // 3. Values; the root's best child.
+  computeValues();
+  stats.nodes_in_tree = live_;
+  int best = -1;
+  for (int c : nodes_[root_].children)
+    if (nodes_[c].value > 0 && (best < 0 || nodes_[c].value > nodes_[best].value)) best = c;
+  stats.collision_checks = trav_.checks() - checks0;
+
+  if (best >= 0) {
+    const Node& b = nodes_[best];
+    stats.best_value = b.value;
+    stats.best_gain_expl = b.gain_expl;
+    stats.best_gain_obj = b.gain_obj;
+    stats.action = "tree";
+    result.segment.waypoints = {cur, Viewpoint{b.pos, b.yaw}};
+    result.segment.cost_s =
+        segmentTime(config_, (b.pos - cur.position).norm(), wrapAngle(b.yaw - cur.yaw_rad));
+    history_.push_back(cur);
+    rotations_ = 0;
+    changeRoot(best);
+    result.status = PlanStatus::kOk;
+    return result;
+  }
+
+  // 4. Nothing of value: RotateReverse (rotate in place, then back-track the executed path).
+  if (rotations_ < kMaxRotations) {
+    ++rotations_;
+    stats.action = "rotate";
+    result.segment = rotateSegment(config_, cur, 0.5 * kPi);
+    result.status = PlanStatus::kOk;
+    result.message = "no node with positive value: rotating in place";
+    return result;
+  }
+  while (!history_.empty()) {
+    const Viewpoint back = history_.back();
+    history_.pop_back();
+    if ((back.position - cur.position).norm() < 1e-6) continue;
+    if (!trav_.isSegmentTraversable(*map_, cur.position, back.position)) continue;
+    stats.action = "backtrack";
+    result.segment.waypoints = {cur, back};
+    result.segment.cost_s = segmentTime(config_, (back.position - cur.position).norm(),
+                                        wrapAngle(back.yaw_rad - cur.yaw_rad));
+    rotations_ = kMaxRotations - 1;  // One look around at the back-tracked position.
+    result.status = PlanStatus::kOk;
+    result.message = "no node with positive value: back-tracking";
+    return result;
+  }
+  result.status = PlanStatus::kExhausted;
+  result.message = "no node with positive value and nothing left to back-track";
+  return result;
+}
+
+std::vector<TreeNodeInfo> RrtStarPlanner::tree() const {
+  std::vector<TreeNodeInfo> out;
+  if (root_ < 0) return out;
+  std::vector<int> index(nodes_.size(), -1);
+  std::vector<int> stack{root_};
+  while (!stack.empty()) {
+    const int n = stack.back();
+    stack.pop_back();
+    index[n] = static_cast<int>(out.size());
+    const Node& node = nodes_[n];
+    TreeNodeInfo info;
+    info.viewpoint = Viewpoint{node.pos, node.yaw};
+    info.parent = node.parent >= 0 ? index[node.parent] : -1;
+    info.gain = node.gain;
+    info.gain_expl = node.gain_expl;
+    info.gain_obj = node.gain_obj;
+    info.edge_cost_s = node.edge_cost;
+    info.value = node.value;
+    out.push_back(info);
+    for (int c : node.children) stack.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace ooe::planners

@@ -1,0 +1,102 @@
+#pragma once
+// "ours" and "volumetric": the RRT*-based receding-horizon NBV planner after Schmid et al., RA-L
+// 2020 (ethz-asl/mav_active_3d_planning), with the paper's gain g = g_expl + beta * g_obj (eq. 3-5,
+// §III-D). beta = 3000 is "ours"; beta = 0 is the pure volumetric explorer of Schmid et al.
+// (spec/planners.md §1). The tree survives between planning steps:
+//   1. keep: move the root to the vehicle, re-check every kept segment against the updated map
+//   (drop
+//      subtrees whose edge now collides), re-evaluate gains within r_update of the vehicle;
+//   2. expand: samples_per_step samples (n_local on a shell of r_local after a root change, then
+//      uniform in bounds); connect from the nearest node, clip to l_max, crop at the first blocked
+//      point minus crop_margin, reject short or crowded extensions; best yaw of 12; RRT* parent
+//      choice and rewiring by value;
+//   3. value V(s) = max over m in subtree(s) of the path value of root->m (relative: sum gain / sum
+//      cost; exponential: sum gain * exp(-lambda sum cost)); fly to the root's child with the best
+//      V, make it the root, re-attach the other children under it where traversable;
+//   4. nothing of value: rotate in place, then back-track along the executed path (RotateReverse).
+// Effort is bounded by counts, never by wall time.
+
+#include <memory>
+#include <vector>
+
+#include "common/rng.h"
+#include "planners/map_view.h"
+#include "planners/node_grid.h"
+#include "planners/planner.h"
+#include "planners/traversability.h"
+#include "planners/visibility.h"
+
+namespace ooe::planners {
+
+// A node as tests and figures see it.
+struct TreeNodeInfo {
+  Viewpoint viewpoint;
+  int parent = -1;  // Index into the returned vector; -1 for the root.
+  double gain = 0, gain_expl = 0, gain_obj = 0;
+  double edge_cost_s = 0;  // Cost of the segment from the parent.
+  double value = 0;        // V(s) at the last value computation.
+};
+
+class RrtStarPlanner : public Planner {
+ public:
+  RrtStarPlanner(std::string name, const PlannerContext& context);
+  std::string name() const override { return name_; }
+  PlanResult plan(const PlannerInput& input) override;
+
+  // The current tree (root first), for tests and figures.
+  std::vector<TreeNodeInfo> tree() const;
+
+ private:
+  struct Node {
+    Eigen::Vector3d pos = Eigen::Vector3d::Zero();
+    double yaw = 0;
+    int parent = -1;
+    std::vector<int> children;
+    double gain = 0, gain_expl = 0, gain_obj = 0;
+    double edge_cost = 0;
+    double value = 0;
+    bool alive = false;
+  };
+
+  int newNode(const Eigen::Vector3d& p, double yaw);
+  void freeNode(int id);
+  void killSubtree(int id);
+  void attach(int child, int parent);
+  void detach(int child);
+  double edgeCost(int from, int to) const;
+  void pathSums(int id, double* g, double* c) const;
+  double pathValue(double g, double c) const;
+  bool isAncestor(int a, int b) const;
+  void evaluateGain(int id, PlanStats* stats);
+  void recheckTree(PlanStats* stats);
+  void reevaluateGains(const Eigen::Vector3d& p, PlanStats* stats);
+  void expandOnce(PlanStats* stats);
+  void computeValues();
+  // Makes `id` the root: re-attaches the old root's other children under it, drops the old root.
+  void changeRoot(int id);
+  int liveCount() const { return live_; }
+
+  std::string name_;
+  PlannerContext context_;
+  const PlannerConfig& config_;
+  double beta_;
+  bool relative_;
+  Rng rng_;
+  Traversability trav_;
+  std::unique_ptr<VisibilityCaster> caster_;
+  CachedMapView cache_;
+  bool cache_ready_ = false;
+  const MapView* map_ = nullptr;  // Valid during plan().
+
+  std::vector<Node> nodes_;
+  std::vector<Eigen::Vector3d> positions_;  // Mirror of nodes_[i].pos for the grid.
+  std::vector<int> free_;
+  NodeGrid grid_;
+  int root_ = -1;
+  int live_ = 0;
+  int local_left_ = 0;
+  std::vector<Viewpoint> history_;  // Executed path (segment starts), for back-tracking.
+  int rotations_ = 0;               // Rotations in place since the last progress.
+};
+
+}  // namespace ooe::planners

@@ -1,0 +1,279 @@
+#include "planners/planner.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <tuple>
+
+#include "common/status.h"
+#include "planners/aeos_planner.h"
+#include "planners/grid_map.h"
+#include "planners/rrt_star_planner.h"
+#include "planners/traversability.h"
+
+namespace ooe::planners {
+namespace {
+
+// Corridor along x (bounds x in [2, 20], |y| <= 1.2, z in [0, 2.5]), walls at |y| in [1.0, 1.2],
+// floor at z < 0.2. Free for x in [3, 9]; unknown beyond on both ends. The -x end is a shallow
+// unknown pocket (1 m to the bounds) whose frontier layer holds a labelled cluster; the +x end is
+// 11 m of unknown corridor.
+struct Corridor {
+  DenseGridMap map{Eigen::Vector3d(1.6, -1.6, -0.2), Eigen::Vector3i(96, 16, 16), 0.2};
+  AlignedBox bounds{Eigen::Vector3d(2, -1.2, 0), Eigen::Vector3d(20, 1.2, 2.5)};
+  Viewpoint start{Eigen::Vector3d(6.0, 0.0, 1.2), 0.5};
+  int cluster_voxels = 0;
+  explicit Corridor(bool label_cluster = true) {
+    map.fillBox({Eigen::Vector3d(3.0, -1.0, 0.2), Eigen::Vector3d(9.0, 1.0, 2.5)},
+                VoxelClass::kFree);
+    for (double s : {-1.0, 1.0}) {
+      const double y0 = s < 0 ? -1.2 : 1.0;
+      map.fillBox({Eigen::Vector3d(1.6, y0, -0.2), Eigen::Vector3d(20.6, y0 + 0.2, 2.8)},
+                  VoxelClass::kOccupied);
+    }
+    map.fillBox({Eigen::Vector3d(3.0, -1.0, -0.2), Eigen::Vector3d(9.0, 1.0, 0.2)},
+                VoxelClass::kOccupied);
+    if (label_cluster) {
+      // Unknown voxels at x in [2.8, 3.0) border the free space: map-frontier voxels.
+      for (double y = -0.3; y < 0.4; y += 0.2)
+        for (double z = 0.9; z < 1.6; z += 0.2) {
+          const VoxelIndex v = map.indexOf(Eigen::Vector3d(2.9, y, z));
+          EXPECT_TRUE(map.isMapFrontier(v));
+          map.setLabel(v, 1);
+          ++cluster_voxels;
+        }
+    }
+    map.updateEsdf();
+  }
+  PlannerContext context(double beta) const {
+    PlannerContext c;
+    c.config.object_gain_factor = beta;
+    c.bounds_W = bounds;
+    c.start_W = start.position;
+    c.seed = 42;
+    return c;
+  }
+  PlannerInput input() const {
+    PlannerInput in;
+    in.view = &map;
+    in.current = start;
+    return in;
+  }
+};
+
+double firstStepDx(Planner& planner, const PlannerInput& in) {
+  const PlanResult r = planner.plan(in);
+  EXPECT_EQ(r.status, PlanStatus::kOk) << r.message;
+  EXPECT_EQ(r.stats.action, "tree");
+  EXPECT_EQ(r.segment.waypoints.size(), 2u);
+  if (r.segment.waypoints.size() != 2) return 0.0;
+  return r.segment.waypoints.back().position.x() - r.segment.waypoints.front().position.x();
+}
+
+TEST(Factory, KnowsTheBuiltinsAndRejectsUnknownNames) {
+  const std::vector<std::string> names = plannerNames();
+  for (const char* n : {"ours", "volumetric", "aeos"})
+    EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
+  Corridor w;
+  for (const char* n : {"ours", "volumetric", "aeos"}) {
+    auto p = makePlanner(n, w.context(3000));
+    ASSERT_NE(p, nullptr);
+    EXPECT_EQ(p->name(), n);
+  }
+  try {
+    makePlanner("nope", w.context(3000));
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("ours"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("nope"), std::string::npos);
+  }
+  PlannerContext bad = w.context(3000);
+  bad.config.value = "median";
+  EXPECT_THROW(makePlanner("ours", bad), InputError);
+}
+
+TEST(Factory, AUserPlannerIsOneRegistrationLine) {
+  struct Still : Planner {
+    std::string name() const override { return "still"; }
+    PlanResult plan(const PlannerInput&) override { return {PlanStatus::kExhausted, "", {}, {}}; }
+  };
+  registerPlanner("still", [](const PlannerContext&) { return std::make_unique<Still>(); });
+  Corridor w;
+  EXPECT_EQ(makePlanner("still", w.context(0))->plan(w.input()).status, PlanStatus::kExhausted);
+}
+
+TEST(Ours, ObjectGainSteersTowardTheLabelledCluster) {
+  Corridor w;
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    PlannerContext c = w.context(3000);
+    c.seed = seed;
+    auto ours = makePlanner("ours", c);
+    EXPECT_LT(firstStepDx(*ours, w.input()), 0.0) << "seed " << seed;
+    PlannerContext v = w.context(0);
+    v.seed = seed;
+    auto vol = makePlanner("volumetric", v);
+    EXPECT_GT(firstStepDx(*vol, w.input()), 0.0) << "seed " << seed;
+  }
+}
+
+TEST(Ours, ExponentialValueAlsoSteers) {
+  Corridor w;
+  PlannerContext c = w.context(3000);
+  c.config.value = "exponential";
+  auto ours = makePlanner("ours", c);
+  EXPECT_LT(firstStepDx(*ours, w.input()), 0.0);
+}
+
+TEST(Ours, ReportsStepStatistics) {
+  Corridor w;
+  auto ours = makePlanner("ours", w.context(3000));
+  const PlanResult r = ours->plan(w.input());
+  EXPECT_EQ(r.stats.samples_drawn, PlannerConfig{}.samples_per_step);
+  EXPECT_GT(r.stats.nodes_in_tree, 1);
+  EXPECT_GT(r.stats.best_value, 0.0);
+  EXPECT_GT(r.stats.best_gain_obj, 0.0);
+  EXPECT_GT(r.stats.gain_evaluations, 0);
+  EXPECT_GT(r.stats.collision_checks, 0);
+  EXPECT_GE(r.stats.time_ms, r.stats.gain_ms);
+  EXPECT_GT(r.segment.cost_s, 0.0);
+}
+
+TEST(Aeos, ObjectTermSteersWhenWeighted) {
+  // With Table III's gamma = 0.3 the object term is tiny next to the volumetric one (its resolution
+  // factor exp(-tau z^2 / (fx fy)) is 0.09 at 1 m); a large gamma shows the term's direction.
+  Corridor w;
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    PlannerContext c = w.context(0);
+    c.seed = seed;
+    c.config.aeos_gamma = 1e6;
+    auto obj = makePlanner("aeos", c);
+    EXPECT_LT(firstStepDx(*obj, w.input()), 0.0) << "seed " << seed;
+    c.config.aeos_gamma = 0.0;
+    auto vol = makePlanner("aeos", c);
+    EXPECT_GT(firstStepDx(*vol, w.input()), 0.0) << "seed " << seed;
+  }
+}
+
+TEST(Aeos, StopsAtNMaxWithoutGainAndReinsertsTheBranch) {
+  Corridor w;
+  auto aeos = std::make_unique<AeosPlanner>(w.context(0));
+  const PlanResult r = aeos->plan(w.input());
+  ASSERT_EQ(r.status, PlanStatus::kOk);
+  EXPECT_GE(r.stats.nodes_in_tree, PlannerConfig{}.aeos_n_init + 1);
+  // Fully observed world: no gain anywhere.
+  Corridor known(false);
+  known.map.fillBox(known.bounds, VoxelClass::kFree);
+  known.map.updateEsdf();
+  AeosPlanner a2(known.context(0));
+  const PlanResult e = a2.plan(known.input());
+  EXPECT_EQ(e.status, PlanStatus::kExhausted) << e.message;
+  EXPECT_EQ(e.stats.nodes_in_tree, PlannerConfig{}.aeos_n_max + 1);
+}
+
+std::set<std::tuple<double, double, double>> positions(const std::vector<TreeNodeInfo>& t) {
+  std::set<std::tuple<double, double, double>> s;
+  for (const auto& n : t)
+    s.insert({n.viewpoint.position.x(), n.viewpoint.position.y(), n.viewpoint.position.z()});
+  return s;
+}
+
+TEST(Ours, TreePersistsAcrossSteps) {
+  Corridor w;
+  RrtStarPlanner p("ours", w.context(3000));
+  const PlanResult r1 = p.plan(w.input());
+  ASSERT_EQ(r1.status, PlanStatus::kOk);
+  const auto t1 = p.tree();
+  // After the root change the executed node is the root and the old root is gone.
+  EXPECT_EQ(static_cast<int>(t1.size()), r1.stats.nodes_in_tree - 1);
+  const auto kept = positions(t1);
+  PlannerInput in = w.input();
+  in.current = r1.segment.waypoints.back();  // The vehicle flew the segment.
+  const PlanResult r2 = p.plan(in);
+  ASSERT_EQ(r2.status, PlanStatus::kOk);
+  const auto t2_all_before_root_change = r2.stats.nodes_in_tree;
+  // Same map: every kept node is still in the tree after the second expansion.
+  EXPECT_GE(t2_all_before_root_change, static_cast<int>(t1.size()));
+  const auto after = positions(p.tree());
+  int missing = 0;
+  for (const auto& k : kept) missing += after.count(k) == 0;
+  // Only the step-2 root (the old root, dropped at its root change) may be gone.
+  EXPECT_LE(missing, 1);
+}
+
+TEST(Ours, KeptSegmentsNeverCollideWithTheUpdatedMap) {
+  Corridor w;
+  RrtStarPlanner p("ours", w.context(3000));
+  PlannerInput in = w.input();
+  const PlanResult r1 = p.plan(in);
+  ASSERT_EQ(r1.status, PlanStatus::kOk);
+  const int before = static_cast<int>(p.tree().size());
+  // A pillar appears in the middle of the corridor where the tree lives.
+  w.map.fillBox({Eigen::Vector3d(4.4, -0.4, 0.2), Eigen::Vector3d(5.0, 0.4, 2.5)},
+                VoxelClass::kOccupied);
+  w.map.updateEsdf();
+  in.current = r1.segment.waypoints.back();
+  const PlanResult r2 = p.plan(in);
+  ASSERT_NE(r2.status, PlanStatus::kFailed);
+  const auto t = p.tree();
+  Traversability trav(w.context(3000).config, w.bounds, w.start.position);
+  int edges = 0;
+  for (const auto& n : t) {
+    if (n.parent < 0) continue;
+    ++edges;
+    EXPECT_TRUE(
+        trav.isSegmentTraversable(w.map, t[n.parent].viewpoint.position, n.viewpoint.position));
+  }
+  EXPECT_GT(edges, 0);
+  EXPECT_GT(before, 1);
+}
+
+TEST(Planners, SameSeedAndMapGiveTheSameSegment) {
+  Corridor w;
+  for (const char* name : {"ours", "volumetric", "aeos"}) {
+    auto a = makePlanner(name, w.context(3000));
+    auto b = makePlanner(name, w.context(3000));
+    PlannerInput in = w.input();
+    for (int step = 0; step < 3; ++step) {
+      const PlanResult ra = a->plan(in), rb = b->plan(in);
+      ASSERT_EQ(ra.status, rb.status);
+      ASSERT_EQ(ra.segment.waypoints.size(), rb.segment.waypoints.size());
+      for (size_t i = 0; i < ra.segment.waypoints.size(); ++i) {
+        EXPECT_EQ(ra.segment.waypoints[i].position, rb.segment.waypoints[i].position) << name;
+        EXPECT_EQ(ra.segment.waypoints[i].yaw_rad, rb.segment.waypoints[i].yaw_rad) << name;
+      }
+      EXPECT_EQ(ra.stats.samples_drawn, rb.stats.samples_drawn);
+      if (ra.segment.waypoints.empty()) break;
+      in.current = ra.segment.waypoints.back();
+    }
+  }
+  // A different seed gives a different tree.
+  PlannerContext c2 = w.context(3000);
+  c2.seed = 43;
+  auto a = makePlanner("ours", w.context(3000));
+  auto b = makePlanner("ours", c2);
+  EXPECT_NE(a->plan(w.input()).segment.waypoints.back().position,
+            b->plan(w.input()).segment.waypoints.back().position);
+}
+
+TEST(Ours, RotatesThenExhaustsWhenNothingIsLeft) {
+  Corridor w(false);
+  w.map.fillBox(w.bounds, VoxelClass::kFree);
+  w.map.updateEsdf();
+  auto p = makePlanner("ours", w.context(3000));
+  PlannerInput in = w.input();
+  int rotations = 0;
+  PlanResult r;
+  for (int i = 0; i < 10; ++i) {
+    r = p->plan(in);
+    if (r.status != PlanStatus::kOk) break;
+    EXPECT_EQ(r.stats.action, "rotate");
+    ++rotations;
+    in.current = r.segment.waypoints.back();
+    EXPECT_EQ(in.current.position, w.start.position);
+  }
+  EXPECT_EQ(r.status, PlanStatus::kExhausted);
+  EXPECT_EQ(rotations, 4);
+}
+
+}  // namespace
+}  // namespace ooe::planners

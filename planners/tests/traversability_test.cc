@@ -1,0 +1,69 @@
+#include "planners/traversability.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planners/grid_map.h"
+
+namespace ooe::planners {
+namespace {
+
+// A free 10 x 10 x 3 m room (bounds), one occupied voxel at (5.1, 5.1, 1.3).
+struct Room {
+  DenseGridMap map{Eigen::Vector3d(0, 0, 0), Eigen::Vector3i(50, 50, 15), 0.2};
+  AlignedBox bounds{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(10, 10, 3)};
+  Eigen::Vector3d obstacle{5.1, 5.1, 1.3};
+  Room() {
+    map.fillBox(bounds, VoxelClass::kFree);
+    map.setClass(map.indexOf(obstacle), VoxelClass::kOccupied);
+    map.updateEsdf();
+  }
+};
+
+TEST(Traversability, RejectsSegmentsThroughOrNearOccupiedVoxels) {
+  Room r;
+  PlannerConfig c;
+  Traversability t(c, r.bounds, Eigen::Vector3d(1, 1, 1));
+  const Eigen::Vector3d dx(1.5, 0, 0);
+  // Through the voxel.
+  EXPECT_FALSE(t.isSegmentTraversable(r.map, r.obstacle - dx, r.obstacle + dx));
+  // Passing 0.3 m from its centre (< 0.4 m collision radius).
+  const Eigen::Vector3d off(0, 0.3, 0);
+  EXPECT_FALSE(t.isSegmentTraversable(r.map, r.obstacle + off - dx, r.obstacle + off + dx));
+  // Passing 0.8 m away: clear.
+  const Eigen::Vector3d far(0, 0.8, 0);
+  EXPECT_TRUE(t.isSegmentTraversable(r.map, r.obstacle + far - dx, r.obstacle + far + dx));
+  // The first blocked point is reported where the clearance ends (~0.4 m before the centre).
+  const double f = t.firstBlocked(r.map, r.obstacle - dx, r.obstacle + dx);
+  EXPECT_NEAR(f * 3.0, 1.5 - 0.4, 0.25);
+}
+
+TEST(Traversability, CeilingFloorBoundsAndUnobservedSpace) {
+  Room r;
+  PlannerConfig c;
+  const Eigen::Vector3d start(2, 2, 1);
+  Traversability t(c, r.bounds, start);
+  EXPECT_TRUE(t.isTraversable(r.map, Eigen::Vector3d(2, 2, 2.2)));
+  EXPECT_FALSE(t.isTraversable(r.map, Eigen::Vector3d(2, 2, 2.3)));  // Above the 2.25 m ceiling.
+  EXPECT_FALSE(
+      t.isSegmentTraversable(r.map, Eigen::Vector3d(2, 2, 1.5), Eigen::Vector3d(2, 2, 2.6)));
+  EXPECT_FALSE(t.isTraversable(r.map, Eigen::Vector3d(2, 2, 0.4)));   // Below floor_m.
+  EXPECT_FALSE(t.isTraversable(r.map, Eigen::Vector3d(10.5, 2, 1)));  // Outside the bounds.
+  // Unobserved: blocked, except within the clearing radius of the start.
+  DenseGridMap unknown(Eigen::Vector3d(0, 0, 0), Eigen::Vector3i(50, 50, 15), 0.2);
+  EXPECT_TRUE(t.isTraversable(unknown, start + Eigen::Vector3d(0.5, 0, 0)));
+  EXPECT_FALSE(t.isTraversable(unknown, start + Eigen::Vector3d(1.0, 0, 0)));
+  EXPECT_FALSE(t.isSegmentTraversable(unknown, start, start + Eigen::Vector3d(1.5, 0, 0)));
+}
+
+TEST(SegmentTime, TrapezoidTriangleAndYaw) {
+  PlannerConfig c;                                    // v = 1, a = 1, yaw rate 1.6.
+  EXPECT_NEAR(segmentTime(c, 2.0, 0.0), 3.0, 1e-12);  // 1 s up, 1 m cruise, 1 s down.
+  EXPECT_NEAR(segmentTime(c, 0.5, 0.0), 2.0 * std::sqrt(0.5), 1e-12);  // Never reaches v_max.
+  EXPECT_NEAR(segmentTime(c, 0.0, 3.2), 2.0, 1e-12);                   // Rotation only.
+  EXPECT_NEAR(segmentTime(c, 2.0, 1.6), 3.0, 1e-12);                   // Turned while flying.
+}
+
+}  // namespace
+}  // namespace ooe::planners
