@@ -14,6 +14,7 @@ bool DepthNoiseConfig::isValid(std::string* why) const {
 bool RendererConfig::isValid(std::string* why) const {
   if (llvmpipe_threads < 0 || llvmpipe_threads > 64)
     return invalid(why, "llvmpipe_threads", "must be in [0, 64]");
+  if (!(ambient >= 0 && ambient <= 1)) return invalid(why, "ambient", "must be in [0, 1]");
   return true;
 }
 

@@ -6,8 +6,9 @@
 namespace ooe::sim {
 
 struct DepthNoiseConfig {
-  bool enabled = false;              // Off by default: the paper's simulator gives clean depth.
-  double sigma_at_1m_m = 0.002;      // Stereo-like sigma(z) = sigma_at_1m_m * z^2 (RealSense D435-like).
+  bool enabled = false;  // Off by default: the paper's simulator gives clean depth.
+  double sigma_at_1m_m =
+      0.002;  // Stereo-like sigma(z) = sigma_at_1m_m * z^2 (RealSense D435-like).
   double dropout_probability = 0.0;  // Probability that a pixel returns no depth.
 
   bool isValid(std::string* why) const;
@@ -20,14 +21,18 @@ struct DepthNoiseConfig {
 };
 
 struct RendererConfig {
-  int llvmpipe_threads = 1;  // LP_NUM_THREADS for Mesa's llvmpipe: 1, so parallel trials do not fight.
-  bool cull_objects_outside_view = true;  // Skip drawing objects whose bounds are out of the frustum.
+  int llvmpipe_threads =
+      1;  // LP_NUM_THREADS for Mesa's llvmpipe: 1, so parallel trials do not fight.
+  bool cull_objects_outside_view =
+      true;              // Skip drawing objects whose bounds are out of the frustum.
+  double ambient = 0.5;  // Ambient share of the Lambert shading (keeps shaded colours detectable).
 
   bool isValid(std::string* why) const;
   template <class V>
   void visit(V& v) {
     v("llvmpipe_threads", llvmpipe_threads, "llvmpipe worker threads (LP_NUM_THREADS)");
     v("cull_objects_outside_view", cull_objects_outside_view, "skip objects out of the frustum");
+    v("ambient", ambient, "ambient share of Lambert shading, in [0, 1]");
   }
 };
 
@@ -37,7 +42,8 @@ struct VehicleConfig {
   double yaw_rate_max_rad_s = 1.6;    // Max. yaw rate (Table I).
   double collision_radius_m = 0.4;    // Collision radius (Table I); true collisions use it too.
   double controller_rate_hz = 100.0;  // Rate at which the flown trajectory is sampled.
-  std::string trajectory = "trapezoidal";  // "trapezoidal" or "min_snap" (Ceres-optimised duration).
+  std::string trajectory =
+      "trapezoidal";  // "trapezoidal" or "min_snap" (Ceres-optimised duration).
 
   bool isValid(std::string* why) const;
   template <class V>

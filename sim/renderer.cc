@@ -1,0 +1,447 @@
+#include "sim/renderer.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+#include "common/status.h"
+
+namespace ooe::sim {
+namespace {
+
+constexpr double kFarOverRange = 1.05;  // GL far plane a bit beyond range: range pixels survive.
+
+const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_pos_W;
+layout(location = 1) in vec3 a_normal_W;
+uniform mat4 u_clip_from_W;
+out vec3 v_pos_W;
+out vec3 v_normal_W;
+void main() {
+  v_pos_W = a_pos_W;
+  v_normal_W = a_normal_W;
+  gl_Position = u_clip_from_W * vec4(a_pos_W, 1.0);
+}
+)";
+
+// Lambert with a fixed directional light plus ambient; flat (face) normals from screen-space
+// derivatives when the mesh has no vertex normals. The normal is turned towards the camera so
+// meshes with inconsistent normals still shade; culling has already removed back faces.
+const char* kFragmentShader = R"(#version 330 core
+in vec3 v_pos_W;
+in vec3 v_normal_W;
+uniform vec3 u_color;
+uniform uint u_id;
+uniform vec3 u_light_W;
+uniform vec3 u_cam_W;
+uniform float u_ambient;
+uniform int u_vertex_normals;
+layout(location = 0) out vec4 o_color;
+layout(location = 1) out uint o_id;
+void main() {
+  vec3 n = u_vertex_normals != 0 ? v_normal_W : cross(dFdx(v_pos_W), dFdy(v_pos_W));
+  float len = length(n);
+  n = len > 0.0 ? n / len : vec3(0.0, 0.0, 1.0);
+  if (dot(n, u_cam_W - v_pos_W) < 0.0) n = -n;
+  float shade = u_ambient + (1.0 - u_ambient) * max(dot(n, u_light_W), 0.0);
+  o_color = vec4(u_color * shade, 1.0);
+  o_id = u_id;
+}
+)";
+
+std::mutex g_threads_mutex;
+int g_threads_in_use = -1;  // LP_NUM_THREADS fixed by the process's first context.
+
+void setLlvmpipeEnvironmentOnce(int threads) {
+  std::lock_guard<std::mutex> lock(g_threads_mutex);
+  if (g_threads_in_use >= 0) {
+    if (threads != g_threads_in_use)
+      std::fprintf(stderr,
+                   "ooe renderer: llvmpipe_threads %d ignored; this process runs llvmpipe with %d "
+                   "(LP_NUM_THREADS is read once)\n",
+                   threads, g_threads_in_use);
+    return;
+  }
+  const std::string value = std::to_string(threads);
+  setenv("LP_NUM_THREADS", value.c_str(), 1);
+  setenv("GALLIUM_DRIVER", "llvmpipe", 0);  // Not softpipe; keep a user's explicit choice.
+  g_threads_in_use = threads;
+}
+
+AlignedBox boundsOf(const TriangleMesh& mesh) {
+  AlignedBox box;
+  if (mesh.vertices.empty()) return box;
+  Eigen::Vector3f lo = mesh.vertices[0], hi = mesh.vertices[0];
+  for (const auto& v : mesh.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  box.min = lo.cast<double>();
+  box.max = hi.cast<double>();
+  return box;
+}
+
+// True unless all 8 corners lie outside one clip plane (conservative frustum test).
+bool boxMayBeVisible(const Eigen::Matrix4d& clip_from_W, const AlignedBox& box) {
+  std::array<Eigen::Vector4d, 8> c;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector4d p((i & 1) ? box.max.x() : box.min.x(),
+                            (i & 2) ? box.max.y() : box.min.y(),
+                            (i & 4) ? box.max.z() : box.min.z(), 1.0);
+    c[i] = clip_from_W * p;
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int sign = -1; sign <= 1; sign += 2) {
+      bool all_out = true;
+      for (const auto& q : c) {
+        if (sign * q[axis] <= q[3]) {  // Inside this plane: -w <= x, x <= w.
+          all_out = false;
+          break;
+        }
+      }
+      if (all_out) return false;
+    }
+  }
+  return true;
+}
+
+GLuint compileShader(GLenum type, const char* source) {
+  const GLuint shader = glCreateShader(type);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {0};
+    glGetShaderInfoLog(shader, sizeof(log) - 1, nullptr, log);
+    throw std::runtime_error(std::string("renderer: shader compile failed: ") + log);
+  }
+  return shader;
+}
+
+struct GpuMesh {
+  GLuint vao = 0, vbo_pos = 0, vbo_normal = 0, ibo = 0;
+  GLsizei index_count = 0;
+  bool vertex_normals = false;
+  AlignedBox bounds_W;
+  uint16_t instance_id = 0;
+  Eigen::Vector3f color = Eigen::Vector3f::Zero();
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  CameraConfig camera_config;
+  RendererConfig config;
+  PinholeCamera camera;
+  OSMesaContext ctx = nullptr;
+  std::vector<uint8_t> osmesa_buffer;  // OSMesa's default framebuffer (unused, required to bind).
+  GLuint fbo = 0, rb_color = 0, rb_id = 0, rb_depth = 0, program = 0;
+  GLint u_clip_from_W = -1, u_color = -1, u_id = -1, u_light_W = -1, u_cam_W = -1, u_ambient = -1,
+        u_vertex_normals = -1;
+  std::vector<GpuMesh> meshes;
+  RenderStats stats;
+  double near_m = 0.1, far_m = 4.2;
+  // Read-back staging (bottom-up rows, as GL returns them).
+  std::vector<uint8_t> rgba;
+  std::vector<uint16_t> ids;
+  std::vector<float> depth;
+
+  void makeCurrent() {
+    if (OSMesaGetCurrentContext() == ctx) return;
+    if (!OSMesaMakeCurrent(ctx, osmesa_buffer.data(), GL_UNSIGNED_BYTE, camera.width(),
+                           camera.height()))
+      throw std::runtime_error("renderer: OSMesaMakeCurrent failed");
+  }
+
+  // clip = P * T_C_W * p_W. P maps the optical frame (x right, y down, z forward) straight to GL
+  // clip space: x_win = fx x/z + cx = u, y_win = H - (fy y/z + cy) = H - v (GL rows go up),
+  // w = z, and window depth d = f/(f-n) (1 - n/z).
+  Eigen::Matrix4d projection() const {
+    const double W = camera.width(), H = camera.height(), n = near_m, f = far_m;
+    Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
+    P(0, 0) = 2.0 * camera.fx() / W;
+    P(0, 2) = 2.0 * camera.cx() / W - 1.0;
+    P(1, 1) = -2.0 * camera.fy() / H;
+    P(1, 2) = 1.0 - 2.0 * camera.cy() / H;
+    P(2, 2) = (f + n) / (f - n);
+    P(2, 3) = -2.0 * f * n / (f - n);
+    P(3, 2) = 1.0;
+    return P;
+  }
+
+  void upload(const SceneMesh& m) {
+    GpuMesh g;
+    g.instance_id = m.instance_id;
+    g.color = Eigen::Vector3f(m.color.r, m.color.g, m.color.b) / 255.0f;
+    g.bounds_W = boundsOf(m.mesh_W);
+    g.index_count = static_cast<GLsizei>(m.mesh_W.triangles.size() * 3);
+    g.vertex_normals =
+        !m.mesh_W.normals.empty() && m.mesh_W.normals.size() == m.mesh_W.vertices.size();
+    for (const auto& t : m.mesh_W.triangles) {
+      if (t.minCoeff() < 0 || t.maxCoeff() >= static_cast<int>(m.mesh_W.vertices.size()))
+        throw InputError("renderer: mesh with instance id " + std::to_string(m.instance_id) +
+                         " has a triangle index out of range");
+    }
+    if (g.index_count == 0) {
+      meshes.push_back(g);
+      return;
+    }
+    glGenVertexArrays(1, &g.vao);
+    glBindVertexArray(g.vao);
+    glGenBuffers(1, &g.vbo_pos);
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo_pos);
+    glBufferData(GL_ARRAY_BUFFER, m.mesh_W.vertices.size() * sizeof(float) * 3,
+                 m.mesh_W.vertices.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Eigen::Vector3f), nullptr);
+    if (g.vertex_normals) {
+      glGenBuffers(1, &g.vbo_normal);
+      glBindBuffer(GL_ARRAY_BUFFER, g.vbo_normal);
+      glBufferData(GL_ARRAY_BUFFER, m.mesh_W.normals.size() * sizeof(float) * 3,
+                   m.mesh_W.normals.data(), GL_STATIC_DRAW);
+      glEnableVertexAttribArray(1);
+      glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Eigen::Vector3f), nullptr);
+    } else {
+      glDisableVertexAttribArray(1);
+      glVertexAttrib3f(1, 0.f, 0.f, 1.f);
+    }
+    glGenBuffers(1, &g.ibo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
+    static_assert(sizeof(Eigen::Vector3i) == 3 * sizeof(GLuint));
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, m.mesh_W.triangles.size() * sizeof(Eigen::Vector3i),
+                 m.mesh_W.triangles.data(), GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    meshes.push_back(g);
+  }
+};
+
+Renderer::Renderer(const Scene& scene, const CameraConfig& camera, const RendererConfig& config)
+    : impl_(std::make_unique<Impl>()) {
+  std::string why;
+  if (!camera.isValid(&why)) throw InputError("renderer: camera." + why);
+  if (!config.isValid(&why)) throw InputError("renderer: renderer." + why);
+  Impl& I = *impl_;
+  I.camera_config = camera;
+  I.config = config;
+  I.camera = PinholeCamera::fromConfig(camera);
+  I.near_m = camera.near_m;
+  I.far_m = camera.range_m * kFarOverRange;
+  setLlvmpipeEnvironmentOnce(config.llvmpipe_threads);
+
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         24,
+                         OSMESA_STENCIL_BITS,
+                         0,
+                         OSMESA_ACCUM_BITS,
+                         0,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         3,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         3,
+                         0};
+  I.ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (I.ctx == nullptr)
+    throw std::runtime_error("renderer: OSMesaCreateContextAttribs (GL 3.3 core) failed");
+  I.osmesa_buffer.assign(static_cast<size_t>(camera.width_px) * camera.height_px * 4, 0);
+  I.makeCurrent();
+
+  const GLuint vs = compileShader(GL_VERTEX_SHADER, kVertexShader);
+  const GLuint fs = compileShader(GL_FRAGMENT_SHADER, kFragmentShader);
+  I.program = glCreateProgram();
+  glAttachShader(I.program, vs);
+  glAttachShader(I.program, fs);
+  glBindFragDataLocation(I.program, 0, "o_color");
+  glBindFragDataLocation(I.program, 1, "o_id");
+  glLinkProgram(I.program);
+  GLint ok = 0;
+  glGetProgramiv(I.program, GL_LINK_STATUS, &ok);
+  if (!ok) throw std::runtime_error("renderer: shader link failed");
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  I.u_clip_from_W = glGetUniformLocation(I.program, "u_clip_from_W");
+  I.u_color = glGetUniformLocation(I.program, "u_color");
+  I.u_id = glGetUniformLocation(I.program, "u_id");
+  I.u_light_W = glGetUniformLocation(I.program, "u_light_W");
+  I.u_cam_W = glGetUniformLocation(I.program, "u_cam_W");
+  I.u_ambient = glGetUniformLocation(I.program, "u_ambient");
+  I.u_vertex_normals = glGetUniformLocation(I.program, "u_vertex_normals");
+
+  const int W = camera.width_px, H = camera.height_px;
+  glGenFramebuffers(1, &I.fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, I.fbo);
+  glGenRenderbuffers(1, &I.rb_color);
+  glBindRenderbuffer(GL_RENDERBUFFER, I.rb_color);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, W, H);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, I.rb_color);
+  glGenRenderbuffers(1, &I.rb_id);
+  glBindRenderbuffer(GL_RENDERBUFFER, I.rb_id);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_R16UI, W, H);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, I.rb_id);
+  glGenRenderbuffers(1, &I.rb_depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, I.rb_depth);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, W, H);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, I.rb_depth);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("renderer: off-screen framebuffer incomplete");
+  const GLenum draw_buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glDrawBuffers(2, draw_buffers);
+
+  glViewport(0, 0, W, H);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  glDisable(GL_DITHER);
+  glDisable(GL_BLEND);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+
+  glUseProgram(I.program);
+  // Fixed sun: from above, slightly ahead and to the side, so walls of different orientation
+  // differ.
+  const Eigen::Vector3f light_W = Eigen::Vector3f(0.35f, 0.55f, 0.75f).normalized();
+  glUniform3f(I.u_light_W, light_W.x(), light_W.y(), light_W.z());
+  glUniform1f(I.u_ambient, static_cast<float>(config.ambient));
+
+  for (const auto& m : scene.meshes) I.upload(m);
+  if (glGetError() != GL_NO_ERROR) throw std::runtime_error("renderer: GL error during setup");
+  I.rgba.resize(static_cast<size_t>(W) * H * 4);
+  I.ids.resize(static_cast<size_t>(W) * H);
+  I.depth.resize(static_cast<size_t>(W) * H);
+}
+
+Renderer::~Renderer() {
+  if (impl_ == nullptr || impl_->ctx == nullptr) return;
+  Impl& I = *impl_;
+  if (OSMesaMakeCurrent(I.ctx, I.osmesa_buffer.data(), GL_UNSIGNED_BYTE, I.camera.width(),
+                        I.camera.height())) {
+    for (auto& g : I.meshes) {
+      if (g.vao == 0) continue;
+      glDeleteBuffers(1, &g.vbo_pos);
+      if (g.vbo_normal) glDeleteBuffers(1, &g.vbo_normal);
+      glDeleteBuffers(1, &g.ibo);
+      glDeleteVertexArrays(1, &g.vao);
+    }
+    glDeleteRenderbuffers(1, &I.rb_color);
+    glDeleteRenderbuffers(1, &I.rb_id);
+    glDeleteRenderbuffers(1, &I.rb_depth);
+    glDeleteFramebuffers(1, &I.fbo);
+    glDeleteProgram(I.program);
+  }
+  OSMesaDestroyContext(I.ctx);
+}
+
+Frame Renderer::render(const Transformation& T_W_C) {
+  Frame frame;
+  render(T_W_C, &frame);
+  return frame;
+}
+
+void Renderer::render(const Transformation& T_W_C, Frame* frame) {
+  Impl& I = *impl_;
+  I.makeCurrent();
+  const int W = I.camera.width(), H = I.camera.height();
+  const Eigen::Matrix4d clip_from_W = I.projection() * T_W_C.inverse().matrix();
+  const Eigen::Matrix4f clip_from_W_f = clip_from_W.cast<float>();
+  const Eigen::Vector3d cam_W = T_W_C.translation();
+
+  glBindFramebuffer(GL_FRAMEBUFFER, I.fbo);
+  const GLfloat clear_color[4] = {0.f, 0.f, 0.f, 1.f};
+  const GLuint clear_id[4] = {0, 0, 0, 0};
+  glClearBufferfv(GL_COLOR, 0, clear_color);
+  glClearBufferuiv(GL_COLOR, 1, clear_id);
+  glClearDepth(1.0);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glUseProgram(I.program);
+  glUniformMatrix4fv(I.u_clip_from_W, 1, GL_FALSE, clip_from_W_f.data());  // Column-major.
+  glUniform3f(I.u_cam_W, static_cast<float>(cam_W.x()), static_cast<float>(cam_W.y()),
+              static_cast<float>(cam_W.z()));
+  I.stats = RenderStats{};
+  for (const auto& g : I.meshes) {
+    if (g.index_count == 0) continue;
+    if (I.config.cull_objects_outside_view && !boxMayBeVisible(clip_from_W, g.bounds_W)) continue;
+    glUniform3f(I.u_color, g.color.x(), g.color.y(), g.color.z());
+    glUniform1ui(I.u_id, g.instance_id);
+    glUniform1i(I.u_vertex_normals, g.vertex_normals ? 1 : 0);
+    glBindVertexArray(g.vao);
+    glDrawElements(GL_TRIANGLES, g.index_count, GL_UNSIGNED_INT, nullptr);
+    ++I.stats.meshes_drawn;
+    I.stats.triangles_drawn += g.index_count / 3;
+  }
+  glBindVertexArray(0);
+
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, I.rgba.data());
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glReadPixels(0, 0, W, H, GL_RED_INTEGER, GL_UNSIGNED_SHORT, I.ids.data());
+  glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_FLOAT, I.depth.data());
+  const GLenum err = glGetError();
+  if (err != GL_NO_ERROR)
+    throw std::runtime_error("renderer: GL error " + std::to_string(err) + " in render()");
+
+  if (frame->rgb.width() != W || frame->rgb.height() != H) frame->rgb = RgbImage(W, H);
+  if (frame->depth_m.width() != W || frame->depth_m.height() != H)
+    frame->depth_m = DepthImage(W, H);
+  if (frame->instance_ids.width() != W || frame->instance_ids.height() != H)
+    frame->instance_ids = InstanceImage(W, H);
+  // z = n f / (f - d (f - n)) inverts d = f/(f-n) (1 - n/z); computed in double, stored as float.
+  const double n = I.near_m, f = I.far_m, range = I.camera.rangeM();
+  const double nf = n * f, fmn = f - n;
+  for (int row = 0; row < H; ++row) {
+    const int gl_row = H - 1 - row;  // GL rows run bottom-up.
+    const uint8_t* src_rgba = I.rgba.data() + static_cast<size_t>(gl_row) * W * 4;
+    const uint16_t* src_id = I.ids.data() + static_cast<size_t>(gl_row) * W;
+    const float* src_d = I.depth.data() + static_cast<size_t>(gl_row) * W;
+    Rgb8* dst_rgb = frame->rgb.data() + static_cast<size_t>(row) * W;
+    uint16_t* dst_id = frame->instance_ids.data() + static_cast<size_t>(row) * W;
+    float* dst_d = frame->depth_m.data() + static_cast<size_t>(row) * W;
+    for (int col = 0; col < W; ++col) {
+      dst_rgb[col] = Rgb8{src_rgba[4 * col], src_rgba[4 * col + 1], src_rgba[4 * col + 2]};
+      dst_id[col] = src_id[col];
+      const double d = src_d[col];
+      float z = 0.f;
+      if (d < 1.0) {
+        const double zm = nf / (f - d * fmn);
+        z = (zm <= range && zm >= n) ? static_cast<float>(zm) : 0.f;
+      }
+      dst_d[col] = z;
+    }
+  }
+  frame->T_W_C = T_W_C;
+  frame->camera = I.camera;
+}
+
+const PinholeCamera& Renderer::camera() const { return impl_->camera; }
+const RenderStats& Renderer::lastStats() const { return impl_->stats; }
+
+int Renderer::llvmpipeThreadsInUse() {
+  std::lock_guard<std::mutex> lock(g_threads_mutex);
+  return g_threads_in_use;
+}
+
+Scene makeScene(const TriangleMesh& world_W, Rgb8 world_color,
+                const std::vector<std::pair<TriangleMesh, Rgb8>>& objects_W) {
+  Scene scene;
+  scene.meshes.push_back({world_W, kInstanceWorld, world_color});
+  for (size_t k = 0; k < objects_W.size(); ++k)
+    scene.meshes.push_back(
+        {objects_W[k].first, instanceIdOfObject(static_cast<int>(k)), objects_W[k].second});
+  return scene;
+}
+
+}  // namespace ooe::sim

@@ -1,0 +1,82 @@
+#pragma once
+// Headless RGB-D + instance-id renderer on OSMesa (Mesa's llvmpipe: no display, no GPU).
+//
+// One off-screen GL 3.3 core context per Renderer (one per trial). Meshes are uploaded once into
+// static indexed buffers; each render() draws them into an off-screen framebuffer with two colour
+// attachments (RGBA8 Lambert-shaded colour, R16UI flat instance ids, no lighting, no blending)
+// and a 32-bit float depth buffer (24-bit mantissa, i.e. at least the precision of a 24-bit
+// depth buffer), then reads all three back and flips them to row 0 = top.
+//
+// Geometry of the image: the GL projection is built from PinholeCamera's K (non-square fx, fy,
+// principal point, pixel centres at i + 0.5 as in common/camera.h), so a pixel's depth
+// back-projected with K is the rasterised surface point. Depth is metric z along the optical axis,
+// recovered exactly from the window depth d: z = n f / (f - d (f - n)) with n = camera near_m and
+// f = 1.05 range_m; pixels beyond range_m, nearer than near_m or background are 0.
+// Back-face culling is on: meshes must wind CCW seen from outside (sim/mesh.h).
+//
+// Threads: llvmpipe reads LP_NUM_THREADS once, when the first context of the process is created;
+// RendererConfig::llvmpipe_threads sets it then (later renderers with a different value log a
+// warning and share the first value). 0 = rasterise on the calling thread, no worker threads: the
+// right choice when several trials run in parallel on few cores (each trial gets exactly one core
+// and no thread hand-off per frame); see bench_sim for measured figures.
+
+#include <cstddef>  // common/image.h uses size_t without including it.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "common/camera.h"
+#include "common/frame.h"
+#include "common/geometry.h"
+#include "common/image.h"
+#include "sim/config.h"
+#include "sim/mesh.h"
+
+namespace ooe::sim {
+
+struct SceneMesh {
+  TriangleMesh mesh_W;       // World-frame mesh, CCW from outside.
+  uint16_t instance_id = 1;  // Written to the id image: 1 world, instanceIdOfObject(k) object k.
+  Rgb8 color;                // Base colour, Lambert-shaded in the RGB image.
+};
+
+struct Scene {
+  std::vector<SceneMesh> meshes;
+};
+
+// Statistics of the last render() call.
+struct RenderStats {
+  int meshes_drawn = 0;         // Meshes whose bounds intersect the view frustum.
+  int64_t triangles_drawn = 0;  // Triangles submitted to GL.
+};
+
+class Renderer {
+ public:
+  // Creates the context and uploads the scene. Throws ooe::InputError for an invalid config and
+  // std::runtime_error when OSMesa cannot create a context or GL setup fails.
+  Renderer(const Scene& scene, const CameraConfig& camera, const RendererConfig& config);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Renders from camera pose T_W_C (optical frame): fills rgb, depth_m, instance_ids, T_W_C,
+  // camera (time_s is left 0 for the caller).
+  Frame render(const Transformation& T_W_C);
+  // Same, reusing the images already in *frame (no allocation when the size matches).
+  void render(const Transformation& T_W_C, Frame* frame);
+
+  const PinholeCamera& camera() const;
+  const RenderStats& lastStats() const;
+  // The LP_NUM_THREADS value llvmpipe runs with in this process (set by the first renderer).
+  static int llvmpipeThreadsInUse();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Builds the render scene of a world: world mesh with instance id 1, then one SceneMesh per object.
+Scene makeScene(const TriangleMesh& world_W, Rgb8 world_color,
+                const std::vector<std::pair<TriangleMesh, Rgb8>>& objects_W);
+
+}  // namespace ooe::sim

@@ -1,0 +1,376 @@
+#include "sim/renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/frame.h"
+#include "common/rng.h"
+#include "common/status.h"
+#include "sim/depth_noise.h"
+#include "sim/tests/test_meshes.h"
+
+namespace ooe::sim {
+namespace {
+
+using testing::makeBox;
+using testing::rayBox;
+
+// A room: floor slab, three walls (world, id 1) and two object boxes (ids 2, 3).
+struct BoxScene {
+  std::vector<AlignedBox> world_boxes;
+  std::vector<AlignedBox> object_boxes;
+  Scene scene;
+};
+
+BoxScene makeBoxScene() {
+  BoxScene s;
+  s.world_boxes = {{{-5, -5, -0.2}, {5, 5, 0}},          // Floor, top at z = 0.
+                   {{3, -5, 0}, {3.2, 5, 2.5}},          // Wall ahead (x = 3).
+                   {{-5, 2, 0}, {3, 2.2, 2.5}},          // Left wall (y = 2).
+                   {{0.5, -1.6, 0}, {1.1, -1.0, 1.8}}};  // A pillar on the right.
+  s.object_boxes = {{{1.8, -0.3, 0}, {2.3, 0.2, 1.7}}, {{1.2, 0.9, 0.4}, {1.6, 1.3, 0.9}}};
+  SceneMesh world;
+  world.instance_id = kInstanceWorld;
+  world.color = Rgb8{190, 190, 185};
+  for (const auto& b : s.world_boxes) testing::appendMesh(&world.mesh_W, makeBox(b.min, b.max));
+  s.scene.meshes.push_back(world);
+  const Rgb8 colors[2] = {{255, 115, 0}, {0, 90, 255}};
+  for (size_t k = 0; k < s.object_boxes.size(); ++k)
+    s.scene.meshes.push_back({makeBox(s.object_boxes[k].min, s.object_boxes[k].max),
+                              instanceIdOfObject(static_cast<int>(k)), colors[k]});
+  return s;
+}
+
+// Body pose (x, y, z, yaw) to camera pose with the default forward camera, optionally pitched and
+// rolled about the optical axis to exercise a general T_W_C.
+Transformation cameraPose(double x, double y, double z, double yaw, double pitch_down_deg = 0,
+                          double roll_deg = 0) {
+  CameraConfig c;
+  c.pitch_down_deg = pitch_down_deg;
+  Transformation T = poseFromXyzYaw(x, y, z, yaw) * c.T_B_C();
+  T.linear() =
+      T.linear() *
+      Eigen::AngleAxisd(roll_deg * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return T;
+}
+
+struct Hit {
+  int box = -1;  // Index into world boxes then object boxes; -1 none.
+  double z = 0;  // Depth along the optical axis.
+};
+
+Hit castPixel(const BoxScene& s, const PinholeCamera& cam, const Transformation& T_W_C, int col,
+              int row) {
+  const Eigen::Vector3d d_C = cam.backProjectPixel(col, row, 1.0);  // z component 1: t = depth.
+  const Eigen::Vector3d o = T_W_C.translation(), d = T_W_C.linear() * d_C;
+  Hit best;
+  double best_t = 1e300;
+  const int nw = static_cast<int>(s.world_boxes.size());
+  for (int i = 0; i < nw + static_cast<int>(s.object_boxes.size()); ++i) {
+    const AlignedBox& b = i < nw ? s.world_boxes[i] : s.object_boxes[i - nw];
+    if (const auto t = rayBox(o, d, b); t && *t < best_t) {
+      best_t = *t;
+      best.box = i;
+    }
+  }
+  if (best.box >= 0) best.z = best_t;
+  return best;
+}
+
+void expectDepthMatchesAnalytic(const BoxScene& s, const CameraConfig& cc,
+                                const Transformation& T_W_C, Renderer* renderer) {
+  const Frame f = renderer->render(T_W_C);
+  const PinholeCamera& cam = f.camera;
+  const int W = cam.width(), H = cam.height();
+  std::vector<Hit> hits(static_cast<size_t>(W) * H);
+  for (int r = 0; r < H; ++r)
+    for (int c = 0; c < W; ++c) hits[r * W + c] = castPixel(s, cam, T_W_C, c, r);
+  int checked = 0, with_return = 0;
+  double max_err = 0;
+  for (int r = 2; r < H - 2; ++r) {
+    for (int c = 2; c < W - 2; ++c) {
+      const Hit& h = hits[r * W + c];
+      bool interior = true;  // Same surface within 2 px: away from every silhouette edge.
+      for (int dr = -2; dr <= 2 && interior; ++dr)
+        for (int dc = -2; dc <= 2 && interior; ++dc)
+          interior = hits[(r + dr) * W + c + dc].box == h.box;
+      if (!interior) continue;
+      if (h.box >= 0 && std::abs(h.z - cc.range_m) < 0.01) continue;  // Range boundary.
+      ++checked;
+      const float z = f.depth_m.at(c, r);
+      if (h.box < 0 || h.z > cc.range_m || h.z < cc.near_m) {
+        ASSERT_EQ(z, 0.f) << "pixel " << c << "," << r << " should have no return";
+      } else {
+        ++with_return;
+        const double err = std::abs(z - h.z);
+        max_err = std::max(max_err, err);
+        ASSERT_LT(err, 0.005) << "pixel " << c << "," << r << " analytic " << h.z;
+      }
+    }
+  }
+  EXPECT_GT(checked, W * H / 2);
+  EXPECT_GT(with_return, W * H / 4);
+  EXPECT_LT(max_err, 0.005);
+}
+
+TEST(Renderer, DepthMatchesAnalyticRayBoxIntersection) {
+  const BoxScene s = makeBoxScene();
+  CameraConfig cc;
+  Renderer renderer(s.scene, cc, RendererConfig{});
+  const std::vector<Transformation> poses = {
+      cameraPose(0, 0, 1.2, 0),                 // Facing the wall and objects.
+      cameraPose(-0.5, -0.8, 1.0, 0.6, 20),     // Yawed and pitched down at the floor.
+      cameraPose(0.3, 0.2, 1.5, -0.4, 35, 15),  // Rolled about the optical axis.
+      cameraPose(-1.0, 1.0, 0.8, -1.2),         // Looking across the room past range.
+  };
+  for (const auto& T : poses) expectDepthMatchesAnalytic(s, cc, T, &renderer);
+}
+
+TEST(Renderer, DepthMatchesAnalyticAt640x400) {
+  const BoxScene s = makeBoxScene();
+  CameraConfig cc;
+  cc.width_px = 640;
+  cc.height_px = 400;
+  Renderer renderer(s.scene, cc, RendererConfig{});
+  expectDepthMatchesAnalytic(s, cc, cameraPose(-0.5, -0.8, 1.0, 0.6, 20), &renderer);
+}
+
+// Projection of the 8 corners of a box: its pixel bounds (pixels whose centres fall inside).
+void projectedPixelBounds(const PinholeCamera& cam, const Transformation& T_W_C,
+                          const AlignedBox& b, Eigen::Vector2d* lo, Eigen::Vector2d* hi) {
+  *lo = Eigen::Vector2d::Constant(1e9);
+  *hi = Eigen::Vector2d::Constant(-1e9);
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d p((i & 1) ? b.max.x() : b.min.x(), (i & 2) ? b.max.y() : b.min.y(),
+                            (i & 4) ? b.max.z() : b.min.z());
+    Eigen::Vector2d uv;
+    ASSERT_TRUE(cam.project(T_W_C.inverse() * p, &uv));
+    *lo = lo->cwiseMin(uv);
+    *hi = hi->cwiseMax(uv);
+  }
+  // Pixel col covered iff lo <= col + 0.5 < hi.
+  *lo = (lo->array() - 0.5).ceil().matrix();
+  *hi = ((hi->array() - 0.5).ceil() - 1).matrix();
+}
+
+TEST(Renderer, InstanceBoundingBoxesMatchProjectedMeshBounds) {
+  BoxScene s = makeBoxScene();
+  CameraConfig cc;
+  Renderer renderer(s.scene, cc, RendererConfig{});
+  const Transformation T = cameraPose(-1.0, 0, 1.0, 0.15);
+  const Frame f = renderer.render(T);
+  for (int k = 0; k < 2; ++k) {
+    const uint16_t id = instanceIdOfObject(k);
+    int c0 = 1 << 20, r0 = 1 << 20, c1 = -1, r1 = -1;
+    for (int r = 0; r < f.camera.height(); ++r)
+      for (int c = 0; c < f.camera.width(); ++c)
+        if (f.instance_ids.at(c, r) == id) {
+          c0 = std::min(c0, c);
+          c1 = std::max(c1, c);
+          r0 = std::min(r0, r);
+          r1 = std::max(r1, r);
+        }
+    Eigen::Vector2d lo, hi;
+    projectedPixelBounds(f.camera, T, s.object_boxes[k], &lo, &hi);
+    ASSERT_GE(lo.x(), 0);
+    ASSERT_LT(hi.x(), f.camera.width());  // Fully in view.
+    ASSERT_GE(lo.y(), 0);
+    ASSERT_LT(hi.y(), f.camera.height());
+    EXPECT_NEAR(c0, lo.x(), 2) << "object " << k;
+    EXPECT_NEAR(c1, hi.x(), 2) << "object " << k;
+    EXPECT_NEAR(r0, lo.y(), 2) << "object " << k;
+    EXPECT_NEAR(r1, hi.y(), 2) << "object " << k;
+  }
+  // Ids are flat: only 0, 1 and the object ids occur.
+  for (uint16_t id : f.instance_ids.pixels()) EXPECT_LE(id, instanceIdOfObject(1));
+}
+
+TEST(Renderer, OccludedObjectHasFewerPixels) {
+  // Two identical boxes at the same distance, symmetric about the optical axis; a wall segment in
+  // front of the second one hides part of it.
+  Scene scene;
+  const AlignedBox a{{2.0, 0.4, 0.5}, {2.4, 0.8, 1.5}}, b{{2.0, -0.8, 0.5}, {2.4, -0.4, 1.5}};
+  scene.meshes.push_back({makeBox({1.0, -0.55, 0.0}, {1.1, -0.25, 1.2}), kInstanceWorld, {}});
+  scene.meshes.push_back({makeBox(a.min, a.max), instanceIdOfObject(0), {255, 0, 0}});
+  scene.meshes.push_back({makeBox(b.min, b.max), instanceIdOfObject(1), {0, 255, 0}});
+  Renderer renderer(scene, CameraConfig{}, RendererConfig{});
+  const Frame f = renderer.render(cameraPose(-0.1, 0, 1.0, 0));
+  int na = 0, nb = 0, nw = 0;
+  for (uint16_t id : f.instance_ids.pixels()) {
+    na += id == instanceIdOfObject(0);
+    nb += id == instanceIdOfObject(1);
+    nw += id == kInstanceWorld;
+  }
+  EXPECT_GT(na, 500);
+  EXPECT_GT(nw, 100);
+  EXPECT_LT(nb, na * 0.8);
+  EXPECT_GT(nb, 0);
+}
+
+// A square facing the camera projects to an axis-aligned rectangle; the covered pixels are exactly
+// those whose centres (col + 0.5, row + 0.5) lie inside it, which pins down fx, fy, cx, cy and the
+// pixel-centre convention of the GL projection against PinholeCamera.
+TEST(Renderer, ProjectionMatchesPinholeCameraExactly) {
+  CameraConfig cc;  // 80 x 50 deg at 320 x 200: fx != fy.
+  const PinholeCamera cam = PinholeCamera::fromConfig(cc);
+  ASSERT_GT(std::abs(cam.fx() - cam.fy()), 1.0);
+  const Transformation T_W_C = cameraPose(0.0, 0.0, 1.0, 0.3);
+  struct Target {
+    double u0, v0, u1, v1, z;
+  };
+  // Rectangles in pixel coordinates with edges at fractional parts 0.2 .. 0.8 (no ties).
+  const std::vector<Target> targets = {{20.3, 15.7, 41.6, 30.4, 1.7},
+                                       {250.75, 140.35, 301.25, 190.6, 3.1},
+                                       {150.4, 95.3, 170.6, 105.7, 0.6}};
+  Scene scene;
+  for (size_t k = 0; k < targets.size(); ++k) {
+    const Target& t = targets[k];
+    const Eigen::Vector3d p00 = cam.backProject({t.u0, t.v0}, t.z);
+    const Eigen::Vector3d p11 = cam.backProject({t.u1, t.v1}, t.z);
+    const Eigen::Vector3d c_W = T_W_C * (0.5 * (p00 + p11));
+    const Eigen::Vector3d a_W = T_W_C.linear() * Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d b_W = T_W_C.linear() * Eigen::Vector3d::UnitY();
+    scene.meshes.push_back({testing::makeQuad(c_W, a_W, b_W, 0.5 * (p11.x() - p00.x()),
+                                              0.5 * (p11.y() - p00.y()), T_W_C.translation() - c_W),
+                            instanceIdOfObject(static_cast<int>(k)),
+                            {200, 200, 200}});
+  }
+  Renderer renderer(scene, cc, RendererConfig{});
+  const Frame f = renderer.render(T_W_C);
+  for (size_t k = 0; k < targets.size(); ++k) {
+    const Target& t = targets[k];
+    const uint16_t id = instanceIdOfObject(static_cast<int>(k));
+    int mismatches = 0;
+    double sum_u = 0, sum_v = 0;
+    int n = 0;
+    for (int r = 0; r < cam.height(); ++r) {
+      for (int c = 0; c < cam.width(); ++c) {
+        const bool inside = c + 0.5 >= t.u0 && c + 0.5 < t.u1 && r + 0.5 >= t.v0 && r + 0.5 < t.v1;
+        const bool rendered = f.instance_ids.at(c, r) == id;
+        mismatches += inside != rendered;
+        if (rendered) {
+          // The pixel's rendered 3D point, projected back with K, lands on the pixel centre.
+          const Eigen::Vector3d p_W = T_W_C * cam.backProjectPixel(c, r, f.depth_m.at(c, r));
+          Eigen::Vector2d uv;
+          ASSERT_TRUE(cam.project(T_W_C.inverse() * p_W, &uv));
+          EXPECT_NEAR(uv.x(), c + 0.5, 0.5);
+          EXPECT_NEAR(uv.y(), r + 0.5, 0.5);
+          EXPECT_NEAR(f.depth_m.at(c, r), t.z, 0.002);
+          sum_u += c + 0.5;
+          sum_v += r + 0.5;
+          ++n;
+        }
+      }
+    }
+    EXPECT_EQ(mismatches, 0) << "target " << k;
+    ASSERT_GT(n, 0);
+    EXPECT_NEAR(sum_u / n, 0.5 * (t.u0 + t.u1), 0.5);
+    EXPECT_NEAR(sum_v / n, 0.5 * (t.v0 + t.v1), 0.5);
+  }
+}
+
+TEST(Renderer, ShadingKeepsObjectColourHueAndBackgroundIsEmpty) {
+  const BoxScene s = makeBoxScene();
+  Renderer renderer(s.scene, CameraConfig{}, RendererConfig{});
+  const Frame f = renderer.render(cameraPose(0, 0, 1.2, 0.2, 10));
+  int orange = 0;
+  for (int r = 0; r < f.camera.height(); ++r) {
+    for (int c = 0; c < f.camera.width(); ++c) {
+      const Rgb8 p = f.rgb.at(c, r);
+      const uint16_t id = f.instance_ids.at(c, r);
+      if (id == kInstanceBackground) {
+        EXPECT_EQ(p, (Rgb8{0, 0, 0}));
+        EXPECT_EQ(f.depth_m.at(c, r), 0.f);
+      }
+      if (id == instanceIdOfObject(0)) {
+        ++orange;
+        EXPECT_EQ(p.b, 0);    // Base colour (255, 115, 0) scaled.
+        EXPECT_GE(p.r, 127);  // Ambient 0.5 at least.
+        EXPECT_NEAR(p.g / static_cast<double>(p.r), 115.0 / 255.0, 0.02);
+      }
+    }
+  }
+  EXPECT_GT(orange, 100);
+}
+
+TEST(Renderer, BackFacesAreCulled) {
+  // Inside a box (camera at its centre) only back faces face the camera: nothing is drawn.
+  Scene scene;
+  scene.meshes.push_back({makeBox({-1, -1, -1}, {1, 1, 1}), kInstanceWorld, {100, 100, 100}});
+  Renderer renderer(scene, CameraConfig{}, RendererConfig{});
+  const Frame inside = renderer.render(cameraPose(0, 0, 0, 0.3));
+  for (uint16_t id : inside.instance_ids.pixels()) ASSERT_EQ(id, kInstanceBackground);
+  const Frame outside = renderer.render(cameraPose(-3, 0, 0, 0));
+  int n = 0;
+  for (uint16_t id : outside.instance_ids.pixels()) n += id == kInstanceWorld;
+  EXPECT_GT(n, 1000);
+}
+
+TEST(Renderer, FrustumCullingDoesNotChangeTheImage) {
+  const BoxScene s = makeBoxScene();
+  RendererConfig no_cull;
+  no_cull.cull_objects_outside_view = false;
+  Renderer culled(s.scene, CameraConfig{}, RendererConfig{});
+  Renderer full(s.scene, CameraConfig{}, no_cull);
+  for (const auto& T : {cameraPose(0, 0, 1.2, 0), cameraPose(0, 0, 1.2, M_PI),
+                        cameraPose(0.3, 0.2, 1.5, -0.4, 35, 15)}) {
+    const Frame a = culled.render(T), b = full.render(T);
+    EXPECT_EQ(a.rgb, b.rgb);
+    EXPECT_EQ(a.depth_m, b.depth_m);
+    EXPECT_EQ(a.instance_ids, b.instance_ids);
+    EXPECT_LE(culled.lastStats().meshes_drawn, full.lastStats().meshes_drawn);
+  }
+  culled.render(cameraPose(0, 0, 1.2, M_PI));  // Facing away from both objects.
+  EXPECT_EQ(culled.lastStats().meshes_drawn, 1);
+}
+
+TEST(Renderer, SamePoseRendersByteIdenticalImages) {
+  const BoxScene s = makeBoxScene();
+  Renderer renderer(s.scene, CameraConfig{}, RendererConfig{});
+  const Transformation T = cameraPose(0.3, 0.2, 1.5, -0.4, 35, 15);
+  const Frame a = renderer.render(T);
+  renderer.render(cameraPose(0, 0, 1.2, 1.0));  // Something else in between.
+  const Frame b = renderer.render(T);
+  EXPECT_EQ(a.rgb, b.rgb);
+  EXPECT_EQ(a.depth_m, b.depth_m);
+  EXPECT_EQ(a.instance_ids, b.instance_ids);
+  // A second renderer (context) of the same scene gives the same bytes.
+  Renderer other(s.scene, CameraConfig{}, RendererConfig{});
+  const Frame c = other.render(T);
+  EXPECT_EQ(a.rgb, c.rgb);
+  EXPECT_EQ(a.depth_m, c.depth_m);
+  EXPECT_EQ(a.instance_ids, c.instance_ids);
+  EXPECT_TRUE(c.T_W_C.isApprox(T));
+}
+
+TEST(Renderer, InvalidConfigIsAnInputError) {
+  CameraConfig bad;
+  bad.range_m = -1;
+  EXPECT_THROW(Renderer(Scene{}, bad, RendererConfig{}), InputError);
+  Scene scene;
+  SceneMesh m;
+  m.mesh_W.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  m.mesh_W.triangles = {{0, 1, 5}};
+  scene.meshes.push_back(m);
+  EXPECT_THROW(Renderer(scene, CameraConfig{}, RendererConfig{}), InputError);
+}
+
+TEST(Renderer, DepthNoiseOnRenderedFrameIsSeeded) {
+  const BoxScene s = makeBoxScene();
+  Renderer renderer(s.scene, CameraConfig{}, RendererConfig{});
+  const Frame clean = renderer.render(cameraPose(0, 0, 1.2, 0));
+  DepthNoiseConfig nc;
+  nc.enabled = true;
+  nc.dropout_probability = 0.05;
+  DepthImage a = clean.depth_m, b = clean.depth_m;
+  Rng ra = makeRng(7, "depth_noise"), rb = makeRng(7, "depth_noise");
+  applyDepthNoise(nc, ra, &a);
+  applyDepthNoise(nc, rb, &b);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, clean.depth_m);
+}
+
+}  // namespace
+}  // namespace ooe::sim
