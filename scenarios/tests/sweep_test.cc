@@ -1,1 +1,135 @@
+// Sweep files: grid expansion, seeds forms, overrides, and bad input (issue 2 / issue 7 contract).
+#include "scenarios/sweep.h"
+
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "common/status.h"
+
+namespace ooe::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kScenarios = std::string(OOE_SOURCE_DIR) + "/scenarios";
+
+std::string writeFile(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::path(testing::TempDir()) / "ooe_sweep_test";
+  fs::create_directories(dir);
+  const std::string path = (dir / name).string();
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+  return path;
+}
+
+std::string errorOf(const std::string& text, const std::string& name = "bad_sweep.yaml") {
+  try {
+    loadSweep(writeFile(name, text));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return "";
+}
+
+#define EXPECT_HAS(haystack, needle) \
+  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << (haystack)
+
+TEST(Sweep, GoodFileExpandsTheGridInOrder) {
+  const std::string path =
+      writeFile("good.yaml", "scenarios: [" + kScenarios + "/small_maze.yaml, " + kScenarios +
+                                 "/paper_maze.yaml]\nplanners: [ours, aeos]\nseeds: [3, 1, 2]\n");
+  const SweepSpec s = loadSweep(path);
+  ASSERT_EQ(s.scenario_paths.size(), 2u);
+  EXPECT_EQ(s.seeds, (std::vector<uint64_t>{3, 1, 2}));
+  EXPECT_FALSE(s.mission_minutes.has_value());
+  EXPECT_TRUE(s.overrides_yaml.empty());
+  const auto trials = expandTrials(s);
+  ASSERT_EQ(trials.size(), 2u * 2u * 3u);
+  EXPECT_EQ(trials[0].key(), "small_maze/ours/3");
+  EXPECT_EQ(trials[1].key(), "small_maze/ours/1");
+  EXPECT_EQ(trials[3].key(), "small_maze/aeos/3");
+  EXPECT_EQ(trials[6].key(), "paper_maze/ours/3");
+  EXPECT_EQ(trials.back().key(), "paper_maze/aeos/2");
+  EXPECT_EQ(trials.back().scenario_path, kScenarios + "/paper_maze.yaml");
+}
+
+TEST(Sweep, SeedRangeRelativePathsMissionAndOverrides) {
+  // Scenario paths are relative to the sweep file.
+  const std::string rel =
+      fs::relative(kScenarios + "/small_maze.yaml", fs::path(testing::TempDir()) / "ooe_sweep_test")
+          .string();
+  const std::string path =
+      writeFile("range.yaml",
+                "scenarios: [" + rel +
+                    "]\nplanners: [ours]\nseeds: {from: 10, count: 4}\nmission_minutes: 1.5\n"
+                    "overrides:\n  planner: {samples_per_step: 40}\n  camera:\n    range_m: 5\n");
+  const SweepSpec s = loadSweep(path);
+  EXPECT_EQ(s.seeds, (std::vector<uint64_t>{10, 11, 12, 13}));
+  ASSERT_TRUE(s.mission_minutes.has_value());
+  EXPECT_EQ(*s.mission_minutes, 1.5);
+  EXPECT_EQ(s.scenario_paths[0], kScenarios + "/small_maze.yaml");
+  const Scenario sc = loadScenarioForSweep(s.scenario_paths[0], s);
+  EXPECT_EQ(sc.mission_s, 90.0);
+  EXPECT_EQ(sc.planner.samples_per_step, 40);
+  EXPECT_EQ(sc.camera.range_m, 5.0);
+  EXPECT_EQ(sc.camera.h_fov_deg, 80.0);  // Untouched keys keep the scenario's values.
+  EXPECT_EQ(sc.objects.size(), 2u);      // Lists in the scenario survive a mapping override.
+  EXPECT_EQ(sc.world.maze.rows, 3);
+  EXPECT_EQ(sc.source_path, kScenarios + "/small_maze.yaml");
+  EXPECT_EQ(expandTrials(s).size(), 4u);
+}
+
+TEST(Sweep, UnknownKeysAreErrorsWithFileAndLine) {
+  const std::string sc = kScenarios + "/small_maze.yaml";
+  EXPECT_HAS(errorOf("scenarios: [" + sc + "]\nplanners: [ours]\nseeds: [1]\nplaners: [x]\n",
+                     "unknown.yaml"),
+             "unknown.yaml:4: planers: unknown key");
+  EXPECT_HAS(errorOf("scenarios: [" + sc +
+                         "]\nplanners: [ours]\nseeds: [1]\noverrides:\n"
+                         "  planner: {sample_per_step: 4}\n",
+                     "override.yaml"),
+             "override.yaml:5: overrides.planner.sample_per_step: unknown key");
+  EXPECT_HAS(errorOf("scenarios: [" + sc +
+                     "]\nplanners: [ours]\nseeds: [1]\noverrides:\n"
+                     "  mapper: {voxel_size_m: -1}\n"),
+             "overrides.mapper.voxel_size_m: must be > 0");
+}
+
+TEST(Sweep, BadSeedsAreErrors) {
+  const std::string head = "scenarios: [" + kScenarios + "/small_maze.yaml]\nplanners: [ours]\n";
+  EXPECT_HAS(errorOf(head + "seeds: [1, -2]\n"), ":3: seeds[1]: expected a non-negative integer");
+  EXPECT_HAS(errorOf(head + "seeds: [1, x]\n"), "seeds[1]: expected a non-negative integer");
+  EXPECT_HAS(errorOf(head + "seeds: []\n"), "seeds: must list at least one seed");
+  EXPECT_HAS(errorOf(head + "seeds: [4, 4]\n"), "seeds: duplicate seed 4");
+  EXPECT_HAS(errorOf(head + "seeds: {from: 1, count: 0}\n"), "seeds.count: must be in");
+  EXPECT_HAS(errorOf(head + "seeds: {from: 1}\n"), "seeds.count: required");
+  EXPECT_HAS(errorOf(head + "seeds: {from: 1, count: 3, step: 2}\n"), "seeds.step: unknown key");
+  EXPECT_HAS(errorOf(head + "seeds: 7\n"),
+             "seeds: expected a list of seeds or {from: N, count: K}");
+  EXPECT_HAS(errorOf(head), "seeds: required");
+}
+
+TEST(Sweep, OtherBadInput) {
+  EXPECT_HAS(errorOf("scenarios: [nothere.yaml]\nplanners: [ours]\nseeds: [1]\n"),
+             ":1: scenarios: scenario file not found");
+  const std::string sc = kScenarios + "/small_maze.yaml";
+  EXPECT_HAS(errorOf("scenarios: [" + sc + "]\nplanners: []\nseeds: [1]\n"),
+             "planners: must list at least one planner");
+  EXPECT_HAS(errorOf("scenarios: [" + sc + "]\nplanners: [ours, ours]\nseeds: [1]\n"),
+             "duplicate planner 'ours'");
+  EXPECT_HAS(errorOf("scenarios: [" + sc + "]\nplanners: [a/b]\nseeds: [1]\n"),
+             "bad planner name 'a/b'");
+  EXPECT_HAS(errorOf("scenarios: [" + sc + "]\nplanners: [ours]\nseeds: [1]\nmission_minutes: 0\n"),
+             "mission_minutes: must be > 0");
+  try {
+    loadSweep("/nonexistent/sweep.yaml");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_HAS(e.what(), "/nonexistent/sweep.yaml: sweep file not found");
+  }
+}
+
+}  // namespace
+}  // namespace ooe::scenarios
