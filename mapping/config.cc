@@ -19,6 +19,7 @@ bool MapConfig::isValid(std::string* why) const {
     return invalid(why, "confidence_alpha", "must be in [0, 1]");
   if (weighting != "inverse_square" && weighting != "constant")
     return invalid(why, "weighting", "must be inverse_square or constant, got '" + weighting + "'");
+  if (max_ray_collisions < 0) return invalid(why, "max_ray_collisions", "must be >= 0");
   if (pixel_stride < 0 || pixel_stride > 64)
     return invalid(why, "pixel_stride", "must be in [0, 64]");
   if (!(esdf_fixed_band_voxels >= 0.5 && esdf_fixed_band_voxels <= truncation_voxels))

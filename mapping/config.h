@@ -17,7 +17,8 @@ struct MapConfig {
   double gradient_threshold = 0.4;   // g_TH of eq. (2) (Table II).
   double confidence_alpha = 0.4;     // Confidence update factor alpha (Table II).
   std::string weighting = "inverse_square";  // TSDF ray weight: inverse_square (1/z^2) | constant.
-  int pixel_stride = 0;  // Integrate every k-th pixel in u and v; 0: auto from r, f, range.
+  int max_ray_collisions = 2;  // Fast integrator: stop after this many stamped voxels in a row.
+  int pixel_stride = 0;        // Integrate every k-th pixel in u and v; 0: auto from r, f, range.
   double esdf_fixed_band_voxels = 1.0;      // ESDF copies the TSDF where |d| <= this many voxels.
   std::string gradient_test = "similar";    // Eq. (2): similar (g_c.g_w >= g_TH) | as_written (<).
   double frontier_projection_max_m = 10.0;  // Fig. 2: how far a frontier label is projected [m].
@@ -36,6 +37,8 @@ struct MapConfig {
     v("gradient_threshold", gradient_threshold, "g_TH, eq. (2)");
     v("confidence_alpha", confidence_alpha, "confidence update factor alpha");
     v("weighting", weighting, "TSDF ray weight: inverse_square | constant");
+    v("max_ray_collisions", max_ray_collisions,
+      "fast integrator: stop after N updated voxels in a row");
     v("pixel_stride", pixel_stride, "integrate every k-th pixel; 0 = auto");
     v("esdf_fixed_band_voxels", esdf_fixed_band_voxels, "ESDF fixed band half-width [voxels]");
     v("gradient_test", gradient_test, "eq. (2) test: similar | as_written");

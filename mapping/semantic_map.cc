@@ -209,6 +209,7 @@ void SemanticMap::Impl::integrateFast(const Frame& frame) {
   const double range = cam.rangeM();
   beginScan(indexOf(o), range);
   const bool constant = config.weighting == "constant";
+  const int max_collisions = config.max_ray_collisions;
   const int w_px = std::min(cam.width(), frame.depth_m.width());
   const int h_px = std::min(cam.height(), frame.depth_m.height());
   for (int row = stride / 2; row < h_px; row += stride) {
@@ -235,13 +236,15 @@ void SemanticMap::Impl::integrateFast(const Frame& frame) {
       // already updated in this scan. Clearing rays start at max range and only carve.
       const Eigen::Vector3d start = no_return ? p_W : p_W + dir * trunc;
       ++stats.rays_cast;
+      int collisions = 0;
       traverseVoxels(start, o, inv_r, [&](const Eigen::Vector3i& v) {
         const Eigen::Vector3d c = centerOf(v);
         float sdf = static_cast<float>(dist - (c - o).dot(dir));
         if (no_return) sdf = trunc;
         if (sdf < -trunc) return true;  // Beyond the band: skip, do not stamp.
         bool inside = true;
-        if (!stampVoxel(v, &inside)) return false;
+        if (!stampVoxel(v, &inside)) return ++collisions <= max_collisions;
+        collisions = 0;
         if (inside) updated.push_back(v);
         updateTsdf(v, sdf, dropoffWeight(sdf, w));
         return true;
