@@ -7,7 +7,10 @@ add_library(ooe_detection
   ground_truth_detector.cc
   opencv_image.cc)
 add_library(ooe::detection ALIAS ooe_detection)
-target_link_libraries(ooe_detection PUBLIC ooe::common opencv_core opencv_imgproc opencv_dnn)
+# imgcodecs is not used by the library itself: it is public so that `ooe detect` (which links
+# ooe::runner, which links ooe::detection) can encode overlay.png without touching runner/'s build.
+target_link_libraries(ooe_detection PUBLIC ooe::common opencv_core opencv_imgproc opencv_dnn
+                                           opencv_imgcodecs)
 target_include_directories(ooe_detection PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 # Tests may use sim/ (the colour test renders an orange person); the library may not.
