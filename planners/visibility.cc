@@ -45,6 +45,9 @@ VisibilityCaster::VisibilityCaster(const PlannerConfig& config, const AlignedBox
     el_center_.push_back(lo + 0.5 * d_el_);
     el_omega_.push_back(std::sin(lo + d_el_) - std::sin(lo));
   }
+  tan_el_min_ = std::tan(el_min_);
+  tan_el_max_ = std::tan(el_max_);
+  cos_half_h_ = std::cos(0.5 * h_fov_);
   half_ = static_cast<int>(std::ceil(range_ / vs_)) + 2;
   side_ = 2 * half_ + 1;
   stamps_.assign(static_cast<size_t>(side_) * side_ * side_, 0);
@@ -63,6 +66,7 @@ VisCounts VisibilityCaster::castFov(const CachedMapView& map, const Eigen::Vecto
 void VisibilityCaster::cast(const CachedMapView& map, const Eigen::Vector3d& p_W, double az0,
                             int n_az, double d_az, double yaw_axis, double resolution_coeff) {
   columns_.assign(n_az, VisCounts{});
+  labelled_seen_.clear();
   col_az0_ = az0;
   col_d_az_ = d_az;
   totals_ = VisCounts{};
@@ -75,6 +79,7 @@ void VisibilityCaster::cast(const CachedMapView& map, const Eigen::Vector3d& p_W
   const VoxelIndex origin = map.view().indexOf(p_W);
   const Eigen::Vector3d axis(std::cos(yaw_axis), std::sin(yaw_axis), 0.0);
   const Eigen::Vector3d lo = bounds_.min, hi = bounds_.max;
+  const bool fov_only = n_az * d_az < kTwoPi - 1e-9;
   int visited = 0;
 
   for (int j = 0; j < n_az; ++j) {
@@ -120,12 +125,20 @@ void VisibilityCaster::cast(const CachedMapView& map, const Eigen::Vector3d& p_W
         const double lateral = r * r * omega * inv_vs2;  // Tube cross-section, in voxel faces.
         double w = 0.0;
         if (lateral <= 1.0) {
+          // Rays denser than voxels: count each voxel once, if its centre lies in the frustum (the
+          // voxels a dense fan touches at the frustum's faces would otherwise add a surface term).
           const VoxelIndex o = v - origin + VoxelIndex::Constant(half_);
           assert((o.array() >= 0).all() && (o.array() < side_).all());
           uint32_t& s = stamps_[(static_cast<size_t>(o.z()) * side_ + o.y()) * side_ + o.x()];
           if (s != stamp_) {
             s = stamp_;
-            w = 1.0;
+            const Eigen::Vector3d dc = c - p_W;
+            const double h = std::hypot(dc.x(), dc.y());
+            const bool inside =
+                dc.squaredNorm() <= range_ * range_ && dc.z() <= tan_el_max_ * h &&
+                dc.z() >= tan_el_min_ * h &&
+                (!fov_only || dc.x() * axis.x() + dc.y() * axis.y() >= cos_half_h_ * h);
+            if (inside || info.cls == VoxelClass::kOccupied) w = 1.0;
           }
         } else {
           w = lateral * (t_exit - t_enter) * inv_vs;
@@ -142,13 +155,17 @@ void VisibilityCaster::cast(const CachedMapView& map, const Eigen::Vector3d& p_W
               col.occupied += w;
               break;
           }
-          if (info.labelled) {
-            col.labelled += w;
-            if (info.labelled_frontier) col.labelled_frontier += w;
-            if (resolution_coeff > 0.0) {
-              const double z = (c - p_W).dot(axis);
-              col.labelled_resolution += w * std::exp(-resolution_coeff * z * z);
-            }
+        }
+        // Labelled voxels are few: counted exactly, each distinct voxel a ray reaches once (an
+        // estimate would make small far clusters look as big as near ones, at random).
+        if (info.labelled &&
+            std::find(labelled_seen_.begin(), labelled_seen_.end(), v) == labelled_seen_.end()) {
+          labelled_seen_.push_back(v);
+          col.labelled += 1.0;
+          if (info.labelled_frontier) col.labelled_frontier += 1.0;
+          if (resolution_coeff > 0.0) {
+            const double z = (c - p_W).dot(axis);
+            col.labelled_resolution += std::exp(-resolution_coeff * z * z);
           }
         }
         if (info.cls == VoxelClass::kOccupied) break;  // First occupied voxel ends the ray.

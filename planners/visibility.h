@@ -12,6 +12,9 @@
 // rays leave gaps, each ray-voxel crossing counts for the volume of the ray's solid-angle tube,
 // r^2 * Omega_ray * chord / r_vox^3 voxels. So f_sub cuts rays without biasing the count (an
 // estimate of |Vis|), and with f_sub = 1 the count is the plain deduplicated voxel count.
+// Labelled voxels (g_obj, AEOS's object term) are few and not estimated: each distinct labelled
+// voxel a ray reaches counts once, so a small cluster counts more from closer, where rays are
+// dense.
 
 #include <vector>
 
@@ -65,6 +68,7 @@ class VisibilityCaster {
   double range_;
   double h_fov_;
   double el_min_, el_max_;
+  double tan_el_min_ = 0, tan_el_max_ = 0, cos_half_h_ = 0;
   int n_el_ = 1, n_az_full_ = 1, n_az_fov_ = 1;
   double d_el_ = 0, d_az_full_ = 0, d_az_fov_ = 0;
   std::vector<double> el_center_, el_omega_;  // Per elevation row: centre and sin-band width.
@@ -75,6 +79,7 @@ class VisibilityCaster {
   int half_ = 0, side_ = 0;
   uint32_t stamp_ = 0;
   std::vector<uint32_t> stamps_;
+  std::vector<VoxelIndex> labelled_seen_;
 };
 
 // Camera focal lengths from FoV and image size (pinhole, principal point centred).

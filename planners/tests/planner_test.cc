@@ -14,13 +14,13 @@
 namespace ooe::planners {
 namespace {
 
-// Corridor along x (bounds x in [2, 20], |y| <= 1.2, z in [0, 2.5]), walls at |y| in [1.0, 1.2],
+// Corridor along x (bounds x in [2.6, 14], |y| <= 2.2, z in [0, 2.5]), walls at |y| in [2.0, 2.2],
 // floor at z < 0.2. Free for x in [3, 9]; unknown beyond on both ends. The -x end is a shallow
-// unknown pocket (1 m to the bounds) whose frontier layer holds a labelled cluster; the +x end is
-// 11 m of unknown corridor.
+// unknown pocket (0.4 m to the bounds) whose frontier layer holds a labelled cluster; the +x end is
+// 5 m of unknown corridor.
 struct Corridor {
-  DenseGridMap map{Eigen::Vector3d(1.6, -1.6, -0.2), Eigen::Vector3i(96, 16, 16), 0.2};
-  AlignedBox bounds{Eigen::Vector3d(2, -1.2, 0), Eigen::Vector3d(20, 1.2, 2.5)};
+  DenseGridMap map{Eigen::Vector3d(1.6, -2.6, -0.2), Eigen::Vector3i(96, 26, 16), 0.2};
+  AlignedBox bounds{Eigen::Vector3d(2.6, -2.2, 0), Eigen::Vector3d(14, 2.2, 2.5)};
   Viewpoint start{Eigen::Vector3d(6.0, 0.0, 1.2), 0.5};
   int cluster_voxels = 0;
   explicit Corridor(bool label_cluster = true) {
@@ -31,7 +31,7 @@ struct Corridor {
       map.fillBox({Eigen::Vector3d(1.6, y0, -0.2), Eigen::Vector3d(20.6, y0 + 0.2, 2.8)},
                   VoxelClass::kOccupied);
     }
-    map.fillBox({Eigen::Vector3d(3.0, -1.0, -0.2), Eigen::Vector3d(9.0, 1.0, 0.2)},
+    map.fillBox({Eigen::Vector3d(3.0, -2.0, -0.2), Eigen::Vector3d(9.0, 2.0, 0.2)},
                 VoxelClass::kOccupied);
     if (label_cluster) {
       // Unknown voxels at x in [2.8, 3.0) border the free space: map-frontier voxels.
@@ -140,18 +140,24 @@ TEST(Ours, ReportsStepStatistics) {
 
 TEST(Aeos, ObjectTermSteersWhenWeighted) {
   // With Table III's gamma = 0.3 the object term is tiny next to the volumetric one (its resolution
-  // factor exp(-tau z^2 / (fx fy)) is 0.09 at 1 m); a large gamma shows the term's direction.
+  // factor exp(-tau z^2 / (fx fy)) is 0.09 at 1 m); a large gamma shows the term's direction. AEOS
+  // draws yaws at random, so the preference is counted over seeds.
   Corridor w;
-  for (uint64_t seed : {1u, 2u, 3u}) {
+  int toward_with = 0, toward_without = 0;
+  const int n = 10;
+  for (int seed = 1; seed <= n; ++seed) {
     PlannerContext c = w.context(0);
     c.seed = seed;
     c.config.aeos_gamma = 1e6;
     auto obj = makePlanner("aeos", c);
-    EXPECT_LT(firstStepDx(*obj, w.input()), 0.0) << "seed " << seed;
+    toward_with += firstStepDx(*obj, w.input()) < 0.0;
     c.config.aeos_gamma = 0.0;
     auto vol = makePlanner("aeos", c);
-    EXPECT_GT(firstStepDx(*vol, w.input()), 0.0) << "seed " << seed;
+    toward_without += firstStepDx(*vol, w.input()) < 0.0;
   }
+  // Random yaws: a 15-node tree does not always hold a node facing the cluster.
+  EXPECT_GE(toward_with, 7) << toward_without;
+  EXPECT_LE(toward_without, 2) << toward_with;
 }
 
 TEST(Aeos, StopsAtNMaxWithoutGainAndReinsertsTheBranch) {
@@ -206,16 +212,27 @@ TEST(Ours, KeptSegmentsNeverCollideWithTheUpdatedMap) {
   PlannerInput in = w.input();
   const PlanResult r1 = p.plan(in);
   ASSERT_EQ(r1.status, PlanStatus::kOk);
-  const int before = static_cast<int>(p.tree().size());
-  // A pillar appears in the middle of the corridor where the tree lives.
-  w.map.fillBox({Eigen::Vector3d(4.4, -0.4, 0.2), Eigen::Vector3d(5.0, 0.4, 2.5)},
-                VoxelClass::kOccupied);
+  const auto t1 = p.tree();
+  // An obstacle appears on a kept edge away from the new root.
+  const Eigen::Vector3d root = t1[0].viewpoint.position;
+  int blocked = -1;
+  for (size_t i = 1; i < t1.size() && blocked < 0; ++i) {
+    const Eigen::Vector3d m =
+        0.5 * (t1[i].viewpoint.position + t1[t1[i].parent].viewpoint.position);
+    if ((m - root).norm() > 1.5) blocked = static_cast<int>(i);
+  }
+  ASSERT_GE(blocked, 0) << "tree too small for the test";
+  const Eigen::Vector3d m =
+      0.5 * (t1[blocked].viewpoint.position + t1[t1[blocked].parent].viewpoint.position);
+  w.map.setClass(w.map.indexOf(m), VoxelClass::kOccupied);
   w.map.updateEsdf();
+  Traversability trav(w.context(3000).config, w.bounds, w.start.position);
+  ASSERT_FALSE(trav.isSegmentTraversable(w.map, t1[t1[blocked].parent].viewpoint.position,
+                                         t1[blocked].viewpoint.position));
   in.current = r1.segment.waypoints.back();
   const PlanResult r2 = p.plan(in);
-  ASSERT_NE(r2.status, PlanStatus::kFailed);
+  ASSERT_EQ(r2.status, PlanStatus::kOk);
   const auto t = p.tree();
-  Traversability trav(w.context(3000).config, w.bounds, w.start.position);
   int edges = 0;
   for (const auto& n : t) {
     if (n.parent < 0) continue;
@@ -224,7 +241,6 @@ TEST(Ours, KeptSegmentsNeverCollideWithTheUpdatedMap) {
         trav.isSegmentTraversable(w.map, t[n.parent].viewpoint.position, n.viewpoint.position));
   }
   EXPECT_GT(edges, 0);
-  EXPECT_GT(before, 1);
 }
 
 TEST(Planners, SameSeedAndMapGiveTheSameSegment) {
