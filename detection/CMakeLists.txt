@@ -25,3 +25,22 @@ ooe_add_tests(detection "${OOE_DETECTION_TEST_LIBS}"
 if(TARGET ooe_sim AND TARGET ooe_detection_tests)
   target_compile_definitions(ooe_detection_tests PRIVATE OOE_DETECTION_TEST_SIM)
 endif()
+
+# End-to-end smoke test of `ooe detect` (runner/cli/cmd_detect.cc): render a view of the small maze
+# that faces person_2, run the colour detector, check both files and that the person was found.
+if(OOE_BUILD_TESTS)
+  set(_det_out ${PROJECT_BINARY_DIR}/detection/cli_detect_out)
+  add_test(NAME detection.cli_detect
+           COMMAND sh -c "rm -rf '${_det_out}' && \
+'$<TARGET_FILE:ooe>' detect '${PROJECT_SOURCE_DIR}/scenarios/small_maze.yaml' \
+--pose 2.0,5.4,1.2,128 --out '${_det_out}' --detector color && \
+test -s '${_det_out}/overlay.png' && \
+grep -q '\"detector\": \"color\"' '${_det_out}/detections.json' && \
+grep -q '\"class\": \"person\"' '${_det_out}/detections.json' && \
+grep -q '\"object\": \"person_2\"' '${_det_out}/detections.json'")
+  # A pose without four numbers is bad input: exit code 2 (not 0, not a crash).
+  add_test(NAME detection.cli_detect_bad_pose
+           COMMAND sh -c "'$<TARGET_FILE:ooe>' detect \
+'${PROJECT_SOURCE_DIR}/scenarios/small_maze.yaml' --pose 1,2,3 --out '${_det_out}_bad'; \
+test $? -eq 2")
+endif()
