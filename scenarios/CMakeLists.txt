@@ -13,3 +13,10 @@ ooe_add_tests(scenarios ooe::scenarios
   tests/mesh_test.cc
   tests/scenario_test.cc
   tests/sweep_test.cc)
+
+# The `ooe maze` / `ooe validate` commands end to end (the ooe target is defined in runner/).
+if(OOE_BUILD_TESTS)
+  add_test(NAME scenarios.cli.maze_and_validate
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:ooe>
+                   ${PROJECT_SOURCE_DIR})
+endif()

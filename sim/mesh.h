@@ -3,10 +3,9 @@
 // Convention: Z up, metres (ROS). Triangles wind counter-clockwise seen from outside (outward
 // normals), which the renderer's back-face culling relies on.
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "common/geometry.h"
 
@@ -36,6 +35,9 @@ struct MeshImportOptions {
 };
 
 // Loads every mesh in the file, flattened with node transforms, converted to Z up and metres.
+// Any format assimp reads (OBJ, PLY, STL, Collada .dae/.zae, glTF/.glb, ...). `up_axis` is the up
+// axis of the coordinates as assimp returns them: assimp applies a Collada file's own <up_axis> and
+// returns Collada and glTF scenes Y up, so those need up_axis: y. Only triangles are kept.
 // Throws ooe::InputError naming the file for a missing, unreadable or empty file.
 TriangleMesh loadMesh(const std::string& path, const MeshImportOptions& options = {});
 // Writes with assimp's exporter; the format follows the extension (.obj, .ply, .stl).

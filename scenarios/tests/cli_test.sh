@@ -1,0 +1,35 @@
+#!/bin/sh
+# CLI checks for `ooe maze` and `ooe validate` (issue 2 "done when"). Usage: cli_test.sh OOE SRC_DIR
+set -eu
+OOE="$1"
+SRC="$2"
+TMP="$(mktemp -d)"
+trap 'rm -rf "$TMP"' EXIT
+# The maze mesh is readable by assimp's own tool, and byte-identical for the same seed.
+"$OOE" maze --seed 7 --out "$TMP/m.obj" --scenario-out "$TMP/m.yaml" --people 4
+"$OOE" maze --seed 7 --out "$TMP/m2.obj"
+cmp "$TMP/m.obj" "$TMP/m2.obj"
+if command -v assimp >/dev/null 2>&1; then
+  assimp info "$TMP/m.obj" > "$TMP/info.txt"
+  grep -q "Faces:" "$TMP/info.txt"
+fi
+# The written scenario and the shipped ones validate; the paper maze's people are seed 7's.
+"$OOE" validate --quiet "$TMP/m.yaml"
+"$OOE" validate "$SRC/scenarios/paper_maze.yaml" > "$TMP/resolved.yaml"
+grep -q "ceiling_m: 2.25" "$TMP/resolved.yaml"
+"$OOE" validate --quiet "$TMP/resolved.yaml"
+"$OOE" validate --quiet "$SRC/scenarios/small_maze.yaml"
+for k in 1 2 3 4; do
+  grep -A10 "id: \"person_$k\"" "$TMP/m.yaml" | grep -m1 position_m | sed 's/ *#.*//;s/ //g' > "$TMP/a"
+  grep "person_$k" "$SRC/scenarios/paper_maze.yaml" | sed 's/.*position_m: *\(\[[^]]*\]\).*/position_m:\1/;s/ //g' > "$TMP/b"
+  cmp "$TMP/a" "$TMP/b"
+done
+# Bad input: exit 2 and a message naming file, line and key.
+printf 'name: x\ncamra: {}\n' > "$TMP/bad.yaml"
+set +e
+"$OOE" validate "$TMP/bad.yaml" 2> "$TMP/err.txt"
+rc=$?
+set -e
+test "$rc" -eq 2
+grep -q "bad.yaml:2: camra: unknown key" "$TMP/err.txt"
+echo "cli ok"
