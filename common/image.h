@@ -36,6 +36,6 @@ class Image {
 
 using RgbImage = Image<Rgb8>;
 using DepthImage = Image<float>;       // Metres along the optical axis; 0 = no return.
-using InstanceImage = Image<uint16_t>;  // 0 background, 1 world, k + 1 object k.
+using InstanceImage = Image<uint16_t>;  // 0 background, 1 world, k + 2 object k (common/frame.h).
 
 }  // namespace ooe
