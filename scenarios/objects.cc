@@ -142,6 +142,37 @@ double pointTriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
   return (p - (a + ab * v + ac * w)).norm();
 }
 
+bool insideMesh(const sim::TriangleMesh& mesh, const Eigen::Vector3d& p) {
+  int back = 0;
+  for (int dir = 0; dir < 6; ++dir) {
+    Eigen::Vector3d d = Eigen::Vector3d::Zero();
+    d[dir / 2] = dir % 2 == 0 ? 1.0 : -1.0;
+    double best_t = std::numeric_limits<double>::infinity();
+    bool best_back = false;
+    for (const auto& tri : mesh.triangles) {
+      // Moller-Trumbore ray-triangle intersection.
+      const Eigen::Vector3d a = mesh.vertices[tri[0]].cast<double>();
+      const Eigen::Vector3d e1 = mesh.vertices[tri[1]].cast<double>() - a;
+      const Eigen::Vector3d e2 = mesh.vertices[tri[2]].cast<double>() - a;
+      const Eigen::Vector3d h = d.cross(e2);
+      const double det = e1.dot(h);
+      if (std::abs(det) < 1e-12) continue;
+      const Eigen::Vector3d s = p - a;
+      const double u = s.dot(h) / det;
+      if (u < 0 || u > 1) continue;
+      const Eigen::Vector3d q = s.cross(e1);
+      const double v = d.dot(q) / det;
+      if (v < 0 || u + v > 1) continue;
+      const double t = e2.dot(q) / det;
+      if (t <= 1e-9 || t >= best_t) continue;
+      best_t = t;
+      best_back = e1.cross(e2).dot(d) > 0;  // The normal points along the ray: seen from behind.
+    }
+    if (std::isfinite(best_t) && best_back) ++back;
+  }
+  return back >= 4;
+}
+
 double distanceToMesh(const sim::TriangleMesh& mesh, const Eigen::Vector3d& p) {
   double best = std::numeric_limits<double>::infinity();
   for (const auto& t : mesh.triangles) {

@@ -29,6 +29,10 @@ sim::TriangleMesh standMesh(sim::TriangleMesh mesh, double height_m, const Eigen
 
 // Distance from a point to the closest triangle of a mesh (infinity for an empty mesh).
 double distanceToMesh(const sim::TriangleMesh& mesh, const Eigen::Vector3d& p);
+// Whether p lies inside a closed part of an outward-wound mesh: along at least 4 of the 6 axis
+// directions the first triangle hit is seen from its back (inside a wall's solid). A point in a
+// room or a corridor sees front faces. Tolerant of open meshes (a maze has no roof).
+bool insideMesh(const sim::TriangleMesh& mesh, const Eigen::Vector3d& p);
 // Distance from a point to triangle (a, b, c) (Ericson, Real-Time Collision Detection, 5.1.5).
 double pointTriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                              const Eigen::Vector3d& b, const Eigen::Vector3d& c);

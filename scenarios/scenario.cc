@@ -230,6 +230,10 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
       return;
     }
   }
+  if (walls.empty() && insideMesh(mesh, p)) {
+    err("start_m", fmt3(s.start_m) + " is inside the world mesh (a wall or solid)");
+    return;
+  }
   const double d = distanceToMesh(mesh, p);
   const double r = s.vehicle.collision_radius_m;
   if (d < r) {

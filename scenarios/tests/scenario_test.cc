@@ -253,7 +253,32 @@ TEST(Scenario, MeshWorldLoadsRelativeToTheScenarioFile) {
   // The start check uses the mesh's triangles: against the outer wall is still an error.
   EXPECT_HAS(errorOf("world: {type: mesh, mesh: world_maze.ply}\nbounds_max_m: [7.5, 5, 2.5]\n"
                      "start_m: [0.1, 1.25, 1.2]\n"),
-             "start_m: (0.1, 1.25, 1.2) is 0.1 m from the world mesh");
+             "start_m: (0.1, 1.25, 1.2) is inside the world mesh");
+  // A thick solid (a 3 m cube on a floor): its centre is 1.5 m from every face, farther than the
+  // collision radius, and still inside.
+  sim::TriangleMesh block;
+  for (const Eigen::Vector3d& lo : {Eigen::Vector3d(-5, -5, -0.1), Eigen::Vector3d(2, 2, 0)}) {
+    const Eigen::Vector3d hi = lo.z() < 0 ? Eigen::Vector3d(10, 10, 0) : Eigen::Vector3d(5, 5, 3);
+    const int base = static_cast<int>(block.vertices.size());
+    for (int k = 0; k < 8; ++k) {
+      block.vertices.emplace_back(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(),
+                                  k & 4 ? hi.z() : lo.z());
+    }
+    for (const Eigen::Vector3i& t :
+         {Eigen::Vector3i(0, 2, 1), Eigen::Vector3i(1, 2, 3), Eigen::Vector3i(4, 5, 6),
+          Eigen::Vector3i(5, 7, 6), Eigen::Vector3i(0, 1, 4), Eigen::Vector3i(1, 5, 4),
+          Eigen::Vector3i(2, 6, 3), Eigen::Vector3i(3, 6, 7), Eigen::Vector3i(0, 4, 2),
+          Eigen::Vector3i(2, 4, 6), Eigen::Vector3i(1, 3, 5), Eigen::Vector3i(3, 7, 5)}) {
+      block.triangles.push_back(t + Eigen::Vector3i::Constant(base));
+    }
+  }
+  sim::saveMesh(block, tempDir() + "/block.stl");
+  const std::string head =
+      "world: {type: mesh, mesh: block.stl}\nbounds_min_m: [-5, -5, 0]\n"
+      "bounds_max_m: [10, 10, 3]\n";
+  EXPECT_HAS(errorOf(head + "start_m: [3.5, 3.5, 1.5]\n"),
+             "start_m: (3.5, 3.5, 1.5) is inside the world mesh");
+  EXPECT_NO_THROW(loadScenario(writeFile("beside_block.yaml", head + "start_m: [0, 0, 1.5]\n")));
 }
 
 }  // namespace
