@@ -25,6 +25,8 @@ add_library(ooe_analysis
   found_times.cc
   io.cc
   results.cc
+  figures.cc
+  report.cc
   stats.cc
   ${_ooe_checkpoint_source})
 add_library(ooe::analysis ALIAS ooe_analysis)
@@ -33,4 +35,5 @@ target_link_libraries(ooe_analysis PUBLIC ooe::mapping ooe::common nlohmann_json
 
 ooe_add_tests(analysis ooe::analysis
   tests/found_times_test.cc
+  tests/report_test.cc
   tests/stats_test.cc)

@@ -186,6 +186,7 @@ std::vector<ScenarioStats> computeStats(const std::vector<TrialOutcome>& outcome
         if (st == "collided") ++p.collided;
         if (st == "exhausted") ++p.exhausted;
         p.seeds.push_back(o->trial->seed);
+        p.runs.push_back(o);
         bool all = K > 0;
         for (int k = 1; k <= K; ++k) {
           const auto t = timeToFindK(o->found.times_s, k, s.mission_s);

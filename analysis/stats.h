@@ -77,6 +77,7 @@ struct PlannerStats {
   // times[k-1]: time to find k objects of each non-failed trial (order of trials).
   std::vector<std::vector<CensoredTime>> times;
   std::vector<long long> seeds;  // Seeds of the non-failed trials, same order.
+  std::vector<const TrialOutcome*> runs;  // The non-failed trials, same order.
   std::vector<BoxStats> box;     // box[k-1].
 };
 

@@ -1,0 +1,600 @@
+#include "analysis/figures.h"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <stdexcept>
+
+namespace ooe::analysis {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kFont = "DejaVu Sans";
+
+struct Rgb {
+  double r, g, b;
+};
+
+// Colour-blind-safe palette (Okabe-Ito), one colour per planner in name order.
+Rgb plannerColor(size_t i) {
+  static const Rgb kPalette[] = {
+      {0.000, 0.447, 0.698}, {0.902, 0.624, 0.000}, {0.000, 0.620, 0.451}, {0.800, 0.475, 0.655},
+      {0.337, 0.706, 0.914}, {0.835, 0.369, 0.000}, {0.941, 0.894, 0.259}};
+  return kPalette[i % (sizeof(kPalette) / sizeof(kPalette[0]))];
+}
+
+void setColor(cairo_t* cr, const Rgb& c, double a = 1.0) {
+  cairo_set_source_rgba(cr, c.r, c.g, c.b, a);
+}
+
+void font(cairo_t* cr, double size_pt, bool bold = false) {
+  cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size_pt);
+}
+
+// Text anchored at (x, y): ax, ay in [0, 1] (0 = left / top, 0.5 = centre, 1 = right / bottom).
+void text(cairo_t* cr, const std::string& s, double x, double y, double ax, double ay,
+          double angle_rad = 0) {
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  cairo_font_extents_t fe;
+  cairo_font_extents(cr, &fe);
+  cairo_save(cr);
+  cairo_translate(cr, x, y);
+  cairo_rotate(cr, angle_rad);
+  const double h = fe.ascent;
+  cairo_move_to(cr, -ax * e.x_advance, -ay * h + h);
+  cairo_show_text(cr, s.c_str());
+  cairo_restore(cr);
+}
+
+double textWidth(cairo_t* cr, const std::string& s) {
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  return e.x_advance;
+}
+
+std::string fmt(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
+  return buf;
+}
+
+// "Nice" tick step for a range (1, 2, 5 x 10^n) giving about `target` ticks.
+double niceStep(double range, int target) {
+  if (!(range > 0)) return 1;
+  const double raw = range / target;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / mag;
+  return (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * mag;
+}
+
+int decimalsFor(double step) {
+  return step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step)));
+}
+
+// A plot area mapping data (x, y) to the page.
+struct Axes {
+  double left, top, width, height;  // Page rectangle [pt].
+  double x0, x1, y0, y1;            // Data range.
+  double px(double x) const { return left + (x - x0) / (x1 - x0) * width; }
+  double py(double y) const { return top + height - (y - y0) / (y1 - y0) * height; }
+};
+
+void drawFrame(cairo_t* cr, const Axes& ax) {
+  cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+  cairo_set_line_width(cr, 1.0);
+  cairo_rectangle(cr, ax.left, ax.top, ax.width, ax.height);
+  cairo_stroke(cr);
+}
+
+void drawYTicks(cairo_t* cr, const Axes& ax, double step, bool grid) {
+  font(cr, 11);
+  const int dec = decimalsFor(step);
+  for (double v = std::ceil(ax.y0 / step) * step; v <= ax.y1 + 1e-9 * step; v += step) {
+    const double y = ax.py(v);
+    if (grid) {
+      cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+      cairo_set_line_width(cr, 0.6);
+      cairo_move_to(cr, ax.left, y);
+      cairo_line_to(cr, ax.left + ax.width, y);
+      cairo_stroke(cr);
+    }
+    cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+    cairo_set_line_width(cr, 1.0);
+    cairo_move_to(cr, ax.left - 4, y);
+    cairo_line_to(cr, ax.left, y);
+    cairo_stroke(cr);
+    text(cr, fmt(v, dec), ax.left - 7, y, 1.0, 0.5);
+  }
+}
+
+void drawXTicks(cairo_t* cr, const Axes& ax, double step) {
+  font(cr, 11);
+  const int dec = decimalsFor(step);
+  for (double v = std::ceil(ax.x0 / step) * step; v <= ax.x1 + 1e-9 * step; v += step) {
+    const double x = ax.px(v);
+    cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+    cairo_set_line_width(cr, 1.0);
+    cairo_move_to(cr, x, ax.top + ax.height);
+    cairo_line_to(cr, x, ax.top + ax.height + 4);
+    cairo_stroke(cr);
+    text(cr, fmt(v, dec), x, ax.top + ax.height + 7, 0.5, 0.0);
+  }
+}
+
+void axisLabels(cairo_t* cr, const Axes& ax, const std::string& xlabel, const std::string& ylabel) {
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  font(cr, 13);
+  text(cr, xlabel, ax.left + ax.width / 2, ax.top + ax.height + 26, 0.5, 0.0);
+  text(cr, ylabel, ax.left - 48, ax.top + ax.height / 2, 0.5, 0.5, -M_PI / 2);
+}
+
+void title(cairo_t* cr, const std::string& s, double width_pt) {
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  font(cr, 15, true);
+  text(cr, s, width_pt / 2, 12, 0.5, 0.0);
+}
+
+// Legend entries: a swatch drawer and a label, in a framed box with top-right corner at (x, y).
+struct LegendEntry {
+  std::function<void(cairo_t*, double x, double y)> swatch;  // Draws in [x, x+18] x [y-6, y+6].
+  std::string label;
+};
+
+void legend(cairo_t* cr, const std::vector<LegendEntry>& entries, double right, double top) {
+  font(cr, 11);
+  double w = 0;
+  for (const auto& e : entries) w = std::max(w, textWidth(cr, e.label));
+  const double row = 17, pad = 6;
+  const double bw = w + 18 + 3 * pad, bh = row * static_cast<double>(entries.size()) + pad;
+  const double left = right - bw;
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
+  cairo_rectangle(cr, left, top, bw, bh);
+  cairo_fill_preserve(cr);
+  cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
+  cairo_set_line_width(cr, 0.8);
+  cairo_stroke(cr);
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const double y = top + pad / 2 + row * (static_cast<double>(i) + 0.5);
+    entries[i].swatch(cr, left + pad, y);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    font(cr, 11);
+    text(cr, entries[i].label, left + 2 * pad + 18, y, 0.0, 0.5);
+  }
+}
+
+LegendEntry boxSwatch(const Rgb& c, const std::string& label) {
+  return {[c](cairo_t* cr, double x, double y) {
+            setColor(cr, c, 0.55);
+            cairo_rectangle(cr, x, y - 6, 18, 12);
+            cairo_fill_preserve(cr);
+            setColor(cr, c);
+            cairo_set_line_width(cr, 1.2);
+            cairo_stroke(cr);
+          },
+          label};
+}
+
+LegendEntry lineSwatch(const Rgb& c, double width, const std::string& label, bool dashed = false) {
+  return {[c, width, dashed](cairo_t* cr, double x, double y) {
+            setColor(cr, c);
+            cairo_set_line_width(cr, width);
+            if (dashed) {
+              const double d[] = {4, 3};
+              cairo_set_dash(cr, d, 2, 0);
+            }
+            cairo_move_to(cr, x, y);
+            cairo_line_to(cr, x + 18, y);
+            cairo_stroke(cr);
+            cairo_set_dash(cr, nullptr, 0, 0);
+          },
+          label};
+}
+
+void cross(cairo_t* cr, double x, double y, double r) {
+  cairo_move_to(cr, x - r, y - r);
+  cairo_line_to(cr, x + r, y + r);
+  cairo_move_to(cr, x - r, y + r);
+  cairo_line_to(cr, x + r, y - r);
+  cairo_stroke(cr);
+}
+
+LegendEntry crossSwatch(const std::string& label) {
+  return {[](cairo_t* cr, double x, double y) {
+            cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+            cairo_set_line_width(cr, 1.6);
+            cross(cr, x + 9, y, 4);
+          },
+          label};
+}
+
+LegendEntry squareSwatch(const Rgb& c, const std::string& label) {
+  return {[c](cairo_t* cr, double x, double y) {
+            setColor(cr, c);
+            cairo_rectangle(cr, x + 4, y - 5, 10, 10);
+            cairo_fill(cr);
+          },
+          label};
+}
+
+void checkSurface(cairo_surface_t* s, const std::string& path) {
+  if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error(path + ": cairo: " + cairo_status_to_string(cairo_surface_status(s)));
+  }
+}
+
+// Renders draw() to base.png, base.svg and base.pdf, each written to a temp name then renamed.
+FigureFiles render(const std::string& base, const FigureOptions& o,
+                   const std::function<void(cairo_t*)>& draw) {
+  const fs::path bp(base);
+  if (bp.has_parent_path()) fs::create_directories(bp.parent_path());
+  const std::string suffix = ".tmp." + std::to_string(::getpid());
+  FigureFiles files;
+  files.png = base + ".png";
+  files.svg = base + ".svg";
+  files.pdf = base + ".pdf";
+  auto paint = [&](cairo_surface_t* s, double scale) {
+    cairo_t* cr = cairo_create(s);
+    cairo_scale(cr, scale, scale);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    draw(cr);
+    const cairo_status_t st = cairo_status(cr);
+    cairo_destroy(cr);
+    if (st != CAIRO_STATUS_SUCCESS)
+      throw std::runtime_error(base + ": cairo: " + cairo_status_to_string(st));
+  };
+  {
+    files.png_width_px = static_cast<int>(std::lround(o.width_pt * o.png_scale));
+    files.png_height_px = static_cast<int>(std::lround(o.height_pt * o.png_scale));
+    cairo_surface_t* s =
+        cairo_image_surface_create(CAIRO_FORMAT_ARGB32, files.png_width_px, files.png_height_px);
+    checkSurface(s, files.png);
+    paint(s, o.png_scale);
+    const std::string tmp = files.png + suffix;
+    const cairo_status_t st = cairo_surface_write_to_png(s, tmp.c_str());
+    cairo_surface_destroy(s);
+    if (st != CAIRO_STATUS_SUCCESS) throw std::runtime_error(tmp + ": cannot write PNG");
+    fs::rename(tmp, files.png);
+  }
+  {
+    const std::string tmp = files.svg + suffix;
+    cairo_surface_t* s = cairo_svg_surface_create(tmp.c_str(), o.width_pt, o.height_pt);
+    checkSurface(s, tmp);
+    paint(s, 1.0);
+    cairo_surface_finish(s);
+    checkSurface(s, tmp);
+    cairo_surface_destroy(s);
+    fs::rename(tmp, files.svg);
+  }
+  {
+    const std::string tmp = files.pdf + suffix;
+    cairo_surface_t* s = cairo_pdf_surface_create(tmp.c_str(), o.width_pt, o.height_pt);
+    checkSurface(s, tmp);
+    paint(s, 1.0);
+    cairo_surface_finish(s);
+    checkSurface(s, tmp);
+    cairo_surface_destroy(s);
+    fs::rename(tmp, files.pdf);
+  }
+  return files;
+}
+
+}  // namespace
+
+FigureFiles boxPlot(const ScenarioStats& st, const std::string& base, const FigureOptions& o) {
+  return render(base, o, [&](cairo_t* cr) {
+    const int K = std::max(1, st.num_objects);
+    const size_t P = std::max<size_t>(1, st.planners.size());
+    const double mission_min = st.mission_s / 60.0;
+    // Legend right of the plot, where no box can hide it.
+    Axes ax{70,
+            40,
+            o.width_pt - 90 - 230,
+            o.height_pt - 40 - 62,
+            0.5,
+            K + 0.5,
+            0,
+            std::max(1e-3, mission_min * 1.08)};
+    title(cr, "Time to find k objects: " + st.scenario, o.width_pt);
+    drawYTicks(cr, ax, niceStep(ax.y1, 6), true);
+    // Mission end: where censored runs sit.
+    cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+    cairo_set_line_width(cr, 1.0);
+    const double dash[] = {5, 4};
+    cairo_set_dash(cr, dash, 2, 0);
+    cairo_move_to(cr, ax.left, ax.py(mission_min));
+    cairo_line_to(cr, ax.left + ax.width, ax.py(mission_min));
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    const double group_w = ax.width / K;
+    const double box_w = std::min(40.0, 0.8 * group_w / static_cast<double>(P));
+    for (int k = 1; k <= K; ++k) {
+      const double cx = ax.px(k);
+      // k tick and label.
+      cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+      cairo_move_to(cr, cx, ax.top + ax.height);
+      cairo_line_to(cr, cx, ax.top + ax.height + 4);
+      cairo_stroke(cr);
+      font(cr, 11);
+      text(cr, std::to_string(k), cx, ax.top + ax.height + 7, 0.5, 0.0);
+      for (size_t p = 0; p < st.planners.size(); ++p) {
+        const auto& pl = st.planners[p];
+        if (static_cast<size_t>(k) > pl.box.size() || pl.box[k - 1].n == 0) continue;
+        const auto& b = pl.box[k - 1];
+        const double x =
+            cx + (static_cast<double>(p) - (static_cast<double>(P) - 1) / 2) * box_w * 1.15;
+        const Rgb c = plannerColor(p);
+        const double m = 1.0 / 60.0;
+        // Whiskers: min to max.
+        setColor(cr, c);
+        cairo_set_line_width(cr, 1.2);
+        cairo_move_to(cr, x, ax.py(b.min * m));
+        cairo_line_to(cr, x, ax.py(b.q1 * m));
+        cairo_move_to(cr, x, ax.py(b.q3 * m));
+        cairo_line_to(cr, x, ax.py(b.max * m));
+        cairo_move_to(cr, x - box_w / 4, ax.py(b.min * m));
+        cairo_line_to(cr, x + box_w / 4, ax.py(b.min * m));
+        cairo_move_to(cr, x - box_w / 4, ax.py(b.max * m));
+        cairo_line_to(cr, x + box_w / 4, ax.py(b.max * m));
+        cairo_stroke(cr);
+        // Box: quartiles.
+        const double y3 = ax.py(b.q3 * m), y1 = ax.py(b.q1 * m);
+        cairo_rectangle(cr, x - box_w / 2, y3, box_w, std::max(0.8, y1 - y3));
+        setColor(cr, c, 0.45);
+        cairo_fill_preserve(cr);
+        setColor(cr, c);
+        cairo_stroke(cr);
+        // Median.
+        cairo_set_source_rgb(cr, 0.05, 0.05, 0.05);
+        cairo_set_line_width(cr, 2.4);
+        cairo_move_to(cr, x - box_w / 2, ax.py(b.median * m));
+        cairo_line_to(cr, x + box_w / 2, ax.py(b.median * m));
+        cairo_stroke(cr);
+        if (b.censored > 0) {
+          cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+          cairo_set_line_width(cr, 1.6);
+          cross(cr, x, ax.py(mission_min), 4);
+          font(cr, 10);
+          text(cr, std::to_string(b.censored), x, ax.py(mission_min) - 7, 0.5, 1.0);
+        }
+      }
+    }
+    drawFrame(cr, ax);
+    axisLabels(cr, ax, "objects found k", "time to find k objects [min]");
+    std::vector<LegendEntry> entries;
+    for (size_t p = 0; p < st.planners.size(); ++p) {
+      entries.push_back(boxSwatch(
+          plannerColor(p),
+          st.planners[p].planner + " (" + std::to_string(st.planners[p].runs.size()) + " runs)"));
+    }
+    entries.push_back(crossSwatch("censored at mission end (count)"));
+    legend(cr, entries, o.width_pt - 8, ax.top);
+    font(cr, 10);
+    cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+    const double note_y = ax.top + 17.0 * static_cast<double>(entries.size()) + 16;
+    text(cr, "box: quartiles (type 7)", o.width_pt - 8, note_y, 1.0, 0.0);
+    text(cr, "bar: median; whiskers: min, max", o.width_pt - 8, note_y + 14, 1.0, 0.0);
+    text(cr, "censored runs count at mission end", o.width_pt - 8, note_y + 28, 1.0, 0.0);
+  });
+}
+
+FigureFiles foundFraction(const ScenarioStats& st, const std::string& base,
+                          const FigureOptions& o) {
+  return render(base, o, [&](cairo_t* cr) {
+    const double mission_min = st.mission_s / 60.0;
+    Axes ax{70, 40,  o.width_pt - 90, o.height_pt - 40 - 62, 0, std::max(1e-3, mission_min),
+            0,  1.05};
+    title(cr, "Fraction of objects found over time: " + st.scenario, o.width_pt);
+    drawYTicks(cr, ax, 0.2, true);
+    drawXTicks(cr, ax, niceStep(ax.x1, 8));
+    std::vector<LegendEntry> entries;
+    const int K = st.num_objects;
+    for (size_t p = 0; p < st.planners.size(); ++p) {
+      const auto& pl = st.planners[p];
+      const size_t n = pl.runs.size();
+      if (K == 0 || n == 0) continue;
+      // Events: each observed time to find k adds 1 / (K n) to the mean fraction.
+      std::vector<double> events;
+      for (const auto& tk : pl.times) {
+        for (const auto& t : tk) {
+          if (!t.censored) events.push_back(t.value_s / 60.0);
+        }
+      }
+      std::sort(events.begin(), events.end());
+      const double inc = 1.0 / (static_cast<double>(K) * static_cast<double>(n));
+      const Rgb c = plannerColor(p);
+      setColor(cr, c);
+      cairo_set_line_width(cr, 2.0);
+      double f = 0;
+      cairo_move_to(cr, ax.px(0), ax.py(0));
+      for (double e : events) {
+        cairo_line_to(cr, ax.px(e), ax.py(f));
+        f += inc;
+        cairo_line_to(cr, ax.px(e), ax.py(f));
+      }
+      cairo_line_to(cr, ax.px(ax.x1), ax.py(f));
+      cairo_stroke(cr);
+      entries.push_back(
+          lineSwatch(c, 2.0, pl.planner + " (mean of " + std::to_string(n) + " runs)"));
+    }
+    drawFrame(cr, ax);
+    axisLabels(cr, ax, "mission time [min]",
+               "objects found [fraction of " + std::to_string(K) + "]");
+    legend(cr, entries, ax.left + ax.width - 6, ax.top + ax.height - 6 - 17.0 * entries.size() - 6);
+  });
+}
+
+int fastestRun(const PlannerStats& pl) {
+  int best = -1;
+  int best_found = -1;
+  double best_time = 0;
+  for (size_t i = 0; i < pl.runs.size(); ++i) {
+    int found = 0;
+    double last = 0;
+    for (const auto& tk : pl.times) {
+      if (!tk[i].censored) {
+        ++found;
+        last = tk[i].value_s;
+      }
+    }
+    if (found > best_found || (found == best_found && last < best_time)) {
+      best = static_cast<int>(i);
+      best_found = found;
+      best_time = last;
+    }
+  }
+  return best;
+}
+
+FigureFiles topView(const std::vector<TopViewPanel>& panels, const std::string& base,
+                    const FigureOptions& o) {
+  return render(base, o, [&](cairo_t* cr) {
+    title(cr, "Fastest run of each planner, seen from above", o.width_pt);
+    // One data range for all panels, so they compare directly.
+    Eigen::Vector2d lo(1e18, 1e18), hi(-1e18, -1e18);
+    double zlo = 1e18, zhi = -1e18;
+    auto grow = [&](const Eigen::Vector3d& p) {
+      lo = lo.cwiseMin(p.head<2>());
+      hi = hi.cwiseMax(p.head<2>());
+    };
+    for (const auto& pn : panels) {
+      if (pn.map) {
+        for (const auto& c : pn.map->occupied_W) {
+          grow(c);
+          zlo = std::min(zlo, c.z());
+          zhi = std::max(zhi, c.z());
+        }
+        for (const auto& v : pn.map->labelled) grow(v.center_W);
+      }
+      for (const auto& s : pn.trajectory) grow(s.p_W);
+      for (const auto& ob : pn.objects) {
+        grow(ob.gt_box_W.min);
+        grow(ob.gt_box_W.max);
+      }
+    }
+    if (lo.x() > hi.x()) lo = hi = Eigen::Vector2d::Zero();
+    lo -= Eigen::Vector2d::Constant(0.5);
+    hi += Eigen::Vector2d::Constant(0.5);
+    if (!(zhi > zlo)) zhi = zlo + 1;
+    const size_t n = std::max<size_t>(1, panels.size());
+    const double legend_h = 44, top = 48, gap = 60;
+    const double avail_w =
+        (o.width_pt - 20 - gap * static_cast<double>(n)) / static_cast<double>(n);
+    const double avail_h = o.height_pt - top - legend_h - 40;
+    const double scale = std::min(avail_w / (hi.x() - lo.x()), avail_h / (hi.y() - lo.y()));
+    const Rgb kLabel{0.85, 0.1, 0.1}, kFrontier{0.1, 0.3, 0.95}, kTraj{0.0, 0.55, 0.25};
+    for (size_t i = 0; i < panels.size(); ++i) {
+      const auto& pn = panels[i];
+      const double w = scale * (hi.x() - lo.x()), h = scale * (hi.y() - lo.y());
+      Axes ax{gap + static_cast<double>(i) * (avail_w + gap) + (avail_w - w) / 2,
+              top,
+              w,
+              h,
+              lo.x(),
+              hi.x(),
+              lo.y(),
+              hi.y()};
+      cairo_save(cr);
+      cairo_rectangle(cr, ax.left, ax.top, ax.width, ax.height);
+      cairo_clip(cr);
+      if (pn.map) {
+        const double r = pn.map->voxel_size_m;
+        // Top-most occupied voxel per column, drawn in gray by its height (low light, high dark).
+        std::map<std::pair<long, long>, double> top_z;
+        for (const auto& c : pn.map->occupied_W) {
+          const auto key = std::make_pair(std::lround(std::floor(c.x() / r)),
+                                          std::lround(std::floor(c.y() / r)));
+          auto it = top_z.find(key);
+          if (it == top_z.end() || c.z() > it->second) top_z[key] = c.z();
+        }
+        for (const auto& [key, z] : top_z) {
+          const double g = 0.85 - 0.65 * (z - zlo) / (zhi - zlo);
+          cairo_set_source_rgb(cr, g, g, g);
+          const double x = (static_cast<double>(key.first) + 0.5) * r,
+                       y = (static_cast<double>(key.second) + 0.5) * r;
+          cairo_rectangle(cr, ax.px(x - r / 2), ax.py(y + r / 2), r * scale + 0.3, r * scale + 0.3);
+          cairo_fill(cr);
+        }
+        for (const auto& v : pn.map->labelled) {
+          setColor(cr, v.frontier ? kFrontier : kLabel);
+          cairo_rectangle(cr, ax.px(v.center_W.x() - r / 2), ax.py(v.center_W.y() + r / 2),
+                          r * scale + 0.3, r * scale + 0.3);
+          cairo_fill(cr);
+        }
+      }
+      // Ground-truth boxes.
+      cairo_set_source_rgb(cr, 0, 0, 0);
+      cairo_set_line_width(cr, 1.2);
+      const double d[] = {3, 2};
+      cairo_set_dash(cr, d, 2, 0);
+      for (const auto& ob : pn.objects) {
+        cairo_rectangle(cr, ax.px(ob.gt_box_W.min.x()), ax.py(ob.gt_box_W.max.y()),
+                        ob.gt_box_W.size().x() * scale, ob.gt_box_W.size().y() * scale);
+        cairo_stroke(cr);
+      }
+      cairo_set_dash(cr, nullptr, 0, 0);
+      // Trajectory and start.
+      if (!pn.trajectory.empty()) {
+        setColor(cr, kTraj);
+        cairo_set_line_width(cr, 1.6);
+        cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+        cairo_move_to(cr, ax.px(pn.trajectory[0].p_W.x()), ax.py(pn.trajectory[0].p_W.y()));
+        for (const auto& s : pn.trajectory) cairo_line_to(cr, ax.px(s.p_W.x()), ax.py(s.p_W.y()));
+        cairo_stroke(cr);
+        cairo_arc(cr, ax.px(pn.trajectory[0].p_W.x()), ax.py(pn.trajectory[0].p_W.y()), 5, 0,
+                  2 * M_PI);
+        cairo_set_source_rgb(cr, 1, 1, 1);
+        cairo_fill_preserve(cr);
+        setColor(cr, kTraj);
+        cairo_set_line_width(cr, 2);
+        cairo_stroke(cr);
+      }
+      cairo_restore(cr);
+      drawFrame(cr, ax);
+      const double step = niceStep(std::max(hi.x() - lo.x(), hi.y() - lo.y()), 5);
+      drawXTicks(cr, ax, step);
+      drawYTicks(cr, ax, step, false);
+      cairo_set_source_rgb(cr, 0, 0, 0);
+      font(cr, 12);
+      text(cr, "x [m]", ax.left + ax.width / 2, ax.top + ax.height + 22, 0.5, 0.0);
+      text(cr, "y [m]", ax.left - 40, ax.top + ax.height / 2, 0.5, 0.5, -M_PI / 2);
+      font(cr, 12, true);
+      text(cr, pn.planner + " (seed " + std::to_string(pn.seed) + ")", ax.left + ax.width / 2,
+           ax.top - 4, 0.5, 1.0);
+      font(cr, 10);
+      text(cr, pn.caption + (pn.map ? "" : "; no checkpoint map"), ax.left + ax.width / 2,
+           ax.top + ax.height + 36, 0.5, 0.0);
+    }
+    // Legend along the bottom.
+    std::vector<LegendEntry> entries = {
+        squareSwatch({0.55, 0.55, 0.55}, "occupied (darker = higher)"),
+        squareSwatch(kLabel, "labelled voxel"), squareSwatch(kFrontier, "labelled frontier voxel"),
+        lineSwatch(kTraj, 1.6, "trajectory (o = start)"),
+        lineSwatch({0, 0, 0}, 1.2, "ground-truth box", true)};
+    font(cr, 11);
+    double x = 20;
+    const double y = o.height_pt - 14;
+    for (const auto& e : entries) {
+      e.swatch(cr, x, y);
+      cairo_set_source_rgb(cr, 0, 0, 0);
+      font(cr, 11);
+      text(cr, e.label, x + 24, y, 0.0, 0.5);
+      x += 24 + textWidth(cr, e.label) + 16;
+    }
+  });
+}
+
+}  // namespace ooe::analysis

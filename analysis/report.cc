@@ -1,0 +1,266 @@
+#include "analysis/report.h"
+
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "analysis/io.h"
+#include "common/status.h"
+
+namespace ooe::analysis {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string base64(const std::string& in) {
+  static const char* kChars = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((in.size() + 2) / 3 * 4);
+  size_t i = 0;
+  for (; i + 2 < in.size(); i += 3) {
+    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) |
+                       (static_cast<unsigned char>(in[i + 1]) << 8) |
+                       static_cast<unsigned char>(in[i + 2]);
+    out += kChars[(v >> 18) & 63];
+    out += kChars[(v >> 12) & 63];
+    out += kChars[(v >> 6) & 63];
+    out += kChars[v & 63];
+  }
+  if (i < in.size()) {
+    unsigned v = static_cast<unsigned char>(in[i]) << 16;
+    if (i + 1 < in.size()) v |= static_cast<unsigned char>(in[i + 1]) << 8;
+    out += kChars[(v >> 18) & 63];
+    out += kChars[(v >> 12) & 63];
+    out += i + 1 < in.size() ? kChars[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+namespace {
+
+std::string esc(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
+    }
+  }
+  return o;
+}
+
+std::string safeName(const std::string& s) {
+  std::string o;
+  for (char c : s)
+    o += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  return o.empty() ? "scenario" : o;
+}
+
+std::string num(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
+  return buf;
+}
+
+std::string pValue(double p) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), p < 1e-4 ? "%.2e" : "%.4f", p);
+  return buf;
+}
+
+// Flat "key: value" rows of a JSON object (nested objects dotted); arrays shown as JSON.
+void provenanceRows(const json& j, const std::string& prefix, std::ostringstream& h) {
+  if (!j.is_object()) return;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
+    if (it->is_object() && key.find("config") == std::string::npos) {
+      provenanceRows(*it, key, h);
+    } else if (it->is_string()) {
+      h << "<tr><th>" << esc(key) << "</th><td>" << esc(it->get<std::string>()) << "</td></tr>\n";
+    } else if (!it->is_object()) {
+      h << "<tr><th>" << esc(key) << "</th><td>" << esc(it->dump()) << "</td></tr>\n";
+    }
+  }
+}
+
+// <figure> with the PNG inline and links to the three files (relative to index.html).
+std::string figureHtml(const FigureFiles& f, const std::string& caption) {
+  std::ostringstream h;
+  const std::string png = fs::path(f.png).filename().string();
+  const std::string svg = fs::path(f.svg).filename().string();
+  const std::string pdf = fs::path(f.pdf).filename().string();
+  h << "<figure><img alt=\"" << esc(caption) << "\" width=\"" << f.png_width_px / 2
+    << "\" src=\"data:image/png;base64," << base64(readFile(f.png)) << "\">\n<figcaption>"
+    << esc(caption) << " Files: <a href=\"" << esc(png) << "\">PNG</a> | <a href=\"" << esc(svg)
+    << "\">SVG</a> | <a href=\"" << esc(pdf) << "\">PDF</a></figcaption></figure>\n";
+  return h.str();
+}
+
+std::vector<TopViewPanel> topViewPanels(const ScenarioStats& st,
+                                        std::vector<std::string>* warnings) {
+  std::vector<TopViewPanel> panels;
+  for (const auto& pl : st.planners) {
+    const int i = fastestRun(pl);
+    if (i < 0) continue;
+    const TrialOutcome& o = *pl.runs[static_cast<size_t>(i)];
+    const TrialRecord& t = *o.trial;
+    TopViewPanel p;
+    p.planner = pl.planner;
+    p.seed = t.seed;
+    p.objects = t.objects;
+    int found = 0;
+    double t_end = t.sim_time_s;
+    for (const auto& tk : pl.times) {
+      if (!tk[static_cast<size_t>(i)].censored) {
+        ++found;
+        t_end = tk[static_cast<size_t>(i)].value_s;
+      }
+    }
+    const bool all = found == st.num_objects && found > 0;
+    p.caption = all ? "all " + std::to_string(found) + " found at " + num(t_end / 60.0, 1) + " min"
+                    : std::to_string(found) + " of " + std::to_string(st.num_objects) +
+                          " found in " + num(t.sim_time_s / 60.0, 1) + " min";
+    if (!all) t_end = t.sim_time_s;
+    // Paper Fig. 4: the run until it locates the last object: the checkpoint at that time (first
+    // one at or after t_end) and the trajectory up to it.
+    if (canLoadCheckpointMaps() && !t.checkpoints.empty()) {
+      const CheckpointRef* cp = &t.checkpoints.back();
+      for (const auto& c : t.checkpoints) {
+        if (c.time_s >= t_end - 1e-9) {
+          cp = &c;
+          break;
+        }
+      }
+      const fs::path f =
+          fs::path(cp->file).is_absolute() ? fs::path(cp->file) : fs::path(t.dir) / cp->file;
+      p.map = loadMapSnapshot(f.string());
+    } else {
+      warnings->push_back(t.path + ": top view without voxels (no checkpoint map readable)");
+    }
+    const fs::path traj = fs::path(t.dir) / "trajectory.csv";
+    if (fs::exists(traj)) {
+      for (const auto& s : readTrajectory(traj.string())) {
+        if (s.time_s <= t_end + 1e-9) p.trajectory.push_back(s);
+      }
+    } else {
+      warnings->push_back(traj.string() + ": missing; top view without trajectory");
+    }
+    panels.push_back(std::move(p));
+  }
+  return panels;
+}
+
+}  // namespace
+
+ReportFiles writeReport(const Analysis& a, const json& provenance, const std::string& out_dir,
+                        const ReportOptions& options) {
+  ReportFiles out;
+  fs::create_directories(out_dir);
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
+    << "<title>ooe report: " << esc(a.dir) << "</title>\n<style>\n"
+    << "body{font-family:'DejaVu Sans',Arial,sans-serif;margin:2em;max-width:1200px;color:#222}\n"
+    << "table{border-collapse:collapse;margin:1em 0;font-size:0.9em}\n"
+    << "td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}\n"
+    << "th{background:#eee}td.l,th.l{text-align:left}\n"
+    << "figure{margin:1.5em 0}figcaption{font-size:0.9em;color:#444}\n"
+    << "img{max-width:100%;height:auto}\n.warn{color:#a40}\n</style></head><body>\n"
+    << "<h1>Object-oriented exploration: time to find</h1>\n<p>Results folder: <code>" << esc(a.dir)
+    << "</code>, " << a.trials.size() << " trials.</p>\n";
+
+  for (const auto& st : a.stats) {
+    const std::string base = (fs::path(out_dir) / safeName(st.scenario)).string();
+    h << "<h2>Scenario " << esc(st.scenario) << "</h2>\n<p>" << st.num_objects
+      << " objects, mission " << num(st.mission_s / 60.0, 1) << " min (" << num(st.mission_s, 0)
+      << " s). Time to find k = time the k-th object was localised (&ge; found_min_voxels "
+         "labelled voxels in its ground-truth box at a checkpoint), censored at the mission "
+         "length.</p>\n";
+    const auto box = boxPlot(st, base + "_time_to_find", options.figure);
+    h << figureHtml(box, "Time to find k objects per planner (paper Fig. 3).");
+    const auto frac = foundFraction(st, base + "_found_fraction", options.figure);
+    h << figureHtml(frac, "Mean fraction of objects found over mission time.");
+    const auto panels = topViewPanels(st, &out.warnings);
+    if (!panels.empty()) {
+      const auto top = topView(panels, base + "_top_view", options.top_view);
+      h << figureHtml(top,
+                      "Fastest run of each planner until it found its last object (paper "
+                      "Fig. 4): trajectory, labelled voxels, ground-truth boxes.");
+      for (const auto* f : {&top.png, &top.svg, &top.pdf}) out.files.push_back(*f);
+    }
+    for (const auto& f : {box, frac}) {
+      for (const auto* p : {&f.png, &f.svg, &f.pdf}) out.files.push_back(*p);
+    }
+
+    h << "<h3>Time to find k objects [s]</h3>\n<table><tr><th class=\"l\">planner</th><th>k</th>"
+         "<th>runs</th><th>censored</th><th>min</th><th>Q1</th><th>median</th><th>Q3</th>"
+         "<th>max</th><th>found all</th><th>failed</th></tr>\n";
+    for (const auto& pl : st.planners) {
+      for (size_t k = 0; k < pl.box.size(); ++k) {
+        const auto& b = pl.box[k];
+        h << "<tr><td class=\"l\">" << esc(pl.planner) << "</td><td>" << k + 1 << "</td><td>" << b.n
+          << "</td><td>" << b.censored << "</td><td>" << num(b.min, 1) << "</td><td>"
+          << num(b.q1, 1) << "</td><td>" << num(b.median, 1) << "</td><td>" << num(b.q3, 1)
+          << "</td><td>" << num(b.max, 1) << "</td><td>" << pl.found_all << "/" << pl.runs.size()
+          << "</td><td>" << pl.failed << "</td></tr>\n";
+      }
+    }
+    h << "</table>\n<p>Quartiles: type 7 (linear interpolation); censored runs count at the "
+         "mission length.</p>\n";
+    if (!st.comparisons.empty()) {
+      h << "<h3>Mann&ndash;Whitney U between planners</h3>\n<table><tr><th class=\"l\">a</th>"
+           "<th class=\"l\">b</th><th>k</th><th>n<sub>a</sub></th><th>n<sub>b</sub></th>"
+           "<th>U<sub>a</sub></th><th>p (two-sided)</th><th class=\"l\">method</th>"
+           "<th>Cliff's &delta;</th></tr>\n";
+      for (const auto& c : st.comparisons) {
+        h << "<tr><td class=\"l\">" << esc(c.planner_a) << "</td><td class=\"l\">"
+          << esc(c.planner_b) << "</td><td>" << c.k << "</td><td>" << c.test.n_a << "</td><td>"
+          << c.test.n_b << "</td><td>" << num(c.test.u_a, 1) << "</td><td>" << pValue(c.test.p)
+          << "</td><td class=\"l\">" << (c.test.exact ? "exact" : "normal, tie + continuity corr.")
+          << "</td><td>" << num(c.test.cliffs_delta, 3) << "</td></tr>\n";
+      }
+      h << "</table>\n<p>Censored times rank above every observed time (tied with each other). "
+           "&delta; &gt; 0: planner a takes longer.</p>\n";
+    }
+    bool any_failed = false;
+    for (const auto& pl : st.planners) any_failed |= !pl.failed_trials.empty();
+    if (any_failed) {
+      h << "<h3>Failed trials (excluded from the times)</h3>\n<ul>\n";
+      for (const auto& pl : st.planners) {
+        for (const auto& f : pl.failed_trials) h << "<li><code>" << esc(f) << "</code></li>\n";
+      }
+      h << "</ul>\n";
+    }
+  }
+
+  h << "<h2>Provenance</h2>\n<table>\n";
+  provenanceRows(analysisProvenance(a, provenance), "", h);
+  h << "</table>\n";
+  std::vector<std::string> warnings = a.warnings;
+  warnings.insert(warnings.end(), out.warnings.begin(), out.warnings.end());
+  if (!warnings.empty()) {
+    h << "<h2>Warnings</h2>\n<ul class=\"warn\">\n";
+    for (const auto& w : warnings) h << "<li>" << esc(w) << "</li>\n";
+    h << "</ul>\n";
+  }
+  h << "</body></html>\n";
+  out.index_html = (fs::path(out_dir) / "index.html").string();
+  writeFileAtomic(out.index_html, h.str());
+  out.files.push_back(out.index_html);
+  return out;
+}
+
+}  // namespace ooe::analysis

@@ -1,0 +1,48 @@
+// `ooe report DIR`: DIR/report/index.html with the paper-style figures (PNG, SVG, PDF beside it).
+#include <cstdio>
+#include <filesystem>
+
+#include "analysis/report.h"
+#include "runner/cli/args.h"
+#include "runner/provenance.h"
+
+namespace {
+
+int runReport(int argc, char** argv) {
+  ooe::cli::Args args(argc, argv, {"help", "from-trial-json"});
+  if (args.has("help")) {
+    std::printf(
+        "usage: ooe report DIR [--out REPORT_DIR] [--from-trial-json]\n\n"
+        "Analyses DIR as `ooe analyze` does and writes REPORT_DIR (default DIR/report): "
+        "index.html\n"
+        "(self-contained: figures inline, no scripts) with the box plot of time to find 1..K\n"
+        "objects per planner (paper Fig. 3), the top view of each planner's fastest run (Fig. 4),\n"
+        "the fraction of objects found over time, the statistics tables and the provenance; each\n"
+        "figure also as .png, .svg and .pdf.\n\n"
+        "  --out REPORT_DIR   where to write (default DIR/report)\n"
+        "  --from-trial-json  take found times from trial.json found_checkpoints instead of "
+        "maps\n");
+    return 0;
+  }
+  args.allowOnly({"help", "from-trial-json", "out"});
+  const std::string dir = args.positional(0, "DIR");
+  const std::string out = args.getOr("out", (std::filesystem::path(dir) / "report").string());
+  ooe::analysis::AnalyzeOptions opt;
+  opt.from_checkpoints = !args.has("from-trial-json");
+  const auto a = ooe::analysis::analyzeDir(dir, opt);
+  const auto p = ooe::runner::currentProvenance();
+  const nlohmann::json prov = {{"version", p.version},
+                               {"git_hash", p.git_hash},
+                               {"host", p.host},
+                               {"cpu", p.cpu},
+                               {"date_utc", p.date_utc}};
+  const auto files = ooe::analysis::writeReport(*a, prov, out);
+  for (const auto& w : a->warnings) std::fprintf(stderr, "ooe report: warning: %s\n", w.c_str());
+  for (const auto& w : files.warnings) std::fprintf(stderr, "ooe report: warning: %s\n", w.c_str());
+  std::printf("wrote %s (%zu files)\n", files.index_html.c_str(), files.files.size());
+  return 0;
+}
+
+}  // namespace
+
+OOE_REGISTER_COMMAND(report, "HTML report with the paper's figures (PNG, SVG, PDF)", runReport);
