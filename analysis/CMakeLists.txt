@@ -26,6 +26,7 @@ add_library(ooe_analysis
   io.cc
   results.cc
   figures.cc
+  regress.cc
   report.cc
   stats.cc
   ${_ooe_checkpoint_source})
@@ -35,5 +36,6 @@ target_link_libraries(ooe_analysis PUBLIC ooe::mapping ooe::common nlohmann_json
 
 ooe_add_tests(analysis ooe::analysis
   tests/found_times_test.cc
+  tests/regress_test.cc
   tests/report_test.cc
   tests/stats_test.cc)
