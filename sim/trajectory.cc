@@ -165,7 +165,11 @@ double fallingFactorial(int k, int r) {  // k! / (k - r)!
 // Value of the r-th tau-derivative of each basis monomial at tau.
 Eigen::Matrix<double, 1, kCoeffs> basisRow(int r, double tau) {
   Eigen::Matrix<double, 1, kCoeffs> row = Eigen::Matrix<double, 1, kCoeffs>::Zero();
-  for (int k = r; k < kCoeffs; ++k) row[k] = fallingFactorial(k, r) * std::pow(tau, k - r);
+  double power = 1;  // tau^(k - r)
+  for (int k = r; k < kCoeffs; ++k) {
+    row[k] = fallingFactorial(k, r) * power;
+    power *= tau;
+  }
   return row;
 }
 
@@ -259,17 +263,23 @@ PolyState evalSegment(const SegmentCoeffs& c, double T, double tau) {
 // trajectory meet every limit with equality at the binding one.
 double peakLimitRatio(const std::vector<SegmentCoeffs>& coeffs, const std::vector<double>& T,
                       const VehicleConfig& c, int samples_per_segment) {
-  double ratio = 0;
-  for (size_t i = 0; i < T.size(); ++i) {
-    for (int j = 0; j <= samples_per_segment; ++j) {
-      const PolyState s =
-          evalSegment(coeffs[i], T[i], static_cast<double>(j) / samples_per_segment);
-      ratio = std::max(ratio, s.v.head<3>().norm() / c.v_max_m_s);
-      ratio = std::max(ratio, std::sqrt(s.a.head<3>().norm() / c.a_max_m_s2));
-      ratio = std::max(ratio, std::abs(s.v[3]) / c.yaw_rate_max_rad_s);
-    }
+  // Basis rows of the first two derivatives on the sample grid, shared by all segments.
+  Eigen::MatrixXd B1(samples_per_segment + 1, kCoeffs), B2(samples_per_segment + 1, kCoeffs);
+  for (int j = 0; j <= samples_per_segment; ++j) {
+    const double tau = static_cast<double>(j) / samples_per_segment;
+    B1.row(j) = basisRow(1, tau);
+    B2.row(j) = basisRow(2, tau);
   }
-  return ratio;
+  double v2 = 0, a2 = 0, w = 0;  // Peaks of |v|^2, |a|^2 / scale, |yaw rate|.
+  for (size_t i = 0; i < T.size(); ++i) {
+    const Eigen::MatrixXd V = B1 * coeffs[i] / T[i];
+    const Eigen::MatrixXd A = B2 * coeffs[i] / (T[i] * T[i]);
+    v2 = std::max(v2, V.leftCols<3>().rowwise().squaredNorm().maxCoeff());
+    a2 = std::max(a2, A.leftCols<3>().rowwise().squaredNorm().maxCoeff());
+    w = std::max(w, V.col(3).cwiseAbs().maxCoeff());
+  }
+  return std::max({std::sqrt(v2) / c.v_max_m_s, std::sqrt(std::sqrt(a2) / c.a_max_m_s2),
+                   w / c.yaw_rate_max_rad_s});
 }
 
 class MinSnapTrajectory : public Trajectory {
@@ -331,7 +341,7 @@ class TimeAllocationCost : public ceres::FirstOrderFunction {
     std::vector<SegmentCoeffs> coeffs;
     double J = 0;
     if (!solveMinSnap(knots_, T, weights_, &coeffs, &J)) return 1e12;
-    const double k = peakLimitRatio(coeffs, T, config_, 24);
+    const double k = peakLimitRatio(coeffs, T, config_, 16);
     double total = 0;
     for (double Ti : T) total += Ti;
     return k * total + 1e-3 * (mean - theta_mean0_) * (mean - theta_mean0_);
@@ -402,8 +412,8 @@ std::unique_ptr<Trajectory> makeMinSnapTrajectory(const VehicleConfig& config,
     ceres::GradientProblem problem(new TimeAllocationCost(knots, weights, config, theta_mean));
     ceres::GradientProblemSolver::Options options;
     options.line_search_direction_type = ceres::LBFGS;
-    options.max_num_iterations = 60;
-    options.function_tolerance = 1e-6;
+    options.max_num_iterations = 30;
+    options.function_tolerance = 1e-4;  // 0.01 % of the flight time is plenty.
     options.logging_type = ceres::SILENT;
     ceres::GradientProblemSolver::Summary summary;
     std::vector<double> x = theta;

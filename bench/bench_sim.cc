@@ -1,0 +1,161 @@
+// Simulator speed: per-frame render + read-back of RGB, depth and ids (OSMesa / llvmpipe) at
+// 320x200 and 640x400 on the default maze with 4 human figures (scenarios/paper_maze.yaml), with
+// and without skipping objects outside the view; plus trajectory generation and collision queries.
+//
+//   bench_sim [--threads N] [--scenario FILE] [--frames N] [--json FILE]
+// --threads sets LP_NUM_THREADS (llvmpipe reads it once per process: run once per value).
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "bench/harness.h"
+#include "common/frame.h"
+#include "common/geometry.h"
+#include "common/rng.h"
+#include "scenarios/scenario.h"
+#include "sim/collision.h"
+#include "sim/renderer.h"
+#include "sim/trajectory.h"
+
+namespace {
+
+using namespace ooe;
+
+sim::Scene sceneOf(const scenarios::LoadedWorld& world) {
+  sim::Scene scene;
+  scene.meshes.push_back({world.world_mesh_W, kInstanceWorld, world.world_color});
+  for (size_t k = 0; k < world.objects.size(); ++k)
+    scene.meshes.push_back(
+        {world.objects[k].mesh_W, instanceIdOfObject(static_cast<int>(k)), world.objects[k].color});
+  return scene;
+}
+
+// Camera poses a flight would see: every cell centre of the maze at 1.2 m, yaw turning by a
+// golden-angle step, and 8 views of each person from 2 m (worst case: a figure fills the view).
+std::vector<Transformation> benchPoses(const scenarios::Scenario& s,
+                                       const scenarios::LoadedWorld& world,
+                                       std::vector<Transformation>* person_views) {
+  std::vector<Transformation> poses;
+  const double cell = s.world.maze.cell_m;
+  int i = 0;
+  for (int r = 0; r < s.world.maze.rows; ++r)
+    for (int c = 0; c < s.world.maze.cols; ++c, ++i)
+      poses.push_back(poseFromXyzYaw((c + 0.5) * cell, (r + 0.5) * cell, 1.2, i * 2.39996) *
+                      s.camera.T_B_C());
+  for (const auto& o : world.objects) {
+    const Eigen::Vector3d centre = o.gt_box_W.center();
+    for (int k = 0; k < 8; ++k) {
+      const double a = k * M_PI / 4;
+      const Eigen::Vector3d p(centre.x() + 2.0 * std::cos(a), centre.y() + 2.0 * std::sin(a), 1.2);
+      person_views->push_back(poseFromXyzYaw(p, a + M_PI) * s.camera.T_B_C());
+    }
+  }
+  return poses;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int threads = 0;
+  int frames = 400;
+  std::string scenario_path = std::string(OOE_SOURCE_DIR) + "/scenarios/paper_maze.yaml";
+  std::string json = "bench_sim.json";
+  for (int a = 1; a + 1 < argc; a += 2) {
+    if (!std::strcmp(argv[a], "--threads")) threads = std::atoi(argv[a + 1]);
+    if (!std::strcmp(argv[a], "--scenario")) scenario_path = argv[a + 1];
+    if (!std::strcmp(argv[a], "--frames")) frames = std::atoi(argv[a + 1]);
+    if (!std::strcmp(argv[a], "--json")) json = argv[a + 1];
+  }
+  const scenarios::Scenario scenario = scenarios::loadScenario(scenario_path);
+  const scenarios::LoadedWorld world = scenarios::loadWorld(scenario);
+  const sim::Scene scene = sceneOf(world);
+  std::vector<Transformation> person_views;
+  const std::vector<Transformation> poses = benchPoses(scenario, world, &person_views);
+
+  ooe::bench::Suite suite("sim");
+  size_t object_triangles = 0;
+  for (const auto& o : world.objects) object_triangles += o.mesh_W.numTriangles();
+  suite.note("scenario", scenario_path);
+  suite.note("world_triangles", std::to_string(world.world_mesh_W.numTriangles()));
+  suite.note("objects", std::to_string(world.objects.size()));
+  suite.note("object_triangles_total", std::to_string(object_triangles));
+  suite.note("lp_num_threads", std::to_string(threads));
+
+  const bench::Options frame_options{
+      .warmup = 20, .repetitions = frames, .items_per_call = 1.0, .unit = "frame"};
+  for (const auto& [w, h] : {std::pair{320, 200}, std::pair{640, 400}}) {
+    for (const bool cull : {true, false}) {
+      CameraConfig camera = scenario.camera;
+      camera.width_px = w;
+      camera.height_px = h;
+      sim::RendererConfig rc = scenario.renderer;
+      rc.llvmpipe_threads = threads;
+      rc.cull_objects_outside_view = cull;
+      sim::Renderer renderer(scene, camera, rc);
+      Frame frame;
+      const std::string tag = std::to_string(w) + "x" + std::to_string(h) + (cull ? "" : "_nocull");
+      size_t next = 0;
+      int64_t triangles = 0, calls = 0;
+      suite.run(
+          "rgbd_ids_" + tag + "_maze_tour",
+          [&] {
+            renderer.render(poses[next++ % poses.size()], &frame);
+            triangles += renderer.lastStats().triangles_drawn;
+            ++calls;
+            bench::doNotOptimize(frame.depth_m.data()[0]);
+          },
+          frame_options);
+      suite.note("mean_triangles_drawn_" + tag + "_maze_tour", std::to_string(triangles / calls));
+      next = 0;
+      suite.run(
+          "rgbd_ids_" + tag + "_person_views",
+          [&] {
+            renderer.render(person_views[next++ % person_views.size()], &frame);
+            bench::doNotOptimize(frame.depth_m.data()[0]);
+          },
+          frame_options);
+    }
+  }
+  suite.compare("cull_speedup_320x200_tour", "rgbd_ids_320x200_maze_tour",
+                "rgbd_ids_320x200_nocull_maze_tour");
+
+  // Trajectories: a 4-waypoint path (the planners' typical branch) for both generators.
+  Rng rng = makeRng(1, "bench_sim");
+  std::vector<std::vector<sim::Waypoint>> paths;
+  for (int p = 0; p < 16; ++p) {
+    std::vector<sim::Waypoint> path;
+    for (int k = 0; k < 4; ++k)
+      path.push_back({Eigen::Vector3d(uniform(rng, 1, 19), uniform(rng, 1, 19), 1.2),
+                      uniform(rng, -M_PI, M_PI)});
+    paths.push_back(path);
+  }
+  int fallbacks = 0;
+  for (const char* gen : {"trapezoidal", "min_snap"}) {
+    sim::VehicleConfig vc = scenario.vehicle;
+    vc.trajectory = gen;
+    size_t next = 0;
+    suite.run(
+        std::string("trajectory_") + gen + "_4_waypoints",
+        [&] {
+          bench::doNotOptimize(sim::makeTrajectory(vc, paths[next++ % paths.size()], &fallbacks));
+        },
+        {.warmup = 2, .repetitions = 32, .items_per_call = 1.0, .unit = "path"});
+  }
+  suite.note("min_snap_fallbacks", std::to_string(fallbacks));
+
+  const sim::CollisionWorld collision(world.world_mesh_W, scenario.vehicle.collision_radius_m);
+  size_t next = 0;
+  suite.run("collision_sweep_0.01s_step",
+            [&] {
+              const Eigen::Vector3d p = poses[next++ % poses.size()].translation();
+              bench::doNotOptimize(collision.sweep(p, p + Eigen::Vector3d(0.01, 0.005, 0)));
+            },
+            {.warmup = 10, .repetitions = 2000, .items_per_call = 1.0, .unit = "query"});
+  suite.note("peak_rss_mib", std::to_string(bench::peakRssMiB()));
+  suite.print();
+  suite.writeJson(json);
+  return 0;
+}
