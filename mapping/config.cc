@@ -24,6 +24,7 @@ bool MapConfig::isValid(std::string* why) const {
     return invalid(why, "pixel_stride", "must be in [0, 64]");
   if (!(esdf_fixed_band_voxels >= 0.5 && esdf_fixed_band_voxels <= truncation_voxels))
     return invalid(why, "esdf_fixed_band_voxels", "must be in [0.5, truncation_voxels]");
+  if (!(esdf_min_diff_m >= 0)) return invalid(why, "esdf_min_diff_m", "must be >= 0");
   if (gradient_test != "similar" && gradient_test != "as_written")
     return invalid(why, "gradient_test",
                    "must be similar or as_written, got '" + gradient_test + "'");

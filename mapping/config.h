@@ -19,8 +19,9 @@ struct MapConfig {
   std::string weighting = "inverse_square";  // TSDF ray weight: inverse_square (1/z^2) | constant.
   int max_ray_collisions = 2;  // Fast integrator: stop after this many stamped voxels in a row.
   int pixel_stride = 0;        // Integrate every k-th pixel in u and v; 0: auto from r, f, range.
-  double esdf_fixed_band_voxels = 1.0;      // ESDF copies the TSDF where |d| <= this many voxels.
-  std::string gradient_test = "similar";    // Eq. (2): similar (g_c.g_w >= g_TH) | as_written (<).
+  double esdf_fixed_band_voxels = 1.0;    // ESDF copies the TSDF where |d| <= this many voxels.
+  double esdf_min_diff_m = 0.01;          // Band changes smaller than this do not update the ESDF.
+  std::string gradient_test = "similar";  // Eq. (2): similar (g_c.g_w >= g_TH) | as_written (<).
   double frontier_projection_max_m = 10.0;  // Fig. 2: how far a frontier label is projected [m].
   int wavefront_max_voxels = 20000;  // Safety cap on the voxels one detection's BFS may label.
 
@@ -41,6 +42,7 @@ struct MapConfig {
       "fast integrator: stop after N updated voxels in a row");
     v("pixel_stride", pixel_stride, "integrate every k-th pixel; 0 = auto");
     v("esdf_fixed_band_voxels", esdf_fixed_band_voxels, "ESDF fixed band half-width [voxels]");
+    v("esdf_min_diff_m", esdf_min_diff_m, "smallest TSDF change that updates the ESDF band [m]");
     v("gradient_test", gradient_test, "eq. (2) test: similar | as_written");
     v("frontier_projection_max_m", frontier_projection_max_m,
       "max projection distance of frontier labels [m]");

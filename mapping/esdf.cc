@@ -95,6 +95,8 @@ int SemanticMap::Impl::processOpen() {
 
 void SemanticMap::Impl::updateEsdf() {
   const Neighbours& nb = neighbours();
+  // Voxblox's min_diff: small band changes (the running average settling) are not propagated.
+  const float min_diff = static_cast<float>(config.esdf_min_diff_m);
   for (const Eigen::Vector3i& v : updated) {
     Block* b = findW(blockOf(v));
     if (b == nullptr) continue;
@@ -113,7 +115,7 @@ void SemanticMap::Impl::updateEsdf() {
         e.distance = d;
         pushOpen(v, &e);
         ++stats.esdf_voxels_changed;
-      } else if (!e.fixed || e.distance != d) {
+      } else if (!e.fixed || (signOf(e.distance) != s) || std::fabs(e.distance - d) > min_diff) {
         const bool raised = signOf(e.distance) != s || std::fabs(d) > std::fabs(e.distance);
         e.fixed = 1;
         e.parent = kNoParent;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cassert>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -343,13 +344,24 @@ void SemanticMap::integrate(const Frame& frame) {
   Impl& m = *impl_;
   m.stats = IntegrateStats{};
   if (frame.depth_m.empty() || frame.camera.width() <= 0) return;
+  using Clock = std::chrono::steady_clock;
+  const auto ms = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  };
+  const auto t0 = Clock::now();
   if (m.config.integrator == "merged") {
     m.integrateMerged(frame);
   } else {
     m.integrateFast(frame);
   }
+  const auto t1 = Clock::now();
   m.updateEsdf();
+  const auto t2 = Clock::now();
   m.updateLabelsAfterGrowth();
+  const auto t3 = Clock::now();
+  m.stats.tsdf_ms = ms(t0, t1);
+  m.stats.esdf_ms = ms(t1, t2);
+  m.stats.labels_ms = ms(t2, t3);
 }
 
 VoxelIndex SemanticMap::indexOf(const Eigen::Vector3d& p_W) const { return impl_->indexOf(p_W); }

@@ -92,12 +92,13 @@ struct VoxelLabel {
 };
 
 struct IntegrateStats {
-  int pixel_stride = 1;         // Pixel sub-sampling used.
-  int rays_cast = 0;            // Rays actually traversed.
-  int voxels_updated = 0;       // TSDF voxel updates this frame.
-  int esdf_voxels_changed = 0;  // ESDF voxels lowered or raised this frame.
-  int labels_moved = 0;         // Fig. 2 frontier labels projected.
-  int labels_reset = 0;         // Labelled voxels reset.
+  int pixel_stride = 1;                            // Pixel sub-sampling used.
+  int rays_cast = 0;                               // Rays actually traversed.
+  int voxels_updated = 0;                          // TSDF voxel updates this frame.
+  int esdf_voxels_changed = 0;                     // ESDF voxels lowered or raised this frame.
+  int labels_moved = 0;                            // Fig. 2 frontier labels projected.
+  int labels_reset = 0;                            // Labelled voxels reset.
+  double tsdf_ms = 0, esdf_ms = 0, labels_ms = 0;  // Wall time of the three stages.
 };
 
 struct LabelStats {

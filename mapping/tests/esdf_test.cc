@@ -29,7 +29,9 @@ std::map<std::tuple<int, int, int>, double> snapshot(const SemanticMap& map) {
 }
 
 // Compares the incremental field with a batch rebuild of the same TSDF (which then replaces it).
+// Tolerance: esdf_min_diff_m (band changes below it are not propagated), 0 gives exact equality.
 void expectIncrementalEqualsBatch(SemanticMap& map, int* compared) {
+  const double tol = map.config().esdf_min_diff_m + 1e-4;
   const auto incremental = snapshot(map);
   map.rebuildEsdf();
   const auto batch = snapshot(map);
@@ -37,7 +39,7 @@ void expectIncrementalEqualsBatch(SemanticMap& map, int* compared) {
   int bad = 0;
   for (const auto& [k, d] : incremental) {
     const double b = batch.at(k);
-    if (std::abs(d - b) > 1e-4) {
+    if (std::abs(d - b) > tol) {
       if (++bad < 5)
         ADD_FAILURE() << "voxel " << std::get<0>(k) << "," << std::get<1>(k) << ","
                       << std::get<2>(k) << " incremental " << d << " batch " << b;
@@ -49,6 +51,7 @@ void expectIncrementalEqualsBatch(SemanticMap& map, int* compared) {
 
 TEST(Esdf, IncrementalEqualsBatchOverAFlightWithAnObjectThatGoesAway) {
   MapConfig config;
+  config.esdf_min_diff_m = 0;  // Every band change propagates: exact equality expected.
   SemanticMap map(config);
   Scene with_box, without_box;
   with_box.planes.push_back({Eigen::Vector3d::UnitZ(), 0.03});  // Floor.

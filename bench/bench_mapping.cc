@@ -1,0 +1,239 @@
+// Mapping benchmark (issue 4): TSDF + ESDF update per 320x200 frame at 0.2 m on the paper maze, the
+// same frames through OctoMap (insertPointCloud, 0.2 m, same max range), the memory of a fully
+// explored map and the size of its checkpoint.
+//
+// Frames are synthesised analytically: depth by exact ray-box intersection against the generated
+// paper maze's wall boxes and floor (scenarios::generateMaze, the default paper maze), along a tour
+// that visits every cell (depth-first over the maze's passages, a 360 deg look-around in each new
+// cell), 1.2 m above the floor.
+//
+//   bench_mapping [--frames N] [--octomap-frames N] [--json FILE]
+
+#include <octomap/octomap.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bench/harness.h"
+#include "common/camera.h"
+#include "common/frame.h"
+#include "mapping/semantic_map.h"
+#include "scenarios/maze.h"
+
+namespace {
+
+using ooe::AlignedBox;
+using ooe::Frame;
+using ooe::PinholeCamera;
+using ooe::Transformation;
+
+double rayBox(const AlignedBox& b, const Eigen::Vector3d& o, const Eigen::Vector3d& inv_d) {
+  double t0 = 0, t1 = 1e30;
+  for (int i = 0; i < 3; ++i) {
+    double ta = (b.min[i] - o[i]) * inv_d[i], tb = (b.max[i] - o[i]) * inv_d[i];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return 1e30;
+  }
+  return t0 > 0 ? t0 : 1e30;
+}
+
+// Depth frame of the boxes seen from T_W_C (boxes culled to the camera's range first).
+Frame renderBoxes(const std::vector<AlignedBox>& boxes, const PinholeCamera& cam,
+                  const Transformation& T_W_C) {
+  Frame f;
+  f.camera = cam;
+  f.T_W_C = T_W_C;
+  f.depth_m = ooe::DepthImage(cam.width(), cam.height(), 0.f);
+  const Eigen::Vector3d o = T_W_C.translation();
+  std::vector<AlignedBox> near;
+  for (const AlignedBox& b : boxes) {
+    const Eigen::Vector3d q = o.cwiseMax(b.min).cwiseMin(b.max);
+    if ((q - o).norm() <= cam.rangeM() * 1.8) near.push_back(b);
+  }
+  for (int row = 0; row < cam.height(); ++row) {
+    for (int col = 0; col < cam.width(); ++col) {
+      const Eigen::Vector3d d_C = cam.rayDirection(Eigen::Vector2d(col + 0.5, row + 0.5));
+      const Eigen::Vector3d d_W = T_W_C.linear() * d_C;
+      const Eigen::Vector3d inv(1.0 / d_W.x(), 1.0 / d_W.y(), 1.0 / d_W.z());
+      double t = 1e30;
+      for (const AlignedBox& b : near) t = std::min(t, rayBox(b, o, inv));
+      const double z = t * d_C.z();
+      if (t < 1e29 && z >= cam.nearM() && z <= cam.rangeM())
+        f.depth_m.at(col, row) = static_cast<float>(z);
+    }
+  }
+  return f;
+}
+
+Transformation cameraPose(const Eigen::Vector3d& p, double yaw) {
+  // Body at p with yaw; camera looking along body x (optical frame), as CameraConfig::T_B_C.
+  Transformation T = ooe::poseFromXyzYaw(p, yaw);
+  Transformation T_B_C = Transformation::Identity();
+  T_B_C.linear() = ooe::R_B_C_forward();
+  return T * T_B_C;
+}
+
+// Poses of a tour over every cell: depth-first over open passages, 0.25 m steps, facing the
+// direction of travel, with a 360 deg look-around (8 x 45 deg) on entering a cell.
+std::vector<Transformation> tour(const ooe::scenarios::Maze& maze, double height) {
+  const auto& L = maze.layout;
+  std::vector<Transformation> poses;
+  std::vector<bool> seen(L.rows * L.cols, false);
+  double yaw = 0;
+  auto visit = [&](auto&& self, int r, int c) -> void {
+    seen[r * L.cols + c] = true;
+    const Eigen::Vector2d cc = maze.cellCenter(r, c);
+    for (int k = 0; k < 8; ++k)
+      poses.push_back(cameraPose(Eigen::Vector3d(cc.x(), cc.y(), height), yaw + k * M_PI / 4));
+    for (int n : L.neighbours(r, c)) {
+      const int nr = n / L.cols, nc = n % L.cols;
+      if (seen[n]) continue;
+      const Eigen::Vector2d nn = maze.cellCenter(nr, nc);
+      auto walk = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+        const Eigen::Vector2d d = b - a;
+        yaw = std::atan2(d.y(), d.x());
+        const int steps = static_cast<int>(std::ceil(d.norm() / 0.25));
+        for (int s = 1; s <= steps; ++s) {
+          const Eigen::Vector2d p = a + d * (static_cast<double>(s) / steps);
+          poses.push_back(cameraPose(Eigen::Vector3d(p.x(), p.y(), height), yaw));
+        }
+      };
+      walk(cc, nn);
+      self(self, nr, nc);
+      walk(nn, cc);
+    }
+  };
+  visit(visit, 0, 0);
+  return poses;
+}
+
+double octomapInsert(octomap::OcTree* tree, const Frame& f, int stride) {
+  octomap::Pointcloud cloud;
+  const Eigen::Vector3d o = f.T_W_C.translation();
+  for (int row = stride / 2; row < f.depth_m.height(); row += stride)
+    for (int col = stride / 2; col < f.depth_m.width(); col += stride) {
+      const float z = f.depth_m.at(col, row);
+      if (!(z > 0)) continue;
+      const Eigen::Vector3d p = f.T_W_C * f.camera.backProjectPixel(col, row, z);
+      cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                      static_cast<float>(p.z()));
+    }
+  tree->insertPointCloud(cloud, octomap::point3d(o.x(), o.y(), o.z()), f.camera.rangeM());
+  return static_cast<double>(cloud.size());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int max_frames = 1 << 30, octo_frames = 40;
+  std::string json = "bench_mapping.json";
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--frames")) max_frames = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--octomap-frames")) octo_frames = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--json")) json = argv[i + 1];
+  }
+  ooe::bench::Suite suite("mapping");
+  const ooe::scenarios::Maze maze = ooe::scenarios::generateMaze(ooe::scenarios::MazeConfig{});
+  std::vector<AlignedBox> boxes = maze.wall_boxes_W;
+  if (maze.floor_box_W.size().norm() > 0) boxes.push_back(maze.floor_box_W);
+  const PinholeCamera cam = PinholeCamera::fromConfig(ooe::CameraConfig{});
+  std::vector<Transformation> poses = tour(maze, 1.2);
+  if (static_cast<int>(poses.size()) > max_frames) poses.resize(max_frames);
+  std::printf("paper maze: %zu boxes, tour of %zu frames (320x200, 80x50 deg, 4 m)\n", boxes.size(),
+              poses.size());
+
+  // 1. Full tour: TSDF + ESDF per frame into one map (fully explored at the end).
+  const double rss_before = ooe::bench::peakRssMiB();
+  ooe::mapping::MapConfig config;  // 0.2 m, fast integrator.
+  ooe::mapping::SemanticMap map(config);
+  std::vector<double> total_ms, tsdf_ms, esdf_ms;
+  std::vector<Frame> octo_set;
+  const int octo_every =
+      std::max<int>(1, static_cast<int>(poses.size()) / std::max(octo_frames, 1));
+  for (size_t i = 0; i < poses.size(); ++i) {
+    Frame f = renderBoxes(boxes, cam, poses[i]);
+    const auto t0 = std::chrono::steady_clock::now();
+    map.integrate(f);
+    const auto t1 = std::chrono::steady_clock::now();
+    total_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    tsdf_ms.push_back(map.lastIntegrateStats().tsdf_ms);
+    esdf_ms.push_back(map.lastIntegrateStats().esdf_ms);
+    if (static_cast<int>(i) % octo_every == 0 && static_cast<int>(octo_set.size()) < octo_frames)
+      octo_set.push_back(std::move(f));
+  }
+  suite.addSamples("tour_tsdf_esdf", total_ms, {.unit = "frame"});
+  suite.addSamples("tour_tsdf_only", tsdf_ms, {.unit = "frame"});
+  suite.addSamples("tour_esdf_only", esdf_ms, {.unit = "frame"});
+  const double rss_after = ooe::bench::peakRssMiB();
+
+  // 2. Memory and checkpoint of the explored map.
+  const std::string ckpt = (std::filesystem::temp_directory_path() /
+                            ("bench_mapping_" + std::to_string(::getpid()) + ".map"))
+                               .string();
+  suite.run("checkpoint_save", [&] { (void)map.save(ckpt); }, {.warmup = 1, .repetitions = 5});
+  const auto ckpt_bytes = std::filesystem::file_size(ckpt);
+  suite.run("checkpoint_load",
+            [&] { ooe::bench::doNotOptimize(ooe::mapping::SemanticMap::load(ckpt).numBlocks()); },
+            {.warmup = 1, .repetitions = 5});
+  std::filesystem::remove(ckpt);
+  char buf[128];
+  std::snprintf(buf, sizeof(buf), "%.2f", map.memoryBytes() / 1048576.0);
+  suite.note("map_memory_MiB", buf);
+  std::snprintf(buf, sizeof(buf), "%.1f (growth during tour %.1f)", rss_after,
+                rss_after - rss_before);
+  suite.note("peak_rss_MiB", buf);
+  suite.note("map_blocks", std::to_string(map.numBlocks()));
+  suite.note("observed_voxels", std::to_string(map.observedVoxels().size()));
+  suite.note("occupied_voxels", std::to_string(map.occupiedVoxelCenters().size()));
+  std::snprintf(buf, sizeof(buf), "%.1f KiB", ckpt_bytes / 1024.0);
+  suite.note("checkpoint_size", buf);
+  suite.note("pixel_stride", std::to_string(map.pixelStride(cam)));
+
+  // 3. The same recorded frames, ours vs OctoMap, fresh maps each repetition.
+  const double n = static_cast<double>(octo_set.size());
+  suite.run("ours_fast",
+            [&] {
+              ooe::mapping::SemanticMap m(config);
+              for (const Frame& f : octo_set) m.integrate(f);
+            },
+            {.warmup = 1, .repetitions = 5, .items_per_call = n, .unit = "frame"});
+  ooe::mapping::MapConfig merged = config;
+  merged.integrator = "merged";
+  suite.run("ours_merged",
+            [&] {
+              ooe::mapping::SemanticMap m(merged);
+              for (const Frame& f : octo_set) m.integrate(f);
+            },
+            {.warmup = 1, .repetitions = 5, .items_per_call = n, .unit = "frame"});
+  const int stride = map.pixelStride(cam);
+  double points = 0;
+  suite.run("octomap_all_pixels",
+            [&] {
+              octomap::OcTree tree(0.2);
+              points = 0;
+              for (const Frame& f : octo_set) points += octomapInsert(&tree, f, 1);
+            },
+            {.warmup = 0, .repetitions = 3, .items_per_call = n, .unit = "frame"});
+  suite.note("octomap_points_per_frame", std::to_string(static_cast<int>(points / n)));
+  suite.run("octomap_same_stride",
+            [&] {
+              octomap::OcTree tree(0.2);
+              for (const Frame& f : octo_set) octomapInsert(&tree, f, stride);
+            },
+            {.warmup = 0, .repetitions = 3, .items_per_call = n, .unit = "frame"});
+  suite.compare("ours_vs_octomap_all_pixels", "ours_fast", "octomap_all_pixels");
+  suite.compare("ours_vs_octomap_same_stride", "ours_fast", "octomap_same_stride");
+  suite.compare("merged_vs_octomap_all_pixels", "ours_merged", "octomap_all_pixels");
+  suite.print();
+  suite.writeJson(json);
+  return 0;
+}
