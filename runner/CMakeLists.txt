@@ -2,7 +2,9 @@ add_library(ooe_runner
   cli/args.cc
   provenance.cc
   io.cc
-  sweep.cc)
+  sweep.cc
+  sweep_plan.cc
+  trial.cc)
 add_library(ooe::runner ALIAS ooe_runner)
 target_link_libraries(ooe_runner PUBLIC ooe::scenarios ooe::analysis ooe::sim ooe::detection
                       ooe::mapping ooe::planners ooe::common nlohmann_json::nlohmann_json)
@@ -17,4 +19,5 @@ set_target_properties(ooe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_D
 
 ooe_add_tests(runner ooe::runner
   tests/args_test.cc
-  tests/sweep_test.cc)
+  tests/sweep_test.cc
+  tests/trial_test.cc)

@@ -1,0 +1,81 @@
+// `ooe sweep SWEEP.yaml --out DIR --jobs N [--resume] [--shard I/N]`: a grid of trials.
+#include <unistd.h>
+
+#include <cstdio>
+#include <string>
+
+#include "common/status.h"
+#include "runner/cli/args.h"
+#include "runner/sweep.h"
+#include "runner/sweep_plan.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: ooe sweep SWEEP.yaml --out DIR [--jobs N] [--resume [--retry-failed]] [--shard I/N]\n"
+    "                 [--progress | --quiet]\n"
+    "\n"
+    "Runs every trial of a sweep file (scenarios x planners x seeds, see scenarios/sweep.h) in\n"
+    "parallel worker processes. A trial that crashes or throws is recorded as failed (with its\n"
+    "message) and the sweep goes on. Results: DIR/manifest.json (provenance, resolved configs)\n"
+    "and DIR/trials/<scenario>/<planner>/<seed>/ (docs/results-format.md).\n"
+    "\n"
+    "  --out DIR       results folder (required); refused when it holds another sweep\n"
+    "  --jobs N        worker processes at once (default: the number of CPUs)\n"
+    "  --resume        skip trials whose trial.json is complete; rerun the rest\n"
+    "  --retry-failed  with --resume, also rerun trials recorded as failed\n"
+    "  --shard I/N     run only trials with grid index % N == I-1 (cluster job arrays: one shard\n"
+    "                  per task, each with its own --out; join them with `ooe merge`)\n"
+    "  --progress      always print the progress line (default: only when stderr is a terminal)\n"
+    "  --quiet         never print it\n"
+    "\n"
+    "Exit status: 0 when the sweep ran (failed trials are results), 2 bad input, 1 internal "
+    "error.\n";
+
+int runSweepCommand(int argc, char** argv) {
+  ooe::cli::Args args(argc, argv, {"help", "resume", "retry-failed", "progress", "quiet"});
+  if (args.has("help")) {
+    std::printf("%s", kUsage);
+    return 0;
+  }
+  args.allowOnly({"out", "jobs", "resume", "retry-failed", "shard", "progress", "quiet"});
+  const std::string sweep_path = args.positional(0, "SWEEP.yaml");
+  ooe::runner::SweepOptions opt;
+  opt.out_dir = args.require("out");
+  const long cpus = ::sysconf(_SC_NPROCESSORS_ONLN);
+  opt.jobs = static_cast<int>(args.getInt("jobs", cpus > 0 ? cpus : 1));
+  if (opt.jobs < 1) throw ooe::InputError("--jobs: must be >= 1");
+  opt.resume = args.has("resume");
+  opt.retry_failed = args.has("retry-failed");
+  if (opt.retry_failed && !opt.resume) throw ooe::InputError("--retry-failed: needs --resume");
+  if (args.has("shard")) opt.shard = ooe::runner::parseShard(args.require("shard"));
+  if (args.has("progress") && args.has("quiet")) {
+    throw ooe::InputError("--progress and --quiet: choose one");
+  }
+  opt.progress = args.has("progress") ? 1 : args.has("quiet") ? 0 : -1;
+
+  const ooe::runner::LoadedSweep loaded = ooe::runner::loadSweepPlan(sweep_path);
+  const ooe::runner::SweepReport rep =
+      ooe::runner::runSweep(loaded.plan, ooe::runner::scenarioTrialFunction(loaded.scenarios), opt);
+  std::string statuses;
+  for (const auto& [status, n] : rep.by_status) {
+    statuses += (statuses.empty() ? "" : ", ") + std::to_string(n) + " " + status;
+  }
+  std::printf("sweep %s: %d trials", sweep_path.c_str(), rep.in_shard);
+  if (opt.shard.count > 1) {
+    std::printf(" (shard %d/%d of %d)", opt.shard.index, opt.shard.count, rep.grid);
+  }
+  std::printf(", ran %d%s%s%s, skipped %d complete, %.1f s; results in %s\n", rep.ran,
+              statuses.empty() ? "" : " (", statuses.c_str(), statuses.empty() ? "" : ")",
+              rep.skipped, rep.wall_s, opt.out_dir.c_str());
+  if (rep.failed() > 0) {
+    std::fprintf(stderr, "ooe sweep: %d trial(s) failed; see their trial.json message\n",
+                 rep.failed());
+  }
+  return 0;
+}
+
+}  // namespace
+
+OOE_REGISTER_COMMAND(sweep, "run a sweep (scenarios x planners x seeds) in parallel",
+                     runSweepCommand);

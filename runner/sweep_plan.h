@@ -1,0 +1,32 @@
+#pragma once
+// From files to a SweepPlan: loads a sweep file and its scenarios (scenarios/), checks planner
+// names, and provides the trial function that runs a real Trial (runner/trial.h) in each worker.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "runner/sweep.h"
+#include "scenarios/scenario.h"
+#include "scenarios/sweep.h"
+
+namespace ooe::runner {
+
+struct LoadedSweep {
+  SweepPlan plan;
+  std::map<std::string, scenarios::Scenario> scenarios;  // By scenario path, fully resolved.
+};
+
+// Throws InputError (file, line, key) for a bad sweep or scenario file, an unknown planner or two
+// scenarios with the same name (their trials would share folders).
+LoadedSweep loadSweepPlan(const std::string& sweep_path);
+// One trial as a sweep of one (`ooe run`): the scenario file, with mission_minutes when given.
+LoadedSweep singleTrialPlan(const std::string& scenario_path, const std::string& planner,
+                            uint64_t seed, std::optional<double> mission_minutes);
+// Runs Trial(scenarios.at(spec.scenario_path), spec.planner, spec.seed) into the trial folder.
+TrialFunction scenarioTrialFunction(const std::map<std::string, scenarios::Scenario>& scenarios);
+// Throws InputError listing the known planners when `name` is not one.
+void checkPlannerName(const std::string& name, const std::string& what);
+
+}  // namespace ooe::runner

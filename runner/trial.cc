@@ -1,0 +1,432 @@
+#include "runner/trial.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "common/frame.h"
+#include "common/rng.h"
+#include "common/status.h"
+#include "detection/detector.h"
+#include "mapping/semantic_map.h"
+#include "planners/planner.h"
+#include "runner/config_json.h"
+#include "runner/provenance.h"
+#include "sim/collision.h"
+#include "sim/depth_noise.h"
+#include "sim/renderer.h"
+#include "sim/trajectory.h"
+
+namespace ooe::runner {
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Adds the wall time of a scope to one stage.
+class StageTimer {
+ public:
+  explicit StageTimer(double* acc) : acc_(acc), t0_(Clock::now()) {}
+  ~StageTimer() { *acc_ += std::chrono::duration<double>(Clock::now() - t0_).count(); }
+
+ private:
+  double* acc_;
+  Clock::time_point t0_;
+};
+
+double peakRssMiB() {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  }
+  return 0.0;
+}
+
+Json vec3(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+Json optTime(const std::optional<double>& t) { return t ? Json(*t) : Json(nullptr); }
+
+std::string checkpointName(double t_s) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "checkpoints/%06ld.map", std::lround(std::ceil(t_s - 1e-9)));
+  return buf;
+}
+
+Json provenanceJson() {
+  const Provenance p = currentProvenance();
+  Json j = Json::object();
+  j["version"] = p.version;
+  j["git_hash"] = p.git_hash;
+  j["host"] = p.host;
+  j["cpu"] = p.cpu;
+  j["date_utc"] = p.date_utc;
+  return j;
+}
+
+}  // namespace
+
+Json trialSkeleton(const scenarios::Scenario& scenario, const scenarios::LoadedWorld* world) {
+  Json j = Json::object();
+  j["scenario"] = scenario.name;
+  j["scenario_path"] = scenario.source_path;
+  j["mission_s"] = scenario.mission_s;
+  j["found_min_voxels"] = scenario.found_min_voxels;
+  Json objects = Json::array(), found = Json::array();
+  if (world != nullptr) {
+    for (const auto& o : world->objects) {
+      Json oj = Json::object();
+      oj["id"] = o.id;
+      oj["class"] = o.class_name;
+      oj["class_id"] = o.class_id;
+      oj["gt_box_min"] = vec3(o.gt_box_W.min);
+      oj["gt_box_max"] = vec3(o.gt_box_W.max);
+      objects.push_back(oj);
+      Json f = Json::object();
+      f["id"] = o.id;
+      f["class"] = o.class_name;
+      f["time_s"] = nullptr;
+      found.push_back(f);
+    }
+  }
+  j["objects"] = objects;
+  j["found"] = found;
+  j["found_checkpoints"] = found;
+  j["config"] = configToJson(scenario);
+  return j;
+}
+
+Trial::Trial(const scenarios::Scenario& scenario, const std::string& planner, uint64_t seed,
+             TrialOptions options)
+    : scenario_(scenario), planner_(planner), seed_(seed), options_(options) {
+  if (options_.mission_s) scenario_.mission_s = *options_.mission_s;
+  bool known = false;
+  for (const auto& n : planners::plannerNames()) known = known || n == planner;
+  if (!known) {
+    std::string names;
+    for (const auto& n : planners::plannerNames()) names += (names.empty() ? "" : ", ") + n;
+    throw InputError("--planner: unknown planner '" + planner + "' (known: " + names + ")");
+  }
+}
+
+TrialResult Trial::run(const std::string& out_dir) {
+  const auto wall0 = Clock::now();
+  const scenarios::Scenario& sc = scenario_;
+  TrialResult r;
+  r.mission_s = sc.mission_s;
+  fs::create_directories(out_dir);
+  if (options_.write_checkpoints) fs::create_directories(out_dir + "/checkpoints");
+
+  // --- Setup: world, renderer, collisions, detector, map, planner (seeds from one master seed).
+  const scenarios::LoadedWorld world = scenarios::loadWorld(sc);
+  const size_t n_obj = world.objects.size();
+  std::vector<std::pair<sim::TriangleMesh, Rgb8>> object_meshes;
+  sim::TriangleMesh everything = world.world_mesh_W;
+  detection::DetectorContext dctx;
+  dctx.classes = sc.classes;
+  dctx.seed = deriveSeed(seed_, "detector");
+  for (const auto& o : world.objects) {
+    object_meshes.emplace_back(o.mesh_W, o.color);
+    everything.append(o.mesh_W);
+    dctx.object_class_ids.push_back(o.class_id);
+    dctx.object_bounds_W.push_back(o.mesh_W.bounds());
+  }
+  sim::Renderer renderer(sim::makeScene(world.world_mesh_W, world.world_color, object_meshes),
+                         sc.camera, sc.renderer);
+  const sim::CollisionWorld collision(everything, sc.vehicle.collision_radius_m);
+  std::unique_ptr<detection::Detector> detector = detection::makeDetector(sc.detector, dctx);
+  mapping::SemanticMap map(sc.mapper);
+  planners::PlannerContext pctx;
+  pctx.config = sc.planner;
+  pctx.bounds_W = sc.bounds();
+  const Transformation T_W_start = sc.startPose();
+  pctx.start_W = T_W_start.translation();
+  pctx.seed = deriveSeed(seed_, "planner");
+  std::unique_ptr<planners::Planner> planner = planners::makePlanner(planner_, pctx);
+  Rng depth_rng = makeRng(seed_, "depth_noise");
+  const Transformation T_B_C = sc.camera.T_B_C();
+
+  r.found_s.assign(n_obj, std::nullopt);
+  r.found_checkpoint_s.assign(n_obj, std::nullopt);
+  std::ostringstream traj_csv, steps_csv;
+  traj_csv << "time_s,x,y,z,yaw_rad\n";
+  steps_csv << "time_s,samples,nodes,best_value,gain_expl,gain_obj,time_ms\n";
+  char line[256];
+
+  // Integer step counters keep simulated times exact and identical between runs.
+  const double dt = 1.0 / sc.vehicle.controller_rate_hz;
+  const long n_steps = std::lround(sc.mission_s * sc.vehicle.controller_rate_hz);
+  const double frame_period = 1.0 / sc.camera.rate_hz;
+  const long traj_decimation =
+      std::max(1L, std::lround(sc.vehicle.controller_rate_hz / 10.0));  // trajectory.csv at 10 Hz
+  long next_frame = 0;       // Frame index: next frame at next_frame * frame_period.
+  long next_checkpoint = 1;  // Checkpoint index: at next_checkpoint * checkpoint_period_s.
+
+  Eigen::Vector3d pos = T_W_start.translation();
+  double yaw = yawOf(T_W_start);
+  std::unique_ptr<sim::Trajectory> traj;
+  double traj_t0 = 0;
+  double hover_until = -1;  // After a failed planning step.
+  int consecutive_failures = 0;
+  double sum_samples = 0, sum_nodes = 0;
+  bool stop = false;
+  double t = 0;
+  long k = 0;
+
+  const auto checkFound = [&](double time_s, std::vector<std::optional<double>>* found) {
+    for (size_t i = 0; i < n_obj; ++i) {
+      if ((*found)[i]) continue;
+      const auto& o = world.objects[i];
+      if (map.countLabelled(o.gt_box_W, o.class_id) >= sc.found_min_voxels) (*found)[i] = time_s;
+    }
+  };
+  const auto allFound = [&] {
+    for (const auto& f : r.found_s) {
+      if (!f) return false;
+    }
+    return n_obj > 0;
+  };
+  const auto checkpoint = [&](double time_s) {
+    StageTimer timer(&r.stages.checkpoint);
+    checkFound(time_s, &r.found_checkpoint_s);
+    if (!options_.write_checkpoints) return;
+    const std::string rel = checkpointName(time_s);
+    const Status st = map.save(out_dir + "/" + rel);
+    if (!st.ok()) throw std::runtime_error("checkpoint " + rel + ": " + st.message());
+    r.checkpoint_times_s.push_back(time_s);
+    r.checkpoint_files.push_back(rel);
+  };
+
+  try {
+    for (k = 0;; ++k) {
+      t = static_cast<double>(k) * dt;
+      if (k % traj_decimation == 0) {
+        std::snprintf(line, sizeof(line), "%.2f,%.4f,%.4f,%.4f,%.4f\n", t, pos.x(), pos.y(),
+                      pos.z(), yaw);
+        traj_csv << line;
+      }
+      // Camera frame: render, detect, integrate, label, online found test.
+      if (static_cast<double>(next_frame) * frame_period <= t + 1e-9) {
+        ++next_frame;
+        ++r.frames;
+        const Transformation T_W_C = poseFromXyzYaw(pos, yaw) * T_B_C;
+        Frame frame;
+        {
+          StageTimer timer(&r.stages.render);
+          renderer.render(T_W_C, &frame);
+          frame.time_s = t;
+          sim::applyDepthNoise(sc.depth_noise, depth_rng, &frame.depth_m);
+        }
+        Detections dets;
+        {
+          StageTimer timer(&r.stages.detect);
+          dets = detector->detect(frame);
+        }
+        {
+          StageTimer timer(&r.stages.integrate);
+          map.integrate(frame);
+        }
+        {
+          StageTimer timer(&r.stages.label);
+          map.label(dets, frame.camera, frame.T_W_C, pos);
+          checkFound(t, &r.found_s);
+        }
+        if (sc.stop_when_all_found && allFound()) {
+          r.message = "all objects found";
+          stop = true;
+        }
+      }
+      if (k > 0 && static_cast<double>(next_checkpoint) * sc.checkpoint_period_s <= t + 1e-9) {
+        ++next_checkpoint;
+        checkpoint(t);
+      }
+      if (stop || k >= n_steps) break;
+
+      // Planning at a segment end.
+      if (!traj && t + 1e-9 >= hover_until) {
+        StageTimer timer(&r.stages.plan);
+        planners::PlannerInput in;
+        in.map = &map;
+        in.current.position = pos;
+        in.current.yaw_rad = yaw;
+        in.time_s = t;
+        const planners::PlanResult plan = planner->plan(in);
+        ++r.planner_steps;
+        sum_samples += plan.stats.samples_drawn;
+        sum_nodes += plan.stats.nodes_in_tree;
+        std::snprintf(line, sizeof(line), "%.2f,%d,%d,%.6g,%.6g,%.6g,%.3f\n", t,
+                      plan.stats.samples_drawn, plan.stats.nodes_in_tree, plan.stats.best_value,
+                      plan.stats.best_gain_expl, plan.stats.best_gain_obj, plan.stats.time_ms);
+        steps_csv << line;
+        if (plan.status == planners::PlanStatus::kExhausted) {
+          r.status = "exhausted";
+          r.message =
+              "planner: " + (plan.message.empty() ? "nothing left to explore" : plan.message);
+          break;
+        }
+        if (plan.status == planners::PlanStatus::kFailed || plan.segment.waypoints.empty()) {
+          ++r.planner_failed_steps;
+          if (++consecutive_failures >= kMaxConsecutivePlanFailures) {
+            r.status = "exhausted";
+            r.message = "planner failed " + std::to_string(consecutive_failures) +
+                        " times in a row" + (plan.message.empty() ? "" : ": " + plan.message);
+            break;
+          }
+          hover_until = t + kPlanRetryWaitS;
+        } else {
+          consecutive_failures = 0;
+          std::vector<sim::Waypoint> path;
+          path.push_back({pos, yaw});  // The vehicle starts from where it is, exactly.
+          for (size_t i = 0; i < plan.segment.waypoints.size(); ++i) {
+            const auto& w = plan.segment.waypoints[i];
+            if (i == 0 && (w.position - pos).norm() < 1e-6) {
+              path.front().yaw_rad = yaw;
+              continue;
+            }
+            path.push_back({w.position, w.yaw_rad});
+          }
+          if (path.size() < 2) {
+            path.push_back(path.front());  // A turn-in-place or null segment: still a trajectory.
+            path.back().yaw_rad = plan.segment.waypoints.back().yaw_rad;
+          }
+          int fallbacks = 0;
+          traj = sim::makeTrajectory(sc.vehicle, path, &fallbacks);
+          r.trajectory_fallbacks += fallbacks;
+          traj_t0 = t;
+          ++r.segments;
+        }
+      }
+
+      // Fly one controller step (hover when there is no trajectory).
+      {
+        StageTimer timer(&r.stages.fly);
+        if (traj) {
+          const double t_next = static_cast<double>(k + 1) * dt;
+          const double tau = std::min(t_next - traj_t0, traj->duration_s());
+          const sim::VehicleState s = traj->sample(tau);
+          // The world is static: a vehicle that does not move (hover, turn) cannot hit it.
+          const bool moved = (s.position - pos).squaredNorm() > 1e-18;
+          if (const auto frac = moved ? collision.sweepFraction(pos, s.position) : std::nullopt) {
+            r.collided = true;
+            r.collision_time_s = t + *frac * dt;
+            r.collision_position_W = pos + *frac * (s.position - pos);
+            r.path_length_m += (r.collision_position_W - pos).norm();
+            pos = r.collision_position_W;
+            r.status = "collided";
+            char msg[160];
+            std::snprintf(msg, sizeof(msg), "collision at t = %.3f s, (%.3f, %.3f, %.3f)",
+                          r.collision_time_s, pos.x(), pos.y(), pos.z());
+            r.message = msg;
+            t = r.collision_time_s;
+            break;
+          }
+          r.path_length_m += (s.position - pos).norm();
+          pos = s.position;
+          yaw = s.yaw_rad;
+          if (t_next - traj_t0 >= traj->duration_s() - 1e-9) traj.reset();
+        }
+      }
+    }
+  } catch (const std::exception& e) {
+    r.status = "failed";
+    r.message = std::string("exception at t = ") + std::to_string(t) + " s: " + e.what();
+  }
+  r.sim_time_s = r.collided ? r.collision_time_s : t;
+
+  // The end state is always a checkpoint: an early end (or a mission off the checkpoint grid)
+  // writes one last checkpoint at its time.
+  if (r.status != "failed" &&
+      (r.checkpoint_times_s.empty() || r.checkpoint_times_s.back() < r.sim_time_s - 1e-9)) {
+    try {
+      checkpoint(r.sim_time_s);
+    } catch (const std::exception& e) {
+      r.status = "failed";
+      r.message = e.what();
+    }
+  }
+  if (r.planner_steps > 0) {
+    r.mean_samples = sum_samples / r.planner_steps;
+    r.mean_nodes = sum_nodes / r.planner_steps;
+  }
+
+  // --- Results: trajectory and planner steps first, trial.json last (its presence = complete).
+  if (r.collided) {
+    std::snprintf(line, sizeof(line), "%.3f,%.4f,%.4f,%.4f,%.4f\n", r.collision_time_s, pos.x(),
+                  pos.y(), pos.z(), yaw);
+    traj_csv << line;
+  }
+  writeFileAtomic(out_dir + "/trajectory.csv", traj_csv.str());
+  writeFileAtomic(out_dir + "/planner_steps.csv", steps_csv.str());
+
+  r.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+  r.real_time_factor = r.wall_s > 0 ? r.sim_time_s / r.wall_s : 0;
+  r.peak_rss_mib = peakRssMiB();
+
+  const Json skeleton = trialSkeleton(sc, &world);
+  Json j = Json::object();
+  j["format"] = "ooe.trial/1";
+  j["scenario"] = sc.name;
+  j["scenario_path"] = sc.source_path;
+  j["planner"] = planner_;
+  j["seed"] = seed_;
+  j["status"] = r.status;
+  j["message"] = r.message;
+  j["mission_s"] = sc.mission_s;
+  j["sim_time_s"] = r.sim_time_s;
+  j["path_length_m"] = r.path_length_m;
+  j["found_min_voxels"] = sc.found_min_voxels;
+  j["objects"] = skeleton["objects"];
+  Json found = Json::array(), found_cp = Json::array();
+  for (size_t i = 0; i < n_obj; ++i) {
+    const auto& o = world.objects[i];
+    found.push_back(Json{{"id", o.id}, {"class", o.class_name}, {"time_s", optTime(r.found_s[i])}});
+    found_cp.push_back(
+        Json{{"id", o.id}, {"class", o.class_name}, {"time_s", optTime(r.found_checkpoint_s[i])}});
+  }
+  j["found"] = found;
+  j["found_checkpoints"] = found_cp;
+  j["collision"] =
+      r.collided ? Json{{"time_s", r.collision_time_s}, {"position", vec3(r.collision_position_W)}}
+                 : Json(nullptr);
+  Json cps = Json::array();
+  for (size_t i = 0; i < r.checkpoint_files.size(); ++i) {
+    cps.push_back(Json{{"time_s", r.checkpoint_times_s[i]}, {"file", r.checkpoint_files[i]}});
+  }
+  j["checkpoints"] = cps;
+  Json ps = Json::object();
+  ps["steps"] = r.planner_steps;
+  ps["failed_steps"] = r.planner_failed_steps;
+  ps["segments"] = r.segments;
+  ps["mean_samples"] = r.mean_samples;
+  ps["mean_nodes"] = r.mean_nodes;
+  ps["exhausted"] = r.status == "exhausted";
+  ps["trajectory_fallbacks"] = r.trajectory_fallbacks;
+  j["planner_stats"] = ps;
+  j["frames"] = r.frames;
+  j["config"] = skeleton["config"];
+  j["provenance"] = provenanceJson();
+  Json timing = Json::object();
+  timing["wall_s"] = r.wall_s;
+  timing["real_time_factor"] = r.real_time_factor;
+  timing["peak_rss_mib"] = r.peak_rss_mib;
+  Json stages = Json::object();
+  stages["render"] = r.stages.render;
+  stages["detect"] = r.stages.detect;
+  stages["integrate"] = r.stages.integrate;
+  stages["label"] = r.stages.label;
+  stages["plan"] = r.stages.plan;
+  stages["checkpoint"] = r.stages.checkpoint;
+  stages["fly"] = r.stages.fly;
+  timing["stages_s"] = stages;
+  j["timing"] = timing;
+  r.json = j;
+  writeJsonAtomic(out_dir + "/trial.json", j);
+  return r;
+}
+
+}  // namespace ooe::runner

@@ -1,0 +1,91 @@
+#pragma once
+// One trial (scenario, planner, seed): the closed loop on simulated time (issue 7 item 1).
+//
+// Loop, at the controller rate (vehicle.controller_rate_hz, step dt):
+//   - at a segment end (or at the start) ask the planner for the next segment and turn it into a
+//     trajectory (sim::makeTrajectory; its first waypoint is the current pose);
+//   - fly one step: sample the trajectory, sweep the collision sphere from the previous position to
+//     the new one against the world mesh and every object (a real collision is with anything);
+//   - at the camera rate: render at T_W_B(t) * T_B_C, add depth noise, detect, integrate the map,
+//     run the Wavefront Raycast (label), test every object online (countLabelled >= n_vox);
+//   - every checkpoint_period_s: save the map to checkpoints/NNNNNN.map (simulated second) and test
+//     every object on it (the paper's offline criterion, also recomputed by `ooe analyze`).
+// Ends: mission_s reached (completed); a collision (collided, with where and when); the planner
+// says kExhausted, or kFailed kMaxConsecutivePlanFailures times in a row (exhausted); all objects
+// found when stop_when_all_found (completed). An early end writes one last checkpoint at its time.
+// After a kFailed step the vehicle hovers kPlanRetryWaitS (frames keep coming, so the map can
+// change) before it asks again.
+//
+// One master seed: planner, detector and depth noise generators are deriveSeed(seed, "planner" /
+// "detector" / "depth_noise"). Wall time is only measured (steady_clock) and reported in `timing`,
+// never used for a decision, so the same inputs give byte-identical trial.json (minus timing and
+// provenance date/host/cpu), trajectory.csv and checkpoints.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runner/io.h"
+#include "scenarios/scenario.h"
+
+namespace ooe::runner {
+
+inline constexpr int kMaxConsecutivePlanFailures = 20;
+inline constexpr double kPlanRetryWaitS = 0.5;
+
+// Wall time per stage [s].
+struct StageTimes {
+  double render = 0, detect = 0, integrate = 0, label = 0, plan = 0, checkpoint = 0, fly = 0;
+  double total() const { return render + detect + integrate + label + plan + checkpoint + fly; }
+};
+
+struct TrialResult {
+  std::string status = "completed";  // completed | collided | exhausted | failed
+  std::string message;
+  double mission_s = 0;
+  double sim_time_s = 0;
+  double path_length_m = 0;
+  std::vector<std::optional<double>> found_s;             // Per object, online (every frame).
+  std::vector<std::optional<double>> found_checkpoint_s;  // Per object, at checkpoints.
+  bool collided = false;
+  double collision_time_s = 0;
+  Eigen::Vector3d collision_position_W = Eigen::Vector3d::Zero();
+  std::vector<double> checkpoint_times_s;
+  std::vector<std::string> checkpoint_files;  // Relative to the trial folder.
+  int planner_steps = 0, planner_failed_steps = 0, segments = 0, trajectory_fallbacks = 0;
+  double mean_samples = 0, mean_nodes = 0;
+  int frames = 0;
+  double wall_s = 0, real_time_factor = 0, peak_rss_mib = 0;
+  StageTimes stages;
+  Json json;  // The trial.json written.
+};
+
+struct TrialOptions {
+  std::optional<double> mission_s;  // Overrides the scenario's mission length.
+  bool write_checkpoints = true;    // Off only in benchmarks that time the loop alone.
+};
+
+class Trial {
+ public:
+  // Throws InputError for an unknown planner name.
+  Trial(const scenarios::Scenario& scenario, const std::string& planner, uint64_t seed,
+        TrialOptions options = {});
+  // Runs the loop and writes trial.json (last), trajectory.csv, planner_steps.csv and checkpoints/
+  // into out_dir. Setup errors (world, detector, renderer) throw; an exception during the loop is
+  // recorded as a `failed` trial.json with what was reached.
+  TrialResult run(const std::string& out_dir);
+
+ private:
+  scenarios::Scenario scenario_;
+  std::string planner_;
+  uint64_t seed_;
+  TrialOptions options_;
+};
+
+// Scenario-level trial.json keys (scenario, objects, found with null times, config ...), the
+// skeleton of a failed trial's record.
+Json trialSkeleton(const scenarios::Scenario& scenario, const scenarios::LoadedWorld* world);
+
+}  // namespace ooe::runner
