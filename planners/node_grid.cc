@@ -41,7 +41,23 @@ int NodeGrid::nearest(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3
                 std::abs(c.y() - hi_.y()), std::abs(c.z() - lo_.z()), std::abs(c.z() - hi_.z())});
   int best = -1;
   double best_d2 = 0.0;
+  auto consider = [&](const std::vector<int>& ids) {
+    for (int id : ids) {
+      const double d2 = (points[id] - p).squaredNorm();
+      if (best < 0 || d2 < best_d2 || (d2 == best_d2 && id < best)) {
+        best = id;
+        best_d2 = d2;
+      }
+    }
+  };
   for (int k = 0; k <= max_k; ++k) {
+    // Far from every node the shells cost more than scanning all occupied cells: scan instead.
+    const double shell_cells = std::pow(2.0 * k + 1.0, 3);
+    if (shell_cells > 4.0 * static_cast<double>(cells_.size())) {
+      best = -1;
+      for (const auto& [key, ids] : cells_) consider(ids);
+      break;
+    }
     if (best >= 0) {
       const double inner = (k - 1) * cell_;
       if (inner > 0 && inner * inner > best_d2) break;
@@ -51,14 +67,7 @@ int NodeGrid::nearest(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3
         for (int dx = -k; dx <= k; ++dx) {
           if (std::max({std::abs(dx), std::abs(dy), std::abs(dz)}) != k) continue;
           auto it = cells_.find(keyOf(c + Eigen::Vector3i(dx, dy, dz)));
-          if (it == cells_.end()) continue;
-          for (int id : it->second) {
-            const double d2 = (points[id] - p).squaredNorm();
-            if (best < 0 || d2 < best_d2 || (d2 == best_d2 && id < best)) {
-              best = id;
-              best_d2 = d2;
-            }
-          }
+          if (it != cells_.end()) consider(it->second);
         }
   }
   if (dist2 != nullptr) *dist2 = best_d2;

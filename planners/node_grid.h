@@ -16,6 +16,8 @@ class NodeGrid {
   void clear() {
     cells_.clear();
     size_ = 0;
+    lo_ = Eigen::Vector3i::Constant(1 << 20);
+    hi_ = Eigen::Vector3i::Constant(-(1 << 20));
   }
   void insert(int id, const Eigen::Vector3d& p);
   void remove(int id, const Eigen::Vector3d& p);
