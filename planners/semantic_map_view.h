@@ -8,7 +8,7 @@
 
 namespace ooe::planners {
 
-// nullptr when this build has no SemanticMap implementation to link against.
+// The view keeps a reference: `map` must outlive it.
 std::unique_ptr<MapView> makeSemanticMapView(const mapping::SemanticMap& map);
 
 }  // namespace ooe::planners

@@ -75,7 +75,7 @@ TEST(Visibility, NothingIsCountedBehindAWall) {
   EXPECT_EQ(v.unknown, 0.0);
   EXPECT_GT(v.occupied, 0.0);
   EXPECT_GT(v.free, 0.0);
-  // Looking away from the wall the unknown space beyond x < -? stays unknown-free too: all free.
+  // Looking away from the wall: all observed free space, nothing unknown, nothing occupied.
   const VisCounts back = caster.castFov(w.cache, Eigen::Vector3d(0.05, 0.05, 0.05), kPi, 0.0);
   EXPECT_EQ(back.unknown, 0.0);
   EXPECT_EQ(back.occupied, 0.0);
