@@ -1,0 +1,148 @@
+// `ooe render SCENARIO.yaml --pose X,Y,Z,YAW_DEG --out DIR`: one simulated camera frame.
+// Writes DIR/rgb.png (8-bit), DIR/depth.png (16-bit millimetres, 0 = no return), DIR/instance.png
+// (16-bit ids: 0 background, 1 world, k + 2 object k) and DIR/camera.json (intrinsics, T_W_C as a
+// row-major 4x4, near, far), each written to a temporary file and renamed.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <string>
+#include <vector>
+
+#include "common/frame.h"
+#include "common/geometry.h"
+#include "common/rng.h"
+#include "common/status.h"
+#include "runner/cli/args.h"
+#include "scenarios/scenario.h"
+#include "sim/depth_noise.h"
+#include "sim/renderer.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace ooe;
+
+constexpr const char* kUsage =
+    "usage: ooe render SCENARIO.yaml --pose X,Y,Z,YAW_DEG --out DIR [--size WxH] [--seed N]\n"
+    "\n"
+    "Renders one frame of the scenario's camera from the body pose (x, y, z in metres, yaw in\n"
+    "degrees; camera pose = T_W_B * camera.T_B_C) and writes into DIR:\n"
+    "  rgb.png       8-bit RGB (Lambert-shaded scenario colours)\n"
+    "  depth.png     16-bit depth along the optical axis in millimetres, 0 = no return\n"
+    "  instance.png  16-bit instance ids: 0 background, 1 world, k + 2 object k\n"
+    "  camera.json   width, height, fx, fy, cx, cy (pixel centres at i + 0.5), T_W_C (row-major\n"
+    "                4x4), near, far (= range_m), and the objects' ids\n"
+    "Options:\n"
+    "  --size WxH    override the camera resolution (e.g. 640x400); the FoV stays\n"
+    "  --seed N      seed of the depth noise when the scenario enables it (default 1)\n";
+
+void writeImageAtomically(const fs::path& path, const cv::Mat& image) {
+  const fs::path tmp = path.parent_path() / ("." + path.stem().string() + ".tmp.png");
+  if (!cv::imwrite(tmp.string(), image)) throw InputError("cannot write " + tmp.string());
+  fs::rename(tmp, path);
+}
+
+void writeTextAtomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp");
+  {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out) throw InputError("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, path);
+}
+
+int runRender(int argc, char** argv) {
+  cli::Args args(argc, argv, {"help"});
+  if (args.has("help")) {
+    std::printf("%s", kUsage);
+    return 0;
+  }
+  args.allowOnly({"pose", "out", "size", "seed", "help"});
+  const std::string scenario_path = args.positional(0, "SCENARIO.yaml");
+  const std::vector<double> pose = cli::parseNumberList(args.require("pose"), 4, "--pose");
+  const fs::path out_dir = args.require("out");
+  scenarios::Scenario scenario = scenarios::loadScenario(scenario_path);
+  if (const auto size = args.get("size")) {
+    int w = 0, h = 0;
+    char extra = 0;
+    if (std::sscanf(size->c_str(), "%dx%d%c", &w, &h, &extra) != 2)
+      throw InputError("--size: expected WxH, e.g. 640x400, got '" + *size + "'");
+    scenario.camera.width_px = w;
+    scenario.camera.height_px = h;
+    std::string why;
+    if (!scenario.camera.isValid(&why)) throw InputError("--size: camera." + why);
+  }
+  const scenarios::LoadedWorld world = scenarios::loadWorld(scenario);
+
+  sim::Scene scene;
+  scene.meshes.push_back({world.world_mesh_W, kInstanceWorld, world.world_color});
+  for (size_t k = 0; k < world.objects.size(); ++k)
+    scene.meshes.push_back(
+        {world.objects[k].mesh_W, instanceIdOfObject(static_cast<int>(k)), world.objects[k].color});
+  sim::Renderer renderer(scene, scenario.camera, scenario.renderer);
+  const Transformation T_W_B = poseFromXyzYaw(pose[0], pose[1], pose[2], pose[3] * M_PI / 180.0);
+  const Transformation T_W_C = T_W_B * scenario.camera.T_B_C();
+  Frame frame = renderer.render(T_W_C);
+  if (scenario.depth_noise.enabled) {
+    Rng rng = makeRng(static_cast<uint64_t>(args.getInt("seed", 1)), "depth_noise");
+    sim::applyDepthNoise(scenario.depth_noise, rng, &frame.depth_m);
+  }
+
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw InputError("--out: cannot create " + out_dir.string() + ": " + ec.message());
+  const int W = frame.camera.width(), H = frame.camera.height();
+  cv::Mat rgb(H, W, CV_8UC3), depth(H, W, CV_16UC1), ids(H, W, CV_16UC1);
+  int returns = 0;
+  for (int r = 0; r < H; ++r) {
+    for (int c = 0; c < W; ++c) {
+      const Rgb8 p = frame.rgb.at(c, r);
+      rgb.at<cv::Vec3b>(r, c) = cv::Vec3b(p.b, p.g, p.r);  // OpenCV writes BGR.
+      const float z = frame.depth_m.at(c, r);
+      depth.at<uint16_t>(r, c) =
+          z > 0 ? static_cast<uint16_t>(std::min(65535.0, std::round(z * 1000.0))) : 0;
+      returns += z > 0;
+      ids.at<uint16_t>(r, c) = frame.instance_ids.at(c, r);
+    }
+  }
+  writeImageAtomically(out_dir / "rgb.png", rgb);
+  writeImageAtomically(out_dir / "depth.png", depth);
+  writeImageAtomically(out_dir / "instance.png", ids);
+
+  nlohmann::ordered_json j;
+  j["width"] = W;
+  j["height"] = H;
+  j["fx"] = frame.camera.fx();
+  j["fy"] = frame.camera.fy();
+  j["cx"] = frame.camera.cx();
+  j["cy"] = frame.camera.cy();
+  j["pixel_center"] = "col + 0.5, row + 0.5";
+  std::vector<std::vector<double>> T(4, std::vector<double>(4));
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) T[r][c] = T_W_C.matrix()(r, c);
+  j["T_W_C"] = T;
+  j["near"] = frame.camera.nearM();
+  j["far"] = frame.camera.rangeM();
+  j["depth_unit"] = "mm";
+  j["scenario"] = scenario_path;
+  j["body_pose_xyz_yaw_deg"] = pose;
+  nlohmann::ordered_json objects = nlohmann::ordered_json::array();
+  for (size_t k = 0; k < world.objects.size(); ++k)
+    objects.push_back({{"instance_id", instanceIdOfObject(static_cast<int>(k))},
+                       {"id", world.objects[k].id},
+                       {"class", world.objects[k].class_name}});
+  j["objects"] = objects;
+  writeTextAtomically(out_dir / "camera.json", j.dump(2) + "\n");
+  std::printf("rendered %dx%d, %d of %d pixels with depth, %d meshes drawn -> %s\n", W, H, returns,
+              W * H, renderer.lastStats().meshes_drawn, out_dir.string().c_str());
+  return 0;
+}
+
+}  // namespace
+
+OOE_REGISTER_COMMAND(render, "render one camera frame (rgb, depth, ids) of a scenario", runRender);
