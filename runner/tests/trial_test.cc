@@ -223,7 +223,9 @@ TEST(Trial, SameSeedTwiceGivesByteIdenticalResults) {
     ASSERT_FALSE(ra.checkpoint_files.empty());
     EXPECT_EQ(ra.checkpoint_files, rb.checkpoint_files);
     EXPECT_EQ(ra.status, "completed") << planner << ": " << ra.message;
-    if (ra.sim_time_s >= 30) EXPECT_EQ(ra.checkpoint_files.front(), "checkpoints/000030.map");
+    if (ra.sim_time_s >= 30) {
+      EXPECT_EQ(ra.checkpoint_files.front(), "checkpoints/000030.map");
+    }
     for (const auto& f : ra.checkpoint_files) {
       EXPECT_EQ(readAll(a + "/" + f), readAll(b + "/" + f)) << planner << " " << f;
     }
