@@ -15,10 +15,11 @@
 // Back-face culling is on: meshes must wind CCW seen from outside (sim/mesh.h).
 //
 // Threads: llvmpipe reads LP_NUM_THREADS once, when the first context of the process is created;
-// RendererConfig::llvmpipe_threads sets it then (later renderers with a different value log a
-// warning and share the first value). 0 = rasterise on the calling thread, no worker threads: the
-// right choice when several trials run in parallel on few cores (each trial gets exactly one core
-// and no thread hand-off per frame); see bench_sim for measured figures.
+// RendererConfig::llvmpipe_threads sets it then (later renderers asking for a different value log a
+// warning and share the first value). Default 1 worker thread; 0 rasterises on the calling thread.
+// Either way a trial uses about one core, so parallel trials (one process or thread each) do not
+// oversubscribe the machine the way llvmpipe's default (one thread per CPU, per context) would.
+// On this shared 2-core host 0 and 1 measured the same within noise (bench_sim --threads N).
 
 #include <cstddef>  // common/image.h uses size_t without including it.
 #include <cstdint>
