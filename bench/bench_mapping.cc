@@ -10,6 +10,7 @@
 //   bench_mapping [--frames N] [--octomap-frames N] [--json FILE]
 
 #include <octomap/octomap.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -131,6 +132,26 @@ double octomapInsert(octomap::OcTree* tree, const Frame& f, int stride) {
   return static_cast<double>(cloud.size());
 }
 
+// Thread CPU time [ms]: the figures for "one core" on a shared, loaded machine (wall time counts
+// the time other processes hold the core).
+double cpuMs() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+// Per-frame CPU-time samples of `reps` runs of fn (fn processes n frames).
+template <class F>
+std::vector<double> cpuSamples(int reps, double n, F&& fn) {
+  std::vector<double> out;
+  for (int r = 0; r < reps; ++r) {
+    const double t0 = cpuMs();
+    fn();
+    out.push_back((cpuMs() - t0) / n);
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -155,14 +176,16 @@ int main(int argc, char** argv) {
   const double rss_before = ooe::bench::peakRssMiB();
   ooe::mapping::MapConfig config;  // 0.2 m, fast integrator.
   ooe::mapping::SemanticMap map(config);
-  std::vector<double> total_ms, tsdf_ms, esdf_ms;
+  std::vector<double> total_ms, cpu_ms, tsdf_ms, esdf_ms;
   std::vector<Frame> octo_set;
   const int octo_every =
       std::max<int>(1, static_cast<int>(poses.size()) / std::max(octo_frames, 1));
   for (size_t i = 0; i < poses.size(); ++i) {
     Frame f = renderBoxes(boxes, cam, poses[i]);
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpuMs();
     map.integrate(f);
+    cpu_ms.push_back(cpuMs() - c0);
     const auto t1 = std::chrono::steady_clock::now();
     total_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     tsdf_ms.push_back(map.lastIntegrateStats().tsdf_ms);
@@ -170,9 +193,10 @@ int main(int argc, char** argv) {
     if (static_cast<int>(i) % octo_every == 0 && static_cast<int>(octo_set.size()) < octo_frames)
       octo_set.push_back(std::move(f));
   }
-  suite.addSamples("tour_tsdf_esdf", total_ms, {.unit = "frame"});
-  suite.addSamples("tour_tsdf_only", tsdf_ms, {.unit = "frame"});
-  suite.addSamples("tour_esdf_only", esdf_ms, {.unit = "frame"});
+  suite.addSamples("tour_tsdf_esdf_wall", total_ms, {.unit = "frame"});
+  suite.addSamples("tour_tsdf_esdf_cpu", cpu_ms, {.unit = "frame"});
+  suite.addSamples("tour_tsdf_only_wall", tsdf_ms, {.unit = "frame"});
+  suite.addSamples("tour_esdf_only_wall", esdf_ms, {.unit = "frame"});
   const double rss_after = ooe::bench::peakRssMiB();
 
   // 2. Memory and checkpoint of the explored map.
@@ -224,15 +248,39 @@ int main(int argc, char** argv) {
             },
             {.warmup = 0, .repetitions = 3, .items_per_call = n, .unit = "frame"});
   suite.note("octomap_points_per_frame", std::to_string(static_cast<int>(points / n)));
-  suite.run("octomap_same_stride",
-            [&] {
-              octomap::OcTree tree(0.2);
-              for (const Frame& f : octo_set) octomapInsert(&tree, f, stride);
-            },
-            {.warmup = 0, .repetitions = 3, .items_per_call = n, .unit = "frame"});
-  suite.compare("ours_vs_octomap_all_pixels", "ours_fast", "octomap_all_pixels");
-  suite.compare("ours_vs_octomap_same_stride", "ours_fast", "octomap_same_stride");
-  suite.compare("merged_vs_octomap_all_pixels", "ours_merged", "octomap_all_pixels");
+  suite.compare("ours_vs_octomap_wall", "ours_fast", "octomap_all_pixels");
+  // CPU time, the same frames: ours (fast, merged) and OctoMap (all pixels, and our pixel stride).
+  suite.addSamples("ours_fast_cpu",
+                   cpuSamples(5, n,
+                              [&] {
+                                ooe::mapping::SemanticMap m(config);
+                                for (const Frame& f : octo_set) m.integrate(f);
+                              }),
+                   {.unit = "frame"});
+  suite.addSamples("ours_merged_cpu",
+                   cpuSamples(5, n,
+                              [&] {
+                                ooe::mapping::SemanticMap m(merged);
+                                for (const Frame& f : octo_set) m.integrate(f);
+                              }),
+                   {.unit = "frame"});
+  suite.addSamples("octomap_all_pixels_cpu",
+                   cpuSamples(3, n,
+                              [&] {
+                                octomap::OcTree tree(0.2);
+                                for (const Frame& f : octo_set) octomapInsert(&tree, f, 1);
+                              }),
+                   {.unit = "frame"});
+  suite.addSamples("octomap_same_stride_cpu",
+                   cpuSamples(3, n,
+                              [&] {
+                                octomap::OcTree tree(0.2);
+                                for (const Frame& f : octo_set) octomapInsert(&tree, f, stride);
+                              }),
+                   {.unit = "frame"});
+  suite.compare("ours_vs_octomap_cpu", "ours_fast_cpu", "octomap_all_pixels_cpu");
+  suite.compare("ours_vs_octomap_same_stride_cpu", "ours_fast_cpu", "octomap_same_stride_cpu");
+  suite.compare("merged_vs_octomap_cpu", "ours_merged_cpu", "octomap_all_pixels_cpu");
   suite.print();
   suite.writeJson(json);
   return 0;
