@@ -1,6 +1,7 @@
 #pragma once
 // Minimal row-major image container (row 0 = top). No OpenCV here: common/ depends on Eigen only.
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
