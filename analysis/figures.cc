@@ -319,6 +319,9 @@ FigureFiles boxPlot(const ScenarioStats& st, const std::string& base, const Figu
     cairo_line_to(cr, ax.left + ax.width, ax.py(mission_min));
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0);
+    font(cr, 10);
+    text(cr, "mission end " + fmt(mission_min, 1) + " min", ax.left + 4, ax.py(mission_min) - 3,
+         0.0, 1.0);
     const double group_w = ax.width / K;
     const double box_w = std::min(40.0, 0.8 * group_w / static_cast<double>(P));
     for (int k = 1; k <= K; ++k) {

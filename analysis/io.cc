@@ -58,4 +58,15 @@ std::string csvField(const std::string& s) {
   return out + "\"";
 }
 
+void printWarnings(const std::string& who, const std::vector<std::string>& warnings,
+                   size_t max_shown) {
+  for (size_t i = 0; i < warnings.size() && i < max_shown; ++i) {
+    std::fprintf(stderr, "%s: warning: %s\n", who.c_str(), warnings[i].c_str());
+  }
+  if (warnings.size() > max_shown) {
+    std::fprintf(stderr, "%s: warning: ... and %zu more like these\n", who.c_str(),
+                 warnings.size() - max_shown);
+  }
+}
+
 }  // namespace ooe::analysis

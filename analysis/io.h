@@ -3,6 +3,7 @@
 // formatting.
 
 #include <string>
+#include <vector>
 
 namespace ooe::analysis {
 
@@ -18,5 +19,9 @@ std::string formatDouble(double v);
 
 // CSV field: quoted (RFC 4180) when it holds a comma, quote or newline.
 std::string csvField(const std::string& s);
+
+// Prints the first `max_shown` warnings to stderr as "<who>: warning: ...", then how many more.
+void printWarnings(const std::string& who, const std::vector<std::string>& warnings,
+                   size_t max_shown = 5);
 
 }  // namespace ooe::analysis

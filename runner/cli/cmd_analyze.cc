@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "analysis/analyze.h"
+#include "analysis/io.h"
 #include "runner/cli/args.h"
 #include "runner/provenance.h"
 
@@ -41,7 +42,7 @@ int runAnalyze(int argc, char** argv) {
   ooe::analysis::AnalyzeOptions opt;
   opt.from_checkpoints = !args.has("from-trial-json");
   const auto a = ooe::analysis::analyzeDir(dir, opt);
-  for (const auto& w : a->warnings) std::fprintf(stderr, "ooe analyze: warning: %s\n", w.c_str());
+  ooe::analysis::printWarnings("ooe analyze", a->warnings);
   ooe::analysis::writeAnalysis(*a, provenanceJson());
   if (!args.has("quiet")) {
     std::printf("%zu trials in %s\n", a->trials.size(), dir.c_str());

@@ -35,7 +35,7 @@ int runRegress(int argc, char** argv) {
   ooe::analysis::AnalyzeOptions aopt;
   aopt.from_checkpoints = !args.has("from-trial-json");
   const auto a = ooe::analysis::analyzeDir(dir, aopt);
-  for (const auto& w : a->warnings) std::fprintf(stderr, "ooe regress: warning: %s\n", w.c_str());
+  ooe::analysis::printWarnings("ooe regress", a->warnings);
   if (write) {
     const auto p = ooe::runner::currentProvenance();
     const nlohmann::json prov = {{"version", p.version},

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "analysis/io.h"
 #include "analysis/report.h"
 #include "runner/cli/args.h"
 #include "runner/provenance.h"
@@ -37,8 +38,8 @@ int runReport(int argc, char** argv) {
                                {"cpu", p.cpu},
                                {"date_utc", p.date_utc}};
   const auto files = ooe::analysis::writeReport(*a, prov, out);
-  for (const auto& w : a->warnings) std::fprintf(stderr, "ooe report: warning: %s\n", w.c_str());
-  for (const auto& w : files.warnings) std::fprintf(stderr, "ooe report: warning: %s\n", w.c_str());
+  ooe::analysis::printWarnings("ooe report", a->warnings);
+  ooe::analysis::printWarnings("ooe report", files.warnings);
   std::printf("wrote %s (%zu files)\n", files.index_html.c_str(), files.files.size());
   return 0;
 }
