@@ -9,6 +9,7 @@ bool PlannerConfig::isValid(std::string* why) const {
   if (!(a_max_m_s2 > 0)) return invalid(why, "a_max_m_s2", "must be > 0");
   if (!(yaw_rate_max_rad_s > 0)) return invalid(why, "yaw_rate_max_rad_s", "must be > 0");
   if (!(collision_radius_m > 0)) return invalid(why, "collision_radius_m", "must be > 0");
+  if (!(esdf_margin_m >= 0)) return invalid(why, "esdf_margin_m", "must be >= 0");
   if (!(ceiling_m > floor_m)) return invalid(why, "ceiling_m", "must be above floor_m");
   if (!(clearing_radius_m >= 0)) return invalid(why, "clearing_radius_m", "must be >= 0");
   if (!(camera_range_m > 0)) return invalid(why, "camera_range_m", "must be > 0");

@@ -12,18 +12,20 @@ struct PlannerConfig {
   double a_max_m_s2 = 1.0;          // Max. acceleration (Table I).
   double yaw_rate_max_rad_s = 1.6;  // Max. yaw rate (Table I).
   double collision_radius_m = 0.4;  // Traversability clearance (Table I).
-  double ceiling_m = 2.25;          // Flight ceiling (paper §IV-A).
-  double floor_m = 0.5;             // Lowest allowed flight height.
-  double clearing_radius_m = 0.8;   // Unobserved space counts as free this close to the start.
-  double camera_range_m = 4.0;      // d_max^planner (Table I).
-  double edge_length_m = 1.5;       // l_max (Table I).
-  double ray_subsampling = 3.0;     // f_sub (Table III).
-  int samples_per_step = 30;        // Tree expansion budget per planning step (counts, not time).
-  double camera_h_fov_deg = 80.0;   // Planner camera horizontal FoV (Table I).
-  double camera_v_fov_deg = 50.0;   // Planner camera vertical FoV (Table I).
-  int camera_width_px = 320;        // Image width, for the focal length f_x (AEOS resolution term).
-  int camera_height_px = 200;       // Image height, for f_y.
-  double check_step_m = 0.05;       // Traversability check spacing along a segment (spec).
+  double esdf_margin_m = 0.1;      // Extra clearance for ESDF discretisation: 0.4 + 0.1 = Table I's
+                                   // 0.5 m "max. collision radius" (a 0.4 m check alone collided).
+  double ceiling_m = 2.25;         // Flight ceiling (paper §IV-A).
+  double floor_m = 0.5;            // Lowest allowed flight height.
+  double clearing_radius_m = 0.8;  // Unobserved space counts as free this close to the start.
+  double camera_range_m = 4.0;     // d_max^planner (Table I).
+  double edge_length_m = 1.5;      // l_max (Table I).
+  double ray_subsampling = 3.0;    // f_sub (Table III).
+  int samples_per_step = 30;       // Tree expansion budget per planning step (counts, not time).
+  double camera_h_fov_deg = 80.0;  // Planner camera horizontal FoV (Table I).
+  double camera_v_fov_deg = 50.0;  // Planner camera vertical FoV (Table I).
+  int camera_width_px = 320;       // Image width, for the focal length f_x (AEOS resolution term).
+  int camera_height_px = 200;      // Image height, for f_y.
+  double check_step_m = 0.05;      // Traversability check spacing along a segment (spec).
   int yaw_directions = 12;  // Candidate yaws per viewpoint, evenly spaced (spec: 12 x 30 deg).
   double min_edge_length_m = 0.5;    // Shorter extensions are rejected (spec, step 1).
   double crop_margin_m = 0.3;        // Blocked extensions are cropped this far before the block.
@@ -52,6 +54,7 @@ struct PlannerConfig {
     v("a_max_m_s2", a_max_m_s2, "max. acceleration for segment cost [m/s^2]");
     v("yaw_rate_max_rad_s", yaw_rate_max_rad_s, "max. yaw rate [rad/s]");
     v("collision_radius_m", collision_radius_m, "traversability clearance [m]");
+    v("esdf_margin_m", esdf_margin_m, "extra ESDF clearance for discretisation [m]");
     v("ceiling_m", ceiling_m, "flight ceiling [m]");
     v("floor_m", floor_m, "lowest flight height [m]");
     v("clearing_radius_m", clearing_radius_m, "unobserved counts as free this close to start [m]");

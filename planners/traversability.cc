@@ -9,7 +9,7 @@ Traversability::Traversability(const PlannerConfig& config, const AlignedBox& bo
                                const Eigen::Vector3d& start_W)
     : bounds_(bounds_W),
       start_(start_W),
-      radius_(config.collision_radius_m),
+      radius_(config.collision_radius_m + config.esdf_margin_m),
       ceiling_(config.ceiling_m),
       floor_(config.floor_m),
       clearing_(config.clearing_radius_m),

@@ -1,8 +1,8 @@
 #pragma once
 // Traversability against the ESDF (spec/planners.md "Shared vocabulary"): a point is traversable
 // when it lies inside the exploration bounds, between floor_m and ceiling_m, and where observed has
-// ESDF distance > collision_radius_m. Unobserved space is not traversable, except within
-// clearing_radius_m of the start position (needed at start-up). Segments are checked every
+// ESDF distance > collision_radius_m + esdf_margin_m. Unobserved space is not traversable, except
+// within clearing_radius_m of the start position (needed at start-up). Segments are checked every
 // check_step_m (5 cm).
 
 #include <Eigen/Core>
