@@ -222,7 +222,13 @@ TEST(Trial, SameSeedTwiceGivesByteIdenticalResults) {
     EXPECT_EQ(readAll(a + "/trajectory.csv"), readAll(b + "/trajectory.csv")) << planner;
     ASSERT_FALSE(ra.checkpoint_files.empty());
     EXPECT_EQ(ra.checkpoint_files, rb.checkpoint_files);
-    EXPECT_EQ(ra.status, "completed") << planner << ": " << ra.message;
+    // The walker keeps 0.7 m from observed surfaces: it must fly the whole mission. (A real
+    // planner may collide: that is a result, recorded as such, and still deterministic.)
+    if (planner == "test_walker") {
+      EXPECT_EQ(ra.status, "completed") << ra.message;
+    }
+    EXPECT_TRUE(ra.status == "completed" || ra.status == "collided" || ra.status == "exhausted")
+        << planner << ": " << ra.status << " " << ra.message;
     if (ra.sim_time_s >= 30) {
       EXPECT_EQ(ra.checkpoint_files.front(), "checkpoints/000030.map");
     }
