@@ -12,14 +12,20 @@ struct MapConfig {
   double truncation_voxels = 3.0;    // TSDF truncation distance, in voxels.
   double max_weight = 10000.0;       // TSDF weight cap.
   std::string integrator = "fast";   // "fast" or "merged" TSDF integrator.
-  bool carve_no_return = false;      // Pixels with no return clear space up to max range.
+  // Pixels with no return clear space up to max range (voxblox allow_clear): on by default, since
+  // in the simulator (and a stereo camera in the open) no return means nothing within range; without
+  // it corridors longer than the camera range are never carved and the planner sees no free space.
+  bool carve_no_return = true;
   double esdf_max_distance_m = 2.0;  // ESDF propagation limit.
   double gradient_threshold = 0.4;   // g_TH of eq. (2) (Table II).
   double confidence_alpha = 0.4;     // Confidence update factor alpha (Table II).
   std::string weighting = "inverse_square";  // TSDF ray weight: inverse_square (1/z^2) | constant.
   int max_ray_collisions = 2;  // Fast integrator: stop after this many stamped voxels in a row.
   int pixel_stride = 0;        // Integrate every k-th pixel in u and v; 0: auto from r, f, range.
-  double esdf_fixed_band_voxels = 1.0;    // ESDF copies the TSDF where |d| <= this many voxels.
+  // ESDF copies the TSDF where |d| <= this many voxels. Two, not one: with one, the free-side voxel
+  // next to a wall can lie just outside the band (its centre up to a voxel from the surface) and
+  // then no positive site exists near the wall: free voxels read the distance to a farther surface.
+  double esdf_fixed_band_voxels = 2.0;
   double esdf_min_diff_m = 0.01;          // Band changes smaller than this do not update the ESDF.
   std::string gradient_test = "similar";  // Eq. (2): similar (g_c.g_w >= g_TH) | as_written (<).
   double frontier_projection_max_m = 10.0;  // Fig. 2: how far a frontier label is projected [m].

@@ -216,6 +216,7 @@ void SemanticMap::Impl::integrateFast(const Frame& frame) {
   for (int row = stride / 2; row < h_px; row += stride) {
     for (int col = stride / 2; col < w_px; col += stride) {
       const float z = frame.depth_m.at(col, row);
+      if (!std::isfinite(z)) continue;  // A NaN or inf depth is a sensor fault: it says nothing.
       const bool no_return = !(z > 0.f) || z > range;
       if (no_return && !config.carve_no_return) continue;
       if (!no_return && z < cam.nearM()) continue;
@@ -279,6 +280,7 @@ void SemanticMap::Impl::integrateMerged(const Frame& frame) {
   for (int row = stride / 2; row < h_px; row += stride) {
     for (int col = stride / 2; col < w_px; col += stride) {
       const float z = frame.depth_m.at(col, row);
+      if (!std::isfinite(z)) continue;  // A NaN or inf depth is a sensor fault: it says nothing.
       const bool no_return = !(z > 0.f) || z > range;
       if (no_return && !config.carve_no_return) continue;
       if (!no_return && z < cam.nearM()) continue;

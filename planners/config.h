@@ -12,8 +12,10 @@ struct PlannerConfig {
   double a_max_m_s2 = 1.0;          // Max. acceleration (Table I).
   double yaw_rate_max_rad_s = 1.6;  // Max. yaw rate (Table I).
   double collision_radius_m = 0.4;  // Traversability clearance (Table I).
-  double esdf_margin_m = 0.1;      // Extra clearance for ESDF discretisation: 0.4 + 0.1 = Table I's
-                                   // 0.5 m "max. collision radius" (a 0.4 m check alone collided).
+  double esdf_margin_m = 0.2;      // Extra clearance over collision_radius_m for ESDF errors (the
+                                   // projective TSDF reads too far near thin posts and corners):
+                                   // 0.1 m (Table I's 0.5 m max. collision radius) still grazed
+                                   // posts in paper-maze trials, 0.2 m did not (5 x 5 min runs).
   double ceiling_m = 2.25;         // Flight ceiling (paper §IV-A).
   double floor_m = 0.5;            // Lowest allowed flight height.
   double clearing_radius_m = 0.8;  // Unobserved space counts as free this close to the start.

@@ -1,6 +1,7 @@
 #include "planners/traversability.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace ooe::planners {
@@ -15,13 +16,82 @@ Traversability::Traversability(const PlannerConfig& config, const AlignedBox& bo
       clearing_(config.clearing_radius_m),
       step_(config.check_step_m) {}
 
+namespace {
+
+// Unit directions to the 8 horizontal neighbours of a voxel: probes for unseen walls around a
+// point. Vertical probes are left out: the space straight above the vehicle is rarely in its 50 deg
+// vertical FoV, and with the flight ceiling below the wall tops walls are met sideways.
+const std::array<Eigen::Vector3d, 8>& neighbourDirections() {
+  static const std::array<Eigen::Vector3d, 8> dirs = [] {
+    std::array<Eigen::Vector3d, 8> d;
+    int n = 0;
+    for (int x = -1; x <= 1; ++x)
+      for (int y = -1; y <= 1; ++y)
+        if (x || y) d[n++] = Eigen::Vector3d(x, y, 0).normalized();
+    return d;
+  }();
+  return dirs;
+}
+
+}  // namespace
+
+double Traversability::clearance(const MapView& map, const Eigen::Vector3d& p, bool* ok) const {
+  // Trilinear interpolation of the ESDF between the 8 voxel centres around p: exact on planar
+  // walls, where the nearest voxel's value reads up to half a voxel diagonal (0.17 m at r = 0.2 m)
+  // too far and lets the vehicle graze walls.
+  const double r = map.voxelSize();
+  const Eigen::Vector3d q = p / r - Eigen::Vector3d::Constant(0.5);
+  const Eigen::Vector3d base = q.array().floor().matrix();
+  const Eigen::Vector3d f = q - base;
+  double sum = 0.0;
+  bool all = true;
+  for (int c = 0; c < 8 && all; ++c) {
+    const Eigen::Vector3d corner(base.x() + (c & 1), base.y() + ((c >> 1) & 1),
+                                 base.z() + ((c >> 2) & 1));
+    double d = 0.0;
+    if (!map.distance((corner + Eigen::Vector3d::Constant(0.5)) * r, &d)) {
+      all = false;
+      break;
+    }
+    const double w = ((c & 1) ? f.x() : 1 - f.x()) * (((c >> 1) & 1) ? f.y() : 1 - f.y()) *
+                     (((c >> 2) & 1) ? f.z() : 1 - f.z());
+    sum += w * d;
+  }
+  if (all) {
+    *ok = true;
+    return sum;
+  }
+  // Some corner unobserved: the voxel's own value, lowered by |p - c| (the ESDF is 1-Lipschitz).
+  double d = 0.0;
+  if (!map.distance(p, &d)) {
+    *ok = false;
+    return 0.0;
+  }
+  const Eigen::Vector3d c = ((p / r).array().floor() + 0.5).matrix() * r;
+  *ok = true;
+  return d - (p - c).norm();
+}
+
 bool Traversability::isTraversable(const MapView& map, const Eigen::Vector3d& p) const {
   ++checks_;
   if (!bounds_.contains(p)) return false;
   if (p.z() > ceiling_ || p.z() < floor_) return false;
-  double d = 0.0;
-  if (map.distance(p, &d)) return d > radius_;
-  return (p - start_).norm() <= clearing_;  // Unobserved: only inside the start-up clearing.
+  const bool clearing = (p - start_).norm() <= clearing_;
+  bool observed = false;
+  const double d = clearance(map, p, &observed);
+  if (!observed) return clearing;  // Unobserved: only inside the start-up clearing.
+  if (d <= radius_) return false;
+  if (clearing) return true;
+  // The ESDF measures distance to observed surfaces only: an unseen wall behind unknown voxels is
+  // not in it. Unknown space within the collision radius (probed along the 8 horizontal neighbour
+  // directions at half and full radius) makes the point non-traversable.
+  for (const double rho : {0.5 * radius_, radius_}) {
+    for (const Eigen::Vector3d& u : neighbourDirections()) {
+      const Eigen::Vector3d probe = p + rho * u;
+      if (map.voxelClass(map.indexOf(probe)) == VoxelClass::kUnknown) return false;
+    }
+  }
+  return true;
 }
 
 double Traversability::firstBlocked(const MapView& map, const Eigen::Vector3d& a,

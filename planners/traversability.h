@@ -28,6 +28,9 @@ class Traversability {
   double firstBlocked(const MapView& map, const Eigen::Vector3d& a_W,
                       const Eigen::Vector3d& b_W) const;
   int checks() const { return checks_; }  // Point checks done so far (work measure).
+  // ESDF clearance at p: trilinear between voxel centres where all 8 are observed, else the
+  // voxel's value minus |p - centre| (conservative). *observed is false where p is unobserved.
+  double clearance(const MapView& map, const Eigen::Vector3d& p_W, bool* observed) const;
 
  private:
   AlignedBox bounds_;

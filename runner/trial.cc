@@ -155,7 +155,7 @@ TrialResult Trial::run(const std::string& out_dir) {
   r.found_checkpoint_s.assign(n_obj, std::nullopt);
   std::ostringstream traj_csv, steps_csv;
   traj_csv << "time_s,x,y,z,yaw_rad\n";
-  steps_csv << "time_s,samples,nodes,best_value,gain_expl,gain_obj,time_ms\n";
+  steps_csv << "time_s,samples,nodes,best_value,gain_expl,gain_obj,action,waypoints,goal_x,goal_y,goal_z,goal_yaw,time_ms\n";
   char line[256];
 
   // Integer step counters keep simulated times exact and identical between runs.
@@ -259,9 +259,16 @@ TrialResult Trial::run(const std::string& out_dir) {
         ++r.planner_steps;
         sum_samples += plan.stats.samples_drawn;
         sum_nodes += plan.stats.nodes_in_tree;
-        std::snprintf(line, sizeof(line), "%.2f,%d,%d,%.6g,%.6g,%.6g,%.3f\n", t,
+        // The chosen segment (its goal) goes with the step's figures (issue 6 item 6).
+        const planners::Viewpoint goal =
+            plan.segment.waypoints.empty() ? in.current : plan.segment.waypoints.back();
+        std::snprintf(line, sizeof(line),
+                      "%.2f,%d,%d,%.6g,%.6g,%.6g,%s,%zu,%.4f,%.4f,%.4f,%.4f,%.3f\n", t,
                       plan.stats.samples_drawn, plan.stats.nodes_in_tree, plan.stats.best_value,
-                      plan.stats.best_gain_expl, plan.stats.best_gain_obj, plan.stats.time_ms);
+                      plan.stats.best_gain_expl, plan.stats.best_gain_obj,
+                      plan.stats.action.empty() ? "-" : plan.stats.action.c_str(),
+                      plan.segment.waypoints.size(), goal.position.x(), goal.position.y(),
+                      goal.position.z(), goal.yaw_rad, plan.stats.time_ms);
         steps_csv << line;
         if (plan.status == planners::PlanStatus::kExhausted) {
           r.status = "exhausted";

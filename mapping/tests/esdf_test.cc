@@ -87,7 +87,11 @@ TEST(Esdf, BatchWithinQuasiEuclideanBoundOfBruteForce) {
   room.planes.push_back({-Eigen::Vector3d::UnitY(), -2.91});
   room.planes.push_back({Eigen::Vector3d::UnitZ(), 0.07});
   room.planes.push_back({-Eigen::Vector3d::UnitZ(), -2.27});
-  SemanticMap map(MapConfig{});
+  // A one-voxel band: this test checks the chamfer propagation against brute force from the band's
+  // sites; a wider band (the default 2) makes fixed band voxels block some shortest paths.
+  MapConfig config;
+  config.esdf_fixed_band_voxels = 1.0;
+  SemanticMap map(config);
   const Eigen::Vector3d c(1.52, 1.51, 1.17);
   for (int pitch = -2; pitch <= 2; ++pitch)
     for (int yaw = 0; yaw < 8; ++yaw) {

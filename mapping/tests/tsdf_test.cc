@@ -116,8 +116,11 @@ TEST(Tsdf, NoReturnPixelsCarveOnlyWhenConfigured) {
   Scene empty;  // Nothing within range: every pixel is a no-return.
   const Eigen::Vector3d cam(0, 0, 1);
   const auto frame = render(empty, paperCamera(), lookAt(cam, cam + Eigen::Vector3d::UnitX()));
+  EXPECT_TRUE(MapConfig{}.carve_no_return);  // The default (see mapping/config.h).
   {
-    SemanticMap map(MapConfig{});
+    MapConfig config;
+    config.carve_no_return = false;
+    SemanticMap map(config);
     map.integrate(frame);
     EXPECT_EQ(map.voxelClass(Eigen::Vector3d(2, 0, 1)), VoxelClass::kUnknown);
     EXPECT_EQ(map.numBlocks(), 0u);

@@ -48,6 +48,9 @@ struct Corridor {
   PlannerContext context(double beta) const {
     PlannerContext c;
     c.config.object_gain_factor = beta;
+    // The 2 m corridor was laid out for a 0.5 m clearance (0.4 m + 0.1 m margin); the default
+    // 0.2 m margin, tuned on the maze, leaves too thin a traversable band here.
+    c.config.esdf_margin_m = 0.1;
     c.bounds_W = bounds;
     c.start_W = start.position;
     c.seed = 42;
@@ -208,7 +211,10 @@ TEST(Ours, TreePersistsAcrossSteps) {
 
 TEST(Ours, KeptSegmentsNeverCollideWithTheUpdatedMap) {
   Corridor w;
-  RrtStarPlanner p("ours", w.context(3000));
+  // No extra ESDF margin: the corridor is narrow, and this test is about re-checking kept edges.
+  PlannerContext ctx = w.context(3000);
+  ctx.config.esdf_margin_m = 0.0;
+  RrtStarPlanner p("ours", ctx);
   PlannerInput in = w.input();
   const PlanResult r1 = p.plan(in);
   ASSERT_EQ(r1.status, PlanStatus::kOk);
@@ -226,7 +232,7 @@ TEST(Ours, KeptSegmentsNeverCollideWithTheUpdatedMap) {
       0.5 * (t1[blocked].viewpoint.position + t1[t1[blocked].parent].viewpoint.position);
   w.map.setClass(w.map.indexOf(m), VoxelClass::kOccupied);
   w.map.updateEsdf();
-  Traversability trav(w.context(3000).config, w.bounds, w.start.position);
+  Traversability trav(ctx.config, w.bounds, w.start.position);
   ASSERT_FALSE(trav.isSegmentTraversable(w.map, t1[t1[blocked].parent].viewpoint.position,
                                          t1[blocked].viewpoint.position));
   in.current = r1.segment.waypoints.back();
