@@ -9,7 +9,9 @@ namespace {
 int runVersion(int argc, char** argv) {
   ooe::cli::Args args(argc, argv);
   if (args.has("help")) {
-    std::printf("usage: ooe version\n\nPrints the version, the git hash it was built from, and the host.\n");
+    std::printf(
+        "usage: ooe version\n\nPrints the version, the git hash it was built from, and the "
+        "host.\n");
     return 0;
   }
   const auto p = ooe::runner::currentProvenance();
