@@ -83,12 +83,15 @@ bool Traversability::isTraversable(const MapView& map, const Eigen::Vector3d& p)
   if (d <= radius_) return false;
   if (clearing) return true;
   // The ESDF measures distance to observed surfaces only: an unseen wall behind unknown voxels is
-  // not in it. Unknown space within the collision radius (probed along the 8 horizontal neighbour
-  // directions at half and full radius) makes the point non-traversable.
+  // not in it. Unknown or occupied space within the collision radius (probed along the 8
+  // horizontal neighbour directions at half and full radius) makes the point non-traversable.
   for (const double rho : {0.5 * radius_, radius_}) {
     for (const Eigen::Vector3d& u : neighbourDirections()) {
       const Eigen::Vector3d probe = p + rho * u;
-      if (map.voxelClass(map.indexOf(probe)) == VoxelClass::kUnknown) return false;
+      // Unknown: a wall may hide there. Occupied: a wall the ESDF misreads (where the TSDF jumps
+      // from inside to well outside a surface across one voxel, no positive band site exists and
+      // free voxels next to the wall read the distance to a farther surface).
+      if (map.voxelClass(map.indexOf(probe)) != VoxelClass::kFree) return false;
     }
   }
   return true;

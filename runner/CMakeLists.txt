@@ -21,3 +21,11 @@ ooe_add_tests(runner ooe::runner
   tests/args_test.cc
   tests/sweep_test.cc
   tests/trial_test.cc)
+
+# CI's regression check: a small seeded sweep compared with results/baselines/ci_small_maze.json.
+if(OOE_BUILD_TESTS)
+  add_test(NAME runner.cli.ci_regression
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/ci_regress $<TARGET_FILE:ooe>
+                   ${PROJECT_BINARY_DIR}/ci_regression)
+  set_tests_properties(runner.cli.ci_regression PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+endif()

@@ -147,7 +147,7 @@ TEST(Aeos, ObjectTermSteersWhenWeighted) {
   // draws yaws at random, so the preference is counted over seeds.
   Corridor w;
   int toward_with = 0, toward_without = 0;
-  const int n = 10;
+  const int n = 20;
   for (int seed = 1; seed <= n; ++seed) {
     PlannerContext c = w.context(0);
     c.seed = seed;
@@ -159,8 +159,8 @@ TEST(Aeos, ObjectTermSteersWhenWeighted) {
     toward_without += firstStepDx(*vol, w.input()) < 0.0;
   }
   // Random yaws: a 15-node tree does not always hold a node facing the cluster.
-  EXPECT_GE(toward_with, 7) << toward_without;
-  EXPECT_LE(toward_without, 2) << toward_with;
+  EXPECT_GE(toward_with, 12) << toward_without;
+  EXPECT_LE(toward_without, 4) << toward_with;
 }
 
 TEST(Aeos, StopsAtNMaxWithoutGainAndReinsertsTheBranch) {

@@ -34,9 +34,10 @@ TEST(Traversability, RejectsSegmentsThroughOrNearOccupiedVoxels) {
   // Passing 0.8 m away: clear.
   const Eigen::Vector3d far(0, 0.8, 0);
   EXPECT_TRUE(t.isSegmentTraversable(r.map, r.obstacle + far - dx, r.obstacle + far + dx));
-  // The first blocked point is reported where the clearance ends (~0.4 m before the centre).
+  // The first blocked point is reported where the clearance ends (collision radius + ESDF margin
+  // before the centre, within the probes' and voxels' granularity).
   const double f = t.firstBlocked(r.map, r.obstacle - dx, r.obstacle + dx);
-  EXPECT_NEAR(f * 3.0, 1.5 - 0.4, 0.25);
+  EXPECT_NEAR(f * 3.0, 1.5 - (c.collision_radius_m + c.esdf_margin_m), 0.25);
 }
 
 TEST(Traversability, CeilingFloorBoundsAndUnobservedSpace) {

@@ -1,0 +1,6 @@
+# The sweep behind the README's result: the paper maze, ours vs aeos, 10 seeds, 15-minute missions.
+# (scenarios/paper_sweep.yaml is the full experiment: 30 seeds per planner.)
+scenarios: [paper_maze.yaml]
+planners: [ours, aeos]
+seeds: {from: 1, count: 10}
+mission_minutes: 15
