@@ -1,0 +1,7 @@
+# The measured comparison behind the default value computer of `ours` (spec/planners.md step 2):
+# the same 10 seeds as result_sweep.yaml with `exponential` (lambda = 3.0) instead of `relative`.
+scenarios: [paper_maze.yaml]
+planners: [ours]
+seeds: {from: 1, count: 10}
+mission_minutes: 15
+overrides: {planner: {value: exponential}}
