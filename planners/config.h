@@ -39,7 +39,10 @@ struct PlannerConfig {
   double local_sampling_radius_m = 1.5;  // r_local (Table III).
   double updating_radius_m = 3.0;        // r_update (Table III).
   double object_gain_factor = 3000.0;    // beta of eq. (5) (Table III); 0 for "volumetric".
-  std::string value = "relative";        // Value computer: relative | exponential.
+  // Value computer: relative | exponential. Exponential by measurement (scenarios/value_sweep.yaml
+  // vs result_sweep.yaml, paper maze, seeds 1-10, 15 min): median time to find 3 / 4 people
+  // 210* / 375* s against 300* / 555* s for relative, all 4 found in 7/10 runs for both.
+  std::string value = "exponential";
   double discount_lambda = 3.0;          // lambda for "ours" (Table III), used by "exponential".
   // "aeos" (Dang et al. 2018 on Bircher et al. 2016).
   double aeos_lambda = 0.5;     // Distance discount lambda (Table III).
