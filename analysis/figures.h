@@ -6,8 +6,8 @@
 //    box that holds censored runs, labelled with how many.
 //  - foundFraction: mean over trials of the fraction of objects found by time t (step curve).
 //  - topView: per planner, the fastest run seen from above (paper Fig. 4): occupied voxels in gray
-//    by height (the top-most voxel of each column), labelled voxels red (surface) or blue (frontier),
-//    the trajectory, the ground-truth boxes and the start.
+//    by height (the top-most voxel of each column), labelled voxels red (surface) or blue
+//    (frontier), the trajectory, the ground-truth boxes and the start.
 
 #include <optional>
 #include <string>

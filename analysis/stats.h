@@ -76,9 +76,9 @@ struct PlannerStats {
   int found_all = 0;  // Runs that found all K objects.
   // times[k-1]: time to find k objects of each non-failed trial (order of trials).
   std::vector<std::vector<CensoredTime>> times;
-  std::vector<long long> seeds;  // Seeds of the non-failed trials, same order.
+  std::vector<long long> seeds;           // Seeds of the non-failed trials, same order.
   std::vector<const TrialOutcome*> runs;  // The non-failed trials, same order.
-  std::vector<BoxStats> box;     // box[k-1].
+  std::vector<BoxStats> box;              // box[k-1].
 };
 
 struct Comparison {

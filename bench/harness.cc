@@ -21,7 +21,8 @@ double percentile(const std::vector<double>& sorted, double q) {
 
 }  // namespace
 
-const Result& Suite::run(const std::string& name, const std::function<void()>& fn, Options options) {
+const Result& Suite::run(const std::string& name, const std::function<void()>& fn,
+                         Options options) {
   for (int i = 0; i < options.warmup; ++i) fn();
   std::vector<double> samples;
   samples.reserve(options.repetitions);
@@ -61,17 +62,20 @@ const Ratio& Suite::compare(const std::string& name, const std::string& faster,
                             const std::string& slower) {
   const Result* f = find(faster);
   const Result* s = find(slower);
-  if (!f || !s) throw std::invalid_argument("bench: compare needs measured " + faster + ", " + slower);
+  if (!f || !s)
+    throw std::invalid_argument("bench: compare needs measured " + faster + ", " + slower);
   ratios_.push_back({name, faster, slower, s->perItemMedianMs() / f->perItemMedianMs()});
   return ratios_.back();
 }
 
-void Suite::note(const std::string& key, const std::string& value) { notes_.emplace_back(key, value); }
+void Suite::note(const std::string& key, const std::string& value) {
+  notes_.emplace_back(key, value);
+}
 
 void Suite::print() const {
   std::printf("== bench %s ==\n", name_.c_str());
-  std::printf("%-36s %6s %10s %10s %10s %10s %14s\n", "case", "reps", "min ms", "median ms", "p95 ms",
-              "max ms", "median ms/item");
+  std::printf("%-36s %6s %10s %10s %10s %10s %14s\n", "case", "reps", "min ms", "median ms",
+              "p95 ms", "max ms", "median ms/item");
   for (const auto& r : results_) {
     std::printf("%-36s %6d %10.4f %10.4f %10.4f %10.4f %10.4f/%s\n", r.name.c_str(), r.repetitions,
                 r.min_ms, r.median_ms, r.p95_ms, r.max_ms, r.perItemMedianMs(), r.unit.c_str());
@@ -97,9 +101,9 @@ void Suite::writeJson(const std::string& path) const {
   out << "  ],\n  \"ratios\": [\n";
   for (size_t i = 0; i < ratios_.size(); ++i) {
     const auto& q = ratios_[i];
-    out << "    {\"name\": \"" << q.name << "\", \"faster\": \"" << q.numerator << "\", \"slower\": \""
-        << q.denominator << "\", \"ratio\": " << q.value << "}" << (i + 1 < ratios_.size() ? "," : "")
-        << "\n";
+    out << "    {\"name\": \"" << q.name << "\", \"faster\": \"" << q.numerator
+        << "\", \"slower\": \"" << q.denominator << "\", \"ratio\": " << q.value << "}"
+        << (i + 1 < ratios_.size() ? "," : "") << "\n";
   }
   out << "  ],\n  \"notes\": {";
   for (size_t i = 0; i < notes_.size(); ++i) {

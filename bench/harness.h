@@ -14,8 +14,8 @@
 namespace ooe::bench {
 
 struct Options {
-  int warmup = 2;          // Untimed calls before measuring.
-  int repetitions = 20;    // Timed calls.
+  int warmup = 2;               // Untimed calls before measuring.
+  int repetitions = 20;         // Timed calls.
   double items_per_call = 1.0;  // E.g. frames per call, for per-item figures.
   std::string unit = "call";    // What one item is ("frame", "step").
 };
@@ -42,7 +42,8 @@ class Suite {
   const Result& addSamples(const std::string& name, std::vector<double> samples_ms,
                            Options options = {});
   // Speed-up of `faster` over `slower`: median(slower) / median(faster).
-  const Ratio& compare(const std::string& name, const std::string& faster, const std::string& slower);
+  const Ratio& compare(const std::string& name, const std::string& faster,
+                       const std::string& slower);
   void note(const std::string& key, const std::string& value);  // Extra figures (memory, ...).
   void print() const;
   void writeJson(const std::string& path) const;

@@ -16,7 +16,8 @@ bool CameraConfig::isValid(std::string* why) const {
   if (!(rate_hz > 0)) return invalid(why, "rate_hz", "must be > 0");
   if (!std::isfinite(offset_x_m + offset_y_m + offset_z_m))
     return invalid(why, "offset_x_m", "offsets must be finite");
-  if (!(std::abs(pitch_down_deg) <= 90)) return invalid(why, "pitch_down_deg", "must be in [-90, 90]");
+  if (!(std::abs(pitch_down_deg) <= 90))
+    return invalid(why, "pitch_down_deg", "must be in [-90, 90]");
   return true;
 }
 
@@ -31,7 +32,13 @@ Transformation CameraConfig::T_B_C() const {
 
 PinholeCamera::PinholeCamera(int width, int height, double fx, double fy, double cx, double cy,
                              double near_m, double range_m)
-    : width_(width), height_(height), fx_(fx), fy_(fy), cx_(cx), cy_(cy), near_m_(near_m),
+    : width_(width),
+      height_(height),
+      fx_(fx),
+      fy_(fy),
+      cx_(cx),
+      cy_(cy),
+      near_m_(near_m),
       range_m_(range_m) {}
 
 PinholeCamera PinholeCamera::fromConfig(const CameraConfig& c) {

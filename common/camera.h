@@ -1,14 +1,14 @@
 #pragma once
 // Pinhole camera model shared by the simulator, the detectors, the map and the planners.
 //
-// Pixel convention: pixel (col i, row j) covers [i, i+1) x [j, j+1) in continuous image coordinates,
-// so its centre is (i + 0.5, j + 0.5) and cx = width / 2, cy = height / 2 for a centred principal
-// point (the OpenGL convention; OpenCV's integer-centred cx is cx_opencv = cx - 0.5).
-// Row 0 is the top of the image. Points are in the optical frame C (x right, y down, z forward).
-
-#include <string>
+// Pixel convention: pixel (col i, row j) covers [i, i+1) x [j, j+1) in continuous image
+// coordinates, so its centre is (i + 0.5, j + 0.5) and cx = width / 2, cy = height / 2 for a
+// centred principal point (the OpenGL convention; OpenCV's integer-centred cx is cx_opencv = cx -
+// 0.5). Row 0 is the top of the image. Points are in the optical frame C (x right, y down, z
+// forward).
 
 #include <Eigen/Core>
+#include <string>
 
 #include "common/geometry.h"
 
@@ -23,9 +23,9 @@ struct CameraConfig {
   double near_m = 0.1;      // Near clip plane; closer surfaces give no return.
   double rate_hz = 10.0;    // Frame rate on simulated time.
   // Body-to-camera mounting: camera looks along body +x, offset and tilted as below.
-  double offset_x_m = 0.1;  // Camera position in body frame, x (forward).
-  double offset_y_m = 0.0;  // Camera position in body frame, y (left).
-  double offset_z_m = 0.0;  // Camera position in body frame, z (up).
+  double offset_x_m = 0.1;      // Camera position in body frame, x (forward).
+  double offset_y_m = 0.0;      // Camera position in body frame, y (left).
+  double offset_z_m = 0.0;      // Camera position in body frame, z (up).
   double pitch_down_deg = 0.0;  // Downward tilt of the optical axis about body y.
 
   bool isValid(std::string* why) const;

@@ -3,8 +3,8 @@
 //  - defaults in the declaration, units in field names, one comment per field;
 //  - `bool isValid(std::string* why) const` whose message names the broken field;
 //  - `template <class V> void visit(V& v)` listing every field as v("name", field, "comment"), and
-//    nested configs as v.section("name", sub). Core modules never parse files: scenarios/ walks this
-//    list to read YAML, and to print the resolved scenario.
+//    nested configs as v.section("name", sub). Core modules never parse files: scenarios/ walks
+//    this list to read YAML, and to print the resolved scenario.
 // Helpers for isValid():
 
 #include <string>

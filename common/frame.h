@@ -16,11 +16,11 @@ inline constexpr int objectOfInstanceId(uint16_t id) { return static_cast<int>(i
 
 struct Frame {
   RgbImage rgb;
-  DepthImage depth_m;           // Metres along the optical axis; 0 = no return (beyond range).
-  InstanceImage instance_ids;   // Ground truth, used only by the ground-truth detector.
+  DepthImage depth_m;          // Metres along the optical axis; 0 = no return (beyond range).
+  InstanceImage instance_ids;  // Ground truth, used only by the ground-truth detector.
   Transformation T_W_C = Transformation::Identity();  // Camera pose at capture.
   PinholeCamera camera;
-  double time_s = 0.0;          // Simulated time of capture.
+  double time_s = 0.0;  // Simulated time of capture.
 };
 
 }  // namespace ooe

@@ -36,7 +36,7 @@ class Image {
 };
 
 using RgbImage = Image<Rgb8>;
-using DepthImage = Image<float>;       // Metres along the optical axis; 0 = no return.
+using DepthImage = Image<float>;        // Metres along the optical axis; 0 = no return.
 using InstanceImage = Image<uint16_t>;  // 0 background, 1 world, k + 2 object k (common/frame.h).
 
 }  // namespace ooe

@@ -7,18 +7,19 @@
 namespace ooe::mapping {
 
 struct MapConfig {
-  double voxel_size_m = 0.2;         // Voxel size r (Table I).
-  int voxels_per_side = 16;          // Block edge in voxels (power of two; Voxblox uses 16).
-  double truncation_voxels = 3.0;    // TSDF truncation distance, in voxels.
-  double max_weight = 10000.0;       // TSDF weight cap.
-  std::string integrator = "fast";   // "fast" or "merged" TSDF integrator.
+  double voxel_size_m = 0.2;        // Voxel size r (Table I).
+  int voxels_per_side = 16;         // Block edge in voxels (power of two; Voxblox uses 16).
+  double truncation_voxels = 3.0;   // TSDF truncation distance, in voxels.
+  double max_weight = 10000.0;      // TSDF weight cap.
+  std::string integrator = "fast";  // "fast" or "merged" TSDF integrator.
   // Pixels with no return clear space up to max range (voxblox allow_clear): on by default, since
-  // in the simulator (and a stereo camera in the open) no return means nothing within range; without
-  // it corridors longer than the camera range are never carved and the planner sees no free space.
+  // in the simulator (and a stereo camera in the open) no return means nothing within range;
+  // without it corridors longer than the camera range are never carved and the planner sees no free
+  // space.
   bool carve_no_return = true;
-  double esdf_max_distance_m = 2.0;  // ESDF propagation limit.
-  double gradient_threshold = 0.4;   // g_TH of eq. (2) (Table II).
-  double confidence_alpha = 0.4;     // Confidence update factor alpha (Table II).
+  double esdf_max_distance_m = 2.0;          // ESDF propagation limit.
+  double gradient_threshold = 0.4;           // g_TH of eq. (2) (Table II).
+  double confidence_alpha = 0.4;             // Confidence update factor alpha (Table II).
   std::string weighting = "inverse_square";  // TSDF ray weight: inverse_square (1/z^2) | constant.
   int max_ray_collisions = 2;  // Fast integrator: stop after this many stamped voxels in a row.
   int pixel_stride = 0;        // Integrate every k-th pixel in u and v; 0: auto from r, f, range.

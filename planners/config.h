@@ -12,22 +12,22 @@ struct PlannerConfig {
   double a_max_m_s2 = 1.0;          // Max. acceleration (Table I).
   double yaw_rate_max_rad_s = 1.6;  // Max. yaw rate (Table I).
   double collision_radius_m = 0.4;  // Traversability clearance (Table I).
-  double esdf_margin_m = 0.2;      // Extra clearance over collision_radius_m for ESDF errors (the
-                                   // projective TSDF reads too far near thin posts and corners):
-                                   // 0.1 m (Table I's 0.5 m max. collision radius) still grazed
-                                   // posts in paper-maze trials, 0.2 m did not (5 x 5 min runs).
-  double ceiling_m = 2.25;         // Flight ceiling (paper §IV-A).
-  double floor_m = 0.5;            // Lowest allowed flight height.
-  double clearing_radius_m = 0.8;  // Unobserved space counts as free this close to the start.
-  double camera_range_m = 4.0;     // d_max^planner (Table I).
-  double edge_length_m = 1.5;      // l_max (Table I).
-  double ray_subsampling = 3.0;    // f_sub (Table III).
-  int samples_per_step = 30;       // Tree expansion budget per planning step (counts, not time).
-  double camera_h_fov_deg = 80.0;  // Planner camera horizontal FoV (Table I).
-  double camera_v_fov_deg = 50.0;  // Planner camera vertical FoV (Table I).
-  int camera_width_px = 320;       // Image width, for the focal length f_x (AEOS resolution term).
-  int camera_height_px = 200;      // Image height, for f_y.
-  double check_step_m = 0.05;      // Traversability check spacing along a segment (spec).
+  double esdf_margin_m = 0.2;       // Extra clearance over collision_radius_m for ESDF errors (the
+                                    // projective TSDF reads too far near thin posts and corners):
+                                    // 0.1 m (Table I's 0.5 m max. collision radius) still grazed
+                                    // posts in paper-maze trials, 0.2 m did not (5 x 5 min runs).
+  double ceiling_m = 2.25;          // Flight ceiling (paper §IV-A).
+  double floor_m = 0.5;             // Lowest allowed flight height.
+  double clearing_radius_m = 0.8;   // Unobserved space counts as free this close to the start.
+  double camera_range_m = 4.0;      // d_max^planner (Table I).
+  double edge_length_m = 1.5;       // l_max (Table I).
+  double ray_subsampling = 3.0;     // f_sub (Table III).
+  int samples_per_step = 30;        // Tree expansion budget per planning step (counts, not time).
+  double camera_h_fov_deg = 80.0;   // Planner camera horizontal FoV (Table I).
+  double camera_v_fov_deg = 50.0;   // Planner camera vertical FoV (Table I).
+  int camera_width_px = 320;        // Image width, for the focal length f_x (AEOS resolution term).
+  int camera_height_px = 200;       // Image height, for f_y.
+  double check_step_m = 0.05;       // Traversability check spacing along a segment (spec).
   int yaw_directions = 12;  // Candidate yaws per viewpoint, evenly spaced (spec: 12 x 30 deg).
   double min_edge_length_m = 0.5;    // Shorter extensions are rejected (spec, step 1).
   double crop_margin_m = 0.3;        // Blocked extensions are cropped this far before the block.
@@ -43,7 +43,7 @@ struct PlannerConfig {
   // vs result_sweep.yaml, paper maze, seeds 1-10, 15 min): median time to find 3 / 4 people
   // 210* / 375* s against 300* / 555* s for relative, all 4 found in 7/10 runs for both.
   std::string value = "exponential";
-  double discount_lambda = 3.0;          // lambda for "ours" (Table III), used by "exponential".
+  double discount_lambda = 3.0;  // lambda for "ours" (Table III), used by "exponential".
   // "aeos" (Dang et al. 2018 on Bircher et al. 2016).
   double aeos_lambda = 0.5;     // Distance discount lambda (Table III).
   double aeos_gamma = 0.3;      // Object term weight gamma (Table III).

@@ -155,7 +155,8 @@ TrialResult Trial::run(const std::string& out_dir) {
   r.found_checkpoint_s.assign(n_obj, std::nullopt);
   std::ostringstream traj_csv, steps_csv;
   traj_csv << "time_s,x,y,z,yaw_rad\n";
-  steps_csv << "time_s,samples,nodes,best_value,gain_expl,gain_obj,action,waypoints,goal_x,goal_y,goal_z,goal_yaw,time_ms\n";
+  steps_csv << "time_s,samples,nodes,best_value,gain_expl,gain_obj,action,waypoints,goal_x,goal_y,"
+               "goal_z,goal_yaw,time_ms\n";
   char line[256];
 
   // Integer step counters keep simulated times exact and identical between runs.

@@ -1,8 +1,8 @@
 #include "common/camera.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace ooe {
 namespace {

@@ -83,7 +83,8 @@ void Args::allowOnly(const std::vector<std::string>& known) const {
   }
 }
 
-std::vector<double> parseNumberList(const std::string& text, size_t count, const std::string& what) {
+std::vector<double> parseNumberList(const std::string& text, size_t count,
+                                    const std::string& what) {
   std::vector<double> out;
   std::stringstream ss(text);
   std::string item;
@@ -95,8 +96,8 @@ std::vector<double> parseNumberList(const std::string& text, size_t count, const
     out.push_back(d);
   }
   if (out.size() != count)
-    throw InputError(what + ": expected " + std::to_string(count) + " comma-separated numbers, got '" +
-                     text + "'");
+    throw InputError(what + ": expected " + std::to_string(count) +
+                     " comma-separated numbers, got '" + text + "'");
   return out;
 }
 
