@@ -2,6 +2,7 @@
 #include "scenarios/scenario.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -18,7 +19,10 @@ namespace fs = std::filesystem;
 const std::string kScenarios = std::string(OOE_SOURCE_DIR) + "/scenarios";
 
 std::string tempDir() {
-  const fs::path dir = fs::path(testing::TempDir()) / "ooe_scenario_test";
+  // One folder per test process: ctest runs tests in parallel processes, which must not share
+  // files.
+  const fs::path dir =
+      fs::path(testing::TempDir()) / ("ooe_scenario_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir.string();
 }

@@ -2,6 +2,7 @@
 #include "scenarios/sweep.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -14,8 +15,13 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kScenarios = std::string(OOE_SOURCE_DIR) + "/scenarios";
 
+// One folder per test process: ctest runs tests in parallel processes, which must not share files.
+fs::path testDir() {
+  return fs::path(testing::TempDir()) / ("ooe_sweep_test_" + std::to_string(::getpid()));
+}
+
 std::string writeFile(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::path(testing::TempDir()) / "ooe_sweep_test";
+  const fs::path dir = testDir();
   fs::create_directories(dir);
   const std::string path = (dir / name).string();
   std::ofstream f(path, std::ios::binary);
@@ -57,9 +63,7 @@ TEST(Sweep, GoodFileExpandsTheGridInOrder) {
 
 TEST(Sweep, SeedRangeRelativePathsMissionAndOverrides) {
   // Scenario paths are relative to the sweep file.
-  const std::string rel =
-      fs::relative(kScenarios + "/small_maze.yaml", fs::path(testing::TempDir()) / "ooe_sweep_test")
-          .string();
+  const std::string rel = fs::relative(kScenarios + "/small_maze.yaml", testDir()).string();
   const std::string path =
       writeFile("range.yaml",
                 "scenarios: [" + rel +
