@@ -58,7 +58,6 @@ class AeosPlanner : public Planner {
   Traversability trav_;
   std::unique_ptr<VisibilityCaster> caster_;
   CachedMapView cache_;
-  bool cache_ready_ = false;
   double resolution_coeff_ = 0;  // tau / (f_x f_y).
   const MapView* map_ = nullptr;
 

@@ -7,6 +7,7 @@
 #include "planners/map_view.h"
 #include "planners/planner.h"
 #include "planners/semantic_map_view.h"
+#include "planners/visibility.h"
 
 namespace ooe::planners {
 
@@ -16,6 +17,18 @@ inline const MapView* resolveView(const PlannerInput& input, std::unique_ptr<Map
   if (input.map == nullptr) return nullptr;
   *holder = makeSemanticMapView(*input.map);
   return holder->get();
+}
+
+// Per-step set-up of the gain ray casting shared by the planners: the caster and the voxel cache
+// are built on the first step (a null caster means not yet), then the cache starts a new step.
+inline void beginGainStep(const PlannerConfig& config, const AlignedBox& bounds_W,
+                          const MapView* map, std::unique_ptr<VisibilityCaster>* caster,
+                          CachedMapView* cache) {
+  if (*caster == nullptr) {
+    *caster = std::make_unique<VisibilityCaster>(config, bounds_W, map->voxelSize());
+    cache->reset(map, bounds_W);
+  }
+  cache->beginStep(map);
 }
 
 // Adds the elapsed wall time to a millisecond counter on destruction (reporting only).

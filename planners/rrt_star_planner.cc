@@ -296,12 +296,7 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
     result.message = "no map: PlannerInput has neither view nor a linked SemanticMap";
     return result;
   }
-  if (!cache_ready_) {
-    caster_ = std::make_unique<VisibilityCaster>(config_, context_.bounds_W, map_->voxelSize());
-    cache_.reset(map_, context_.bounds_W);
-    cache_ready_ = true;
-  }
-  cache_.beginStep(map_);
+  beginGainStep(config_, context_.bounds_W, map_, &caster_, &cache_);
   const int checks0 = trav_.checks();
   const Viewpoint& cur = input.current;
 

@@ -85,7 +85,6 @@ class RrtStarPlanner : public Planner {
   Traversability trav_;
   std::unique_ptr<VisibilityCaster> caster_;
   CachedMapView cache_;
-  bool cache_ready_ = false;
   const MapView* map_ = nullptr;  // Valid during plan().
 
   std::vector<Node> nodes_;
