@@ -14,3 +14,8 @@ ooe_add_tests(mapping ooe::mapping
   tests/esdf_test.cc
   tests/wavefront_test.cc
   tests/checkpoint_test.cc)
+# The PLY test reads the export with assimp, as a user's tools would (test only: mapping/ itself
+# never links assimp).
+if(TARGET ooe_mapping_tests)
+  target_link_libraries(ooe_mapping_tests PRIVATE assimp::assimp)
+endif()

@@ -1,9 +1,18 @@
 #pragma once
-// PLY export of a SemanticMap (issue 4 item 7): occupied voxels as points coloured by height
-// (grey scale, as the paper's Fig. 4), labelled surface voxels red, labelled map-frontier voxels
-// blue. Binary little-endian PLY with x, y, z (float) and red, green, blue (uchar) vertex
-// properties: MeshLab, CloudCompare, Open3D and assimp read it.
+// PLY export of a SemanticMap (issue 4 item 7): occupied voxels coloured by height (grey scale, as
+// the paper's Fig. 4), labelled surface voxels red, labelled map-frontier voxels blue.
+//
+// Default geometry: every exported voxel is a cube of the voxel size; only the faces that do not
+// touch another exported voxel are written (the inside of a wall is not), each face as a quad with
+// four vertices of the voxel's colour, wound counter-clockwise seen from outside. A mesh, not a
+// point cloud, so that assimp's default validation (which rejects a PLY without faces) and mesh
+// viewers read it. `points` writes the old point cloud instead (one vertex per voxel centre), for
+// CloudCompare / Open3D users who want points.
+//
+// Binary little-endian PLY: vertex x, y, z (float), red, green, blue (uchar); face vertex_indices
+// (list uchar int). MeshLab, CloudCompare, Open3D and assimp read it.
 
+#include <cstddef>
 #include <string>
 
 #include "common/status.h"
@@ -15,10 +24,18 @@ struct PlyOptions {
   bool occupied = true;  // Export occupied voxels.
   bool labelled = true;  // Export labelled voxels (surface red, frontier blue).
   bool ascii = false;    // ASCII instead of binary little-endian.
+  bool points = false;   // One vertex per voxel centre, no faces (a point cloud) instead of cubes.
 };
 
-// Number of points written in *points when non-null. Written atomically (temp + rename).
+// What exportPly wrote.
+struct PlyStats {
+  size_t voxels = 0;    // Voxels exported.
+  size_t vertices = 0;  // Vertices written.
+  size_t faces = 0;     // Quads written (0 for points).
+};
+
+// Written atomically (temp + rename); *stats filled when non-null.
 Status exportPly(const SemanticMap& map, const std::string& path, const PlyOptions& options = {},
-                 size_t* points = nullptr);
+                 PlyStats* stats = nullptr);
 
 }  // namespace ooe::mapping

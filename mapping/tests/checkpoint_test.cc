@@ -1,12 +1,18 @@
 // Checkpoints (round trip, determinism, corrupt / truncated / future files) and the PLY exporter.
 
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <array>
+#include <assimp/Importer.hpp>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "mapping/ply.h"
@@ -161,42 +167,190 @@ TEST(Checkpoint, SaveReportsUnwritablePathAndLeavesNoTemp) {
   EXPECT_NE(s.message().find("/nonexistent-dir/x.map"), std::string::npos);
 }
 
-TEST(Ply, ExportsOccupiedGreyLabelledRedFrontierBlue) {
-  SemanticMap map = makeMap();
-  const std::string path = tempPath("m.ply");
-  size_t points = 0;
-  ASSERT_TRUE(exportPly(map, path, {}, &points).ok());
-  const auto occ = map.occupiedVoxelCenters();
-  const auto lab = map.labelledVoxels();
+struct PlyFile {
+  bool binary = false;
+  std::vector<Eigen::Vector3f> xyz;
+  std::vector<std::array<uint8_t, 3>> rgb;
+  std::vector<std::array<int32_t, 4>> quads;
+};
+
+// Reads the binary PLY our exporter writes (the layout its header declares).
+PlyFile readPly(const std::string& path) {
+  PlyFile ply;
   std::ifstream in(path, std::ios::binary);
   std::string line;
-  size_t vertices = 0;
-  bool binary = false;
+  size_t vertices = 0, faces = 0;
   while (std::getline(in, line) && line != "end_header") {
     if (line.rfind("element vertex ", 0) == 0) vertices = std::stoul(line.substr(15));
-    if (line == "format binary_little_endian 1.0") binary = true;
+    if (line.rfind("element face ", 0) == 0) faces = std::stoul(line.substr(13));
+    if (line == "format binary_little_endian 1.0") ply.binary = true;
   }
-  EXPECT_TRUE(binary);
-  EXPECT_EQ(vertices, points);
-  size_t red = 0, blue = 0, grey = 0, labelled_surface = 0, labelled_frontier = 0;
-  for (const auto& l : lab) (l.frontier ? labelled_frontier : labelled_surface)++;
   for (size_t i = 0; i < vertices; ++i) {
     char rec[15];
-    ASSERT_TRUE(in.read(rec, 15));
-    const uint8_t r = rec[12], g = rec[13], b = rec[14];
-    if (r == 255 && g == 0 && b == 0)
-      ++red;
-    else if (r == 0 && g == 0 && b == 255)
-      ++blue;
-    else if (r == g && g == b)
-      ++grey;
+    if (!in.read(rec, 15)) ADD_FAILURE() << "truncated vertex " << i;
+    Eigen::Vector3f p;
+    std::memcpy(p.data(), rec, 12);
+    ply.xyz.push_back(p);
+    ply.rgb.push_back({static_cast<uint8_t>(rec[12]), static_cast<uint8_t>(rec[13]),
+                       static_cast<uint8_t>(rec[14])});
   }
-  EXPECT_EQ(red, labelled_surface);
-  EXPECT_EQ(blue, labelled_frontier);
-  EXPECT_GT(blue, 0u);
-  EXPECT_EQ(grey + labelled_surface, occ.size());  // Labelled surface voxels are drawn red only.
+  for (size_t i = 0; i < faces; ++i) {
+    char rec[17];
+    if (!in.read(rec, 17)) ADD_FAILURE() << "truncated face " << i;
+    EXPECT_EQ(rec[0], 4);
+    std::array<int32_t, 4> q;
+    std::memcpy(q.data(), rec + 1, 16);
+    ply.quads.push_back(q);
+  }
   in.peek();
-  EXPECT_TRUE(in.eof());
+  EXPECT_TRUE(in.eof()) << "bytes after the declared elements";
+  return ply;
+}
+
+using Rgb = std::array<uint8_t, 3>;
+
+// What the exporter must write: occupied voxels grey, labelled surface red (only red), labelled
+// frontier blue.
+std::map<std::tuple<int, int, int>, Rgb> expectedVoxels(const SemanticMap& map) {
+  std::map<std::tuple<int, int, int>, Rgb> out;
+  for (const auto& p : map.occupiedVoxelCenters()) {
+    const VoxelIndex v = map.indexOf(p);
+    out[{v.x(), v.y(), v.z()}] = {1, 1, 1};  // Grey: any r == g == b.
+  }
+  for (const auto& l : map.labelledVoxels())
+    out[{l.index.x(), l.index.y(), l.index.z()}] = l.frontier ? Rgb{0, 0, 255} : Rgb{255, 0, 0};
+  return out;
+}
+
+bool sameColour(const Rgb& expected, const Rgb& got) {
+  if (expected == Rgb{1, 1, 1}) return got[0] == got[1] && got[1] == got[2];
+  return expected == got;
+}
+
+TEST(Ply, PointsModeOneVertexPerVoxelOccupiedGreyLabelledRedFrontierBlue) {
+  SemanticMap map = makeMap();
+  const std::string path = tempPath("m_points.ply");
+  PlyOptions options;
+  options.points = true;
+  PlyStats stats;
+  ASSERT_TRUE(exportPly(map, path, options, &stats).ok());
+  const PlyFile ply = readPly(path);
+  EXPECT_TRUE(ply.binary);
+  EXPECT_TRUE(ply.quads.empty());
+  const auto expected = expectedVoxels(map);
+  ASSERT_EQ(ply.xyz.size(), expected.size());
+  EXPECT_EQ(stats.vertices, expected.size());
+  size_t blue = 0;
+  for (size_t i = 0; i < ply.xyz.size(); ++i) {
+    const VoxelIndex v = map.indexOf(ply.xyz[i].cast<double>());
+    ASSERT_TRUE(expected.count({v.x(), v.y(), v.z()}));
+    EXPECT_TRUE(sameColour(expected.at({v.x(), v.y(), v.z()}), ply.rgb[i]));
+    EXPECT_LT((ply.xyz[i].cast<double>() - map.centerOf(v)).norm(), 1e-5);
+    blue += ply.rgb[i] == Rgb{0, 0, 255};
+  }
+  EXPECT_GT(blue, 0u);
+  std::remove(path.c_str());
+}
+
+TEST(Ply, CubesModeWritesExactlyTheExposedFacesOfEveryVoxel) {
+  SemanticMap map = makeMap();
+  const std::string path = tempPath("m_cubes.ply");
+  PlyStats stats;
+  ASSERT_TRUE(exportPly(map, path, {}, &stats).ok());
+  const PlyFile ply = readPly(path);
+  const auto expected = expectedVoxels(map);
+  const double r = map.voxelSize();
+  // Ground truth: one face per (voxel, axis direction) whose neighbour is not exported.
+  std::set<std::tuple<int, int, int, int>> want;  // voxel, face direction 0..5
+  const std::array<VoxelIndex, 6> dirs = {VoxelIndex(1, 0, 0), VoxelIndex(-1, 0, 0),
+                                          VoxelIndex(0, 1, 0), VoxelIndex(0, -1, 0),
+                                          VoxelIndex(0, 0, 1), VoxelIndex(0, 0, -1)};
+  for (const auto& [k, c] : expected)
+    for (int d = 0; d < 6; ++d) {
+      const VoxelIndex v(std::get<0>(k), std::get<1>(k), std::get<2>(k));
+      const VoxelIndex u = v + dirs[d];
+      if (!expected.count({u.x(), u.y(), u.z()})) want.insert({v.x(), v.y(), v.z(), d});
+    }
+  EXPECT_EQ(stats.voxels, expected.size());
+  ASSERT_EQ(ply.quads.size(), want.size());
+  ASSERT_EQ(ply.xyz.size(), 4 * want.size());
+  std::set<std::tuple<int, int, int, int>> got;
+  for (const auto& q : ply.quads) {
+    std::array<Eigen::Vector3d, 4> p;
+    for (int i = 0; i < 4; ++i) {
+      ASSERT_GE(q[i], 0);
+      ASSERT_LT(q[i], static_cast<int>(ply.xyz.size()));
+      p[i] = ply.xyz[q[i]].cast<double>();
+      EXPECT_EQ(ply.rgb[q[i]], ply.rgb[q[0]]);  // One colour per face.
+    }
+    // A square of side r.
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR((p[(i + 1) % 4] - p[i]).norm(), r, 1e-5);
+    EXPECT_NEAR((p[2] - p[0]).norm(), r * std::sqrt(2.0), 1e-5);
+    const Eigen::Vector3d n = (p[1] - p[0]).cross(p[2] - p[1]).normalized();
+    const Eigen::Vector3d c = (p[0] + p[1] + p[2] + p[3]) / 4;
+    // Counter-clockwise seen from outside: the voxel behind the face is exported, the one in
+    // front of it is not.
+    const VoxelIndex inside = map.indexOf(c - 0.5 * r * n), outside = map.indexOf(c + 0.5 * r * n);
+    ASSERT_TRUE(expected.count({inside.x(), inside.y(), inside.z()})) << c.transpose();
+    EXPECT_FALSE(expected.count({outside.x(), outside.y(), outside.z()})) << c.transpose();
+    EXPECT_TRUE(sameColour(expected.at({inside.x(), inside.y(), inside.z()}), ply.rgb[q[0]]));
+    int d = 0;
+    while (d < 6 && (dirs[d].cast<double>() - n).norm() > 1e-6) ++d;
+    ASSERT_LT(d, 6) << "face normal not axis aligned: " << n.transpose();
+    got.insert({inside.x(), inside.y(), inside.z(), d});
+  }
+  EXPECT_EQ(got, want);
+
+  // assimp, with its default validation (which rejects a PLY without faces), reads the same mesh.
+  Assimp::Importer importer;
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_ValidateDataStructure);
+  ASSERT_NE(scene, nullptr) << importer.GetErrorString();
+  size_t triangles = 0, colours = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    triangles += scene->mMeshes[m]->mNumFaces;
+    colours += scene->mMeshes[m]->HasVertexColors(0) ? 1 : 0;
+  }
+  EXPECT_EQ(triangles, 2 * want.size());
+  EXPECT_EQ(colours, scene->mNumMeshes);
+
+  // ASCII writes the same geometry.
+  PlyOptions ascii;
+  ascii.ascii = true;
+  ASSERT_TRUE(exportPly(map, path, ascii, nullptr).ok());
+  const aiScene* scene2 =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_ValidateDataStructure);
+  ASSERT_NE(scene2, nullptr) << importer.GetErrorString();
+  triangles = 0;
+  for (unsigned m = 0; m < scene2->mNumMeshes; ++m) triangles += scene2->mMeshes[m]->mNumFaces;
+  EXPECT_EQ(triangles, 2 * want.size());
+  std::remove(path.c_str());
+}
+
+TEST(Ply, CubesModeSurfaceIsClosed) {
+  // The union of voxel cubes is a closed surface: every edge is shared by an even number of
+  // exported faces (two, or four where two voxels touch along an edge only).
+  SemanticMap map = makeMap();
+  const std::string path = tempPath("m_closed.ply");
+  ASSERT_TRUE(exportPly(map, path, {}, nullptr).ok());
+  const PlyFile ply = readPly(path);
+  std::map<std::pair<std::tuple<int, int, int>, std::tuple<int, int, int>>, int> edges;
+  const double r = map.voxelSize();
+  auto key = [&](const Eigen::Vector3f& p) {
+    const Eigen::Vector3d q = p.cast<double>() * (2.0 / r);
+    return std::tuple<int, int, int>(static_cast<int>(std::lround(q.x())),
+                                     static_cast<int>(std::lround(q.y())),
+                                     static_cast<int>(std::lround(q.z())));
+  };
+  for (const auto& q : ply.quads)
+    for (int i = 0; i < 4; ++i) {
+      auto a = key(ply.xyz[q[i]]), b = key(ply.xyz[q[(i + 1) % 4]]);
+      if (b < a) std::swap(a, b);
+      ++edges[{a, b}];
+    }
+  int odd = 0;
+  for (const auto& [e, count] : edges) odd += count % 2;
+  EXPECT_EQ(odd, 0) << "open edges in the exported surface";
   std::remove(path.c_str());
 }
 

@@ -1,4 +1,4 @@
-// `ooe export FILE.map --ply OUT.ply`: a map checkpoint as a coloured point cloud (PLY) for
+// `ooe export FILE.map --ply OUT.ply`: a map checkpoint as a coloured voxel mesh (PLY) for
 // MeshLab, CloudCompare, Open3D or assimp.
 
 #include <cstdio>
@@ -11,19 +11,23 @@
 namespace {
 
 int runExport(int argc, char** argv) {
-  ooe::cli::Args args(argc, argv, {"help", "ascii", "no-occupied", "no-labels"});
+  ooe::cli::Args args(argc, argv, {"help", "ascii", "points", "no-occupied", "no-labels"});
   if (args.has("help")) {
     std::printf(
-        "usage: ooe export FILE.map --ply OUT.ply [--ascii] [--no-occupied] [--no-labels]\n\n"
-        "Writes a map checkpoint as a PLY point cloud, one point per voxel centre:\n"
+        "usage: ooe export FILE.map --ply OUT.ply [--ascii] [--points] [--no-occupied]\n"
+        "                  [--no-labels]\n\n"
+        "Writes a map checkpoint as a PLY mesh of voxel cubes (only the faces not touching\n"
+        "another exported voxel), coloured per voxel:\n"
         "  occupied voxels    grey, darker at the floor, lighter at the top\n"
         "  labelled surface   red (the detected objects)\n"
         "  labelled frontier  blue (directions towards objects beyond the mapped space)\n"
+        "--points writes a point cloud instead (one vertex per voxel centre, no faces; for\n"
+        "CloudCompare / Open3D: assimp's default validation rejects a PLY without faces).\n"
         "Binary little-endian by default (--ascii for text). Opens in MeshLab, CloudCompare,\n"
         "Open3D and assimp.\n");
     return 0;
   }
-  args.allowOnly({"help", "ply", "ascii", "no-occupied", "no-labels"});
+  args.allowOnly({"help", "ply", "ascii", "points", "no-occupied", "no-labels"});
   const std::string in = args.positional(0, "FILE.map");
   const std::string out = args.require("ply");
   const ooe::mapping::SemanticMap map = ooe::mapping::SemanticMap::load(in);  // InputError: exit 2.
@@ -31,8 +35,9 @@ int runExport(int argc, char** argv) {
   options.ascii = args.has("ascii");
   options.occupied = !args.has("no-occupied");
   options.labelled = !args.has("no-labels");
-  size_t points = 0;
-  const ooe::Status s = ooe::mapping::exportPly(map, out, options, &points);
+  options.points = args.has("points");
+  ooe::mapping::PlyStats stats;
+  const ooe::Status s = ooe::mapping::exportPly(map, out, options, &stats);
   if (!s.ok()) {
     std::fprintf(stderr, "ooe export: error: %s\n", s.message().c_str());
     return 2;
@@ -40,11 +45,14 @@ int runExport(int argc, char** argv) {
   const auto labelled = map.labelledVoxels();
   size_t frontier = 0;
   for (const auto& l : labelled) frontier += l.frontier ? 1 : 0;
-  std::printf("%s: %zu points (%zu labelled surface, %zu labelled frontier) -> %s\n", in.c_str(),
-              points, labelled.size() - frontier, frontier, out.c_str());
+  std::printf(
+      "%s: %zu voxels (%zu labelled surface, %zu labelled frontier), %zu vertices, %zu faces "
+      "-> %s\n",
+      in.c_str(), stats.voxels, labelled.size() - frontier, frontier, stats.vertices, stats.faces,
+      out.c_str());
   return 0;
 }
 
 }  // namespace
 
-OOE_REGISTER_COMMAND(export, "export a map checkpoint as a PLY point cloud", runExport);
+OOE_REGISTER_COMMAND(export, "export a map checkpoint as a PLY voxel mesh", runExport);
