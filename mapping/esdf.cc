@@ -1,5 +1,13 @@
 // Incremental ESDF (Voxblox-style raise / lower wavefronts, 26-connectivity, quasi-Euclidean steps)
 // and its batch rebuild. See semantic_map.h for the definition of the field.
+//
+// The field is a shortest path over the 26-neighbour graph (steps r, sqrt2 r, sqrt3 r), so it has
+// one value whatever the order of updates: the incremental field equals a batch rebuild exactly.
+// Sources: band voxels (value |TSDF|) and, across a sign change between a band voxel and a voxel
+// outside the band, half the step (the surface crosses that segment; the TSDF jumps there, e.g.
+// -0.19 -> +0.49 at a grazing view, and without this source the outside voxel's side reads the
+// distance to a farther surface). Band voxels keep their TSDF as value but relay a smaller path
+// value ("relay"), so a two-voxel band does not block the shortest path to the surface.
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +22,41 @@ inline float signOf(float d) { return d >= 0.f ? 1.f : -1.f; }
 
 }  // namespace
 
+float SemanticMap::Impl::propValue(const EsdfVoxel& e) const {
+  return e.fixed ? e.relay : std::fabs(e.distance);
+}
+
+void SemanticMap::Impl::setFixed(EsdfVoxel* e, float tsdf) const {
+  e->fixed = 1;
+  e->distance = tsdf;
+  e->relay = std::fabs(tsdf);
+  e->parent = kNoParent;
+}
+
+void SemanticMap::Impl::resetEsdf(EsdfVoxel* e) const {
+  e->distance = signOf(e->distance) * max_dist;
+  e->relay = max_dist;
+  e->parent = kNoParent;
+}
+
+bool SemanticMap::Impl::relax(const EsdfVoxel& ev, int k, EsdfVoxel* eu) const {
+  const float step = neighbours().step[k] * static_cast<float>(r);
+  float cand;
+  if (signOf(ev.distance) == signOf(eu->distance)) {
+    cand = propValue(ev) + step;
+  } else if (ev.fixed && !eu->fixed) {
+    cand = 0.5f * step;  // Sign change across the segment u-v: its midpoint.
+  } else {
+    return false;
+  }
+  if (!(cand < propValue(*eu) - 1e-6f) || cand > max_dist) return false;
+  if (eu->fixed)
+    eu->relay = cand;  // A band voxel keeps its TSDF as its value.
+  else
+    eu->distance = signOf(eu->distance) * cand;
+  return true;
+}
+
 void SemanticMap::Impl::pushOpen(const Eigen::Vector3i& v, EsdfVoxel* e) {
   if (e->in_queue) return;
   if (buckets.empty()) {
@@ -22,7 +65,7 @@ void SemanticMap::Impl::pushOpen(const Eigen::Vector3i& v, EsdfVoxel* e) {
     const int nb = static_cast<int>(std::ceil(max_dist / (0.5 * r))) + 2;
     buckets.resize(nb);
   }
-  int k = static_cast<int>(std::fabs(e->distance) / (0.5f * static_cast<float>(r)));
+  int k = static_cast<int>(propValue(*e) / (0.5f * static_cast<float>(r)));
   k = std::clamp(k, 0, static_cast<int>(buckets.size()) - 1);
   e->in_queue = 1;
   buckets[k].push_back(v);
@@ -41,9 +84,14 @@ void SemanticMap::Impl::processRaise() {
       if (b == nullptr) continue;
       EsdfVoxel& e = b->esdf[linearOf(u)];
       if (!e.observed) continue;
-      if (!e.fixed && e.parent == 25 - k) {
-        e.distance = signOf(e.distance) * max_dist;
-        e.parent = kNoParent;
+      if (e.parent == 25 - k) {
+        // Derived from v: reset (a band voxel falls back to its own value and stays a source).
+        if (e.fixed) {
+          setFixed(&e, e.distance);
+          pushOpen(u, &e);
+        } else {
+          resetEsdf(&e);
+        }
         raise.push_back(u);
         ++stats.esdf_voxels_changed;
       } else {
@@ -70,18 +118,14 @@ int SemanticMap::Impl::processOpen() {
         Block* bv = findW(blockOf(v));
         EsdfVoxel& ev = bv->esdf[linearOf(v)];
         ev.in_queue = 0;
-        const float s = signOf(ev.distance);
-        const float dv = std::fabs(ev.distance);
-        if (dv >= max_dist) continue;
+        if (propValue(ev) >= max_dist) continue;
         for (int k = 0; k < 26; ++k) {
           const Eigen::Vector3i u = v + nb.offset[k];
           Block* b = findW(blockOf(u));
           if (b == nullptr) continue;
           EsdfVoxel& e = b->esdf[linearOf(u)];
-          if (!e.observed || e.fixed || signOf(e.distance) != s) continue;
-          const float cand = dv + nb.step[k] * static_cast<float>(r);
-          if (cand < std::fabs(e.distance) - 1e-6f && cand <= max_dist) {
-            e.distance = s * cand;
+          if (!e.observed) continue;
+          if (relax(ev, k, &e)) {
             e.parent = static_cast<uint8_t>(25 - k);
             ++changed;
             pushOpen(u, &e);
@@ -110,17 +154,21 @@ void SemanticMap::Impl::updateEsdf() {
       // Fixed band: copies the TSDF.
       if (!e.observed) {
         e.observed = 1;
-        e.fixed = 1;
-        e.parent = kNoParent;
-        e.distance = d;
+        setFixed(&e, d);
         pushOpen(v, &e);
         ++stats.esdf_voxels_changed;
       } else if (!e.fixed || (signOf(e.distance) != s) || std::fabs(e.distance - d) > min_diff) {
-        const bool raised = signOf(e.distance) != s || std::fabs(d) > std::fabs(e.distance);
-        e.fixed = 1;
-        e.parent = kNoParent;
-        e.distance = d;
-        if (raised) raise.push_back(v);
+        const float old_prop = propValue(e);
+        const bool sign_changed = signOf(e.distance) != s;
+        const bool relayed =
+            e.fixed && !sign_changed && e.parent != kNoParent && old_prop < std::fabs(d);
+        if (relayed) {
+          // Still relays a smaller path value (kept valid by the raise wavefront).
+          e.distance = d;
+        } else {
+          setFixed(&e, d);
+        }
+        if (sign_changed || propValue(e) > old_prop + 1e-6f) raise.push_back(v);
         pushOpen(v, &e);
         ++stats.esdf_voxels_changed;
       }
@@ -130,27 +178,23 @@ void SemanticMap::Impl::updateEsdf() {
       // Newly observed outside the band: take the best value from its neighbours, then spread.
       e.observed = 1;
       e.fixed = 0;
-      e.parent = kNoParent;
-      e.distance = s * max_dist;
+      e.distance = s;
+      resetEsdf(&e);
       for (int k = 0; k < 26; ++k) {
         const Eigen::Vector3i u = v + nb.offset[k];
         Block* bu = findW(blockOf(u));
         if (bu == nullptr) continue;
         const EsdfVoxel& n = bu->esdf[linearOf(u)];
-        if (!n.observed || signOf(n.distance) != s) continue;
-        const float cand = std::fabs(n.distance) + nb.step[k] * static_cast<float>(r);
-        if (cand < std::fabs(e.distance) - 1e-6f && cand <= max_dist) {
-          e.distance = s * cand;
-          e.parent = static_cast<uint8_t>(k);
-        }
+        if (!n.observed || propValue(n) >= max_dist) continue;
+        if (relax(n, 25 - k, &e)) e.parent = static_cast<uint8_t>(k);
       }
       pushOpen(v, &e);
       ++stats.esdf_voxels_changed;
     } else if (e.fixed || signOf(e.distance) != s) {
       // Left the band or changed side: reset it and the values derived from it.
       e.fixed = 0;
-      e.parent = kNoParent;
-      e.distance = s * max_dist;
+      e.distance = s;
+      resetEsdf(&e);
       raise.push_back(v);
       ++stats.esdf_voxels_changed;
     }
@@ -177,11 +221,11 @@ void SemanticMap::Impl::batchEsdf() {
       if (t.weight <= kWeightEpsilon) continue;
       e.observed = 1;
       if (std::fabs(t.distance) <= band) {
-        e.fixed = 1;
-        e.distance = t.distance;
+        setFixed(&e, t.distance);
         pushOpen(base + Eigen::Vector3i(i & mask, (i >> shift) & mask, i >> (2 * shift)), &e);
       } else {
-        e.distance = signOf(t.distance) * max_dist;
+        e.distance = signOf(t.distance);
+        resetEsdf(&e);
       }
     }
   }

@@ -25,6 +25,7 @@ inline constexpr uint8_t kNoParent = 255;
 
 struct EsdfVoxel {
   float distance = 0.f;  // Signed: > 0 outside (free side), < 0 inside.
+  float relay = 0.f;     // Band voxels: the path value passed on (<= |distance|; esdf.cc).
   uint8_t observed = 0;
   uint8_t fixed = 0;           // In the fixed band: copies the TSDF.
   uint8_t parent = kNoParent;  // Neighbour (kNeighbours index) this value was derived from.
@@ -180,6 +181,12 @@ struct SemanticMap::Impl {
 
   // ESDF.
   void pushOpen(const Eigen::Vector3i& v, EsdfVoxel* e);
+  // Relaxes u = v + offset[k] (ESDF eu) from v (ESDF ev): true when eu got a smaller value.
+  bool relax(const EsdfVoxel& ev, int k, EsdfVoxel* eu) const;
+  void resetEsdf(EsdfVoxel* e) const;             // Keeps the sign; max distance, no parent.
+  void setFixed(EsdfVoxel* e, float tsdf) const;  // A band voxel: relays its own |TSDF|.
+  // Value a voxel passes on: |distance|, or for a band voxel its relay.
+  float propValue(const EsdfVoxel& e) const;
   void processRaise();
   int processOpen();
   void updateEsdf();

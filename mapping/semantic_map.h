@@ -32,10 +32,15 @@
 //  - ESDF: incremental (Voxblox-style) from the voxels the TSDF updated this frame: fixed band
 //    |d| <= esdf_fixed_band_voxels * r copies the TSDF; raise (reset of the parent subtree) and
 //    lower (bucketed label-correcting queue) wavefronts over 26 neighbours, quasi-Euclidean steps
-//    r, sqrt2 r, sqrt3 r, up to esdf_max_distance_m; positive (free) and negative (inside) sides
-//    propagate separately. Only observed voxels carry an ESDF value. rebuildEsdf() computes the
-//    same field from scratch (the tests compare the two). distance() is the nearest voxel's value;
-//    gradient() central differences (one-sided where a neighbour is unobserved), normalised.
+//    r, sqrt2 r, sqrt3 r (at most 11.5 % longer than the straight line), up to
+//    esdf_max_distance_m. Sources: band voxels (value |TSDF|) and, where a band voxel and a
+//    neighbour outside the band have opposite signs (the TSDF jumps across the surface, e.g.
+//    -0.19 -> +0.49 at a grazing view), half the step for the outside one. Band voxels relay a
+//    smaller path value than their own, so the band does not block shortest paths. Positive
+//    (free) and negative (inside) sides otherwise propagate separately. Only observed voxels carry
+//    an ESDF value. rebuildEsdf() computes the same field from scratch (the tests compare the two).
+//    distance() is the nearest voxel's value; gradient() central differences (one-sided where a
+//    neighbour is unobserved), normalised.
 //  - Eq. (2): the paper writes g_c . g_w < g_TH, which keeps *dissimilar* normals and would
 //  propagate
 //    through the floor; its stated intent is "similar gradient". gradient_test = "similar"

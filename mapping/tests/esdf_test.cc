@@ -1,5 +1,6 @@
-// ESDF: the incremental update equals a batch rebuild, and the batch field is within the
-// quasi-Euclidean bound of a brute-force nearest-surface search.
+// ESDF: the incremental update equals a batch rebuild, both are within the quasi-Euclidean bound
+// of a brute-force search over the field's sources, and the field is close to the true distance
+// in a room.
 
 #include <gtest/gtest.h>
 
@@ -28,8 +29,88 @@ std::map<std::tuple<int, int, int>, double> snapshot(const SemanticMap& map) {
   return out;
 }
 
-// Compares the incremental field with a batch rebuild of the same TSDF (which then replaces it).
-// Tolerance: esdf_min_diff_m (band changes below it are not propagated), 0 gives exact equality.
+// The field's sources, from the map's TSDF (semantic_map.h): free-side band voxels (value =
+// TSDF) and free voxels outside the band next to an inside band voxel (value = half the step to
+// it: the TSDF jumps across the surface there).
+struct BruteForce {
+  std::vector<std::pair<Eigen::Vector3d, double>> sources;
+  std::vector<VoxelIndex> free_voxels;  // Positive, outside the band.
+  int jump_sources = 0;
+};
+
+BruteForce bruteForceSources(const SemanticMap& map) {
+  BruteForce out;
+  const double r = map.voxelSize();
+  const double band = map.config().esdf_fixed_band_voxels * r;
+  for (const VoxelIndex& v : map.observedVoxels()) {
+    double t = 0;
+    map.tsdf(v, &t, nullptr);
+    if (t >= 0 && t <= band) out.sources.push_back({map.centerOf(v), t});
+    if (t <= band) continue;
+    out.free_voxels.push_back(v);
+    double jump = 1e9;
+    for (int x = -1; x <= 1; ++x)
+      for (int y = -1; y <= 1; ++y)
+        for (int z = -1; z <= 1; ++z) {
+          const VoxelIndex u = v + VoxelIndex(x, y, z);
+          double tu = 0;
+          if (u == v || !map.tsdf(u, &tu, nullptr) || tu >= 0 || tu < -band) continue;
+          jump = std::min(jump, 0.5 * r * std::sqrt(x * x + y * y + z * z));
+        }
+    if (jump < 1e9) {
+      out.sources.push_back({map.centerOf(v), jump});
+      ++out.jump_sources;
+    }
+  }
+  return out;
+}
+
+// Every free voxel outside the band holds a path value: no smaller than the straight-line value
+// min over sources (value + |centre - source|) (less esdf_min_diff_m for the incremental field:
+// smaller band changes are not propagated) and at most `bound` times it. Only where no obstacle
+// lies between a voxel and its sources (the field is a free-space path length): a closed empty
+// room. Returns the worst ratio.
+double expectWithinBoundOfBruteForce(const SemanticMap& map, double bound, int* checked_out) {
+  const double lower_tol_m = map.config().esdf_min_diff_m + 1e-4;
+  const BruteForce bf = bruteForceSources(map);
+  const double max_d = map.config().esdf_max_distance_m;
+  int checked = 0, bad = 0;
+  double worst = 1, sum = 0;
+  for (const VoxelIndex& v : bf.free_voxels) {
+    const Eigen::Vector3d p = map.centerOf(v);
+    double brute = 1e9;
+    for (const auto& [q, t] : bf.sources) brute = std::min(brute, t + (p - q).norm());
+    double d = 0;
+    EXPECT_TRUE(map.esdfDistance(v, &d));
+    if (bound * brute > max_d) {
+      EXPECT_GE(d, std::min(brute, max_d) - lower_tol_m);
+      continue;
+    }
+    ++checked;
+    worst = std::max(worst, d / brute);
+    sum += d / brute;
+    if (d < brute - lower_tol_m || d > bound * brute + 1e-4) {
+      if (++bad < 6) ADD_FAILURE() << p.transpose() << " esdf " << d << " brute " << brute;
+    }
+  }
+  EXPECT_EQ(bad, 0) << "worst ratio " << worst;
+  EXPECT_LT(sum / std::max(checked, 1), 1.04);  // On average well inside the bound.
+  std::printf(
+      "ESDF vs brute force: %d voxels, %zu sources (%d at TSDF jumps), mean ratio %.4f, "
+      "worst %.4f\n",
+      checked, bf.sources.size(), bf.jump_sources, sum / std::max(checked, 1), worst);
+  if (checked_out) *checked_out += checked;
+  return worst;
+}
+
+// Chamfer paths with steps 1, sqrt2, sqrt3 are never shorter than straight lines and at most
+// (sqrt3 + 1) / sqrt6 = 11.5 % longer (direction (2, 1, 1); 8 % is the 2-D bound of steps 1,
+// sqrt2, direction (2, 1)).
+const double kChamferBound = (std::sqrt(3.0) + 1) / std::sqrt(6.0);
+
+// Compares the incremental field with a batch rebuild of the same TSDF (which then replaces it):
+// the field is a graph shortest path, one value whatever the update order. Tolerance:
+// esdf_min_diff_m (band changes below it are not propagated), 0 gives exact equality.
 void expectIncrementalEqualsBatch(SemanticMap& map, int* compared) {
   const double tol = map.config().esdf_min_diff_m + 1e-4;
   const auto incremental = snapshot(map);
@@ -49,7 +130,7 @@ void expectIncrementalEqualsBatch(SemanticMap& map, int* compared) {
   *compared += static_cast<int>(incremental.size());
 }
 
-TEST(Esdf, IncrementalEqualsBatchOverAFlightWithAnObjectThatGoesAway) {
+TEST(Esdf, IncrementalEqualsBatchAndBothSatisfyTheDefinitionOverAFlightWithAnObjectThatGoesAway) {
   MapConfig config;
   config.esdf_min_diff_m = 0;  // Every band change propagates: exact equality expected.
   SemanticMap map(config);
@@ -78,8 +159,9 @@ TEST(Esdf, IncrementalEqualsBatchOverAFlightWithAnObjectThatGoesAway) {
   EXPECT_EQ(map.voxelClass(Eigen::Vector3d(2.1, 0.0, 0.5)), VoxelClass::kFree);
 }
 
-TEST(Esdf, BatchWithinQuasiEuclideanBoundOfBruteForce) {
-  // A closed 2.8 x 2.8 x 2.2 m room seen from its centre in all directions.
+// A closed 2.8 x 2.8 x 2.2 m room seen from its centre in all directions: the field against its
+// definition (brute force) and against the room's true geometry.
+void checkRoom(double band_voxels, double max_mean_error_m, double max_error_m) {
   Scene room;
   room.planes.push_back({Eigen::Vector3d::UnitX(), 0.13});
   room.planes.push_back({-Eigen::Vector3d::UnitX(), -2.93});
@@ -87,10 +169,8 @@ TEST(Esdf, BatchWithinQuasiEuclideanBoundOfBruteForce) {
   room.planes.push_back({-Eigen::Vector3d::UnitY(), -2.91});
   room.planes.push_back({Eigen::Vector3d::UnitZ(), 0.07});
   room.planes.push_back({-Eigen::Vector3d::UnitZ(), -2.27});
-  // A one-voxel band: this test checks the chamfer propagation against brute force from the band's
-  // sites; a wider band (the default 2) makes fixed band voxels block some shortest paths.
   MapConfig config;
-  config.esdf_fixed_band_voxels = 1.0;
+  config.esdf_fixed_band_voxels = band_voxels;
   SemanticMap map(config);
   const Eigen::Vector3d c(1.52, 1.51, 1.17);
   for (int pitch = -2; pitch <= 2; ++pitch)
@@ -101,50 +181,35 @@ TEST(Esdf, BatchWithinQuasiEuclideanBoundOfBruteForce) {
     }
   for (double z : {-1.0, 1.0})
     map.integrate(render(room, paperCamera(), lookAt(c, c + z * Eigen::Vector3d::UnitZ())));
-  int compared_inc = 0;
-  expectIncrementalEqualsBatch(map, &compared_inc);
-
-  const double r = map.voxelSize();
-  const double band = map.config().esdf_fixed_band_voxels * r;
-  const double max_d = map.config().esdf_max_distance_m;
-  std::vector<std::pair<Eigen::Vector3d, double>> fixed;
-  std::vector<VoxelIndex> free_voxels;
-  for (const VoxelIndex& v : map.observedVoxels()) {
-    double t = 0;
-    map.tsdf(v, &t, nullptr);
-    if (std::abs(t) <= band && t >= 0) fixed.push_back({map.centerOf(v), t});
-    if (t > band) free_voxels.push_back(v);
-  }
-  ASSERT_GT(fixed.size(), 300u);
-  ASSERT_GT(free_voxels.size(), 500u);
-  int checked = 0, bad = 0;
-  double worst_ratio = 1, sum_ratio = 0;
-  const double kChamferBound = (std::sqrt(3.0) + 1) / std::sqrt(6.0);
-  for (const VoxelIndex& v : free_voxels) {
-    const Eigen::Vector3d p = map.centerOf(v);
-    double brute = 1e9;
-    for (const auto& [q, t] : fixed) brute = std::min(brute, t + (p - q).norm());
-    double d = 0;
-    ASSERT_TRUE(map.esdfDistance(v, &d));
-    if (brute > max_d / kChamferBound) {
-      EXPECT_GE(d, std::min(brute, max_d) - 1e-4);
-      continue;
-    }
-    ++checked;
-    worst_ratio = std::max(worst_ratio, d / brute);
-    sum_ratio += d / brute;
-    // Chamfer paths with steps 1, sqrt2, sqrt3 are never shorter than straight lines and at most
-    // sqrt3 + 1 over sqrt6 = 11.5 % longer (direction (2, 1, 1); the 8 % figure is the 2-D bound of
-    // steps 1, sqrt2, direction (2, 1)).
-    if (d < brute - 1e-4 || d > kChamferBound * brute + 1e-4) {
-      if (++bad < 6) ADD_FAILURE() << p.transpose() << " esdf " << d << " brute " << brute;
-    }
-  }
+  int compared = 0;
+  expectIncrementalEqualsBatch(map, &compared);
+  int checked = 0;
+  expectWithinBoundOfBruteForce(map, kChamferBound, &checked);
   EXPECT_GT(checked, 500);
-  EXPECT_EQ(bad, 0) << "worst ratio " << worst_ratio;
-  EXPECT_LT(sum_ratio / checked, 1.04);  // On average well inside the bound.
-  std::printf("ESDF vs brute force: %d voxels, mean ratio %.4f, worst %.4f\n", checked,
-              sum_ratio / checked, worst_ratio);
+
+  // Against the room's true geometry: the distance from a free voxel's centre to the nearest wall.
+  const double band = map.config().esdf_fixed_band_voxels * map.voxelSize();
+  const double max_d = map.config().esdf_max_distance_m;
+  double sum_err = 0, worst_err = 0;
+  int n = 0;
+  for (const VoxelIndex& v : map.observedVoxels()) {
+    double t = 0, d = 0;
+    map.tsdf(v, &t, nullptr);
+    if (t <= band || !map.esdfDistance(v, &d)) continue;
+    const Eigen::Vector3d p = map.centerOf(v);
+    double truth = 1e9;
+    for (const auto& pl : room.planes) truth = std::min(truth, pl.normal.dot(p) - pl.offset);
+    if (truth < 0 || truth > max_d - 0.3) continue;
+    sum_err += std::abs(d - truth);
+    worst_err = std::max(worst_err, std::abs(d - truth));
+    ++n;
+  }
+  std::printf("ESDF vs true room distance: %d voxels, mean |error| %.3f m, worst %.3f m\n", n,
+              sum_err / n, worst_err);
+  ASSERT_GT(n, 500);
+  EXPECT_LT(sum_err / n, max_mean_error_m);
+  EXPECT_LT(worst_err, max_error_m);
+
   // And the field is close to the analytic room distance in the middle of the room.
   double d = 0;
   ASSERT_TRUE(map.distance(c, &d));
@@ -152,6 +217,16 @@ TEST(Esdf, BatchWithinQuasiEuclideanBoundOfBruteForce) {
   Eigen::Vector3d g;
   ASSERT_TRUE(map.gradient(Eigen::Vector3d(1.5, 1.5, 0.5), &g));
   EXPECT_GT(g.z(), 0.9);  // Near the floor the distance grows upwards.
+}
+
+// Error against the true room (mean / worst): measured 0.051 / 0.149 m with a one-voxel band and
+// 0.029 / 0.162 m with the default band; the field before TSDF-jump sources and band relays gave
+// 0.050 / 0.339 m and 0.038 / 0.189 m (and worst ratios to brute force of 5.5 and 1.34).
+TEST(Esdf, RoomWithinChamferBoundOfBruteForceAndOfTrueGeometryOneVoxelBand) {
+  checkRoom(1.0, 0.065, 0.16);
+}
+TEST(Esdf, RoomWithinChamferBoundOfBruteForceAndOfTrueGeometryDefaultBand) {
+  checkRoom(MapConfig{}.esdf_fixed_band_voxels, 0.035, 0.17);
 }
 
 }  // namespace
