@@ -11,6 +11,7 @@ Traversability::Traversability(const PlannerConfig& config, const AlignedBox& bo
     : bounds_(bounds_W),
       start_(start_W),
       radius_(config.collision_radius_m + config.esdf_margin_m),
+      bare_radius_(config.collision_radius_m),
       ceiling_(config.ceiling_m),
       floor_(config.floor_m),
       clearing_(config.clearing_radius_m),
@@ -101,11 +102,34 @@ double Traversability::firstBlocked(const MapView& map, const Eigen::Vector3d& a
                                     const Eigen::Vector3d& b) const {
   const double length = (b - a).norm();
   const int n = std::max(1, static_cast<int>(std::ceil(length / step_)));
+  // Escape: a vehicle that sits inside the margin (tracking error, or the map grew a wall next to
+  // it) must still be able to leave, or every segment from it is blocked and the planner gives up
+  // (`exhausted` at ~75 s in the paper maze). While the walk has not yet reached a traversable
+  // point, a point is accepted when it is observed, clear of the bare collision radius, and no
+  // closer to obstacles than the point before (moving away); at most one margin-radius long.
+  bool escaping = !isTraversable(map, a);
+  bool observed = false;
+  double last = escaping ? clearance(map, a, &observed) : 0.0;
+  escaping = escaping && observed && last > bare_radius_;
   for (int i = 1; i <= n; ++i) {
     const double f = static_cast<double>(i) / n;
-    if (!isTraversable(map, a + f * (b - a))) return (i - 1) / static_cast<double>(n);
+    const Eigen::Vector3d p = a + f * (b - a);
+    if (isTraversable(map, p)) {
+      escaping = false;
+      continue;
+    }
+    if (escaping && f * length <= radius_) {
+      const double d = clearance(map, p, &observed);
+      if (observed && d > bare_radius_ && d >= last - 1e-3 && bounds_.contains(p) &&
+          p.z() <= ceiling_ && p.z() >= floor_) {
+        last = d;
+        continue;
+      }
+    }
+    return (i - 1) / static_cast<double>(n);
   }
-  return 1.0;
+  // A segment that never left the margin is no escape.
+  return escaping ? (n - 1) / static_cast<double>(n) : 1.0;
 }
 
 bool Traversability::isSegmentTraversable(const MapView& map, const Eigen::Vector3d& a,

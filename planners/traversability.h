@@ -19,8 +19,10 @@ class Traversability {
                  const Eigen::Vector3d& start_W);
 
   bool isTraversable(const MapView& map, const Eigen::Vector3d& p_W) const;
-  // Every check point after a_W (a is a tree node, already checked; the vehicle may sit a little
-  // inside the clearance after tracking errors and must still be able to leave).
+  // Every check point after a_W (a is a tree node, already checked). When a itself is inside the
+  // margin (the vehicle after a tracking error, or next to a wall the map grew), the segment may
+  // first escape: points clear of the bare collision radius whose clearance does not decrease are
+  // accepted until the first traversable point (within one margin radius; see the .cc).
   bool isSegmentTraversable(const MapView& map, const Eigen::Vector3d& a_W,
                             const Eigen::Vector3d& b_W) const;
   // Walks a -> b; returns the fraction in [0, 1] of the way at which the first blocked point lies
@@ -35,7 +37,7 @@ class Traversability {
  private:
   AlignedBox bounds_;
   Eigen::Vector3d start_;
-  double radius_, ceiling_, floor_, clearing_, step_;
+  double radius_, bare_radius_, ceiling_, floor_, clearing_, step_;
   mutable int checks_ = 0;
 };
 

@@ -58,6 +58,31 @@ TEST(Traversability, CeilingFloorBoundsAndUnobservedSpace) {
   EXPECT_FALSE(t.isSegmentTraversable(unknown, start, start + Eigen::Vector3d(1.5, 0, 0)));
 }
 
+TEST(Traversability, AVehicleInsideTheMarginCanEscapeButNotGoCloser) {
+  Room r;
+  PlannerConfig c;
+  Traversability t(c, r.bounds, Eigen::Vector3d(1, 1, 1));
+  const double bare = c.collision_radius_m, full = c.collision_radius_m + c.esdf_margin_m;
+  // Between the bare radius and the margin, 1.3 m level with the obstacle voxel, on its +x side.
+  const Eigen::Vector3d a = r.obstacle + Eigen::Vector3d(0.5 * (bare + full) + 0.1, 0, 0);
+  ASSERT_FALSE(t.isTraversable(r.map, a));
+  // Away from the obstacle (+x): allowed, and the rest of the segment is checked normally.
+  EXPECT_TRUE(t.isSegmentTraversable(r.map, a, a + Eigen::Vector3d(1.5, 0, 0)));
+  // Towards it (clearance falls): blocked at once.
+  EXPECT_FALSE(t.isSegmentTraversable(r.map, a, a - Eigen::Vector3d(0.3, 0, 0)));
+  EXPECT_LT(t.firstBlocked(r.map, a, a - Eigen::Vector3d(0.3, 0, 0)), 0.2);
+  // A segment too short to leave the margin is no escape.
+  EXPECT_FALSE(t.isSegmentTraversable(r.map, a, a + Eigen::Vector3d(0.05, 0, 0)));
+  // Away from it but ending beyond a second obstacle: still blocked there.
+  DenseGridMap two = r.map;
+  two.setClass(two.indexOf(a + Eigen::Vector3d(1.2, 0, 0)), VoxelClass::kOccupied);
+  two.updateEsdf();
+  EXPECT_FALSE(t.isSegmentTraversable(two, a, a + Eigen::Vector3d(1.5, 0, 0)));
+  // Inside the bare collision radius: no escape (the vehicle would already touch it).
+  const Eigen::Vector3d touching = r.obstacle + Eigen::Vector3d(0.3, 0, 0);
+  EXPECT_FALSE(t.isSegmentTraversable(r.map, touching, touching + Eigen::Vector3d(1.5, 0, 0)));
+}
+
 TEST(SegmentTime, TrapezoidTriangleAndYaw) {
   PlannerConfig c;                                    // v = 1, a = 1, yaw rate 1.6.
   EXPECT_NEAR(segmentTime(c, 2.0, 0.0), 3.0, 1e-12);  // 1 s up, 1 m cruise, 1 s down.
