@@ -18,7 +18,10 @@ struct PlannerConfig {
                                     // posts in paper-maze trials, 0.2 m did not (5 x 5 min runs).
   double ceiling_m = 2.25;          // Flight ceiling (paper §IV-A).
   double floor_m = 0.5;             // Lowest allowed flight height.
-  double clearing_radius_m = 0.8;   // Unobserved space counts as free this close to the start.
+  double clearing_radius_m = 0.5;   // Unobserved space counts as free this close to the start.
+                                    // Start cell centre to wall (~1.15 m) less collision radius
+                                    // and margin: with 0.8 m, AEOS flew into the unseen wall behind
+                                    // the start in 3 of 30 paper-maze trials.
   double camera_range_m = 4.0;      // d_max^planner (Table I).
   double edge_length_m = 1.5;       // l_max (Table I).
   double ray_subsampling = 3.0;     // f_sub (Table III).
