@@ -22,10 +22,6 @@ inline float signOf(float d) { return d >= 0.f ? 1.f : -1.f; }
 
 }  // namespace
 
-float SemanticMap::Impl::propValue(const EsdfVoxel& e) const {
-  return e.fixed ? e.relay : std::fabs(e.distance);
-}
-
 void SemanticMap::Impl::setFixed(EsdfVoxel* e, float tsdf) const {
   e->fixed = 1;
   e->distance = tsdf;
@@ -37,24 +33,6 @@ void SemanticMap::Impl::resetEsdf(EsdfVoxel* e) const {
   e->distance = signOf(e->distance) * max_dist;
   e->relay = max_dist;
   e->parent = kNoParent;
-}
-
-bool SemanticMap::Impl::relax(const EsdfVoxel& ev, int k, EsdfVoxel* eu) const {
-  const float step = neighbours().step[k] * static_cast<float>(r);
-  float cand;
-  if (signOf(ev.distance) == signOf(eu->distance)) {
-    cand = propValue(ev) + step;
-  } else if (ev.fixed && !eu->fixed) {
-    cand = 0.5f * step;  // Sign change across the segment u-v: its midpoint.
-  } else {
-    return false;
-  }
-  if (!(cand < propValue(*eu) - 1e-6f) || cand > max_dist) return false;
-  if (eu->fixed)
-    eu->relay = cand;  // A band voxel keeps its TSDF as its value.
-  else
-    eu->distance = signOf(eu->distance) * cand;
-  return true;
 }
 
 void SemanticMap::Impl::pushOpen(const Eigen::Vector3i& v, EsdfVoxel* e) {
@@ -78,11 +56,20 @@ void SemanticMap::Impl::processRaise() {
   size_t head = 0;
   while (head < raise.size()) {
     const Eigen::Vector3i v = raise[head++];
+    const bool interior = isInterior(v);
+    Block* bv = interior ? findW(blockOf(v)) : nullptr;
+    const int lin_v = linearOf(v);
     for (int k = 0; k < 26; ++k) {
       const Eigen::Vector3i u = v + nb.offset[k];
-      Block* b = findW(blockOf(u));
-      if (b == nullptr) continue;
-      EsdfVoxel& e = b->esdf[linearOf(u)];
+      EsdfVoxel* pe;
+      if (interior) {
+        pe = &bv->esdf[lin_v + linear_delta[k]];
+      } else {
+        Block* b = findW(blockOf(u));
+        if (b == nullptr) continue;
+        pe = &b->esdf[linearOf(u)];
+      }
+      EsdfVoxel& e = *pe;
       if (!e.observed) continue;
       if (e.parent == 25 - k) {
         // Derived from v: reset (a band voxel falls back to its own value and stays a source).
@@ -116,16 +103,26 @@ int SemanticMap::Impl::processOpen() {
       cur.swap(buckets[bi]);
       for (const Eigen::Vector3i& v : cur) {
         Block* bv = findW(blockOf(v));
-        EsdfVoxel& ev = bv->esdf[linearOf(v)];
+        const int lin_v = linearOf(v);
+        EsdfVoxel& ev = bv->esdf[lin_v];
         ev.in_queue = 0;
         if (propValue(ev) >= max_dist) continue;
+        // Two thirds of the voxels of a 16^3 block have all 26 neighbours in the same block: no
+        // block lookups for them.
+        const bool interior = isInterior(v);
         for (int k = 0; k < 26; ++k) {
           const Eigen::Vector3i u = v + nb.offset[k];
-          Block* b = findW(blockOf(u));
-          if (b == nullptr) continue;
-          EsdfVoxel& e = b->esdf[linearOf(u)];
+          EsdfVoxel* pe;
+          if (interior) {
+            pe = &bv->esdf[lin_v + linear_delta[k]];
+          } else {
+            Block* b = findW(blockOf(u));
+            if (b == nullptr) continue;
+            pe = &b->esdf[linearOf(u)];
+          }
+          EsdfVoxel& e = *pe;
           if (!e.observed) continue;
-          if (relax(ev, k, &e)) {
+          if (relax(ev, step_m[k], &e)) {
             e.parent = static_cast<uint8_t>(25 - k);
             ++changed;
             pushOpen(u, &e);
@@ -186,7 +183,7 @@ void SemanticMap::Impl::updateEsdf() {
         if (bu == nullptr) continue;
         const EsdfVoxel& n = bu->esdf[linearOf(u)];
         if (!n.observed || propValue(n) >= max_dist) continue;
-        if (relax(n, 25 - k, &e)) e.parent = static_cast<uint8_t>(k);
+        if (relax(n, step_m[25 - k], &e)) e.parent = static_cast<uint8_t>(k);
       }
       pushOpen(v, &e);
       ++stats.esdf_voxels_changed;

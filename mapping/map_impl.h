@@ -94,6 +94,7 @@ struct SemanticMap::Impl {
   MapConfig config;
   double r = 0.2, inv_r = 5.0;
   int n = 16, shift = 4, mask = 15, n3 = 4096;
+  std::array<int, 26> linear_delta{};  // linearOf(v + offset[k]) - linearOf(v) inside a block.
   float trunc = 0.6f;
   float half_voxel = 0.1f;
   float band = 0.2f;
@@ -125,6 +126,15 @@ struct SemanticMap::Impl {
   }
   int linearOf(const Eigen::Vector3i& v) const {
     return (v.x() & mask) + n * ((v.y() & mask) + n * (v.z() & mask));
+  }
+  // True when all 26 neighbours of v lie in v's block; their linear index is then
+  // linearOf(v) + linear_delta[k].
+  bool isInterior(const Eigen::Vector3i& v) const {
+    const unsigned x = static_cast<unsigned>((v.x() & mask) - 1);
+    const unsigned y = static_cast<unsigned>((v.y() & mask) - 1);
+    const unsigned z = static_cast<unsigned>((v.z() & mask) - 1);
+    const unsigned lim = static_cast<unsigned>(n - 2);
+    return x < lim && y < lim && z < lim;
   }
   Eigen::Vector3i indexOf(const Eigen::Vector3d& p) const {
     return Eigen::Vector3i(static_cast<int>(std::floor(p.x() * inv_r)),
@@ -181,12 +191,30 @@ struct SemanticMap::Impl {
 
   // ESDF.
   void pushOpen(const Eigen::Vector3i& v, EsdfVoxel* e);
-  // Relaxes u = v + offset[k] (ESDF eu) from v (ESDF ev): true when eu got a smaller value.
-  bool relax(const EsdfVoxel& ev, int k, EsdfVoxel* eu) const;
+  // Relaxes u = v + offset[k] (ESDF eu) from v (ESDF ev), step_m = |offset[k]| r: true when eu
+  // got a smaller value. Inline: the ESDF's innermost operation (esdf.cc explains the field).
+  bool relax(const EsdfVoxel& ev, float step_m, EsdfVoxel* eu) const {
+    const bool same_side = (ev.distance >= 0.f) == (eu->distance >= 0.f);
+    float cand;
+    if (same_side) {
+      cand = propValue(ev) + step_m;
+    } else if (ev.fixed && !eu->fixed) {
+      cand = 0.5f * step_m;  // Sign change across the segment u-v: its midpoint.
+    } else {
+      return false;
+    }
+    if (!(cand < propValue(*eu) - 1e-6f) || cand > max_dist) return false;
+    if (eu->fixed)
+      eu->relay = cand;  // A band voxel keeps its TSDF as its value.
+    else
+      eu->distance = eu->distance >= 0.f ? cand : -cand;
+    return true;
+  }
   void resetEsdf(EsdfVoxel* e) const;             // Keeps the sign; max distance, no parent.
   void setFixed(EsdfVoxel* e, float tsdf) const;  // A band voxel: relays its own |TSDF|.
   // Value a voxel passes on: |distance|, or for a band voxel its relay.
-  float propValue(const EsdfVoxel& e) const;
+  float propValue(const EsdfVoxel& e) const { return e.fixed ? e.relay : std::fabs(e.distance); }
+  std::array<float, 26> step_m{};  // |offset[k]| r.
   void processRaise();
   int processOpen();
   void updateEsdf();

@@ -41,6 +41,11 @@ SemanticMap::Impl::Impl(const MapConfig& c) : config(c) {
   while ((1 << shift) < n) ++shift;
   mask = n - 1;
   n3 = n * n * n;
+  for (int k = 0; k < 26; ++k) {
+    const Eigen::Vector3i& o = neighbours().offset[k];
+    linear_delta[k] = o.x() + n * (o.y() + n * o.z());
+    step_m[k] = neighbours().step[k] * static_cast<float>(r);
+  }
   trunc = static_cast<float>(config.truncation_voxels * r);
   half_voxel = static_cast<float>(0.5 * r);
   band = static_cast<float>(config.esdf_fixed_band_voxels * r);
