@@ -16,5 +16,6 @@ target_link_libraries(ooe_sim
 ooe_add_tests(sim ooe::sim
   tests/collision_test.cc
   tests/depth_noise_test.cc
+  tests/mesh_test.cc
   tests/renderer_test.cc
   tests/trajectory_test.cc)

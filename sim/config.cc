@@ -15,6 +15,8 @@ bool RendererConfig::isValid(std::string* why) const {
   if (llvmpipe_threads < 0 || llvmpipe_threads > 64)
     return invalid(why, "llvmpipe_threads", "must be in [0, 64]");
   if (!(ambient >= 0 && ambient <= 1)) return invalid(why, "ambient", "must be in [0, 1]");
+  if (!(object_lod_cell_m >= 0 && object_lod_cell_m <= 0.5))
+    return invalid(why, "object_lod_cell_m", "must be in [0, 0.5]");
   return true;
 }
 

@@ -21,11 +21,16 @@ struct DepthNoiseConfig {
 };
 
 struct RendererConfig {
-  int llvmpipe_threads =
-      1;  // LP_NUM_THREADS for Mesa's llvmpipe: 1, so parallel trials do not fight.
+  int llvmpipe_threads = 0;  // LP_NUM_THREADS for Mesa's llvmpipe: 0 rasterises on the calling
+                             // thread (in trials 25-35 % less render time than 1 worker).
   bool cull_objects_outside_view =
       true;              // Skip drawing objects whose bounds are out of the frustum.
   double ambient = 0.5;  // Ambient share of the Lambert shading (keeps shaded colours detectable).
+  // Objects (not the world) are drawn from a vertex-clustered copy with this cell size [m]; 0
+  // draws the full mesh. A 28,800-triangle person costs ~2.7 ms per 320x200 frame in llvmpipe;
+  // 3 cm (28,800 -> 4,400 triangles; 6 px at 1 m, far below the 0.2 m map) keeps its shape.
+  // Collisions and the ground-truth boxes use the full mesh.
+  double object_lod_cell_m = 0.03;
 
   bool isValid(std::string* why) const;
   template <class V>
@@ -33,6 +38,8 @@ struct RendererConfig {
     v("llvmpipe_threads", llvmpipe_threads, "llvmpipe worker threads (LP_NUM_THREADS)");
     v("cull_objects_outside_view", cull_objects_outside_view, "skip objects out of the frustum");
     v("ambient", ambient, "ambient share of Lambert shading, in [0, 1]");
+    v("object_lod_cell_m", object_lod_cell_m,
+      "objects drawn vertex-clustered at this cell size [m]; 0 = full mesh");
   }
 };
 

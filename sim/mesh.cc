@@ -5,12 +5,15 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <array>
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "common/config.h"
 #include "common/status.h"
@@ -217,6 +220,61 @@ void saveMesh(const TriangleMesh& mesh, const std::string& path) {
   if (exporter.Export(scene.get(), format, path) != AI_SUCCESS) {
     throw InputError(path + ": cannot write mesh: " + exporter.GetErrorString());
   }
+}
+
+TriangleMesh clusterVertices(const TriangleMesh& mesh, double cell_m) {
+  if (!(cell_m > 0)) return mesh;
+  const size_t n = mesh.vertices.size();
+  const bool normals = mesh.normals.size() == n && n > 0;
+  // 21 bits per axis around the origin: cells of 1 mm cover +-1 km.
+  auto key = [cell_m](const Eigen::Vector3f& p) {
+    constexpr int64_t kOff = 1 << 20;
+    constexpr uint64_t kMask = (1u << 21) - 1;
+    const auto axis = [&](float x) {
+      return static_cast<uint64_t>(static_cast<int64_t>(std::floor(x / cell_m)) + kOff) & kMask;
+    };
+    return (axis(p.x()) << 42) | (axis(p.y()) << 21) | axis(p.z());
+  };
+  std::unordered_map<uint64_t, int> cluster_of_cell;
+  std::vector<int> cluster(n);
+  std::vector<Eigen::Vector3d> sum, nsum;
+  std::vector<int> count;
+  for (size_t i = 0; i < n; ++i) {
+    const auto [it, inserted] =
+        cluster_of_cell.emplace(key(mesh.vertices[i]), static_cast<int>(sum.size()));
+    if (inserted) {
+      sum.emplace_back(Eigen::Vector3d::Zero());
+      nsum.emplace_back(Eigen::Vector3d::Zero());
+      count.push_back(0);
+    }
+    const int c = it->second;
+    cluster[i] = c;
+    sum[c] += mesh.vertices[i].cast<double>();
+    if (normals) nsum[c] += mesh.normals[i].cast<double>();
+    ++count[c];
+  }
+  TriangleMesh out;
+  out.vertices.reserve(sum.size());
+  for (size_t c = 0; c < sum.size(); ++c) out.vertices.push_back((sum[c] / count[c]).cast<float>());
+  if (normals) {
+    for (size_t c = 0; c < sum.size(); ++c) {
+      const double len = nsum[c].norm();
+      out.normals.push_back(len > 1e-12 ? Eigen::Vector3f((nsum[c] / len).cast<float>())
+                                        : Eigen::Vector3f::UnitZ());
+    }
+  }
+  std::unordered_set<uint64_t> seen;  // Sorted cluster triple (21 bits each): drop repeats.
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    const Eigen::Vector3i c(cluster[t[0]], cluster[t[1]], cluster[t[2]]);
+    if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2]) continue;  // Collapsed.
+    std::array<int, 3> sorted = {c[0], c[1], c[2]};
+    std::sort(sorted.begin(), sorted.end());
+    const uint64_t k = (static_cast<uint64_t>(sorted[0]) << 42) |
+                       (static_cast<uint64_t>(sorted[1]) << 21) | static_cast<uint64_t>(sorted[2]);
+    if (!seen.insert(k).second) continue;
+    out.triangles.push_back(c);
+  }
+  return out;
 }
 
 }  // namespace ooe::sim

@@ -40,6 +40,11 @@ struct MeshImportOptions {
 // returns Collada and glTF scenes Y up, so those need up_axis: y. Only triangles are kept.
 // Throws ooe::InputError naming the file for a missing, unreadable or empty file.
 TriangleMesh loadMesh(const std::string& path, const MeshImportOptions& options = {});
+// Vertex clustering (Rossignac & Borrel 1993): vertices in the same cell_m grid cell merge into
+// their mean (normals: normalised mean); triangles that collapse or repeat are dropped. Every
+// vertex moves by less than a cell diagonal; a mesh whose vertices are all in distinct cells comes
+// back unchanged. Deterministic (clusters numbered by first vertex). cell_m <= 0: a copy.
+TriangleMesh clusterVertices(const TriangleMesh& mesh, double cell_m);
 // Writes with assimp's exporter; the format follows the extension (.obj, .ply, .stl).
 // Throws ooe::InputError on failure.
 void saveMesh(const TriangleMesh& mesh, const std::string& path);

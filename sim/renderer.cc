@@ -318,7 +318,15 @@ Renderer::Renderer(const Scene& scene, const CameraConfig& camera, const Rendere
   glUniform3f(I.u_light_W, light_W.x(), light_W.y(), light_W.z());
   glUniform1f(I.u_ambient, static_cast<float>(config.ambient));
 
-  for (const auto& m : scene.meshes) I.upload(m);
+  for (const auto& m : scene.meshes) {
+    if (config.object_lod_cell_m > 0 && m.instance_id != kInstanceWorld) {
+      SceneMesh lod = m;
+      lod.mesh_W = clusterVertices(m.mesh_W, config.object_lod_cell_m);
+      I.upload(lod);
+    } else {
+      I.upload(m);
+    }
+  }
   if (glGetError() != GL_NO_ERROR) throw std::runtime_error("renderer: GL error during setup");
   I.rgba.resize(static_cast<size_t>(W) * H * 4);
   I.ids.resize(static_cast<size_t>(W) * H);

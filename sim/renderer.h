@@ -16,10 +16,12 @@
 //
 // Threads: llvmpipe reads LP_NUM_THREADS once, when the first context of the process is created;
 // RendererConfig::llvmpipe_threads sets it then (later renderers asking for a different value log a
-// warning and share the first value). Default 1 worker thread; 0 rasterises on the calling thread.
-// Either way a trial uses about one core, so parallel trials (one process or thread each) do not
-// oversubscribe the machine the way llvmpipe's default (one thread per CPU, per context) would.
-// On this shared 2-core host 0 and 1 measured the same within noise (bench_sim --threads N).
+// warning and share the first value). Default 0: rasterise on the calling thread (1 = one worker
+// thread). Either way a trial uses about one core, so parallel trials (one process or thread each)
+// do not oversubscribe the machine the way llvmpipe's default (one thread per CPU, per context)
+// would. bench_sim --threads N: 0 and 1 within noise on the render loop alone; in trials
+// (render interleaved with mapping and planning) 0 took 25-35 % less render time (2.2-2.4 s vs
+// 3.0-3.7 s for 5 simulated minutes, paper maze, ours seed 2).
 
 #include <cstddef>  // common/image.h uses size_t without including it.
 #include <cstdint>

@@ -326,6 +326,49 @@ TEST(Renderer, FrustumCullingDoesNotChangeTheImage) {
   EXPECT_EQ(culled.lastStats().meshes_drawn, 1);
 }
 
+TEST(Renderer, ObjectLevelOfDetailKeepsDepthWithinACellOfTheTrueSphere) {
+  // A finely tessellated sphere object 2 m ahead: with object_lod_cell_m the renderer draws a
+  // clustered copy; its depth stays within a cell diagonal of the analytic sphere, the object's
+  // pixels barely change, and far fewer triangles are drawn.
+  const Eigen::Vector3d c(2.0, 0.0, 1.2);
+  const double radius = 0.5;
+  Scene scene;
+  scene.meshes.push_back({makeBox({-5, -5, -0.2}, {5, 5, 0}), kInstanceWorld, {90, 90, 90}});
+  scene.meshes.push_back(
+      {testing::makeSphere(c, radius, 192, 384), instanceIdOfObject(0), {200, 50, 50}});
+  RendererConfig full_config, lod_config;
+  full_config.object_lod_cell_m = 0;
+  lod_config.object_lod_cell_m = 0.02;
+  Renderer full(scene, CameraConfig{}, full_config), lod(scene, CameraConfig{}, lod_config);
+  const Transformation T = cameraPose(0, 0, 1.2, 0);
+  const Frame a = full.render(T), b = lod.render(T);
+  EXPECT_LT(lod.lastStats().triangles_drawn * 3, full.lastStats().triangles_drawn);
+  const PinholeCamera& cam = a.camera;
+  int pixels_a = 0, pixels_b = 0, checked = 0;
+  double worst_a = 0, worst_b = 0;
+  for (int r = 0; r < cam.height(); ++r)
+    for (int col = 0; col < cam.width(); ++col) {
+      pixels_a += a.instance_ids.at(col, r) == instanceIdOfObject(0);
+      pixels_b += b.instance_ids.at(col, r) == instanceIdOfObject(0);
+      const Eigen::Vector3d d = T.linear() * cam.backProjectPixel(col, r, 1.0);
+      const auto t = testing::raySphere(T.translation(), d, c, radius);
+      // Away from the silhouette (where the true ray grazes the sphere).
+      if (!t || !testing::raySphere(T.translation(), d, c, radius - 0.05)) continue;
+      ++checked;
+      worst_a = std::max(worst_a, std::abs(a.depth_m.at(col, r) - *t));
+      worst_b = std::max(worst_b, std::abs(b.depth_m.at(col, r) - *t));
+    }
+  std::printf("sphere: %d px checked, worst depth error full %.4f m, lod %.4f m; pixels %d / %d\n",
+              checked, worst_a, worst_b, pixels_a, pixels_b);
+  EXPECT_GT(checked, 2000);
+  EXPECT_LT(worst_a, 0.002);
+  EXPECT_LT(worst_b, 0.02 * std::sqrt(3.0));
+  EXPECT_NEAR(pixels_b, pixels_a, 0.03 * pixels_a);
+  // The world is never clustered: the floor renders identically.
+  for (int r = cam.height() - 10; r < cam.height(); ++r)
+    for (int col = 0; col < 20; ++col) EXPECT_EQ(a.depth_m.at(col, r), b.depth_m.at(col, r));
+}
+
 TEST(Renderer, SamePoseRendersByteIdenticalImages) {
   const BoxScene s = makeBoxScene();
   Renderer renderer(s.scene, CameraConfig{}, RendererConfig{});

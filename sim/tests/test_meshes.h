@@ -58,6 +58,42 @@ inline TriangleMesh makeQuad(const Eigen::Vector3d& center, const Eigen::Vector3
   return m;
 }
 
+// UV sphere: `rings` latitude bands x `segments` longitudes, CCW seen from outside, with vertex
+// normals.
+inline TriangleMesh makeSphere(const Eigen::Vector3d& c, double radius, int rings, int segments) {
+  TriangleMesh m;
+  for (int i = 0; i <= rings; ++i) {
+    const double th = M_PI * i / rings;
+    for (int j = 0; j < segments; ++j) {
+      const double ph = 2 * M_PI * j / segments;
+      const Eigen::Vector3d n(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph),
+                              std::cos(th));
+      m.vertices.push_back((c + radius * n).cast<float>());
+      m.normals.push_back(n.cast<float>());
+    }
+  }
+  auto at = [segments](int i, int j) { return i * segments + (j % segments); };
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      // Seen from outside, (i, j) -> (i + 1, j) -> (i + 1, j + 1) runs counter-clockwise.
+      if (i > 0) m.triangles.emplace_back(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      if (i < rings - 1) m.triangles.emplace_back(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  return m;
+}
+
+// Smallest t > 0 with o + t d on the sphere (|d| = any).
+inline std::optional<double> raySphere(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                       const Eigen::Vector3d& c, double radius) {
+  const Eigen::Vector3d oc = o - c;
+  const double a = d.squaredNorm(), b = 2 * oc.dot(d), q = oc.squaredNorm() - radius * radius;
+  const double disc = b * b - 4 * a * q;
+  if (disc < 0) return std::nullopt;
+  const double t = (-b - std::sqrt(disc)) / (2 * a);
+  if (t <= 0) return std::nullopt;
+  return t;
+}
+
 // Slab test: smallest t > 0 with origin + t dir on the box surface, seen from outside.
 inline std::optional<double> rayBox(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
                                     const AlignedBox& box) {
