@@ -454,6 +454,10 @@ int SemanticMap::countLabelled(const AlignedBox& box_W, int class_id) const {
     const Block* b = m.blocks.at(key).get();
     if (b->num_labelled == 0) continue;
     const Eigen::Vector3i base = b->index * m.n;
+    // Only blocks that overlap the box (a person's box touches a few of the map's blocks).
+    const Eigen::Vector3d lo = base.cast<double>() * m.r,
+                          hi = lo + Eigen::Vector3d::Constant(m.n * m.r);
+    if ((hi.array() < box_W.min.array()).any() || (lo.array() > box_W.max.array()).any()) continue;
     for (int i = 0; i < m.n3; ++i) {
       if (b->semantic[i].label != class_id + 1) continue;
       const Eigen::Vector3i v =

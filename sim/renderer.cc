@@ -407,9 +407,12 @@ void Renderer::render(const Transformation& T_W_C, Frame* frame) {
     frame->depth_m = DepthImage(W, H);
   if (frame->instance_ids.width() != W || frame->instance_ids.height() != H)
     frame->instance_ids = InstanceImage(W, H);
-  // z = n f / (f - d (f - n)) inverts d = f/(f-n) (1 - n/z); computed in double, stored as float.
-  const double n = I.near_m, f = I.far_m, range = I.camera.rangeM();
-  const double nf = n * f, fmn = f - n;
+  // z = n f / (f - d (f - n)) inverts d = f/(f-n) (1 - n/z). In float: f - d (f - n) loses at
+  // most ~5e-6 relative at the far end (d within 2^-24), i.e. < 0.1 mm at 4 m; the loop then
+  // vectorises (it was ~5 % of a trial's time in double).
+  const float n = static_cast<float>(I.near_m), f = static_cast<float>(I.far_m);
+  const float range = static_cast<float>(I.camera.rangeM());
+  const float nf = n * f, fmn = f - n;
   for (int row = 0; row < H; ++row) {
     const int gl_row = H - 1 - row;  // GL rows run bottom-up.
     const uint8_t* src_rgba = I.rgba.data() + static_cast<size_t>(gl_row) * W * 4;
@@ -421,13 +424,9 @@ void Renderer::render(const Transformation& T_W_C, Frame* frame) {
     for (int col = 0; col < W; ++col) {
       dst_rgb[col] = Rgb8{src_rgba[4 * col], src_rgba[4 * col + 1], src_rgba[4 * col + 2]};
       dst_id[col] = src_id[col];
-      const double d = src_d[col];
-      float z = 0.f;
-      if (d < 1.0) {
-        const double zm = nf / (f - d * fmn);
-        z = (zm <= range && zm >= n) ? static_cast<float>(zm) : 0.f;
-      }
-      dst_d[col] = z;
+      const float d = src_d[col];
+      const float zm = nf / (f - std::min(d, 0.999999f) * fmn);
+      dst_d[col] = (d < 1.f && zm <= range && zm >= n) ? zm : 0.f;
     }
   }
   frame->T_W_C = T_W_C;
