@@ -201,8 +201,32 @@ namespace {
 struct PixelRay {
   Eigen::Vector3d end_W;  // Surface point (or max-range point for clearing rays).
   float weight;
-  bool clearing;
+  bool clearing;  // No return: carves free space up to range, no surface.
 };
+
+// The ray of pixel (col, row), shared by both integrators: false when the pixel says nothing (a
+// NaN or inf depth is a sensor fault; nearer than near_m; no return while carve_no_return is off).
+// Weight 1/z^2 (or 1 when constant), at range for no-return pixels.
+bool pixelRay(const Frame& frame, int col, int row, bool carve_no_return, bool constant,
+              PixelRay* ray) {
+  const PinholeCamera& cam = frame.camera;
+  const Transformation& T = frame.T_W_C;
+  const double range = cam.rangeM();
+  const float z = frame.depth_m.at(col, row);
+  if (!std::isfinite(z)) return false;
+  ray->clearing = !(z > 0.f) || z > range;
+  if (ray->clearing && !carve_no_return) return false;
+  if (!ray->clearing && z < cam.nearM()) return false;
+  if (ray->clearing) {
+    const Eigen::Vector3d d_C = cam.rayDirection(Eigen::Vector2d(col + 0.5, row + 0.5));
+    ray->end_W = T.translation() + T.linear() * (d_C * range);
+    ray->weight = constant ? 1.f : static_cast<float>(1.0 / (range * range));
+  } else {
+    ray->end_W = T * cam.backProjectPixel(col, row, z);
+    ray->weight = constant ? 1.f : 1.f / (z * z);
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -220,21 +244,11 @@ void SemanticMap::Impl::integrateFast(const Frame& frame) {
   const int h_px = std::min(cam.height(), frame.depth_m.height());
   for (int row = stride / 2; row < h_px; row += stride) {
     for (int col = stride / 2; col < w_px; col += stride) {
-      const float z = frame.depth_m.at(col, row);
-      if (!std::isfinite(z)) continue;  // A NaN or inf depth is a sensor fault: it says nothing.
-      const bool no_return = !(z > 0.f) || z > range;
-      if (no_return && !config.carve_no_return) continue;
-      if (!no_return && z < cam.nearM()) continue;
-      Eigen::Vector3d p_W;
-      float w;
-      if (no_return) {
-        const Eigen::Vector3d d_C = cam.rayDirection(Eigen::Vector2d(col + 0.5, row + 0.5));
-        p_W = o + T.linear() * (d_C * range);
-        w = constant ? 1.f : static_cast<float>(1.0 / (range * range));
-      } else {
-        p_W = T * cam.backProjectPixel(col, row, z);
-        w = constant ? 1.f : 1.f / (z * z);
-      }
+      PixelRay ray;
+      if (!pixelRay(frame, col, row, config.carve_no_return, constant, &ray)) continue;
+      const Eigen::Vector3d& p_W = ray.end_W;
+      const float w = ray.weight;
+      const bool no_return = ray.clearing;
       const Eigen::Vector3d diff = p_W - o;
       const double dist = diff.norm();
       if (dist < 1e-6) continue;
@@ -284,23 +298,10 @@ void SemanticMap::Impl::integrateMerged(const Frame& frame) {
   int order = 0;
   for (int row = stride / 2; row < h_px; row += stride) {
     for (int col = stride / 2; col < w_px; col += stride) {
-      const float z = frame.depth_m.at(col, row);
-      if (!std::isfinite(z)) continue;  // A NaN or inf depth is a sensor fault: it says nothing.
-      const bool no_return = !(z > 0.f) || z > range;
-      if (no_return && !config.carve_no_return) continue;
-      if (!no_return && z < cam.nearM()) continue;
-      Eigen::Vector3d p_W;
-      float w;
-      if (no_return) {
-        const Eigen::Vector3d d_C = cam.rayDirection(Eigen::Vector2d(col + 0.5, row + 0.5));
-        p_W = o + T.linear() * (d_C * range);
-        w = constant ? 1.f : static_cast<float>(1.0 / (range * range));
-      } else {
-        p_W = T * cam.backProjectPixel(col, row, z);
-        w = constant ? 1.f : 1.f / (z * z);
-      }
-      entries.push_back(
-          {packIndex(indexOf(p_W)) * 2 + (no_return ? 1 : 0), order++, p_W, w, no_return});
+      PixelRay ray;
+      if (!pixelRay(frame, col, row, config.carve_no_return, constant, &ray)) continue;
+      entries.push_back({packIndex(indexOf(ray.end_W)) * 2 + (ray.clearing ? 1 : 0), order++,
+                         ray.end_W, ray.weight, ray.clearing});
     }
   }
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {

@@ -130,10 +130,23 @@ PlanResult AeosPlanner::plan(const PlannerInput& input) {
     return result;
   }
   if (!(nodes_[best].value > 0)) {
+    // Look around before giving up: a full turn in quarter turns, as the start-up of the RH-NBV
+    // implementation does; without it AEOS ended at t < 5 s, facing the start cell's wall, in 4 of
+    // 30 paper-maze runs.
+    if (look_around_left_ > 0) {
+      --look_around_left_;
+      kept_branch_.clear();
+      stats.action = "rotate";
+      result.segment = rotateSegment(config_, cur, 0.5 * kPi);
+      result.status = PlanStatus::kOk;
+      result.message = "no gain found within aeos_n_max nodes: rotating in place";
+      return result;
+    }
     result.status = PlanStatus::kExhausted;
-    result.message = "no gain found within aeos_n_max nodes";
+    result.message = "no gain found within aeos_n_max nodes, after a full turn in place";
     return result;
   }
+  look_around_left_ = kLookAroundQuarterTurns;
   // 5. Execute the first edge of the best branch; keep the rest for the next step.
   std::vector<int> branch;
   for (int n = best; n > 0; n = nodes_[n].parent) branch.push_back(n);

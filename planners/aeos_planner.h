@@ -65,6 +65,8 @@ class AeosPlanner : public Planner {
   std::vector<Eigen::Vector3d> positions_;
   NodeGrid grid_;
   std::vector<Viewpoint> kept_branch_;
+  static constexpr int kLookAroundQuarterTurns = 4;  // Turns in place before `exhausted`.
+  int look_around_left_ = kLookAroundQuarterTurns;
 };
 
 }  // namespace ooe::planners

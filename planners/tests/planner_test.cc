@@ -174,9 +174,24 @@ TEST(Aeos, StopsAtNMaxWithoutGainAndReinsertsTheBranch) {
   known.map.fillBox(known.bounds, VoxelClass::kFree);
   known.map.updateEsdf();
   AeosPlanner a2(known.context(0));
-  const PlanResult e = a2.plan(known.input());
+  // It looks around first (a full turn in quarter turns, in place), then gives up.
+  PlannerInput in = known.input();
+  PlanResult e;
+  int rotations = 0;
+  for (int i = 0; i < 10; ++i) {
+    e = a2.plan(in);
+    EXPECT_EQ(e.stats.nodes_in_tree, PlannerConfig{}.aeos_n_max + 1);
+    if (e.status != PlanStatus::kOk) break;
+    EXPECT_EQ(e.stats.action, "rotate");
+    ASSERT_EQ(e.segment.waypoints.size(), 2u);
+    EXPECT_EQ(e.segment.waypoints.back().position, in.current.position);
+    EXPECT_NEAR(std::abs(wrapAngle(e.segment.waypoints.back().yaw_rad - in.current.yaw_rad)),
+                0.5 * M_PI, 1e-9);
+    ++rotations;
+    in.current = e.segment.waypoints.back();
+  }
   EXPECT_EQ(e.status, PlanStatus::kExhausted) << e.message;
-  EXPECT_EQ(e.stats.nodes_in_tree, PlannerConfig{}.aeos_n_max + 1);
+  EXPECT_EQ(rotations, 4);
 }
 
 std::set<std::tuple<double, double, double>> positions(const std::vector<TreeNodeInfo>& t) {
