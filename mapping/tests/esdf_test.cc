@@ -130,7 +130,7 @@ void expectIncrementalEqualsBatch(SemanticMap& map, int* compared) {
   *compared += static_cast<int>(incremental.size());
 }
 
-TEST(Esdf, IncrementalEqualsBatchAndBothSatisfyTheDefinitionOverAFlightWithAnObjectThatGoesAway) {
+TEST(Esdf, IncrementalEqualsBatchOverAFlightWithAnObjectThatGoesAway) {
   MapConfig config;
   config.esdf_min_diff_m = 0;  // Every band change propagates: exact equality expected.
   SemanticMap map(config);
@@ -161,7 +161,7 @@ TEST(Esdf, IncrementalEqualsBatchAndBothSatisfyTheDefinitionOverAFlightWithAnObj
 
 // A closed 2.8 x 2.8 x 2.2 m room seen from its centre in all directions: the field against its
 // definition (brute force) and against the room's true geometry.
-void checkRoom(double band_voxels, double max_mean_error_m, double max_error_m) {
+void checkRoom(double band_voxels, double bound, double max_mean_error_m, double max_error_m) {
   Scene room;
   room.planes.push_back({Eigen::Vector3d::UnitX(), 0.13});
   room.planes.push_back({-Eigen::Vector3d::UnitX(), -2.93});
@@ -184,7 +184,7 @@ void checkRoom(double band_voxels, double max_mean_error_m, double max_error_m) 
   int compared = 0;
   expectIncrementalEqualsBatch(map, &compared);
   int checked = 0;
-  expectWithinBoundOfBruteForce(map, kChamferBound, &checked);
+  expectWithinBoundOfBruteForce(map, bound, &checked);
   EXPECT_GT(checked, 500);
 
   // Against the room's true geometry: the distance from a free voxel's centre to the nearest wall.
@@ -219,14 +219,17 @@ void checkRoom(double band_voxels, double max_mean_error_m, double max_error_m) 
   EXPECT_GT(g.z(), 0.9);  // Near the floor the distance grows upwards.
 }
 
-// Error against the true room (mean / worst): measured 0.051 / 0.149 m with a one-voxel band and
-// 0.029 / 0.162 m with the default band; the field before TSDF-jump sources and band relays gave
-// 0.050 / 0.339 m and 0.038 / 0.189 m (and worst ratios to brute force of 5.5 and 1.34).
-TEST(Esdf, RoomWithinChamferBoundOfBruteForceAndOfTrueGeometryOneVoxelBand) {
-  checkRoom(1.0, 0.065, 0.16);
+// Bound to brute force: with a one-voxel band the 8 % holds (7.5 % measured); with the
+// default two-voxel band, paths relayed through band voxels start from their projective TSDF
+// values and reach 9.3 %, inside the 11.5 % chamfer bound. Error against the true room (mean /
+// worst): measured 0.051 / 0.149 m (one-voxel band) and 0.029 / 0.162 m (default band); the field
+// before TSDF-jump sources and band relays gave 0.050 / 0.339 m and 0.038 / 0.189 m (and worst
+// ratios to brute force of 5.5 and 1.34).
+TEST(Esdf, RoomWithin8PercentOfBruteForceAndNearTrueGeometryOneVoxelBand) {
+  checkRoom(1.0, 1.08, 0.065, 0.16);
 }
-TEST(Esdf, RoomWithinChamferBoundOfBruteForceAndOfTrueGeometryDefaultBand) {
-  checkRoom(MapConfig{}.esdf_fixed_band_voxels, 0.035, 0.17);
+TEST(Esdf, RoomWithinChamferBoundOfBruteForceAndNearTrueGeometryDefaultBand) {
+  checkRoom(MapConfig{}.esdf_fixed_band_voxels, kChamferBound, 0.035, 0.17);
 }
 
 }  // namespace
