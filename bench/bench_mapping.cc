@@ -278,7 +278,24 @@ int main(int argc, char** argv) {
                                 for (const Frame& f : octo_set) octomapInsert(&tree, f, stride);
                               }),
                    {.unit = "frame"});
+  // Like for like with Voxblox's comparison (TSDF integration vs OctoMap insertion): the TSDF
+  // stage of the same integrate() calls, without the ESDF and label updates OctoMap does not do.
+  {
+    std::vector<double> tsdf_only;
+    for (int r = 0; r < 5; ++r) {
+      ooe::mapping::SemanticMap m(config);
+      double sum = 0;
+      for (const Frame& f : octo_set) {
+        m.integrate(f);
+        sum += m.lastIntegrateStats().tsdf_ms;
+      }
+      tsdf_only.push_back(sum / n);
+    }
+    suite.addSamples("ours_fast_tsdf_stage_wall", tsdf_only, {.unit = "frame"});
+  }
   suite.compare("ours_vs_octomap_cpu", "ours_fast_cpu", "octomap_all_pixels_cpu");
+  suite.compare("ours_tsdf_stage_vs_octomap", "ours_fast_tsdf_stage_wall",
+                "octomap_all_pixels_cpu");
   suite.compare("ours_vs_octomap_same_stride_cpu", "ours_fast_cpu", "octomap_same_stride_cpu");
   suite.compare("merged_vs_octomap_cpu", "ours_merged_cpu", "octomap_all_pixels_cpu");
   suite.print();
