@@ -9,6 +9,16 @@
 
 namespace ooe::runner {
 
+nlohmann::ordered_json provenanceJson(const Provenance& p) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  j["version"] = p.version;
+  j["git_hash"] = p.git_hash;
+  j["host"] = p.host;
+  j["cpu"] = p.cpu;
+  j["date_utc"] = p.date_utc;
+  return j;
+}
+
 Provenance currentProvenance() {
   Provenance p;
   p.version = OOE_VERSION;

@@ -1,6 +1,7 @@
 #pragma once
 // Provenance every results file carries: version (git hash), host, CPU, date.
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace ooe::runner {
@@ -14,5 +15,8 @@ struct Provenance {
 };
 
 Provenance currentProvenance();
+// The object every results file carries under "provenance": version, git_hash, host, cpu,
+// date_utc, in that order.
+nlohmann::ordered_json provenanceJson(const Provenance& p = currentProvenance());
 
 }  // namespace ooe::runner

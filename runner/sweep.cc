@@ -22,16 +22,6 @@ using scenarios::TrialSpec;
 
 namespace {
 
-Json provenanceJson(const Provenance& p) {
-  Json j = Json::object();
-  j["version"] = p.version;
-  j["git_hash"] = p.git_hash;
-  j["host"] = p.host;
-  j["cpu"] = p.cpu;
-  j["date_utc"] = p.date_utc;
-  return j;
-}
-
 Json keysOf(const std::vector<TrialSpec>& trials) {
   Json keys = Json::array();
   for (const auto& t : trials) keys.push_back(trialKey(t));
@@ -205,7 +195,7 @@ Json failedTrialJson(const TrialSpec& spec, const Json& skeleton, const std::str
   for (const auto& [k, v] : skeleton.items()) {
     if (!j.contains(k) && k != "provenance" && k != "timing") j[k] = v;
   }
-  j["provenance"] = provenanceJson(currentProvenance());
+  j["provenance"] = provenanceJson();
   Json timing = Json::object();
   timing["wall_s"] = wall_s;
   j["timing"] = timing;
@@ -225,7 +215,7 @@ SweepReport runSweep(const SweepPlan& plan, const TrialFunction& trial,
   // Manifest: identifies the sweep; a resumed run must be the same sweep.
   Json manifest = Json::object();
   manifest["format"] = "ooe.manifest/1";
-  manifest["provenance"] = provenanceJson(currentProvenance());
+  manifest["provenance"] = provenanceJson();
   manifest["sweep"] = plan.sweep;
   Json shard = Json::object();
   shard["index"] = options.shard.index;
@@ -402,7 +392,7 @@ MergeReport mergeSweeps(const std::string& out_dir, const std::vector<std::strin
   }
   Json manifest = Json::object();
   manifest["format"] = "ooe.manifest/1";
-  manifest["provenance"] = provenanceJson(currentProvenance());
+  manifest["provenance"] = provenanceJson();
   manifest["sweep"] = ref["sweep"];
   manifest["shard"] = nullptr;
   manifest["merged_from"] = merged_from;

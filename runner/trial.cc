@@ -58,17 +58,6 @@ std::string checkpointName(double t_s) {
   return buf;
 }
 
-Json provenanceJson() {
-  const Provenance p = currentProvenance();
-  Json j = Json::object();
-  j["version"] = p.version;
-  j["git_hash"] = p.git_hash;
-  j["host"] = p.host;
-  j["cpu"] = p.cpu;
-  j["date_utc"] = p.date_utc;
-  return j;
-}
-
 }  // namespace
 
 Json trialSkeleton(const scenarios::Scenario& scenario, const scenarios::LoadedWorld* world) {

@@ -9,15 +9,6 @@
 
 namespace {
 
-nlohmann::json provenanceJson() {
-  const auto p = ooe::runner::currentProvenance();
-  return {{"version", p.version},
-          {"git_hash", p.git_hash},
-          {"host", p.host},
-          {"cpu", p.cpu},
-          {"date_utc", p.date_utc}};
-}
-
 int runAnalyze(int argc, char** argv) {
   ooe::cli::Args args(argc, argv, {"help", "from-trial-json", "quiet"});
   if (args.has("help")) {
@@ -43,7 +34,7 @@ int runAnalyze(int argc, char** argv) {
   opt.from_checkpoints = !args.has("from-trial-json");
   const auto a = ooe::analysis::analyzeDir(dir, opt);
   ooe::analysis::printWarnings("ooe analyze", a->warnings);
-  ooe::analysis::writeAnalysis(*a, provenanceJson());
+  ooe::analysis::writeAnalysis(*a, nlohmann::json(ooe::runner::provenanceJson()));
   if (!args.has("quiet")) {
     std::printf("%zu trials in %s\n", a->trials.size(), dir.c_str());
     for (const auto& s : a->stats) {

@@ -117,12 +117,7 @@ int runDetect(int argc, char** argv) {
   j["detector_config"] = ooe::runner::configToJson(sc.detector);
   j["scenario"] = sc.source_path.empty() ? path : sc.source_path;
   j["seed"] = seed;
-  const ooe::runner::Provenance p = ooe::runner::currentProvenance();
-  j["provenance"] = {{"version", p.version},
-                     {"git_hash", p.git_hash},
-                     {"host", p.host},
-                     {"cpu", p.cpu},
-                     {"date_utc", p.date_utc}};
+  j["provenance"] = ooe::runner::provenanceJson();
 
   cv::Mat overlay = ooe::detection::toBgr(frame.rgb);
   ooe::detection::drawDetections(&overlay, detections);

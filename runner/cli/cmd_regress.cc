@@ -37,12 +37,7 @@ int runRegress(int argc, char** argv) {
   const auto a = ooe::analysis::analyzeDir(dir, aopt);
   ooe::analysis::printWarnings("ooe regress", a->warnings);
   if (write) {
-    const auto p = ooe::runner::currentProvenance();
-    const nlohmann::json prov = {{"version", p.version},
-                                 {"git_hash", p.git_hash},
-                                 {"host", p.host},
-                                 {"cpu", p.cpu},
-                                 {"date_utc", p.date_utc}};
+    const nlohmann::json prov(ooe::runner::provenanceJson());
     const std::string file = args.require("write-baseline");
     ooe::analysis::writeFileAtomic(file, ooe::analysis::makeBaseline(*a, prov).dump(2) + "\n");
     std::printf("wrote baseline %s\n", file.c_str());

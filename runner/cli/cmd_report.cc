@@ -31,12 +31,7 @@ int runReport(int argc, char** argv) {
   ooe::analysis::AnalyzeOptions opt;
   opt.from_checkpoints = !args.has("from-trial-json");
   const auto a = ooe::analysis::analyzeDir(dir, opt);
-  const auto p = ooe::runner::currentProvenance();
-  const nlohmann::json prov = {{"version", p.version},
-                               {"git_hash", p.git_hash},
-                               {"host", p.host},
-                               {"cpu", p.cpu},
-                               {"date_utc", p.date_utc}};
+  const nlohmann::json prov(ooe::runner::provenanceJson());
   const auto files = ooe::analysis::writeReport(*a, prov, out);
   ooe::analysis::printWarnings("ooe report", a->warnings);
   ooe::analysis::printWarnings("ooe report", files.warnings);
