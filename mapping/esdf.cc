@@ -61,14 +61,8 @@ void SemanticMap::Impl::processRaise() {
     const int lin_v = linearOf(v);
     for (int k = 0; k < 26; ++k) {
       const Eigen::Vector3i u = v + nb.offset[k];
-      EsdfVoxel* pe;
-      if (interior) {
-        pe = &bv->esdf[lin_v + linear_delta[k]];
-      } else {
-        Block* b = findW(blockOf(u));
-        if (b == nullptr) continue;
-        pe = &b->esdf[linearOf(u)];
-      }
+      EsdfVoxel* pe = esdfNeighbour(bv, lin_v, interior, u, k);
+      if (pe == nullptr) continue;
       EsdfVoxel& e = *pe;
       if (!e.observed) continue;
       if (e.parent == 25 - k) {
@@ -112,14 +106,8 @@ int SemanticMap::Impl::processOpen() {
         const bool interior = isInterior(v);
         for (int k = 0; k < 26; ++k) {
           const Eigen::Vector3i u = v + nb.offset[k];
-          EsdfVoxel* pe;
-          if (interior) {
-            pe = &bv->esdf[lin_v + linear_delta[k]];
-          } else {
-            Block* b = findW(blockOf(u));
-            if (b == nullptr) continue;
-            pe = &b->esdf[linearOf(u)];
-          }
+          EsdfVoxel* pe = esdfNeighbour(bv, lin_v, interior, u, k);
+          if (pe == nullptr) continue;
           EsdfVoxel& e = *pe;
           if (!e.observed) continue;
           if (relax(ev, step_m[k], &e)) {

@@ -136,6 +136,14 @@ struct SemanticMap::Impl {
     const unsigned lim = static_cast<unsigned>(n - 2);
     return x < lim && y < lim && z < lim;
   }
+  // The ESDF voxel of u = v + offset[k]; bv and lin_v are v's block and linear index (bv may be
+  // null unless interior). nullptr where u's block does not exist.
+  EsdfVoxel* esdfNeighbour(Block* bv, int lin_v, bool interior, const Eigen::Vector3i& u,
+                           int k) const {
+    if (interior) return &bv->esdf[lin_v + linear_delta[k]];
+    Block* b = findW(blockOf(u));
+    return b ? &b->esdf[linearOf(u)] : nullptr;
+  }
   Eigen::Vector3i indexOf(const Eigen::Vector3d& p) const {
     return Eigen::Vector3i(static_cast<int>(std::floor(p.x() * inv_r)),
                            static_cast<int>(std::floor(p.y() * inv_r)),
