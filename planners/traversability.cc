@@ -107,16 +107,20 @@ double Traversability::firstBlocked(const MapView& map, const Eigen::Vector3d& a
   // (`exhausted` at ~75 s in the paper maze). While the walk has not yet reached a traversable
   // point, a point is accepted when it is observed, clear of the bare collision radius, and no
   // closer to obstacles than the point before (moving away); at most one margin-radius long.
-  bool escaping = !isTraversable(map, a);
+  // Decided only when the first point is blocked: a itself is then checked (not on every segment).
+  bool escaping = false;
   bool observed = false;
-  double last = escaping ? clearance(map, a, &observed) : 0.0;
-  escaping = escaping && observed && last > bare_radius_;
+  double last = 0.0;
   for (int i = 1; i <= n; ++i) {
     const double f = static_cast<double>(i) / n;
     const Eigen::Vector3d p = a + f * (b - a);
     if (isTraversable(map, p)) {
       escaping = false;
       continue;
+    }
+    if (i == 1) {
+      last = clearance(map, a, &observed);
+      escaping = observed && last > bare_radius_ && !isTraversable(map, a);
     }
     if (escaping && f * length <= radius_) {
       const double d = clearance(map, p, &observed);
