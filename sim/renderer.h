@@ -12,7 +12,10 @@
 // back-projected with K is the rasterised surface point. Depth is metric z along the optical axis,
 // recovered exactly from the window depth d: z = n f / (f - d (f - n)) with n = camera near_m and
 // f = 1.05 range_m; pixels beyond range_m, nearer than near_m or background are 0.
-// Back-face culling is on: meshes must wind CCW seen from outside (sim/mesh.h).
+// Back-face culling is on: meshes must wind CCW seen from outside (sim/mesh.h). Objects (every mesh
+// but the world) are uploaded vertex-clustered at RendererConfig::object_lod_cell_m (sim/mesh.h
+// clusterVertices): what the camera sees of a person differs from its full mesh by less than a
+// cell; collision checks and ground-truth boxes use the full mesh.
 //
 // Threads: llvmpipe reads LP_NUM_THREADS once, when the first context of the process is created;
 // RendererConfig::llvmpipe_threads sets it then (later renderers asking for a different value log a
