@@ -68,6 +68,8 @@ bool ColorConfig::isValid(std::string* why) const {
 }
 
 bool DnnConfig::isValid(std::string* why) const {
+  if (opencv_threads < 0 || opencv_threads > 256)
+    return invalid(why, "opencv_threads", "must be in [0, 256]");
   if (input_size_px < 32 || input_size_px % 32 != 0)
     return invalid(why, "input_size_px", "must be a multiple of 32, >= 32");
   if (!(confidence_threshold >= 0 && confidence_threshold <= 1))

@@ -105,6 +105,10 @@ struct DnnConfig {
   bool normalized_boxes = true;      // Box columns in [0, 1] of the input (Darknet); else pixels.
   bool multiply_objectness = false;  // Score = objectness * class score (most ONNX exports);
                                      // false: class scores already include it (OpenCV Darknet).
+  // OpenCV worker threads for inference (cv::setNumThreads, process-wide: a trial runs in its own
+  // worker process). 1: one core per trial, like the renderer, so `ooe sweep --jobs N` does not
+  // oversubscribe the machine; 0: OpenCV's default (all cores).
+  int opencv_threads = 1;
 
   bool isValid(std::string* why) const;
   template <class V>
@@ -118,6 +122,7 @@ struct DnnConfig {
     v("model_class_names", model_class_names, "model classes in output order (empty: COCO)");
     v("normalized_boxes", normalized_boxes, "box outputs normalised to [0, 1] (Darknet)");
     v("multiply_objectness", multiply_objectness, "multiply class scores by objectness");
+    v("opencv_threads", opencv_threads, "OpenCV inference threads (1 per trial; 0: all cores)");
   }
 };
 

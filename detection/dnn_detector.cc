@@ -193,6 +193,7 @@ DnnDetector::DnnDetector(const DnnConfig& config, const DetectorContext& context
                        "' is neither a Darknet .weights nor an .onnx file");
     }
     if (net_.empty()) throw cv::Exception(0, "empty network", "readNet", __FILE__, __LINE__);
+    if (config_.opencv_threads > 0) cv::setNumThreads(config_.opencv_threads);
     net_.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
     net_.setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
     output_names_ = net_.getUnconnectedOutLayersNames();

@@ -208,8 +208,10 @@ TEST(Dnn, TinyDarknetWithRandomWeightsRunsThePipeline) {
   c.class_names = {"person", "dog:dog"};
   DetectorContext ctx;
   ctx.classes = {"person", "dog"};
+  cv::setNumThreads(3);
   DnnDetector det(c, ctx);
   EXPECT_EQ(det.name(), "dnn");
+  EXPECT_EQ(cv::getNumThreads(), 1);  // opencv_threads: one core per trial by default.
   Frame f = testing::blankFrame();
   testing::fillRect(&f, 0, 100, 40, 30, 90, 2.0f);
   const Detections d = det.detect(f);
