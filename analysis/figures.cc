@@ -269,26 +269,19 @@ FigureFiles render(const std::string& base, const FigureOptions& o,
     if (st != CAIRO_STATUS_SUCCESS) throw std::runtime_error(tmp + ": cannot write PNG");
     fs::rename(tmp, files.png);
   }
-  {
-    const std::string tmp = files.svg + suffix;
-    cairo_surface_t* s = cairo_svg_surface_create(tmp.c_str(), o.width_pt, o.height_pt);
+  // The vector formats: one surface constructor each, the same paint / finish / rename.
+  const auto writeVector = [&](const std::string& path, auto create) {
+    const std::string tmp = path + suffix;
+    cairo_surface_t* s = create(tmp.c_str(), o.width_pt, o.height_pt);
     checkSurface(s, tmp);
     paint(s, 1.0);
     cairo_surface_finish(s);
     checkSurface(s, tmp);
     cairo_surface_destroy(s);
-    fs::rename(tmp, files.svg);
-  }
-  {
-    const std::string tmp = files.pdf + suffix;
-    cairo_surface_t* s = cairo_pdf_surface_create(tmp.c_str(), o.width_pt, o.height_pt);
-    checkSurface(s, tmp);
-    paint(s, 1.0);
-    cairo_surface_finish(s);
-    checkSurface(s, tmp);
-    cairo_surface_destroy(s);
-    fs::rename(tmp, files.pdf);
-  }
+    fs::rename(tmp, path);
+  };
+  writeVector(files.svg, cairo_svg_surface_create);
+  writeVector(files.pdf, cairo_pdf_surface_create);
   return files;
 }
 
