@@ -1,9 +1,9 @@
 #pragma once
 // Small pieces shared by the planner implementations.
 
-#include <chrono>
 #include <memory>
 
+#include "common/timer.h"
 #include "planners/map_view.h"
 #include "planners/planner.h"
 #include "planners/semantic_map_view.h"
@@ -30,22 +30,6 @@ inline void beginGainStep(const PlannerConfig& config, const AlignedBox& bounds_
   }
   cache->beginStep(map);
 }
-
-// Adds the elapsed wall time to a millisecond counter on destruction (reporting only).
-class ScopedTimer {
- public:
-  explicit ScopedTimer(double* ms) : ms_(ms), t0_(std::chrono::steady_clock::now()) {}
-  ~ScopedTimer() {
-    *ms_ +=
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0_).count();
-  }
-  ScopedTimer(const ScopedTimer&) = delete;
-  ScopedTimer& operator=(const ScopedTimer&) = delete;
-
- private:
-  double* ms_;
-  std::chrono::steady_clock::time_point t0_;
-};
 
 // A rotate-in-place segment at the current viewpoint.
 inline Segment rotateSegment(const PlannerConfig& config, const Viewpoint& current, double dyaw) {

@@ -11,6 +11,7 @@
 #include "common/frame.h"
 #include "common/rng.h"
 #include "common/status.h"
+#include "common/timer.h"
 #include "detection/detector.h"
 #include "mapping/semantic_map.h"
 #include "planners/planner.h"
@@ -28,16 +29,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Adds the wall time of a scope to one stage.
-class StageTimer {
- public:
-  explicit StageTimer(double* acc) : acc_(acc), t0_(Clock::now()) {}
-  ~StageTimer() { *acc_ += std::chrono::duration<double>(Clock::now() - t0_).count(); }
-
- private:
-  double* acc_;
-  Clock::time_point t0_;
-};
+// Adds the wall time of a scope to one stage [s].
+using StageTimer = ScopedTimer<std::ratio<1>>;
 
 double peakRssMiB() {
   std::ifstream in("/proc/self/status");
