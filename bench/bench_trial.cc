@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
     stage("render", s.render, frames, "frame");
     stage("detect", s.detect, frames, "frame");
     stage("integrate", s.integrate, frames, "frame");
+    stage("esdf", s.esdf, frames, "frame");
     stage("label", s.label, frames, "frame");
     stage("plan", s.plan, r.planner_steps > 0 ? r.planner_steps : 1, "step");
     stage("checkpoint", s.checkpoint, r.checkpoint_files.empty() ? 1 : r.checkpoint_files.size(),
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
     for (const auto& [name, v] : {std::pair{"share_render", s.render},
                                   {"share_detect", s.detect},
                                   {"share_integrate", s.integrate},
+                                  {"share_esdf", s.esdf},
                                   {"share_label", s.label},
                                   {"share_plan", s.plan},
                                   {"share_checkpoint", s.checkpoint},

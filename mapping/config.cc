@@ -25,6 +25,9 @@ bool MapConfig::isValid(std::string* why) const {
   if (!(esdf_fixed_band_voxels >= 0.5 && esdf_fixed_band_voxels <= truncation_voxels))
     return invalid(why, "esdf_fixed_band_voxels", "must be in [0.5, truncation_voxels]");
   if (!(esdf_min_diff_m >= 0)) return invalid(why, "esdf_min_diff_m", "must be >= 0");
+  if (esdf_update != "on_demand" && esdf_update != "every_frame")
+    return invalid(why, "esdf_update",
+                   "must be on_demand or every_frame, got '" + esdf_update + "'");
   if (gradient_test != "similar" && gradient_test != "as_written")
     return invalid(why, "gradient_test",
                    "must be similar or as_written, got '" + gradient_test + "'");

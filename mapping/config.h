@@ -27,8 +27,14 @@ struct MapConfig {
   // next to a wall can lie just outside the band (its centre up to a voxel from the surface) and
   // then no positive site exists near the wall: free voxels read the distance to a farther surface.
   double esdf_fixed_band_voxels = 2.0;
-  double esdf_min_diff_m = 0.01;          // Band changes smaller than this do not update the ESDF.
-  std::string gradient_test = "similar";  // Eq. (2): similar (g_c.g_w >= g_TH) | as_written (<).
+  double esdf_min_diff_m = 0.01;  // Band changes smaller than this do not update the ESDF.
+  // When the ESDF catches up with the TSDF: "on_demand" (default) queues the voxels each
+  // integrate() updated and processes them all at the next ESDF read (distance(), gradient(),
+  // esdfDistance(), a label() with detections, updateEsdf()), as Voxblox updates its ESDF at a
+  // lower rate than its TSDF; "every_frame" updates it inside integrate(). Same field either way,
+  // up to esdf_min_diff_m (a band change is compared with the value at the last update).
+  std::string esdf_update = "on_demand";
+  std::string gradient_test = "similar";    // Eq. (2): similar (g_c.g_w >= g_TH) | as_written (<).
   double frontier_projection_max_m = 10.0;  // Fig. 2: how far a frontier label is projected [m].
   int wavefront_max_voxels = 20000;  // Safety cap on the voxels one detection's BFS may label.
 
@@ -50,6 +56,7 @@ struct MapConfig {
     v("pixel_stride", pixel_stride, "integrate every k-th pixel; 0 = auto");
     v("esdf_fixed_band_voxels", esdf_fixed_band_voxels, "ESDF fixed band half-width [voxels]");
     v("esdf_min_diff_m", esdf_min_diff_m, "smallest TSDF change that updates the ESDF band [m]");
+    v("esdf_update", esdf_update, "ESDF update: on_demand (at the next read) | every_frame");
     v("gradient_test", gradient_test, "eq. (2) test: similar | as_written");
     v("frontier_projection_max_m", frontier_projection_max_m,
       "max projection distance of frontier labels [m]");

@@ -10,6 +10,7 @@
 // value ("relay"), so a two-voxel band does not block the shortest path to the surface.
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "mapping/map_impl.h"
@@ -74,7 +75,7 @@ void SemanticMap::Impl::processRaise() {
           resetEsdf(&e);
         }
         raise.push_back(u);
-        ++stats.esdf_voxels_changed;
+        ++esdf_changed;
       } else {
         pushOpen(u, &e);
       }
@@ -122,17 +123,38 @@ int SemanticMap::Impl::processOpen() {
   return changed;
 }
 
+void SemanticMap::Impl::queueEsdf() {
+  for (const Eigen::Vector3i& v : updated) {
+    Block* b = findW(blockOf(v));
+    if (b == nullptr) continue;  // A zero-weight update allocates nothing.
+    EsdfVoxel& e = b->esdf[linearOf(v)];
+    if (e.pending) continue;
+    e.pending = 1;
+    esdf_pending.push_back(v);
+  }
+  if (!esdf_pending.empty()) esdf_stale.store(true, std::memory_order_release);
+}
+
+void SemanticMap::Impl::syncEsdf() {
+  if (!esdf_stale.load(std::memory_order_acquire)) return;
+  std::lock_guard<std::mutex> lock(esdf_mutex);
+  if (!esdf_stale.load(std::memory_order_relaxed)) return;  // Another reader did it.
+  updateEsdf();
+}
+
 void SemanticMap::Impl::updateEsdf() {
+  const auto t0 = std::chrono::steady_clock::now();
   const Neighbours& nb = neighbours();
   // Voxblox's min_diff: small band changes (the running average settling) are not propagated.
   const float min_diff = static_cast<float>(config.esdf_min_diff_m);
-  for (const Eigen::Vector3i& v : updated) {
+  esdf_changed = 0;
+  for (const Eigen::Vector3i& v : esdf_pending) {
     Block* b = findW(blockOf(v));
-    if (b == nullptr) continue;
     const int lin = linearOf(v);
+    EsdfVoxel& e = b->esdf[lin];
+    e.pending = 0;
     const TsdfVoxel& t = b->tsdf[lin];
     if (t.weight <= kWeightEpsilon) continue;
-    EsdfVoxel& e = b->esdf[lin];
     const float d = t.distance;
     const float s = signOf(d);
     if (std::fabs(d) <= band) {
@@ -141,7 +163,7 @@ void SemanticMap::Impl::updateEsdf() {
         e.observed = 1;
         setFixed(&e, d);
         pushOpen(v, &e);
-        ++stats.esdf_voxels_changed;
+        ++esdf_changed;
       } else if (!e.fixed || (signOf(e.distance) != s) || std::fabs(e.distance - d) > min_diff) {
         const float old_prop = propValue(e);
         const bool sign_changed = signOf(e.distance) != s;
@@ -155,7 +177,7 @@ void SemanticMap::Impl::updateEsdf() {
         }
         if (sign_changed || propValue(e) > old_prop + 1e-6f) raise.push_back(v);
         pushOpen(v, &e);
-        ++stats.esdf_voxels_changed;
+        ++esdf_changed;
       }
       continue;
     }
@@ -174,21 +196,30 @@ void SemanticMap::Impl::updateEsdf() {
         if (relax(n, step_m[25 - k], &e)) e.parent = static_cast<uint8_t>(k);
       }
       pushOpen(v, &e);
-      ++stats.esdf_voxels_changed;
+      ++esdf_changed;
     } else if (e.fixed || signOf(e.distance) != s) {
       // Left the band or changed side: reset it and the values derived from it.
       e.fixed = 0;
       e.distance = s;
       resetEsdf(&e);
       raise.push_back(v);
-      ++stats.esdf_voxels_changed;
+      ++esdf_changed;
     }
   }
   processRaise();
-  stats.esdf_voxels_changed += processOpen();
+  esdf_changed += processOpen();
+  ++esdf_stats.updates;
+  esdf_stats.voxels_queued += static_cast<int64_t>(esdf_pending.size());
+  esdf_stats.voxels_changed += esdf_changed;
+  esdf_stats.ms +=
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  esdf_pending.clear();
+  esdf_stale.store(false, std::memory_order_release);
 }
 
 void SemanticMap::Impl::batchEsdf() {
+  esdf_pending.clear();  // The rebuild below resets every voxel's pending flag.
+  esdf_stale.store(false, std::memory_order_release);
   raise.clear();
   for (auto& q : buckets) q.clear();
   std::vector<const Block*> sorted;

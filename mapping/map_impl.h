@@ -3,9 +3,11 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <unordered_map>
 #include <vector>
@@ -26,11 +28,13 @@ inline constexpr uint8_t kNoParent = 255;
 struct EsdfVoxel {
   float distance = 0.f;  // Signed: > 0 outside (free side), < 0 inside.
   float relay = 0.f;     // Band voxels: the path value passed on (<= |distance|; esdf.cc).
-  uint8_t observed = 0;
-  uint8_t fixed = 0;           // In the fixed band: copies the TSDF.
+  uint8_t observed : 1 = 0;
+  uint8_t fixed : 1 = 0;       // In the fixed band: copies the TSDF.
+  uint8_t in_queue : 1 = 0;    // In the lower queue.
+  uint8_t pending : 1 = 0;     // Its TSDF changed since the last ESDF update (esdf_pending).
   uint8_t parent = kNoParent;  // Neighbour (kNeighbours index) this value was derived from.
-  uint8_t in_queue = 0;        // In the lower queue.
 };
+static_assert(sizeof(EsdfVoxel) == 12);
 
 struct SemanticVoxel {
   uint16_t label = 0;  // class_id + 1.
@@ -115,6 +119,13 @@ struct SemanticMap::Impl {
   Eigen::Vector3i stamp_origin = Eigen::Vector3i::Zero();
   std::vector<Eigen::Vector3i> updated;
 
+  // ESDF: voxels whose TSDF changed since the last update (each once: EsdfVoxel::pending), and
+  // whether that list is non-empty (read by const queries, which bring the ESDF up to date first).
+  std::vector<Eigen::Vector3i> esdf_pending;
+  std::atomic<bool> esdf_stale{false};
+  std::mutex esdf_mutex;
+  EsdfUpdateStats esdf_stats;
+  int esdf_changed = 0;  // ESDF voxels lowered or raised by the running update.
   // ESDF queues.
   std::vector<std::vector<Eigen::Vector3i>> buckets;
   std::vector<Eigen::Vector3i> raise;
@@ -225,7 +236,12 @@ struct SemanticMap::Impl {
   std::array<float, 26> step_m{};  // |offset[k]| r.
   void processRaise();
   int processOpen();
+  // Queues the voxels of `updated` for the ESDF (once each).
+  void queueEsdf();
+  // Processes the queued voxels (the incremental update proper).
   void updateEsdf();
+  // Brings the ESDF up to date if voxels are queued; safe from concurrent const readers.
+  void syncEsdf();
   void batchEsdf();
 
   // Semantic.

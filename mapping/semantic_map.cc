@@ -363,7 +363,11 @@ void SemanticMap::integrate(const Frame& frame) {
     m.integrateFast(frame);
   }
   const auto t1 = Clock::now();
-  m.updateEsdf();
+  m.queueEsdf();
+  if (m.config.esdf_update == "every_frame") {
+    m.updateEsdf();
+    m.stats.esdf_voxels_changed = m.esdf_changed;
+  }
   const auto t2 = Clock::now();
   m.updateLabelsAfterGrowth();
   const auto t3 = Clock::now();
@@ -385,6 +389,7 @@ int SemanticMap::label(const VoxelIndex& index) const {
 }
 
 bool SemanticMap::distance(const Eigen::Vector3d& p_W, double* distance_m) const {
+  impl_->syncEsdf();
   const EsdfVoxel* e = impl_->esdfAt(impl_->indexOf(p_W));
   if (e == nullptr || !e->observed) return false;
   *distance_m = e->distance;
@@ -392,6 +397,7 @@ bool SemanticMap::distance(const Eigen::Vector3d& p_W, double* distance_m) const
 }
 
 bool SemanticMap::gradient(const Eigen::Vector3d& p_W, Eigen::Vector3d* gradient) const {
+  impl_->syncEsdf();
   return impl_->gradientAt(impl_->indexOf(p_W), gradient);
 }
 
@@ -404,6 +410,7 @@ bool SemanticMap::tsdf(const VoxelIndex& index, double* distance_m, double* weig
 }
 
 bool SemanticMap::esdfDistance(const VoxelIndex& index, double* distance_m) const {
+  impl_->syncEsdf();
   const EsdfVoxel* e = impl_->esdfAt(index);
   if (e == nullptr || !e->observed) return false;
   *distance_m = e->distance;
@@ -421,6 +428,9 @@ bool SemanticMap::voxelLabel(const VoxelIndex& index, VoxelLabel* out) const {
 }
 
 void SemanticMap::rebuildEsdf() { impl_->batchEsdf(); }
+void SemanticMap::updateEsdf() { impl_->syncEsdf(); }
+bool SemanticMap::esdfPending() const { return impl_->esdf_stale.load(std::memory_order_acquire); }
+const EsdfUpdateStats& SemanticMap::esdfUpdateStats() const { return impl_->esdf_stats; }
 
 const IntegrateStats& SemanticMap::lastIntegrateStats() const { return impl_->stats; }
 int SemanticMap::pixelStride(const PinholeCamera& camera) const { return impl_->strideFor(camera); }
@@ -516,6 +526,7 @@ size_t SemanticMap::memoryBytes() const {
   bytes += m.stamp.capacity() * sizeof(uint32_t) + m.updated.capacity() * sizeof(Eigen::Vector3i);
   for (const auto& q : m.buckets) bytes += q.capacity() * sizeof(Eigen::Vector3i);
   bytes += m.raise.capacity() * sizeof(Eigen::Vector3i);
+  bytes += m.esdf_pending.capacity() * sizeof(Eigen::Vector3i);
   return bytes;
 }
 

@@ -97,13 +97,22 @@ struct VoxelLabel {
 };
 
 struct IntegrateStats {
-  int pixel_stride = 1;                            // Pixel sub-sampling used.
-  int rays_cast = 0;                               // Rays actually traversed.
-  int voxels_updated = 0;                          // TSDF voxel updates this frame.
-  int esdf_voxels_changed = 0;                     // ESDF voxels lowered or raised this frame.
-  int labels_moved = 0;                            // Fig. 2 frontier labels projected.
-  int labels_reset = 0;                            // Labelled voxels reset.
+  int pixel_stride = 1;         // Pixel sub-sampling used.
+  int rays_cast = 0;            // Rays actually traversed.
+  int voxels_updated = 0;       // TSDF voxel updates this frame.
+  int esdf_voxels_changed = 0;  // ESDF voxels lowered or raised in this call (every_frame only).
+  int labels_moved = 0;         // Fig. 2 frontier labels projected.
+  int labels_reset = 0;         // Labelled voxels reset.
   double tsdf_ms = 0, esdf_ms = 0, labels_ms = 0;  // Wall time of the three stages.
+};
+
+// Work of the incremental ESDF since the map was made (with esdf_update = on_demand it runs when
+// the ESDF is read, not inside integrate()).
+struct EsdfUpdateStats {
+  int64_t updates = 0;         // Incremental updates run.
+  int64_t voxels_queued = 0;   // Voxels processed (each once per update).
+  int64_t voxels_changed = 0;  // ESDF voxels lowered or raised.
+  double ms = 0;               // Wall time of the updates.
 };
 
 struct LabelStats {
@@ -122,8 +131,9 @@ class SemanticMap {
   const MapConfig& config() const;
   double voxelSize() const;
 
-  // TSDF integration of the frame's depth at T_W_C, then the incremental ESDF update, then the
-  // Fig. 2 re-projection of labelled map-frontier voxels that stopped being frontier.
+  // TSDF integration of the frame's depth at T_W_C, then the incremental ESDF update (queued until
+  // the next ESDF read with esdf_update = on_demand), then the Fig. 2 re-projection of labelled
+  // map-frontier voxels that stopped being frontier.
   void integrate(const Frame& frame);
   // Wavefront Raycast (Algorithm 1) for each detection seen from camera pose T_W_C while the
   // vehicle was at x_W (the direction vector stored is c_m - x_W).
@@ -161,6 +171,12 @@ class SemanticMap {
   bool voxelLabel(const VoxelIndex& index, VoxelLabel* out) const;
   // Recomputes the whole ESDF from the TSDF (batch), discarding the incremental state.
   void rebuildEsdf();
+  // Brings the ESDF up to date with the TSDF now (esdf_update = on_demand: the ESDF reads do it
+  // themselves; calling it first puts the cost where a caller wants it measured).
+  void updateEsdf();
+  // True when TSDF changes wait for the ESDF.
+  bool esdfPending() const;
+  const EsdfUpdateStats& esdfUpdateStats() const;
   // Indices of all observed voxels, sorted (z, y, x) — for tests and analysis.
   std::vector<VoxelIndex> observedVoxels() const;
   const IntegrateStats& lastIntegrateStats() const;

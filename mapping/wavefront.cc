@@ -41,6 +41,7 @@ LabelStats SemanticMap::label(const Detections& detections, const PinholeCamera&
                               const Transformation& T_W_C, const Eigen::Vector3d& x_W) {
   Impl& m = *impl_;
   LabelStats stats;
+  if (!detections.empty()) m.syncEsdf();  // Eq. (2) reads ESDF gradients.
   const Transformation T_C_W = T_W_C.inverse();
   const Eigen::Vector3d o = T_W_C.translation();
   const Neighbours& nb = neighbours();

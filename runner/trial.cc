@@ -214,6 +214,10 @@ TrialResult Trial::run(const std::string& out_dir) {
           StageTimer timer(&r.stages.integrate);
           map.integrate(frame);
         }
+        if (!dets.empty()) {
+          StageTimer timer(&r.stages.esdf);
+          map.updateEsdf();  // label() reads ESDF gradients (eq. 2).
+        }
         {
           StageTimer timer(&r.stages.label);
           map.label(dets, frame.camera, frame.T_W_C, pos);
@@ -232,6 +236,10 @@ TrialResult Trial::run(const std::string& out_dir) {
 
       // Planning at a segment end.
       if (!traj && t + 1e-9 >= hover_until) {
+        {
+          StageTimer timer(&r.stages.esdf);
+          map.updateEsdf();  // The planner checks its segments against the ESDF.
+        }
         StageTimer timer(&r.stages.plan);
         planners::PlannerInput in;
         in.map = &map;
@@ -408,6 +416,7 @@ TrialResult Trial::run(const std::string& out_dir) {
   stages["render"] = r.stages.render;
   stages["detect"] = r.stages.detect;
   stages["integrate"] = r.stages.integrate;
+  stages["esdf"] = r.stages.esdf;
   stages["label"] = r.stages.label;
   stages["plan"] = r.stages.plan;
   stages["checkpoint"] = r.stages.checkpoint;

@@ -35,10 +35,15 @@ namespace ooe::runner {
 inline constexpr int kMaxConsecutivePlanFailures = 20;
 inline constexpr double kPlanRetryWaitS = 0.5;
 
-// Wall time per stage [s].
+// Wall time per stage [s]. integrate is the TSDF and the Fig. 2 label update; esdf the ESDF
+// updates (esdf_update = on_demand: run before a planning step and before a label() with
+// detections, i.e. where the ESDF is read).
 struct StageTimes {
-  double render = 0, detect = 0, integrate = 0, label = 0, plan = 0, checkpoint = 0, fly = 0;
-  double total() const { return render + detect + integrate + label + plan + checkpoint + fly; }
+  double render = 0, detect = 0, integrate = 0, esdf = 0, label = 0, plan = 0, checkpoint = 0,
+         fly = 0;
+  double total() const {
+    return render + detect + integrate + esdf + label + plan + checkpoint + fly;
+  }
 };
 
 struct TrialResult {

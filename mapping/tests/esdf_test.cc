@@ -7,6 +7,9 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include "mapping/semantic_map.h"
 #include "mapping/tests/test_scenes.h"
@@ -230,6 +233,100 @@ TEST(Esdf, RoomWithin8PercentOfBruteForceAndNearTrueGeometryOneVoxelBand) {
 }
 TEST(Esdf, RoomWithinChamferBoundOfBruteForceAndNearTrueGeometryDefaultBand) {
   checkRoom(MapConfig{}.esdf_fixed_band_voxels, kChamferBound, 0.035, 0.17);
+}
+
+// The scene and flight of IncrementalEqualsBatchOverAFlight... (the box goes away after frame 4).
+std::vector<Frame> flightFrames() {
+  Scene with_box;
+  with_box.planes.push_back({Eigen::Vector3d::UnitZ(), 0.03});
+  with_box.boxes.push_back({Eigen::Vector3d(2.05, -0.43, 0.03), Eigen::Vector3d(2.65, 0.37, 1.03)});
+  with_box.boxes.push_back({Eigen::Vector3d(1.0, 1.5, 0.0), Eigen::Vector3d(3.5, 1.7, 2.5)});
+  Scene without_box = with_box;
+  without_box.boxes.erase(without_box.boxes.begin());
+  std::vector<Frame> frames;
+  for (int i = 0; i < 15; ++i) {
+    const Eigen::Vector3d cam(0.1 * i, -0.3 + 0.05 * i, 1.0 + 0.03 * i);
+    frames.push_back(render(i < 4 ? with_box : without_box, paperCamera(),
+                            lookAt(cam, Eigen::Vector3d(2.3, 0.2, 0.5))));
+  }
+  return frames;
+}
+
+// esdf_update = on_demand queues 15 frames (an object appearing and going away) and runs one
+// update at the first read; every_frame runs 15. With esdf_min_diff_m = 0 the fields are equal
+// (to float rounding, as the incremental field and a rebuild are).
+TEST(Esdf, OnDemandUpdateEqualsEveryFrameUpdate) {
+  MapConfig lazy_config, eager_config;
+  lazy_config.esdf_min_diff_m = eager_config.esdf_min_diff_m = 0;
+  lazy_config.esdf_update = "on_demand";
+  eager_config.esdf_update = "every_frame";
+  SemanticMap lazy(lazy_config), eager(eager_config);
+  for (const Frame& f : flightFrames()) {
+    lazy.integrate(f);
+    eager.integrate(f);
+    EXPECT_TRUE(lazy.esdfPending());
+    EXPECT_FALSE(eager.esdfPending());
+  }
+  EXPECT_EQ(lazy.esdfUpdateStats().updates, 0);
+  EXPECT_EQ(eager.esdfUpdateStats().updates, 15);
+  EXPECT_GT(eager.lastIntegrateStats().esdf_voxels_changed, 0);
+  EXPECT_EQ(lazy.lastIntegrateStats().esdf_voxels_changed, 0);  // Not run inside integrate().
+  const auto a = snapshot(lazy);  // The first read brings the ESDF up to date.
+  EXPECT_FALSE(lazy.esdfPending());
+  EXPECT_EQ(lazy.esdfUpdateStats().updates, 1);
+  // Each queued voxel once, although consecutive frames update mostly the same voxels.
+  EXPECT_LT(lazy.esdfUpdateStats().voxels_queued, eager.esdfUpdateStats().voxels_queued / 3);
+  const auto b = snapshot(eager);
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GT(a.size(), 3000u);
+  // Equal up to float rounding: equally long paths summed in another order (1e-6 ties in relax).
+  int bad = 0;
+  for (const auto& [k, d] : a) bad += std::abs(d - b.at(k)) > 1e-5;
+  EXPECT_EQ(bad, 0);
+  double d = 0;
+  ASSERT_TRUE(lazy.distance(Eigen::Vector3d(2.1, 0.0, 0.5), &d));  // Where the box was.
+  EXPECT_GT(d, 0.1);
+  // Nothing new: reads do not run another update.
+  lazy.updateEsdf();
+  EXPECT_EQ(lazy.esdfUpdateStats().updates, 1);
+}
+
+// Concurrent const readers of a map with queued work: exactly one of them updates the ESDF and all
+// read the up-to-date field.
+TEST(Esdf, ConcurrentReadersOfAQueuedMapReadTheUpdatedField) {
+  const std::vector<Frame> frames = flightFrames();
+  SemanticMap reference(MapConfig{}), shared(MapConfig{});
+  for (const Frame& f : frames) {
+    reference.integrate(f);
+    shared.integrate(f);
+  }
+  reference.updateEsdf();
+  const std::vector<VoxelIndex> voxels = reference.observedVoxels();
+  ASSERT_GT(voxels.size(), 3000u);
+  ASSERT_TRUE(shared.esdfPending());
+  std::vector<int> mismatches(4, 0);
+  std::vector<std::thread> readers;
+  for (int t = 0; t < 4; ++t) {
+    readers.emplace_back([&, t] {
+      for (size_t i = t; i < voxels.size(); i += 4) {
+        double a = 0, b = 0;
+        const bool ha = shared.esdfDistance(voxels[i], &a);
+        const bool hb = reference.esdfDistance(voxels[i], &b);
+        if (ha != hb || a != b) ++mismatches[t];
+      }
+    });
+  }
+  for (auto& r : readers) r.join();
+  for (int t = 0; t < 4; ++t) EXPECT_EQ(mismatches[t], 0) << "reader " << t;
+  EXPECT_EQ(shared.esdfUpdateStats().updates, 1);
+}
+
+TEST(Esdf, ConfigRejectsAnUnknownUpdateMode) {
+  MapConfig config;
+  config.esdf_update = "sometimes";
+  std::string why;
+  EXPECT_FALSE(config.isValid(&why));
+  EXPECT_NE(why.find("esdf_update"), std::string::npos) << why;
 }
 
 }  // namespace

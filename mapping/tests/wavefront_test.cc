@@ -67,7 +67,13 @@ TEST(Wavefront, BoxOnFloorLabelsTheFaceNotTheFloor) {
   // A loose bbox (15 px margin): floor voxels in front of the box project inside it, so only the
   // gradient gate (eq. 2) keeps the wavefront off the floor.
   const Detection det = bboxOf(s.box, cam, s.pose(), 15.0);
+  // Eq. (2) reads the ESDF: a label() with detections brings a queued ESDF up to date, one
+  // without detections leaves it queued.
+  ASSERT_TRUE(map.esdfPending());
+  map.label({}, cam, s.pose(), s.cam);
+  EXPECT_TRUE(map.esdfPending());
   const LabelStats st = map.label({det}, cam, s.pose(), s.cam);
+  EXPECT_FALSE(map.esdfPending());
   EXPECT_EQ(st.detections_used, 1);
   // Front-face surface voxels (x centre 2.1) of the box.
   int face = 0;
