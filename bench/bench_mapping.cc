@@ -156,6 +156,7 @@ std::vector<double> cpuSamples(int reps, double n, F&& fn) {
 
 int main(int argc, char** argv) {
   int max_frames = 1 << 30, octo_frames = 40;
+  char buf_note[160];
   std::string json = "bench_mapping.json";
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--frames")) max_frames = std::atoi(argv[i + 1]);
@@ -175,6 +176,7 @@ int main(int argc, char** argv) {
   // 1. Full tour: TSDF + ESDF per frame into one map (fully explored at the end).
   const double rss_before = ooe::bench::peakRssMiB();
   ooe::mapping::MapConfig config;  // 0.2 m, fast integrator.
+  config.esdf_update = "every_frame";  // Per-frame ESDF figures; on_demand is timed in 1b.
   ooe::mapping::SemanticMap map(config);
   std::vector<double> total_ms, cpu_ms, tsdf_ms, esdf_ms;
   std::vector<Frame> octo_set;
@@ -198,6 +200,39 @@ int main(int argc, char** argv) {
   suite.addSamples("tour_tsdf_only_wall", tsdf_ms, {.unit = "frame"});
   suite.addSamples("tour_esdf_only_wall", esdf_ms, {.unit = "frame"});
   const double rss_after = ooe::bench::peakRssMiB();
+
+  // 1b. The same tour with the ESDF on demand (the default), brought up to date every 20 frames
+  // (2 s at 10 Hz: about how often a trial plans). Per-frame cost = the updates' total / frames.
+  {
+    ooe::mapping::MapConfig lazy_config;
+    lazy_config.esdf_update = "on_demand";
+    ooe::mapping::SemanticMap lazy(lazy_config);
+    std::vector<double> per_update_ms;
+    double tsdf_total_ms = 0;
+    for (size_t i = 0; i < poses.size(); ++i) {
+      lazy.integrate(renderBoxes(boxes, cam, poses[i]));
+      tsdf_total_ms += lazy.lastIntegrateStats().tsdf_ms;
+      if (i % 20 == 19 || i + 1 == poses.size()) {
+        const auto t0 = std::chrono::steady_clock::now();
+        lazy.updateEsdf();
+        per_update_ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count());
+      }
+    }
+    suite.addSamples("tour_esdf_on_demand_every_20_frames", per_update_ms, {.unit = "update"});
+    double esdf_total_ms = 0, eager_total_ms = 0;
+    for (double v : per_update_ms) esdf_total_ms += v;
+    for (double v : esdf_ms) eager_total_ms += v;
+    const double frames = static_cast<double>(poses.size());
+    std::snprintf(buf_note, sizeof(buf_note), "%.3f ms/frame (every frame: %.3f; ratio %.2fx)",
+                  esdf_total_ms / frames, eager_total_ms / frames,
+                  esdf_total_ms > 0 ? eager_total_ms / esdf_total_ms : 0.0);
+    suite.note("esdf_on_demand_per_frame", buf_note);
+    std::snprintf(buf_note, sizeof(buf_note), "%.3f ms/frame",
+                  (tsdf_total_ms + esdf_total_ms) / frames);
+    suite.note("tsdf_plus_esdf_on_demand_per_frame", buf_note);
+  }
 
   // 2. Memory and checkpoint of the explored map.
   const std::string ckpt = (std::filesystem::temp_directory_path() /
