@@ -117,10 +117,33 @@ int main(int argc, char** argv) {
             bench::doNotOptimize(frame.depth_m.data()[0]);
           },
           frame_options);
+      if (!cull) continue;
+      // Depth + ids only (what a trial with the ground-truth detector renders).
+      const sim::RenderChannels ids_only{.rgb = false, .instance_ids = true};
+      next = 0;
+      suite.run(
+          "depth_ids_" + tag + "_maze_tour",
+          [&] {
+            renderer.render(poses[next++ % poses.size()], &frame, ids_only);
+            bench::doNotOptimize(frame.depth_m.data()[0]);
+          },
+          frame_options);
+      next = 0;
+      suite.run(
+          "depth_ids_" + tag + "_person_views",
+          [&] {
+            renderer.render(person_views[next++ % person_views.size()], &frame, ids_only);
+            bench::doNotOptimize(frame.depth_m.data()[0]);
+          },
+          frame_options);
     }
   }
   suite.compare("cull_speedup_320x200_tour", "rgbd_ids_320x200_maze_tour",
                 "rgbd_ids_320x200_nocull_maze_tour");
+  suite.compare("no_rgb_speedup_320x200_tour", "depth_ids_320x200_maze_tour",
+                "rgbd_ids_320x200_maze_tour");
+  suite.compare("no_rgb_speedup_320x200_person_views", "depth_ids_320x200_person_views",
+                "rgbd_ids_320x200_person_views");
 
   // Trajectories: a 4-waypoint path (the planners' typical branch) for both generators.
   Rng rng = makeRng(1, "bench_sim");

@@ -35,6 +35,8 @@ class Detector {
   virtual std::string name() const = 0;
   // Not const: the noisy detectors advance their seeded generator.
   virtual Detections detect(const Frame& frame) = 0;
+  // Whether detect() reads frame.rgb (a simulator may skip rendering colour when not).
+  virtual bool usesRgb() const { return true; }
 };
 
 // The detector named by config.type. Throws ooe::InputError for an invalid config, a class that is

@@ -64,6 +64,7 @@ class GroundTruthDetector : public Detector {
   GroundTruthDetector(const GroundTruthConfig& config, const DetectorContext& context);
   std::string name() const override { return "ground_truth"; }
   Detections detect(const Frame& frame) override;
+  bool usesRgb() const override { return false; }  // Instance ids and depth only.
 
   // Step 4: miss probability of an object at distance d with visible fraction v.
   double missProbability(double distance_m, double visible_fraction) const;

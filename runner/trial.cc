@@ -131,6 +131,8 @@ TrialResult Trial::run(const std::string& out_dir) {
   pctx.seed = deriveSeed(seed_, "planner");
   std::unique_ptr<planners::Planner> planner = planners::makePlanner(planner_, pctx);
   Rng depth_rng = makeRng(seed_, "depth_noise");
+  // Colour is rendered only for a detector that reads it (the map uses depth only).
+  const sim::RenderChannels render_channels{.rgb = detector->usesRgb(), .instance_ids = true};
   const Transformation T_B_C = sc.camera.T_B_C();
 
   r.found_s.assign(n_obj, std::nullopt);
@@ -201,7 +203,7 @@ TrialResult Trial::run(const std::string& out_dir) {
         Frame frame;
         {
           StageTimer timer(&r.stages.render);
-          renderer.render(T_W_C, &frame);
+          renderer.render(T_W_C, &frame, render_channels);
           frame.time_s = t;
           sim::applyDepthNoise(sc.depth_noise, depth_rng, &frame.depth_m);
         }

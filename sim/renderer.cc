@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -57,6 +58,18 @@ void main() {
   o_color = vec4(u_color * shade, 1.0);
   o_id = u_id;
 }
+)";
+
+// Instance ids only (no RGB requested): no shading, no colour attachment written.
+const char* kIdVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_pos_W;
+uniform mat4 u_clip_from_W;
+void main() { gl_Position = u_clip_from_W * vec4(a_pos_W, 1.0); }
+)";
+const char* kIdFragmentShader = R"(#version 330 core
+uniform uint u_id;
+layout(location = 1) out uint o_id;
+void main() { o_id = u_id; }
 )";
 
 std::mutex g_threads_mutex;
@@ -115,6 +128,25 @@ bool boxMayBeVisible(const Eigen::Matrix4d& clip_from_W, const AlignedBox& box) 
   return true;
 }
 
+GLuint compileShader(GLenum type, const char* source);
+
+GLuint linkProgram(const char* vertex_source, const char* fragment_source, bool with_color) {
+  const GLuint vs = compileShader(GL_VERTEX_SHADER, vertex_source);
+  const GLuint fs = compileShader(GL_FRAGMENT_SHADER, fragment_source);
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  if (with_color) glBindFragDataLocation(program, 0, "o_color");
+  glBindFragDataLocation(program, 1, "o_id");
+  glLinkProgram(program);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) throw std::runtime_error("renderer: shader link failed");
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  return program;
+}
+
 GLuint compileShader(GLenum type, const char* source) {
   const GLuint shader = glCreateShader(type);
   glShaderSource(shader, 1, &source, nullptr);
@@ -146,9 +178,11 @@ struct Renderer::Impl {
   PinholeCamera camera;
   OSMesaContext ctx = nullptr;
   std::vector<uint8_t> osmesa_buffer;  // OSMesa's default framebuffer (unused, required to bind).
-  GLuint fbo = 0, rb_color = 0, rb_id = 0, rb_depth = 0, program = 0;
+  GLuint fbo = 0, rb_color = 0, rb_id = 0, rb_depth = 0, program = 0, id_program = 0;
   GLint u_clip_from_W = -1, u_color = -1, u_id = -1, u_light_W = -1, u_cam_W = -1, u_ambient = -1,
         u_vertex_normals = -1;
+  GLint id_u_clip_from_W = -1, id_u_id = -1;  // Uniforms of id_program.
+  int draw_rgb = -1;  // Draw buffers set for RGB (1) or ids only (0); -1 not yet set.
   std::vector<GpuMesh> meshes;
   RenderStats stats;
   double near_m = 0.1, far_m = 4.2;
@@ -260,19 +294,10 @@ Renderer::Renderer(const Scene& scene, const CameraConfig& camera, const Rendere
   I.osmesa_buffer.assign(static_cast<size_t>(camera.width_px) * camera.height_px * 4, 0);
   I.makeCurrent();
 
-  const GLuint vs = compileShader(GL_VERTEX_SHADER, kVertexShader);
-  const GLuint fs = compileShader(GL_FRAGMENT_SHADER, kFragmentShader);
-  I.program = glCreateProgram();
-  glAttachShader(I.program, vs);
-  glAttachShader(I.program, fs);
-  glBindFragDataLocation(I.program, 0, "o_color");
-  glBindFragDataLocation(I.program, 1, "o_id");
-  glLinkProgram(I.program);
-  GLint ok = 0;
-  glGetProgramiv(I.program, GL_LINK_STATUS, &ok);
-  if (!ok) throw std::runtime_error("renderer: shader link failed");
-  glDeleteShader(vs);
-  glDeleteShader(fs);
+  I.program = linkProgram(kVertexShader, kFragmentShader, true);
+  I.id_program = linkProgram(kIdVertexShader, kIdFragmentShader, false);
+  I.id_u_clip_from_W = glGetUniformLocation(I.id_program, "u_clip_from_W");
+  I.id_u_id = glGetUniformLocation(I.id_program, "u_id");
   I.u_clip_from_W = glGetUniformLocation(I.program, "u_clip_from_W");
   I.u_color = glGetUniformLocation(I.program, "u_color");
   I.u_id = glGetUniformLocation(I.program, "u_id");
@@ -298,8 +323,6 @@ Renderer::Renderer(const Scene& scene, const CameraConfig& camera, const Rendere
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, I.rb_depth);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error("renderer: off-screen framebuffer incomplete");
-  const GLenum draw_buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-  glDrawBuffers(2, draw_buffers);
 
   glViewport(0, 0, W, H);
   glEnable(GL_DEPTH_TEST);
@@ -350,42 +373,59 @@ Renderer::~Renderer() {
     glDeleteRenderbuffers(1, &I.rb_depth);
     glDeleteFramebuffers(1, &I.fbo);
     glDeleteProgram(I.program);
+    glDeleteProgram(I.id_program);
   }
   OSMesaDestroyContext(I.ctx);
 }
 
-Frame Renderer::render(const Transformation& T_W_C) {
+Frame Renderer::render(const Transformation& T_W_C, RenderChannels channels) {
   Frame frame;
-  render(T_W_C, &frame);
+  render(T_W_C, &frame, channels);
   return frame;
 }
 
-void Renderer::render(const Transformation& T_W_C, Frame* frame) {
+void Renderer::render(const Transformation& T_W_C, Frame* frame, RenderChannels channels) {
   Impl& I = *impl_;
   I.makeCurrent();
   const int W = I.camera.width(), H = I.camera.height();
   const Eigen::Matrix4d clip_from_W = I.projection() * T_W_C.inverse().matrix();
   const Eigen::Matrix4f clip_from_W_f = clip_from_W.cast<float>();
   const Eigen::Vector3d cam_W = T_W_C.translation();
+  const bool rgb = channels.rgb;
 
   glBindFramebuffer(GL_FRAMEBUFFER, I.fbo);
+  // Without RGB the colour attachment is neither cleared, shaded nor read back.
+  if (I.draw_rgb != static_cast<int>(rgb)) {
+    const GLenum draw_buffers[] = {rgb ? GL_COLOR_ATTACHMENT0 : GL_NONE, GL_COLOR_ATTACHMENT1};
+    glDrawBuffers(2, draw_buffers);
+    I.draw_rgb = rgb;
+  }
   const GLfloat clear_color[4] = {0.f, 0.f, 0.f, 1.f};
   const GLuint clear_id[4] = {0, 0, 0, 0};
-  glClearBufferfv(GL_COLOR, 0, clear_color);
+  if (rgb) glClearBufferfv(GL_COLOR, 0, clear_color);
   glClearBufferuiv(GL_COLOR, 1, clear_id);
   glClearDepth(1.0);
   glClear(GL_DEPTH_BUFFER_BIT);
-  glUseProgram(I.program);
-  glUniformMatrix4fv(I.u_clip_from_W, 1, GL_FALSE, clip_from_W_f.data());  // Column-major.
-  glUniform3f(I.u_cam_W, static_cast<float>(cam_W.x()), static_cast<float>(cam_W.y()),
-              static_cast<float>(cam_W.z()));
+  GLint u_id = I.id_u_id;
+  if (rgb) {
+    glUseProgram(I.program);
+    glUniformMatrix4fv(I.u_clip_from_W, 1, GL_FALSE, clip_from_W_f.data());  // Column-major.
+    glUniform3f(I.u_cam_W, static_cast<float>(cam_W.x()), static_cast<float>(cam_W.y()),
+                static_cast<float>(cam_W.z()));
+    u_id = I.u_id;
+  } else {
+    glUseProgram(I.id_program);
+    glUniformMatrix4fv(I.id_u_clip_from_W, 1, GL_FALSE, clip_from_W_f.data());
+  }
   I.stats = RenderStats{};
   for (const auto& g : I.meshes) {
     if (g.index_count == 0) continue;
     if (I.config.cull_objects_outside_view && !boxMayBeVisible(clip_from_W, g.bounds_W)) continue;
-    glUniform3f(I.u_color, g.color.x(), g.color.y(), g.color.z());
-    glUniform1ui(I.u_id, g.instance_id);
-    glUniform1i(I.u_vertex_normals, g.vertex_normals ? 1 : 0);
+    if (rgb) {
+      glUniform3f(I.u_color, g.color.x(), g.color.y(), g.color.z());
+      glUniform1i(I.u_vertex_normals, g.vertex_normals ? 1 : 0);
+    }
+    glUniform1ui(u_id, g.instance_id);
     glBindVertexArray(g.vao);
     glDrawElements(GL_TRIANGLES, g.index_count, GL_UNSIGNED_INT, nullptr);
     ++I.stats.meshes_drawn;
@@ -393,40 +433,61 @@ void Renderer::render(const Transformation& T_W_C, Frame* frame) {
   }
   glBindVertexArray(0);
 
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, I.rgba.data());
+  if (rgb) {
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, I.rgba.data());
+  }
   glReadBuffer(GL_COLOR_ATTACHMENT1);
-  glReadPixels(0, 0, W, H, GL_RED_INTEGER, GL_UNSIGNED_SHORT, I.ids.data());
+  if (channels.instance_ids)
+    glReadPixels(0, 0, W, H, GL_RED_INTEGER, GL_UNSIGNED_SHORT, I.ids.data());
   glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_FLOAT, I.depth.data());
   const GLenum err = glGetError();
   if (err != GL_NO_ERROR)
     throw std::runtime_error("renderer: GL error " + std::to_string(err) + " in render()");
 
-  if (frame->rgb.width() != W || frame->rgb.height() != H) frame->rgb = RgbImage(W, H);
+  if (!rgb) {
+    frame->rgb = RgbImage();
+  } else if (frame->rgb.width() != W || frame->rgb.height() != H) {
+    frame->rgb = RgbImage(W, H);
+  }
+  if (!channels.instance_ids) {
+    frame->instance_ids = InstanceImage();
+  } else if (frame->instance_ids.width() != W || frame->instance_ids.height() != H) {
+    frame->instance_ids = InstanceImage(W, H);
+  }
   if (frame->depth_m.width() != W || frame->depth_m.height() != H)
     frame->depth_m = DepthImage(W, H);
-  if (frame->instance_ids.width() != W || frame->instance_ids.height() != H)
-    frame->instance_ids = InstanceImage(W, H);
   // z = n f / (f - d (f - n)) inverts d = f/(f-n) (1 - n/z). In float: f - d (f - n) loses at
-  // most ~5e-6 relative at the far end (d within 2^-24), i.e. < 0.1 mm at 4 m; the loop then
-  // vectorises (it was ~5 % of a trial's time in double).
+  // most ~5e-6 relative at the far end (d within 2^-24), i.e. < 0.1 mm at 4 m. One plain loop per
+  // channel (rows flipped: GL rows run bottom-up) so that each vectorises.
   const float n = static_cast<float>(I.near_m), f = static_cast<float>(I.far_m);
   const float range = static_cast<float>(I.camera.rangeM());
   const float nf = n * f, fmn = f - n;
   for (int row = 0; row < H; ++row) {
-    const int gl_row = H - 1 - row;  // GL rows run bottom-up.
-    const uint8_t* src_rgba = I.rgba.data() + static_cast<size_t>(gl_row) * W * 4;
-    const uint16_t* src_id = I.ids.data() + static_cast<size_t>(gl_row) * W;
+    const int gl_row = H - 1 - row;
     const float* src_d = I.depth.data() + static_cast<size_t>(gl_row) * W;
-    Rgb8* dst_rgb = frame->rgb.data() + static_cast<size_t>(row) * W;
-    uint16_t* dst_id = frame->instance_ids.data() + static_cast<size_t>(row) * W;
     float* dst_d = frame->depth_m.data() + static_cast<size_t>(row) * W;
     for (int col = 0; col < W; ++col) {
-      dst_rgb[col] = Rgb8{src_rgba[4 * col], src_rgba[4 * col + 1], src_rgba[4 * col + 2]};
-      dst_id[col] = src_id[col];
       const float d = src_d[col];
       const float zm = nf / (f - std::min(d, 0.999999f) * fmn);
       dst_d[col] = (d < 1.f && zm <= range && zm >= n) ? zm : 0.f;
+    }
+  }
+  if (channels.instance_ids) {
+    for (int row = 0; row < H; ++row) {
+      std::memcpy(frame->instance_ids.data() + static_cast<size_t>(row) * W,
+                  I.ids.data() + static_cast<size_t>(H - 1 - row) * W, sizeof(uint16_t) * W);
+    }
+  }
+  if (rgb) {
+    for (int row = 0; row < H; ++row) {
+      const uint8_t* src = I.rgba.data() + static_cast<size_t>(H - 1 - row) * W * 4;
+      uint8_t* dst = reinterpret_cast<uint8_t*>(frame->rgb.data() + static_cast<size_t>(row) * W);
+      for (int col = 0; col < W; ++col) {
+        dst[3 * col] = src[4 * col];
+        dst[3 * col + 1] = src[4 * col + 1];
+        dst[3 * col + 2] = src[4 * col + 2];
+      }
     }
   }
   frame->T_W_C = T_W_C;

@@ -5,7 +5,8 @@
 // static indexed buffers; each render() draws them into an off-screen framebuffer with two colour
 // attachments (RGBA8 Lambert-shaded colour, R16UI flat instance ids, no lighting, no blending)
 // and a 32-bit float depth buffer (24-bit mantissa, i.e. at least the precision of a 24-bit
-// depth buffer), then reads all three back and flips them to row 0 = top.
+// depth buffer), then reads them back (colour and ids when requested: RenderChannels) and flips
+// them to row 0 = top.
 //
 // Geometry of the image: the GL projection is built from PinholeCamera's K (non-square fx, fy,
 // principal point, pixel centres at i + 0.5 as in common/camera.h), so a pixel's depth
@@ -50,6 +51,14 @@ struct Scene {
   std::vector<SceneMesh> meshes;
 };
 
+// Which images render() produces besides depth. Without rgb no fragment is shaded and the colour
+// buffer is neither cleared nor read back (a trial whose detector reads only the instance ids
+// skips it: Detector::usesRgb()).
+struct RenderChannels {
+  bool rgb = true;           // Lambert-shaded colour image.
+  bool instance_ids = true;  // Instance id image.
+};
+
 // Statistics of the last render() call.
 struct RenderStats {
   int meshes_drawn = 0;         // Meshes whose bounds intersect the view frustum.
@@ -65,11 +74,12 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Renders from camera pose T_W_C (optical frame): fills rgb, depth_m, instance_ids, T_W_C,
-  // camera (time_s is left 0 for the caller).
-  Frame render(const Transformation& T_W_C);
+  // Renders from camera pose T_W_C (optical frame): fills depth_m, T_W_C, camera and the
+  // requested channels, rgb and instance_ids (left empty when not requested); time_s is left 0
+  // for the caller.
+  Frame render(const Transformation& T_W_C, RenderChannels channels = {});
   // Same, reusing the images already in *frame (no allocation when the size matches).
-  void render(const Transformation& T_W_C, Frame* frame);
+  void render(const Transformation& T_W_C, Frame* frame, RenderChannels channels = {});
 
   const PinholeCamera& camera() const;
   const RenderStats& lastStats() const;

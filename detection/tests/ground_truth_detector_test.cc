@@ -290,5 +290,29 @@ TEST(GroundTruth, FactoryRejectsBadConfigAndUnknownClasses) {
   EXPECT_EQ(det->name(), "ground_truth");
 }
 
+// The trial renders no colour for a detector that says it does not read it: the ground-truth
+// detector gives the same boxes (noise included) for a frame without RGB; the colour detector
+// reads it.
+TEST(GroundTruth, DoesNotReadRgb) {
+  DetectorConfig c;
+  const auto with_rgb = makeDetector(c, twoClassContext(11));
+  const auto without_rgb = makeDetector(c, twoClassContext(11));
+  EXPECT_FALSE(with_rgb->usesRgb());
+  Frame f = twoObjectFrame();
+  Frame no_rgb = f;
+  no_rgb.rgb = RgbImage();
+  for (int i = 0; i < 20; ++i) {
+    const Detections a = with_rgb->detect(f), b = without_rgb->detect(no_rgb);
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(a[k].x, b[k].x);
+      EXPECT_EQ(a[k].w, b[k].w);
+      EXPECT_EQ(a[k].confidence, b[k].confidence);
+    }
+  }
+  c.type = "color";
+  EXPECT_TRUE(makeDetector(c, twoClassContext())->usesRgb());
+}
+
 }  // namespace
 }  // namespace ooe::detection

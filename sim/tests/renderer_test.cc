@@ -388,6 +388,29 @@ TEST(Renderer, SamePoseRendersByteIdenticalImages) {
   EXPECT_TRUE(c.T_W_C.isApprox(T));
 }
 
+// Without RGB (a detector that reads only ids) depth and ids are the same bytes, the colour
+// image is empty, and switching back restores it.
+TEST(Renderer, RenderWithoutRgbGivesTheSameDepthAndIds) {
+  const BoxScene s = makeBoxScene();
+  Renderer renderer(s.scene, CameraConfig{}, RendererConfig{});
+  const Transformation T = cameraPose(0.3, 0.2, 1.5, -0.4, 35, 15);
+  const Frame full = renderer.render(T);
+  Frame f = full;
+  renderer.render(T, &f, RenderChannels{.rgb = false});
+  EXPECT_TRUE(f.rgb.empty());
+  EXPECT_EQ(f.depth_m, full.depth_m);
+  EXPECT_EQ(f.instance_ids, full.instance_ids);
+  int object_pixels = 0;
+  for (uint16_t id : f.instance_ids.pixels()) object_pixels += id >= instanceIdOfObject(0);
+  EXPECT_GT(object_pixels, 100);
+  const Frame depth_only = renderer.render(T, RenderChannels{.rgb = false, .instance_ids = false});
+  EXPECT_TRUE(depth_only.instance_ids.empty());
+  EXPECT_EQ(depth_only.depth_m, full.depth_m);
+  renderer.render(T, &f);
+  EXPECT_EQ(f.rgb, full.rgb);
+  EXPECT_EQ(f.instance_ids, full.instance_ids);
+}
+
 TEST(Renderer, InvalidConfigIsAnInputError) {
   CameraConfig bad;
   bad.range_m = -1;
