@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -251,43 +252,47 @@ struct SemanticMap::Impl {
 };
 
 // Amanatides-Woo traversal of the voxels from a to b (world points), inclusive. f(VoxelIndex)
-// returns false to stop.
+// returns false to stop. The state lives in scalars, not in indexed vectors: a store to
+// cur[axis] followed by a vector load of cur stalled store forwarding (12 % of integrateFast).
 template <class F>
 void traverseVoxels(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double inv_r, F&& f) {
   const Eigen::Vector3d s = a * inv_r, e = b * inv_r;
-  Eigen::Vector3i cur(static_cast<int>(std::floor(s.x())), static_cast<int>(std::floor(s.y())),
-                      static_cast<int>(std::floor(s.z())));
-  const Eigen::Vector3i end(static_cast<int>(std::floor(e.x())),
-                            static_cast<int>(std::floor(e.y())),
-                            static_cast<int>(std::floor(e.z())));
-  const Eigen::Vector3d d = e - s;
-  Eigen::Vector3i step;
-  Eigen::Vector3d t_max, t_delta;
-  for (int i = 0; i < 3; ++i) {
-    if (d[i] > 0) {
-      step[i] = 1;
-      t_delta[i] = 1.0 / d[i];
-      t_max[i] = (cur[i] + 1 - s[i]) * t_delta[i];
-    } else if (d[i] < 0) {
-      step[i] = -1;
-      t_delta[i] = -1.0 / d[i];
-      t_max[i] = (s[i] - cur[i]) * t_delta[i];
+  struct Axis {
+    int cur, end, step;
+    double t_max, t_delta;
+  };
+  const auto setup = [](double s_i, double e_i) {
+    Axis ax;
+    ax.cur = static_cast<int>(std::floor(s_i));
+    ax.end = static_cast<int>(std::floor(e_i));
+    const double d = e_i - s_i;
+    if (d > 0) {
+      ax.step = 1;
+      ax.t_delta = 1.0 / d;
+      ax.t_max = (ax.cur + 1 - s_i) * ax.t_delta;
+    } else if (d < 0) {
+      ax.step = -1;
+      ax.t_delta = -1.0 / d;
+      ax.t_max = (s_i - ax.cur) * ax.t_delta;
     } else {
-      step[i] = 0;
-      t_delta[i] = 0;
-      t_max[i] = 2.0;  // Never.
+      ax.step = 0;
+      ax.t_delta = 0;
+      ax.t_max = 2.0;  // Never.
     }
-  }
-  const int max_steps = (end - cur).cwiseAbs().sum() + 1;
+    return ax;
+  };
+  Axis x = setup(s.x(), e.x()), y = setup(s.y(), e.y()), z = setup(s.z(), e.z());
+  const int max_steps =
+      std::abs(x.end - x.cur) + std::abs(y.end - y.cur) + std::abs(z.end - z.cur) + 1;
   for (int k = 0; k <= max_steps; ++k) {
-    if (!f(static_cast<const Eigen::Vector3i&>(cur))) return;
-    if (cur == end) return;
-    int axis = 0;
-    if (t_max[1] < t_max[axis]) axis = 1;
-    if (t_max[2] < t_max[axis]) axis = 2;
-    if (t_max[axis] > 1.0) return;
-    cur[axis] += step[axis];
-    t_max[axis] += t_delta[axis];
+    if (!f(Eigen::Vector3i(x.cur, y.cur, z.cur))) return;
+    if (x.cur == x.end && y.cur == y.end && z.cur == z.end) return;
+    // Smallest t_max; ties go to the lower axis.
+    Axis* ax = y.t_max < x.t_max ? &y : &x;
+    if (z.t_max < ax->t_max) ax = &z;
+    if (ax->t_max > 1.0) return;
+    ax->cur += ax->step;
+    ax->t_max += ax->t_delta;
   }
 }
 
