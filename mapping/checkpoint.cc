@@ -2,7 +2,7 @@
 //
 // File layout (little-endian):
 //   char[8]  magic "OOEMAP\r\n"
-//   u32      format version (kVersion)
+//   u32      format version (kVersion = 2; load() reads 1 and 2)
 //   f64      voxel size [m]
 //   u32      voxels per block side
 //   u64      payload size, uncompressed
@@ -10,13 +10,20 @@
 //   u32      CRC-32 of the uncompressed payload
 //   payload (zlib):
 //     u32 config field count, then per field: str name, u8 type (0 double, 1 int, 2 bool, 3 str),
-//     value u32 TSDF block count, then per block (sorted by index): i32 x, y, z; n^3 distances and
-//     n^3
-//         weights as f32, each array stored byte-planar (all first bytes, then all second bytes,
-//         ...) so that zlib finds the redundancy of the float exponents
+//     value
+//     u32 TSDF block count, then per block (sorted by index): i32 x, y, z; then
+//       version 2: u32 count of observed voxels (weight > 0), n^3 / 8 bytes bitmask of them (bit i
+//         of byte i / 8 = voxel i, linear index x + n (y + n z)), then their distances and their
+//         weights as f32 in voxel order, each array byte-planar;
+//       version 1: all n^3 distances and n^3 weights as f32, each array byte-planar
+//     (byte-planar: all first bytes, then all second bytes, ...: zlib finds the redundancy of the
+//     float exponents)
 //     u32 labelled voxel count, then per voxel (sorted): i32 x, y, z; u16 label; u8 frontier;
 //         f32 confidence; f32 direction x, y, z
-// The ESDF is not stored: load() rebuilds it (rebuildEsdf()).
+// Version 2 stores only observed voxels (a third of an explored maze's block voxels): the explored
+// paper maze's save took ~80-100 ms in version 1, most of it building, zeroing and copying a 4 MB
+// payload. The ESDF is not stored: it is rebuilt (rebuildEsdf()) at the first ESDF read of a
+// loaded map.
 
 #include <unistd.h>
 #include <zlib.h>
@@ -35,7 +42,7 @@ namespace ooe::mapping {
 namespace {
 
 constexpr char kMagic[8] = {'O', 'O', 'E', 'M', 'A', 'P', '\r', '\n'};
-constexpr uint32_t kVersion = 1;
+constexpr uint32_t kVersion = 2;
 constexpr size_t kHeaderBytes = 8 + 4 + 8 + 4 + 8 + 8 + 4;
 
 class Writer {
@@ -193,17 +200,37 @@ Status SemanticMap::save(const std::string& path) const {
     return packIndex(a->index) < packIndex(b->index);
   });
   w.put<uint32_t>(static_cast<uint32_t>(sorted.size()));
-  std::vector<float> tmp(m.n3);
+  std::vector<LabelledVoxel> labelled = labelledVoxels();
+  // Reserve the payload once (growing a multi-MB buffer copied and zeroed it repeatedly).
+  size_t observed = 0;
+  for (const Block* b : sorted)
+    for (const TsdfVoxel& t : b->tsdf) observed += t.weight > 0.f;
+  const size_t mask_bytes = static_cast<size_t>(m.n3 + 7) / 8;
+  w.buf.reserve(w.buf.size() + 4 + sorted.size() * (16 + mask_bytes) + observed * 8 + 4 +
+                labelled.size() * 31);
+  std::vector<float> dist, weight;
+  dist.reserve(m.n3);
+  weight.reserve(m.n3);
+  std::vector<uint8_t> mask(mask_bytes);
   for (const Block* b : sorted) {
     w.put<int32_t>(b->index.x());
     w.put<int32_t>(b->index.y());
     w.put<int32_t>(b->index.z());
-    for (int i = 0; i < m.n3; ++i) tmp[i] = b->tsdf[i].distance;
-    w.putPlanar(tmp.data(), m.n3);
-    for (int i = 0; i < m.n3; ++i) tmp[i] = b->tsdf[i].weight;
-    w.putPlanar(tmp.data(), m.n3);
+    dist.clear();
+    weight.clear();
+    std::fill(mask.begin(), mask.end(), 0);
+    for (int i = 0; i < m.n3; ++i) {
+      const TsdfVoxel& t = b->tsdf[i];
+      if (!(t.weight > 0.f)) continue;
+      mask[i >> 3] |= static_cast<uint8_t>(1u << (i & 7));
+      dist.push_back(t.distance);
+      weight.push_back(t.weight);
+    }
+    w.put<uint32_t>(static_cast<uint32_t>(dist.size()));
+    w.buf.insert(w.buf.end(), mask.begin(), mask.end());
+    w.putPlanar(dist.data(), dist.size());
+    w.putPlanar(weight.data(), weight.size());
   }
-  std::vector<LabelledVoxel> labelled = labelledVoxels();
   w.put<uint32_t>(static_cast<uint32_t>(labelled.size()));
   for (const LabelledVoxel& lv : labelled) {
     const SemanticVoxel* s = m.semanticAt(lv.index);
@@ -218,7 +245,8 @@ Status SemanticMap::save(const std::string& path) const {
 
   uLongf comp_size = compressBound(w.buf.size());
   std::vector<uint8_t> comp(comp_size);
-  if (compress2(comp.data(), &comp_size, w.buf.data(), w.buf.size(), 6) != Z_OK)
+  // Level 1: explored paper maze (seed 3, 900 s) 34 ms / 979 kB against 54 ms / 942 kB at 6.
+  if (compress2(comp.data(), &comp_size, w.buf.data(), w.buf.size(), 1) != Z_OK)
     return Status::Internal(path + ": zlib compression failed");
   const uint32_t crc =
       static_cast<uint32_t>(crc32(0L, w.buf.data(), static_cast<uInt>(w.buf.size())));
@@ -325,6 +353,7 @@ SemanticMap SemanticMap::load(const std::string& path) {
   Impl& m = *map.impl_;
   const uint32_t num_blocks = r.get<uint32_t>("block count");
   std::vector<float> dist(m.n3), weight(m.n3);
+  std::vector<uint8_t> mask(static_cast<size_t>(m.n3 + 7) / 8);
   for (uint32_t k = 0; k < num_blocks; ++k) {
     BlockIndex bi;
     bi.x() = r.get<int32_t>("block index");
@@ -332,14 +361,38 @@ SemanticMap SemanticMap::load(const std::string& path) {
     bi.z() = r.get<int32_t>("block index");
     if ((bi.array().abs() > (1 << 19)).any())
       throw InputError(path + ": corrupt map file (block index out of range)");
-    r.getPlanar(dist.data(), m.n3, "TSDF block");
-    r.getPlanar(weight.data(), m.n3, "TSDF block");
+    if (m.findW(bi) != nullptr) throw InputError(path + ": corrupt map file (duplicate block)");
     Block* b = m.allocate(bi);
-    for (int i = 0; i < m.n3; ++i) {
-      if (!std::isfinite(dist[i]) || !std::isfinite(weight[i]) || weight[i] < 0)
+    const auto checked = [&](float d, float wt) {
+      if (!std::isfinite(d) || !std::isfinite(wt) || wt < 0)
         throw InputError(path + ": corrupt map file (non-finite TSDF value)");
-      b->tsdf[i].distance = dist[i];
-      b->tsdf[i].weight = weight[i];
+    };
+    if (h.version == 1) {
+      r.getPlanar(dist.data(), m.n3, "TSDF block");
+      r.getPlanar(weight.data(), m.n3, "TSDF block");
+      for (int i = 0; i < m.n3; ++i) {
+        checked(dist[i], weight[i]);
+        b->tsdf[i].distance = dist[i];
+        b->tsdf[i].weight = weight[i];
+      }
+      continue;
+    }
+    const uint32_t count = r.get<uint32_t>("TSDF block");
+    if (count > static_cast<uint32_t>(m.n3))
+      throw InputError(path + ": corrupt map file (observed voxel count of a block)");
+    for (uint8_t& byte : mask) byte = r.get<uint8_t>("TSDF block mask");
+    uint32_t set = 0;
+    for (uint8_t byte : mask) set += static_cast<uint32_t>(__builtin_popcount(byte));
+    if (set != count) throw InputError(path + ": corrupt map file (block mask and count disagree)");
+    r.getPlanar(dist.data(), count, "TSDF block");
+    r.getPlanar(weight.data(), count, "TSDF block");
+    uint32_t j = 0;
+    for (int i = 0; i < m.n3; ++i) {
+      if (!(mask[i >> 3] & (1u << (i & 7)))) continue;
+      checked(dist[j], weight[j]);
+      b->tsdf[i].distance = dist[j];
+      b->tsdf[i].weight = weight[j];
+      ++j;
     }
   }
   const uint32_t num_labelled = r.get<uint32_t>("label count");
@@ -361,7 +414,11 @@ SemanticMap SemanticMap::load(const std::string& path) {
     *t = s;
   }
   if (!r.atEnd()) throw InputError(path + ": corrupt map file (unread payload bytes)");
-  m.batchEsdf();
+  // The ESDF is rebuilt at its first read (or now, with esdf_update = every_frame): the analysis
+  // only counts labels.
+  m.esdf_rebuild = true;
+  m.esdf_stale.store(true, std::memory_order_release);
+  if (m.config.esdf_update == "every_frame") m.syncEsdf();
   return map;
 }
 

@@ -139,7 +139,11 @@ void SemanticMap::Impl::syncEsdf() {
   if (!esdf_stale.load(std::memory_order_acquire)) return;
   std::lock_guard<std::mutex> lock(esdf_mutex);
   if (!esdf_stale.load(std::memory_order_relaxed)) return;  // Another reader did it.
-  updateEsdf();
+  if (esdf_rebuild) {
+    batchEsdf();
+  } else {
+    updateEsdf();
+  }
 }
 
 void SemanticMap::Impl::updateEsdf() {
@@ -219,7 +223,6 @@ void SemanticMap::Impl::updateEsdf() {
 
 void SemanticMap::Impl::batchEsdf() {
   esdf_pending.clear();  // The rebuild below resets every voxel's pending flag.
-  esdf_stale.store(false, std::memory_order_release);
   raise.clear();
   for (auto& q : buckets) q.clear();
   std::vector<const Block*> sorted;
@@ -246,6 +249,8 @@ void SemanticMap::Impl::batchEsdf() {
     }
   }
   processOpen();
+  esdf_rebuild = false;
+  esdf_stale.store(false, std::memory_order_release);
 }
 
 }  // namespace ooe::mapping

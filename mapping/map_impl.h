@@ -124,6 +124,7 @@ struct SemanticMap::Impl {
   // whether that list is non-empty (read by const queries, which bring the ESDF up to date first).
   std::vector<Eigen::Vector3i> esdf_pending;
   std::atomic<bool> esdf_stale{false};
+  bool esdf_rebuild = false;  // The next sync rebuilds the whole field (a loaded map).
   std::mutex esdf_mutex;
   EsdfUpdateStats esdf_stats;
   int esdf_changed = 0;  // ESDF voxels lowered or raised by the running update.

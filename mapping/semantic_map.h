@@ -58,8 +58,9 @@
 //    which inherits label, confidence and direction when it is unlabelled; then the old voxel is
 //    reset.
 //  - Checkpoint: magic "OOEMAP\r\n", version, voxel size, block size, config, then a zlib stream of
-//    the TSDF blocks (sorted, byte-planar floats) and the labelled voxels, with a CRC-32. The ESDF
-//    is not stored: load() rebuilds it with rebuildEsdf().
+//    the TSDF blocks (sorted; version 2: observed voxels only, byte-planar floats) and the labelled
+//    voxels, with a CRC-32. The ESDF is not stored: a loaded map rebuilds it (rebuildEsdf()) at its
+//    first ESDF read.
 
 #include <Eigen/Core>
 #include <cstdint>

@@ -71,6 +71,7 @@ TEST(Checkpoint, RoundTripIsLosslessAndDeterministic) {
   const std::string path = tempPath("a.map"), path2 = tempPath("b.map");
   ASSERT_TRUE(map.save(path).ok());
   SemanticMap loaded = SemanticMap::load(path);
+  EXPECT_TRUE(loaded.esdfPending());  // Rebuilt at the first ESDF read, not by load().
   EXPECT_EQ(loaded.voxelSize(), map.voxelSize());
   EXPECT_EQ(loaded.config().voxels_per_side, 8);
   const auto observed = map.observedVoxels();
@@ -87,6 +88,7 @@ TEST(Checkpoint, RoundTripIsLosslessAndDeterministic) {
     EXPECT_EQ(map.esdfDistance(v, &e0), loaded.esdfDistance(v, &e1));
     EXPECT_EQ(e0, e1);
   }
+  EXPECT_FALSE(loaded.esdfPending());
   const auto l0 = map.labelledVoxels(), l1 = loaded.labelledVoxels();
   ASSERT_EQ(l0.size(), l1.size());
   bool any_frontier = false;
@@ -109,6 +111,51 @@ TEST(Checkpoint, RoundTripIsLosslessAndDeterministic) {
   EXPECT_EQ(readAll(path), readAll(path2));
   std::remove(path.c_str());
   std::remove(path2.c_str());
+}
+
+// Everything a checkpoint stores, compared voxel by voxel.
+void expectSameStoredMap(const SemanticMap& a, const SemanticMap& b) {
+  const auto observed = a.observedVoxels();
+  ASSERT_EQ(observed, b.observedVoxels());
+  for (const VoxelIndex& v : observed) {
+    double d0, w0, d1, w1;
+    ASSERT_TRUE(a.tsdf(v, &d0, &w0));
+    ASSERT_TRUE(b.tsdf(v, &d1, &w1));
+    EXPECT_EQ(d0, d1);
+    EXPECT_EQ(w0, w1);
+  }
+  const auto l0 = a.labelledVoxels(), l1 = b.labelledVoxels();
+  ASSERT_EQ(l0.size(), l1.size());
+  for (size_t i = 0; i < l0.size(); ++i) {
+    EXPECT_EQ(l0[i].index, l1[i].index);
+    EXPECT_EQ(l0[i].class_id, l1[i].class_id);
+    EXPECT_EQ(l0[i].confidence, l1[i].confidence);
+    EXPECT_EQ(l0[i].frontier, l1[i].frontier);
+  }
+}
+
+uint32_t fileVersion(const std::vector<char>& bytes) {
+  uint32_t v = 0;
+  std::memcpy(&v, bytes.data() + 8, 4);
+  return v;
+}
+
+// mapping/tests/data/checkpoint_v1.map: makeMap() saved by the version-1 writer (all n^3 voxels
+// of a block), before version 2 stored observed voxels only. Counts as printed when it was made.
+TEST(Checkpoint, ReadsVersion1FilesAndRewritesThemAsVersion2) {
+  const std::string v1 = std::string(OOE_SOURCE_DIR) + "/mapping/tests/data/checkpoint_v1.map";
+  ASSERT_EQ(fileVersion(readAll(v1)), 1u);
+  const SemanticMap old_map = SemanticMap::load(v1);
+  EXPECT_EQ(old_map.observedVoxels().size(), 3009u);
+  EXPECT_EQ(old_map.labelledVoxels().size(), 18u);
+  EXPECT_EQ(old_map.config().voxels_per_side, 8);
+  const std::string path = tempPath("v2.map");
+  ASSERT_TRUE(old_map.save(path).ok());
+  const std::vector<char> v2_bytes = readAll(path);
+  EXPECT_EQ(fileVersion(v2_bytes), 2u);
+  EXPECT_LT(v2_bytes.size(), readAll(v1).size());  // Unobserved voxels are not stored.
+  expectSameStoredMap(old_map, SemanticMap::load(path));
+  std::remove(path.c_str());
 }
 
 void expectInputError(const std::string& path, const std::string& needle) {
