@@ -253,8 +253,9 @@ struct SemanticMap::Impl {
 };
 
 // Amanatides-Woo traversal of the voxels from a to b (world points), inclusive. f(VoxelIndex)
-// returns false to stop. The state lives in scalars, not in indexed vectors: a store to
-// cur[axis] followed by a vector load of cur stalled store forwarding (12 % of integrateFast).
+// returns false to stop. The state lives in scalars and the axis choice is spelled out, so it
+// stays in registers: an indexed store to cur[axis] followed by a vector load of cur stalled store
+// forwarding (12 % of integrateFast).
 template <class F>
 void traverseVoxels(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double inv_r, F&& f) {
   const Eigen::Vector3d s = a * inv_r, e = b * inv_r;
@@ -282,18 +283,27 @@ void traverseVoxels(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double i
     }
     return ax;
   };
-  Axis x = setup(s.x(), e.x()), y = setup(s.y(), e.y()), z = setup(s.z(), e.z());
-  const int max_steps =
-      std::abs(x.end - x.cur) + std::abs(y.end - y.cur) + std::abs(z.end - z.cur) + 1;
+  const Axis ax = setup(s.x(), e.x()), ay = setup(s.y(), e.y()), az = setup(s.z(), e.z());
+  int x = ax.cur, y = ay.cur, z = az.cur;
+  double tx = ax.t_max, ty = ay.t_max, tz = az.t_max;
+  const int max_steps = std::abs(ax.end - x) + std::abs(ay.end - y) + std::abs(az.end - z) + 1;
   for (int k = 0; k <= max_steps; ++k) {
-    if (!f(Eigen::Vector3i(x.cur, y.cur, z.cur))) return;
-    if (x.cur == x.end && y.cur == y.end && z.cur == z.end) return;
+    if (!f(Eigen::Vector3i(x, y, z))) return;
+    if (x == ax.end && y == ay.end && z == az.end) return;
     // Smallest t_max; ties go to the lower axis.
-    Axis* ax = y.t_max < x.t_max ? &y : &x;
-    if (z.t_max < ax->t_max) ax = &z;
-    if (ax->t_max > 1.0) return;
-    ax->cur += ax->step;
-    ax->t_max += ax->t_delta;
+    if (ty < tx ? tz < ty : tz < tx) {
+      if (tz > 1.0) return;
+      z += az.step;
+      tz += az.t_delta;
+    } else if (ty < tx) {
+      if (ty > 1.0) return;
+      y += ay.step;
+      ty += ay.t_delta;
+    } else {
+      if (tx > 1.0) return;
+      x += ax.step;
+      tx += ax.t_delta;
+    }
   }
 }
 

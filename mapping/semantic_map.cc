@@ -258,9 +258,12 @@ void SemanticMap::Impl::integrateFast(const Frame& frame) {
       const Eigen::Vector3d start = no_return ? p_W : p_W + dir * trunc;
       ++stats.rays_cast;
       int collisions = 0;
+      // Projective distance of the voxel centre (scalar: a Vector3d centre went through memory).
+      const double dx = dir.x(), dy = dir.y(), dz = dir.z();
       traverseVoxels(start, o, inv_r, [&](const Eigen::Vector3i& v) {
-        const Eigen::Vector3d c = centerOf(v);
-        float sdf = static_cast<float>(dist - (c - o).dot(dir));
+        const double cx = (v.x() + 0.5) * r - o.x(), cy = (v.y() + 0.5) * r - o.y(),
+                     cz = (v.z() + 0.5) * r - o.z();
+        float sdf = static_cast<float>(dist - (cx * dx + cy * dy + cz * dz));
         if (no_return) sdf = trunc;
         if (sdf < -trunc) return true;  // Beyond the band: skip, do not stamp.
         bool inside = true;
