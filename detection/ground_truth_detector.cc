@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "common/status.h"
 
@@ -70,6 +71,16 @@ std::vector<ObjectObservation> observeObjects(const Frame& frame,
     const uint16_t* id_row = ids.data() + static_cast<size_t>(row) * W;
     const float* depth_row = has_depth ? depth.data() + static_cast<size_t>(row) * W : nullptr;
     for (int col = 0; col < W; ++col) {
+      // Most pixels are background or world (ids 0, 1): skip four at a time.
+      if ((col & 3) == 0 && col + 4 <= W) {
+        uint64_t four;
+        std::memcpy(&four, id_row + col, sizeof(four));
+        static_assert(instanceIdOfObject(0) == 2);
+        if ((four & 0xFFFEFFFEFFFEFFFEull) == 0) {
+          col += 3;
+          continue;
+        }
+      }
       const uint16_t id = id_row[col];
       if (id < instanceIdOfObject(0)) continue;
       if (id >= acc.size()) acc.resize(id + 1);

@@ -50,6 +50,7 @@ struct Block {
   std::vector<EsdfVoxel> esdf;
   std::vector<SemanticVoxel> semantic;  // Empty until the block's first label.
   int num_labelled = 0;
+  uint64_t tsdf_scan = 0;  // Last scan (Impl::scan) that updated a TSDF voxel of this block.
 };
 
 // 21 bits per axis: indices in [-2^20, 2^20).
@@ -116,6 +117,7 @@ struct SemanticMap::Impl {
   // Per-scan stamp grid around the camera (fast integrator) and the list of voxels updated.
   std::vector<uint32_t> stamp;
   uint32_t stamp_id = 0;
+  uint64_t scan = 0;  // Integrations so far (Block::tsdf_scan).
   int stamp_half = 0, stamp_side = 0;
   Eigen::Vector3i stamp_origin = Eigen::Vector3i::Zero();
   std::vector<Eigen::Vector3i> updated;

@@ -162,6 +162,7 @@ void SemanticMap::Impl::beginScan(const Eigen::Vector3i& origin, double range_m)
   }
   stamp_origin = origin;
   updated.clear();
+  ++scan;
 }
 
 bool SemanticMap::Impl::stampVoxel(const Eigen::Vector3i& v, bool* inside) {
@@ -188,6 +189,7 @@ float SemanticMap::Impl::dropoffWeight(float sdf, float w) const {
 void SemanticMap::Impl::updateTsdf(const Eigen::Vector3i& v, float sdf, float w) {
   if (w <= 0.f) return;
   Block* b = allocate(blockOf(v));
+  b->tsdf_scan = scan;
   TsdfVoxel& t = b->tsdf[linearOf(v)];
   const float clamped = std::clamp(sdf, -trunc, trunc);
   const float new_w = t.weight + w;

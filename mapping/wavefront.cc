@@ -119,11 +119,21 @@ LabelStats SemanticMap::label(const Detections& detections, const PinholeCamera&
 }
 
 void SemanticMap::Impl::updateLabelsAfterGrowth() {
-  // Fig. 2. Every labelled voxel is checked (labels are few); blocks in key order: deterministic.
+  // Fig. 2. A labelled voxel's class and its neighbours' come from the TSDF: only labelled voxels
+  // in blocks whose TSDF (or a neighbouring block's) changed in this scan can need an update.
+  // Blocks in key order: deterministic.
+  const auto touched = [&](const Block* b) {
+    if (b->tsdf_scan == scan) return true;
+    for (const Eigen::Vector3i& o : neighbours().offset) {
+      const Block* nb = findW(b->index + o);
+      if (nb != nullptr && nb->tsdf_scan == scan) return true;
+    }
+    return false;
+  };
   std::vector<Eigen::Vector3i> labelled;
   for (uint64_t key : semantic_blocks) {
     const Block* b = blocks.at(key).get();
-    if (b->num_labelled == 0) continue;
+    if (b->num_labelled == 0 || !touched(b)) continue;
     const Eigen::Vector3i base = b->index * n;
     for (int i = 0; i < n3; ++i)
       if (b->semantic[i].label != 0)

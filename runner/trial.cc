@@ -187,6 +187,7 @@ TrialResult Trial::run(const std::string& out_dir) {
     r.checkpoint_files.push_back(rel);
   };
 
+  Frame frame;  // Reused: render() keeps its images when the size matches.
   try {
     for (k = 0;; ++k) {
       t = static_cast<double>(k) * dt;
@@ -200,7 +201,6 @@ TrialResult Trial::run(const std::string& out_dir) {
         ++next_frame;
         ++r.frames;
         const Transformation T_W_C = poseFromXyzYaw(pos, yaw) * T_B_C;
-        Frame frame;
         {
           StageTimer timer(&r.stages.render);
           renderer.render(T_W_C, &frame, render_channels);

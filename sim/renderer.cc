@@ -396,7 +396,8 @@ void Renderer::render(const Transformation& T_W_C, Frame* frame, RenderChannels 
   glBindFramebuffer(GL_FRAMEBUFFER, I.fbo);
   // Without RGB the colour attachment is neither cleared, shaded nor read back.
   if (I.draw_rgb != static_cast<int>(rgb)) {
-    const GLenum draw_buffers[] = {rgb ? GL_COLOR_ATTACHMENT0 : GL_NONE, GL_COLOR_ATTACHMENT1};
+    const GLenum draw_buffers[] = {static_cast<GLenum>(rgb ? GL_COLOR_ATTACHMENT0 : GL_NONE),
+                                   GL_COLOR_ATTACHMENT1};
     glDrawBuffers(2, draw_buffers);
     I.draw_rgb = rgb;
   }
@@ -463,11 +464,22 @@ void Renderer::render(const Transformation& T_W_C, Frame* frame, RenderChannels 
   const float n = static_cast<float>(I.near_m), f = static_cast<float>(I.far_m);
   const float range = static_cast<float>(I.camera.rangeM());
   const float nf = n * f, fmn = f - n;
+  // Four pixels at a time with GCC/Clang vector extensions (portable across targets): neither
+  // GCC's -O2 cost model nor Eigen 3.4's select() vectorised this loop, 5 % of a trial.
+  using V4 = float __attribute__((vector_size(16)));
+  const V4 v_one = {1.f, 1.f, 1.f, 1.f}, v_dmax = v_one * 0.999999f, v_zero = v_one * 0.f;
   for (int row = 0; row < H; ++row) {
-    const int gl_row = H - 1 - row;
-    const float* src_d = I.depth.data() + static_cast<size_t>(gl_row) * W;
+    const float* src_d = I.depth.data() + static_cast<size_t>(H - 1 - row) * W;
     float* dst_d = frame->depth_m.data() + static_cast<size_t>(row) * W;
-    for (int col = 0; col < W; ++col) {
+    int col = 0;
+    for (; col + 4 <= W; col += 4) {
+      V4 d;
+      std::memcpy(&d, src_d + col, sizeof(d));
+      const V4 zm = nf / (f - (d < v_dmax ? d : v_dmax) * fmn);
+      const V4 z = (d < v_one) & (zm <= range) & (zm >= n) ? zm : v_zero;
+      std::memcpy(dst_d + col, &z, sizeof(z));
+    }
+    for (; col < W; ++col) {
       const float d = src_d[col];
       const float zm = nf / (f - std::min(d, 0.999999f) * fmn);
       dst_d[col] = (d < 1.f && zm <= range && zm >= n) ? zm : 0.f;
