@@ -76,6 +76,50 @@ struct KeyHash {
   }
 };
 
+// Open-addressing index (linear probing, power-of-two capacity, load <= 1/2) from packed block key
+// to block, beside the owning unordered_map: a lookup is a hash and one or two probes of a flat
+// array, where std::unordered_map's find (prime modulo, node chase) was ~8 % of a trial.
+class BlockTable {
+ public:
+  Block* find(uint64_t key) const {
+    if (slots_.empty()) return nullptr;
+    for (size_t i = KeyHash{}(key)&mask_;; i = (i + 1) & mask_) {
+      const Slot& s = slots_[i];
+      if (s.key == key) return s.block;
+      if (s.key == kEmpty) return nullptr;
+    }
+  }
+  // key must not be present.
+  void insert(uint64_t key, Block* block) {
+    if (2 * (size_ + 1) > slots_.size()) grow();
+    place(key, block);
+    ++size_;
+  }
+  size_t capacity() const { return slots_.size(); }
+
+ private:
+  static constexpr uint64_t kEmpty = ~uint64_t{0};  // packIndex never sets bit 63.
+  struct Slot {
+    uint64_t key = kEmpty;
+    Block* block = nullptr;
+  };
+  void place(uint64_t key, Block* block) {
+    size_t i = KeyHash{}(key)&mask_;
+    while (slots_[i].key != kEmpty) i = (i + 1) & mask_;
+    slots_[i] = Slot{key, block};
+  }
+  void grow() {
+    std::vector<Slot> old;
+    old.swap(slots_);
+    slots_.assign(old.empty() ? 64 : 2 * old.size(), Slot{});
+    mask_ = slots_.size() - 1;
+    for (const Slot& s : old)
+      if (s.key != kEmpty) place(s.key, s.block);
+  }
+  std::vector<Slot> slots_;
+  size_t mask_ = 0, size_ = 0;
+};
+
 // The 26 neighbour offsets in lexicographic order; the opposite of k is 25 - k.
 struct Neighbours {
   std::array<Eigen::Vector3i, 26> offset;
@@ -107,7 +151,8 @@ struct SemanticMap::Impl {
   float max_dist = 2.f;
   uint64_t uid = 0;  // Changes whenever a block is allocated (invalidates lookup caches).
 
-  std::unordered_map<uint64_t, std::unique_ptr<Block>, KeyHash> blocks;
+  std::unordered_map<uint64_t, std::unique_ptr<Block>, KeyHash> blocks;  // Owner.
+  BlockTable block_table;                                                // Lookups.
   std::set<uint64_t> semantic_blocks;  // Blocks with a semantic layer, in key order.
 
   // Writer-side block cache.

@@ -57,20 +57,18 @@ const Block* SemanticMap::Impl::find(const BlockIndex& b) const {
   const uint64_t key = packIndex(b);
   ReadCache& c = t_cache;
   if (c.uid == uid && c.key == key) return c.block;
-  auto it = blocks.find(key);
   c.uid = uid;
   c.key = key;
-  c.block = it == blocks.end() ? nullptr : it->second.get();
+  c.block = block_table.find(key);
   return c.block;
 }
 
 Block* SemanticMap::Impl::findW(const BlockIndex& b) const {
   const uint64_t key = packIndex(b);
   if (wc_uid == uid && wc_key == key) return wc_block;
-  auto it = blocks.find(key);
   wc_uid = uid;
   wc_key = key;
-  wc_block = it == blocks.end() ? nullptr : it->second.get();
+  wc_block = block_table.find(key);
   return wc_block;
 }
 
@@ -81,6 +79,7 @@ Block* SemanticMap::Impl::allocate(const BlockIndex& b) {
   block->tsdf.resize(n3);
   block->esdf.resize(n3);
   Block* raw = block.get();
+  block_table.insert(packIndex(b), raw);
   blocks.emplace(packIndex(b), std::move(block));
   uid = g_uid.fetch_add(1);  // Invalidates negative cache entries.
   return raw;
@@ -527,7 +526,7 @@ size_t SemanticMap::memoryBytes() const {
     bytes += b->tsdf.capacity() * sizeof(TsdfVoxel) + b->esdf.capacity() * sizeof(EsdfVoxel) +
              b->semantic.capacity() * sizeof(SemanticVoxel);
   }
-  bytes += m.blocks.bucket_count() * sizeof(void*);
+  bytes += m.blocks.bucket_count() * sizeof(void*) + m.block_table.capacity() * 16;
   bytes += m.stamp.capacity() * sizeof(uint32_t) + m.updated.capacity() * sizeof(Eigen::Vector3i);
   for (const auto& q : m.buckets) bytes += q.capacity() * sizeof(Eigen::Vector3i);
   bytes += m.raise.capacity() * sizeof(Eigen::Vector3i);
