@@ -215,7 +215,14 @@ struct SemanticMap::Impl {
 
   // Lookups. find() uses a thread_local cache (const readers); findW() the writer cache.
   const Block* find(const BlockIndex& b) const;
-  Block* findW(const BlockIndex& b) const;
+  Block* findW(const BlockIndex& b) const {
+    const uint64_t key = packIndex(b);
+    if (wc_uid == uid && wc_key == key) return wc_block;
+    wc_uid = uid;
+    wc_key = key;
+    wc_block = block_table.find(key);
+    return wc_block;
+  }
   Block* allocate(const BlockIndex& b);
 
   const TsdfVoxel* tsdfAt(const Eigen::Vector3i& v) const {

@@ -63,15 +63,6 @@ const Block* SemanticMap::Impl::find(const BlockIndex& b) const {
   return c.block;
 }
 
-Block* SemanticMap::Impl::findW(const BlockIndex& b) const {
-  const uint64_t key = packIndex(b);
-  if (wc_uid == uid && wc_key == key) return wc_block;
-  wc_uid = uid;
-  wc_key = key;
-  wc_block = block_table.find(key);
-  return wc_block;
-}
-
 Block* SemanticMap::Impl::allocate(const BlockIndex& b) {
   if (Block* found = findW(b)) return found;
   auto block = std::make_unique<Block>();
@@ -164,7 +155,8 @@ void SemanticMap::Impl::beginScan(const Eigen::Vector3i& origin, double range_m)
   ++scan;
 }
 
-bool SemanticMap::Impl::stampVoxel(const Eigen::Vector3i& v, bool* inside) {
+[[gnu::always_inline]] inline bool SemanticMap::Impl::stampVoxel(const Eigen::Vector3i& v,
+                                                                 bool* inside) {
   const Eigen::Vector3i l = v - stamp_origin + Eigen::Vector3i::Constant(stamp_half);
   if (l.x() < 0 || l.y() < 0 || l.z() < 0 || l.x() >= stamp_side || l.y() >= stamp_side ||
       l.z() >= stamp_side) {
@@ -208,8 +200,8 @@ struct PixelRay {
 // The ray of pixel (col, row), shared by both integrators: false when the pixel says nothing (a
 // NaN or inf depth is a sensor fault; nearer than near_m; no return while carve_no_return is off).
 // Weight 1/z^2 (or 1 when constant), at range for no-return pixels.
-bool pixelRay(const Frame& frame, int col, int row, bool carve_no_return, bool constant,
-              PixelRay* ray) {
+[[gnu::always_inline]] inline bool pixelRay(const Frame& frame, int col, int row,
+                                            bool carve_no_return, bool constant, PixelRay* ray) {
   const PinholeCamera& cam = frame.camera;
   const Transformation& T = frame.T_W_C;
   const double range = cam.rangeM();
