@@ -410,7 +410,7 @@ SemanticMap SemanticMap::load(const std::string& path) {
     for (float& d : s.direction) d = r.get<float>("labelled voxel");
     if (s.label == 0) throw InputError(path + ": corrupt map file (label 0 stored)");
     SemanticVoxel* t = m.semanticW(v);
-    if (t->label == 0) ++m.findW(m.blockOf(v))->num_labelled;
+    if (t->label == 0) m.findW(m.blockOf(v))->markLabelled(m.linearOf(v));
     *t = s;
   }
   if (!r.atEnd()) throw InputError(path + ": corrupt map file (unread payload bytes)");

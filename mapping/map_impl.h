@@ -49,8 +49,27 @@ struct Block {
   std::vector<TsdfVoxel> tsdf;
   std::vector<EsdfVoxel> esdf;
   std::vector<SemanticVoxel> semantic;  // Empty until the block's first label.
+  std::vector<uint64_t> labelled_bits;  // Bit i: semantic[i] has a label (sized with semantic).
   int num_labelled = 0;
   uint64_t tsdf_scan = 0;  // Last scan (Impl::scan) that updated a TSDF voxel of this block.
+
+  // Bookkeeping when semantic[lin] gets its first label / loses it.
+  void markLabelled(int lin) {
+    ++num_labelled;
+    labelled_bits[lin >> 6] |= uint64_t{1} << (lin & 63);
+  }
+  void unmarkLabelled(int lin) {
+    --num_labelled;
+    labelled_bits[lin >> 6] &= ~(uint64_t{1} << (lin & 63));
+  }
+  // f(lin) for each labelled voxel in increasing linear index (the order of a full scan), without
+  // touching the 20-byte semantic voxels of unlabelled ones (that scan was 4.5 % of a trial).
+  template <class F>
+  void forEachLabelled(F&& f) const {
+    for (size_t w = 0; w < labelled_bits.size(); ++w)
+      for (uint64_t bits = labelled_bits[w]; bits != 0; bits &= bits - 1)
+        f(static_cast<int>(64 * w + static_cast<size_t>(__builtin_ctzll(bits))));
+  }
 };
 
 // 21 bits per axis: indices in [-2^20, 2^20).

@@ -87,6 +87,7 @@ SemanticVoxel* SemanticMap::Impl::semanticW(const Eigen::Vector3i& v) {
   Block* b = allocate(blockOf(v));
   if (b->semantic.empty()) {
     b->semantic.resize(n3);
+    b->labelled_bits.assign(static_cast<size_t>(n3 + 63) / 64, 0);
     semantic_blocks.insert(packIndex(b->index));
   }
   return &b->semantic[linearOf(v)];
@@ -95,8 +96,9 @@ SemanticVoxel* SemanticMap::Impl::semanticW(const Eigen::Vector3i& v) {
 void SemanticMap::Impl::resetLabel(const Eigen::Vector3i& v) {
   Block* b = findW(blockOf(v));
   if (b == nullptr || b->semantic.empty()) return;
-  SemanticVoxel& s = b->semantic[linearOf(v)];
-  if (s.label != 0) --b->num_labelled;
+  const int lin = linearOf(v);
+  SemanticVoxel& s = b->semantic[lin];
+  if (s.label != 0) b->unmarkLabelled(lin);
   s = SemanticVoxel{};
 }
 
@@ -465,12 +467,12 @@ int SemanticMap::countLabelled(const AlignedBox& box_W, int class_id) const {
     const Eigen::Vector3d lo = base.cast<double>() * m.r,
                           hi = lo + Eigen::Vector3d::Constant(m.n * m.r);
     if ((hi.array() < box_W.min.array()).any() || (lo.array() > box_W.max.array()).any()) continue;
-    for (int i = 0; i < m.n3; ++i) {
-      if (b->semantic[i].label != class_id + 1) continue;
+    b->forEachLabelled([&](int i) {
+      if (b->semantic[i].label != class_id + 1) return;
       const Eigen::Vector3i v =
           base + Eigen::Vector3i(i & m.mask, (i >> m.shift) & m.mask, i >> (2 * m.shift));
       if (box_W.contains(m.centerOf(v))) ++count;
-    }
+    });
   }
   return count;
 }
@@ -482,9 +484,8 @@ std::vector<LabelledVoxel> SemanticMap::labelledVoxels() const {
     const Block* b = m.blocks.at(key).get();
     if (b->num_labelled == 0) continue;
     const Eigen::Vector3i base = b->index * m.n;
-    for (int i = 0; i < m.n3; ++i) {
+    b->forEachLabelled([&](int i) {
       const SemanticVoxel& s = b->semantic[i];
-      if (s.label == 0) continue;
       LabelledVoxel lv;
       lv.index = base + Eigen::Vector3i(i & m.mask, (i >> m.shift) & m.mask, i >> (2 * m.shift));
       lv.center_W = m.centerOf(lv.index);
@@ -492,7 +493,7 @@ std::vector<LabelledVoxel> SemanticMap::labelledVoxels() const {
       lv.confidence = s.confidence;
       lv.frontier = s.frontier != 0;
       out.push_back(lv);
-    }
+    });
   }
   std::sort(out.begin(), out.end(), [](const LabelledVoxel& a, const LabelledVoxel& b) {
     return indexLess(a.index, b.index);
@@ -516,7 +517,7 @@ size_t SemanticMap::memoryBytes() const {
   for (const auto& [key, b] : m.blocks) {
     bytes += sizeof(Block) + sizeof(key) + 2 * sizeof(void*);  // Node overhead, approximately.
     bytes += b->tsdf.capacity() * sizeof(TsdfVoxel) + b->esdf.capacity() * sizeof(EsdfVoxel) +
-             b->semantic.capacity() * sizeof(SemanticVoxel);
+             b->semantic.capacity() * sizeof(SemanticVoxel) + b->labelled_bits.capacity() * 8;
   }
   bytes += m.blocks.bucket_count() * sizeof(void*) + m.block_table.capacity() * 16;
   bytes += m.stamp.capacity() * sizeof(uint32_t) + m.updated.capacity() * sizeof(Eigen::Vector3i);

@@ -20,7 +20,7 @@ void applyLabel(SemanticVoxel* s, Block* b, int label, float conf_det, float alp
   if (s->label == 0) {
     s->label = static_cast<uint16_t>(label);
     s->confidence = conf_det;
-    ++b->num_labelled;
+    b->markLabelled(static_cast<int>(s - b->semantic.data()));
   } else if (s->label == label) {
     s->confidence += alpha * (conf_det - s->confidence);
   } else if (conf_det > s->confidence) {
@@ -135,9 +135,9 @@ void SemanticMap::Impl::updateLabelsAfterGrowth() {
     const Block* b = blocks.at(key).get();
     if (b->num_labelled == 0 || !touched(b)) continue;
     const Eigen::Vector3i base = b->index * n;
-    for (int i = 0; i < n3; ++i)
-      if (b->semantic[i].label != 0)
-        labelled.push_back(base + Eigen::Vector3i(i & mask, (i >> shift) & mask, i >> (2 * shift)));
+    b->forEachLabelled([&](int i) {
+      labelled.push_back(base + Eigen::Vector3i(i & mask, (i >> shift) & mask, i >> (2 * shift)));
+    });
   }
   for (const Eigen::Vector3i& v : labelled) {
     Block* b = findW(blockOf(v));
@@ -174,7 +174,7 @@ void SemanticMap::Impl::updateLabelsAfterGrowth() {
       if (t->label == 0) {
         *t = src;
         t->frontier = cu == VoxelClass::kUnknown ? 1 : 0;
-        ++findW(blockOf(u))->num_labelled;
+        findW(blockOf(u))->markLabelled(linearOf(u));
         ++stats.labels_moved;
       }
       return false;
