@@ -176,7 +176,12 @@ struct Header {
 
 Status SemanticMap::save(const std::string& path) const {
   const Impl& m = *impl_;
+  // Payload and compressed buffers are kept between saves: fresh multi-MB buffers were page
+  // faulted and zeroed on every checkpoint (a quarter of a save's time).
+  std::lock_guard<std::mutex> lock(m.save_mutex);
   Writer w;
+  w.buf.swap(m.save_payload);
+  w.buf.clear();
   {
     // Count first (the visitor needs a mutable config).
     MapConfig c = m.config;
@@ -244,19 +249,22 @@ Status SemanticMap::save(const std::string& path) const {
   }
 
   uLongf comp_size = compressBound(w.buf.size());
-  std::vector<uint8_t> comp(comp_size);
+  std::vector<uint8_t>& comp = m.save_compressed;
+  if (comp.size() < comp_size) comp.resize(comp_size);
   // Level 1: explored paper maze (seed 3, 900 s) 34 ms / 979 kB against 54 ms / 942 kB at 6.
   if (compress2(comp.data(), &comp_size, w.buf.data(), w.buf.size(), 1) != Z_OK)
     return Status::Internal(path + ": zlib compression failed");
   const uint32_t crc =
       static_cast<uint32_t>(crc32(0L, w.buf.data(), static_cast<uInt>(w.buf.size())));
+  const uint64_t raw_size = w.buf.size();
+  m.save_payload.swap(w.buf);
 
   Writer head;
   for (char c : kMagic) head.put(c);
   head.put<uint32_t>(kVersion);
   head.put<double>(m.r);
   head.put<uint32_t>(static_cast<uint32_t>(m.n));
-  head.put<uint64_t>(w.buf.size());
+  head.put<uint64_t>(raw_size);
   head.put<uint64_t>(comp_size);
   head.put<uint32_t>(crc);
 

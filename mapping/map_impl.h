@@ -194,6 +194,9 @@ struct SemanticMap::Impl {
   std::mutex esdf_mutex;
   EsdfUpdateStats esdf_stats;
   int esdf_changed = 0;  // ESDF voxels lowered or raised by the running update.
+  // Checkpoint buffers reused between saves (save() is const; the mutex serialises saves).
+  mutable std::mutex save_mutex;
+  mutable std::vector<uint8_t> save_payload, save_compressed;
   // ESDF queues.
   std::vector<std::vector<Eigen::Vector3i>> buckets;
   std::vector<Eigen::Vector3i> raise;
