@@ -138,6 +138,35 @@ int main(int argc, char** argv) {
           frame_options);
     }
   }
+  // Fixed per-frame cost (clears, read-back, depth conversion): a scene of one triangle behind the
+  // camera, so nothing is rasterised.
+  {
+    sim::Scene empty;
+    sim::SceneMesh tri;
+    tri.mesh_W.vertices = {Eigen::Vector3f(0, 0, -5), Eigen::Vector3f(1, 0, -5),
+                           Eigen::Vector3f(0, 1, -5)};
+    tri.mesh_W.triangles = {Eigen::Vector3i(0, 1, 2)};
+    empty.meshes.push_back(tri);
+    sim::RendererConfig rc = scenario.renderer;
+    rc.llvmpipe_threads = threads;
+    sim::Renderer renderer(empty, scenario.camera, rc);
+    Frame frame;
+    const Transformation up = poseFromXyzYaw(0, 0, 1.2, 0) * scenario.camera.T_B_C();
+    suite.run(
+        "depth_ids_320x200_nothing_drawn",
+        [&] {
+          renderer.render(up, &frame, sim::RenderChannels{.rgb = false, .instance_ids = true});
+          bench::doNotOptimize(frame.depth_m.data()[0]);
+        },
+        frame_options);
+    suite.run(
+        "rgbd_ids_320x200_nothing_drawn",
+        [&] {
+          renderer.render(up, &frame);
+          bench::doNotOptimize(frame.depth_m.data()[0]);
+        },
+        frame_options);
+  }
   suite.compare("cull_speedup_320x200_tour", "rgbd_ids_320x200_maze_tour",
                 "rgbd_ids_320x200_nocull_maze_tour");
   suite.compare("no_rgb_speedup_320x200_tour", "depth_ids_320x200_maze_tour",
