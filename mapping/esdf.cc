@@ -94,7 +94,10 @@ int SemanticMap::Impl::processOpen() {
     while (bi < buckets.size() && buckets[bi].empty()) ++bi;
     if (bi == buckets.size()) break;
     {
-      std::vector<Eigen::Vector3i> cur;
+      // Swap the bucket out for the (empty) scratch vector, so capacities are recycled instead of
+      // every processed bucket growing a fresh vector.
+      std::vector<Eigen::Vector3i>& cur = open_scratch;
+      cur.clear();
       cur.swap(buckets[bi]);
       for (const Eigen::Vector3i& v : cur) {
         Block* bv = findW(blockOf(v));
@@ -121,18 +124,6 @@ int SemanticMap::Impl::processOpen() {
     }
   }
   return changed;
-}
-
-void SemanticMap::Impl::queueEsdf() {
-  for (const Eigen::Vector3i& v : updated) {
-    Block* b = findW(blockOf(v));
-    if (b == nullptr) continue;  // A zero-weight update allocates nothing.
-    EsdfVoxel& e = b->esdf[linearOf(v)];
-    if (e.pending) continue;
-    e.pending = 1;
-    esdf_pending.push_back(v);
-  }
-  if (!esdf_pending.empty()) esdf_stale.store(true, std::memory_order_release);
 }
 
 void SemanticMap::Impl::syncEsdf() {

@@ -178,13 +178,12 @@ struct SemanticMap::Impl {
   mutable uint64_t wc_uid = 0, wc_key = 0;
   mutable Block* wc_block = nullptr;
 
-  // Per-scan stamp grid around the camera (fast integrator) and the list of voxels updated.
+  // Per-scan stamp grid around the camera (fast integrator).
   std::vector<uint32_t> stamp;
   uint32_t stamp_id = 0;
   uint64_t scan = 0;  // Integrations so far (Block::tsdf_scan).
   int stamp_half = 0, stamp_side = 0;
   Eigen::Vector3i stamp_origin = Eigen::Vector3i::Zero();
-  std::vector<Eigen::Vector3i> updated;
 
   // ESDF: voxels whose TSDF changed since the last update (each once: EsdfVoxel::pending), and
   // whether that list is non-empty (read by const queries, which bring the ESDF up to date first).
@@ -200,6 +199,7 @@ struct SemanticMap::Impl {
   // ESDF queues.
   std::vector<std::vector<Eigen::Vector3i>> buckets;
   std::vector<Eigen::Vector3i> raise;
+  std::vector<Eigen::Vector3i> open_scratch;  // processOpen's current bucket.
   IntegrateStats stats;
 
   // Indexing.
@@ -314,8 +314,6 @@ struct SemanticMap::Impl {
   std::array<float, 26> step_m{};  // |offset[k]| r.
   void processRaise();
   int processOpen();
-  // Queues the voxels of `updated` for the ESDF (once each).
-  void queueEsdf();
   // Processes the queued voxels (the incremental update proper).
   void updateEsdf();
   // Brings the ESDF up to date if voxels are queued; safe from concurrent const readers.

@@ -153,7 +153,6 @@ void SemanticMap::Impl::beginScan(const Eigen::Vector3i& origin, double range_m)
     stamp_id = 1;
   }
   stamp_origin = origin;
-  updated.clear();
   ++scan;
 }
 
@@ -181,9 +180,18 @@ float SemanticMap::Impl::dropoffWeight(float sdf, float w) const {
 
 void SemanticMap::Impl::updateTsdf(const Eigen::Vector3i& v, float sdf, float w) {
   if (w <= 0.f) return;
-  Block* b = allocate(blockOf(v));
+  const BlockIndex bi = blockOf(v);
+  Block* b = findW(bi);
+  if (b == nullptr) b = allocate(bi);
   b->tsdf_scan = scan;
-  TsdfVoxel& t = b->tsdf[linearOf(v)];
+  const int lin = linearOf(v);
+  // Queue the voxel for the ESDF (once until the next ESDF update).
+  EsdfVoxel& e = b->esdf[lin];
+  if (!e.pending) {
+    e.pending = 1;
+    esdf_pending.push_back(v);
+  }
+  TsdfVoxel& t = b->tsdf[lin];
   const float clamped = std::clamp(sdf, -trunc, trunc);
   const float new_w = t.weight + w;
   t.distance = std::clamp((t.distance * t.weight + clamped * w) / new_w, -trunc, trunc);
@@ -264,7 +272,6 @@ void SemanticMap::Impl::integrateFast(const Frame& frame) {
         bool inside = true;
         if (!stampVoxel(v, &inside)) return ++collisions <= max_collisions;
         collisions = 0;
-        if (inside) updated.push_back(v);
         updateTsdf(v, sdf, dropoffWeight(sdf, w));
         return true;
       });
@@ -327,8 +334,6 @@ void SemanticMap::Impl::integrateMerged(const Frame& frame) {
       const Eigen::Vector3d c = centerOf(v);
       float sdf = clearing ? trunc : static_cast<float>(dist - (c - o).dot(dir));
       if (sdf < -trunc) return true;
-      bool inside = true;
-      if (stampVoxel(v, &inside) && inside) updated.push_back(v);
       updateTsdf(v, sdf, dropoffWeight(sdf, w_sum));
       return true;
     });
@@ -361,7 +366,7 @@ void SemanticMap::integrate(const Frame& frame) {
     m.integrateFast(frame);
   }
   const auto t1 = Clock::now();
-  m.queueEsdf();
+  if (!m.esdf_pending.empty()) m.esdf_stale.store(true, std::memory_order_release);
   if (m.config.esdf_update == "every_frame") {
     m.updateEsdf();
     m.stats.esdf_voxels_changed = m.esdf_changed;
@@ -520,7 +525,7 @@ size_t SemanticMap::memoryBytes() const {
              b->semantic.capacity() * sizeof(SemanticVoxel) + b->labelled_bits.capacity() * 8;
   }
   bytes += m.blocks.bucket_count() * sizeof(void*) + m.block_table.capacity() * 16;
-  bytes += m.stamp.capacity() * sizeof(uint32_t) + m.updated.capacity() * sizeof(Eigen::Vector3i);
+  bytes += m.stamp.capacity() * sizeof(uint32_t);
   for (const auto& q : m.buckets) bytes += q.capacity() * sizeof(Eigen::Vector3i);
   bytes += m.raise.capacity() * sizeof(Eigen::Vector3i);
   bytes += m.esdf_pending.capacity() * sizeof(Eigen::Vector3i);
