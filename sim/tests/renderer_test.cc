@@ -321,9 +321,26 @@ TEST(Renderer, FrustumCullingDoesNotChangeTheImage) {
     EXPECT_EQ(a.depth_m, b.depth_m);
     EXPECT_EQ(a.instance_ids, b.instance_ids);
     EXPECT_LE(culled.lastStats().meshes_drawn, full.lastStats().meshes_drawn);
+    // Without RGB too (the id-only shader program).
+    const RenderChannels ids_only{.rgb = false};
+    const Frame c = culled.render(T, ids_only), d = full.render(T, ids_only);
+    EXPECT_EQ(c.depth_m, d.depth_m);
+    EXPECT_EQ(c.instance_ids, d.instance_ids);
+    EXPECT_EQ(c.instance_ids, b.instance_ids);
   }
-  culled.render(cameraPose(0, 0, 1.2, M_PI));  // Facing away from both objects.
+  const Frame away = culled.render(cameraPose(0, 0, 1.2, M_PI));  // Facing away from both objects.
   EXPECT_EQ(culled.lastStats().meshes_drawn, 1);
+  int world = 0, background = 0, beyond_range = 0;
+  for (int r = 0; r < away.instance_ids.height(); ++r)
+    for (int col = 0; col < away.instance_ids.width(); ++col) {
+      const uint16_t id = away.instance_ids.at(col, r);
+      world += id == kInstanceWorld;
+      background += id == kInstanceBackground;
+      beyond_range += id == kInstanceWorld && away.depth_m.at(col, r) == 0.f;
+    }
+  EXPECT_EQ(world + background, away.instance_ids.width() * away.instance_ids.height());
+  EXPECT_GT(background, 1000);   // Sky above the floor's edge.
+  EXPECT_GT(beyond_range, 100);  // Floor farther than range_m: drawn (id 1), no depth.
 }
 
 TEST(Renderer, ObjectLevelOfDetailKeepsDepthWithinACellOfTheTrueSphere) {
