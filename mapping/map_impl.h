@@ -179,8 +179,10 @@ struct SemanticMap::Impl {
   mutable Block* wc_block = nullptr;
 
   // Per-scan stamp grid around the camera (fast integrator).
-  std::vector<uint32_t> stamp;
-  uint32_t stamp_id = 0;
+  // One byte per voxel (cleared every 255 scans): 104 kB for the paper camera instead of 415 kB
+  // with 32-bit stamps, so more of it stays in cache.
+  std::vector<uint8_t> stamp;
+  uint8_t stamp_id = 0;
   uint64_t scan = 0;  // Integrations so far (Block::tsdf_scan).
   int stamp_half = 0, stamp_side = 0;
   Eigen::Vector3i stamp_origin = Eigen::Vector3i::Zero();

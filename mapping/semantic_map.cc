@@ -145,11 +145,11 @@ void SemanticMap::Impl::beginScan(const Eigen::Vector3i& origin, double range_m)
   if (half != stamp_half) {
     stamp_half = half;
     stamp_side = 2 * half + 1;
-    stamp.assign(static_cast<size_t>(stamp_side) * stamp_side * stamp_side, 0u);
+    stamp.assign(static_cast<size_t>(stamp_side) * stamp_side * stamp_side, 0);
     stamp_id = 0;
   }
   if (++stamp_id == 0) {
-    std::fill(stamp.begin(), stamp.end(), 0u);
+    std::fill(stamp.begin(), stamp.end(), uint8_t{0});
     stamp_id = 1;
   }
   stamp_origin = origin;
@@ -165,7 +165,7 @@ void SemanticMap::Impl::beginScan(const Eigen::Vector3i& origin, double range_m)
     return true;
   }
   *inside = true;
-  uint32_t& s = stamp[(static_cast<size_t>(l.z()) * stamp_side + l.y()) * stamp_side + l.x()];
+  uint8_t& s = stamp[(static_cast<size_t>(l.z()) * stamp_side + l.y()) * stamp_side + l.x()];
   if (s == stamp_id) return false;
   s = stamp_id;
   return true;
@@ -525,7 +525,7 @@ size_t SemanticMap::memoryBytes() const {
              b->semantic.capacity() * sizeof(SemanticVoxel) + b->labelled_bits.capacity() * 8;
   }
   bytes += m.blocks.bucket_count() * sizeof(void*) + m.block_table.capacity() * 16;
-  bytes += m.stamp.capacity() * sizeof(uint32_t);
+  bytes += m.stamp.capacity();
   for (const auto& q : m.buckets) bytes += q.capacity() * sizeof(Eigen::Vector3i);
   bytes += m.raise.capacity() * sizeof(Eigen::Vector3i);
   bytes += m.esdf_pending.capacity() * sizeof(Eigen::Vector3i);

@@ -29,7 +29,9 @@
 //    camera. Pixels are sampled every pixel_stride pixels (auto: the largest stride whose rays are
 //    still < r/2 apart at the camera's range). No-return pixels (depth 0) carve free space up to
 //    range_m only when carve_no_return is set (default off: they leave space unknown).
-//  - ESDF: incremental (Voxblox-style) from the voxels the TSDF updated this frame: fixed band
+//  - ESDF: incremental (Voxblox-style) from the voxels the TSDF updated since the last update
+//    (esdf_update = on_demand, the default: queued by integrate(), processed at the next ESDF
+//    read, thread-safe for concurrent const readers; every_frame: inside integrate()): fixed band
 //    |d| <= esdf_fixed_band_voxels * r copies the TSDF; raise (reset of the parent subtree) and
 //    lower (bucketed label-correcting queue) wavefronts over 26 neighbours, quasi-Euclidean steps
 //    r, sqrt2 r, sqrt3 r (at most 11.5 % longer than the straight line), up to
