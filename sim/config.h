@@ -31,6 +31,12 @@ struct RendererConfig {
   // 3 cm (28,800 -> 4,400 triangles; 6 px at 1 m, far below the 0.2 m map) keeps its shape.
   // Collisions and the ground-truth boxes use the full mesh.
   double object_lod_cell_m = 0.03;
+  // Before an object (drawn after the world) is drawn, an occlusion query on its bounding box
+  // (inflated 1 cm, nothing written) checks that some of it passes the depth test; a person hidden
+  // behind a maze wall then costs 12 triangles instead of ~4,400. The image is unchanged (the box
+  // covers the object and lies in front of it); boxes reaching in front of the near plane are not
+  // queried.
+  bool occlusion_queries = true;
 
   bool isValid(std::string* why) const;
   template <class V>
@@ -40,6 +46,7 @@ struct RendererConfig {
     v("ambient", ambient, "ambient share of Lambert shading, in [0, 1]");
     v("object_lod_cell_m", object_lod_cell_m,
       "objects drawn vertex-clustered at this cell size [m]; 0 = full mesh");
+    v("occlusion_queries", occlusion_queries, "skip objects whose bounding box is hidden");
   }
 };
 

@@ -128,6 +128,18 @@ bool boxMayBeVisible(const Eigen::Matrix4d& clip_from_W, const AlignedBox& box) 
   return true;
 }
 
+// True when every corner of box lies at camera depth z > min_z_m (the box does not reach the near
+// plane, so its rasterised faces cover everything inside it).
+bool boxInFrontOf(const Eigen::Matrix4d& T_C_W, const AlignedBox& box, double min_z_m) {
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector4d p((i & 1) ? box.max.x() : box.min.x(),
+                            (i & 2) ? box.max.y() : box.min.y(),
+                            (i & 4) ? box.max.z() : box.min.z(), 1.0);
+    if (!(T_C_W.row(2).dot(p) > min_z_m)) return false;
+  }
+  return true;
+}
+
 GLuint compileShader(GLenum type, const char* source);
 
 GLuint linkProgram(const char* vertex_source, const char* fragment_source, bool with_color) {
@@ -163,6 +175,8 @@ GLuint compileShader(GLenum type, const char* source) {
 
 struct GpuMesh {
   GLuint vao = 0, vbo_pos = 0, vbo_normal = 0, ibo = 0;
+  GLuint box_vao = 0, box_vbo = 0, box_ibo = 0, query = 0;  // Objects: occlusion-query box.
+  AlignedBox query_box_W;                                   // bounds_W inflated by 1 cm.
   GLsizei index_count = 0;
   bool vertex_normals = false;
   AlignedBox bounds_W;
@@ -214,6 +228,53 @@ struct Renderer::Impl {
     return P;
   }
 
+  // The 8 corners and 12 triangles of the object's inflated bounds (both windings drawn: culling
+  // is off while querying).
+  void uploadQueryBox(GpuMesh* g) {
+    const Eigen::Vector3d pad = Eigen::Vector3d::Constant(0.01);
+    g->query_box_W.min = g->bounds_W.min - pad;
+    g->query_box_W.max = g->bounds_W.max + pad;
+    std::array<Eigen::Vector3f, 8> corners;
+    for (int i = 0; i < 8; ++i)
+      corners[i] = Eigen::Vector3f(
+          static_cast<float>((i & 1) ? g->query_box_W.max.x() : g->query_box_W.min.x()),
+          static_cast<float>((i & 2) ? g->query_box_W.max.y() : g->query_box_W.min.y()),
+          static_cast<float>((i & 4) ? g->query_box_W.max.z() : g->query_box_W.min.z()));
+    const GLuint idx[36] = {0, 1, 3, 0, 3, 2, 4, 6, 7, 4, 7, 5, 0, 4, 5, 0, 5, 1,
+                            2, 3, 7, 2, 7, 6, 0, 2, 6, 0, 6, 4, 1, 5, 7, 1, 7, 3};
+    glGenVertexArrays(1, &g->box_vao);
+    glBindVertexArray(g->box_vao);
+    glGenBuffers(1, &g->box_vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, g->box_vbo);
+    glBufferData(GL_ARRAY_BUFFER, sizeof(corners), corners.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Eigen::Vector3f), nullptr);
+    glDisableVertexAttribArray(1);
+    glVertexAttrib3f(1, 0.f, 0.f, 1.f);
+    glGenBuffers(1, &g->box_ibo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g->box_ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof(idx), idx, GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    glGenQueries(1, &g->query);
+  }
+
+  // True when some fragment of g's query box passes the depth test (nothing is written).
+  bool queryBoxVisible(const GpuMesh& g) {
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glDepthMask(GL_FALSE);
+    glDisable(GL_CULL_FACE);
+    glBeginQuery(GL_ANY_SAMPLES_PASSED, g.query);
+    glBindVertexArray(g.box_vao);
+    glDrawElements(GL_TRIANGLES, 36, GL_UNSIGNED_INT, nullptr);
+    glEndQuery(GL_ANY_SAMPLES_PASSED);
+    glEnable(GL_CULL_FACE);
+    glDepthMask(GL_TRUE);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    GLuint any = 1;
+    glGetQueryObjectuiv(g.query, GL_QUERY_RESULT, &any);
+    return any != 0;
+  }
+
   void upload(const SceneMesh& m) {
     GpuMesh g;
     g.instance_id = m.instance_id;
@@ -256,6 +317,7 @@ struct Renderer::Impl {
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, m.mesh_W.triangles.size() * sizeof(Eigen::Vector3i),
                  m.mesh_W.triangles.data(), GL_STATIC_DRAW);
     glBindVertexArray(0);
+    if (m.instance_id != kInstanceWorld) uploadQueryBox(&g);
     meshes.push_back(g);
   }
 };
@@ -367,6 +429,12 @@ Renderer::~Renderer() {
       if (g.vbo_normal) glDeleteBuffers(1, &g.vbo_normal);
       glDeleteBuffers(1, &g.ibo);
       glDeleteVertexArrays(1, &g.vao);
+      if (g.box_vao) {
+        glDeleteBuffers(1, &g.box_vbo);
+        glDeleteBuffers(1, &g.box_ibo);
+        glDeleteVertexArrays(1, &g.box_vao);
+        glDeleteQueries(1, &g.query);
+      }
     }
     glDeleteRenderbuffers(1, &I.rb_color);
     glDeleteRenderbuffers(1, &I.rb_id);
@@ -419,9 +487,16 @@ void Renderer::render(const Transformation& T_W_C, Frame* frame, RenderChannels 
     glUniformMatrix4fv(I.id_u_clip_from_W, 1, GL_FALSE, clip_from_W_f.data());
   }
   I.stats = RenderStats{};
+  const Eigen::Matrix4d T_C_W = T_W_C.inverse().matrix();
   for (const auto& g : I.meshes) {
     if (g.index_count == 0) continue;
     if (I.config.cull_objects_outside_view && !boxMayBeVisible(clip_from_W, g.bounds_W)) continue;
+    // Objects come after the world (makeScene order): the depth buffer holds what hides them.
+    if (I.config.occlusion_queries && g.query != 0 &&
+        boxInFrontOf(T_C_W, g.query_box_W, 1.01 * I.near_m) && !I.queryBoxVisible(g)) {
+      ++I.stats.objects_occluded;
+      continue;
+    }
     if (rgb) {
       glUniform3f(I.u_color, g.color.x(), g.color.y(), g.color.z());
       glUniform1i(I.u_vertex_normals, g.vertex_normals ? 1 : 0);

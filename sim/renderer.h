@@ -61,8 +61,10 @@ struct RenderChannels {
 
 // Statistics of the last render() call.
 struct RenderStats {
-  int meshes_drawn = 0;         // Meshes whose bounds intersect the view frustum.
-  int64_t triangles_drawn = 0;  // Triangles submitted to GL.
+  int meshes_drawn = 0;  // Meshes whose bounds intersect the view frustum.
+  int64_t triangles_drawn =
+      0;                     // Triangles submitted to GL (bounding boxes of queries not counted).
+  int objects_occluded = 0;  // Objects in the frustum skipped by their occlusion query.
 };
 
 class Renderer {

@@ -343,6 +343,38 @@ TEST(Renderer, FrustumCullingDoesNotChangeTheImage) {
   EXPECT_GT(beyond_range, 100);  // Floor farther than range_m: drawn (id 1), no depth.
 }
 
+// Occlusion queries skip hidden objects without changing a byte: poses all over the box scene
+// (objects behind the pillar and the walls, in view, and a camera almost touching an object, whose
+// box then reaches the near plane and is drawn unqueried).
+TEST(Renderer, OcclusionQueriesDoNotChangeTheImage) {
+  const BoxScene s = makeBoxScene();
+  RendererConfig no_queries;
+  no_queries.occlusion_queries = false;
+  Renderer queried(s.scene, CameraConfig{}, RendererConfig{});
+  Renderer plain(s.scene, CameraConfig{}, no_queries);
+  int occluded = 0, drawn_objects = 0, poses = 0;
+  std::vector<Transformation> Ts;
+  for (double x : {-2.0, -0.5, 0.4, 1.5})
+    for (double y : {-3.0, -2.2, -0.9, 0.6, 1.6})
+      for (int yaw = 0; yaw < 8; ++yaw) Ts.push_back(cameraPose(x, y, 1.0, yaw * M_PI / 4));
+  Ts.push_back(cameraPose(1.7, -0.05, 1.0, 0.0));   // 10 cm in front of object 0.
+  Ts.push_back(cameraPose(1.55, -0.05, 0.5, 0.3));  // Object 0 fills the view.
+  for (const Transformation& T : Ts) {
+    const Frame a = queried.render(T), b = plain.render(T);
+    ASSERT_EQ(a.rgb, b.rgb) << "pose " << poses;
+    ASSERT_EQ(a.depth_m, b.depth_m) << "pose " << poses;
+    ASSERT_EQ(a.instance_ids, b.instance_ids) << "pose " << poses;
+    const Frame c = queried.render(T, RenderChannels{.rgb = false});
+    ASSERT_EQ(c.instance_ids, b.instance_ids) << "pose " << poses;
+    occluded += queried.lastStats().objects_occluded;
+    drawn_objects += queried.lastStats().meshes_drawn - 1;
+    EXPECT_EQ(plain.lastStats().objects_occluded, 0);
+    ++poses;
+  }
+  EXPECT_GT(occluded, 5);        // Hidden objects were skipped (10 here)...
+  EXPECT_GT(drawn_objects, 10);  // ...and visible ones drawn.
+}
+
 TEST(Renderer, ObjectLevelOfDetailKeepsDepthWithinACellOfTheTrueSphere) {
   // A finely tessellated sphere object 2 m ahead: with object_lod_cell_m the renderer draws a
   // clustered copy; its depth stays within a cell diagonal of the analytic sphere, the object's
