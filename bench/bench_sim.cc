@@ -97,45 +97,31 @@ int main(int argc, char** argv) {
       sim::Renderer renderer(scene, camera, rc);
       Frame frame;
       const std::string tag = std::to_string(w) + "x" + std::to_string(h) + (cull ? "" : "_nocull");
-      size_t next = 0;
-      int64_t triangles = 0, calls = 0;
-      suite.run(
-          "rgbd_ids_" + tag + "_maze_tour",
-          [&] {
-            renderer.render(poses[next++ % poses.size()], &frame);
-            triangles += renderer.lastStats().triangles_drawn;
-            ++calls;
-            bench::doNotOptimize(frame.depth_m.data()[0]);
-          },
-          frame_options);
-      suite.note("mean_triangles_drawn_" + tag + "_maze_tour", std::to_string(triangles / calls));
-      next = 0;
-      suite.run(
-          "rgbd_ids_" + tag + "_person_views",
-          [&] {
-            renderer.render(person_views[next++ % person_views.size()], &frame);
-            bench::doNotOptimize(frame.depth_m.data()[0]);
-          },
-          frame_options);
+      // One case: render the views in turn with the given channels; returns the mean number of
+      // triangles drawn.
+      const auto views = [&](const std::string& name, const std::vector<Transformation>& Ts,
+                             sim::RenderChannels channels) {
+        size_t next = 0;
+        int64_t triangles = 0, calls = 0;
+        suite.run(
+            name,
+            [&] {
+              renderer.render(Ts[next++ % Ts.size()], &frame, channels);
+              triangles += renderer.lastStats().triangles_drawn;
+              ++calls;
+              bench::doNotOptimize(frame.depth_m.data()[0]);
+            },
+            frame_options);
+        return calls > 0 ? triangles / calls : 0;
+      };
+      const int64_t tour_triangles = views("rgbd_ids_" + tag + "_maze_tour", poses, {});
+      suite.note("mean_triangles_drawn_" + tag + "_maze_tour", std::to_string(tour_triangles));
+      views("rgbd_ids_" + tag + "_person_views", person_views, {});
       if (!cull) continue;
       // Depth + ids only (what a trial with the ground-truth detector renders).
       const sim::RenderChannels ids_only{.rgb = false, .instance_ids = true};
-      next = 0;
-      suite.run(
-          "depth_ids_" + tag + "_maze_tour",
-          [&] {
-            renderer.render(poses[next++ % poses.size()], &frame, ids_only);
-            bench::doNotOptimize(frame.depth_m.data()[0]);
-          },
-          frame_options);
-      next = 0;
-      suite.run(
-          "depth_ids_" + tag + "_person_views",
-          [&] {
-            renderer.render(person_views[next++ % person_views.size()], &frame, ids_only);
-            bench::doNotOptimize(frame.depth_m.data()[0]);
-          },
-          frame_options);
+      views("depth_ids_" + tag + "_maze_tour", poses, ids_only);
+      views("depth_ids_" + tag + "_person_views", person_views, ids_only);
     }
   }
   // Fixed per-frame cost (clears, read-back, depth conversion): a scene of one triangle behind the

@@ -65,54 +65,6 @@ SemanticMap makeMap() {
   return map;
 }
 
-TEST(Checkpoint, RoundTripIsLosslessAndDeterministic) {
-  SemanticMap map = makeMap();
-  ASSERT_GT(map.labelledVoxels().size(), 5u);
-  const std::string path = tempPath("a.map"), path2 = tempPath("b.map");
-  ASSERT_TRUE(map.save(path).ok());
-  SemanticMap loaded = SemanticMap::load(path);
-  EXPECT_TRUE(loaded.esdfPending());  // Rebuilt at the first ESDF read, not by load().
-  EXPECT_EQ(loaded.voxelSize(), map.voxelSize());
-  EXPECT_EQ(loaded.config().voxels_per_side, 8);
-  const auto observed = map.observedVoxels();
-  ASSERT_EQ(observed, loaded.observedVoxels());
-  map.rebuildEsdf();  // load() rebuilds the ESDF: compare with the original's batch field.
-  for (const VoxelIndex& v : observed) {
-    double d0, w0, d1, w1;
-    ASSERT_TRUE(map.tsdf(v, &d0, &w0));
-    ASSERT_TRUE(loaded.tsdf(v, &d1, &w1));
-    EXPECT_EQ(d0, d1);
-    EXPECT_EQ(w0, w1);
-    EXPECT_EQ(map.voxelClass(v), loaded.voxelClass(v));
-    double e0 = 0, e1 = 0;
-    EXPECT_EQ(map.esdfDistance(v, &e0), loaded.esdfDistance(v, &e1));
-    EXPECT_EQ(e0, e1);
-  }
-  EXPECT_FALSE(loaded.esdfPending());
-  const auto l0 = map.labelledVoxels(), l1 = loaded.labelledVoxels();
-  ASSERT_EQ(l0.size(), l1.size());
-  bool any_frontier = false;
-  for (size_t i = 0; i < l0.size(); ++i) {
-    EXPECT_EQ(l0[i].index, l1[i].index);
-    EXPECT_EQ(l0[i].class_id, l1[i].class_id);
-    EXPECT_EQ(l0[i].confidence, l1[i].confidence);
-    EXPECT_EQ(l0[i].frontier, l1[i].frontier);
-    any_frontier |= l0[i].frontier;
-    VoxelLabel a, b;
-    ASSERT_TRUE(map.voxelLabel(l0[i].index, &a));
-    ASSERT_TRUE(loaded.voxelLabel(l1[i].index, &b));
-    EXPECT_EQ(a.direction_W, b.direction_W);
-  }
-  EXPECT_TRUE(any_frontier);
-  // Same map, same bytes; a re-saved loaded map too.
-  ASSERT_TRUE(loaded.save(path2).ok());
-  EXPECT_EQ(readAll(path), readAll(path2));
-  ASSERT_TRUE(map.save(path2).ok());
-  EXPECT_EQ(readAll(path), readAll(path2));
-  std::remove(path.c_str());
-  std::remove(path2.c_str());
-}
-
 // Everything a checkpoint stores, compared voxel by voxel.
 void expectSameStoredMap(const SemanticMap& a, const SemanticMap& b) {
   const auto observed = a.observedVoxels();
@@ -131,7 +83,41 @@ void expectSameStoredMap(const SemanticMap& a, const SemanticMap& b) {
     EXPECT_EQ(l0[i].class_id, l1[i].class_id);
     EXPECT_EQ(l0[i].confidence, l1[i].confidence);
     EXPECT_EQ(l0[i].frontier, l1[i].frontier);
+    VoxelLabel la, lb;
+    ASSERT_TRUE(a.voxelLabel(l0[i].index, &la));
+    ASSERT_TRUE(b.voxelLabel(l1[i].index, &lb));
+    EXPECT_EQ(la.direction_W, lb.direction_W);
   }
+}
+
+TEST(Checkpoint, RoundTripIsLosslessAndDeterministic) {
+  SemanticMap map = makeMap();
+  ASSERT_GT(map.labelledVoxels().size(), 5u);
+  const std::string path = tempPath("a.map"), path2 = tempPath("b.map");
+  ASSERT_TRUE(map.save(path).ok());
+  SemanticMap loaded = SemanticMap::load(path);
+  EXPECT_TRUE(loaded.esdfPending());  // Rebuilt at the first ESDF read, not by load().
+  EXPECT_EQ(loaded.voxelSize(), map.voxelSize());
+  EXPECT_EQ(loaded.config().voxels_per_side, 8);
+  expectSameStoredMap(map, loaded);
+  map.rebuildEsdf();  // load() rebuilds the ESDF: compare with the original's batch field.
+  for (const VoxelIndex& v : map.observedVoxels()) {
+    EXPECT_EQ(map.voxelClass(v), loaded.voxelClass(v));
+    double e0 = 0, e1 = 0;
+    EXPECT_EQ(map.esdfDistance(v, &e0), loaded.esdfDistance(v, &e1));
+    EXPECT_EQ(e0, e1);
+  }
+  EXPECT_FALSE(loaded.esdfPending());
+  bool any_frontier = false;
+  for (const LabelledVoxel& lv : map.labelledVoxels()) any_frontier |= lv.frontier;
+  EXPECT_TRUE(any_frontier);
+  // Same map, same bytes; a re-saved loaded map too.
+  ASSERT_TRUE(loaded.save(path2).ok());
+  EXPECT_EQ(readAll(path), readAll(path2));
+  ASSERT_TRUE(map.save(path2).ok());
+  EXPECT_EQ(readAll(path), readAll(path2));
+  std::remove(path.c_str());
+  std::remove(path2.c_str());
 }
 
 uint32_t fileVersion(const std::vector<char>& bytes) {
