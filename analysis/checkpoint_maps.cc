@@ -1,4 +1,5 @@
-// Checkpoint maps read with mapping's SemanticMap::load (built when mapping provides it).
+// Checkpoint maps read with mapping's SemanticMap::load / loadLabelledVoxels (built when
+// mapping provides them).
 #include <filesystem>
 #include <optional>
 
@@ -13,7 +14,7 @@ bool canLoadCheckpointMaps() { return true; }
 
 struct MapCheckpoints::Loaded {
   size_t index = 0;
-  std::optional<mapping::SemanticMap> map;
+  std::optional<std::vector<mapping::LabelledVoxel>> labelled;  // Of checkpoint `index`.
 };
 
 MapCheckpoints::MapCheckpoints(const TrialRecord& trial) : loaded_(std::make_unique<Loaded>()) {
@@ -27,13 +28,14 @@ MapCheckpoints::MapCheckpoints(const TrialRecord& trial) : loaded_(std::make_uni
 MapCheckpoints::~MapCheckpoints() = default;
 
 int MapCheckpoints::count(size_t i, const AlignedBox& box_W, int class_id) {
-  if (!loaded_->map || loaded_->index != i) {
-    loaded_->map.reset();  // Keep one map in memory at a time.
+  if (!loaded_->labelled || loaded_->index != i) {
+    loaded_->labelled.reset();  // Keep one checkpoint in memory at a time.
     if (!fs::exists(files_[i])) throw InputError(files_[i] + ": checkpoint file missing");
-    loaded_->map.emplace(mapping::SemanticMap::load(files_[i]));
+    // Only the labels count (the map's own countLabelled() over the same voxels): no TSDF built.
+    loaded_->labelled.emplace(mapping::SemanticMap::loadLabelledVoxels(files_[i]));
     loaded_->index = i;
   }
-  return loaded_->map->countLabelled(box_W, class_id);
+  return countLabelledInBox(*loaded_->labelled, box_W, class_id);
 }
 
 MapSnapshot loadMapSnapshot(const std::string& path) {

@@ -33,6 +33,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <unordered_set>
 
 #include "common/status.h"
 #include "mapping/map_impl.h"
@@ -101,6 +102,10 @@ class Reader {
       std::memcpy(&v[i], b, 4);
     }
     pos_ += 4 * count;
+  }
+  void skip(size_t n, const char* what) {
+    need(n, what);
+    pos_ += n;
   }
   bool atEnd() const { return pos_ == size_; }
 
@@ -288,7 +293,15 @@ Status SemanticMap::save(const std::string& path) const {
   return Status::Ok();
 }
 
-SemanticMap SemanticMap::load(const std::string& path) {
+SemanticMap SemanticMap::load(const std::string& path) { return read(path, nullptr); }
+
+std::vector<LabelledVoxel> SemanticMap::loadLabelledVoxels(const std::string& path) {
+  std::vector<LabelledVoxel> out;
+  read(path, &out);
+  return out;
+}
+
+SemanticMap SemanticMap::read(const std::string& path, std::vector<LabelledVoxel>* labels_only) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open map file");
   std::vector<uint8_t> file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -362,6 +375,7 @@ SemanticMap SemanticMap::load(const std::string& path) {
   const uint32_t num_blocks = r.get<uint32_t>("block count");
   std::vector<float> dist(m.n3), weight(m.n3);
   std::vector<uint8_t> mask(static_cast<size_t>(m.n3 + 7) / 8);
+  std::unordered_set<uint64_t> block_keys;
   for (uint32_t k = 0; k < num_blocks; ++k) {
     BlockIndex bi;
     bi.x() = r.get<int32_t>("block index");
@@ -369,7 +383,19 @@ SemanticMap SemanticMap::load(const std::string& path) {
     bi.z() = r.get<int32_t>("block index");
     if ((bi.array().abs() > (1 << 19)).any())
       throw InputError(path + ": corrupt map file (block index out of range)");
-    if (m.findW(bi) != nullptr) throw InputError(path + ": corrupt map file (duplicate block)");
+    if (!block_keys.insert(packIndex(bi)).second)
+      throw InputError(path + ": corrupt map file (duplicate block)");
+    if (labels_only != nullptr) {  // Skip the TSDF: no blocks are built.
+      uint32_t count = static_cast<uint32_t>(m.n3);
+      if (h.version != 1) {
+        count = r.get<uint32_t>("TSDF block");
+        if (count > static_cast<uint32_t>(m.n3))
+          throw InputError(path + ": corrupt map file (observed voxel count of a block)");
+        r.skip(mask.size(), "TSDF block mask");
+      }
+      r.skip(8 * static_cast<size_t>(count), "TSDF block");
+      continue;
+    }
     Block* b = m.allocate(bi);
     const auto checked = [&](float d, float wt) {
       if (!std::isfinite(d) || !std::isfinite(wt) || wt < 0)
@@ -417,6 +443,16 @@ SemanticMap SemanticMap::load(const std::string& path) {
     s.confidence = r.get<float>("labelled voxel");
     for (float& d : s.direction) d = r.get<float>("labelled voxel");
     if (s.label == 0) throw InputError(path + ": corrupt map file (label 0 stored)");
+    if (labels_only != nullptr) {
+      LabelledVoxel lv;
+      lv.index = v;
+      lv.center_W = m.centerOf(v);
+      lv.class_id = s.label - 1;
+      lv.confidence = s.confidence;
+      lv.frontier = s.frontier != 0;
+      labels_only->push_back(lv);
+      continue;
+    }
     SemanticVoxel* t = m.semanticW(v);
     if (t->label == 0) m.findW(m.blockOf(v))->markLabelled(m.linearOf(v));
     *t = s;

@@ -190,8 +190,13 @@ class SemanticMap {
   Status save(const std::string& path) const;
   // Throws InputError naming the file for a corrupt, truncated or future-version file.
   static SemanticMap load(const std::string& path);
+  // Only the labelled voxels of a checkpoint, as labelledVoxels() lists them (same checks as
+  // load(), no TSDF built): what the analysis counts, several times faster than load().
+  static std::vector<LabelledVoxel> loadLabelledVoxels(const std::string& path);
 
  private:
+  // load() and loadLabelledVoxels(): with labels_only, fills it and skips the TSDF.
+  static SemanticMap read(const std::string& path, std::vector<LabelledVoxel>* labels_only);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -144,6 +144,38 @@ TEST(Checkpoint, ReadsVersion1FilesAndRewritesThemAsVersion2) {
   std::remove(path.c_str());
 }
 
+void expectSameLabels(const std::vector<LabelledVoxel>& a, const std::vector<LabelledVoxel>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].index, b[i].index);
+    EXPECT_EQ(a[i].center_W, b[i].center_W);
+    EXPECT_EQ(a[i].class_id, b[i].class_id);
+    EXPECT_EQ(a[i].confidence, b[i].confidence);
+    EXPECT_EQ(a[i].frontier, b[i].frontier);
+  }
+}
+
+// The analysis reads only the labels: the same list as a full load, from version 1 and 2 files.
+TEST(Checkpoint, LabelsOnlyReadEqualsFullLoad) {
+  const std::string v1 = std::string(OOE_SOURCE_DIR) + "/mapping/tests/data/checkpoint_v1.map";
+  expectSameLabels(SemanticMap::loadLabelledVoxels(v1), SemanticMap::load(v1).labelledVoxels());
+  SemanticMap map = makeMap();
+  const std::string path = tempPath("labels.map");
+  ASSERT_TRUE(map.save(path).ok());
+  const auto labels = SemanticMap::loadLabelledVoxels(path);
+  EXPECT_GT(labels.size(), 5u);
+  expectSameLabels(labels, map.labelledVoxels());
+  for (int class_id : {0, 2}) {
+    const AlignedBox box{Eigen::Vector3d(-10, -10, -10), Eigen::Vector3d(10, 10, 10)};
+    int n = 0;
+    for (const LabelledVoxel& lv : labels)
+      n += lv.class_id == class_id && box.contains(lv.center_W);
+    EXPECT_EQ(n, map.countLabelled(box, class_id));
+    EXPECT_GT(n, 0);
+  }
+  std::remove(path.c_str());
+}
+
 void expectInputError(const std::string& path, const std::string& needle) {
   try {
     SemanticMap::load(path);
@@ -173,6 +205,7 @@ TEST(Checkpoint, CorruptTruncatedAndFutureFilesGiveClearErrors) {
   }
   writeAll(bad, std::vector<char>(good.begin(), good.end() - 1));
   expectInputError(bad, "truncated");
+  EXPECT_THROW(SemanticMap::loadLabelledVoxels(bad), InputError);
   // Flipped bytes in the payload.
   for (size_t at : {good.size() / 2, good.size() - 3, size_t{45}}) {
     std::vector<char> flipped = good;
