@@ -223,7 +223,6 @@ void SemanticMap::Impl::batchEsdf() {
   });
   for (const Block* cb : sorted) {
     Block* b = const_cast<Block*>(cb);
-    const Eigen::Vector3i base = b->index * n;
     for (int i = 0; i < n3; ++i) {
       const TsdfVoxel& t = b->tsdf[i];
       EsdfVoxel& e = b->esdf[i];
@@ -232,7 +231,7 @@ void SemanticMap::Impl::batchEsdf() {
       e.observed = 1;
       if (std::fabs(t.distance) <= band) {
         setFixed(&e, t.distance);
-        pushOpen(base + Eigen::Vector3i(i & mask, (i >> shift) & mask, i >> (2 * shift)), &e);
+        pushOpen(voxelOf(b->index, i), &e);
       } else {
         e.distance = signOf(t.distance);
         resetEsdf(&e);

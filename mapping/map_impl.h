@@ -211,6 +211,10 @@ struct SemanticMap::Impl {
   int linearOf(const Eigen::Vector3i& v) const {
     return (v.x() & mask) + n * ((v.y() & mask) + n * (v.z() & mask));
   }
+  // Global index of voxel `lin` (linearOf order) of block b.
+  Eigen::Vector3i voxelOf(const BlockIndex& b, int lin) const {
+    return b * n + Eigen::Vector3i(lin & mask, (lin >> shift) & mask, lin >> (2 * shift));
+  }
   // True when all 26 neighbours of v lie in v's block; their linear index is then
   // linearOf(v) + linear_delta[k].
   bool isInterior(const Eigen::Vector3i& v) const {

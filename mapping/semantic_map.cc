@@ -450,11 +450,9 @@ std::vector<VoxelIndex> SemanticMap::observedVoxels() const {
   std::vector<VoxelIndex> out;
   const Impl& m = *impl_;
   for (const auto& [key, b] : m.blocks) {
-    const Eigen::Vector3i base = b->index * m.n;
     for (int i = 0; i < m.n3; ++i) {
       if (b->tsdf[i].weight <= Impl::kWeightEpsilon) continue;
-      out.push_back(base +
-                    Eigen::Vector3i(i & m.mask, (i >> m.shift) & m.mask, i >> (2 * m.shift)));
+      out.push_back(m.voxelOf(b->index, i));
     }
   }
   std::sort(out.begin(), out.end(), indexLess);
@@ -474,9 +472,7 @@ int SemanticMap::countLabelled(const AlignedBox& box_W, int class_id) const {
     if ((hi.array() < box_W.min.array()).any() || (lo.array() > box_W.max.array()).any()) continue;
     b->forEachLabelled([&](int i) {
       if (b->semantic[i].label != class_id + 1) return;
-      const Eigen::Vector3i v =
-          base + Eigen::Vector3i(i & m.mask, (i >> m.shift) & m.mask, i >> (2 * m.shift));
-      if (box_W.contains(m.centerOf(v))) ++count;
+      if (box_W.contains(m.centerOf(m.voxelOf(b->index, i)))) ++count;
     });
   }
   return count;
@@ -488,11 +484,10 @@ std::vector<LabelledVoxel> SemanticMap::labelledVoxels() const {
   for (uint64_t key : m.semantic_blocks) {
     const Block* b = m.blocks.at(key).get();
     if (b->num_labelled == 0) continue;
-    const Eigen::Vector3i base = b->index * m.n;
     b->forEachLabelled([&](int i) {
       const SemanticVoxel& s = b->semantic[i];
       LabelledVoxel lv;
-      lv.index = base + Eigen::Vector3i(i & m.mask, (i >> m.shift) & m.mask, i >> (2 * m.shift));
+      lv.index = m.voxelOf(b->index, i);
       lv.center_W = m.centerOf(lv.index);
       lv.class_id = s.label - 1;
       lv.confidence = s.confidence;

@@ -106,7 +106,8 @@ struct IntegrateStats {
   int esdf_voxels_changed = 0;  // ESDF voxels lowered or raised in this call (every_frame only).
   int labels_moved = 0;         // Fig. 2 frontier labels projected.
   int labels_reset = 0;         // Labelled voxels reset.
-  double tsdf_ms = 0, esdf_ms = 0, labels_ms = 0;  // Wall time of the three stages.
+  double tsdf_ms = 0, esdf_ms = 0, labels_ms = 0;  // Wall time of the three stages (esdf_ms:
+                                                   // every_frame; see esdfUpdateStats()).
 };
 
 // Work of the incremental ESDF since the map was made (with esdf_update = on_demand it runs when

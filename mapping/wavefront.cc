@@ -134,10 +134,7 @@ void SemanticMap::Impl::updateLabelsAfterGrowth() {
   for (uint64_t key : semantic_blocks) {
     const Block* b = blocks.at(key).get();
     if (b->num_labelled == 0 || !touched(b)) continue;
-    const Eigen::Vector3i base = b->index * n;
-    b->forEachLabelled([&](int i) {
-      labelled.push_back(base + Eigen::Vector3i(i & mask, (i >> shift) & mask, i >> (2 * shift)));
-    });
+    b->forEachLabelled([&](int i) { labelled.push_back(voxelOf(b->index, i)); });
   }
   for (const Eigen::Vector3i& v : labelled) {
     Block* b = findW(blockOf(v));
