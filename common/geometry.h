@@ -19,6 +19,11 @@ struct AlignedBox {
   }
   Eigen::Vector3d size() const { return max - min; }
   Eigen::Vector3d center() const { return 0.5 * (min + max); }
+  // Corner i in [0, 8): bit 0 picks max.x, bit 1 max.y, bit 2 max.z.
+  Eigen::Vector3d corner(int i) const {
+    return Eigen::Vector3d((i & 1) ? max.x() : min.x(), (i & 2) ? max.y() : min.y(),
+                           (i & 4) ? max.z() : min.z());
+  }
 };
 
 // A pose from position and yaw about world Z (roll = pitch = 0, as planners use).

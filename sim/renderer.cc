@@ -108,9 +108,7 @@ AlignedBox boundsOf(const TriangleMesh& mesh) {
 bool boxMayBeVisible(const Eigen::Matrix4d& clip_from_W, const AlignedBox& box) {
   std::array<Eigen::Vector4d, 8> c;
   for (int i = 0; i < 8; ++i) {
-    const Eigen::Vector4d p((i & 1) ? box.max.x() : box.min.x(),
-                            (i & 2) ? box.max.y() : box.min.y(),
-                            (i & 4) ? box.max.z() : box.min.z(), 1.0);
+    const Eigen::Vector4d p = box.corner(i).homogeneous();
     c[i] = clip_from_W * p;
   }
   for (int axis = 0; axis < 3; ++axis) {
@@ -132,9 +130,7 @@ bool boxMayBeVisible(const Eigen::Matrix4d& clip_from_W, const AlignedBox& box) 
 // plane, so its rasterised faces cover everything inside it).
 bool boxInFrontOf(const Eigen::Matrix4d& T_C_W, const AlignedBox& box, double min_z_m) {
   for (int i = 0; i < 8; ++i) {
-    const Eigen::Vector4d p((i & 1) ? box.max.x() : box.min.x(),
-                            (i & 2) ? box.max.y() : box.min.y(),
-                            (i & 4) ? box.max.z() : box.min.z(), 1.0);
+    const Eigen::Vector4d p = box.corner(i).homogeneous();
     if (!(T_C_W.row(2).dot(p) > min_z_m)) return false;
   }
   return true;
@@ -235,11 +231,7 @@ struct Renderer::Impl {
     g->query_box_W.min = g->bounds_W.min - pad;
     g->query_box_W.max = g->bounds_W.max + pad;
     std::array<Eigen::Vector3f, 8> corners;
-    for (int i = 0; i < 8; ++i)
-      corners[i] = Eigen::Vector3f(
-          static_cast<float>((i & 1) ? g->query_box_W.max.x() : g->query_box_W.min.x()),
-          static_cast<float>((i & 2) ? g->query_box_W.max.y() : g->query_box_W.min.y()),
-          static_cast<float>((i & 4) ? g->query_box_W.max.z() : g->query_box_W.min.z()));
+    for (int i = 0; i < 8; ++i) corners[i] = g->query_box_W.corner(i).cast<float>();
     const GLuint idx[36] = {0, 1, 3, 0, 3, 2, 4, 6, 7, 4, 7, 5, 0, 4, 5, 0, 5, 1,
                             2, 3, 7, 2, 7, 6, 0, 2, 6, 0, 6, 4, 1, 5, 7, 1, 7, 3};
     glGenVertexArrays(1, &g->box_vao);

@@ -23,5 +23,18 @@ TEST(Geometry, BoxContains) {
   EXPECT_FALSE(b.contains(Eigen::Vector3d(0.5, 1.5, 1.0)));
 }
 
+TEST(Geometry, BoxCornersAreTheEightCombinationsOfMinAndMax) {
+  const AlignedBox b{Eigen::Vector3d(-1, 2, 3), Eigen::Vector3d(4, 5, 7)};
+  EXPECT_EQ(b.corner(0), b.min);
+  EXPECT_EQ(b.corner(7), b.max);
+  EXPECT_EQ(b.corner(1), Eigen::Vector3d(4, 2, 3));
+  EXPECT_EQ(b.corner(2), Eigen::Vector3d(-1, 5, 3));
+  EXPECT_EQ(b.corner(4), Eigen::Vector3d(-1, 2, 7));
+  EXPECT_EQ(b.corner(6), Eigen::Vector3d(-1, 5, 7));
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 8; ++i) sum += b.corner(i);
+  EXPECT_TRUE((sum / 8).isApprox(b.center()));
+}
+
 }  // namespace
 }  // namespace ooe

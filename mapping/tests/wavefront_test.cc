@@ -20,8 +20,7 @@ Detection bboxOf(const AlignedBox& b, const PinholeCamera& cam, const Transforma
                  double pad_px, double confidence = 0.9, int class_id = 0) {
   double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
   for (int k = 0; k < 8; ++k) {
-    const Eigen::Vector3d p((k & 1) ? b.max.x() : b.min.x(), (k & 2) ? b.max.y() : b.min.y(),
-                            (k & 4) ? b.max.z() : b.min.z());
+    const Eigen::Vector3d p = b.corner(k);
     Eigen::Vector2d uv;
     EXPECT_TRUE(cam.project(T_W_C.inverse() * p, &uv));
     u0 = std::min(u0, uv.x()), v0 = std::min(v0, uv.y());

@@ -143,8 +143,7 @@ void projectedPixelBounds(const PinholeCamera& cam, const Transformation& T_W_C,
   *lo = Eigen::Vector2d::Constant(1e9);
   *hi = Eigen::Vector2d::Constant(-1e9);
   for (int i = 0; i < 8; ++i) {
-    const Eigen::Vector3d p((i & 1) ? b.max.x() : b.min.x(), (i & 2) ? b.max.y() : b.min.y(),
-                            (i & 4) ? b.max.z() : b.min.z());
+    const Eigen::Vector3d p = b.corner(i);
     Eigen::Vector2d uv;
     ASSERT_TRUE(cam.project(T_W_C.inverse() * p, &uv));
     *lo = lo->cwiseMin(uv);
