@@ -284,6 +284,7 @@ struct SemanticMap::Impl {
 
   // TSDF.
   int strideFor(const PinholeCamera& camera) const;
+  // Fast integrator: a new scan (stamp grid around origin, scan counter).
   void beginScan(const Eigen::Vector3i& origin, double range_m);
   // Returns true if v was not yet stamped this scan (and stamps it).
   bool stampVoxel(const Eigen::Vector3i& v, bool* inside);

@@ -285,8 +285,7 @@ void SemanticMap::Impl::integrateMerged(const Frame& frame) {
   const Eigen::Vector3d o = T.translation();
   const int stride = strideFor(cam);
   stats.pixel_stride = stride;
-  const double range = cam.rangeM();
-  beginScan(indexOf(o), range);
+  ++scan;  // No stamps: every bundled ray updates every voxel it crosses.
   const bool constant = config.weighting == "constant";
   const int w_px = std::min(cam.width(), frame.depth_m.width());
   const int h_px = std::min(cam.height(), frame.depth_m.height());
