@@ -196,15 +196,14 @@ Status SemanticMap::save(const std::string& path) const {
     w.put<uint32_t>(cw.count);
     w.buf.insert(w.buf.end(), fields.buf.begin(), fields.buf.end());
   }
+  // Blocks with observed voxels (weight > 0), and how many voxels that is (to reserve the payload).
   std::vector<const Block*> sorted;
+  size_t observed = 0;
   for (const auto& [key, b] : m.blocks) {
-    bool any = false;
-    for (const TsdfVoxel& t : b->tsdf)
-      if (t.weight > 0.f) {
-        any = true;
-        break;
-      }
-    if (any) sorted.push_back(b.get());
+    size_t in_block = 0;
+    for (const TsdfVoxel& t : b->tsdf) in_block += t.weight > 0.f;
+    if (in_block > 0) sorted.push_back(b.get());
+    observed += in_block;
   }
   std::sort(sorted.begin(), sorted.end(), [](const Block* a, const Block* b) {
     return packIndex(a->index) < packIndex(b->index);
@@ -212,9 +211,6 @@ Status SemanticMap::save(const std::string& path) const {
   w.put<uint32_t>(static_cast<uint32_t>(sorted.size()));
   std::vector<LabelledVoxel> labelled = labelledVoxels();
   // Reserve the payload once (growing a multi-MB buffer copied and zeroed it repeatedly).
-  size_t observed = 0;
-  for (const Block* b : sorted)
-    for (const TsdfVoxel& t : b->tsdf) observed += t.weight > 0.f;
   const size_t mask_bytes = static_cast<size_t>(m.n3 + 7) / 8;
   w.buf.reserve(w.buf.size() + 4 + sorted.size() * (16 + mask_bytes) + observed * 8 + 4 +
                 labelled.size() * 31);
@@ -385,45 +381,32 @@ SemanticMap SemanticMap::read(const std::string& path, std::vector<LabelledVoxel
       throw InputError(path + ": corrupt map file (block index out of range)");
     if (!block_keys.insert(packIndex(bi)).second)
       throw InputError(path + ": corrupt map file (duplicate block)");
+    // Which voxels are stored: version 1 all n^3, version 2 a count and a bitmask.
+    uint32_t count = static_cast<uint32_t>(m.n3);
+    if (h.version == 1) {
+      std::fill(mask.begin(), mask.end(), uint8_t{0xFF});
+    } else {
+      count = r.get<uint32_t>("TSDF block");
+      if (count > static_cast<uint32_t>(m.n3))
+        throw InputError(path + ": corrupt map file (observed voxel count of a block)");
+      for (uint8_t& byte : mask) byte = r.get<uint8_t>("TSDF block mask");
+      uint32_t set = 0;
+      for (uint8_t byte : mask) set += static_cast<uint32_t>(__builtin_popcount(byte));
+      if (set != count)
+        throw InputError(path + ": corrupt map file (block mask and count disagree)");
+    }
     if (labels_only != nullptr) {  // Skip the TSDF: no blocks are built.
-      uint32_t count = static_cast<uint32_t>(m.n3);
-      if (h.version != 1) {
-        count = r.get<uint32_t>("TSDF block");
-        if (count > static_cast<uint32_t>(m.n3))
-          throw InputError(path + ": corrupt map file (observed voxel count of a block)");
-        r.skip(mask.size(), "TSDF block mask");
-      }
       r.skip(8 * static_cast<size_t>(count), "TSDF block");
       continue;
     }
-    Block* b = m.allocate(bi);
-    const auto checked = [&](float d, float wt) {
-      if (!std::isfinite(d) || !std::isfinite(wt) || wt < 0)
-        throw InputError(path + ": corrupt map file (non-finite TSDF value)");
-    };
-    if (h.version == 1) {
-      r.getPlanar(dist.data(), m.n3, "TSDF block");
-      r.getPlanar(weight.data(), m.n3, "TSDF block");
-      for (int i = 0; i < m.n3; ++i) {
-        checked(dist[i], weight[i]);
-        b->tsdf[i].distance = dist[i];
-        b->tsdf[i].weight = weight[i];
-      }
-      continue;
-    }
-    const uint32_t count = r.get<uint32_t>("TSDF block");
-    if (count > static_cast<uint32_t>(m.n3))
-      throw InputError(path + ": corrupt map file (observed voxel count of a block)");
-    for (uint8_t& byte : mask) byte = r.get<uint8_t>("TSDF block mask");
-    uint32_t set = 0;
-    for (uint8_t byte : mask) set += static_cast<uint32_t>(__builtin_popcount(byte));
-    if (set != count) throw InputError(path + ": corrupt map file (block mask and count disagree)");
     r.getPlanar(dist.data(), count, "TSDF block");
     r.getPlanar(weight.data(), count, "TSDF block");
+    Block* b = m.allocate(bi);
     uint32_t j = 0;
     for (int i = 0; i < m.n3; ++i) {
       if (!(mask[i >> 3] & (1u << (i & 7)))) continue;
-      checked(dist[j], weight[j]);
+      if (!std::isfinite(dist[j]) || !std::isfinite(weight[j]) || weight[j] < 0)
+        throw InputError(path + ": corrupt map file (non-finite TSDF value)");
       b->tsdf[i].distance = dist[j];
       b->tsdf[i].weight = weight[j];
       ++j;
@@ -444,13 +427,7 @@ SemanticMap SemanticMap::read(const std::string& path, std::vector<LabelledVoxel
     for (float& d : s.direction) d = r.get<float>("labelled voxel");
     if (s.label == 0) throw InputError(path + ": corrupt map file (label 0 stored)");
     if (labels_only != nullptr) {
-      LabelledVoxel lv;
-      lv.index = v;
-      lv.center_W = m.centerOf(v);
-      lv.class_id = s.label - 1;
-      lv.confidence = s.confidence;
-      lv.frontier = s.frontier != 0;
-      labels_only->push_back(lv);
+      labels_only->push_back(m.labelledOf(v, s));
       continue;
     }
     SemanticVoxel* t = m.semanticW(v);

@@ -211,6 +211,16 @@ struct SemanticMap::Impl {
   int linearOf(const Eigen::Vector3i& v) const {
     return (v.x() & mask) + n * ((v.y() & mask) + n * (v.z() & mask));
   }
+  // How labelledVoxels() (and a labels-only checkpoint read) report voxel v with label s.
+  LabelledVoxel labelledOf(const Eigen::Vector3i& v, const SemanticVoxel& s) const {
+    LabelledVoxel lv;
+    lv.index = v;
+    lv.center_W = centerOf(v);
+    lv.class_id = s.label - 1;
+    lv.confidence = s.confidence;
+    lv.frontier = s.frontier != 0;
+    return lv;
+  }
   // Global index of voxel `lin` (linearOf order) of block b.
   Eigen::Vector3i voxelOf(const BlockIndex& b, int lin) const {
     return b * n + Eigen::Vector3i(lin & mask, (lin >> shift) & mask, lin >> (2 * shift));

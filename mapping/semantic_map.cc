@@ -483,16 +483,8 @@ std::vector<LabelledVoxel> SemanticMap::labelledVoxels() const {
   for (uint64_t key : m.semantic_blocks) {
     const Block* b = m.blocks.at(key).get();
     if (b->num_labelled == 0) continue;
-    b->forEachLabelled([&](int i) {
-      const SemanticVoxel& s = b->semantic[i];
-      LabelledVoxel lv;
-      lv.index = m.voxelOf(b->index, i);
-      lv.center_W = m.centerOf(lv.index);
-      lv.class_id = s.label - 1;
-      lv.confidence = s.confidence;
-      lv.frontier = s.frontier != 0;
-      out.push_back(lv);
-    });
+    b->forEachLabelled(
+        [&](int i) { out.push_back(m.labelledOf(m.voxelOf(b->index, i), b->semantic[i])); });
   }
   std::sort(out.begin(), out.end(), [](const LabelledVoxel& a, const LabelledVoxel& b) {
     return indexLess(a.index, b.index);
