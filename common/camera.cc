@@ -13,6 +13,8 @@ bool CameraConfig::isValid(std::string* why) const {
   if (height_px < 8 || height_px > 8192) return invalid(why, "height_px", "must be in [8, 8192]");
   if (!(range_m > 0)) return invalid(why, "range_m", "must be > 0");
   if (!(near_m > 0 && near_m < range_m)) return invalid(why, "near_m", "must be in (0, range_m)");
+  if (!(visible_range_m == 0 || (visible_range_m >= range_m && std::isfinite(visible_range_m))))
+    return invalid(why, "visible_range_m", "must be 0 (to the end of the world) or >= range_m");
   if (!(rate_hz > 0)) return invalid(why, "rate_hz", "must be > 0");
   if (!std::isfinite(offset_x_m + offset_y_m + offset_z_m))
     return invalid(why, "offset_x_m", "offsets must be finite");

@@ -14,14 +14,23 @@
 
 namespace ooe {
 
+// Sensor model (what each image channel of the simulated RGB-D camera sees):
+//  - depth: surfaces between near_m and range_m along the optical axis (Table I's 4 m, the depth
+//    sensor's range); nearer or farther pixels read 0 (no return), as a stereo or ToF sensor's do.
+//  - colour and instance ids: every surface in front of the camera up to visible_range_m; the
+//    default 0 reaches the end of the world (the renderer sets its far plane beyond the farthest
+//    corner of the scene from each pose), as an RGB camera sees a person down a long corridor.
+//    What a detector makes of far pixels is its own model (detection/config.h).
+//  - occlusion is exact for every channel (one depth-tested rasterisation).
 struct CameraConfig {
-  double h_fov_deg = 80.0;  // Horizontal field of view (paper Table I).
-  double v_fov_deg = 50.0;  // Vertical field of view (paper Table I).
-  int width_px = 320;       // Image width.
-  int height_px = 200;      // Image height.
-  double range_m = 4.0;     // Maximum depth; farther surfaces give no return (Table I, d_max).
-  double near_m = 0.1;      // Near clip plane; closer surfaces give no return.
-  double rate_hz = 10.0;    // Frame rate on simulated time.
+  double h_fov_deg = 80.0;       // Horizontal field of view (paper Table I).
+  double v_fov_deg = 50.0;       // Vertical field of view (paper Table I).
+  int width_px = 320;            // Image width.
+  int height_px = 200;           // Image height.
+  double range_m = 4.0;          // Maximum depth; farther surfaces give no return (Table I, d_max).
+  double visible_range_m = 0.0;  // Colour and ids see this far [m]; 0: to the end of the world.
+  double near_m = 0.1;           // Near clip plane; closer surfaces give no return.
+  double rate_hz = 10.0;         // Frame rate on simulated time.
   // Body-to-camera mounting: camera looks along body +x, offset and tilted as below.
   double offset_x_m = 0.1;      // Camera position in body frame, x (forward).
   double offset_y_m = 0.0;      // Camera position in body frame, y (left).
@@ -39,6 +48,8 @@ struct CameraConfig {
     v("width_px", width_px, "image width [px]");
     v("height_px", height_px, "image height [px]");
     v("range_m", range_m, "max depth; farther gives no return [m]");
+    v("visible_range_m", visible_range_m,
+      "colour and instance ids see this far [m]; 0 = to the end of the world");
     v("near_m", near_m, "near clip plane [m]");
     v("rate_hz", rate_hz, "frame rate on simulated time [Hz]");
     v("offset_x_m", offset_x_m, "camera position in body frame, forward [m]");

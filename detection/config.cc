@@ -9,8 +9,10 @@ namespace ooe::detection {
 bool GroundTruthConfig::isValid(std::string* why) const {
   if (min_visible_px < 1) return invalid(why, "min_visible_px", "must be >= 1");
   if (!(max_distance_m > 0)) return invalid(why, "max_distance_m", "must be > 0");
-  if (!(near_distance_m >= 0 && near_distance_m < max_distance_m))
-    return invalid(why, "near_distance_m", "must be in [0, max_distance_m)");
+  if (!(max_distance_m < 1e6)) return invalid(why, "max_distance_m", "must be < 1e6");
+  if (!(near_distance_m >= 0 && near_distance_m < far_distance_m))
+    return invalid(why, "near_distance_m", "must be in [0, far_distance_m)");
+  if (!(far_distance_m < 1e6)) return invalid(why, "far_distance_m", "must be < 1e6");
   for (auto [name, p] :
        {std::pair{"miss_probability_near", miss_probability_near},
         std::pair{"miss_probability_far", miss_probability_far},

@@ -7,24 +7,29 @@
 namespace ooe::detection {
 
 // Noise model of the ground-truth detector (detection/ground_truth_detector.h documents it in
-// full). Defaults resemble a mid-size YOLO (YOLOv4 at 416 px) on a person 1-4 m away in a 320 x 200
-// frame: a few percent misses up close, more with distance and occlusion, boxes within ~2 px, rare
-// ghosts.
+// full). Defaults resemble a mid-size YOLO (YOLOv4 at 416 px input) on the 320 x 200 frame of the
+// paper's camera (f_y = 214 px): a 1.75 m person stands 1.75 f_y / d px tall, 94 px at 4 m, 63 px
+// at 6 m, 38 px at 10 m (49 px at the network input, ~11 px wide: COCO "small", the smallest
+// anchors' size). So a few percent misses up close, half of them missed at 10 m, and nothing beyond
+// 10 m; more misses with occlusion; boxes within ~2 px; rare ghosts. docs/sensor-model.md gives the
+// reasoning. The miss curve (near..far) does not move with the cut-off max_distance_m, so a sweep
+// over max_distance_m changes only how far the detector reaches.
 struct GroundTruthConfig {
   bool noise = true;        // Master switch of the random parts (misses, jitter, false positives).
   int min_visible_px = 40;  // Fewer visible pixels: not detectable (always applied; 1 = off).
-  double max_distance_m = 6.0;   // Farther objects: not detectable (always applied).
+  double max_distance_m = 10.0;  // Farther objects: not detectable (always applied).
   double near_distance_m = 1.0;  // Distance at which miss_probability_near applies.
+  double far_distance_m = 10.0;  // Distance at which miss_probability_far applies (and beyond).
   double miss_probability_near =
-      0.05;                            // Miss probability at near_distance_m or closer, unoccluded.
-  double miss_probability_far = 0.25;  // Miss probability at max_distance_m, unoccluded.
-  double occlusion_miss_gain = 0.5;    // Extra miss probability per unit of hidden fraction.
-  double jitter_center_px = 2.0;       // Box centre jitter sigma.
-  double jitter_size_frac = 0.05;      // Box size jitter sigma, fraction of size.
-  double confidence_max = 0.95;        // Confidence of a near, fully visible object.
+      0.05;                           // Miss probability at near_distance_m or closer, unoccluded.
+  double miss_probability_far = 0.5;  // Miss probability at far_distance_m, unoccluded.
+  double occlusion_miss_gain = 0.5;   // Extra miss probability per unit of hidden fraction.
+  double jitter_center_px = 2.0;      // Box centre jitter sigma.
+  double jitter_size_frac = 0.05;     // Box size jitter sigma, fraction of size.
+  double confidence_max = 0.95;       // Confidence of a near, fully visible object.
   double confidence_visibility_weight =
       0.5;                                  // Share of the confidence that scales with visibility.
-  double confidence_distance_drop = 0.3;    // Fractional confidence drop from near to max distance.
+  double confidence_distance_drop = 0.3;    // Fractional confidence drop from near to far distance.
   double false_positives_per_frame = 0.01;  // Expected background false positives per frame.
   std::string false_positive_class;         // Class of false positives (empty: the first class).
   int false_positive_min_px = 8;            // False-positive box side, min.
@@ -39,8 +44,9 @@ struct GroundTruthConfig {
     v("min_visible_px", min_visible_px, "min. visible pixels to be detectable");
     v("max_distance_m", max_distance_m, "max. distance to be detectable [m]");
     v("near_distance_m", near_distance_m, "distance of miss_probability_near [m]");
+    v("far_distance_m", far_distance_m, "distance of miss_probability_far [m]");
     v("miss_probability_near", miss_probability_near, "miss probability near, unoccluded");
-    v("miss_probability_far", miss_probability_far, "miss probability at max_distance_m");
+    v("miss_probability_far", miss_probability_far, "miss probability at far_distance_m");
     v("occlusion_miss_gain", occlusion_miss_gain, "extra miss probability per hidden fraction");
     v("jitter_center_px", jitter_center_px, "box centre jitter sigma [px]");
     v("jitter_size_frac", jitter_size_frac, "box size jitter sigma [fraction]");
@@ -48,7 +54,7 @@ struct GroundTruthConfig {
     v("confidence_visibility_weight", confidence_visibility_weight,
       "share of confidence scaled by visible fraction");
     v("confidence_distance_drop", confidence_distance_drop,
-      "fractional confidence drop from near to max distance");
+      "fractional confidence drop from near to far distance");
     v("false_positives_per_frame", false_positives_per_frame, "expected false positives per frame");
     v("false_positive_class", false_positive_class, "class of false positives (empty: first)");
     v("false_positive_min_px", false_positive_min_px, "false-positive box side min. [px]");

@@ -115,7 +115,16 @@ std::vector<ObjectObservation> observeObjects(const Frame& frame,
     o.max_row = a.max_row;
     o.distance_m = a.depth_count > 0 ? a.depth_sum / a.depth_count : 0.0;
     o.min_depth_m = a.depth_count > 0 ? a.min_depth : 0.0;
-    if (has_depth && a.depth_count > 0) {
+    const bool known = o.object_index < static_cast<int>(object_bounds_W.size());
+    if (has_depth && a.depth_count < a.pixels) {
+      // Some pixels lie beyond the depth range (colour and ids see farther than depth): the
+      // distance comes from the object's known box, else it is at least the depth range.
+      o.distance_m =
+          known ? std::max(frame.camera.nearM(),
+                           (frame.T_W_C.inverse() * object_bounds_W[o.object_index].center()).z())
+                : std::max(o.distance_m, frame.camera.rangeM());
+    }
+    if (has_depth) {
       int occluders = 0;
       for (int row = a.min_row; row <= a.max_row; ++row) {
         const uint16_t* id_row = ids.data() + static_cast<size_t>(row) * W;
@@ -130,8 +139,7 @@ std::vector<ObjectObservation> observeObjects(const Frame& frame,
       o.occluder_pixels = occluders;
     }
     o.visible_fraction = static_cast<double>(o.pixels) / (o.pixels + o.occluder_pixels);
-    if (o.object_index < static_cast<int>(object_bounds_W.size()))
-      o.visible_fraction *= extentFraction(frame, object_bounds_W[o.object_index], o);
+    if (known) o.visible_fraction *= extentFraction(frame, object_bounds_W[o.object_index], o);
     out.push_back(o);
   }
   return out;
@@ -148,7 +156,7 @@ GroundTruthDetector::GroundTruthDetector(const GroundTruthConfig& config,
 }
 
 double GroundTruthDetector::distanceT(double distance_m) const {
-  const double span = config_.max_distance_m - config_.near_distance_m;
+  const double span = config_.far_distance_m - config_.near_distance_m;
   return std::clamp((distance_m - config_.near_distance_m) / span, 0.0, 1.0);
 }
 

@@ -6,19 +6,23 @@
 //  1. Measure: n = visible pixels; box = the tight box of those pixels, (x, y) = (min col, min
 //  row),
 //     w = max col - min col + 1, h likewise (pixel i covers [i, i + 1)); distance d = mean depth
-//     (along the optical axis) of its pixels with a return (no depth image: d = 0).
+//     (along the optical axis) of its pixels with a return (no depth image: d = 0). Colour and ids
+//     see farther than depth (common/camera.h): when some of its pixels have no return, d is the
+//     optical-axis depth of the centre of its world box (DetectorContext::object_bounds_W), or
+//     without the box at least the depth range.
 //  2. Visible fraction v in [0, 1], the complement of occlusion:
 //       v = v_box * v_extent
 //     v_box = n / (n + m), m = pixels inside the box that belong to something else (world or
 //     another object) strictly nearer than the object's nearest visible point: occluders drawn over
-//     it. v_extent (only when DetectorContext::object_bounds_W is given, and the object is fully in
-//     front of the camera): the object's world box projected into the image gives its expected
-//     extent; v_extent = min(1, h / h_expected) * (expected width inside the image / expected
-//     width). It catches what v_box cannot: a wall hiding the lower body, or the image border
-//     cutting the object (the height ratio is used because a world-aligned box overestimates the
-//     width of a turned person, not its height).
+//     it (an object beyond the depth range: every returning foreign pixel is nearer). v_extent
+//     (only when DetectorContext::object_bounds_W is given, and the object is fully in front of the
+//     camera): the object's world box projected into the image gives its expected extent; v_extent
+//     = min(1, h / h_expected) * (expected width inside the image / expected width). It catches
+//     what v_box cannot: a wall hiding the lower body, or the image border cutting the object (the
+//     height ratio is used because a world-aligned box overestimates the width of a turned person,
+//     not its height).
 //  3. Detectable only if n >= min_visible_px and d <= max_distance_m (always applied).
-//  4. Miss (noise on): with t = clamp((d - near_distance_m) / (max_distance_m - near_distance_m)),
+//  4. Miss (noise on): with t = clamp((d - near_distance_m) / (far_distance_m - near_distance_m)),
 //       p_dist = miss_probability_near + t * (miss_probability_far - miss_probability_near)
 //       p_miss = 1 - (1 - p_dist) * (1 - occlusion_miss_gain * (1 - v))
 //     one uniform01 draw u per detectable object; missed when u < p_miss. With
@@ -48,7 +52,7 @@ struct ObjectObservation {
   int pixels = 0;                // Visible pixels, n.
   int min_col = 0, min_row = 0;  // Tight box of the visible pixels (inclusive).
   int max_col = -1, max_row = -1;
-  double distance_m = 0.0;        // Mean depth of its pixels with a return.
+  double distance_m = 0.0;        // d of step 1 [m].
   double min_depth_m = 0.0;       // Nearest visible point.
   int occluder_pixels = 0;        // m: nearer foreign pixels inside the box.
   double visible_fraction = 1.0;  // v.

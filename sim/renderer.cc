@@ -20,7 +20,7 @@
 namespace ooe::sim {
 namespace {
 
-constexpr double kFarOverRange = 1.05;  // GL far plane a bit beyond range: range pixels survive.
+constexpr double kFarOverRange = 1.05;  // GL far plane at least a bit beyond the depth range.
 
 const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 a_pos_W;
@@ -195,7 +195,9 @@ struct Renderer::Impl {
   int draw_rgb = -1;  // Draw buffers set for RGB (1) or ids only (0); -1 not yet set.
   std::vector<GpuMesh> meshes;
   RenderStats stats;
-  double near_m = 0.1, far_m = 4.2;
+  double near_m = 0.1, far_m = 4.2;  // far_m: this frame's far plane (farPlane()).
+  AlignedBox scene_bounds_W;         // Union of every mesh's bounds.
+  bool has_scene_bounds = false;
   // Read-back staging (bottom-up rows, as GL returns them).
   std::vector<uint8_t> rgba;
   std::vector<uint16_t> ids;
@@ -206,6 +208,21 @@ struct Renderer::Impl {
     if (!OSMesaMakeCurrent(ctx, osmesa_buffer.data(), GL_UNSIGNED_BYTE, camera.width(),
                            camera.height()))
       throw std::runtime_error("renderer: OSMesaMakeCurrent failed");
+  }
+
+  // The far plane of a frame taken from cam_W: camera.visible_range_m, or (0, the default) just
+  // beyond the scene corner farthest from the camera, so colour and ids reach the end of the world;
+  // never nearer than the depth range. A float depth buffer keeps depth exact for any ratio f / n:
+  // the relative error of z recovered from d grows with z / n, not with f.
+  double farPlane(const Eigen::Vector3d& cam_W) const {
+    const double depth_far = camera.rangeM() * kFarOverRange;
+    if (camera_config.visible_range_m > 0)
+      return std::max(depth_far, camera_config.visible_range_m);
+    double farthest = 0.0;
+    if (has_scene_bounds)
+      for (int i = 0; i < 8; ++i)
+        farthest = std::max(farthest, (scene_bounds_W.corner(i) - cam_W).norm());
+    return std::max(depth_far, 1.01 * farthest + near_m);
   }
 
   // clip = P * T_C_W * p_W. P maps the optical frame (x right, y down, z forward) straight to GL
@@ -325,6 +342,17 @@ Renderer::Renderer(const Scene& scene, const CameraConfig& camera, const Rendere
   I.camera = PinholeCamera::fromConfig(camera);
   I.near_m = camera.near_m;
   I.far_m = camera.range_m * kFarOverRange;
+  for (const auto& m : scene.meshes) {
+    if (m.mesh_W.vertices.empty()) continue;
+    const AlignedBox b = boundsOf(m.mesh_W);
+    if (!I.has_scene_bounds) {
+      I.scene_bounds_W = b;
+      I.has_scene_bounds = true;
+    } else {
+      I.scene_bounds_W.min = I.scene_bounds_W.min.cwiseMin(b.min);
+      I.scene_bounds_W.max = I.scene_bounds_W.max.cwiseMax(b.max);
+    }
+  }
   setLlvmpipeEnvironmentOnce(config.llvmpipe_threads);
 
   const int attribs[] = {OSMESA_FORMAT,
@@ -448,9 +476,10 @@ void Renderer::render(const Transformation& T_W_C, Frame* frame, RenderChannels 
   Impl& I = *impl_;
   I.makeCurrent();
   const int W = I.camera.width(), H = I.camera.height();
+  const Eigen::Vector3d cam_W = T_W_C.translation();
+  I.far_m = I.farPlane(cam_W);
   const Eigen::Matrix4d clip_from_W = I.projection() * T_W_C.inverse().matrix();
   const Eigen::Matrix4f clip_from_W_f = clip_from_W.cast<float>();
-  const Eigen::Vector3d cam_W = T_W_C.translation();
   const bool rgb = channels.rgb;
 
   glBindFramebuffer(GL_FRAMEBUFFER, I.fbo);
@@ -479,6 +508,7 @@ void Renderer::render(const Transformation& T_W_C, Frame* frame, RenderChannels 
     glUniformMatrix4fv(I.id_u_clip_from_W, 1, GL_FALSE, clip_from_W_f.data());
   }
   I.stats = RenderStats{};
+  I.stats.far_plane_m = I.far_m;
   const Eigen::Matrix4d T_C_W = T_W_C.inverse().matrix();
   for (const auto& g : I.meshes) {
     if (g.index_count == 0) continue;

@@ -12,7 +12,10 @@
 // principal point, pixel centres at i + 0.5 as in common/camera.h), so a pixel's depth
 // back-projected with K is the rasterised surface point. Depth is metric z along the optical axis,
 // recovered exactly from the window depth d: z = n f / (f - d (f - n)) with n = camera near_m and
-// f = 1.05 range_m; pixels beyond range_m, nearer than near_m or background are 0.
+// f the frame's far plane; pixels beyond range_m, nearer than near_m or background are 0. The far
+// plane (common/camera.h, sensor model) is camera visible_range_m, or by default just beyond the
+// scene corner farthest from the camera: colour and instance ids see to the end of the world while
+// depth stops at range_m (a float depth buffer: z stays exact to ~1e-5 relative at any f / n).
 // Back-face culling is on: meshes must wind CCW seen from outside (sim/mesh.h). Objects (every mesh
 // but the world) are uploaded vertex-clustered at RendererConfig::object_lod_cell_m (sim/mesh.h
 // clusterVertices): what the camera sees of a person differs from its full mesh by less than a
@@ -65,6 +68,7 @@ struct RenderStats {
   int64_t triangles_drawn =
       0;                     // Triangles submitted to GL (bounding boxes of queries not counted).
   int objects_occluded = 0;  // Objects in the frustum skipped by their occlusion query.
+  double far_plane_m = 0;    // Far plane of the frame: how far colour and ids reached.
 };
 
 class Renderer {

@@ -95,6 +95,29 @@ TEST(GroundTruth, ObjectsBeyondMaxDistanceAreNotReported) {
   EXPECT_EQ(d[0].object_index, 0);
 }
 
+// Colour and ids see past the depth range (common/camera.h): an object whose pixels have no depth
+// return is measured by its world box (optical frame = world here, box centre at z = 7 m), and
+// max_distance_m alone decides whether it is reported. Without its box, it is at least the range.
+TEST(GroundTruth, ObjectsBeyondTheDepthRangeAreMeasuredByTheirBox) {
+  Frame f = blankFrame(320, 200, 0.0f);  // The world too lies beyond the depth range.
+  fillRect(&f, 0, 150, 60, 10, 40, 0.0f);
+  const AlignedBox box{{-0.25, -0.9, 6.75}, {0.25, 0.9, 7.25}};
+  const auto obs = observeObjects(f, {box});
+  ASSERT_EQ(obs.size(), 1u);
+  EXPECT_NEAR(obs[0].distance_m, 7.0, 1e-9);
+  EXPECT_NEAR(observeObjects(f)[0].distance_m, f.camera.rangeM(), 1e-9);
+  DetectorContext ctx = twoClassContext();
+  ctx.object_bounds_W = {box};
+  GroundTruthConfig c = noiseOff();
+  c.max_distance_m = 10.0;
+  EXPECT_EQ(GroundTruthDetector(c, ctx).detect(f).size(), 1u);
+  c.max_distance_m = 6.0;
+  EXPECT_TRUE(GroundTruthDetector(c, ctx).detect(f).empty());
+  // A nearer wall pixel inside its box counts as an occluder: every return is nearer.
+  fillWorld(&f, 150, 80, 10, 5, 3.0f);
+  EXPECT_EQ(observeObjects(f, {box})[0].occluder_pixels, 50);
+}
+
 TEST(GroundTruth, OccludersInsideTheBoxLowerTheVisibleFraction) {
   Frame f = blankFrame();
   fillRect(&f, 0, 100, 50, 20, 80, 3.0f);  // 1600 px.
@@ -134,7 +157,7 @@ TEST(GroundTruth, ExpectedExtentFromWorldBoundsCatchesAHiddenLowerBody) {
 TEST(GroundTruth, MissProbabilityFollowsDistanceAndOcclusion) {
   GroundTruthConfig c;
   c.near_distance_m = 1.0;
-  c.max_distance_m = 6.0;
+  c.far_distance_m = 6.0;
   c.miss_probability_near = 0.1;
   c.miss_probability_far = 0.6;
   c.occlusion_miss_gain = 0.5;
@@ -183,7 +206,7 @@ TEST(GroundTruth, SeededMissRateMatchesConstantProbability) {
 TEST(GroundTruth, SeededMissRateMatchesDistanceModel) {
   GroundTruthConfig c;
   c.near_distance_m = 1.0;
-  c.max_distance_m = 5.0;
+  c.far_distance_m = 5.0;
   c.miss_probability_near = 0.05;
   c.miss_probability_far = 0.45;
   expectMissRate(0.25, 3.0, c);  // Half way: 0.05 + 0.5 * 0.4.

@@ -35,7 +35,8 @@ constexpr const char* kUsage =
     "  depth.png     16-bit depth along the optical axis in millimetres, 0 = no return\n"
     "  instance.png  16-bit instance ids: 0 background, 1 world, k + 2 object k\n"
     "  camera.json   width, height, fx, fy, cx, cy (pixel centres at i + 0.5), T_W_C (row-major\n"
-    "                4x4), near, far (= range_m), and the objects' ids\n"
+    "                4x4), near, far (= range_m, the depth range),\n"
+    "                visible_far (how far colour and ids reached), and the objects' ids\n"
     "Options:\n"
     "  --size WxH    override the camera resolution (e.g. 640x400); the FoV stays\n"
     "  --seed N      seed of the depth noise when the scenario enables it (default 1)\n";
@@ -128,6 +129,7 @@ int runRender(int argc, char** argv) {
   j["T_W_C"] = T;
   j["near"] = frame.camera.nearM();
   j["far"] = frame.camera.rangeM();
+  j["visible_far"] = renderer.lastStats().far_plane_m;
   j["depth_unit"] = "mm";
   j["scenario"] = scenario_path;
   j["body_pose_xyz_yaw_deg"] = pose;

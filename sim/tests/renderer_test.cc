@@ -115,6 +115,91 @@ void expectDepthMatchesAnalytic(const BoxScene& s, const CameraConfig& cc,
   EXPECT_LT(max_err, 0.005);
 }
 
+// The sensor model (common/camera.h): colour and ids reach the end of the world, depth stops at
+// range_m. A straight corridor 12 m long, a person-sized box at x = 7.5 m: every pixel's id is the
+// analytic ray-box hit at any distance; pixels farther than range_m have no depth, the far box's
+// pixels are drawn in its colour. With visible_range_m = 5.5 the box (5.9 m deep) is cut off.
+struct Corridor {
+  BoxScene s;
+  Transformation T_W_C;
+};
+
+Corridor makeCorridor() {
+  Corridor c;
+  BoxScene& s = c.s;
+  s.world_boxes = {{{0, -1.35, -0.2}, {12, 1.35, 0}},     // Floor.
+                   {{0, 1.15, 0}, {12, 1.35, 2.5}},       // Left wall.
+                   {{0, -1.35, 0}, {12, -1.15, 2.5}},     // Right wall.
+                   {{12, -1.35, 0}, {12.2, 1.35, 2.5}}};  // End wall.
+  s.object_boxes = {{{7.25, -0.25, 0}, {7.75, 0.25, 1.75}}};
+  SceneMesh world;
+  world.instance_id = kInstanceWorld;
+  world.color = Rgb8{190, 190, 185};
+  for (const auto& b : s.world_boxes) testing::appendMesh(&world.mesh_W, makeBox(b.min, b.max));
+  s.scene.meshes.push_back(world);
+  s.scene.meshes.push_back({makeBox(s.object_boxes[0].min, s.object_boxes[0].max),
+                            instanceIdOfObject(0), Rgb8{255, 115, 0}});
+  c.T_W_C = cameraPose(1.25, 0, 1.2, 0);
+  return c;
+}
+
+TEST(Renderer, ColourAndIdsSeePastTheDepthRange) {
+  const Corridor c = makeCorridor();
+  const CameraConfig cc;  // range_m 4, visible_range_m 0: to the end of the world.
+  Renderer renderer(c.s.scene, cc, RendererConfig{});
+  const Frame f = renderer.render(c.T_W_C);
+  EXPECT_GT(renderer.lastStats().far_plane_m, 10.9);  // End-wall corner, 11.0 m away.
+  const PinholeCamera& cam = f.camera;
+  const int W = cam.width(), H = cam.height();
+  int object_px = 0, far_world_px = 0, checked = 0;
+  for (int r = 2; r < H - 2; ++r) {
+    for (int col = 2; col < W - 2; ++col) {
+      const Hit h = castPixel(c.s, cam, c.T_W_C, col, r);
+      bool interior = true;
+      for (int dr = -2; dr <= 2 && interior; ++dr)
+        for (int dc = -2; dc <= 2 && interior; ++dc)
+          interior = castPixel(c.s, cam, c.T_W_C, col + dc, r + dr).box == h.box;
+      if (!interior) continue;
+      ++checked;
+      const uint16_t id = f.instance_ids.at(col, r);
+      const uint16_t want = h.box < 0   ? kInstanceBackground
+                            : h.box < 4 ? kInstanceWorld
+                                        : instanceIdOfObject(h.box - 4);
+      ASSERT_EQ(id, want) << "pixel " << col << "," << r << " hit at z = " << h.z;
+      if (h.box >= 0 && h.z > cc.range_m + 0.01) {
+        ASSERT_EQ(f.depth_m.at(col, r), 0.f) << "beyond range: no return";
+        const Rgb8 p = f.rgb.at(col, r);
+        ASSERT_GT(p.r + p.g + p.b, 100) << "beyond range but visible: drawn, not black";
+        if (h.box == 4) {
+          ++object_px;
+          EXPECT_GT(p.r, p.b + 60);  // Orange.
+        } else {
+          ++far_world_px;
+        }
+      } else if (h.box >= 0 && h.z < cc.range_m - 0.01) {
+        ASSERT_NEAR(f.depth_m.at(col, r), h.z, 0.005);
+      }
+    }
+  }
+  EXPECT_GT(checked, W * H / 2);
+  EXPECT_GT(object_px, 200);  // ~0.5 x 1.75 m at 6.25 m depth: 15 x 60 px.
+  EXPECT_GT(far_world_px, 1000);
+
+  CameraConfig cut = cc;
+  cut.visible_range_m = 5.5;
+  Renderer short_sight(c.s.scene, cut, RendererConfig{});
+  const Frame g = short_sight.render(c.T_W_C);
+  EXPECT_DOUBLE_EQ(short_sight.lastStats().far_plane_m, 5.5);
+  for (uint16_t id : g.instance_ids.pixels()) ASSERT_NE(id, instanceIdOfObject(0));
+  // Depth does not depend on how far colour reaches (up to the float rounding of another far
+  // plane).
+  for (int r = 0; r < H; ++r)
+    for (int col = 0; col < W; ++col) {
+      ASSERT_EQ(g.depth_m.at(col, r) > 0, f.depth_m.at(col, r) > 0);
+      ASSERT_NEAR(g.depth_m.at(col, r), f.depth_m.at(col, r), 1e-4);
+    }
+}
+
 TEST(Renderer, DepthMatchesAnalyticRayBoxIntersection) {
   const BoxScene s = makeBoxScene();
   CameraConfig cc;
