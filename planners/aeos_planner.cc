@@ -57,6 +57,7 @@ PlanResult AeosPlanner::plan(const PlannerInput& input) {
     return result;
   }
   beginGainStep(config_, context_.bounds_W, map_, &caster_, &cache_);
+  setKeepOutFromMap(config_, *map_, &trav_);
   const int checks0 = trav_.checks();
   const Viewpoint& cur = input.current;
 

@@ -38,6 +38,18 @@ bool PlannerConfig::isValid(std::string* why) const {
   if (value != "relative" && value != "exponential")
     return invalid(why, "value", "must be relative or exponential, got '" + value + "'");
   if (!(discount_lambda >= 0)) return invalid(why, "discount_lambda", "must be >= 0");
+  if (!(object_clearance_m >= 0 && object_clearance_m < 100))
+    return invalid(why, "object_clearance_m", "must be in [0, 100)");
+  if (dead_end != "frontier" && dead_end != "backtrack")
+    return invalid(why, "dead_end", "must be frontier or backtrack, got '" + dead_end + "'");
+  if (!(frontier_lattice_m >= 0.05 && frontier_lattice_m <= 5))
+    return invalid(why, "frontier_lattice_m", "must be in [0.05, 5]");
+  if (!(frontier_view_distance_m > 0 && frontier_view_distance_m <= 100))
+    return invalid(why, "frontier_view_distance_m", "must be in (0, 100]");
+  if (frontier_max_candidates < 1) return invalid(why, "frontier_max_candidates", "must be >= 1");
+  if (!(frontier_min_gain > 0)) return invalid(why, "frontier_min_gain", "must be > 0");
+  if (!(frontier_blacklist_radius_m >= 0 && frontier_blacklist_radius_m <= 100))
+    return invalid(why, "frontier_blacklist_radius_m", "must be in [0, 100]");
   if (!(aeos_lambda >= 0)) return invalid(why, "aeos_lambda", "must be >= 0");
   if (!(aeos_gamma >= 0)) return invalid(why, "aeos_gamma", "must be >= 0");
   if (!(aeos_tau >= 0)) return invalid(why, "aeos_tau", "must be >= 0");

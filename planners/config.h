@@ -37,6 +37,9 @@ struct PlannerConfig {
   double min_node_distance_m = 1.0;  // No new node this close to an existing one.
   double rewire_radius_m = 1.6;      // RRT* neighbourhood radius.
   int rewire_max_neighbours = 20;    // RRT* neighbourhood size cap.
+  double object_clearance_m = 1.0;   // Keep this far from voxels labelled as objects of interest
+                                     // (vehicle centre to voxel centre; 0 = off): the 0.2 m map
+                                     // misses heads and arms, and a drone must not brush a person.
   // "ours" / "volumetric" (Schmid et al. 2020 + paper gain).
   int local_sampling_count = 10;         // n_local (Table III).
   double local_sampling_radius_m = 1.5;  // r_local (Table III).
@@ -47,6 +50,19 @@ struct PlannerConfig {
   // 210* / 375* s against 300* / 555* s for relative, all 4 found in 7/10 runs for both.
   std::string value = "exponential";
   double discount_lambda = 3.0;  // lambda for "ours" (Table III), used by "exponential".
+  // Dead end of "ours" / "volumetric" (no node of positive value after turning in place):
+  // "frontier" flies to the best reachable frontier through space seen free (the global layer of
+  // GLocal, Schmid et al. 2021; FUEL's frontier fallback) and ends exhausted only when no frontier
+  // in the bounds and under the ceiling is reachable; "backtrack" back-tracks the executed path
+  // (RotateReverse), then ends exhausted (the behaviour of earlier ooe versions).
+  std::string dead_end = "frontier";
+  double frontier_lattice_m = 0.4;        // Spacing of the lattice searched for paths [m].
+  double frontier_view_distance_m = 3.0;  // A lattice point this close to a frontier through
+                                          // free space is a goal candidate [m].
+  int frontier_max_candidates = 300;      // Candidate goals evaluated per search (nearest first).
+  double frontier_min_gain = 1.0;         // A goal must see at least this gain (voxels).
+  double frontier_blacklist_radius_m = 1.0;  // A goal reached without a gain of its own is barred
+                                             // this far around for the rest of the mission [m].
   // "aeos" (Dang et al. 2018 on Bircher et al. 2016).
   double aeos_lambda = 0.5;     // Distance discount lambda (Table III).
   double aeos_gamma = 0.3;      // Object term weight gamma (Table III).
@@ -81,12 +97,22 @@ struct PlannerConfig {
     v("min_node_distance_m", min_node_distance_m, "min. distance between tree nodes [m]");
     v("rewire_radius_m", rewire_radius_m, "RRT* neighbourhood radius [m]");
     v("rewire_max_neighbours", rewire_max_neighbours, "RRT* neighbourhood size cap");
+    v("object_clearance_m", object_clearance_m,
+      "distance kept from voxels labelled as objects [m]; 0 = off");
     v("local_sampling_count", local_sampling_count, "n_local");
     v("local_sampling_radius_m", local_sampling_radius_m, "r_local [m]");
     v("updating_radius_m", updating_radius_m, "r_update [m]");
     v("object_gain_factor", object_gain_factor, "beta, eq. (5)");
     v("value", value, "value computer: relative | exponential");
     v("discount_lambda", discount_lambda, "lambda for the exponential value");
+    v("dead_end", dead_end, "no node of value left: frontier | backtrack");
+    v("frontier_lattice_m", frontier_lattice_m, "frontier search lattice spacing [m]");
+    v("frontier_view_distance_m", frontier_view_distance_m,
+      "lattice points this close to a frontier (through free space) are goal candidates [m]");
+    v("frontier_max_candidates", frontier_max_candidates, "candidate goals evaluated per search");
+    v("frontier_min_gain", frontier_min_gain, "min. gain of a frontier goal [voxels]");
+    v("frontier_blacklist_radius_m", frontier_blacklist_radius_m,
+      "goals without gain of their own are barred this far around [m]");
     v("aeos_lambda", aeos_lambda, "AEOS distance discount lambda");
     v("aeos_gamma", aeos_gamma, "AEOS object term weight gamma");
     v("aeos_tau", aeos_tau, "AEOS resolution factor tau");

@@ -55,6 +55,18 @@ bool DenseGridMap::isMapFrontier(const VoxelIndex& index) const {
   return false;
 }
 
+std::vector<VoxelIndex> DenseGridMap::labelledSurfaceVoxels() const {
+  std::vector<VoxelIndex> out;
+  for (int z = 0; z < dims_.z(); ++z)
+    for (int y = 0; y < dims_.y(); ++y)
+      for (int x = 0; x < dims_.x(); ++x) {
+        const size_t i = linear(VoxelIndex(x, y, z));
+        if (label_[i] > 0 && cls_[i] == static_cast<uint8_t>(VoxelClass::kOccupied))
+          out.push_back(VoxelIndex(x, y, z) + origin_index_);
+      }
+  return out;
+}
+
 int DenseGridMap::label(const VoxelIndex& index) const {
   return inGrid(index) ? label_[linear(index - origin_index_)] : 0;
 }

@@ -29,6 +29,8 @@ class DenseGridMap : public MapView {
   bool isMapFrontier(const VoxelIndex& index) const override;
   int label(const VoxelIndex& index) const override;
   bool distance(const Eigen::Vector3d& p_W, double* distance_m) const override;
+  // Labelled occupied voxels.
+  std::vector<VoxelIndex> labelledSurfaceVoxels() const override;
 
   const Eigen::Vector3i& dims() const { return dims_; }
   bool inGrid(const VoxelIndex& index) const;

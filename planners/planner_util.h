@@ -2,11 +2,14 @@
 // Small pieces shared by the planner implementations.
 
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "common/timer.h"
 #include "planners/map_view.h"
 #include "planners/planner.h"
 #include "planners/semantic_map_view.h"
+#include "planners/traversability.h"
 #include "planners/visibility.h"
 
 namespace ooe::planners {
@@ -29,6 +32,16 @@ inline void beginGainStep(const PlannerConfig& config, const AlignedBox& bounds_
     cache->reset(map, bounds_W);
   }
   cache->beginStep(map);
+}
+
+// The step's keep-out (PlannerConfig::object_clearance_m): centres of the map's labelled surface
+// voxels.
+inline void setKeepOutFromMap(const PlannerConfig& config, const MapView& map,
+                              Traversability* trav) {
+  std::vector<Eigen::Vector3d> centres;
+  if (config.object_clearance_m > 0)
+    for (const VoxelIndex& v : map.labelledSurfaceVoxels()) centres.push_back(map.centerOf(v));
+  trav->setKeepOut(std::move(centres));
 }
 
 // A rotate-in-place segment at the current viewpoint.

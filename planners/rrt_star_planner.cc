@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "planners/planner_util.h"
@@ -22,7 +23,8 @@ RrtStarPlanner::RrtStarPlanner(std::string name, const PlannerContext& context)
       relative_(context_.config.value == "relative"),
       rng_(makeRng(context.seed, "planner_" + name_)),
       trav_(context_.config, context_.bounds_W, context_.start_W),
-      grid_(1.0) {}
+      grid_(1.0),
+      frontier_(context_.config, context_.bounds_W) {}
 
 int RrtStarPlanner::newNode(const Eigen::Vector3d& p, double yaw) {
   int id;
@@ -297,6 +299,7 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
     return result;
   }
   beginGainStep(config_, context_.bounds_W, map_, &caster_, &cache_);
+  setKeepOutFromMap(config_, *map_, &trav_);
   const int checks0 = trav_.checks();
   const Viewpoint& cur = input.current;
 
@@ -352,6 +355,7 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
         segmentTime(config_, (b.pos - cur.position).norm(), wrapAngle(b.yaw - cur.yaw_rad));
     history_.push_back(cur);
     rotations_ = 0;
+    frontier_goal_active_ = false;
     changeRoot(best);
     result.status = PlanStatus::kOk;
     return result;
@@ -364,6 +368,45 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
     result.segment = rotateSegment(config_, cur, 0.5 * kPi);
     result.status = PlanStatus::kOk;
     result.message = "no node with positive value: rotating in place";
+    return result;
+  }
+  if (config_.dead_end == "frontier") {
+    // A goal reached that left the planner at a dead end again: its gain is not to be had.
+    if (frontier_goal_active_ &&
+        (frontier_goal_ - cur.position).norm() <= config_.frontier_blacklist_radius_m)
+      frontier_.bar(frontier_goal_);
+    FrontierGoal g;
+    {
+      ScopedTimer t(&stats.gain_ms);
+      const bool found = frontier_.search(*map_, cache_, caster_.get(), trav_, cur, beta_, &g,
+                                          &frontier_stats_, &stats);
+      stats.collision_checks = trav_.checks() - checks0;
+      if (!found) {
+        char msg[320];
+        std::snprintf(msg, sizeof(msg),
+                      "no node with positive value and no reachable frontier: %d frontier voxels "
+                      "in the bounds under the ceiling, %d of %d lattice points reached, %d goal "
+                      "candidates (%d evaluated, %d regions barred)",
+                      frontier_stats_.frontier_voxels, frontier_stats_.reached,
+                      frontier_stats_.lattice_points, frontier_stats_.candidates,
+                      frontier_stats_.evaluated, frontier_stats_.barred);
+        result.status = PlanStatus::kExhausted;
+        result.message = msg;
+        return result;
+      }
+    }
+    stats.action = "frontier";
+    stats.best_value = g.gain;
+    stats.best_gain_expl = g.gain_expl;
+    stats.best_gain_obj = g.gain_obj;
+    result.segment.waypoints = g.waypoints;
+    result.segment.cost_s = g.travel_s;
+    history_.push_back(cur);
+    frontier_goal_active_ = true;
+    frontier_goal_ = g.waypoints.back().position;
+    rotations_ = kMaxRotations - 1;  // One look around at the goal before searching again.
+    result.status = PlanStatus::kOk;
+    result.message = "no node with positive value: flying to the best reachable frontier";
     return result;
   }
   while (!history_.empty()) {

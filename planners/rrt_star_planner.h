@@ -13,13 +13,18 @@
 //   3. value V(s) = max over m in subtree(s) of the path value of root->m (relative: sum gain / sum
 //      cost; exponential: sum gain * exp(-lambda sum cost)); fly to the root's child with the best
 //      V, make it the root, re-attach the other children under it where traversable;
-//   4. nothing of value: rotate in place, then back-track along the executed path (RotateReverse).
+//   4. nothing of value: rotate in place, then (dead_end = frontier, the default) fly to the best
+//      reachable frontier through seen free space (planners/frontier_search.h) and end exhausted
+//      only when none is reachable; dead_end = backtrack back-tracks along the executed path
+//      (RotateReverse) and ends exhausted when that is spent.
+// Both keep object_clearance_m from voxels labelled as objects of interest (traversability.h).
 // Effort is bounded by counts, never by wall time.
 
 #include <memory>
 #include <vector>
 
 #include "common/rng.h"
+#include "planners/frontier_search.h"
 #include "planners/map_view.h"
 #include "planners/node_grid.h"
 #include "planners/planner.h"
@@ -45,6 +50,8 @@ class RrtStarPlanner : public Planner {
 
   // The current tree (root first), for tests and figures.
   std::vector<TreeNodeInfo> tree() const;
+  // What the last frontier search (dead end) found.
+  const FrontierSearchStats& lastFrontierStats() const { return frontier_stats_; }
 
  private:
   struct Node {
@@ -96,6 +103,10 @@ class RrtStarPlanner : public Planner {
   int local_left_ = 0;
   std::vector<Viewpoint> history_;  // Executed path (segment starts), for back-tracking.
   int rotations_ = 0;               // Rotations in place since the last progress.
+  FrontierSearch frontier_;
+  FrontierSearchStats frontier_stats_;
+  bool frontier_goal_active_ = false;  // A frontier flight ended and no tree step followed yet.
+  Eigen::Vector3d frontier_goal_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace ooe::planners

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 namespace ooe::planners {
 
@@ -15,7 +17,48 @@ Traversability::Traversability(const PlannerConfig& config, const AlignedBox& bo
       ceiling_(config.ceiling_m),
       floor_(config.floor_m),
       clearing_(config.clearing_radius_m),
-      step_(config.check_step_m) {}
+      step_(config.check_step_m),
+      object_clearance_(config.object_clearance_m) {}
+
+void Traversability::setKeepOut(std::vector<Eigen::Vector3d> centres_W) {
+  if (object_clearance_ <= 0) centres_W.clear();
+  if (centres_W == keep_out_) return;
+  keep_out_ = std::move(centres_W);
+  ko_cells_.clear();
+  if (keep_out_.empty()) return;
+  const double c = object_clearance_;
+  ko_origin_ = bounds_.min - Eigen::Vector3d::Constant(c);
+  ko_dims_ = ((bounds_.size() + Eigen::Vector3d::Constant(2 * c)) / c)
+                 .array()
+                 .ceil()
+                 .cast<int>()
+                 .max(1)
+                 .matrix();
+  ko_cells_.assign(static_cast<size_t>(ko_dims_.x()) * ko_dims_.y() * ko_dims_.z(), {});
+  for (int i = 0; i < static_cast<int>(keep_out_.size()); ++i) {
+    const Eigen::Vector3i k = ((keep_out_[i] - ko_origin_) / c).array().floor().cast<int>();
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const Eigen::Vector3i q = k + Eigen::Vector3i(dx, dy, dz);
+          if ((q.array() < 0).any() || (q.array() >= ko_dims_.array()).any()) continue;
+          ko_cells_[(static_cast<size_t>(q.z()) * ko_dims_.y() + q.y()) * ko_dims_.x() + q.x()]
+              .push_back(i);
+        }
+  }
+}
+
+double Traversability::keepOutDistance(const Eigen::Vector3d& p) const {
+  double best = std::numeric_limits<double>::infinity();
+  if (keep_out_.empty()) return best;
+  const Eigen::Vector3i k = ((p - ko_origin_) / object_clearance_).array().floor().cast<int>();
+  if ((k.array() < 0).any() || (k.array() >= ko_dims_.array()).any()) return best;
+  // A cell lists every centre in its 27-neighbourhood: all centres within one cell side of p.
+  for (int i :
+       ko_cells_[(static_cast<size_t>(k.z()) * ko_dims_.y() + k.y()) * ko_dims_.x() + k.x()])
+    best = std::min(best, (keep_out_[i] - p).norm());
+  return best <= object_clearance_ ? best : std::numeric_limits<double>::infinity();
+}
 
 namespace {
 
@@ -80,8 +123,9 @@ bool Traversability::isTraversable(const MapView& map, const Eigen::Vector3d& p)
   const bool clearing = (p - start_).norm() <= clearing_;
   bool observed = false;
   const double d = clearance(map, p, &observed);
-  if (!observed) return clearing;  // Unobserved: only inside the start-up clearing.
+  if (!observed) return clearing && clearOfObjects(p);  // Unobserved: only inside the clearing.
   if (d <= radius_) return false;
+  if (!clearOfObjects(p)) return false;
   if (clearing) return true;
   // The ESDF measures distance to observed surfaces only: an unseen wall behind unknown voxels is
   // not in it. Unknown or occupied space within the collision radius (probed along the 8
@@ -108,9 +152,12 @@ double Traversability::firstBlocked(const MapView& map, const Eigen::Vector3d& a
   // point, a point is accepted when it is observed, clear of the bare collision radius, and no
   // closer to obstacles than the point before (moving away); at most one margin-radius long.
   // Decided only when the first point is blocked: a itself is then checked (not on every segment).
+  // The same holds for a vehicle inside the keep-out of an object labelled next to it: points no
+  // closer to the nearest labelled voxel than the point before, within object_clearance_m.
   bool escaping = false;
   bool observed = false;
-  double last = 0.0;
+  double last = 0.0, last_object = 0.0, escape_length = radius_;
+  bool object_escape = false;  // a lies inside an object's keep-out.
   for (int i = 1; i <= n; ++i) {
     const double f = static_cast<double>(i) / n;
     const Eigen::Vector3d p = a + f * (b - a);
@@ -120,13 +167,19 @@ double Traversability::firstBlocked(const MapView& map, const Eigen::Vector3d& a
     }
     if (i == 1) {
       last = clearance(map, a, &observed);
+      last_object = keepOutDistance(a);
       escaping = observed && last > bare_radius_ && !isTraversable(map, a);
+      object_escape = !clearOfObjects(a);
+      if (object_escape) escape_length = std::max(radius_, object_clearance_);
     }
-    if (escaping && f * length <= radius_) {
+    if (escaping && f * length <= escape_length) {
       const double d = clearance(map, p, &observed);
-      if (observed && d > bare_radius_ && d >= last - 1e-3 && bounds_.contains(p) &&
-          p.z() <= ceiling_ && p.z() >= floor_) {
+      const double d_object = keepOutDistance(p);
+      if (observed && d > bare_radius_ && (d >= last - 1e-3 || (object_escape && d > radius_)) &&
+          d_object >= last_object - 1e-3 && bounds_.contains(p) && p.z() <= ceiling_ &&
+          p.z() >= floor_) {
         last = d;
+        last_object = d_object;
         continue;
       }
     }

@@ -2,10 +2,13 @@
 // Traversability against the ESDF (spec/planners.md "Shared vocabulary"): a point is traversable
 // when it lies inside the exploration bounds, between floor_m and ceiling_m, and where observed has
 // ESDF distance > collision_radius_m + esdf_margin_m. Unobserved space is not traversable, except
-// within clearing_radius_m of the start position (needed at start-up). Segments are checked every
-// check_step_m (5 cm).
+// within clearing_radius_m of the start position (needed at start-up). Nor is space closer than
+// object_clearance_m to a voxel labelled as an object of interest (setKeepOut(): the planner knows
+// its map only, never the ground truth; a person's arms and head are thinner than the map's
+// voxels). Segments are checked every check_step_m (5 cm).
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "common/geometry.h"
 #include "planners/config.h"
@@ -30,6 +33,16 @@ class Traversability {
   double firstBlocked(const MapView& map, const Eigen::Vector3d& a_W,
                       const Eigen::Vector3d& b_W) const;
   int checks() const { return checks_; }  // Point checks done so far (work measure).
+  // Voxel centres of mapped objects of interest (labelled surface voxels); points closer than
+  // object_clearance_m to any are not traversable. Cheap when the set did not change.
+  void setKeepOut(std::vector<Eigen::Vector3d> centres_W);
+  // Distance from p to the nearest keep-out centre; infinity when there is none within
+  // object_clearance_m.
+  double keepOutDistance(const Eigen::Vector3d& p_W) const;
+  // Whether p keeps object_clearance_m from every keep-out centre.
+  bool clearOfObjects(const Eigen::Vector3d& p_W) const {
+    return keep_out_.empty() || keepOutDistance(p_W) >= object_clearance_;
+  }
   // ESDF clearance at p: trilinear between voxel centres where all 8 are observed, else the
   // voxel's value minus |p - centre| (conservative). *observed is false where p is unobserved.
   double clearance(const MapView& map, const Eigen::Vector3d& p_W, bool* observed) const;
@@ -39,6 +52,13 @@ class Traversability {
   Eigen::Vector3d start_;
   double radius_, bare_radius_, ceiling_, floor_, clearing_, step_;
   mutable int checks_ = 0;
+  // Keep-out centres, bucketed on a dense grid of object_clearance_m cells over the bounds: each
+  // cell lists the centres within its 27-neighbourhood, so a query reads one cell.
+  double object_clearance_ = 0;
+  std::vector<Eigen::Vector3d> keep_out_;
+  Eigen::Vector3d ko_origin_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3i ko_dims_ = Eigen::Vector3i::Zero();
+  std::vector<std::vector<int>> ko_cells_;
 };
 
 // Flight time [s] of a straight segment of length d under v_max / a_max (trapezoidal velocity

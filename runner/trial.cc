@@ -19,6 +19,7 @@
 #include "runner/provenance.h"
 #include "sim/collision.h"
 #include "sim/depth_noise.h"
+#include "sim/free_space.h"
 #include "sim/renderer.h"
 #include "sim/trajectory.h"
 
@@ -131,6 +132,18 @@ TrialResult Trial::run(const std::string& out_dir) {
   pctx.seed = deriveSeed(seed_, "planner");
   std::unique_ptr<planners::Planner> planner = planners::makePlanner(planner_, pctx);
   Rng depth_rng = makeRng(seed_, "depth_noise");
+  // Coverage ground truth: free space in the bounds under the ceiling, reachable from the start.
+  const std::vector<Eigen::Vector3i> explorable =
+      sim::explorableFreeVoxels(everything, sc.bounds(), sc.planner.ceiling_m,
+                                sc.mapper.voxel_size_m, T_W_start.translation());
+  r.explorable_voxels = static_cast<int64_t>(explorable.size());
+  const auto coverage = [&] {
+    if (explorable.empty()) return 0.0;
+    int64_t seen = 0;
+    for (const Eigen::Vector3i& v : explorable)
+      seen += map.voxelClass(v) != mapping::VoxelClass::kUnknown;
+    return static_cast<double>(seen) / static_cast<double>(explorable.size());
+  };
   // Colour is rendered only for a detector that reads it (the map uses depth only).
   const sim::RenderChannels render_channels{.rgb = detector->usesRgb(), .instance_ids = true};
   const Transformation T_B_C = sc.camera.T_B_C();
@@ -185,6 +198,12 @@ TrialResult Trial::run(const std::string& out_dir) {
     if (!st.ok()) throw std::runtime_error("checkpoint " + rel + ": " + st.message());
     r.checkpoint_times_s.push_back(time_s);
     r.checkpoint_files.push_back(rel);
+    r.checkpoint_coverage.push_back(coverage());
+    int surface = 0, frontier = 0;
+    for (const mapping::LabelledVoxel& v : map.labelledVoxels())
+      (v.frontier ? frontier : surface)++;
+    r.checkpoint_labelled_surface.push_back(surface);
+    r.checkpoint_labelled_frontier.push_back(frontier);
   };
 
   Frame frame;  // Reused: render() keeps its images when the size matches.
@@ -250,6 +269,8 @@ TrialResult Trial::run(const std::string& out_dir) {
         in.time_s = t;
         const planners::PlanResult plan = planner->plan(in);
         ++r.planner_steps;
+        if (plan.stats.best_gain_obj > 0) ++r.steps_with_object_gain;
+        ++r.actions[plan.stats.action.empty() ? "none" : plan.stats.action];
         sum_samples += plan.stats.samples_drawn;
         sum_nodes += plan.stats.nodes_in_tree;
         // The chosen segment (its goal) goes with the step's figures (issue 6 item 6).
@@ -349,6 +370,13 @@ TrialResult Trial::run(const std::string& out_dir) {
       r.message = e.what();
     }
   }
+  r.final_coverage = coverage();
+  if (r.status == "exhausted") {
+    char buf[96];
+    std::snprintf(buf, sizeof(buf), "; %.1f %% of the explorable free volume observed",
+                  100.0 * r.final_coverage);
+    r.message += buf;
+  }
   if (r.planner_steps > 0) {
     r.mean_samples = sum_samples / r.planner_steps;
     r.mean_nodes = sum_nodes / r.planner_steps;
@@ -394,10 +422,23 @@ TrialResult Trial::run(const std::string& out_dir) {
       r.collided ? Json{{"time_s", r.collision_time_s}, {"position", vec3(r.collision_position_W)}}
                  : Json(nullptr);
   Json cps = Json::array();
+  std::optional<double> t50, t90;
   for (size_t i = 0; i < r.checkpoint_files.size(); ++i) {
-    cps.push_back(Json{{"time_s", r.checkpoint_times_s[i]}, {"file", r.checkpoint_files[i]}});
+    cps.push_back(Json{{"time_s", r.checkpoint_times_s[i]},
+                       {"file", r.checkpoint_files[i]},
+                       {"coverage", r.checkpoint_coverage[i]},
+                       {"labelled_surface", r.checkpoint_labelled_surface[i]},
+                       {"labelled_frontier", r.checkpoint_labelled_frontier[i]}});
+    if (!t50 && r.checkpoint_coverage[i] >= 0.5) t50 = r.checkpoint_times_s[i];
+    if (!t90 && r.checkpoint_coverage[i] >= 0.9) t90 = r.checkpoint_times_s[i];
   }
   j["checkpoints"] = cps;
+  j["coverage"] = Json{{"explorable_voxels", r.explorable_voxels},
+                       {"voxel_size_m", sc.mapper.voxel_size_m},
+                       {"ceiling_m", sc.planner.ceiling_m},
+                       {"final", r.final_coverage},
+                       {"time_to_50_s", optTime(t50)},
+                       {"time_to_90_s", optTime(t90)}};
   Json ps = Json::object();
   ps["steps"] = r.planner_steps;
   ps["failed_steps"] = r.planner_failed_steps;
@@ -406,6 +447,12 @@ TrialResult Trial::run(const std::string& out_dir) {
   ps["mean_nodes"] = r.mean_nodes;
   ps["exhausted"] = r.status == "exhausted";
   ps["trajectory_fallbacks"] = r.trajectory_fallbacks;
+  ps["steps_with_object_gain"] = r.steps_with_object_gain;
+  ps["object_gain_share"] =
+      r.planner_steps > 0 ? static_cast<double>(r.steps_with_object_gain) / r.planner_steps : 0.0;
+  Json actions = Json::object();
+  for (const auto& [name, count] : r.actions) actions[name] = count;
+  ps["actions"] = actions;
   j["planner_stats"] = ps;
   j["frames"] = r.frames;
   j["config"] = skeleton["config"];

@@ -9,7 +9,10 @@
 //   - at the camera rate: render at T_W_B(t) * T_B_C, add depth noise, detect, integrate the map,
 //     run the Wavefront Raycast (label), test every object online (countLabelled >= n_vox);
 //   - every checkpoint_period_s: save the map to checkpoints/NNNNNN.map (simulated second) and test
-//     every object on it (the paper's offline criterion, also recomputed by `ooe analyze`).
+//     every object on it (the paper's offline criterion, also recomputed by `ooe analyze`); record
+//     the coverage (observed fraction of the world's explorable free volume, sim/free_space.h:
+//     free space in the bounds under the planner's ceiling, reachable from the start) and the
+//     labelled surface / map-frontier voxel counts (when the object term can steer).
 // Ends: mission_s reached (completed); a collision (collided, with where and when); the planner
 // says kExhausted, or kFailed kMaxConsecutivePlanFailures times in a row (exhausted); all objects
 // found when stop_when_all_found (completed). An early end writes one last checkpoint at its time.
@@ -23,6 +26,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,6 +63,14 @@ struct TrialResult {
   Eigen::Vector3d collision_position_W = Eigen::Vector3d::Zero();
   std::vector<double> checkpoint_times_s;
   std::vector<std::string> checkpoint_files;  // Relative to the trial folder.
+  // Per checkpoint: observed fraction of the explorable free volume (sim/free_space.h) and the
+  // labelled surface / map-frontier voxels in the map.
+  std::vector<double> checkpoint_coverage;
+  std::vector<int> checkpoint_labelled_surface, checkpoint_labelled_frontier;
+  int64_t explorable_voxels = 0;       // Ground-truth explorable voxels (the coverage denominator).
+  double final_coverage = 0;           // At the end of the trial.
+  int steps_with_object_gain = 0;      // Planning steps whose chosen node had g_obj > 0 (eq. 4).
+  std::map<std::string, int> actions;  // Planning steps by PlanStats::action.
   int planner_steps = 0, planner_failed_steps = 0, segments = 0, trajectory_fallbacks = 0;
   double mean_samples = 0, mean_nodes = 0;
   int frames = 0;

@@ -91,5 +91,42 @@ TEST(SegmentTime, TrapezoidTriangleAndYaw) {
   EXPECT_NEAR(segmentTime(c, 2.0, 1.6), 3.0, 1e-12);                   // Turned while flying.
 }
 
+// Keep-out (object_clearance_m): a person mapped as a column of labelled voxels. A segment passing
+// 0.8 m from it is clear of the ESDF margin (0.6 m) but not of the 1.0 m kept from labelled voxels;
+// the same column unlabelled is passed. A vehicle already inside the keep-out may move away (not
+// closer); with object_clearance_m = 0 labels change nothing.
+TEST(Traversability, KeepsClearOfLabelledObjects) {
+  Room r;
+  for (double z = 0.3; z < 1.8; z += 0.2)
+    r.map.setClass(r.map.indexOf({5.1, 5.1, z}), VoxelClass::kOccupied);
+  r.map.updateEsdf();
+  PlannerConfig c;
+  ASSERT_EQ(c.object_clearance_m, 1.0);
+  Traversability t(c, r.bounds, Eigen::Vector3d(1, 1, 1));
+  const Eigen::Vector3d a(3.5, 5.9, 1.2), b(6.7, 5.9, 1.2);  // 0.8 m from the column's axis.
+  EXPECT_TRUE(t.isSegmentTraversable(r.map, a, b)) << "unlabelled: only the ESDF margin";
+  for (double z = 0.3; z < 1.8; z += 0.2) r.map.setLabel(r.map.indexOf({5.1, 5.1, z}), 1);
+  ASSERT_EQ(r.map.labelledSurfaceVoxels().size(), 8u);
+  std::vector<Eigen::Vector3d> centres;
+  for (const VoxelIndex& v : r.map.labelledSurfaceVoxels()) centres.push_back(r.map.centerOf(v));
+  t.setKeepOut(centres);
+  EXPECT_FALSE(t.isSegmentTraversable(r.map, a, b));
+  EXPECT_NEAR(t.keepOutDistance({5.9, 5.1, 1.3}), 0.8, 1e-9);
+  EXPECT_TRUE(std::isinf(t.keepOutDistance({7.0, 5.1, 1.3})));
+  // 1.1 m away: clear of both.
+  EXPECT_TRUE(t.isSegmentTraversable(r.map, {3.5, 6.2, 1.2}, {6.7, 6.2, 1.2}));
+  // Inside the keep-out (0.8 m): away is allowed, closer is not.
+  const Eigen::Vector3d inside(5.9, 5.1, 1.3);
+  EXPECT_FALSE(t.isTraversable(r.map, inside));
+  EXPECT_TRUE(t.isSegmentTraversable(r.map, inside, inside + Eigen::Vector3d(1.2, 0, 0)));
+  EXPECT_FALSE(t.isSegmentTraversable(r.map, inside, inside + Eigen::Vector3d(-0.1, 1.0, 0)));
+  // Off: labels do not matter.
+  PlannerConfig off = c;
+  off.object_clearance_m = 0;
+  Traversability t0(off, r.bounds, Eigen::Vector3d(1, 1, 1));
+  t0.setKeepOut(centres);
+  EXPECT_TRUE(t0.isSegmentTraversable(r.map, a, b));
+}
+
 }  // namespace
 }  // namespace ooe::planners

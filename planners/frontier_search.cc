@@ -1,0 +1,261 @@
+#include "planners/frontier_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <utility>
+
+namespace ooe::planners {
+
+namespace {
+
+constexpr double kMaxShortcutM = 6.0;  // Longest straight piece of a shortened path.
+constexpr double kThinM = 0.75;        // Evaluated goal candidates lie at least this far apart.
+
+// Lattice points along one axis: n points s apart, centred in [lo, hi].
+void axisLattice(double lo, double hi, double s, double* origin, int* n) {
+  const double length = std::max(0.0, hi - lo);
+  *n = std::max(1, static_cast<int>(std::floor(length / s + 1e-9)) + 1);
+  *origin = lo + 0.5 * (length - (*n - 1) * s);
+}
+
+std::pair<int, int> edgeKey(int i, int j) { return {std::min(i, j), std::max(i, j)}; }
+
+}  // namespace
+
+FrontierSearch::FrontierSearch(const PlannerConfig& config, const AlignedBox& bounds_W)
+    : config_(config), bounds_(bounds_W), spacing_(config.frontier_lattice_m) {
+  const double z_lo = std::max(bounds_W.min.z(), config.floor_m);
+  const double z_hi = std::min(bounds_W.max.z(), config.ceiling_m);
+  axisLattice(bounds_W.min.x(), bounds_W.max.x(), spacing_, &origin_.x(), &dims_.x());
+  axisLattice(bounds_W.min.y(), bounds_W.max.y(), spacing_, &origin_.y(), &dims_.y());
+  axisLattice(z_lo, z_hi, spacing_, &origin_.z(), &dims_.z());
+}
+
+Eigen::Vector3d FrontierSearch::point(int i) const {
+  const int x = i % dims_.x(), y = (i / dims_.x()) % dims_.y(), z = i / (dims_.x() * dims_.y());
+  return origin_ + spacing_ * Eigen::Vector3d(x, y, z);
+}
+
+bool FrontierSearch::isBarred(const Eigen::Vector3d& p) const {
+  const double r2 = config_.frontier_blacklist_radius_m * config_.frontier_blacklist_radius_m;
+  for (const Eigen::Vector3d& b : barred_)
+    if ((b - p).squaredNorm() <= r2) return true;
+  return false;
+}
+
+bool FrontierSearch::search(const MapView& map, const CachedMapView& cache,
+                            VisibilityCaster* caster, const Traversability& trav,
+                            const Viewpoint& from, double beta, FrontierGoal* goal,
+                            FrontierSearchStats* stats, PlanStats* plan_stats) {
+  *stats = FrontierSearchStats{};
+  stats->barred = barredCount();
+
+  // 1. Voxel classes over the bounds (one voxel of margin), the frontier voxels, and every free
+  //    voxel's distance to the nearest one through free space (26-connected breadth-first steps,
+  //    up to frontier_view_distance_m): frontier behind a wall is not near.
+  const VoxelIndex lo = map.indexOf(bounds_.min) - VoxelIndex::Ones();
+  const VoxelIndex hi = map.indexOf(bounds_.max) + VoxelIndex::Ones();
+  const Eigen::Vector3i d = hi - lo + VoxelIndex::Ones();
+  auto lin = [&](int x, int y, int z) {
+    return static_cast<int>((static_cast<size_t>(z) * d.y() + y) * d.x() + x);
+  };
+  const int nv = d.x() * d.y() * d.z();
+  std::vector<uint8_t> cls(nv);
+  for (int z = 0; z < d.z(); ++z)
+    for (int y = 0; y < d.y(); ++y)
+      for (int x = 0; x < d.x(); ++x)
+        cls[lin(x, y, z)] = static_cast<uint8_t>(cache.info(lo + VoxelIndex(x, y, z)).cls);
+  const uint8_t kUnknown = static_cast<uint8_t>(VoxelClass::kUnknown);
+  const uint8_t kFree = static_cast<uint8_t>(VoxelClass::kFree);
+  const int max_steps = std::max(
+      1, std::min(250,
+                  static_cast<int>(std::ceil(config_.frontier_view_distance_m / map.voxelSize()))));
+  std::vector<uint8_t> steps(nv, 255);
+  std::vector<int> wave, next_wave;
+  for (int z = 1; z + 1 < d.z(); ++z)
+    for (int y = 1; y + 1 < d.y(); ++y)
+      for (int x = 1; x + 1 < d.x(); ++x) {
+        if (cls[lin(x, y, z)] != kUnknown) continue;
+        const Eigen::Vector3d c = map.centerOf(lo + VoxelIndex(x, y, z));
+        if (!bounds_.contains(c) || c.z() > config_.ceiling_m) continue;
+        bool frontier = false;
+        for (int k = 0; k < 27; ++k) {
+          const int j = lin(x + k % 3 - 1, y + (k / 3) % 3 - 1, z + k / 9 - 1);
+          if (cls[j] == kFree) {
+            frontier = true;
+            if (steps[j] == 255) {
+              steps[j] = 1;
+              wave.push_back(j);
+            }
+          }
+        }
+        stats->frontier_voxels += frontier;
+      }
+  for (int step = 2; step <= max_steps && !wave.empty(); ++step) {
+    next_wave.clear();
+    for (int i : wave) {
+      const int x = i % d.x(), y = (i / d.x()) % d.y(), z = i / (d.x() * d.y());
+      if (x == 0 || y == 0 || z == 0 || x + 1 == d.x() || y + 1 == d.y() || z + 1 == d.z())
+        continue;
+      for (int k = 0; k < 27; ++k) {
+        const int j = lin(x + k % 3 - 1, y + (k / 3) % 3 - 1, z + k / 9 - 1);
+        if (cls[j] == kFree && steps[j] == 255) {
+          steps[j] = static_cast<uint8_t>(step);
+          next_wave.push_back(j);
+        }
+      }
+    }
+    wave.swap(next_wave);
+  }
+  auto nearFrontier = [&](const Eigen::Vector3d& p) {
+    const VoxelIndex q = map.indexOf(p) - lo;
+    if ((q.array() < 0).any() || (q.array() >= d.array()).any()) return false;
+    return steps[lin(q.x(), q.y(), q.z())] <= max_steps;
+  };
+
+  // 2. Dijkstra over the lattice from the vehicle.
+  const int n = dims_.x() * dims_.y() * dims_.z();
+  stats->lattice_points = n;
+  const double radius = config_.collision_radius_m + config_.esdf_margin_m;
+  std::vector<int8_t> state(n, -1);  // -1 not yet checked, 0 blocked, 1 traversable.
+  std::vector<float> clear(n, 0.f);
+  auto nodeOk = [&](int i) {
+    if (state[i] < 0) {
+      const Eigen::Vector3d p = point(i);
+      bool observed = false;
+      state[i] = trav.isTraversable(map, p) ? 1 : 0;
+      if (state[i] == 1) clear[i] = static_cast<float>(trav.clearance(map, p, &observed));
+    }
+    return state[i] == 1;
+  };
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+  std::vector<int> parent(n, -1);  // -2: joined to the vehicle directly.
+  std::vector<uint8_t> settled(n, 0);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  const Eigen::Vector3i base =
+      ((from.position - origin_) / spacing_).array().floor().cast<int>().matrix();
+  for (int dz = -1; dz <= 2; ++dz)
+    for (int dy = -1; dy <= 2; ++dy)
+      for (int dx = -1; dx <= 2; ++dx) {
+        const Eigen::Vector3i q = base + Eigen::Vector3i(dx, dy, dz);
+        if ((q.array() < 0).any() || (q.array() >= dims_.array()).any()) continue;
+        const int i = index(q.x(), q.y(), q.z());
+        const double len = (point(i) - from.position).norm();
+        if (len > 2.0 * spacing_ || !nodeOk(i)) continue;
+        if (!trav.isSegmentTraversable(map, from.position, point(i))) continue;
+        if (len < dist[i]) {
+          dist[i] = len;
+          parent[i] = -2;
+          queue.push({len, i});
+        }
+      }
+
+  const double v = config_.v_max_m_s, a = config_.a_max_m_s2;
+  auto travelTime = [&](double length) { return length / v + v / a; };
+  int best = -1;
+  double best_score = 0, best_yaw = 0;
+  std::vector<Eigen::Vector3d> evaluated_at;
+  VisCounts best_counts;
+  while (!queue.empty()) {
+    const auto [di, i] = queue.top();
+    queue.pop();
+    if (settled[i]) continue;
+    settled[i] = 1;
+    ++stats->reached;
+    const Eigen::Vector3d p = point(i);
+    if (nearFrontier(p) && !isBarred(p)) {
+      ++stats->candidates;
+      // Candidates thinned to one per kThinM: small pockets of frontier near the vehicle must not
+      // use up the evaluations a farther frontier needs.
+      bool thin = false;
+      for (const Eigen::Vector3d& e : evaluated_at)
+        if ((e - p).squaredNorm() < kThinM * kThinM) {
+          thin = true;
+          break;
+        }
+      if (!thin && stats->evaluated < config_.frontier_max_candidates) {
+        evaluated_at.push_back(p);
+        ++stats->evaluated;
+        ++plan_stats->gain_evaluations;
+        caster->castPanorama(cache, p);
+        VisCounts c;
+        const double yaw = caster->bestYaw(config_.yaw_directions, beta, &c);
+        const double g = c.unknown + beta * c.labelled_frontier;
+        const double score = g / travelTime(di);
+        if (g >= config_.frontier_min_gain && score > best_score) {
+          best = i;
+          best_score = score;
+          best_yaw = yaw;
+          best_counts = c;
+        }
+      }
+    }
+    const int x = i % dims_.x(), y = (i / dims_.x()) % dims_.y(), z = i / (dims_.x() * dims_.y());
+    for (int k = 0; k < 27; ++k) {
+      const int dx = k % 3 - 1, dy = (k / 3) % 3 - 1, dz = k / 9 - 1;
+      if (k == 13) continue;
+      const int qx = x + dx, qy = y + dy, qz = z + dz;
+      if (qx < 0 || qy < 0 || qz < 0 || qx >= dims_.x() || qy >= dims_.y() || qz >= dims_.z())
+        continue;
+      const int j = index(qx, qy, qz);
+      if (settled[j] || !nodeOk(j)) continue;
+      const double len = spacing_ * std::sqrt(static_cast<double>(dx * dx + dy * dy + dz * dz));
+      if (di + len >= dist[j]) continue;
+      const bool lipschitz = clear[i] + clear[j] > 2.0 * radius + len;
+      if (!lipschitz && !trav.isTraversable(map, 0.5 * (p + point(j)))) continue;
+      if (std::find(bad_edges_.begin(), bad_edges_.end(), edgeKey(i, j)) != bad_edges_.end())
+        continue;
+      dist[j] = di + len;
+      parent[j] = i;
+      queue.push({dist[j], j});
+    }
+  }
+  if (best < 0) return false;
+
+  // 4. The lattice path, shortened where straight lines pass the full segment check.
+  std::vector<int> chain;
+  for (int i = best; i >= 0; i = parent[i]) chain.push_back(i);
+  std::reverse(chain.begin(), chain.end());
+  std::vector<Eigen::Vector3d> pts{from.position};
+  for (int i : chain) pts.push_back(point(i));
+  std::vector<Eigen::Vector3d> path{from.position};
+  size_t at = 0;
+  bool truncated = false;
+  while (at + 1 < pts.size()) {
+    if (!trav.isSegmentTraversable(map, pts[at], pts[at + 1])) {
+      // A lattice edge the coarse test let through: never again, stop before it.
+      if (at > 0) bad_edges_.push_back(edgeKey(chain[at - 1], chain[at]));
+      truncated = true;
+      break;
+    }
+    size_t next = at + 1;
+    while (next + 1 < pts.size() && (pts[next + 1] - pts[at]).norm() <= kMaxShortcutM &&
+           trav.isSegmentTraversable(map, pts[at], pts[next + 1]))
+      ++next;
+    path.push_back(pts[next]);
+    at = next;
+  }
+  if (path.size() < 2) return false;
+
+  goal->waypoints.clear();
+  goal->waypoints.push_back(from);
+  goal->travel_s = 0;
+  for (size_t k = 1; k < path.size(); ++k) {
+    const Eigen::Vector3d step = path[k] - path[k - 1];
+    const bool last = k + 1 == path.size();
+    const double heading = std::atan2(step.y(), step.x());
+    const double yaw = last && !truncated ? best_yaw : heading;
+    goal->travel_s +=
+        segmentTime(config_, step.norm(), wrapAngle(yaw - goal->waypoints.back().yaw_rad));
+    goal->waypoints.push_back(Viewpoint{path[k], yaw});
+  }
+  goal->gain_expl = best_counts.unknown;
+  goal->gain_obj = best_counts.labelled_frontier;
+  goal->gain = best_counts.unknown + beta * best_counts.labelled_frontier;
+  return true;
+}
+
+}  // namespace ooe::planners

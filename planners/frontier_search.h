@@ -1,0 +1,86 @@
+#pragma once
+// The global layer of "ours" and "volumetric" at a dead end (PlannerConfig::dead_end = frontier):
+// when no tree node has positive value after turning in place, fly to the best reachable frontier
+// through space already seen free, as the global planner of GLocal (Schmid et al., RA-L 2021) and
+// FUEL's frontier fallback (Zhou et al., RA-L 2021) do for their local planners.
+//
+// One search:
+//  1. Frontier: the map-frontier voxels (unknown, with a free 26-neighbour) whose centres lie in
+//  the
+//     exploration bounds and under the flight ceiling.
+//  2. Reachable space: Dijkstra over a lattice of points frontier_lattice_m apart in the flight
+//     volume (bounds, floor_m..ceiling_m), from the vehicle; a point is a node when it is
+//     traversable (planners/traversability.h: observed, clear of the ESDF by radius + margin, of
+//     unknown space around it and of labelled objects); two 26-neighbours are joined when their
+//     ESDF clearances guarantee the straight line between them (1-Lipschitz: c(p) + c(q) >
+//     2 (radius + margin) + |p - q|) or its midpoint is traversable too.
+//  3. Goals: reached points with a frontier voxel within frontier_view_distance_m through free
+//     space (breadth-first from the frontier over free voxels: frontier behind a wall is not near),
+//     not barred, evaluated nearest first, thinned to one per 0.75 m, at most
+//     frontier_max_candidates, with the tree's gain: the best yaw of g = g_expl + beta * g_obj (eq.
+//     3-5), so labelled map-frontier voxels come first when beta > 0. The goal maximises g / travel
+//     time (path length / v_max + v_max / a_max) among those with g >= frontier_min_gain.
+//  4. Path: the lattice path, shortened by skipping points while the straight line passes the full
+//     segment check (5 cm steps); it stops before the first lattice edge that fails it (the next
+//     planning step goes on from there). Intermediate waypoints face the direction of travel.
+// No goal: the frontier is not reachable (or every goal near it is barred or shows less gain than
+// frontier_min_gain); the caller ends the mission as exhausted and the stats say how much is left.
+// Effort is bounded by the lattice size and the candidate count, never by time.
+
+#include <Eigen/Core>
+#include <utility>
+#include <vector>
+
+#include "common/geometry.h"
+#include "planners/config.h"
+#include "planners/map_view.h"
+#include "planners/planner.h"
+#include "planners/traversability.h"
+#include "planners/visibility.h"
+
+namespace ooe::planners {
+
+struct FrontierGoal {
+  std::vector<Viewpoint> waypoints;              // The current viewpoint first, the goal last.
+  double travel_s = 0;                           // Estimated flight time of the path.
+  double gain = 0, gain_expl = 0, gain_obj = 0;  // At the goal, eq. (3)-(5).
+};
+
+struct FrontierSearchStats {
+  int lattice_points = 0;   // Lattice points in the flight volume.
+  int reached = 0;          // Lattice points reached through seen free space.
+  int frontier_voxels = 0;  // Map-frontier voxels in the bounds under the ceiling.
+  int candidates = 0;       // Reached points near a frontier voxel (barred ones excluded).
+  int evaluated = 0;        // Gains evaluated.
+  int barred = 0;           // Barred goal regions so far.
+};
+
+class FrontierSearch {
+ public:
+  FrontierSearch(const PlannerConfig& config, const AlignedBox& bounds_W);
+
+  // Best goal from `from` (step 3); false when there is none. `cache` and `caster` are the
+  // planner's, set up for this planning step.
+  bool search(const MapView& map, const CachedMapView& cache, VisibilityCaster* caster,
+              const Traversability& trav, const Viewpoint& from, double beta, FrontierGoal* goal,
+              FrontierSearchStats* stats, PlanStats* plan_stats);
+  // Bars goals within frontier_blacklist_radius_m of p for the rest of the mission (a goal that
+  // was reached and left the planner at a dead end again: its gain is not observable).
+  void bar(const Eigen::Vector3d& p_W) { barred_.push_back(p_W); }
+  int barredCount() const { return static_cast<int>(barred_.size()); }
+
+ private:
+  int index(int x, int y, int z) const { return (z * dims_.y() + y) * dims_.x() + x; }
+  Eigen::Vector3d point(int i) const;
+  bool isBarred(const Eigen::Vector3d& p) const;
+
+  PlannerConfig config_;
+  AlignedBox bounds_;
+  double spacing_;
+  Eigen::Vector3d origin_;  // Lattice point (0, 0, 0).
+  Eigen::Vector3i dims_;
+  std::vector<Eigen::Vector3d> barred_;
+  std::vector<std::pair<int, int>> bad_edges_;  // Lattice edges that failed the full check.
+};
+
+}  // namespace ooe::planners

@@ -1,0 +1,116 @@
+#include "sim/free_space.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <tuple>
+
+namespace ooe::sim {
+
+bool triangleBoxOverlap(const Eigen::Vector3d& center, const Eigen::Vector3d& half,
+                        const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                        const Eigen::Vector3d& c) {
+  const std::array<Eigen::Vector3d, 3> v = {a - center, b - center, c - center};
+  const std::array<Eigen::Vector3d, 3> e = {v[1] - v[0], v[2] - v[1], v[0] - v[2]};
+  // 1. The box's face normals: the triangle's bounds against the box.
+  for (int k = 0; k < 3; ++k) {
+    const double lo = std::min({v[0][k], v[1][k], v[2][k]});
+    const double hi = std::max({v[0][k], v[1][k], v[2][k]});
+    if (lo > half[k] || hi < -half[k]) return false;
+  }
+  // 2. The triangle's plane.
+  const Eigen::Vector3d n = e[0].cross(e[1]);
+  const double r_plane = half.dot(n.cwiseAbs());
+  if (std::abs(n.dot(v[0])) > r_plane) return false;
+  // 3. The 9 cross products of box axes and triangle edges.
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d axis = Eigen::Vector3d::Unit(k).cross(e[i]);
+      if (axis.squaredNorm() < 1e-24) continue;
+      const double p0 = axis.dot(v[0]), p1 = axis.dot(v[1]), p2 = axis.dot(v[2]);
+      const double r = half.dot(axis.cwiseAbs());
+      if (std::min({p0, p1, p2}) > r || std::max({p0, p1, p2}) < -r) return false;
+    }
+  }
+  return true;
+}
+
+std::vector<Eigen::Vector3i> explorableFreeVoxels(const TriangleMesh& mesh_W,
+                                                  const AlignedBox& bounds_W, double ceiling_m,
+                                                  double voxel_size_m,
+                                                  const Eigen::Vector3d& start_W) {
+  const double r = voxel_size_m;
+  const auto indexOf = [&](const Eigen::Vector3d& p) -> Eigen::Vector3i {
+    return (p / r).array().floor().cast<int>();
+  };
+  const auto centerOf = [&](const Eigen::Vector3i& v) -> Eigen::Vector3d {
+    return (v.cast<double>().array() + 0.5) * r;
+  };
+  // Voxels whose centres lie in the bounds, up to the ceiling.
+  AlignedBox box = bounds_W;
+  box.max.z() = std::min(box.max.z(), ceiling_m);
+  if (!((box.max.array() >= box.min.array()).all())) return {};
+  const Eigen::Vector3i lo = indexOf(box.min - Eigen::Vector3d::Constant(0.5 * r)) +
+                             Eigen::Vector3i::Ones();  // First centre >= min.
+  const Eigen::Vector3i hi = indexOf(box.max - Eigen::Vector3d::Constant(0.5 * r));  // Last <= max.
+  const Eigen::Vector3i dims = (hi - lo + Eigen::Vector3i::Ones()).cwiseMax(0);
+  if ((dims.array() == 0).any()) return {};
+  const auto lin = [&](const Eigen::Vector3i& l) {
+    return (static_cast<size_t>(l.z()) * dims.y() + l.y()) * dims.x() + l.x();
+  };
+  const auto inside = [&](const Eigen::Vector3i& l) {
+    return (l.array() >= 0).all() && (l.array() < dims.array()).all();
+  };
+  std::vector<uint8_t> solid(static_cast<size_t>(dims.x()) * dims.y() * dims.z(), 0);
+  const Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5 * r * (1.0 + 1e-6));
+  for (const Eigen::Vector3i& t : mesh_W.triangles) {
+    const Eigen::Vector3d a = mesh_W.vertices[t[0]].cast<double>();
+    const Eigen::Vector3d b = mesh_W.vertices[t[1]].cast<double>();
+    const Eigen::Vector3d c = mesh_W.vertices[t[2]].cast<double>();
+    // One voxel of slack: a vertex on a voxel face touches the voxel below it too.
+    const Eigen::Vector3i t_lo =
+        (indexOf(a.cwiseMin(b).cwiseMin(c)) - lo - Eigen::Vector3i::Ones()).cwiseMax(0);
+    const Eigen::Vector3i t_hi = (indexOf(a.cwiseMax(b).cwiseMax(c)) - lo + Eigen::Vector3i::Ones())
+                                     .cwiseMin(dims - Eigen::Vector3i::Ones());
+    for (int z = t_lo.z(); z <= t_hi.z(); ++z)
+      for (int y = t_lo.y(); y <= t_hi.y(); ++y)
+        for (int x = t_lo.x(); x <= t_hi.x(); ++x) {
+          const Eigen::Vector3i l(x, y, z);
+          uint8_t& s = solid[lin(l)];
+          if (!s && triangleBoxOverlap(centerOf(l + lo), half, a, b, c)) s = 1;
+        }
+  }
+  // Flood fill (6-connected) from the start voxel, or a free 26-neighbour of it.
+  std::vector<uint8_t> seen(solid.size(), 0);
+  std::vector<Eigen::Vector3i> stack;
+  const Eigen::Vector3i s0 = indexOf(start_W) - lo;
+  for (int k = 0; k < 27 && stack.empty(); ++k) {
+    const int order = (k + 13) % 27;  // The start voxel itself first.
+    const Eigen::Vector3i q =
+        s0 + Eigen::Vector3i(order % 3 - 1, (order / 3) % 3 - 1, order / 9 - 1);
+    if (inside(q) && !solid[lin(q)]) {
+      seen[lin(q)] = 1;
+      stack.push_back(q);
+    }
+  }
+  std::vector<Eigen::Vector3i> out;
+  while (!stack.empty()) {
+    const Eigen::Vector3i l = stack.back();
+    stack.pop_back();
+    out.push_back(l + lo);
+    for (int k = 0; k < 6; ++k) {
+      Eigen::Vector3i q = l;
+      q[k / 2] += (k % 2) ? 1 : -1;
+      if (!inside(q) || solid[lin(q)] || seen[lin(q)]) continue;
+      seen[lin(q)] = 1;
+      stack.push_back(q);
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
+    return std::tie(a.z(), a.y(), a.x()) < std::tie(b.z(), b.y(), b.x());
+  });
+  return out;
+}
+
+}  // namespace ooe::sim

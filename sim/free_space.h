@@ -1,0 +1,37 @@
+#pragma once
+// Ground truth of a world's explorable free space, for the coverage metric (the observed fraction
+// of the explorable free volume, as the exploration community plots explored volume over time,
+// e.g. mav_active_3d_planning's evaluation).
+//
+// On the map's voxel grid (index = floor(p / voxel_size), centre (index + 0.5) voxel_size, as
+// mapping/semantic_map.h): a voxel is explorable when its centre lies in the exploration bounds at
+// or below the flight ceiling, no triangle of the world (or of an object) touches it, and a
+// 6-connected flood fill through such voxels from the start reaches it. Walls and people are
+// solid; the space behind a person who blocks a corridor for the vehicle is still explorable here
+// (the count is about space, not about the vehicle's clearance). Triangle-box overlap by the
+// separating-axis test of Akenine-Moller (2001), boundary included: a surface lying exactly on a
+// voxel face marks the voxels on both sides (the map's occupied test, TSDF <= r/2, puts a voxel
+// whose centre lies half a voxel from a surface on the solid side too), so a wall one voxel thick
+// and aligned with the grid is solid; the interior of a thicker solid is enclosed and not reached.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "common/geometry.h"
+#include "sim/mesh.h"
+
+namespace ooe::sim {
+
+// The explorable voxels, sorted (z, y, x). Empty when the start voxel and its 26 neighbours are
+// all solid or outside the bounds.
+std::vector<Eigen::Vector3i> explorableFreeVoxels(const TriangleMesh& mesh_W,
+                                                  const AlignedBox& bounds_W, double ceiling_m,
+                                                  double voxel_size_m,
+                                                  const Eigen::Vector3d& start_W);
+
+// Whether triangle (a, b, c) intersects the axis-aligned box centre +- half (boundary included).
+bool triangleBoxOverlap(const Eigen::Vector3d& center, const Eigen::Vector3d& half,
+                        const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                        const Eigen::Vector3d& c);
+
+}  // namespace ooe::sim
