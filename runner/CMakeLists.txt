@@ -20,7 +20,8 @@ set_target_properties(ooe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_D
 ooe_add_tests(runner ooe::runner
   tests/args_test.cc
   tests/sweep_test.cc
-  tests/trial_test.cc)
+  tests/trial_test.cc
+  tests/object_term_test.cc)
 
 # CI's regression check: a small seeded sweep compared with results/baselines/ci_small_maze.json.
 if(OOE_BUILD_TESTS)

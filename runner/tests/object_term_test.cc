@@ -1,0 +1,287 @@
+// The paper's object term end to end, on real renders (sim -> detection -> mapping -> planners):
+// a person standing down a straight corridor, beyond the 4 m depth range but inside the camera's
+// view (common/camera.h). Algorithm 1's map-frontier branch labels frontier voxels toward it, the
+// object gain g_obj (eq. 4) of a view facing them is positive and steers `ours`, the labels move
+// forward as the map grows (Fig. 2) and land on the person once it is within depth range. Also:
+// a drone sent past a mapped person keeps object_clearance_m from its labelled voxels.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "detection/detector.h"
+#include "mapping/semantic_map.h"
+#include "planners/planner.h"
+#include "planners/rrt_star_planner.h"
+#include "planners/semantic_map_view.h"
+#include "planners/visibility.h"
+#include "runner/trial.h"
+#include "scenarios/scenario.h"
+#include "sim/renderer.h"
+
+namespace ooe::runner {
+namespace {
+namespace fs = std::filesystem;
+
+double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
+}
+
+// A 1 x 5 cell maze: a straight corridor 12.5 m long, 2.3 m wide; a person at x = 7.5 m. The ground
+// truth detector without noise (max_distance_m 10 m by default).
+scenarios::Scenario farPersonCorridor() {
+  scenarios::Scenario s;
+  s.name = "far_person";
+  s.source_path = "/virtual/far_person.yaml";
+  s.world.maze.rows = 1;
+  s.world.maze.cols = 5;
+  s.world.maze.extra_openings = 0;
+  s.bounds_max_m = {12.5, 2.5, 2.5};
+  s.start_m = {1.25, 1.25, 1.2};
+  scenarios::ObjectSpec o;
+  o.id = "person_0";
+  o.position_m = {7.5, 1.25, 0.0};
+  o.yaw_deg = 180;
+  s.objects.push_back(o);
+  s.detector.ground_truth.noise = false;
+  return s;
+}
+
+// The closed loop's sensing half, stepped by hand.
+struct Pipeline {
+  scenarios::Scenario sc;
+  scenarios::LoadedWorld world;
+  std::unique_ptr<sim::Renderer> renderer;
+  std::unique_ptr<detection::Detector> detector;
+  mapping::SemanticMap map;
+  Eigen::Vector3d person_W;  // Centre of the person's mesh bounds.
+
+  explicit Pipeline(const scenarios::Scenario& s)
+      : sc(s), world(scenarios::loadWorld(s)), map(s.mapper) {
+    std::vector<std::pair<sim::TriangleMesh, Rgb8>> objects;
+    detection::DetectorContext ctx;
+    ctx.classes = sc.classes;
+    for (const auto& o : world.objects) {
+      objects.emplace_back(o.mesh_W, o.color);
+      ctx.object_class_ids.push_back(o.class_id);
+      ctx.object_bounds_W.push_back(o.mesh_W.bounds());
+    }
+    person_W = world.objects[0].mesh_W.bounds().center();
+    renderer = std::make_unique<sim::Renderer>(
+        sim::makeScene(world.world_mesh_W, world.world_color, objects), sc.camera, sc.renderer);
+    detector = detection::makeDetector(sc.detector, ctx);
+  }
+  // One frame from body pose (x_W, yaw): render, detect, integrate, label. Returns the detections.
+  Detections frame(const Eigen::Vector3d& x_W, double yaw) {
+    const Transformation T_W_C = poseFromXyzYaw(x_W, yaw) * sc.camera.T_B_C();
+    const Frame f = renderer->render(T_W_C);
+    const Detections d = detector->detect(f);
+    map.integrate(f);
+    map.label(d, f.camera, f.T_W_C, x_W);
+    return d;
+  }
+  int labelled(bool frontier) const {
+    int n = 0;
+    for (const auto& v : map.labelledVoxels()) n += v.frontier == frontier;
+    return n;
+  }
+};
+
+// First frame: the person (6.2 m from the camera) is detected though it has no depth; the centre
+// ray ends at the mapped space's frontier near the depth range, and the labelled map-frontier
+// voxels around it store directions that point at the person.
+TEST(ObjectTerm, FrontierVoxelsAreLabelledTowardAPersonBeyondTheDepthRange) {
+  Pipeline p(farPersonCorridor());
+  const Eigen::Vector3d x0(1.25, 1.25, 1.2);
+  const Detections d = p.frame(x0, 0.0);
+  ASSERT_EQ(d.size(), 1u);
+  const Eigen::Vector3d cam = x0 + Eigen::Vector3d(p.sc.camera.offset_x_m, 0, 0);
+  EXPECT_GT((p.person_W - cam).norm(), p.sc.camera.range_m + 1.0);
+  EXPECT_EQ(p.labelled(false), 0) << "nothing of the person is mapped yet";
+  int frontier = 0;
+  for (const auto& v : p.map.labelledVoxels()) {
+    ASSERT_TRUE(v.frontier);
+    ++frontier;
+    const double r = (v.center_W - cam).norm();
+    EXPECT_GT(r, 2.0) << "near the depth range, not at the camera";
+    EXPECT_LT(r, p.sc.camera.range_m + 0.5);
+    EXPECT_LT(angleBetween(v.center_W - cam, p.person_W - cam), 12.0 * M_PI / 180)
+        << "around the ray toward the person";
+    mapping::VoxelLabel l;
+    ASSERT_TRUE(p.map.voxelLabel(v.index, &l));
+    EXPECT_LT(angleBetween(l.direction_W, p.person_W - x0), 12.0 * M_PI / 180)
+        << "stored direction c_m - x(t_det) points at the person";
+  }
+  EXPECT_GE(frontier, 3);
+}
+
+// A view facing the labelled frontier has g_obj > 0, and `ours` (beta = 3000) goes for it although
+// another view sees more unknown space. The corridor is half of a 12.5 x 5 m hall (no interior
+// walls); the drone has looked from its start through -60 ... +20 deg: the person's frontier lies
+// down the mapped half (+x), the unmapped half of the hall to its left (+y). (A start-up clearing
+// of 1.6 m lets the tree grow without a full turn in place first.)
+TEST(ObjectTerm, OursPicksTheViewOfTheLabelledFrontierOverABetterVolumetricOne) {
+  scenarios::Scenario s = farPersonCorridor();
+  s.world.maze.rows = 2;
+  s.world.maze.extra_openings = 1.0;  // Every interior wall removed: one hall.
+  s.bounds_max_m = {12.5, 5.0, 2.5};
+  Pipeline p(s);
+  const Eigen::Vector3d x0(1.25, 1.25, 1.2);
+  for (int deg = -60; deg <= 20; deg += 10) p.frame(x0, deg * M_PI / 180);
+  p.frame(x0, 0.0);
+  p.map.updateEsdf();
+  ASSERT_GT(p.labelled(true), 0);
+  const std::unique_ptr<planners::MapView> view = planners::makeSemanticMapView(p.map);
+  planners::CachedMapView cache;
+  cache.reset(view.get(), p.sc.bounds());
+  cache.beginStep(view.get());
+  planners::VisibilityCaster caster(p.sc.planner, p.sc.bounds(), p.map.voxelSize());
+  // The labelled frontier lies near the depth range, just beyond the planner's range from x0: a
+  // viewpoint a metre ahead facing +x sees it.
+  caster.castPanorama(cache, x0 + Eigen::Vector3d(1.0, 0, 0));
+  EXPECT_GT(caster.window(0.0).labelled_frontier, 0.0) << "facing +x sees the labelled frontier";
+  EXPECT_EQ(caster.window(M_PI / 2).labelled_frontier, 0.0);
+  EXPECT_GT(caster.window(M_PI / 2).unknown, caster.window(0.0).unknown)
+      << "facing +y sees more unknown space";
+
+  planners::PlannerContext ctx;
+  ctx.config = p.sc.planner;
+  ctx.config.clearing_radius_m = 1.6;
+  ctx.bounds_W = p.sc.bounds();
+  ctx.start_W = x0;
+  int chose_object = 0, volumetric_chose_object = 0;
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    ctx.seed = seed;
+    planners::PlannerInput in;
+    in.map = &p.map;
+    in.current = {x0, 0.0};
+    planners::RrtStarPlanner ours("ours", ctx);
+    const planners::PlanResult r = ours.plan(in);
+    ASSERT_EQ(r.status, planners::PlanStatus::kOk) << r.message;
+    ASSERT_EQ(r.stats.action, "tree");
+    chose_object += r.stats.best_gain_obj > 0;
+    planners::PlannerContext vctx = ctx;
+    vctx.config.object_gain_factor = 0;
+    planners::RrtStarPlanner volumetric("volumetric", vctx);
+    const planners::PlanResult v = volumetric.plan(in);
+    ASSERT_EQ(v.status, planners::PlanStatus::kOk) << v.message;
+    volumetric_chose_object += v.stats.best_gain_obj > 0;
+    if (r.stats.best_gain_obj > 0) {
+      // The chosen node faces down the corridor; from there the best purely volumetric yaw would
+      // see more unknown voxels.
+      const planners::Viewpoint goal = r.segment.waypoints.back();
+      EXPECT_LT(std::abs(wrapAngle(goal.yaw_rad)), M_PI / 2) << "seed " << seed;
+      caster.castPanorama(cache, goal.position);
+      planners::VisCounts best_volumetric;
+      caster.bestYaw(p.sc.planner.yaw_directions, 0.0, &best_volumetric);
+      EXPECT_GT(best_volumetric.unknown, r.stats.best_gain_expl) << "seed " << seed;
+    }
+  }
+  EXPECT_EQ(chose_object, 3);
+  EXPECT_LT(volumetric_chose_object, 3);
+}
+
+// Flying down the corridor: the frontier labels move forward with the map (Fig. 2) and are never
+// lost; once the person is within depth range its surface carries the label, and it is found
+// (>= n_vox labelled voxels in its ground-truth box) before the drone comes near it.
+TEST(ObjectTerm, LabelsMoveForwardWithTheMapAndLandOnThePerson) {
+  Pipeline p(farPersonCorridor());
+  const AlignedBox gt = p.world.objects[0].gt_box_W;
+  double last_front = 0.0;
+  bool surface_seen = false;
+  std::optional<double> found_at_x;
+  for (double x = 1.25; x <= 5.0; x += 0.1) {
+    p.frame(Eigen::Vector3d(x, 1.25, 1.2), 0.0);
+    const int frontier = p.labelled(true), surface = p.labelled(false);
+    ASSERT_GT(frontier + surface, 0) << "labels lost at x = " << x;
+    double front = 0.0;
+    for (const auto& v : p.map.labelledVoxels())
+      if (v.frontier) front = std::max(front, v.center_W.x());
+    if (frontier > 0 && !surface_seen) {
+      EXPECT_GE(front, last_front - 0.25) << "frontier labels moved back at x = " << x;
+      last_front = std::max(last_front, front);
+    }
+    surface_seen = surface_seen || surface > 0;
+    if (!found_at_x && p.map.countLabelled(gt, 0) >= p.sc.found_min_voxels) found_at_x = x;
+  }
+  EXPECT_GT(last_front, 5.0) << "the frontier labels advanced toward the person";
+  // Within depth range the person's own surface carries the label.
+  int surface_in_box = 0;
+  for (const auto& v : p.map.labelledVoxels())
+    surface_in_box += !v.frontier && gt.contains(v.center_W);
+  EXPECT_GE(surface_in_box, p.sc.found_min_voxels);
+  // Found (>= n_vox labelled voxels in the box: frontier labels that reached it count too) from
+  // about the depth range, still well away from the person.
+  ASSERT_TRUE(found_at_x.has_value());
+  EXPECT_GT(gt.min.x() - *found_at_x, 1.0);
+  EXPECT_LT(gt.min.x() - *found_at_x, p.sc.camera.range_m + 0.5);
+}
+
+// A planner wrapper that checks every segment `ours` returns against the labelled surface voxels of
+// the map at that moment: every point (5 cm apart) keeps object_clearance_m from them, or (a
+// vehicle already inside the keep-out) moves no closer.
+class CheckedOurs : public planners::Planner {
+ public:
+  explicit CheckedOurs(const planners::PlannerContext& c) : ours_("ours", c), config_(c.config) {}
+  std::string name() const override { return "test_checked_ours"; }
+  planners::PlanResult plan(const planners::PlannerInput& in) override {
+    const planners::PlanResult r = ours_.plan(in);
+    std::vector<Eigen::Vector3d> labelled;
+    for (const auto& v : in.map->labelledVoxels())
+      if (!v.frontier) labelled.push_back(v.center_W);
+    if (!labelled.empty()) ++steps_with_labels;
+    auto nearest = [&](const Eigen::Vector3d& q) {
+      double d = 1e9;
+      for (const auto& c : labelled) d = std::min(d, (c - q).norm());
+      return d;
+    };
+    for (size_t i = 1; i < r.segment.waypoints.size(); ++i) {
+      const Eigen::Vector3d a = r.segment.waypoints[i - 1].position;
+      const Eigen::Vector3d b = r.segment.waypoints[i].position;
+      double last = nearest(a);
+      for (double s = 0.05; s <= 1.0 + 1e-9; s += 0.05 / std::max(0.05, (b - a).norm())) {
+        const double d = nearest(a + std::min(1.0, s) * (b - a));
+        if (d < config_.object_clearance_m - 1e-9 && d < last - 1e-3) ++violations;
+        min_distance = std::min(min_distance, d);
+        last = d;
+      }
+    }
+    return r;
+  }
+  static inline int violations = 0, steps_with_labels = 0;
+  static inline double min_distance = 1e9;
+
+ private:
+  planners::RrtStarPlanner ours_;
+  planners::PlannerConfig config_;
+};
+
+// A wider corridor (3.5 m cells), the person by the side wall between the start and the unexplored
+// end: the drone explores past it and keeps its distance from the person's labelled voxels.
+TEST(ObjectTerm, ADroneSentPastAMappedPersonKeepsItsDistance) {
+  planners::registerPlanner("test_checked_ours", [](const planners::PlannerContext& c) {
+    return std::make_unique<CheckedOurs>(c);
+  });
+  scenarios::Scenario s = farPersonCorridor();
+  s.world.maze.cell_m = 3.5;
+  s.world.maze.cols = 4;
+  s.bounds_max_m = {14.0, 3.5, 2.5};
+  s.start_m = {1.5, 1.75, 1.2};
+  s.objects[0].position_m = {6.5, 0.75, 0.0};
+  s.mission_s = 150;
+  const std::string dir =
+      (fs::temp_directory_path() / ("ooe_object_term_" + std::to_string(::getpid()))).string();
+  const TrialResult r = Trial(s, "test_checked_ours", 2).run(dir);
+  fs::remove_all(dir);
+  EXPECT_NE(r.status, "collided") << r.message;
+  EXPECT_GT(CheckedOurs::steps_with_labels, 10) << "the person was mapped and labelled";
+  EXPECT_EQ(CheckedOurs::violations, 0);
+  EXPECT_GE(CheckedOurs::min_distance, s.planner.object_clearance_m - 0.2);
+  ASSERT_TRUE(r.found_s[0].has_value());
+  EXPECT_GT(r.final_coverage, 0.8) << "it went past the person and explored the far end";
+}
+
+}  // namespace
+}  // namespace ooe::runner
