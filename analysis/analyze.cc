@@ -29,22 +29,41 @@ std::unique_ptr<Analysis> analyzeDir(const std::string& dir, const AnalyzeOption
   return a;
 }
 
+namespace {
+
+std::string optCell(const std::optional<double>& v) { return v ? formatDouble(*v) : std::string(); }
+
+// The trial-level columns after time_s (same on each of the trial's rows).
+std::string trialColumns(const TrialRecord& t) {
+  const auto& c = t.coverage;
+  return (t.mission_s > 0 ? formatDouble(t.mission_s) : std::string()) + "," +
+         optCell(c ? c->final : std::nullopt) + "," +
+         optCell(c ? c->time_to_50.time_s : std::nullopt) + "," +
+         optCell(c ? c->time_to_90.time_s : std::nullopt) + "," +
+         optCell(t.planner_stats.object_gain_share);
+}
+
+}  // namespace
+
 std::string summaryCsv(const Analysis& a) {
   std::ostringstream out;
-  out << "scenario,planner,seed,status,object_id,class,found,time_s\n";
+  out << "scenario,planner,seed,status,object_id,class,found,time_s,mission_s,coverage_final,"
+         "coverage_t50_s,coverage_t90_s,object_gain_share\n";
   for (const auto& o : a.outcomes) {
     const TrialRecord& t = *o.trial;
     const std::string head = csvField(t.scenario) + "," + csvField(t.planner) + "," +
                              std::to_string(t.seed) + "," + csvField(t.status) + ",";
+    const std::string tail = trialColumns(t);
     if (t.objects.empty()) {
-      out << head << ",,false,\n";  // A failed trial that did not get as far as its objects.
+      // A failed trial that did not get as far as its objects.
+      out << head << ",,false,," << tail << "\n";
       continue;
     }
     for (size_t i = 0; i < t.objects.size(); ++i) {
       const bool found = !t.failed() && i < o.found.times_s.size() && o.found.times_s[i];
       out << head << csvField(t.objects[i].id) << "," << csvField(t.objects[i].cls) << ","
           << (found ? "true" : "false") << ","
-          << (found ? formatDouble(*o.found.times_s[i]) : std::string()) << "\n";
+          << (found ? formatDouble(*o.found.times_s[i]) : std::string()) << "," << tail << "\n";
     }
   }
   return out.str();

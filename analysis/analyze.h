@@ -33,7 +33,8 @@ struct Analysis {
 std::unique_ptr<Analysis> analyzeDir(const std::string& dir, const AnalyzeOptions& options = {});
 
 // summary.csv text: scenario,planner,seed,status,object_id,class,found,time_s (time_s empty when
-// not found; failed trials get found=false rows).
+// not found; failed trials get found=false rows), then the trial's mission_s,coverage_final,
+// coverage_t50_s,coverage_t90_s,object_gain_share on each of its rows (empty when absent or null).
 std::string summaryCsv(const Analysis& a);
 
 // The provenance block of stats.json: the sweep's manifest provenance when present, else the first

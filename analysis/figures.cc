@@ -187,6 +187,15 @@ LegendEntry boxSwatch(const Rgb& c, const std::string& label) {
           label};
 }
 
+LegendEntry bandSwatch(const Rgb& c, double alpha, const std::string& label) {
+  return {[c, alpha](cairo_t* cr, double x, double y) {
+            setColor(cr, c, alpha);
+            cairo_rectangle(cr, x, y - 6, 18, 12);
+            cairo_fill(cr);
+          },
+          label};
+}
+
 LegendEntry lineSwatch(const Rgb& c, double width, const std::string& label, bool dashed = false) {
   return {[c, width, dashed](cairo_t* cr, double x, double y) {
             setColor(cr, c);
@@ -429,6 +438,61 @@ FigureFiles foundFraction(const ScenarioStats& st, const std::string& base,
     drawFrame(cr, ax);
     axisLabels(cr, ax, "mission time [min]",
                "objects found [fraction of " + std::to_string(K) + "]");
+    legend(cr, entries, ax.left + ax.width - 6, ax.top + ax.height - 6 - 17.0 * entries.size() - 6);
+  });
+}
+
+FigureFiles coverageOverTime(const ScenarioStats& st, const std::string& base,
+                             const FigureOptions& o) {
+  std::vector<CoverageCurve> curves;
+  double t_max = st.mission_s;
+  for (const auto& pl : st.planners) {
+    curves.push_back(coverageCurve(pl));
+    if (!curves.back().time_s.empty()) t_max = std::max(t_max, curves.back().time_s.back());
+  }
+  return render(base, o, [&](cairo_t* cr) {
+    Axes ax{70, 40, o.width_pt - 90, o.height_pt - 40 - 62, 0, std::max(1e-3, t_max), 0, 1.05};
+    title(cr, "Coverage over time: " + st.scenario, o.width_pt);
+    drawYTicks(cr, ax, 0.2, true);
+    drawXTicks(cr, ax, niceStep(ax.x1, 8));
+    // Bands first, so that no band hides another planner's median.
+    for (size_t p = 0; p < curves.size(); ++p) {
+      const auto& c = curves[p];
+      if (c.time_s.empty()) continue;
+      setColor(cr, plannerColor(p), 0.18);
+      cairo_move_to(cr, ax.px(c.time_s[0]), ax.py(c.q1[0]));
+      for (size_t i = 1; i < c.time_s.size(); ++i)
+        cairo_line_to(cr, ax.px(c.time_s[i]), ax.py(c.q1[i]));
+      for (size_t i = c.time_s.size(); i-- > 0;)
+        cairo_line_to(cr, ax.px(c.time_s[i]), ax.py(c.q3[i]));
+      cairo_close_path(cr);
+      cairo_fill(cr);
+    }
+    std::vector<LegendEntry> entries;
+    for (size_t p = 0; p < curves.size(); ++p) {
+      const auto& c = curves[p];
+      if (c.time_s.empty()) continue;  // No checkpoint coverage: not drawn.
+      const Rgb col = plannerColor(p);
+      cairo_save(cr);
+      setColor(cr, col);
+      cairo_set_line_width(cr, 2.0);
+      cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+      cairo_move_to(cr, ax.px(c.time_s[0]), ax.py(c.median[0]));
+      for (size_t i = 1; i < c.time_s.size(); ++i) {
+        cairo_line_to(cr, ax.px(c.time_s[i]), ax.py(c.median[i]));
+      }
+      if (c.time_s.size() == 1) {  // One checkpoint: a dot, not an invisible line.
+        cairo_new_path(cr);
+        cairo_arc(cr, ax.px(c.time_s[0]), ax.py(c.median[0]), 2.5, 0, 2 * M_PI);
+      }
+      cairo_stroke(cr);
+      cairo_restore(cr);
+      entries.push_back(lineSwatch(
+          col, 2.0, st.planners[p].planner + " (median of " + std::to_string(c.runs) + " runs)"));
+    }
+    drawFrame(cr, ax);
+    axisLabels(cr, ax, "simulated time [s]", "observed fraction of explorable volume");
+    entries.push_back(bandSwatch({0.3, 0.3, 0.3}, 0.25, "band: first to third quartile"));
     legend(cr, entries, ax.left + ax.width - 6, ax.top + ax.height - 6 - 17.0 * entries.size() - 6);
   });
 }

@@ -5,6 +5,9 @@
 //    Censored times count at the mission length; a cross on the dashed mission-end line marks each
 //    box that holds censored runs, labelled with how many.
 //  - foundFraction: mean over trials of the fraction of objects found by time t (step curve).
+//  - coverageOverTime: per planner, the median over its runs of the observed fraction of the
+//    explorable free volume at each checkpoint time (coverageCurve), with a band from the first to
+//    the third quartile; planners without checkpoint coverage are left out.
 //  - topView: per planner, the fastest run seen from above (paper Fig. 4): occupied voxels in gray
 //    by height (the top-most voxel of each column), labelled voxels red (surface) or blue
 //    (frontier), the trajectory, the ground-truth boxes and the start.
@@ -35,6 +38,9 @@ FigureFiles boxPlot(const ScenarioStats& stats, const std::string& base_path,
 
 FigureFiles foundFraction(const ScenarioStats& stats, const std::string& base_path,
                           const FigureOptions& options = {});
+
+FigureFiles coverageOverTime(const ScenarioStats& stats, const std::string& base_path,
+                             const FigureOptions& options = {});
 
 struct TopViewPanel {
   std::string planner;

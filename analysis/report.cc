@@ -164,6 +164,72 @@ std::vector<TopViewPanel> topViewPanels(const ScenarioStats& st,
   return panels;
 }
 
+// A median cell; "–" when no run records the value.
+std::string medianCell(const BoxStats& b, int decimals, double scale = 1.0,
+                       const std::string& unit = "") {
+  return b.n > 0 ? num(b.median * scale, decimals) + unit : "&ndash;";
+}
+
+// A median of counts: whole unless it falls between two.
+std::string countCell(const BoxStats& b) {
+  return medianCell(b, b.median == std::floor(b.median) ? 0 : 1);
+}
+
+// Median time to a coverage level; "&ge;" marks a median resting on never-reached runs.
+std::string coverageTimeCell(const CoverageTimeStats& c) {
+  if (c.n == 0) return "&ndash;";
+  return (c.medianCensored() ? "&ge; " : "") + num(c.box.median, 1) + " (" +
+         std::to_string(c.reached) + "/" + std::to_string(c.n) + ")";
+}
+
+// The coverage figure and table of one scenario, or a note when no run records coverage.
+std::string coverageSection(const ScenarioStats& st, const std::string& base,
+                            const FigureOptions& figure, std::vector<std::string>* files) {
+  std::ostringstream h;
+  h << "<h3>Coverage of the explorable free volume</h3>\n";
+  bool any = false, any_curve = false;
+  for (const auto& pl : st.planners) {
+    any |= pl.coverage.runs > 0;
+    for (const auto* o : pl.runs) {
+      for (const auto& c : o->trial->checkpoints) any_curve |= c.coverage.has_value();
+    }
+  }
+  if (!any) {
+    h << "<p class=\"note\">No coverage data in these trials (trial.json without "
+         "<code>coverage</code>): coverage figure and table skipped.</p>\n";
+    return h.str();
+  }
+  if (any_curve) {
+    const auto f = coverageOverTime(st, base + "_coverage", figure);
+    h << figureHtml(f,
+                    "Observed fraction of the explorable free volume over simulated time: median "
+                    "over each planner's runs at each checkpoint, band from the first to the third "
+                    "quartile.");
+    for (const auto* p : {&f.png, &f.svg, &f.pdf}) files->push_back(*p);
+  } else {
+    h << "<p class=\"note\">No checkpoint records coverage: coverage figure skipped.</p>\n";
+  }
+  h << "<table><tr><th class=\"l\">planner</th><th>runs</th><th>final coverage</th>"
+       "<th>time to 50 % [s]</th><th>time to 90 % [s]</th><th>object-gain share</th>"
+       "<th>labelled surface voxels</th><th>labelled frontier voxels</th><th>exhausted</th>"
+       "</tr>\n";
+  for (const auto& pl : st.planners) {
+    const auto& c = pl.coverage;
+    h << "<tr><td class=\"l\">" << esc(pl.planner) << "</td><td>" << c.runs << "/" << pl.runs.size()
+      << "</td><td>" << medianCell(c.final, 3) << "</td><td>" << coverageTimeCell(c.t50)
+      << "</td><td>" << coverageTimeCell(c.t90) << "</td><td>"
+      << medianCell(c.object_gain_share, 1, 100.0, " %") << "</td><td>"
+      << countCell(c.labelled_surface_last) << "</td><td>" << countCell(c.labelled_frontier_last)
+      << "</td><td>" << c.exhausted << "</td></tr>\n";
+  }
+  h << "</table>\n<p>Medians over the runs that record each value (runs: with coverage data / "
+       "all non-failed). Time to 50 % / 90 %: first checkpoint at that coverage, (reached/runs); "
+       "runs that never reached it count at the mission length, &ge; marks a median resting on "
+       "them. Object-gain share: planning steps whose chosen node had g<sub>obj</sub> &gt; 0. "
+       "Labelled voxels: at the last checkpoint.</p>\n";
+  return h.str();
+}
+
 }  // namespace
 
 ReportFiles writeReport(const Analysis& a, const json& provenance, const std::string& out_dir,
@@ -178,7 +244,8 @@ ReportFiles writeReport(const Analysis& a, const json& provenance, const std::st
     << "td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}\n"
     << "th{background:#eee}td.l,th.l{text-align:left}\n"
     << "figure{margin:1.5em 0}figcaption{font-size:0.9em;color:#444}\n"
-    << "img{max-width:100%;height:auto}\n.warn{color:#a40}\n</style></head><body>\n"
+    << "img{max-width:100%;height:auto}\n.warn{color:#a40}\n.note{color:#555}\n</style></"
+       "head><body>\n"
     << "<h1>Object-oriented exploration: time to find</h1>\n<p>Results folder: <code>" << esc(a.dir)
     << "</code>, " << a.trials.size() << " trials.</p>\n";
 
@@ -235,6 +302,7 @@ ReportFiles writeReport(const Analysis& a, const json& provenance, const std::st
       h << "</table>\n<p>Censored times rank above every observed time (tied with each other). "
            "&delta; &gt; 0: planner a takes longer.</p>\n";
     }
+    h << coverageSection(st, base, options.figure, &out.files);
     bool any_failed = false;
     for (const auto& pl : st.planners) any_failed |= !pl.failed_trials.empty();
     if (any_failed) {

@@ -2,7 +2,8 @@
 // `ooe report DIR`: DIR/report/index.html, self-contained (figures inline as base64 PNG data URIs,
 // no scripts, inline CSS), plus each figure as PNG, SVG and PDF beside it: the box plot of time to
 // find 1..K objects (Fig. 3), the top view of each planner's fastest run (Fig. 4), the fraction of
-// objects found over time, the statistics tables and the provenance.
+// objects found over time, the coverage of the explorable free volume over time (when the trials
+// record it), the statistics tables and the provenance.
 
 #include <nlohmann/json.hpp>
 #include <string>

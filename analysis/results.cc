@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include "analysis/io.h"
@@ -82,14 +83,102 @@ std::vector<FoundEntry> getFound(const json& j, const char* key, const std::stri
   return out;
 }
 
+std::string fmtBound(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+// Optional finite number in [lo, hi] at j[key]; absent or null gives empty. `field` names it in
+// errors ("coverage.final").
+std::optional<double> optNumber(const json& j, const char* key, const std::string& file,
+                                const std::string& field, double lo, double hi) {
+  const json* v = member(j, key);
+  if (v == nullptr) return std::nullopt;
+  if (!v->is_number()) bad(file, field, "must be a number");
+  const double d = v->get<double>();
+  if (!std::isfinite(d)) bad(file, field, "must be finite");
+  if (d < lo || d > hi) bad(file, field, "must be in [" + fmtBound(lo) + ", " + fmtBound(hi) + "]");
+  return d;
+}
+
+// A count: an integer >= 0.
+long long countValue(const json& v, const std::string& file, const std::string& field) {
+  if (!v.is_number_integer()) bad(file, field, "must be an integer");
+  if (v.is_number_unsigned()) {
+    if (v.get<unsigned long long>() >
+        static_cast<unsigned long long>(std::numeric_limits<long long>::max())) {
+      bad(file, field, "too large");
+    }
+    return static_cast<long long>(v.get<unsigned long long>());
+  }
+  const long long n = v.get<long long>();
+  if (n < 0) bad(file, field, "must be >= 0");
+  return n;
+}
+
+std::optional<long long> optCount(const json& j, const char* key, const std::string& file,
+                                  const std::string& field) {
+  const json* v = member(j, key);
+  if (v == nullptr) return std::nullopt;
+  return countValue(*v, file, field);
+}
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// "time_to_50_s": a time >= 0, or null for never reached; absent: not known.
+CoverageTime getCoverageTime(const json& j, const char* key, const std::string& file) {
+  CoverageTime c;
+  if (!j.contains(key)) return c;
+  c.known = true;
+  c.time_s = optNumber(j, key, file, std::string("coverage.") + key, 0, kInf);
+  return c;
+}
+
+CoverageSummary getCoverage(const json& j, const std::string& file) {
+  if (!j.is_object()) bad(file, "coverage", "must be an object");
+  CoverageSummary c;
+  c.explorable_voxels = optCount(j, "explorable_voxels", file, "coverage.explorable_voxels");
+  c.voxel_size_m = optNumber(j, "voxel_size_m", file, "coverage.voxel_size_m", 0, kInf);
+  if (c.voxel_size_m && !(*c.voxel_size_m > 0)) bad(file, "coverage.voxel_size_m", "must be > 0");
+  c.ceiling_m = optNumber(j, "ceiling_m", file, "coverage.ceiling_m", -kInf, kInf);
+  c.final = optNumber(j, "final", file, "coverage.final", 0, 1);
+  c.time_to_50 = getCoverageTime(j, "time_to_50_s", file);
+  c.time_to_90 = getCoverageTime(j, "time_to_90_s", file);
+  return c;
+}
+
+TrialPlannerStats getPlannerStats(const json& j, const std::string& file) {
+  if (!j.is_object()) bad(file, "planner_stats", "must be an object");
+  TrialPlannerStats p;
+  p.steps = optCount(j, "steps", file, "planner_stats.steps");
+  p.steps_with_object_gain =
+      optCount(j, "steps_with_object_gain", file, "planner_stats.steps_with_object_gain");
+  p.object_gain_share =
+      optNumber(j, "object_gain_share", file, "planner_stats.object_gain_share", 0, 1);
+  if (const json* a = member(j, "actions")) {
+    if (!a->is_object()) bad(file, "planner_stats.actions", "must be an object");
+    for (auto it = a->begin(); it != a->end(); ++it) {
+      p.actions[it.key()] = countValue(*it, file, "planner_stats.actions." + it.key());
+    }
+  }
+  return p;
+}
+
 }  // namespace
+
+bool TrialRecord::hasCoverage() const {
+  if (coverage) return true;
+  return std::any_of(checkpoints.begin(), checkpoints.end(),
+                     [](const CheckpointRef& c) { return c.coverage.has_value(); });
+}
 
 TrialRecord readTrial(const std::string& path) {
   const std::string text = readFile(path);
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // Syntax, or a number out of range (1e999).
     throw InputError(path + ": invalid JSON: " + e.what());
   }
   if (!j.is_object()) throw InputError(path + ": not a JSON object");
@@ -152,15 +241,23 @@ TrialRecord readTrial(const std::string& path) {
   t.found_checkpoints = getFound(j, "found_checkpoints", path);
   if (const json* cps = member(j, "checkpoints")) {
     if (!cps->is_array()) bad(path, "checkpoints", "must be an array");
-    for (const json& c : *cps) {
+    for (size_t i = 0; i < cps->size(); ++i) {
+      const json& c = (*cps)[i];
+      const std::string where = "checkpoints[" + std::to_string(i) + "].";
+      if (!c.is_object()) bad(path, "checkpoints[" + std::to_string(i) + "]", "must be an object");
       CheckpointRef r;
       r.time_s = getNumber(c, "time_s", path, true);
       r.file = getString(c, "file", path, true);
+      r.coverage = optNumber(c, "coverage", path, where + "coverage", 0, 1);
+      r.labelled_surface = optCount(c, "labelled_surface", path, where + "labelled_surface");
+      r.labelled_frontier = optCount(c, "labelled_frontier", path, where + "labelled_frontier");
       t.checkpoints.push_back(std::move(r));
     }
     std::stable_sort(t.checkpoints.begin(), t.checkpoints.end(),
                      [](const auto& a, const auto& b) { return a.time_s < b.time_s; });
   }
+  if (const json* c = member(j, "coverage")) t.coverage = getCoverage(*c, path);
+  if (const json* p = member(j, "planner_stats")) t.planner_stats = getPlannerStats(*p, path);
   return t;
 }
 

@@ -3,6 +3,7 @@
 // order, so every output of `ooe analyze` is deterministic. Failed trials are kept (counted and
 // listed) but carry no times.
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -26,7 +27,33 @@ struct FoundEntry {
 
 struct CheckpointRef {
   double time_s = 0;
-  std::string file;  // Relative to the trial folder, as written in trial.json.
+  std::string file;                // Relative to the trial folder, as written in trial.json.
+  std::optional<double> coverage;  // Observed fraction of the explorable free volume, [0, 1].
+  std::optional<long long> labelled_surface;   // Labelled surface voxels in the map.
+  std::optional<long long> labelled_frontier;  // Labelled map-frontier voxels.
+};
+
+// Time at which a trial first reached a coverage level (first checkpoint with coverage >= level).
+struct CoverageTime {
+  bool known = false;            // trial.json states it (a number, or null for never reached).
+  std::optional<double> time_s;  // Empty: never reached (known) or not stated (!known).
+};
+
+// trial.json "coverage": the observed fraction of the explorable free volume.
+struct CoverageSummary {
+  std::optional<long long> explorable_voxels;  // Free voxels the vehicle could observe.
+  std::optional<double> voxel_size_m;          // Voxel edge used to count them [m].
+  std::optional<double> ceiling_m;             // Height above which volume does not count [m].
+  std::optional<double> final;                 // Coverage at the last checkpoint, [0, 1].
+  CoverageTime time_to_50, time_to_90;         // First reaching 50 % and 90 % coverage.
+};
+
+// trial.json "planner_stats" (every key optional for the reader).
+struct TrialPlannerStats {
+  std::optional<long long> steps;                   // Planning steps.
+  std::optional<long long> steps_with_object_gain;  // Steps whose chosen node had g_obj > 0.
+  std::optional<double> object_gain_share;          // steps_with_object_gain / steps, [0, 1].
+  std::map<std::string, long long> actions;         // Steps per action (tree, rotate, ...).
 };
 
 struct TrialRecord {
@@ -45,9 +72,13 @@ struct TrialRecord {
   std::vector<FoundEntry> found;              // Online, every frame.
   std::vector<FoundEntry> found_checkpoints;  // At checkpoints (the paper's offline method).
   std::vector<CheckpointRef> checkpoints;     // Sorted by time.
-  nlohmann::json provenance;                  // As written by the runner (may be null).
+  std::optional<CoverageSummary> coverage;    // Empty: trial.json has no "coverage".
+  TrialPlannerStats planner_stats;
+  nlohmann::json provenance;  // As written by the runner (may be null).
 
   bool failed() const { return status == "failed"; }
+  // Coverage is recorded: the "coverage" block or a checkpoint with "coverage".
+  bool hasCoverage() const;
 };
 
 // Parses one trial.json. Throws InputError naming the file and the field for malformed content.

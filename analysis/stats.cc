@@ -66,6 +66,13 @@ BoxStats boxStats(const std::vector<CensoredTime>& times) {
   return b;
 }
 
+BoxStats boxStatsOf(const std::vector<double>& values) {
+  std::vector<CensoredTime> t;
+  t.reserve(values.size());
+  for (double v : values) t.push_back({v, false});
+  return boxStats(t);
+}
+
 namespace {
 
 // Exact two-sided p of U (no ties): counts of U over all C(n, n_a) arrangements are the
@@ -140,6 +147,95 @@ MannWhitney mannWhitneyU(const std::vector<CensoredTime>& a, const std::vector<C
   return r;
 }
 
+namespace {
+
+CoverageTimeStats coverageTimeStats(const std::vector<const TrialOutcome*>& runs,
+                                    CoverageTime CoverageSummary::*level, double mission_s) {
+  CoverageTimeStats c;
+  std::vector<CensoredTime> times;
+  for (const auto* o : runs) {
+    const auto& cov = o->trial->coverage;
+    if (!cov || !((*cov).*level).known) continue;
+    const auto& t = ((*cov).*level).time_s;
+    times.push_back(t ? CensoredTime{*t, false} : CensoredTime{mission_s, true});
+    if (t) ++c.reached;
+  }
+  c.n = static_cast<int>(times.size());
+  c.box = boxStats(times);
+  return c;
+}
+
+// The value at the run's last checkpoint that records it.
+std::optional<long long> lastCheckpointCount(const TrialRecord& t,
+                                             std::optional<long long> CheckpointRef::*field) {
+  for (auto it = t.checkpoints.rbegin(); it != t.checkpoints.rend(); ++it) {
+    if ((*it).*field) return (*it).*field;
+  }
+  return std::nullopt;
+}
+
+CoverageStats coverageStats(const PlannerStats& p, double mission_s) {
+  CoverageStats c;
+  std::vector<double> final, share, surface, frontier;
+  for (const auto* o : p.runs) {
+    const TrialRecord& t = *o->trial;
+    if (t.status == "exhausted") ++c.exhausted;
+    if (t.hasCoverage()) ++c.runs;
+    if (t.coverage && t.coverage->final) final.push_back(*t.coverage->final);
+    if (t.planner_stats.object_gain_share) share.push_back(*t.planner_stats.object_gain_share);
+    if (const auto n = lastCheckpointCount(t, &CheckpointRef::labelled_surface)) {
+      surface.push_back(static_cast<double>(*n));
+    }
+    if (const auto n = lastCheckpointCount(t, &CheckpointRef::labelled_frontier)) {
+      frontier.push_back(static_cast<double>(*n));
+    }
+  }
+  c.final = boxStatsOf(final);
+  c.t50 = coverageTimeStats(p.runs, &CoverageSummary::time_to_50, mission_s);
+  c.t90 = coverageTimeStats(p.runs, &CoverageSummary::time_to_90, mission_s);
+  c.object_gain_share = boxStatsOf(share);
+  c.labelled_surface_last = boxStatsOf(surface);
+  c.labelled_frontier_last = boxStatsOf(frontier);
+  return c;
+}
+
+}  // namespace
+
+CoverageCurve coverageCurve(const PlannerStats& p) {
+  CoverageCurve c;
+  // Each run's (time, coverage) at its checkpoints that record coverage (already time-sorted).
+  std::vector<std::vector<std::pair<double, double>>> series;
+  std::vector<double> times;
+  for (const auto* o : p.runs) {
+    std::vector<std::pair<double, double>> s;
+    for (const auto& cp : o->trial->checkpoints) {
+      if (!cp.coverage) continue;
+      s.emplace_back(cp.time_s, *cp.coverage);
+      times.push_back(cp.time_s);
+    }
+    if (!s.empty()) series.push_back(std::move(s));
+  }
+  c.runs = static_cast<int>(series.size());
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  std::vector<double> at(series.size());
+  for (double t : times) {
+    for (size_t r = 0; r < series.size(); ++r) {
+      double v = 0;  // Before the run's first checkpoint.
+      for (const auto& [ts, cov] : series[r]) {
+        if (ts > t) break;
+        v = cov;
+      }
+      at[r] = v;
+    }
+    c.time_s.push_back(t);
+    c.q1.push_back(quantileType7(at, 0.25));
+    c.median.push_back(quantileType7(at, 0.5));
+    c.q3.push_back(quantileType7(at, 0.75));
+  }
+  return c;
+}
+
 std::vector<ScenarioStats> computeStats(const std::vector<TrialOutcome>& outcomes) {
   // scenario -> planner -> outcomes (std::map: sorted by name, deterministic).
   std::map<std::string, std::map<std::string, std::vector<const TrialOutcome*>>> groups;
@@ -196,6 +292,7 @@ std::vector<ScenarioStats> computeStats(const std::vector<TrialOutcome>& outcome
         if (all) ++p.found_all;
       }
       for (int k = 1; k <= K; ++k) p.box.push_back(boxStats(p.times[static_cast<size_t>(k - 1)]));
+      p.coverage = coverageStats(p, s.mission_s);
       s.planners.push_back(std::move(p));
     }
     for (size_t i = 0; i < s.planners.size(); ++i) {
@@ -214,6 +311,49 @@ std::vector<ScenarioStats> computeStats(const std::vector<TrialOutcome>& outcome
   return out;
 }
 
+namespace {
+
+// Quantiles of plain values; null when there is none.
+json valueBoxJson(const BoxStats& b) {
+  json j = json::object();
+  j["n"] = b.n;
+  const auto v = [&](double x) { return b.n > 0 ? json(x) : json(nullptr); };
+  j["min"] = v(b.min);
+  j["q1"] = v(b.q1);
+  j["median"] = v(b.median);
+  j["q3"] = v(b.q3);
+  j["max"] = v(b.max);
+  return j;
+}
+
+json coverageTimeJson(const CoverageTimeStats& c) {
+  json j = json::object();
+  j["n"] = c.n;
+  j["reached"] = c.reached;
+  j["censored"] = c.box.censored;
+  const auto v = [&](double x) { return c.n > 0 ? json(x) : json(nullptr); };
+  j["q1_s"] = v(c.box.q1);
+  j["median_s"] = v(c.box.median);
+  j["q3_s"] = v(c.box.q3);
+  j["median_censored"] = c.medianCensored();
+  return j;
+}
+
+json coverageJson(const CoverageStats& c) {
+  json j = json::object();
+  j["runs"] = c.runs;
+  j["final"] = valueBoxJson(c.final);
+  j["time_to_50"] = coverageTimeJson(c.t50);
+  j["time_to_90"] = coverageTimeJson(c.t90);
+  j["object_gain_share"] = valueBoxJson(c.object_gain_share);
+  j["labelled_surface_last"] = valueBoxJson(c.labelled_surface_last);
+  j["labelled_frontier_last"] = valueBoxJson(c.labelled_frontier_last);
+  j["exhausted"] = c.exhausted;
+  return j;
+}
+
+}  // namespace
+
 json statsToJson(const std::vector<ScenarioStats>& stats, const json& provenance) {
   json j = json::object();
   j["format"] = "ooe.stats/1";
@@ -224,7 +364,11 @@ json statsToJson(const std::vector<ScenarioStats>& stats, const json& provenance
        "two-sided; censored ranked last (tied); average ranks; exact when no ties "
        "and n <= 30 per sample, else normal approximation with tie and continuity "
        "correction"},
-      {"cliffs_delta", "(#(a>b) - #(a<b)) / (n_a n_b); positive: planner_a takes longer"}};
+      {"cliffs_delta", "(#(a>b) - #(a<b)) / (n_a n_b); positive: planner_a takes longer"},
+      {"coverage",
+       "observed fraction of the explorable free volume; time_to_50 / time_to_90: first "
+       "checkpoint with coverage >= 0.5 / 0.9, censored at mission_s when never reached; type 7 "
+       "quantiles over the runs that record each value"}};
   json scenarios = json::array();
   for (const auto& s : stats) {
     json js = json::object();
@@ -265,6 +409,7 @@ json statsToJson(const std::vector<ScenarioStats>& stats, const json& provenance
         ks.push_back(jk);
       }
       jp["k"] = ks;
+      jp["coverage"] = coverageJson(p.coverage);
       planners.push_back(jp);
     }
     js["planners"] = planners;

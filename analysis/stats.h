@@ -15,6 +15,9 @@
 //    and continuity correction z = (|U_a - n_a n_b / 2| - 0.5) / sigma, p = 2 (1 - Phi(z)) <= 1.
 //  - Cliff's delta(a, b) = (#(a > b) - #(a < b)) / (n_a n_b) = 2 U_a / (n_a n_b) - 1, with the
 //    same ordering (censored largest). Positive: a takes longer than b.
+//  - Coverage = observed fraction of the explorable free volume (trial.json "coverage"). Time to
+//    50 % / 90 % coverage = first checkpoint time with coverage >= 0.5 / 0.9, censored at mission_s
+//    when never reached, with the same type-7 quantiles.
 
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -61,6 +64,39 @@ struct MannWhitney {
 // Throws std::invalid_argument if a sample is empty.
 MannWhitney mannWhitneyU(const std::vector<CensoredTime>& a, const std::vector<CensoredTime>& b);
 
+// Type-7 box statistics of plain (uncensored) values; n = 0 for none.
+BoxStats boxStatsOf(const std::vector<double>& values);
+
+// Time to reach a coverage level over a planner's runs.
+struct CoverageTimeStats {
+  int n = 0;        // Runs whose trial.json states the time (a number or null = never).
+  int reached = 0;  // Of those, runs that reached the level.
+  BoxStats box;     // Never-reached runs counted at mission_s (box.censored of them).
+  // The median is a lower bound: it rests on a run that never reached the level.
+  bool medianCensored() const { return n > 0 && reached <= n / 2; }
+};
+
+// Coverage of the explorable free volume over a planner's non-failed runs; each statistic over the
+// runs that record its value.
+struct CoverageStats {
+  int runs = 0;                     // Runs with coverage data (TrialRecord::hasCoverage).
+  BoxStats final;                   // coverage.final.
+  CoverageTimeStats t50, t90;       // coverage.time_to_50_s, time_to_90_s.
+  BoxStats object_gain_share;       // planner_stats.object_gain_share.
+  BoxStats labelled_surface_last;   // labelled_surface at the run's last checkpoint holding it.
+  BoxStats labelled_frontier_last;  // labelled_frontier likewise.
+  int exhausted = 0;                // status == exhausted among all non-failed runs.
+};
+
+// Median and quartiles of coverage over time, one planner: at each checkpoint time (of any run
+// with checkpoint coverage) each such run contributes its coverage at its last checkpoint at or
+// before that time (held after its last checkpoint: the map is final once the trial ends; 0 before
+// its first checkpoint: nothing observed yet).
+struct CoverageCurve {
+  int runs = 0;  // Runs with checkpoint coverage.
+  std::vector<double> time_s, q1, median, q3;
+};
+
 // One trial's outcome as the statistics see it.
 struct TrialOutcome {
   const TrialRecord* trial = nullptr;
@@ -79,7 +115,10 @@ struct PlannerStats {
   std::vector<long long> seeds;           // Seeds of the non-failed trials, same order.
   std::vector<const TrialOutcome*> runs;  // The non-failed trials, same order.
   std::vector<BoxStats> box;              // box[k-1].
+  CoverageStats coverage;
 };
+
+CoverageCurve coverageCurve(const PlannerStats& planner);
 
 struct Comparison {
   std::string planner_a, planner_b;

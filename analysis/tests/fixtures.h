@@ -2,6 +2,8 @@
 // Hand-made results folders for the analysis tests: trial.json + trajectory.csv written by the
 // test, following docs/results-format.md.
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -74,6 +76,43 @@ inline nlohmann::json trialJson(const std::string& planner, int seed, const std:
   j["checkpoints"] = json::array();
   j["collision"] = nullptr;
   return j;
+}
+
+// Adds the coverage keys (docs/results-format.md) as the runner writes them: a checkpoint every
+// 30 s with coverage[i] (labelled_surface 1000 coverage[i], labelled_frontier i), the "coverage"
+// block derived from them (final = last; time_to_50_s / time_to_90_s = first checkpoint with
+// coverage >= 0.5 / 0.9, null if never) and planner_stats with object_gain_share (when given).
+inline void addCoverage(nlohmann::json& j, const std::vector<double>& coverage,
+                        std::optional<double> object_gain_share) {
+  using nlohmann::json;
+  json cps = json::array();
+  json t50 = nullptr, t90 = nullptr;
+  for (size_t i = 0; i < coverage.size(); ++i) {
+    const int t = 30 * static_cast<int>(i + 1);
+    char file[64];
+    std::snprintf(file, sizeof(file), "checkpoints/%06d.map", t);
+    cps.push_back({{"time_s", static_cast<double>(t)},
+                   {"file", file},
+                   {"coverage", coverage[i]},
+                   {"labelled_surface", static_cast<long long>(std::lround(1000 * coverage[i]))},
+                   {"labelled_frontier", static_cast<long long>(i)}});
+    if (t50.is_null() && coverage[i] >= 0.5) t50 = static_cast<double>(t);
+    if (t90.is_null() && coverage[i] >= 0.9) t90 = static_cast<double>(t);
+  }
+  j["checkpoints"] = cps;
+  j["coverage"] = {{"explorable_voxels", 108234},
+                   {"voxel_size_m", 0.2},
+                   {"ceiling_m", 2.25},
+                   {"final", coverage.empty() ? json(nullptr) : json(coverage.back())},
+                   {"time_to_50_s", t50},
+                   {"time_to_90_s", t90}};
+  json ps = {{"steps", 100}, {"failed_steps", 0}, {"exhausted", j["status"] == "exhausted"}};
+  if (object_gain_share) {
+    ps["steps_with_object_gain"] = std::lround(100 * *object_gain_share);
+    ps["object_gain_share"] = *object_gain_share;
+  }
+  ps["actions"] = {{"tree", 90}, {"rotate", 6}, {"frontier", 4}, {"backtrack", 0}};
+  j["planner_stats"] = ps;
 }
 
 // Writes DIR/trials/tiny/<planner>/<seed>/trial.json and a straight-line trajectory.csv.

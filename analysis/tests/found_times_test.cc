@@ -140,12 +140,13 @@ TEST(Analyze, SummaryCsvOneRowPerTrialAndObjectFailedListed) {
   testing::writeTrial(dir.path(), testing::trialJson("ours", 3, "failed", {}));
   const auto a = analyzeDir(dir.str(), {.from_checkpoints = false});
   EXPECT_EQ(summaryCsv(*a),
-            "scenario,planner,seed,status,object_id,class,found,time_s\n"
-            "tiny,ours,1,completed,person_0,person,true,30\n"
-            "tiny,ours,1,completed,person_1,person,true,90\n"
-            "tiny,ours,2,collided,person_0,person,true,60\n"
-            "tiny,ours,2,collided,person_1,person,false,\n"
-            "tiny,ours,3,failed,,,false,\n");
+            "scenario,planner,seed,status,object_id,class,found,time_s,mission_s,coverage_final,"
+            "coverage_t50_s,coverage_t90_s,object_gain_share\n"
+            "tiny,ours,1,completed,person_0,person,true,30,300,,,,\n"
+            "tiny,ours,1,completed,person_1,person,true,90,300,,,,\n"
+            "tiny,ours,2,collided,person_0,person,true,60,300,,,,\n"
+            "tiny,ours,2,collided,person_1,person,false,,300,,,,\n"
+            "tiny,ours,3,failed,,,false,,,,,,\n");
   ASSERT_EQ(a->stats.size(), 1u);
   const auto& p = a->stats[0].planners.at(0);
   EXPECT_EQ(p.trials, 3);
