@@ -4,6 +4,7 @@
 //
 //   bench_sim [--threads N] [--scenario FILE] [--frames N] [--json FILE]
 // --threads sets LP_NUM_THREADS (llvmpipe reads it once per process: run once per value).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -122,6 +123,48 @@ int main(int argc, char** argv) {
       const sim::RenderChannels ids_only{.rgb = false, .instance_ids = true};
       views("depth_ids_" + tag + "_maze_tour", poses, ids_only);
       views("depth_ids_" + tag + "_person_views", person_views, ids_only);
+      if (w != 320) continue;
+      // The distant world only where an object may be seen (what a trial with the ground-truth
+      // detector renders), and colour and ids cut at the depth range (how ooe rendered before they
+      // saw farther than depth).
+      const sim::RenderChannels near_world{
+          .rgb = false, .instance_ids = true, .distant_world = false};
+      int64_t far_px = 0, far_calls = 0;
+      const std::vector<const std::vector<Transformation>*> pose_sets = {&poses, &person_views};
+      for (const std::vector<Transformation>* Ts : pose_sets) {
+        for (const auto& T : *Ts) {
+          renderer.render(T, &frame, near_world);
+          far_px += renderer.lastStats().far_pass_pixels;
+          ++far_calls;
+        }
+      }
+      suite.note("mean_far_pass_pixels_320x200",
+                 std::to_string(far_px / std::max<int64_t>(1, far_calls)));
+      views("depth_ids_" + tag + "_distant_off_maze_tour", poses, near_world);
+      views("depth_ids_" + tag + "_distant_off_person_views", person_views, near_world);
+      CameraConfig cut = camera;
+      cut.visible_range_m = 1.05 * camera.range_m;
+      sim::Renderer cut_renderer(scene, cut, rc);
+      const std::vector<std::pair<std::string, const std::vector<Transformation>*>> named = {
+          {"maze_tour", &poses}, {"person_views", &person_views}};
+      for (const auto& [name, Ts] : named) {
+        size_t next = 0;
+        suite.run(
+            "depth_ids_" + tag + "_depth_range_only_" + name,
+            [&] {
+              cut_renderer.render((*Ts)[next++ % Ts->size()], &frame, ids_only);
+              bench::doNotOptimize(frame.depth_m.data()[0]);
+            },
+            frame_options);
+        next = 0;
+        suite.run(
+            "rgbd_ids_" + tag + "_depth_range_only_" + name,
+            [&] {
+              cut_renderer.render((*Ts)[next++ % Ts->size()], &frame, {});
+              bench::doNotOptimize(frame.depth_m.data()[0]);
+            },
+            frame_options);
+      }
     }
   }
   // Fixed per-frame cost (clears, read-back, depth conversion): a scene of one triangle behind the
@@ -159,6 +202,21 @@ int main(int argc, char** argv) {
                 "rgbd_ids_320x200_maze_tour");
   suite.compare("no_rgb_speedup_320x200_person_views", "depth_ids_320x200_person_views",
                 "rgbd_ids_320x200_person_views");
+  // Seeing to the end of the world against colour cut at the depth range (the earlier renderer).
+  suite.compare("far_sight_cost_rgbd_320x200_tour", "rgbd_ids_320x200_depth_range_only_maze_tour",
+                "rgbd_ids_320x200_maze_tour");
+  suite.compare("far_sight_cost_ids_320x200_tour", "depth_ids_320x200_depth_range_only_maze_tour",
+                "depth_ids_320x200_maze_tour");
+  suite.compare("far_sight_cost_ids_320x200_person_views",
+                "depth_ids_320x200_depth_range_only_person_views",
+                "depth_ids_320x200_person_views");
+  suite.compare("distant_off_speedup_320x200_tour", "depth_ids_320x200_distant_off_maze_tour",
+                "depth_ids_320x200_maze_tour");
+  suite.compare("distant_off_speedup_320x200_person_views",
+                "depth_ids_320x200_distant_off_person_views", "depth_ids_320x200_person_views");
+  suite.compare("distant_off_vs_depth_range_only_320x200_tour",
+                "depth_ids_320x200_depth_range_only_maze_tour",
+                "depth_ids_320x200_distant_off_maze_tour");
 
   // Trajectories: a 4-waypoint path (the planners' typical branch) for both generators.
   Rng rng = makeRng(1, "bench_sim");

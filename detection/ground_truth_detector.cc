@@ -71,11 +71,19 @@ std::vector<ObjectObservation> observeObjects(const Frame& frame,
     const uint16_t* id_row = ids.data() + static_cast<size_t>(row) * W;
     const float* depth_row = has_depth ? depth.data() + static_cast<size_t>(row) * W : nullptr;
     for (int col = 0; col < W; ++col) {
-      // Most pixels are background or world (ids 0, 1): skip four at a time.
+      // Most pixels are background or world (ids 0, 1): skip sixteen, else four, at a time.
+      static_assert(instanceIdOfObject(0) == 2);
+      if ((col & 15) == 0 && col + 16 <= W) {
+        uint64_t q[4];
+        std::memcpy(q, id_row + col, sizeof(q));
+        if (((q[0] | q[1] | q[2] | q[3]) & 0xFFFEFFFEFFFEFFFEull) == 0) {
+          col += 15;
+          continue;
+        }
+      }
       if ((col & 3) == 0 && col + 4 <= W) {
         uint64_t four;
         std::memcpy(&four, id_row + col, sizeof(four));
-        static_assert(instanceIdOfObject(0) == 2);
         if ((four & 0xFFFEFFFEFFFEFFFEull) == 0) {
           col += 3;
           continue;

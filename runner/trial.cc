@@ -133,9 +133,9 @@ TrialResult Trial::run(const std::string& out_dir) {
   std::unique_ptr<planners::Planner> planner = planners::makePlanner(planner_, pctx);
   Rng depth_rng = makeRng(seed_, "depth_noise");
   // Coverage ground truth: free space in the bounds under the ceiling, reachable from the start.
-  const std::vector<Eigen::Vector3i> explorable =
-      sim::explorableFreeVoxels(everything, sc.bounds(), sc.planner.ceiling_m,
-                                sc.mapper.voxel_size_m, T_W_start.translation());
+  const std::vector<Eigen::Vector3i> explorable = sim::explorableFreeVoxels(
+      world.world_mesh_W, dctx.object_bounds_W, sc.bounds(), sc.planner.ceiling_m,
+      sc.mapper.voxel_size_m, T_W_start.translation());
   r.explorable_voxels = static_cast<int64_t>(explorable.size());
   const auto coverage = [&] {
     if (explorable.empty()) return 0.0;
@@ -145,7 +145,9 @@ TrialResult Trial::run(const std::string& out_dir) {
     return static_cast<double>(seen) / static_cast<double>(explorable.size());
   };
   // Colour is rendered only for a detector that reads it (the map uses depth only).
-  const sim::RenderChannels render_channels{.rgb = detector->usesRgb(), .instance_ids = true};
+  // The distant world matters to a detector reading ids only where an object may be seen there.
+  const sim::RenderChannels render_channels{
+      .rgb = detector->usesRgb(), .instance_ids = true, .distant_world = detector->usesRgb()};
   const Transformation T_B_C = sc.camera.T_B_C();
 
   r.found_s.assign(n_obj, std::nullopt);

@@ -37,6 +37,7 @@ bool triangleBoxOverlap(const Eigen::Vector3d& center, const Eigen::Vector3d& ha
 }
 
 std::vector<Eigen::Vector3i> explorableFreeVoxels(const TriangleMesh& mesh_W,
+                                                  const std::vector<AlignedBox>& solid_boxes_W,
                                                   const AlignedBox& bounds_W, double ceiling_m,
                                                   double voxel_size_m,
                                                   const Eigen::Vector3d& start_W) {
@@ -79,6 +80,22 @@ std::vector<Eigen::Vector3i> explorableFreeVoxels(const TriangleMesh& mesh_W,
           const Eigen::Vector3i l(x, y, z);
           uint8_t& s = solid[lin(l)];
           if (!s && triangleBoxOverlap(centerOf(l + lo), half, a, b, c)) s = 1;
+        }
+  }
+  // Boxes: every voxel whose closed cube overlaps the closed box (within the same 1e-6 slack).
+  for (const AlignedBox& b : solid_boxes_W) {
+    const Eigen::Vector3d eps = Eigen::Vector3d::Constant(1e-6 * r);
+    const Eigen::Vector3i b_lo = (indexOf(b.min - eps) - lo).cwiseMax(0);
+    const Eigen::Vector3i b_hi =
+        (indexOf(b.max + eps) - lo).cwiseMin(dims - Eigen::Vector3i::Ones());
+    for (int z = b_lo.z(); z <= b_hi.z(); ++z)
+      for (int y = b_lo.y(); y <= b_hi.y(); ++y)
+        for (int x = b_lo.x(); x <= b_hi.x(); ++x) {
+          const Eigen::Vector3i l(x, y, z);
+          const Eigen::Vector3d c = centerOf(l + lo);
+          if (((c - b.min).array() >= -0.5 * r - eps.array()).all() &&
+              ((b.max - c).array() >= -0.5 * r - eps.array()).all())
+            solid[lin(l)] = 1;
         }
   }
   // Flood fill (6-connected) from the start voxel, or a free 26-neighbour of it.

@@ -22,9 +22,13 @@
 
 namespace ooe::sim {
 
-// The explorable voxels, sorted (z, y, x). Empty when the start voxel and its 26 neighbours are
-// all solid or outside the bounds.
+// The explorable voxels, sorted (z, y, x). Solid: voxels touched by a triangle of mesh_W or
+// overlapping one of solid_boxes_W (closed boxes; the trial passes the objects' bounds: a person's
+// box takes ~60 voxels of the ~80,000 of the paper maze, at a tenth of the cost of its 28,800
+// triangles). Empty when the start voxel and its 26 neighbours are all solid or outside the
+// bounds.
 std::vector<Eigen::Vector3i> explorableFreeVoxels(const TriangleMesh& mesh_W,
+                                                  const std::vector<AlignedBox>& solid_boxes_W,
                                                   const AlignedBox& bounds_W, double ceiling_m,
                                                   double voxel_size_m,
                                                   const Eigen::Vector3d& start_W);

@@ -21,6 +21,7 @@ namespace ooe::sim {
 namespace {
 
 constexpr double kFarOverRange = 1.05;  // GL far plane at least a bit beyond the depth range.
+constexpr double kAlmostFar = 1.0 - 1.0 / (1 << 23);  // Largest float window depth below 1.
 
 const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 a_pos_W;
@@ -228,8 +229,8 @@ struct Renderer::Impl {
   // clip = P * T_C_W * p_W. P maps the optical frame (x right, y down, z forward) straight to GL
   // clip space: x_win = fx x/z + cx = u, y_win = H - (fy y/z + cy) = H - v (GL rows go up),
   // w = z, and window depth d = f/(f-n) (1 - n/z).
-  Eigen::Matrix4d projection() const {
-    const double W = camera.width(), H = camera.height(), n = near_m, f = far_m;
+  Eigen::Matrix4d projection(double f) const {
+    const double W = camera.width(), H = camera.height(), n = near_m;
     Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
     P(0, 0) = 2.0 * camera.fx() / W;
     P(0, 2) = 2.0 * camera.cx() / W - 1.0;
@@ -267,8 +268,11 @@ struct Renderer::Impl {
     glGenQueries(1, &g->query);
   }
 
-  // True when some fragment of g's query box passes the depth test (nothing is written).
-  bool queryBoxVisible(const GpuMesh& g) {
+  // True when some fragment of g's query box passes the depth test (nothing is written). With
+  // behind_everything the box is tested at the far end of the depth range: visible where nothing
+  // at all was drawn.
+  bool queryBoxVisible(const GpuMesh& g, bool behind_everything = false) {
+    if (behind_everything) glDepthRange(kAlmostFar, kAlmostFar);
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     glDepthMask(GL_FALSE);
     glDisable(GL_CULL_FACE);
@@ -276,6 +280,7 @@ struct Renderer::Impl {
     glBindVertexArray(g.box_vao);
     glDrawElements(GL_TRIANGLES, 36, GL_UNSIGNED_INT, nullptr);
     glEndQuery(GL_ANY_SAMPLES_PASSED);
+    if (behind_everything) glDepthRange(0.0, 1.0);
     glEnable(GL_CULL_FACE);
     glDepthMask(GL_TRUE);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -477,10 +482,17 @@ void Renderer::render(const Transformation& T_W_C, Frame* frame, RenderChannels 
   I.makeCurrent();
   const int W = I.camera.width(), H = I.camera.height();
   const Eigen::Vector3d cam_W = T_W_C.translation();
-  I.far_m = I.farPlane(cam_W);
-  const Eigen::Matrix4d clip_from_W = I.projection() * T_W_C.inverse().matrix();
-  const Eigen::Matrix4f clip_from_W_f = clip_from_W.cast<float>();
   const bool rgb = channels.rgb;
+  // distant_world = false (ids only): a near pass with the far plane at the depth range (what ooe
+  // rendered before colour and ids saw farther than depth), then the image rectangle of every
+  // distant object that the near pass does not hide drawn again out to the full far plane.
+  const double full_far = I.farPlane(cam_W);
+  const double depth_far = I.camera.rangeM() * kFarOverRange;
+  const bool split = !rgb && !channels.distant_world && full_far > depth_far;
+  I.far_m = split ? depth_far : full_far;
+  const Eigen::Matrix4d T_C_W = T_W_C.inverse().matrix();
+  const Eigen::Matrix4d clip_from_W = I.projection(I.far_m) * T_C_W;
+  const Eigen::Matrix4f clip_from_W_f = clip_from_W.cast<float>();
 
   glBindFramebuffer(GL_FRAMEBUFFER, I.fbo);
   // Without RGB the colour attachment is neither cleared, shaded nor read back.
@@ -508,26 +520,83 @@ void Renderer::render(const Transformation& T_W_C, Frame* frame, RenderChannels 
     glUniformMatrix4fv(I.id_u_clip_from_W, 1, GL_FALSE, clip_from_W_f.data());
   }
   I.stats = RenderStats{};
-  I.stats.far_plane_m = I.far_m;
-  const Eigen::Matrix4d T_C_W = T_W_C.inverse().matrix();
-  for (const auto& g : I.meshes) {
-    if (g.index_count == 0) continue;
-    if (I.config.cull_objects_outside_view && !boxMayBeVisible(clip_from_W, g.bounds_W)) continue;
-    // Objects come after the world (makeScene order): the depth buffer holds what hides them.
-    if (I.config.occlusion_queries && g.query != 0 &&
-        boxInFrontOf(T_C_W, g.query_box_W, 1.01 * I.near_m) && !I.queryBoxVisible(g)) {
-      ++I.stats.objects_occluded;
-      continue;
+  I.stats.far_plane_m = full_far;
+  const auto drawAll = [&](const Eigen::Matrix4d& clip) {
+    for (const auto& g : I.meshes) {
+      if (g.index_count == 0) continue;
+      if (I.config.cull_objects_outside_view && !boxMayBeVisible(clip, g.bounds_W)) continue;
+      // Objects come after the world (makeScene order): the depth buffer holds what hides them.
+      if (I.config.occlusion_queries && g.query != 0 &&
+          boxInFrontOf(T_C_W, g.query_box_W, 1.01 * I.near_m) && !I.queryBoxVisible(g)) {
+        ++I.stats.objects_occluded;
+        continue;
+      }
+      if (rgb) {
+        glUniform3f(I.u_color, g.color.x(), g.color.y(), g.color.z());
+        glUniform1i(I.u_vertex_normals, g.vertex_normals ? 1 : 0);
+      }
+      glUniform1ui(u_id, g.instance_id);
+      glBindVertexArray(g.vao);
+      glDrawElements(GL_TRIANGLES, g.index_count, GL_UNSIGNED_INT, nullptr);
+      ++I.stats.meshes_drawn;
+      I.stats.triangles_drawn += g.index_count / 3;
     }
-    if (rgb) {
-      glUniform3f(I.u_color, g.color.x(), g.color.y(), g.color.z());
-      glUniform1i(I.u_vertex_normals, g.vertex_normals ? 1 : 0);
+  };
+  drawAll(clip_from_W);
+  int c0 = 0, c1 = 0, r0 = 0, r1 = 0;  // The far pass's image rectangle (columns, rows).
+  Eigen::Matrix4d clip_far = clip_from_W;
+  if (split) {
+    clip_far = I.projection(full_far) * T_C_W;
+    const Eigen::Matrix4f clip_far_f = clip_far.cast<float>();
+    glUniformMatrix4fv(I.id_u_clip_from_W, 1, GL_FALSE, clip_far_f.data());
+    double u0 = W, v0 = H, u1 = 0, v1 = 0;
+    for (const auto& g : I.meshes) {
+      if (g.index_count == 0 || g.instance_id == kInstanceWorld) continue;
+      if (I.config.cull_objects_outside_view && !boxMayBeVisible(clip_far, g.bounds_W)) continue;
+      double z_min = 1e300, z_max = -1e300;
+      std::array<Eigen::Vector3d, 8> p_C;
+      for (int i = 0; i < 8; ++i) {
+        p_C[i] = (T_C_W * g.bounds_W.corner(i).homogeneous()).head<3>();
+        z_min = std::min(z_min, p_C[i].z());
+        z_max = std::max(z_max, p_C[i].z());
+      }
+      if (z_max <= depth_far) continue;  // Drawn whole by the near pass.
+      if (z_min <= 1.01 * I.near_m) {    // Reaches the camera: the whole image.
+        u0 = v0 = 0;
+        u1 = W;
+        v1 = H;
+        continue;
+      }
+      // Wholly beyond the near pass: hidden when everything the near pass drew covers its box.
+      if (I.config.occlusion_queries && g.query != 0 && z_min > depth_far &&
+          !I.queryBoxVisible(g, /*behind_everything=*/true)) {
+        ++I.stats.objects_occluded;
+        continue;
+      }
+      for (const auto& q : p_C) {
+        const double u = I.camera.fx() * q.x() / q.z() + I.camera.cx();
+        const double v = I.camera.fy() * q.y() / q.z() + I.camera.cy();
+        u0 = std::min(u0, u);
+        u1 = std::max(u1, u);
+        v0 = std::min(v0, v);
+        v1 = std::max(v1, v);
+      }
     }
-    glUniform1ui(u_id, g.instance_id);
-    glBindVertexArray(g.vao);
-    glDrawElements(GL_TRIANGLES, g.index_count, GL_UNSIGNED_INT, nullptr);
-    ++I.stats.meshes_drawn;
-    I.stats.triangles_drawn += g.index_count / 3;
+    c0 = std::clamp(static_cast<int>(std::floor(u0)) - 1, 0, W);
+    c1 = std::clamp(static_cast<int>(std::ceil(u1)) + 1, 0, W);
+    r0 = std::clamp(static_cast<int>(std::floor(v0)) - 1, 0, H);
+    r1 = std::clamp(static_cast<int>(std::ceil(v1)) + 1, 0, H);
+    if (c1 > c0 && r1 > r0) {
+      glEnable(GL_SCISSOR_TEST);
+      glScissor(c0, H - r1, c1 - c0, r1 - r0);  // GL rows run bottom-up.
+      glClearBufferuiv(GL_COLOR, 1, clear_id);
+      glClear(GL_DEPTH_BUFFER_BIT);
+      drawAll(clip_far);
+      glDisable(GL_SCISSOR_TEST);
+      I.stats.far_pass_pixels = (c1 - c0) * (r1 - r0);
+    } else {
+      c0 = c1 = r0 = r1 = 0;
+    }
   }
   glBindVertexArray(0);
 
@@ -580,6 +649,19 @@ void Renderer::render(const Transformation& T_W_C, Frame* frame, RenderChannels 
       const float d = src_d[col];
       const float zm = nf / (f - std::min(d, 0.999999f) * fmn);
       dst_d[col] = (d < 1.f && zm <= range && zm >= n) ? zm : 0.f;
+    }
+  }
+  // The far pass's rectangle holds depth of the full far plane.
+  if (c1 > c0) {
+    const float ff = static_cast<float>(full_far), nff = n * ff, ffmn = ff - n;
+    for (int row = r0; row < r1; ++row) {
+      const float* src_d = I.depth.data() + static_cast<size_t>(H - 1 - row) * W;
+      float* dst_d = frame->depth_m.data() + static_cast<size_t>(row) * W;
+      for (int col = c0; col < c1; ++col) {
+        const float d = src_d[col];
+        const float zm = nff / (ff - std::min(d, 0.999999f) * ffmn);
+        dst_d[col] = (d < 1.f && zm <= range && zm >= n) ? zm : 0.f;
+      }
     }
   }
   if (channels.instance_ids) {

@@ -57,9 +57,17 @@ struct Scene {
 // Which images render() produces besides depth. Without rgb no fragment is shaded and the colour
 // buffer is neither cleared nor read back (a trial whose detector reads only the instance ids
 // skips it: Detector::usesRgb()).
+//
+// distant_world (ids only; ignored with rgb): false draws the world beyond the depth range only
+// where an object reaching beyond it may be seen (the image rectangle of its bounds), so a frame
+// without a distant object rasterises what it did before colour and ids saw farther than depth.
+// Object pixels, and every pixel with depth, are the same as with true (depth to float rounding,
+// ~1e-5 m); world pixels beyond the depth range elsewhere read background. What a detector that
+// reads only object ids needs (the trial sets it for the ground-truth detector).
 struct RenderChannels {
-  bool rgb = true;           // Lambert-shaded colour image.
-  bool instance_ids = true;  // Instance id image.
+  bool rgb = true;            // Lambert-shaded colour image.
+  bool instance_ids = true;   // Instance id image.
+  bool distant_world = true;  // See above.
 };
 
 // Statistics of the last render() call.
@@ -69,6 +77,7 @@ struct RenderStats {
       0;                     // Triangles submitted to GL (bounding boxes of queries not counted).
   int objects_occluded = 0;  // Objects in the frustum skipped by their occlusion query.
   double far_plane_m = 0;    // Far plane of the frame: how far colour and ids reached.
+  int far_pass_pixels = 0;   // distant_world = false: pixels drawn again beyond the depth range.
 };
 
 class Renderer {

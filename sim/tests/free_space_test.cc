@@ -38,12 +38,12 @@ TEST(ExplorableFreeVoxels, RoomCountsMatchTheGeometry) {
   appendMesh(&world, makeBox({-0.2, -0.2, 0}, {4.2, 0, 2.5}));
   appendMesh(&world, makeBox({-0.2, 3, 0}, {4.2, 3.2, 2.5}));
   const AlignedBox bounds{{0, 0, 0}, {4, 3, 2.5}};
-  EXPECT_EQ(explorableFreeVoxels(world, bounds, 2.25, 0.2, {1, 1, 1.2}).size(), 18u * 13 * 10);
+  EXPECT_EQ(explorableFreeVoxels(world, {}, bounds, 2.25, 0.2, {1, 1, 1.2}).size(), 18u * 13 * 10);
   appendMesh(&world, makeBox({1.9, -0.2, 0}, {2.1, 3.2, 2.5}));
-  EXPECT_EQ(explorableFreeVoxels(world, bounds, 2.25, 0.2, {1, 1, 1.2}).size(), 8u * 13 * 10);
-  EXPECT_EQ(explorableFreeVoxels(world, bounds, 2.25, 0.2, {3, 1, 1.2}).size(), 8u * 13 * 10);
+  EXPECT_EQ(explorableFreeVoxels(world, {}, bounds, 2.25, 0.2, {1, 1, 1.2}).size(), 8u * 13 * 10);
+  EXPECT_EQ(explorableFreeVoxels(world, {}, bounds, 2.25, 0.2, {3, 1, 1.2}).size(), 8u * 13 * 10);
   appendMesh(&world, makeBox({0.4, 0.4, 0}, {0.8, 0.8, 2.0}));
-  const auto v = explorableFreeVoxels(world, bounds, 2.25, 0.2, {1, 1, 1.2});
+  const auto v = explorableFreeVoxels(world, {}, bounds, 2.25, 0.2, {1, 1, 1.2});
   EXPECT_EQ(v.size(), 8u * 13 * 10 - 4 * 4 * 10);
   // Sorted (z, y, x), every one inside the bounds under the ceiling.
   for (size_t i = 1; i < v.size(); ++i) {
@@ -57,7 +57,13 @@ TEST(ExplorableFreeVoxels, RoomCountsMatchTheGeometry) {
     EXPECT_LE(c.z(), 2.25);
   }
   // A start inside a solid and all its neighbours solid: nothing.
-  EXPECT_TRUE(explorableFreeVoxels(world, bounds, 2.25, 0.2, {0.6, 0.6, 1.0}).empty());
+  EXPECT_TRUE(explorableFreeVoxels(world, {}, bounds, 2.25, 0.2, {0.6, 0.6, 1.0}).empty());
+  // The same box as a solid box instead of triangles: the same voxels.
+  world.triangles.resize(world.triangles.size() - 12);
+  EXPECT_EQ(explorableFreeVoxels(world, {}, bounds, 2.25, 0.2, {1, 1, 1.2}).size(), 8u * 13 * 10);
+  EXPECT_EQ(explorableFreeVoxels(world, {AlignedBox{{0.4, 0.4, 0}, {0.8, 0.8, 2.0}}}, bounds, 2.25,
+                                 0.2, {1, 1, 1.2}),
+            v);
 }
 
 }  // namespace

@@ -200,6 +200,45 @@ TEST(Renderer, ColourAndIdsSeePastTheDepthRange) {
     }
 }
 
+// RenderChannels::distant_world = false (ids only) draws the world beyond the depth range only in
+// the image rectangles of distant objects: object pixels and every pixel with depth match the full
+// render (depth to float rounding), other pixels differ only where the full render has world
+// beyond the depth range. Poses down the corridor (person beyond range, in range, out of view).
+TEST(Renderer, DistantWorldOffKeepsObjectsAndDepth) {
+  const Corridor c = makeCorridor();
+  Renderer renderer(c.s.scene, CameraConfig{}, RendererConfig{});
+  const RenderChannels full{.rgb = false}, fast{.rgb = false, .distant_world = false};
+  int far_passes = 0, fewer_world = 0;
+  for (const auto& T : {c.T_W_C, cameraPose(1.25, 0.5, 1.5, 0.15), cameraPose(4.5, 0, 1.2, 0),
+                        cameraPose(6.0, -0.6, 1.0, 0.2, 10), cameraPose(9.0, 0, 1.2, M_PI),
+                        cameraPose(2.0, 0.8, 1.8, -0.6, 0, 20)}) {
+    const Frame a = renderer.render(T, full);
+    const Frame b = renderer.render(T, fast);
+    far_passes += renderer.lastStats().far_pass_pixels > 0;
+    const int W = a.instance_ids.width(), H = a.instance_ids.height();
+    int diff = 0;
+    for (int r = 0; r < H; ++r)
+      for (int col = 0; col < W; ++col) {
+        const uint16_t ia = a.instance_ids.at(col, r), ib = b.instance_ids.at(col, r);
+        const float da = a.depth_m.at(col, r), db = b.depth_m.at(col, r);
+        ASSERT_EQ(da > 0, db > 0) << col << "," << r;
+        ASSERT_NEAR(da, db, 1e-4);
+        if (ia >= instanceIdOfObject(0) || ib >= instanceIdOfObject(0)) {
+          ASSERT_EQ(ia, ib) << col << "," << r;
+        }
+        if (ia != ib) {
+          ASSERT_EQ(ia, kInstanceWorld);
+          ASSERT_EQ(ib, kInstanceBackground);
+          ASSERT_EQ(da, 0.f) << "only world beyond the depth range is left out";
+          ++diff;
+        }
+      }
+    fewer_world += diff > 0;
+  }
+  EXPECT_GE(far_passes, 2);   // The person was beyond range and in view.
+  EXPECT_GE(fewer_world, 3);  // The far end of the corridor was left out.
+}
+
 TEST(Renderer, DepthMatchesAnalyticRayBoxIntersection) {
   const BoxScene s = makeBoxScene();
   CameraConfig cc;
