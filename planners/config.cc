@@ -40,6 +40,8 @@ bool PlannerConfig::isValid(std::string* why) const {
   if (!(discount_lambda >= 0)) return invalid(why, "discount_lambda", "must be >= 0");
   if (!(object_clearance_m >= 0 && object_clearance_m < 100))
     return invalid(why, "object_clearance_m", "must be in [0, 100)");
+  if (!(object_clearance_min_confidence >= 0 && object_clearance_min_confidence <= 1))
+    return invalid(why, "object_clearance_min_confidence", "must be in [0, 1]");
   if (dead_end != "frontier" && dead_end != "backtrack")
     return invalid(why, "dead_end", "must be frontier or backtrack, got '" + dead_end + "'");
   if (!(frontier_lattice_m >= 0.05 && frontier_lattice_m <= 5))

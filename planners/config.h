@@ -40,6 +40,10 @@ struct PlannerConfig {
   double object_clearance_m = 1.0;   // Keep this far from voxels labelled as objects of interest
                                      // (vehicle centre to voxel centre; 0 = off): the 0.2 m map
                                      // misses heads and arms, and a drone must not brush a person.
+  // Only labels of at least this confidence are kept clear of: a stray false positive (the
+  // ground-truth detector's score 0.25-0.5) labels a patch of wall or floor, which would otherwise
+  // close a corridor; a person seen once scores 0.5-0.95 within the depth range.
+  double object_clearance_min_confidence = 0.5;
   // "ours" / "volumetric" (Schmid et al. 2020 + paper gain).
   int local_sampling_count = 10;         // n_local (Table III).
   double local_sampling_radius_m = 1.5;  // r_local (Table III).
@@ -99,6 +103,8 @@ struct PlannerConfig {
     v("rewire_max_neighbours", rewire_max_neighbours, "RRT* neighbourhood size cap");
     v("object_clearance_m", object_clearance_m,
       "distance kept from voxels labelled as objects [m]; 0 = off");
+    v("object_clearance_min_confidence", object_clearance_min_confidence,
+      "min. label confidence of the voxels kept clear of");
     v("local_sampling_count", local_sampling_count, "n_local");
     v("local_sampling_radius_m", local_sampling_radius_m, "r_local [m]");
     v("updating_radius_m", updating_radius_m, "r_update [m]");

@@ -135,23 +135,26 @@ bool FrontierSearch::search(const MapView& map, const CachedMapView& cache,
   std::vector<uint8_t> settled(n, 0);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  // Joined to the vehicle: lattice points within two spacings whose straight line passes the full
+  // segment check; none (the vehicle in a tight spot), then within four.
   const Eigen::Vector3i base =
       ((from.position - origin_) / spacing_).array().floor().cast<int>().matrix();
-  for (int dz = -1; dz <= 2; ++dz)
-    for (int dy = -1; dy <= 2; ++dy)
-      for (int dx = -1; dx <= 2; ++dx) {
-        const Eigen::Vector3i q = base + Eigen::Vector3i(dx, dy, dz);
-        if ((q.array() < 0).any() || (q.array() >= dims_.array()).any()) continue;
-        const int i = index(q.x(), q.y(), q.z());
-        const double len = (point(i) - from.position).norm();
-        if (len > 2.0 * spacing_ || !nodeOk(i)) continue;
-        if (!trav.isSegmentTraversable(map, from.position, point(i))) continue;
-        if (len < dist[i]) {
-          dist[i] = len;
-          parent[i] = -2;
-          queue.push({len, i});
+  for (int reach = 2; reach <= 4 && queue.empty(); reach += 2)
+    for (int dz = 1 - reach; dz <= reach; ++dz)
+      for (int dy = 1 - reach; dy <= reach; ++dy)
+        for (int dx = 1 - reach; dx <= reach; ++dx) {
+          const Eigen::Vector3i q = base + Eigen::Vector3i(dx, dy, dz);
+          if ((q.array() < 0).any() || (q.array() >= dims_.array()).any()) continue;
+          const int i = index(q.x(), q.y(), q.z());
+          const double len = (point(i) - from.position).norm();
+          if (len > reach * spacing_ || !nodeOk(i)) continue;
+          if (!trav.isSegmentTraversable(map, from.position, point(i))) continue;
+          if (len < dist[i]) {
+            dist[i] = len;
+            parent[i] = -2;
+            queue.push({len, i});
+          }
         }
-      }
 
   const double v = config_.v_max_m_s, a = config_.a_max_m_s2;
   auto travelTime = [&](double length) { return length / v + v / a; };

@@ -12,6 +12,7 @@ DenseGridMap::DenseGridMap(const Eigen::Vector3d& origin_W, const Eigen::Vector3
   const size_t n = static_cast<size_t>(dims.x()) * dims.y() * dims.z();
   cls_.assign(n, static_cast<uint8_t>(VoxelClass::kUnknown));
   label_.assign(n, 0);
+  confidence_.assign(n, 0.f);
   esdf_.assign(n, static_cast<float>(max_distance_m));
 }
 
@@ -35,8 +36,10 @@ void DenseGridMap::setClass(const VoxelIndex& index, VoxelClass cls) {
   if (inGrid(index)) cls_[linear(index - origin_index_)] = static_cast<uint8_t>(cls);
 }
 
-void DenseGridMap::setLabel(const VoxelIndex& index, int label) {
-  if (inGrid(index)) label_[linear(index - origin_index_)] = label;
+void DenseGridMap::setLabel(const VoxelIndex& index, int label, float confidence) {
+  if (!inGrid(index)) return;
+  label_[linear(index - origin_index_)] = label;
+  confidence_[linear(index - origin_index_)] = confidence;
 }
 
 VoxelClass DenseGridMap::voxelClass(const VoxelIndex& index) const {
@@ -55,13 +58,14 @@ bool DenseGridMap::isMapFrontier(const VoxelIndex& index) const {
   return false;
 }
 
-std::vector<VoxelIndex> DenseGridMap::labelledSurfaceVoxels() const {
+std::vector<VoxelIndex> DenseGridMap::labelledSurfaceVoxels(double min_confidence) const {
   std::vector<VoxelIndex> out;
   for (int z = 0; z < dims_.z(); ++z)
     for (int y = 0; y < dims_.y(); ++y)
       for (int x = 0; x < dims_.x(); ++x) {
         const size_t i = linear(VoxelIndex(x, y, z));
-        if (label_[i] > 0 && cls_[i] == static_cast<uint8_t>(VoxelClass::kOccupied))
+        if (label_[i] > 0 && cls_[i] == static_cast<uint8_t>(VoxelClass::kOccupied) &&
+            confidence_[i] >= min_confidence)
           out.push_back(VoxelIndex(x, y, z) + origin_index_);
       }
   return out;

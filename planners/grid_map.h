@@ -20,7 +20,7 @@ class DenseGridMap : public MapView {
   // Sets every voxel whose centre lies in box to `cls` (and clears its label).
   void fillBox(const AlignedBox& box_W, VoxelClass cls);
   void setClass(const VoxelIndex& index, VoxelClass cls);
-  void setLabel(const VoxelIndex& index, int label);
+  void setLabel(const VoxelIndex& index, int label, float confidence = 1.0f);
   // Recomputes the ESDF; call after edits and before planning.
   void updateEsdf();
 
@@ -29,8 +29,8 @@ class DenseGridMap : public MapView {
   bool isMapFrontier(const VoxelIndex& index) const override;
   int label(const VoxelIndex& index) const override;
   bool distance(const Eigen::Vector3d& p_W, double* distance_m) const override;
-  // Labelled occupied voxels.
-  std::vector<VoxelIndex> labelledSurfaceVoxels() const override;
+  // Labelled occupied voxels of at least that confidence.
+  std::vector<VoxelIndex> labelledSurfaceVoxels(double min_confidence) const override;
 
   const Eigen::Vector3i& dims() const { return dims_; }
   bool inGrid(const VoxelIndex& index) const;
@@ -45,6 +45,7 @@ class DenseGridMap : public MapView {
   double max_distance_;
   std::vector<uint8_t> cls_;
   std::vector<int> label_;
+  std::vector<float> confidence_;
   std::vector<float> esdf_;
 };
 

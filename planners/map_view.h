@@ -28,9 +28,13 @@ class MapView {
   virtual int label(const VoxelIndex& index) const = 0;
   // ESDF distance [m] at p; false where unobserved / outside the ESDF.
   virtual bool distance(const Eigen::Vector3d& p_W, double* distance_m) const = 0;
-  // Labelled voxels on mapped surfaces (not map-frontier): objects of interest the vehicle keeps
-  // PlannerConfig::object_clearance_m from. A view that cannot list them returns none.
-  virtual std::vector<VoxelIndex> labelledSurfaceVoxels() const { return {}; }
+  // Labelled voxels on mapped surfaces (not map-frontier) whose confidence is at least
+  // min_confidence: objects of interest the vehicle keeps PlannerConfig::object_clearance_m from. A
+  // view that cannot list them returns none.
+  virtual std::vector<VoxelIndex> labelledSurfaceVoxels(double min_confidence) const {
+    (void)min_confidence;
+    return {};
+  }
 
   VoxelIndex indexOf(const Eigen::Vector3d& p_W) const {
     const double inv = 1.0 / voxelSize();

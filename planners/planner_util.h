@@ -40,7 +40,8 @@ inline void setKeepOutFromMap(const PlannerConfig& config, const MapView& map,
                               Traversability* trav) {
   std::vector<Eigen::Vector3d> centres;
   if (config.object_clearance_m > 0)
-    for (const VoxelIndex& v : map.labelledSurfaceVoxels()) centres.push_back(map.centerOf(v));
+    for (const VoxelIndex& v : map.labelledSurfaceVoxels(config.object_clearance_min_confidence))
+      centres.push_back(map.centerOf(v));
   trav->setKeepOut(std::move(centres));
 }
 

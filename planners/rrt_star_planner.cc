@@ -355,6 +355,7 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
         segmentTime(config_, (b.pos - cur.position).norm(), wrapAngle(b.yaw - cur.yaw_rad));
     history_.push_back(cur);
     rotations_ = 0;
+    frontier_failures_ = 0;
     frontier_goal_active_ = false;
     changeRoot(best);
     result.status = PlanStatus::kOk;
@@ -381,6 +382,14 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
       const bool found = frontier_.search(*map_, cache_, caster_.get(), trav_, cur, beta_, &g,
                                           &frontier_stats_, &stats);
       stats.collision_checks = trav_.checks() - checks0;
+      if (!found && ++frontier_failures_ < 2) {
+        // Once more after another look around: the map may still be catching up.
+        stats.action = "rotate";
+        result.segment = rotateSegment(config_, cur, 0.5 * kPi);
+        result.status = PlanStatus::kOk;
+        result.message = "no reachable frontier yet: rotating in place";
+        return result;
+      }
       if (!found) {
         char msg[320];
         std::snprintf(msg, sizeof(msg),
@@ -395,6 +404,7 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
         return result;
       }
     }
+    frontier_failures_ = 0;
     stats.action = "frontier";
     stats.best_value = g.gain;
     stats.best_gain_expl = g.gain_expl;

@@ -106,6 +106,7 @@ class RrtStarPlanner : public Planner {
   FrontierSearch frontier_;
   FrontierSearchStats frontier_stats_;
   bool frontier_goal_active_ = false;  // A frontier flight ended and no tree step followed yet.
+  int frontier_failures_ = 0;          // Searches in a row that found no goal.
   Eigen::Vector3d frontier_goal_ = Eigen::Vector3d::Zero();
 };
 

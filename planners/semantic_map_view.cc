@@ -13,10 +13,10 @@ class SemanticMapView : public MapView {
   bool distance(const Eigen::Vector3d& p_W, double* distance_m) const override {
     return map_.distance(p_W, distance_m);
   }
-  std::vector<VoxelIndex> labelledSurfaceVoxels() const override {
+  std::vector<VoxelIndex> labelledSurfaceVoxels(double min_confidence) const override {
     std::vector<VoxelIndex> out;
     for (const mapping::LabelledVoxel& v : map_.labelledVoxels())
-      if (!v.frontier) out.push_back(v.index);
+      if (!v.frontier && v.confidence >= min_confidence) out.push_back(v.index);
     return out;
   }
 

@@ -309,7 +309,9 @@ TEST(Ours, RotatesThenExhaustsWhenNothingIsLeft) {
     EXPECT_EQ(in.current.position, w.start.position);
   }
   EXPECT_EQ(r.status, PlanStatus::kExhausted);
-  EXPECT_EQ(rotations, 4);
+  // Four quarter turns, the frontier search finds nothing, one more look around, nothing again.
+  EXPECT_EQ(rotations, 5);
+  EXPECT_NE(r.message.find("no reachable frontier"), std::string::npos) << r.message;
 }
 
 }  // namespace

@@ -106,9 +106,15 @@ TEST(Traversability, KeepsClearOfLabelledObjects) {
   const Eigen::Vector3d a(3.5, 5.9, 1.2), b(6.7, 5.9, 1.2);  // 0.8 m from the column's axis.
   EXPECT_TRUE(t.isSegmentTraversable(r.map, a, b)) << "unlabelled: only the ESDF margin";
   for (double z = 0.3; z < 1.8; z += 0.2) r.map.setLabel(r.map.indexOf({5.1, 5.1, z}), 1);
-  ASSERT_EQ(r.map.labelledSurfaceVoxels().size(), 8u);
+  ASSERT_EQ(r.map.labelledSurfaceVoxels(c.object_clearance_min_confidence).size(), 8u);
   std::vector<Eigen::Vector3d> centres;
-  for (const VoxelIndex& v : r.map.labelledSurfaceVoxels()) centres.push_back(r.map.centerOf(v));
+  for (const VoxelIndex& v : r.map.labelledSurfaceVoxels(c.object_clearance_min_confidence))
+    centres.push_back(r.map.centerOf(v));
+  // A low-confidence label (a stray false positive) is not kept clear of.
+  r.map.setLabel(r.map.indexOf({5.1, 8.1, 1.3}), 1, 0.3f);
+  r.map.setClass(r.map.indexOf({5.1, 8.1, 1.3}), VoxelClass::kOccupied);
+  EXPECT_EQ(r.map.labelledSurfaceVoxels(c.object_clearance_min_confidence).size(), 8u);
+  EXPECT_EQ(r.map.labelledSurfaceVoxels(0.0).size(), 9u);
   t.setKeepOut(centres);
   EXPECT_FALSE(t.isSegmentTraversable(r.map, a, b));
   EXPECT_NEAR(t.keepOutDistance({5.9, 5.1, 1.3}), 0.8, 1e-9);

@@ -117,6 +117,24 @@ TEST(ObjectTerm, FrontierVoxelsAreLabelledTowardAPersonBeyondTheDepthRange) {
   EXPECT_GE(frontier, 3);
 }
 
+// The colour detector reads the RGB image, which reaches past the depth range too: it finds the
+// orange figure 6 m away, with no depth on its pixels.
+TEST(ObjectTerm, TheColourDetectorSeesTheFarPersonToo) {
+  scenarios::Scenario s = farPersonCorridor();
+  s.detector.type = "color";
+  Pipeline p(s);
+  const Eigen::Vector3d x0(1.25, 1.25, 1.2);
+  const Transformation T_W_C = poseFromXyzYaw(x0, 0.0) * s.camera.T_B_C();
+  const Frame f = p.renderer->render(T_W_C);
+  const Detections d = p.detector->detect(f);
+  ASSERT_EQ(d.size(), 1u);
+  Eigen::Vector2d uv;
+  ASSERT_TRUE(f.camera.project(T_W_C.inverse() * p.person_W, &uv));
+  EXPECT_TRUE(d[0].contains(uv.x(), uv.y()));
+  EXPECT_EQ(f.depth_m.at(static_cast<int>(uv.x()), static_cast<int>(uv.y())), 0.f);
+  EXPECT_GT(d[0].h, 30.0);  // 1.75 m at 6.2 m: ~60 px tall.
+}
+
 // A view facing the labelled frontier has g_obj > 0, and `ours` (beta = 3000) goes for it although
 // another view sees more unknown space. The corridor is half of a 12.5 x 5 m hall (no interior
 // walls); the drone has looked from its start through -60 ... +20 deg: the person's frontier lies
