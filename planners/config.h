@@ -37,9 +37,11 @@ struct PlannerConfig {
   double min_node_distance_m = 1.0;  // No new node this close to an existing one.
   double rewire_radius_m = 1.6;      // RRT* neighbourhood radius.
   int rewire_max_neighbours = 20;    // RRT* neighbourhood size cap.
-  double object_clearance_m = 1.0;   // Keep this far from voxels labelled as objects of interest
-                                     // (vehicle centre to voxel centre; 0 = off): the 0.2 m map
-                                     // misses heads and arms, and a drone must not brush a person.
+  // Keep this far from voxels labelled as objects of interest (vehicle centre to voxel centre; 0 =
+  // off): the 0.2 m map misses heads and arms (the default person's arms reach 0.55 m from its
+  // axis, its labelled torso voxels lie 0.15-0.25 m from it: 0.8 m keeps the collision sphere off
+  // the arms, and a person against a wall leaves a 2.3 m corridor passable).
+  double object_clearance_m = 0.8;
   // Only labels of at least this confidence are kept clear of: a stray false positive (the
   // ground-truth detector's score 0.25-0.5) labels a patch of wall or floor, which would otherwise
   // close a corridor; a person seen once scores 0.5-0.95 within the depth range.

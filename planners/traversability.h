@@ -39,6 +39,8 @@ class Traversability {
   // Distance from p to the nearest keep-out centre; infinity when there is none within
   // object_clearance_m.
   double keepOutDistance(const Eigen::Vector3d& p_W) const;
+  const std::vector<Eigen::Vector3d>& keepOut() const { return keep_out_; }
+  bool hasKeepOut() const { return !keep_out_.empty(); }
   // Whether p keeps object_clearance_m from every keep-out centre.
   bool clearOfObjects(const Eigen::Vector3d& p_W) const {
     return keep_out_.empty() || keepOutDistance(p_W) >= object_clearance_;

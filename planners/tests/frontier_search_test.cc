@@ -187,6 +187,35 @@ TEST(Ours, FliesToTheReachableFrontierAtADeadEnd) {
   }
 }
 
+// Labels on both walls of corridor A (where a detector's ray missed a person and hit the walls) put
+// every way to the frontier inside a keep-out: after turning in place and one more look, the
+// planner does not end the mission but flies on the ESDF's clearance alone.
+TEST(Ours, BoxedInByKeepOutsItMovesOnTheEsdfClearance) {
+  Ell w;
+  for (double z = 0.3; z < 2.4; z += 0.2)
+    for (const double y : {0.3, 2.5}) {
+      const VoxelIndex v = w.map.indexOf(Eigen::Vector3d(3.1, y, z));
+      ASSERT_EQ(w.map.voxelClass(v), VoxelClass::kOccupied);
+      w.map.setLabel(v, 1, 0.9f);
+    }
+  PlannerContext c = w.context(3000);
+  c.config.object_clearance_m = 1.2;  // The corridor centre lies 1.1 m from either wall voxel.
+  c.config.samples_per_step = 4;
+  RrtStarPlanner p("ours", c);
+  PlannerInput in;
+  in.view = &w.map;
+  in.current = w.start;
+  bool flew = false;
+  for (int i = 0; i < 12 && !flew; ++i) {
+    const PlanResult r = p.plan(in);
+    ASSERT_EQ(r.status, PlanStatus::kOk) << r.message;
+    flew = r.stats.action == "frontier";
+    in.current = r.segment.waypoints.back();
+  }
+  EXPECT_TRUE(flew);
+  EXPECT_GT(in.current.position.x(), 3.1) << "past the labelled walls";
+}
+
 TEST(Ours, ExhaustedOnlyWhenNoFrontierIsReachable) {
   Ell w(true);
   RrtStarPlanner p("ours", w.context(3000));

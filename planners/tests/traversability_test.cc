@@ -101,7 +101,7 @@ TEST(Traversability, KeepsClearOfLabelledObjects) {
     r.map.setClass(r.map.indexOf({5.1, 5.1, z}), VoxelClass::kOccupied);
   r.map.updateEsdf();
   PlannerConfig c;
-  ASSERT_EQ(c.object_clearance_m, 1.0);
+  c.object_clearance_m = 1.0;  // This test's geometry.
   Traversability t(c, r.bounds, Eigen::Vector3d(1, 1, 1));
   const Eigen::Vector3d a(3.5, 5.9, 1.2), b(6.7, 5.9, 1.2);  // 0.8 m from the column's axis.
   EXPECT_TRUE(t.isSegmentTraversable(r.map, a, b)) << "unlabelled: only the ESDF margin";

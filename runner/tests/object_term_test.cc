@@ -238,8 +238,9 @@ TEST(ObjectTerm, LabelsMoveForwardWithTheMapAndLandOnThePerson) {
 }
 
 // A planner wrapper that checks every segment `ours` returns against the labelled surface voxels of
-// the map at that moment: every point (5 cm apart) keeps object_clearance_m from them, or (a
-// vehicle already inside the keep-out) moves no closer.
+// the map at that moment (those of at least object_clearance_min_confidence): every point (5 cm
+// apart) keeps object_clearance_m from them, or (a vehicle already inside the keep-out) moves no
+// closer.
 class CheckedOurs : public planners::Planner {
  public:
   explicit CheckedOurs(const planners::PlannerContext& c) : ours_("ours", c), config_(c.config) {}
@@ -248,7 +249,8 @@ class CheckedOurs : public planners::Planner {
     const planners::PlanResult r = ours_.plan(in);
     std::vector<Eigen::Vector3d> labelled;
     for (const auto& v : in.map->labelledVoxels())
-      if (!v.frontier) labelled.push_back(v.center_W);
+      if (!v.frontier && v.confidence >= config_.object_clearance_min_confidence)
+        labelled.push_back(v.center_W);
     if (!labelled.empty()) ++steps_with_labels;
     auto nearest = [&](const Eigen::Vector3d& q) {
       double d = 1e9;
