@@ -37,6 +37,9 @@ class Detector {
   virtual Detections detect(const Frame& frame) = 0;
   // Whether detect() reads frame.rgb (a simulator may skip rendering colour when not).
   virtual bool usesRgb() const { return true; }
+  // Objects farther than this along the optical axis are never reported [m]; 0: no such limit.
+  // The trial skips drawing distant objects beyond it (sim/renderer.h RenderChannels).
+  virtual double maxDistanceM() const { return 0.0; }
 };
 
 // The detector named by config.type. Throws ooe::InputError for an invalid config, a class that is

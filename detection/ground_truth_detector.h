@@ -69,6 +69,8 @@ class GroundTruthDetector : public Detector {
   std::string name() const override { return "ground_truth"; }
   Detections detect(const Frame& frame) override;
   bool usesRgb() const override { return false; }  // Instance ids and depth only.
+  // max_distance_m (step 3) bounds d, which is at least the nearest depth of the object's box.
+  double maxDistanceM() const override { return config_.max_distance_m; }
 
   // Step 4: miss probability of an object at distance d with visible fraction v.
   double missProbability(double distance_m, double visible_fraction) const;

@@ -383,6 +383,36 @@ Eigen::Vector3d SemanticMap::centerOf(const VoxelIndex& index) const {
   return impl_->centerOf(index);
 }
 VoxelClass SemanticMap::voxelClass(const VoxelIndex& index) const { return impl_->classOf(index); }
+
+void SemanticMap::voxelClasses(const VoxelIndex& lo, const Eigen::Vector3i& dims,
+                               uint8_t* out) const {
+  const Impl& m = *impl_;
+  const size_t total = static_cast<size_t>(dims.x()) * dims.y() * dims.z();
+  std::fill(out, out + total, static_cast<uint8_t>(VoxelClass::kUnknown));
+  if (total == 0) return;
+  const Eigen::Vector3i hi = lo + dims - Eigen::Vector3i::Ones();
+  const BlockIndex b_lo = m.blockOf(lo), b_hi = m.blockOf(hi);
+  for (int bz = b_lo.z(); bz <= b_hi.z(); ++bz)
+    for (int by = b_lo.y(); by <= b_hi.y(); ++by)
+      for (int bx = b_lo.x(); bx <= b_hi.x(); ++bx) {
+        const Block* b = m.find(BlockIndex(bx, by, bz));
+        if (b == nullptr) continue;  // Unobserved: unknown.
+        const Eigen::Vector3i v0 = (BlockIndex(bx, by, bz) * m.n).cwiseMax(lo);
+        const Eigen::Vector3i v1 =
+            (BlockIndex(bx, by, bz) * m.n + Eigen::Vector3i::Constant(m.n - 1)).cwiseMin(hi);
+        for (int z = v0.z(); z <= v1.z(); ++z)
+          for (int y = v0.y(); y <= v1.y(); ++y) {
+            uint8_t* row =
+                out + (static_cast<size_t>(z - lo.z()) * dims.y() + (y - lo.y())) * dims.x();
+            for (int x = v0.x(); x <= v1.x(); ++x) {
+              const TsdfVoxel& t = b->tsdf[m.linearOf(Eigen::Vector3i(x, y, z))];
+              if (t.weight <= Impl::kWeightEpsilon) continue;
+              row[x - lo.x()] = static_cast<uint8_t>(
+                  t.distance <= m.half_voxel ? VoxelClass::kOccupied : VoxelClass::kFree);
+            }
+          }
+      }
+}
 bool SemanticMap::isSurface(const VoxelIndex& index) const { return impl_->isSurface(index); }
 bool SemanticMap::isMapFrontier(const VoxelIndex& index) const { return impl_->isFrontier(index); }
 int SemanticMap::label(const VoxelIndex& index) const {

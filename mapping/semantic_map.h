@@ -181,6 +181,9 @@ class SemanticMap {
   // True when TSDF changes wait for the ESDF.
   bool esdfPending() const;
   const EsdfUpdateStats& esdfUpdateStats() const;
+  // voxelClass() of every voxel of the box lo .. lo + dims - 1, x fastest then y then z, into out
+  // (dims.prod() bytes, VoxelClass values): a block at a time, for callers that scan a region.
+  void voxelClasses(const VoxelIndex& lo, const Eigen::Vector3i& dims, uint8_t* out) const;
   // Indices of all observed voxels, sorted (z, y, x) — for tests and analysis.
   std::vector<VoxelIndex> observedVoxels() const;
   const IntegrateStats& lastIntegrateStats() const;

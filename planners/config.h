@@ -62,11 +62,12 @@ struct PlannerConfig {
   // in the bounds and under the ceiling is reachable; "backtrack" back-tracks the executed path
   // (RotateReverse), then ends exhausted (the behaviour of earlier ooe versions).
   std::string dead_end = "frontier";
-  double frontier_lattice_m = 0.4;        // Spacing of the lattice searched for paths [m].
-  double frontier_view_distance_m = 3.0;  // A lattice point this close to a frontier through
-                                          // free space is a goal candidate [m].
-  int frontier_max_candidates = 300;      // Candidate goals evaluated per search (nearest first).
-  double frontier_min_gain = 1.0;         // A goal must see at least this gain (voxels).
+  double frontier_lattice_m = 0.4;           // Spacing of the lattice searched for paths [m].
+  double frontier_view_distance_m = 3.0;     // A lattice point this close to a frontier through
+                                             // free space is a goal candidate [m].
+  int frontier_max_candidates = 40;          // Candidate goals evaluated per search (nearest first;
+                                             // each a full-circle gain cast, ~0.13 ms).
+  double frontier_min_gain = 1.0;            // A goal must see at least this gain (voxels).
   double frontier_blacklist_radius_m = 1.0;  // A goal reached without a gain of its own is barred
                                              // this far around for the rest of the mission [m].
   // "aeos" (Dang et al. 2018 on Bircher et al. 2016).

@@ -11,7 +11,7 @@ namespace ooe::planners {
 namespace {
 
 constexpr double kMaxShortcutM = 6.0;  // Longest straight piece of a shortened path.
-constexpr double kThinM = 0.75;        // Evaluated goal candidates lie at least this far apart.
+constexpr double kThinM = 1.0;         // Evaluated goal candidates lie at least this far apart.
 
 // Lattice points along one axis: n points s apart, centred in [lo, hi].
 void axisLattice(double lo, double hi, double s, double* origin, int* n) {
@@ -21,6 +21,33 @@ void axisLattice(double lo, double hi, double s, double* origin, int* n) {
 }
 
 std::pair<int, int> edgeKey(int i, int j) { return {std::min(i, j), std::max(i, j)}; }
+
+// The map with voxel classes read from the search's class grid where it covers them (the
+// traversability probes ask thousands of times); everything else from the map itself.
+class GridClassView : public MapView {
+ public:
+  GridClassView(const MapView& map, const VoxelIndex& lo, const Eigen::Vector3i& dims,
+                const std::vector<uint8_t>& cls)
+      : map_(map), lo_(lo), dims_(dims), cls_(cls) {}
+  double voxelSize() const override { return map_.voxelSize(); }
+  VoxelClass voxelClass(const VoxelIndex& index) const override {
+    const VoxelIndex q = index - lo_;
+    if ((q.array() < 0).any() || (q.array() >= dims_.array()).any()) return map_.voxelClass(index);
+    return static_cast<VoxelClass>(
+        cls_[(static_cast<size_t>(q.z()) * dims_.y() + q.y()) * dims_.x() + q.x()]);
+  }
+  bool isMapFrontier(const VoxelIndex& index) const override { return map_.isMapFrontier(index); }
+  int label(const VoxelIndex& index) const override { return map_.label(index); }
+  bool distance(const Eigen::Vector3d& p_W, double* distance_m) const override {
+    return map_.distance(p_W, distance_m);
+  }
+
+ private:
+  const MapView& map_;
+  VoxelIndex lo_;
+  Eigen::Vector3i dims_;
+  const std::vector<uint8_t>& cls_;
+};
 
 }  // namespace
 
@@ -49,6 +76,7 @@ bool FrontierSearch::search(const MapView& map, const CachedMapView& cache,
                             VisibilityCaster* caster, const Traversability& trav,
                             const Viewpoint& from, double beta, FrontierGoal* goal,
                             FrontierSearchStats* stats, PlanStats* plan_stats) {
+  (void)cache;  // The gain casts read the search's class grid through their own memo.
   *stats = FrontierSearchStats{};
   stats->barred = barredCount();
 
@@ -62,27 +90,28 @@ bool FrontierSearch::search(const MapView& map, const CachedMapView& cache,
     return static_cast<int>((static_cast<size_t>(z) * d.y() + y) * d.x() + x);
   };
   const int nv = d.x() * d.y() * d.z();
-  std::vector<uint8_t> cls(nv);
-  for (int z = 0; z < d.z(); ++z)
-    for (int y = 0; y < d.y(); ++y)
-      for (int x = 0; x < d.x(); ++x)
-        cls[lin(x, y, z)] = static_cast<uint8_t>(cache.info(lo + VoxelIndex(x, y, z)).cls);
   const uint8_t kUnknown = static_cast<uint8_t>(VoxelClass::kUnknown);
   const uint8_t kFree = static_cast<uint8_t>(VoxelClass::kFree);
+  std::vector<uint8_t> cls(nv);
+  map.voxelClasses(lo, d, cls.data());
+  int offsets[27];
+  for (int k = 0; k < 27; ++k) offsets[k] = lin(k % 3, (k / 3) % 3, k / 9) - lin(1, 1, 1);
   const int max_steps = std::max(
       1, std::min(250,
                   static_cast<int>(std::ceil(config_.frontier_view_distance_m / map.voxelSize()))));
   std::vector<uint8_t> steps(nv, 255);
   std::vector<int> wave, next_wave;
-  for (int z = 1; z + 1 < d.z(); ++z)
+  for (int z = 1; z + 1 < d.z(); ++z) {
+    const double cz = map.centerOf(lo + VoxelIndex(0, 0, z)).z();
+    if (cz < bounds_.min.z() || cz > bounds_.max.z() || cz > config_.ceiling_m) continue;
     for (int y = 1; y + 1 < d.y(); ++y)
       for (int x = 1; x + 1 < d.x(); ++x) {
-        if (cls[lin(x, y, z)] != kUnknown) continue;
-        const Eigen::Vector3d c = map.centerOf(lo + VoxelIndex(x, y, z));
-        if (!bounds_.contains(c) || c.z() > config_.ceiling_m) continue;
+        const int i = lin(x, y, z);
+        if (cls[i] != kUnknown) continue;
+        if (!bounds_.contains(map.centerOf(lo + VoxelIndex(x, y, z)))) continue;
         bool frontier = false;
-        for (int k = 0; k < 27; ++k) {
-          const int j = lin(x + k % 3 - 1, y + (k / 3) % 3 - 1, z + k / 9 - 1);
+        for (const int o : offsets) {
+          const int j = i + o;
           if (cls[j] == kFree) {
             frontier = true;
             if (steps[j] == 255) {
@@ -93,14 +122,15 @@ bool FrontierSearch::search(const MapView& map, const CachedMapView& cache,
         }
         stats->frontier_voxels += frontier;
       }
+  }
   for (int step = 2; step <= max_steps && !wave.empty(); ++step) {
     next_wave.clear();
-    for (int i : wave) {
+    for (const int i : wave) {
       const int x = i % d.x(), y = (i / d.x()) % d.y(), z = i / (d.x() * d.y());
       if (x == 0 || y == 0 || z == 0 || x + 1 == d.x() || y + 1 == d.y() || z + 1 == d.z())
-        continue;
-      for (int k = 0; k < 27; ++k) {
-        const int j = lin(x + k % 3 - 1, y + (k / 3) % 3 - 1, z + k / 9 - 1);
+        continue;  // The margin layer is not expanded (its neighbours lie outside the grid).
+      for (const int o : offsets) {
+        const int j = i + o;
         if (cls[j] == kFree && steps[j] == 255) {
           steps[j] = static_cast<uint8_t>(step);
           next_wave.push_back(j);
@@ -116,6 +146,13 @@ bool FrontierSearch::search(const MapView& map, const CachedMapView& cache,
   };
 
   // 2. Dijkstra over the lattice from the vehicle.
+  const GridClassView fast(map, lo, d, cls);
+  // The gain casts read the same classes through the grid (their memo is this search's).
+  if (!search_cache_ready_) {
+    search_cache_.reset(&fast, bounds_);
+    search_cache_ready_ = true;
+  }
+  search_cache_.beginStep(&fast);
   const int n = dims_.x() * dims_.y() * dims_.z();
   stats->lattice_points = n;
   const double radius = config_.collision_radius_m + config_.esdf_margin_m;
@@ -124,9 +161,9 @@ bool FrontierSearch::search(const MapView& map, const CachedMapView& cache,
   auto nodeOk = [&](int i) {
     if (state[i] < 0) {
       const Eigen::Vector3d p = point(i);
-      bool observed = false;
-      state[i] = trav.isTraversable(map, p) ? 1 : 0;
-      if (state[i] == 1) clear[i] = static_cast<float>(trav.clearance(map, p, &observed));
+      double c = 0.0;
+      state[i] = trav.isTraversable(fast, p, &c) ? 1 : 0;
+      if (state[i] == 1) clear[i] = static_cast<float>(c);
     }
     return state[i] == 1;
   };
@@ -148,7 +185,7 @@ bool FrontierSearch::search(const MapView& map, const CachedMapView& cache,
           const int i = index(q.x(), q.y(), q.z());
           const double len = (point(i) - from.position).norm();
           if (len > reach * spacing_ || !nodeOk(i)) continue;
-          if (!trav.isSegmentTraversable(map, from.position, point(i))) continue;
+          if (!trav.isSegmentTraversable(fast, from.position, point(i))) continue;
           if (len < dist[i]) {
             dist[i] = len;
             parent[i] = -2;
@@ -183,7 +220,7 @@ bool FrontierSearch::search(const MapView& map, const CachedMapView& cache,
         evaluated_at.push_back(p);
         ++stats->evaluated;
         ++plan_stats->gain_evaluations;
-        caster->castPanorama(cache, p);
+        caster->castPanorama(search_cache_, p);
         VisCounts c;
         const double yaw = caster->bestYaw(config_.yaw_directions, beta, &c);
         const double g = c.unknown + beta * c.labelled_frontier;
@@ -196,6 +233,8 @@ bool FrontierSearch::search(const MapView& map, const CachedMapView& cache,
         }
       }
     }
+    // Budget spent and a goal in hand: no farther point can be evaluated, the choice is made.
+    if (best >= 0 && stats->evaluated >= config_.frontier_max_candidates) break;
     const int x = i % dims_.x(), y = (i / dims_.x()) % dims_.y(), z = i / (dims_.x() * dims_.y());
     for (int k = 0; k < 27; ++k) {
       const int dx = k % 3 - 1, dy = (k / 3) % 3 - 1, dz = k / 9 - 1;
@@ -208,7 +247,7 @@ bool FrontierSearch::search(const MapView& map, const CachedMapView& cache,
       const double len = spacing_ * std::sqrt(static_cast<double>(dx * dx + dy * dy + dz * dz));
       if (di + len >= dist[j]) continue;
       const bool lipschitz = clear[i] + clear[j] > 2.0 * radius + len;
-      if (!lipschitz && !trav.isTraversable(map, 0.5 * (p + point(j)))) continue;
+      if (!lipschitz && !trav.isTraversable(fast, 0.5 * (p + point(j)))) continue;
       if (std::find(bad_edges_.begin(), bad_edges_.end(), edgeKey(i, j)) != bad_edges_.end())
         continue;
       dist[j] = di + len;
@@ -228,7 +267,7 @@ bool FrontierSearch::search(const MapView& map, const CachedMapView& cache,
   size_t at = 0;
   bool truncated = false;
   while (at + 1 < pts.size()) {
-    if (!trav.isSegmentTraversable(map, pts[at], pts[at + 1])) {
+    if (!trav.isSegmentTraversable(fast, pts[at], pts[at + 1])) {
       // A lattice edge the coarse test let through: never again, stop before it.
       if (at > 0) bad_edges_.push_back(edgeKey(chain[at - 1], chain[at]));
       truncated = true;
@@ -236,7 +275,7 @@ bool FrontierSearch::search(const MapView& map, const CachedMapView& cache,
     }
     size_t next = at + 1;
     while (next + 1 < pts.size() && (pts[next + 1] - pts[at]).norm() <= kMaxShortcutM &&
-           trav.isSegmentTraversable(map, pts[at], pts[next + 1]))
+           trav.isSegmentTraversable(fast, pts[at], pts[next + 1]))
       ++next;
     path.push_back(pts[next]);
     at = next;

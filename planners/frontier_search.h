@@ -16,7 +16,7 @@
 //     2 (radius + margin) + |p - q|) or its midpoint is traversable too.
 //  3. Goals: reached points with a frontier voxel within frontier_view_distance_m through free
 //     space (breadth-first from the frontier over free voxels: frontier behind a wall is not near),
-//     not barred, evaluated nearest first, thinned to one per 0.75 m, at most
+//     not barred, evaluated nearest first, thinned to one per metre, at most
 //     frontier_max_candidates, with the tree's gain: the best yaw of g = g_expl + beta * g_obj (eq.
 //     3-5), so labelled map-frontier voxels come first when beta > 0. The goal maximises g / travel
 //     time (path length / v_max + v_max / a_max) among those with g >= frontier_min_gain.
@@ -46,6 +46,8 @@ struct FrontierGoal {
   double gain = 0, gain_expl = 0, gain_obj = 0;  // At the goal, eq. (3)-(5).
 };
 
+// reached and candidates stop counting once a goal is chosen (the evaluation budget spent); a
+// search without a goal counts them all.
 struct FrontierSearchStats {
   int lattice_points = 0;   // Lattice points in the flight volume.
   int reached = 0;          // Lattice points reached through seen free space.
@@ -59,8 +61,8 @@ class FrontierSearch {
  public:
   FrontierSearch(const PlannerConfig& config, const AlignedBox& bounds_W);
 
-  // Best goal from `from` (step 3); false when there is none. `cache` and `caster` are the
-  // planner's, set up for this planning step.
+  // Best goal from `from` (step 3); false when there is none. `caster` is the planner's (its gain
+  // casts read this search's class grid through a memo of their own; `cache` is not read).
   bool search(const MapView& map, const CachedMapView& cache, VisibilityCaster* caster,
               const Traversability& trav, const Viewpoint& from, double beta, FrontierGoal* goal,
               FrontierSearchStats* stats, PlanStats* plan_stats);
@@ -81,6 +83,8 @@ class FrontierSearch {
   Eigen::Vector3i dims_;
   std::vector<Eigen::Vector3d> barred_;
   std::vector<std::pair<int, int>> bad_edges_;  // Lattice edges that failed the full check.
+  CachedMapView search_cache_;                  // Memo of the gain casts of one search.
+  bool search_cache_ready_ = false;
 };
 
 }  // namespace ooe::planners

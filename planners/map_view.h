@@ -28,6 +28,15 @@ class MapView {
   virtual int label(const VoxelIndex& index) const = 0;
   // ESDF distance [m] at p; false where unobserved / outside the ESDF.
   virtual bool distance(const Eigen::Vector3d& p_W, double* distance_m) const = 0;
+  // voxelClass() of every voxel of the box lo .. lo + dims - 1 (x fastest, then y, then z) into
+  // out (dims.prod() bytes); a view may read its storage a block at a time.
+  virtual void voxelClasses(const VoxelIndex& lo, const Eigen::Vector3i& dims, uint8_t* out) const {
+    size_t i = 0;
+    for (int z = 0; z < dims.z(); ++z)
+      for (int y = 0; y < dims.y(); ++y)
+        for (int x = 0; x < dims.x(); ++x)
+          out[i++] = static_cast<uint8_t>(voxelClass(lo + VoxelIndex(x, y, z)));
+  }
   // Labelled voxels on mapped surfaces (not map-frontier) whose confidence is at least
   // min_confidence: objects of interest the vehicle keeps PlannerConfig::object_clearance_m from. A
   // view that cannot list them returns none.

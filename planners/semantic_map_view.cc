@@ -13,6 +13,10 @@ class SemanticMapView : public MapView {
   bool distance(const Eigen::Vector3d& p_W, double* distance_m) const override {
     return map_.distance(p_W, distance_m);
   }
+  void voxelClasses(const VoxelIndex& lo, const Eigen::Vector3i& dims,
+                    uint8_t* out) const override {
+    map_.voxelClasses(lo, dims, out);
+  }
   std::vector<VoxelIndex> labelledSurfaceVoxels(double min_confidence) const override {
     std::vector<VoxelIndex> out;
     for (const mapping::LabelledVoxel& v : map_.labelledVoxels())

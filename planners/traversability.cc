@@ -116,13 +116,16 @@ double Traversability::clearance(const MapView& map, const Eigen::Vector3d& p, b
   return d - (p - c).norm();
 }
 
-bool Traversability::isTraversable(const MapView& map, const Eigen::Vector3d& p) const {
+bool Traversability::isTraversable(const MapView& map, const Eigen::Vector3d& p,
+                                   double* clearance_m) const {
   ++checks_;
+  if (clearance_m != nullptr) *clearance_m = 0.0;
   if (!bounds_.contains(p)) return false;
   if (p.z() > ceiling_ || p.z() < floor_) return false;
   const bool clearing = (p - start_).norm() <= clearing_;
   bool observed = false;
   const double d = clearance(map, p, &observed);
+  if (clearance_m != nullptr && observed) *clearance_m = d;
   if (!observed) return clearing && clearOfObjects(p);  // Unobserved: only inside the clearing.
   if (d <= radius_) return false;
   if (!clearOfObjects(p)) return false;

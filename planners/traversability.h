@@ -21,7 +21,9 @@ class Traversability {
   Traversability(const PlannerConfig& config, const AlignedBox& bounds_W,
                  const Eigen::Vector3d& start_W);
 
-  bool isTraversable(const MapView& map, const Eigen::Vector3d& p_W) const;
+  // With clearance_m: also the ESDF clearance() of p (0 where unobserved).
+  bool isTraversable(const MapView& map, const Eigen::Vector3d& p_W,
+                     double* clearance_m = nullptr) const;
   // Every check point after a_W (a is a tree node, already checked). When a itself is inside the
   // margin (the vehicle after a tracking error, or next to a wall the map grew), the segment may
   // first escape: points clear of the bare collision radius whose clearance does not decrease are

@@ -51,6 +51,17 @@ VisibilityCaster::VisibilityCaster(const PlannerConfig& config, const AlignedBox
   half_ = static_cast<int>(std::ceil(range_ / vs_)) + 2;
   side_ = 2 * half_ + 1;
   stamps_.assign(static_cast<size_t>(side_) * side_ * side_, 0);
+  labelled_stamps_.assign(stamps_.size(), 0);
+}
+
+bool VisibilityCaster::labelledFirstSeen(const VoxelIndex& v, const VoxelIndex& origin) {
+  const VoxelIndex o = v - origin + VoxelIndex::Constant(half_);
+  // Rays stop at the range, so every voxel they reach lies in the cube around the origin.
+  assert((o.array() >= 0).all() && (o.array() < side_).all());
+  uint32_t& s = labelled_stamps_[(static_cast<size_t>(o.z()) * side_ + o.y()) * side_ + o.x()];
+  if (s == labelled_stamp_) return false;
+  s = labelled_stamp_;
+  return true;
 }
 
 void VisibilityCaster::castPanorama(const CachedMapView& map, const Eigen::Vector3d& p_W) {
@@ -66,7 +77,10 @@ VisCounts VisibilityCaster::castFov(const CachedMapView& map, const Eigen::Vecto
 void VisibilityCaster::cast(const CachedMapView& map, const Eigen::Vector3d& p_W, double az0,
                             int n_az, double d_az, double yaw_axis, double resolution_coeff) {
   columns_.assign(n_az, VisCounts{});
-  labelled_seen_.clear();
+  if (++labelled_stamp_ == 0) {
+    std::fill(labelled_stamps_.begin(), labelled_stamps_.end(), 0);
+    labelled_stamp_ = 1;
+  }
   col_az0_ = az0;
   col_d_az_ = d_az;
   totals_ = VisCounts{};
@@ -158,9 +172,7 @@ void VisibilityCaster::cast(const CachedMapView& map, const Eigen::Vector3d& p_W
         }
         // Labelled voxels are few: counted exactly, each distinct voxel a ray reaches once (an
         // estimate would make small far clusters look as big as near ones, at random).
-        if (info.labelled &&
-            std::find(labelled_seen_.begin(), labelled_seen_.end(), v) == labelled_seen_.end()) {
-          labelled_seen_.push_back(v);
+        if (info.labelled && labelledFirstSeen(v, origin)) {
           col.labelled += 1.0;
           if (info.labelled_frontier) col.labelled_frontier += 1.0;
           if (resolution_coeff > 0.0) {

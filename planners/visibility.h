@@ -79,7 +79,11 @@ class VisibilityCaster {
   int half_ = 0, side_ = 0;
   uint32_t stamp_ = 0;
   std::vector<uint32_t> stamps_;
-  std::vector<VoxelIndex> labelled_seen_;
+  // Distinct labelled voxels of a cast: a second stamp cube (a linear search over the voxels seen
+  // cost 0.4 ms per cast in a map with hundreds of labels).
+  uint32_t labelled_stamp_ = 0;
+  std::vector<uint32_t> labelled_stamps_;
+  bool labelledFirstSeen(const VoxelIndex& v, const VoxelIndex& origin);
 };
 
 // Camera focal lengths from FoV and image size (pinhole, principal point centred).

@@ -146,8 +146,10 @@ TrialResult Trial::run(const std::string& out_dir) {
   };
   // Colour is rendered only for a detector that reads it (the map uses depth only).
   // The distant world matters to a detector reading ids only where an object may be seen there.
-  const sim::RenderChannels render_channels{
-      .rgb = detector->usesRgb(), .instance_ids = true, .distant_world = detector->usesRgb()};
+  const sim::RenderChannels render_channels{.rgb = detector->usesRgb(),
+                                            .instance_ids = true,
+                                            .distant_world = detector->usesRgb(),
+                                            .distant_objects_max_m = detector->maxDistanceM()};
   const Transformation T_B_C = sc.camera.T_B_C();
 
   r.found_s.assign(n_obj, std::nullopt);

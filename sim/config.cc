@@ -17,6 +17,8 @@ bool RendererConfig::isValid(std::string* why) const {
   if (!(ambient >= 0 && ambient <= 1)) return invalid(why, "ambient", "must be in [0, 1]");
   if (!(object_lod_cell_m >= 0 && object_lod_cell_m <= 0.5))
     return invalid(why, "object_lod_cell_m", "must be in [0, 0.5]");
+  if (!(world_chunk_m == 0 || (world_chunk_m >= 0.5 && world_chunk_m <= 1e4)))
+    return invalid(why, "world_chunk_m", "must be 0 (one mesh) or in [0.5, 1e4]");
   return true;
 }
 

@@ -26,6 +26,10 @@ struct RendererConfig {
   bool cull_objects_outside_view =
       true;              // Skip drawing objects whose bounds are out of the frustum.
   double ambient = 0.5;  // Ambient share of the Lambert shading (keeps shaded colours detectable).
+  // The world is uploaded in square columns of this side [m] (by triangle centroid), each culled
+  // against the view on its own: a frame draws the part of the world its frustum reaches (the
+  // near pass within the depth range, the far pass within its rectangles). 0: one mesh.
+  double world_chunk_m = 5.0;
   // Objects (not the world) are drawn from a vertex-clustered copy with this cell size [m]; 0
   // draws the full mesh. A 28,800-triangle person costs ~2.7 ms per 320x200 frame in llvmpipe;
   // 3 cm (28,800 -> 4,400 triangles; 6 px at 1 m, far below the 0.2 m map) keeps its shape.
@@ -44,6 +48,8 @@ struct RendererConfig {
     v("llvmpipe_threads", llvmpipe_threads, "llvmpipe worker threads (LP_NUM_THREADS)");
     v("cull_objects_outside_view", cull_objects_outside_view, "skip objects out of the frustum");
     v("ambient", ambient, "ambient share of Lambert shading, in [0, 1]");
+    v("world_chunk_m", world_chunk_m,
+      "world drawn in columns of this side, culled each [m]; 0 = one");
     v("object_lod_cell_m", object_lod_cell_m,
       "objects drawn vertex-clustered at this cell size [m]; 0 = full mesh");
     v("occlusion_queries", occlusion_queries, "skip objects whose bounding box is hidden");

@@ -137,6 +137,54 @@ bool boxInFrontOf(const Eigen::Matrix4d& T_C_W, const AlignedBox& box, double mi
   return true;
 }
 
+// The world split into square columns of side cell_m (by triangle centroid, in x and y), each
+// drawn and culled on its own: a frame draws the columns its frustum reaches, not the whole world.
+std::vector<SceneMesh> chunksOf(const SceneMesh& m, double cell_m) {
+  std::vector<std::pair<int64_t, int>> keyed;  // (column key, triangle), sorted for determinism.
+  keyed.reserve(m.mesh_W.triangles.size());
+  for (int t = 0; t < static_cast<int>(m.mesh_W.triangles.size()); ++t) {
+    const Eigen::Vector3i& tri = m.mesh_W.triangles[t];
+    Eigen::Vector3f c = Eigen::Vector3f::Zero();
+    for (int k = 0; k < 3; ++k) {
+      if (tri[k] < 0 || tri[k] >= static_cast<int>(m.mesh_W.vertices.size())) return {m};
+      c += m.mesh_W.vertices[tri[k]] / 3.0f;
+    }
+    const int64_t cx = static_cast<int64_t>(std::floor(c.x() / cell_m));
+    const int64_t cy = static_cast<int64_t>(std::floor(c.y() / cell_m));
+    keyed.emplace_back(((cx + (1 << 20)) << 21) | (cy + (1 << 20)), t);
+  }
+  std::stable_sort(keyed.begin(), keyed.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  const bool normals = m.mesh_W.normals.size() == m.mesh_W.vertices.size();
+  std::vector<SceneMesh> out;
+  std::vector<int> remap(m.mesh_W.vertices.size(), -1);
+  for (size_t i = 0; i < keyed.size();) {
+    SceneMesh chunk;
+    chunk.instance_id = m.instance_id;
+    chunk.color = m.color;
+    std::vector<int> used;
+    size_t j = i;
+    for (; j < keyed.size() && keyed[j].first == keyed[i].first; ++j) {
+      const Eigen::Vector3i& tri = m.mesh_W.triangles[keyed[j].second];
+      Eigen::Vector3i local;
+      for (int k = 0; k < 3; ++k) {
+        if (remap[tri[k]] < 0) {
+          remap[tri[k]] = static_cast<int>(chunk.mesh_W.vertices.size());
+          chunk.mesh_W.vertices.push_back(m.mesh_W.vertices[tri[k]]);
+          if (normals) chunk.mesh_W.normals.push_back(m.mesh_W.normals[tri[k]]);
+          used.push_back(tri[k]);
+        }
+        local[k] = remap[tri[k]];
+      }
+      chunk.mesh_W.triangles.push_back(local);
+    }
+    for (int v : used) remap[v] = -1;
+    out.push_back(std::move(chunk));
+    i = j;
+  }
+  return out;
+}
+
 GLuint compileShader(GLenum type, const char* source);
 
 GLuint linkProgram(const char* vertex_source, const char* fragment_source, bool with_color) {
@@ -433,6 +481,8 @@ Renderer::Renderer(const Scene& scene, const CameraConfig& camera, const Rendere
       SceneMesh lod = m;
       lod.mesh_W = clusterVertices(m.mesh_W, config.object_lod_cell_m);
       I.upload(lod);
+    } else if (m.instance_id == kInstanceWorld && config.world_chunk_m > 0) {
+      for (const SceneMesh& chunk : chunksOf(m, config.world_chunk_m)) I.upload(chunk);
     } else {
       I.upload(m);
     }
@@ -521,10 +571,11 @@ void Renderer::render(const Transformation& T_W_C, Frame* frame, RenderChannels 
   }
   I.stats = RenderStats{};
   I.stats.far_plane_m = full_far;
-  const auto drawAll = [&](const Eigen::Matrix4d& clip) {
+  Eigen::Matrix4d cull_clip = clip_from_W;  // What drawAll culls against (the far pass: its rect).
+  const auto drawAll = [&] {
     for (const auto& g : I.meshes) {
       if (g.index_count == 0) continue;
-      if (I.config.cull_objects_outside_view && !boxMayBeVisible(clip, g.bounds_W)) continue;
+      if (I.config.cull_objects_outside_view && !boxMayBeVisible(cull_clip, g.bounds_W)) continue;
       // Objects come after the world (makeScene order): the depth buffer holds what hides them.
       if (I.config.occlusion_queries && g.query != 0 &&
           boxInFrontOf(T_C_W, g.query_box_W, 1.01 * I.near_m) && !I.queryBoxVisible(g)) {
@@ -542,7 +593,7 @@ void Renderer::render(const Transformation& T_W_C, Frame* frame, RenderChannels 
       I.stats.triangles_drawn += g.index_count / 3;
     }
   };
-  drawAll(clip_from_W);
+  drawAll();
   int c0 = 0, c1 = 0, r0 = 0, r1 = 0;  // The far pass's image rectangle (columns, rows).
   Eigen::Matrix4d clip_far = clip_from_W;
   if (split) {
@@ -561,7 +612,8 @@ void Renderer::render(const Transformation& T_W_C, Frame* frame, RenderChannels 
         z_max = std::max(z_max, p_C[i].z());
       }
       if (z_max <= depth_far) continue;  // Drawn whole by the near pass.
-      if (z_min <= 1.01 * I.near_m) {    // Reaches the camera: the whole image.
+      if (channels.distant_objects_max_m > 0 && z_min > channels.distant_objects_max_m) continue;
+      if (z_min <= 1.01 * I.near_m) {  // Reaches the camera: the whole image.
         u0 = v0 = 0;
         u1 = W;
         v1 = H;
@@ -591,7 +643,16 @@ void Renderer::render(const Transformation& T_W_C, Frame* frame, RenderChannels 
       glScissor(c0, H - r1, c1 - c0, r1 - r0);  // GL rows run bottom-up.
       glClearBufferuiv(GL_COLOR, 1, clear_id);
       glClear(GL_DEPTH_BUFFER_BIT);
-      drawAll(clip_far);
+      // Cull against the rectangle's own frustum: its NDC range stretched to [-1, 1].
+      const double a0 = 2.0 * c0 / W - 1, a1 = 2.0 * c1 / W - 1;
+      const double b0 = 2.0 * (H - r1) / H - 1, b1 = 2.0 * (H - r0) / H - 1;
+      Eigen::Matrix4d S = Eigen::Matrix4d::Identity();  // x' = s x + t w on clip coordinates.
+      S(0, 0) = 2.0 / (a1 - a0);
+      S(0, 3) = -(a1 + a0) / (a1 - a0);
+      S(1, 1) = 2.0 / (b1 - b0);
+      S(1, 3) = -(b1 + b0) / (b1 - b0);
+      cull_clip = S * clip_far;
+      drawAll();
       glDisable(GL_SCISSOR_TEST);
       I.stats.far_pass_pixels = (c1 - c0) * (r1 - r0);
     } else {

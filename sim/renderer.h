@@ -68,6 +68,10 @@ struct RenderChannels {
   bool rgb = true;            // Lambert-shaded colour image.
   bool instance_ids = true;   // Instance id image.
   bool distant_world = true;  // See above.
+  // With distant_world = false: objects whose bounds lie wholly beyond this depth [m] are not
+  // drawn again beyond the depth range (0: no limit); a detector that never reports them (its
+  // maxDistanceM()) loses nothing, and the far pass is skipped where only they would need it.
+  double distant_objects_max_m = 0.0;
 };
 
 // Statistics of the last render() call.

@@ -85,6 +85,24 @@ TEST_P(TsdfTest, PlaneWithinOneVoxelFreeBeforeUnknownBehind) {
   // Outside the field of view (80 deg wide): a point at 60 deg to the side.
   EXPECT_EQ(map.voxelClass(Eigen::Vector3d(1.0, 1.8, 1.0)), VoxelClass::kUnknown);
   EXPECT_TRUE(map.isSurface(map.indexOf(Eigen::Vector3d(3.1, 0.01, 1.0))));
+  // The bulk read of a box (across block borders, half of it never observed) agrees with
+  // voxelClass() voxel by voxel, and it holds all three classes.
+  const VoxelIndex lo(-7, -20, -3);
+  const Eigen::Vector3i dims(45, 41, 19);
+  std::vector<uint8_t> classes(static_cast<size_t>(dims.prod()));
+  map.voxelClasses(lo, dims, classes.data());
+  int seen[3] = {0, 0, 0};
+  size_t i = 0;
+  for (int z = 0; z < dims.z(); ++z)
+    for (int y = 0; y < dims.y(); ++y)
+      for (int x = 0; x < dims.x(); ++x, ++i) {
+        ASSERT_EQ(classes[i],
+                  static_cast<uint8_t>(map.voxelClass(VoxelIndex(lo + VoxelIndex(x, y, z)))));
+        ++seen[classes[i]];
+      }
+  EXPECT_GT(seen[0], 1000);
+  EXPECT_GT(seen[1], 1000);
+  EXPECT_GT(seen[2], 100);
 }
 
 TEST_P(TsdfTest, SphereFromSeveralViewsWithinOneVoxel) {

@@ -452,7 +452,7 @@ TEST(Renderer, FrustumCullingDoesNotChangeTheImage) {
     EXPECT_EQ(c.instance_ids, b.instance_ids);
   }
   const Frame away = culled.render(cameraPose(0, 0, 1.2, M_PI));  // Facing away from both objects.
-  EXPECT_EQ(culled.lastStats().meshes_drawn, 1);
+  EXPECT_LT(culled.lastStats().meshes_drawn, full.lastStats().meshes_drawn);  // World columns.
   int world = 0, background = 0, beyond_range = 0;
   for (int r = 0; r < away.instance_ids.height(); ++r)
     for (int col = 0; col < away.instance_ids.width(); ++col) {
