@@ -137,11 +137,33 @@ TrialResult Trial::run(const std::string& out_dir) {
       world.world_mesh_W, dctx.object_bounds_W, sc.bounds(), sc.planner.ceiling_m,
       sc.mapper.voxel_size_m, T_W_start.translation());
   r.explorable_voxels = static_cast<int64_t>(explorable.size());
+  // The classes are read a block at a time over the voxels' bounding box (one hashed lookup per
+  // voxel cost 5 ms a checkpoint), then looked up by offset.
+  Eigen::Vector3i cov_lo = Eigen::Vector3i::Zero(), cov_dims = Eigen::Vector3i::Zero();
+  std::vector<size_t> cov_offsets;
+  if (!explorable.empty()) {
+    Eigen::Vector3i hi = explorable.front();
+    cov_lo = hi;
+    for (const Eigen::Vector3i& v : explorable) {
+      cov_lo = cov_lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    cov_dims = hi - cov_lo + Eigen::Vector3i::Ones();
+    cov_offsets.reserve(explorable.size());
+    for (const Eigen::Vector3i& v : explorable) {
+      const Eigen::Vector3i l = v - cov_lo;
+      cov_offsets.push_back((static_cast<size_t>(l.z()) * cov_dims.y() + l.y()) * cov_dims.x() +
+                            l.x());
+    }
+  }
+  std::vector<uint8_t> cov_classes;
   const auto coverage = [&] {
     if (explorable.empty()) return 0.0;
+    cov_classes.resize(static_cast<size_t>(cov_dims.prod()));
+    map.voxelClasses(cov_lo, cov_dims, cov_classes.data());
     int64_t seen = 0;
-    for (const Eigen::Vector3i& v : explorable)
-      seen += map.voxelClass(v) != mapping::VoxelClass::kUnknown;
+    const uint8_t unknown = static_cast<uint8_t>(mapping::VoxelClass::kUnknown);
+    for (const size_t o : cov_offsets) seen += cov_classes[o] != unknown;
     return static_cast<double>(seen) / static_cast<double>(explorable.size());
   };
   // Colour is rendered only for a detector that reads it (the map uses depth only).
