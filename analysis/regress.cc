@@ -10,13 +10,19 @@ namespace ooe::analysis {
 using nlohmann::json;
 
 double checkpointPeriod(const Analysis& a) {
+  double configured = 0;
+  for (const auto& t : a.trials) configured = std::max(configured, t.checkpoint_period_s);
+  if (configured > 0) return configured;
   double period = 0;
   for (const auto& t : a.trials) {
     double prev = 0;
-    for (const auto& c : t.checkpoints) {
-      const double d = c.time_s - prev;
+    const bool early = t.sim_time_s + 1e-9 < t.mission_s;
+    for (size_t i = 0; i < t.checkpoints.size(); ++i) {
+      const double time_s = t.checkpoints[i].time_s;
+      const double d = time_s - prev;
+      prev = time_s;
+      if (early && i + 1 == t.checkpoints.size()) break;  // The closing checkpoint.
       if (d > 1e-9 && (period == 0 || d < period)) period = d;
-      prev = c.time_s;
     }
   }
   return period > 0 ? period : 30.0;

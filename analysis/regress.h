@@ -22,7 +22,9 @@ struct RegressOptions {
   double alpha = 0.05;         // Significance level of the Mann-Whitney test.
 };
 
-// Checkpoint period of the trials [s]: smallest spacing of consecutive checkpoints (30 if none).
+// Checkpoint period of the trials [s]: the largest config.checkpoint_period_s they record; else
+// the smallest spacing of consecutive checkpoints, the closing checkpoint of a trial that ended
+// early left out (it falls between two periods); 30 if none.
 double checkpointPeriod(const Analysis& a);
 
 // The baseline JSON of an analysed sweep.

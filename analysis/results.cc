@@ -213,6 +213,11 @@ TrialRecord readTrial(const std::string& path) {
     if (!(t.mission_s > 0)) bad(path, "mission_s", "must be > 0");
   }
   t.path_length_m = getNumber(j, "path_length_m", path, false);
+  if (const json* c = member(j, "config"); c != nullptr && c->is_object()) {
+    t.checkpoint_period_s = getNumber(*c, "checkpoint_period_s", path, false);
+    if (!(t.checkpoint_period_s >= 0) || !std::isfinite(t.checkpoint_period_s))
+      bad(path, "config.checkpoint_period_s", "must be a finite number >= 0");
+  }
   t.found_min_voxels = static_cast<int>(getNumber(j, "found_min_voxels", path, !t.failed(), 20));
   if (t.found_min_voxels < 1) bad(path, "found_min_voxels", "must be >= 1");
 

@@ -68,6 +68,7 @@ struct TrialRecord {
   double sim_time_s = 0;
   double path_length_m = 0;
   int found_min_voxels = 20;
+  double checkpoint_period_s = 0;  // config.checkpoint_period_s; 0: not recorded.
   std::vector<ObjectInfo> objects;
   std::vector<FoundEntry> found;              // Online, every frame.
   std::vector<FoundEntry> found_checkpoints;  // At checkpoints (the paper's offline method).

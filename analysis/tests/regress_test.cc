@@ -45,6 +45,26 @@ TEST(Regress, SameSweepPassesMuchSlowerFailsNamingPlannerAndK) {
   EXPECT_FALSE(bit.anyWorse());
 }
 
+// A trial that ends early writes a closing checkpoint off the period grid (30, 60, 66.61 s): the
+// period is what the trials were configured with, else the regular spacing, never 6.61 s.
+TEST(Regress, CheckpointPeriodIgnoresTheClosingCheckpointOfAnEarlyEnd) {
+  for (const bool configured : {false, true}) {
+    testing::TempDir dir(configured ? "period_cfg" : "period_gap");
+    for (int i = 0; i < 3; ++i) {
+      nlohmann::json j = testing::trialJson("ours", i, "exhausted", {30.0, 60.0}, 120);
+      j["sim_time_s"] = 66.61 + i;
+      for (const double t : {30.0, 60.0, 66.61 + i})
+        j["checkpoints"].push_back({{"time_s", t}, {"file", "checkpoints/x.map"}});
+      if (configured) j["config"] = {{"checkpoint_period_s", 20.0}};
+      testing::writeTrial(dir.path(), j);
+    }
+    const auto a = analyzeDir(dir.str(), {.from_checkpoints = false});
+    EXPECT_DOUBLE_EQ(checkpointPeriod(*a), configured ? 20.0 : 30.0);
+    EXPECT_DOUBLE_EQ(makeBaseline(*a, {})["checkpoint_period_s"].get<double>(),
+                     configured ? 20.0 : 30.0);
+  }
+}
+
 TEST(Regress, ToleranceAndMinIncreaseGateTheVerdict) {
   testing::TempDir base_dir("base2"), slow_dir("slow2");
   const auto baseline = makeBaseline(*sweep(base_dir, 60, 8), {});
