@@ -10,8 +10,12 @@
 namespace ooe::planners {
 
 namespace {
-std::map<std::string, PlannerFactory>& registry() {
-  static std::map<std::string, PlannerFactory> r;
+struct Entry {
+  PlannerFactory factory;
+  PlannerPreset preset;  // Empty: the scenario's config as it is.
+};
+std::map<std::string, Entry>& registry() {
+  static std::map<std::string, Entry> r;
   return r;
 }
 std::mutex& registryMutex() {
@@ -32,50 +36,64 @@ void checkConfig(const std::string& name, const PlannerContext& context) {
 void registerBuiltinPlanners() {
   static std::once_flag once;
   std::call_once(once, [] {
-    registry()["ours"] = [](const PlannerContext& c) -> std::unique_ptr<Planner> {
-      return std::make_unique<RrtStarPlanner>("ours", c);
-    };
-    registry()["volumetric"] = [](const PlannerContext& c) -> std::unique_ptr<Planner> {
-      PlannerContext v = c;
-      v.config.object_gain_factor = 0.0;  // beta = 0: pure exploration (Schmid et al.).
-      return std::make_unique<RrtStarPlanner>("volumetric", v);
-    };
-    registry()["aeos"] = [](const PlannerContext& c) -> std::unique_ptr<Planner> {
-      return std::make_unique<AeosPlanner>(c);
-    };
+    registry()["ours"] = {[](const PlannerContext& c) -> std::unique_ptr<Planner> {
+                            return std::make_unique<RrtStarPlanner>("ours", c);
+                          },
+                          {}};
+    // beta = 0: pure exploration (Schmid et al.), the same planner otherwise.
+    registry()["volumetric"] = {[](const PlannerContext& c) -> std::unique_ptr<Planner> {
+                                  return std::make_unique<RrtStarPlanner>("volumetric", c);
+                                },
+                                [](PlannerConfig* c) { c->object_gain_factor = 0.0; }};
+    registry()["aeos"] = {[](const PlannerContext& c) -> std::unique_ptr<Planner> {
+                            return std::make_unique<AeosPlanner>(c);
+                          },
+                          {}};
   });
 }
 }  // namespace
 
-void registerPlanner(const std::string& name, PlannerFactory factory) {
+void registerPlanner(const std::string& name, PlannerFactory factory, PlannerPreset preset) {
   std::lock_guard<std::mutex> lock(registryMutex());
   registerBuiltinPlanners();
-  registry()[name] = std::move(factory);
+  registry()[name] = {std::move(factory), std::move(preset)};
 }
 
 std::vector<std::string> plannerNames() {
   std::lock_guard<std::mutex> lock(registryMutex());
   registerBuiltinPlanners();
   std::vector<std::string> names;
-  for (const auto& [name, f] : registry()) names.push_back(name);
+  for (const auto& [name, e] : registry()) names.push_back(name);
   return names;
 }
 
-std::unique_ptr<Planner> makePlanner(const std::string& name, const PlannerContext& context) {
-  PlannerFactory factory;
-  {
-    std::lock_guard<std::mutex> lock(registryMutex());
-    registerBuiltinPlanners();
-    auto it = registry().find(name);
-    if (it == registry().end()) {
-      std::string known;
-      for (const auto& [n, f] : registry()) known += (known.empty() ? "" : ", ") + n;
-      throw InputError("unknown planner '" + name + "' (known: " + known + ")");
-    }
-    factory = it->second;
+namespace {
+Entry findEntry(const std::string& name) {
+  std::lock_guard<std::mutex> lock(registryMutex());
+  registerBuiltinPlanners();
+  auto it = registry().find(name);
+  if (it == registry().end()) {
+    std::string known;
+    for (const auto& [n, e] : registry()) known += (known.empty() ? "" : ", ") + n;
+    throw InputError("unknown planner '" + name + "' (known: " + known + ")");
   }
-  checkConfig(name, context);
-  return factory(context);
+  return it->second;
+}
+}  // namespace
+
+PlannerConfig plannerConfigFor(const std::string& name, const PlannerConfig& config) {
+  const Entry e = findEntry(name);
+  PlannerConfig c = config;
+  if (e.preset) e.preset(&c);
+  return c;
+}
+
+std::unique_ptr<Planner> makePlanner(const std::string& name, const PlannerContext& context) {
+  const Entry e = findEntry(name);
+  PlannerContext c = context;
+  if (e.preset) e.preset(&c.config);
+  checkConfig(name, c);
+  return e.factory(c);
 }
 
 }  // namespace ooe::planners

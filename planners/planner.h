@@ -93,9 +93,17 @@ class Planner {
 
 // Factory by name: "ours", "volumetric", "aeos", and whatever a user registers.
 using PlannerFactory = std::function<std::unique_ptr<Planner>(const PlannerContext&)>;
-void registerPlanner(const std::string& name, PlannerFactory factory);
+// What a preset changes in the scenario's planner config before its factory sees it.
+using PlannerPreset = std::function<void(PlannerConfig*)>;
+// `preset` (may be empty) is configuration, not a hidden override: plannerConfigFor() returns the
+// config the planner runs with, and the runner records that one (e.g. volumetric = ours, β = 0).
+void registerPlanner(const std::string& name, PlannerFactory factory, PlannerPreset preset = {});
 std::vector<std::string> plannerNames();
-// Throws InputError for an unknown name (listing the known ones).
+// The config planner `name` runs with when the scenario gives `config`: its preset applied.
+// Throws InputError for an unknown name.
+PlannerConfig plannerConfigFor(const std::string& name, const PlannerConfig& config);
+// Throws InputError for an unknown name (listing the known ones) or for a config (after the preset)
+// that is not valid.
 std::unique_ptr<Planner> makePlanner(const std::string& name, const PlannerContext& context);
 
 }  // namespace ooe::planners

@@ -482,6 +482,8 @@ TrialResult Trial::run(const std::string& out_dir) {
   j["planner_stats"] = ps;
   j["frames"] = r.frames;
   j["config"] = skeleton["config"];
+  // What the planner ran with (its preset applied), not only what the scenario gave.
+  j["config"]["planner"] = configToJson(planners::plannerConfigFor(planner_, sc.planner));
   j["provenance"] = provenanceJson();
   Json timing = Json::object();
   timing["wall_s"] = r.wall_s;

@@ -105,6 +105,41 @@ TEST(Factory, AUserPlannerIsOneRegistrationLine) {
   EXPECT_EQ(makePlanner("still", w.context(0))->plan(w.input()).status, PlanStatus::kExhausted);
 }
 
+// A preset is configuration: the factory sees the changed config, and plannerConfigFor() says so.
+TEST(Factory, PresetsChangeTheConfigTheFactorySeesAndSayWhat) {
+  PlannerConfig given;
+  given.object_gain_factor = 3000;
+  EXPECT_DOUBLE_EQ(plannerConfigFor("volumetric", given).object_gain_factor, 0.0);
+  EXPECT_DOUBLE_EQ(plannerConfigFor("ours", given).object_gain_factor, 3000.0);
+  EXPECT_DOUBLE_EQ(plannerConfigFor("aeos", given).object_gain_factor, 3000.0);
+  EXPECT_THROW(plannerConfigFor("no_such_planner", given), InputError);
+
+  double seen_beta = -1, seen_v = -1;
+  registerPlanner(
+      "slow_volumetric",
+      [&](const PlannerContext& c) {
+        seen_beta = c.config.object_gain_factor;
+        seen_v = c.config.v_max_m_s;
+        return makePlanner("ours", c);
+      },
+      [](PlannerConfig* c) {
+        c->object_gain_factor = 0;
+        c->v_max_m_s = 0.5;
+      });
+  Corridor w;
+  makePlanner("slow_volumetric", w.context(3000));
+  EXPECT_DOUBLE_EQ(seen_beta, 0.0);
+  EXPECT_DOUBLE_EQ(seen_v, 0.5);
+  const PlannerConfig c = plannerConfigFor("slow_volumetric", w.context(3000).config);
+  EXPECT_DOUBLE_EQ(c.object_gain_factor, 0.0);
+  EXPECT_DOUBLE_EQ(c.v_max_m_s, 0.5);
+  // A preset that breaks the config is caught like a bad scenario config.
+  registerPlanner(
+      "broken_preset", [](const PlannerContext& c) { return makePlanner("ours", c); },
+      [](PlannerConfig* c) { c->v_max_m_s = -1; });
+  EXPECT_THROW(makePlanner("broken_preset", w.context(3000)), InputError);
+}
+
 TEST(Ours, ObjectGainSteersTowardTheLabelledCluster) {
   Corridor w;
   for (uint64_t seed : {1u, 2u, 3u}) {

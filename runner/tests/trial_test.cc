@@ -247,6 +247,23 @@ TEST(Trial, SameSeedTwiceGivesByteIdenticalResults) {
   }
 }
 
+// trial.json's config is what the planner ran with: volumetric records beta = 0, ours the
+// scenario's beta.
+TEST(Trial, ConfigRecordsThePlannersPresetApplied) {
+  TempDir tmp;
+  scenarios::Scenario sc = corridor(false);
+  sc.mission_s = 2;
+  sc.planner.object_gain_factor = 1234;
+  for (const std::string planner : {"ours", "volumetric"}) {
+    Trial(sc, planner, 1).run(tmp / planner);
+    const Json j = readJson(tmp / (planner + "/trial.json"));
+    EXPECT_DOUBLE_EQ(j["config"]["planner"]["object_gain_factor"].get<double>(),
+                     planner == "ours" ? 1234.0 : 0.0)
+        << planner;
+    EXPECT_DOUBLE_EQ(j["config"]["planner"]["v_max_m_s"].get<double>(), sc.planner.v_max_m_s);
+  }
+}
+
 TEST(Trial, UnknownPlannerIsAnInputError) {
   EXPECT_THROW(Trial(corridor(false), "no_such_planner", 1), InputError);
 }
