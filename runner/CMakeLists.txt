@@ -29,4 +29,7 @@ if(OOE_BUILD_TESTS)
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/ci_regress $<TARGET_FILE:ooe>
                    ${PROJECT_BINARY_DIR}/ci_regression)
   set_tests_properties(runner.cli.ci_regression PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+  add_test(NAME runner.cli.strict_arguments
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_strict_test.sh $<TARGET_FILE:ooe>
+                   ${PROJECT_SOURCE_DIR})
 endif()

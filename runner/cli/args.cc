@@ -21,7 +21,12 @@ Args::Args(int argc, char** argv, const std::vector<std::string>& flags) {
       } else if (std::find(flags.begin(), flags.end(), key) != flags.end() || key == "help") {
         options_[key] = "true";
       } else {
-        if (i + 1 >= argc) throw InputError("option --" + key + " needs a value");
+        // Reported by allowOnly(), after unknown options: a misspelt flag at the end is "unknown".
+        if (i + 1 >= argc) {
+          missing_value_ = key;
+          options_[key] = "";
+          continue;
+        }
         options_[key] = argv[++i];
       }
     } else {
@@ -33,6 +38,7 @@ Args::Args(int argc, char** argv, const std::vector<std::string>& flags) {
 bool Args::has(const std::string& key) const { return options_.count(key) > 0; }
 
 std::optional<std::string> Args::get(const std::string& key) const {
+  if (key == missing_value_) throw InputError("option --" + key + " needs a value");
   auto it = options_.find(key);
   if (it == options_.end()) return std::nullopt;
   return it->second;
@@ -75,11 +81,18 @@ std::string Args::positional(size_t i, const std::string& what) const {
   return positionals_[i];
 }
 
-void Args::allowOnly(const std::vector<std::string>& known) const {
+void Args::allowOnly(const std::vector<std::string>& known, size_t max_positionals) const {
   for (const auto& [key, value] : options_) {
     if (key == "help") continue;
     if (std::find(known.begin(), known.end(), key) == known.end())
       throw InputError("unknown option --" + key);
+  }
+  if (!missing_value_.empty()) throw InputError("option --" + missing_value_ + " needs a value");
+  if (positionals_.size() > max_positionals) {
+    throw InputError("unexpected argument '" + positionals_[max_positionals] + "'" +
+                     (positionals_[max_positionals].find('=') != std::string::npos
+                          ? " (options are --key value; a positional key=value is not an override)"
+                          : ""));
   }
 }
 

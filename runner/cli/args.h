@@ -24,12 +24,16 @@ class Args {
   int64_t getInt(const std::string& key, int64_t fallback) const;
   const std::vector<std::string>& positionals() const { return positionals_; }
   std::string positional(size_t i, const std::string& what) const;
-  // Throws InputError for any option not in `known` (typos must not pass silently).
-  void allowOnly(const std::vector<std::string>& known) const;
+  // Throws InputError for any option not in `known` (typos must not pass silently, wherever they
+  // stand), then for an option left without its value, then for more than `max_positionals`
+  // positional arguments (naming the first one too many).
+  void allowOnly(const std::vector<std::string>& known,
+                 size_t max_positionals = static_cast<size_t>(-1)) const;
 
  private:
   std::map<std::string, std::string> options_;
   std::vector<std::string> positionals_;
+  std::string missing_value_;  // An option given last without its value ("" when none).
 };
 
 // Parses "X,Y,Z,YAW_DEG" into four numbers; throws InputError naming `what`.

@@ -28,7 +28,7 @@ int runAnalyze(int argc, char** argv) {
         "  --quiet            no per-planner summary on stdout\n");
     return 0;
   }
-  args.allowOnly({"help", "from-trial-json", "quiet"});
+  args.allowOnly({"help", "from-trial-json", "quiet"}, 1);
   const std::string dir = args.positional(0, "DIR");
   ooe::analysis::AnalyzeOptions opt;
   opt.from_checkpoints = !args.has("from-trial-json");

@@ -51,7 +51,7 @@ int runDetect(int argc, char** argv) {
         "The detector seed is derived from --seed (default 1) as in a trial.\n");
     return 0;
   }
-  args.allowOnly(known);
+  args.allowOnly(known, 1);
   if (args.positionals().size() != 1)
     throw ooe::InputError("detect: expected one scenario file (see ooe detect --help)");
   const std::string path = args.positional(0, "SCENARIO.yaml");

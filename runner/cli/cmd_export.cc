@@ -27,7 +27,7 @@ int runExport(int argc, char** argv) {
         "Open3D and assimp.\n");
     return 0;
   }
-  args.allowOnly({"help", "ply", "ascii", "points", "no-occupied", "no-labels"});
+  args.allowOnly({"help", "ply", "ascii", "points", "no-occupied", "no-labels"}, 1);
   const std::string in = args.positional(0, "FILE.map");
   const std::string out = args.require("ply");
   const ooe::mapping::SemanticMap map = ooe::mapping::SemanticMap::load(in);  // InputError: exit 2.

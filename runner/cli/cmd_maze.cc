@@ -64,7 +64,8 @@ int runMaze(int argc, char** argv) {
     return 0;
   }
   args.allowOnly({"help", "seed", "rows", "cols", "cell-m", "wall-m", "height-m", "extra-openings",
-                  "no-floor", "out", "scenario-out", "people", "name"});
+                  "no-floor", "out", "scenario-out", "people", "name"},
+                 0);
   if (!args.has("out") && !args.has("scenario-out")) {
     throw InputError("maze: give --out FILE and/or --scenario-out FILE (see ooe maze --help)");
   }

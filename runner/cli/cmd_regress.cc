@@ -26,7 +26,8 @@ int runRegress(int argc, char** argv) {
     return 0;
   }
   args.allowOnly({"help", "from-trial-json", "baseline", "write-baseline", "tolerance",
-                  "min-increase-s", "alpha"});
+                  "min-increase-s", "alpha"},
+                 1);
   const std::string dir = args.positional(0, "DIR");
   const bool write = args.has("write-baseline");
   if (write == args.has("baseline")) {

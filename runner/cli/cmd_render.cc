@@ -63,7 +63,7 @@ int runRender(int argc, char** argv) {
     std::printf("%s", kUsage);
     return 0;
   }
-  args.allowOnly({"pose", "out", "size", "seed", "help"});
+  args.allowOnly({"pose", "out", "size", "seed", "help"}, 1);
   const std::string scenario_path = args.positional(0, "SCENARIO.yaml");
   const std::vector<double> pose = cli::parseNumberList(args.require("pose"), 4, "--pose");
   const fs::path out_dir = args.require("out");

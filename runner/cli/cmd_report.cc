@@ -29,7 +29,7 @@ int runReport(int argc, char** argv) {
         "maps\n");
     return 0;
   }
-  args.allowOnly({"help", "from-trial-json", "out"});
+  args.allowOnly({"help", "from-trial-json", "out"}, 1);
   const std::string dir = args.positional(0, "DIR");
   const std::string out = args.getOr("out", (std::filesystem::path(dir) / "report").string());
   ooe::analysis::AnalyzeOptions opt;

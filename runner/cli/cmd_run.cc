@@ -32,7 +32,7 @@ int runRun(int argc, char** argv) {
     std::printf("%s", kUsage);
     return 0;
   }
-  args.allowOnly({"planner", "seed", "out", "minutes"});
+  args.allowOnly({"planner", "seed", "out", "minutes"}, 1);
   const std::string scenario = args.positional(0, "SCENARIO.yaml");
   const std::string planner = args.require("planner");
   const int64_t seed = args.getInt("seed", 1);

@@ -38,7 +38,7 @@ int runSweepCommand(int argc, char** argv) {
     std::printf("%s", kUsage);
     return 0;
   }
-  args.allowOnly({"out", "jobs", "resume", "retry-failed", "shard", "progress", "quiet"});
+  args.allowOnly({"out", "jobs", "resume", "retry-failed", "shard", "progress", "quiet"}, 1);
   const std::string sweep_path = args.positional(0, "SWEEP.yaml");
   ooe::runner::SweepOptions opt;
   opt.out_dir = args.require("out");

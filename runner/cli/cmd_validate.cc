@@ -20,7 +20,7 @@ int runValidate(int argc, char** argv) {
         "the resolved scenario, every default filled in, as YAML (--quiet: print nothing).\n");
     return 0;
   }
-  args.allowOnly({"help", "quiet"});
+  args.allowOnly({"help", "quiet"}, 1);
   if (args.positionals().size() != 1) {
     throw ooe::InputError("validate: expected one scenario file (see ooe validate --help)");
   }

@@ -14,6 +14,7 @@ int runVersion(int argc, char** argv) {
         "host.\n");
     return 0;
   }
+  args.allowOnly({}, 0);
   const auto p = ooe::runner::currentProvenance();
   std::printf("ooe %s %s\nhost %s\ncpu %s\n", p.version.c_str(), p.git_hash.c_str(), p.host.c_str(),
               p.cpu.c_str());

@@ -17,7 +17,7 @@ void printUsage() {
   std::sort(reg.begin(), reg.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   std::printf(
       "ooe %s (%s): benchmarks object-oriented exploration for aerial robots.\n\n"
-      "usage: ooe <command> [options]    (ooe <command> --help for its options)\n\ncommands:\n",
+      "usage: ooe <command> [options]    (ooe help <command> or ooe <command> --help: its options)\n\ncommands:\n",
       OOE_VERSION, OOE_GIT_HASH);
   for (const auto& c : reg) std::printf("  %-10s %s\n", c.name.c_str(), c.summary.c_str());
 }
@@ -26,11 +26,25 @@ void printUsage() {
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
-      std::string(argv[1]) == "help") {
+      (std::string(argv[1]) == "help" && argc == 2)) {
     printUsage();
     return argc < 2 ? 2 : 0;
   }
-  const std::string name = argv[1];
+  std::string name = argv[1];
+  // `ooe help CMD` is `ooe CMD --help`.
+  char help_flag[] = "--help";
+  char* help_argv[4] = {argv[0], nullptr, help_flag, nullptr};
+  if (name == "help") {
+    if (argc > 3) {
+      std::fprintf(stderr, "ooe help: unexpected argument '%s' (usage: ooe help [COMMAND])\n",
+                   argv[3]);
+      return 2;
+    }
+    name = argv[2];
+    help_argv[1] = argv[2];
+    argv = help_argv;  // argv + 1 below is {CMD, "--help"}.
+    argc = 3;
+  }
   if (name == "--version") {
     std::printf("ooe %s %s\n", OOE_VERSION, OOE_GIT_HASH);
     return 0;

@@ -29,5 +29,38 @@ TEST(Args, BadNumbersAreInputErrors) {
   EXPECT_EQ(parseNumberList("1,2.5,-3", 3, "--pose")[1], 2.5);
 }
 
+TEST(Args, StrayPositionalsAndMisspeltOptionsAreErrorsWhereverTheyStand) {
+  const char* extra[] = {"sweep", "s.yaml", "--out", "d", "planner.object_gain_factor=0,3000"};
+  Args a(5, const_cast<char**>(extra));
+  EXPECT_NO_THROW(a.allowOnly({"out"}));  // No limit given: the command takes any number.
+  try {
+    a.allowOnly({"out"}, 1);
+    FAIL() << "a second positional passed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unexpected argument 'planner.object_gain_factor=0,3000'"),
+              std::string::npos)
+        << e.what();
+  }
+  // A misspelt flag at the end is an unknown option, not "needs a value".
+  const char* typo_last[] = {"sweep", "s.yaml", "--out", "d", "--resmue"};
+  Args b(5, const_cast<char**>(typo_last), {"resume"});
+  try {
+    b.allowOnly({"out", "resume"}, 1);
+    FAIL() << "--resmue passed";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "unknown option --resmue");
+  }
+  // A known option given last without its value: named, at allowOnly() or when read.
+  const char* no_value[] = {"run", "s.yaml", "--seed"};
+  Args c(3, const_cast<char**>(no_value));
+  try {
+    c.allowOnly({"seed"}, 1);
+    FAIL() << "--seed without a value passed";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "option --seed needs a value");
+  }
+  EXPECT_THROW(c.getInt("seed", 1), InputError);
+}
+
 }  // namespace
 }  // namespace ooe::cli

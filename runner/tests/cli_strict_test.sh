@@ -1,0 +1,52 @@
+#!/bin/sh
+# Every ooe command rejects what it would otherwise ignore: a stray positional argument and a
+# misspelt option, wherever they stand (exit 2, naming them); `ooe help CMD` is `ooe CMD --help`.
+# Usage: cli_strict_test.sh OOE SRC_DIR
+set -eu
+OOE="$1"
+SRC="$2"
+TMP="$(mktemp -d)"
+trap 'rm -rf "$TMP"' EXIT
+SC="$SRC/scenarios/small_maze.yaml"
+fails() {  # fails "expected message" ooe-args...
+  want="$1"
+  shift
+  set +e
+  "$OOE" "$@" > "$TMP/out.txt" 2> "$TMP/err.txt"
+  rc=$?
+  set -e
+  if [ "$rc" -ne 2 ]; then
+    echo "ooe $*: exit $rc, expected 2" >&2
+    cat "$TMP/err.txt" >&2
+    exit 1
+  fi
+  if ! grep -qF -- "$want" "$TMP/err.txt"; then
+    echo "ooe $*: stderr lacks '$want':" >&2
+    cat "$TMP/err.txt" >&2
+    exit 1
+  fi
+}
+fails "unexpected argument 'planner.object_gain_factor=0,3000'" \
+  sweep "$SRC/scenarios/ci_sweep.yaml" --out "$TMP/s" planner.object_gain_factor=0,3000
+fails "unexpected argument 'extra'" run "$SC" --planner ours --out "$TMP/r" extra
+fails "unexpected argument 'extra'" validate "$SC" extra
+fails "unexpected argument 'extra'" render "$SC" --out "$TMP/v" extra
+fails "unexpected argument 'extra'" detect "$SC" --out "$TMP/d" extra
+fails "unexpected argument 'extra'" analyze "$TMP" extra
+fails "unexpected argument 'extra'" report "$TMP" extra
+fails "unexpected argument 'extra'" regress "$TMP" --baseline x.json extra
+fails "unexpected argument 'extra'" export x.map --ply y.ply extra
+fails "unexpected argument 'extra'" maze --out "$TMP/m.obj" extra
+fails "unexpected argument 'extra'" version extra
+fails "unknown option --quiet" run "$SC" --planner ours --quiet
+fails "unknown option --resmue" sweep "$SRC/scenarios/ci_sweep.yaml" --out "$TMP/s" --resmue
+fails "unknown option --ot" sweep "$SRC/scenarios/ci_sweep.yaml" --ot "$TMP/s" --jobs 1
+fails "option --seed needs a value" run "$SC" --planner ours --seed
+fails "unknown command 'nosuch'" help nosuch
+# Nothing was written by the refused commands.
+test ! -e "$TMP/s" && test ! -e "$TMP/r" && test ! -e "$TMP/m.obj"
+"$OOE" help run > "$TMP/help.txt"
+"$OOE" run --help > "$TMP/help2.txt"
+cmp "$TMP/help.txt" "$TMP/help2.txt"
+grep -q "usage: ooe run" "$TMP/help.txt"
+echo "cli strict ok"
