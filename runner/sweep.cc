@@ -1,5 +1,6 @@
 #include "runner/sweep.h"
 
+#include <sched.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -7,6 +8,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <filesystem>
@@ -91,32 +93,74 @@ void writeFailed(const TrialSpec& spec, const SweepPlan& plan, const std::string
   ::_exit(code);
 }
 
+// Progress on stderr. On a terminal: one line rewritten in place (carriage return). Into a file or
+// a pipe (a cluster job's log): one line per finished trial, as ctest prints, never a carriage
+// return.
 class Progress {
  public:
-  Progress(bool enabled, int total, int skipped)
-      : enabled_(enabled), total_(total), skipped_(skipped), t0_(clock::now()) {}
+  enum class Mode { kOff, kLive, kLines };
+  Progress(Mode mode, int total, int skipped, int jobs)
+      : mode_(mode), total_(total), skipped_(skipped), t0_(clock::now()) {
+    if (mode_ == Mode::kLines) {
+      std::fprintf(stderr, "sweep: %d trials to run (%d of %d already complete), %d at once\n",
+                   total_ - skipped_, skipped_, total_, jobs);
+      std::fflush(stderr);
+    }
+  }
+  // Live refresh (terminal only).
   void update(int done, int failed, int running, bool final = false) {
-    if (!enabled_) return;
-    const double elapsed = std::chrono::duration<double>(clock::now() - t0_).count();
-    const int remaining = total_ - skipped_ - done;
-    std::string eta = "?";
-    if (done > 0) eta = formatDuration(elapsed / done * remaining);
-    std::fprintf(stderr, "\r\033[Ksweep: %d/%d done%s, %d failed, %d running, %s elapsed, ETA %s",
-                 done + skipped_, total_,
-                 skipped_ > 0 ? (" (" + std::to_string(skipped_) + " resumed)").c_str() : "",
-                 failed, running, formatDuration(elapsed).c_str(), eta.c_str());
+    if (mode_ != Mode::kLive) return;
+    std::fprintf(stderr, "\r\033[Ksweep: %s", counts(done, failed, running).c_str());
     if (final) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+  // A trial ended (counts already include it).
+  void finished(const std::string& key, const std::string& status, double wall_s, int done,
+                int failed, int running) {
+    if (mode_ == Mode::kLive) {
+      update(done, failed, running);
+      return;
+    }
+    if (mode_ != Mode::kLines) return;
+    std::fprintf(stderr, "sweep: %s %s (%.1f s); %s\n", key.c_str(), status.c_str(), wall_s,
+                 counts(done, failed, running).c_str());
     std::fflush(stderr);
   }
 
  private:
   using clock = std::chrono::steady_clock;
-  bool enabled_;
+  std::string counts(int done, int failed, int running) const {
+    const double elapsed = std::chrono::duration<double>(clock::now() - t0_).count();
+    const int remaining = total_ - skipped_ - done;
+    std::string eta = "?";
+    if (done > 0) eta = formatDuration(elapsed / done * remaining);
+    char buf[256];
+    std::snprintf(buf, sizeof(buf), "%d/%d done%s, %d failed, %d running, %s elapsed, ETA %s",
+                  done + skipped_, total_,
+                  skipped_ > 0 ? (" (" + std::to_string(skipped_) + " resumed)").c_str() : "",
+                  failed, running, formatDuration(elapsed).c_str(), eta.c_str());
+    return buf;
+  }
+  Mode mode_;
   int total_, skipped_;
   clock::time_point t0_;
 };
 
 }  // namespace
+
+int defaultJobs() {
+  long cpus = 0;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof(set), &set) == 0) cpus = CPU_COUNT(&set);
+  if (cpus <= 0) cpus = ::sysconf(_SC_NPROCESSORS_ONLN);
+  if (const char* slurm = std::getenv("SLURM_CPUS_PER_TASK")) {
+    char* end = nullptr;
+    const long n = std::strtol(slurm, &end, 10);
+    if (end != slurm && *end == '\0' && n > 0 && (cpus <= 0 || n < cpus)) cpus = n;
+  }
+  return static_cast<int>(std::max(1L, cpus));
+}
 
 int SweepReport::failed() const {
   const auto it = by_status.find("failed");
@@ -259,8 +303,11 @@ SweepReport runSweep(const SweepPlan& plan, const TrialFunction& trial,
     queue.push_back(t);
   }
 
-  const bool show = options.progress < 0 ? ::isatty(2) != 0 : options.progress > 0;
-  Progress progress(show, report.in_shard, report.skipped);
+  using Mode = Progress::Mode;
+  const Mode mode = options.progress == 0 ? Mode::kOff
+                    : ::isatty(2) != 0    ? Mode::kLive
+                                          : Mode::kLines;
+  Progress progress(mode, report.in_shard, report.skipped, options.jobs);
   struct Running {
     TrialSpec spec;
     std::string dir;
@@ -319,7 +366,10 @@ SweepReport runSweep(const SweepPlan& plan, const TrialFunction& trial,
     ++report.by_status[status];
     ++report.ran;
     ++done;
-    progress.update(done, report.failed(), static_cast<int>(running.size()));
+    progress.finished(
+        trialKey(r.spec), status,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - r.start).count(), done,
+        report.failed(), static_cast<int>(running.size()));
   }
   progress.update(done, report.failed(), 0, true);
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

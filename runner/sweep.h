@@ -60,7 +60,9 @@ struct SweepOptions {
   bool retry_failed = false;  // With resume: rerun trials whose trial.json says failed.
   bool overwrite = false;     // Rerun every trial and replace the manifest (`ooe run`).
   ShardSpec shard;
-  int progress = -1;  // Progress line on stderr: -1 when stderr is a TTY, 0 off, 1 on.
+  // Progress on stderr, 0 off: else a line rewritten in place on a terminal, one line per finished
+  // trial into a file or pipe.
+  int progress = -1;
 };
 
 struct SweepReport {
@@ -75,6 +77,10 @@ struct SweepReport {
 
 // "<scenario>/<planner>/<seed>": the trial's key and its folder under trials/.
 std::string trialKey(const scenarios::TrialSpec& spec);
+// Worker processes a sweep starts by default: the CPUs of this process's affinity mask (what
+// taskset or a cluster allocation grants, not every CPU of the node), at most SLURM_CPUS_PER_TASK
+// where that is a positive integer; at least 1.
+int defaultJobs();
 std::string trialDir(const std::string& out_dir, const scenarios::TrialSpec& spec);
 // True when `path` holds a parseable trial.json with a format and a status (written last).
 bool trialComplete(const std::string& path, std::string* status = nullptr);

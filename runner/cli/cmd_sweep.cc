@@ -21,13 +21,16 @@ constexpr const char* kUsage =
     "and DIR/trials/<scenario>/<planner>/<seed>/ (docs/results-format.md).\n"
     "\n"
     "  --out DIR       results folder (required); refused when it holds another sweep\n"
-    "  --jobs N        worker processes at once (default: the number of CPUs)\n"
+    "  --jobs N        worker processes at once (default: the CPUs this process may run on,\n"
+    "                  its affinity mask as taskset or a Slurm allocation sets it, or\n"
+    "                  SLURM_CPUS_PER_TASK where that is set and smaller)\n"
     "  --resume        skip trials whose trial.json is complete; rerun the rest\n"
     "  --retry-failed  with --resume, also rerun trials recorded as failed\n"
     "  --shard I/N     run only trials with grid index % N == I-1 (cluster job arrays: one shard\n"
     "                  per task, each with its own --out; join them with `ooe merge`)\n"
-    "  --progress      always print the progress line (default: only when stderr is a terminal)\n"
-    "  --quiet         never print it\n"
+    "  --progress      print progress (the default): on a terminal one line kept up to date,\n"
+    "                  into a file or pipe one line per finished trial (no carriage returns)\n"
+    "  --quiet         print no progress\n"
     "\n"
     "Exit status: 0 when the sweep ran (failed trials are results), 2 bad input, 1 internal "
     "error.\n";
@@ -42,8 +45,7 @@ int runSweepCommand(int argc, char** argv) {
   const std::string sweep_path = args.positional(0, "SWEEP.yaml");
   ooe::runner::SweepOptions opt;
   opt.out_dir = args.require("out");
-  const long cpus = ::sysconf(_SC_NPROCESSORS_ONLN);
-  opt.jobs = static_cast<int>(args.getInt("jobs", cpus > 0 ? cpus : 1));
+  opt.jobs = static_cast<int>(args.getInt("jobs", ooe::runner::defaultJobs()));
   if (opt.jobs < 1) throw ooe::InputError("--jobs: must be >= 1");
   opt.resume = args.has("resume");
   opt.retry_failed = args.has("retry-failed");

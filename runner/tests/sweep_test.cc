@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sched.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,6 +13,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -142,6 +144,69 @@ TEST(Sweep, ThrowingAndCrashingTrialsAreRecordedAsFailed) {
   EXPECT_EQ(manifest["grid"].size(), 8u);
   EXPECT_EQ(manifest["scenarios"]["toy"], "name: toy\n");
   EXPECT_FALSE(manifest["provenance"]["git_hash"].get<std::string>().empty());
+}
+
+// Into a file (a cluster job's log): one line per finished trial with the counts, no carriage
+// returns; off with progress = 0.
+TEST(Sweep, ProgressIntoAFileIsOneLinePerFinishedTrial) {
+  TempDir tmp;
+  const SweepPlan plan = makePlan({"ours", "aeos"}, 2);
+  SweepOptions opt;
+  opt.out_dir = tmp.str();
+  opt.jobs = 2;
+  ::testing::internal::CaptureStderr();
+  runSweep(plan, fakeTrial, opt);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(err.find('\r'), std::string::npos) << err;
+  std::vector<std::string> lines;
+  std::istringstream in(err);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 5u) << err;  // A header, then one per trial.
+  EXPECT_NE(lines[0].find("4 trials to run"), std::string::npos) << lines[0];
+  std::set<std::string> keys;
+  for (size_t i = 1; i < lines.size(); ++i) {
+    EXPECT_NE(lines[i].find(" completed ("), std::string::npos) << lines[i];
+    EXPECT_NE(lines[i].find(std::to_string(i) + "/4 done, 0 failed"), std::string::npos)
+        << lines[i];
+    EXPECT_NE(lines[i].find("ETA"), std::string::npos) << lines[i];
+    keys.insert(lines[i].substr(0, lines[i].find(" completed")));
+  }
+  EXPECT_EQ(keys.size(), 4u);  // Each trial named once.
+
+  TempDir quiet;
+  opt.out_dir = quiet.str();
+  opt.progress = 0;
+  ::testing::internal::CaptureStderr();
+  runSweep(plan, fakeTrial, opt);
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+}
+
+// --jobs by default: the CPUs this process may run on, capped by SLURM_CPUS_PER_TASK.
+TEST(Sweep, DefaultJobsFollowTheAffinityMaskAndSlurm) {
+  cpu_set_t all;
+  ASSERT_EQ(::sched_getaffinity(0, sizeof(all), &all), 0);
+  const char* slurm_was = std::getenv("SLURM_CPUS_PER_TASK");
+  const std::string slurm_saved = slurm_was ? slurm_was : "";
+  ::unsetenv("SLURM_CPUS_PER_TASK");
+  EXPECT_EQ(defaultJobs(), CPU_COUNT(&all));
+  int first = 0;
+  while (!CPU_ISSET(first, &all)) ++first;
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(first, &one);
+  ASSERT_EQ(::sched_setaffinity(0, sizeof(one), &one), 0);
+  EXPECT_EQ(defaultJobs(), 1);  // As under taskset -c N on a many-core node.
+  ASSERT_EQ(::sched_setaffinity(0, sizeof(all), &all), 0);
+  ::setenv("SLURM_CPUS_PER_TASK", "1", 1);
+  EXPECT_EQ(defaultJobs(), 1);
+  ::setenv("SLURM_CPUS_PER_TASK", "100000", 1);  // Never more than the mask allows.
+  EXPECT_EQ(defaultJobs(), CPU_COUNT(&all));
+  ::setenv("SLURM_CPUS_PER_TASK", "two", 1);  // Not a number: ignored.
+  EXPECT_EQ(defaultJobs(), CPU_COUNT(&all));
+  if (slurm_was)
+    ::setenv("SLURM_CPUS_PER_TASK", slurm_saved.c_str(), 1);
+  else
+    ::unsetenv("SLURM_CPUS_PER_TASK");
 }
 
 TEST(Sweep, ResumeSkipsCompleteTrialsAndRefusesAnotherSweep) {
