@@ -230,7 +230,9 @@ TEST(Sweep, ResumeSkipsCompleteTrialsAndRefusesAnotherSweep) {
   EXPECT_THROW(runSweep(plan, fakeTrial, opt), InputError);
 }
 
-TEST(Sweep, KilledSweepResumesWithEveryTrialExactlyOnce) {
+// kill -9, kill -TERM and Ctrl-C (SIGINT) of a sweep: its workers die with it (the shell sees
+// 137 / 143 / 130), every completed trial is kept, and --resume runs each of the rest once.
+void killAndResume(int signal) {
   TempDir tmp;
   const SweepPlan plan = makePlan({"ours", "aeos"}, 6);
   const std::string log1 = tmp / "log1.txt", log2 = tmp / "log2.txt";
@@ -266,10 +268,11 @@ TEST(Sweep, KilledSweepResumesWithEveryTrialExactlyOnce) {
   while (countComplete() < 4 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  ASSERT_EQ(::kill(sweeper, SIGKILL), 0);
+  ASSERT_EQ(::kill(sweeper, signal), 0);
   int ws = 0;
   ASSERT_EQ(::waitpid(sweeper, &ws, 0), sweeper);
   ASSERT_TRUE(WIFSIGNALED(ws));
+  EXPECT_EQ(WTERMSIG(ws), signal);
   std::this_thread::sleep_for(std::chrono::milliseconds(400));  // Workers die with the sweep.
   std::map<std::string, std::string> before;
   for (const auto& t : plan.grid) {
@@ -301,6 +304,10 @@ TEST(Sweep, KilledSweepResumesWithEveryTrialExactlyOnce) {
   }
   EXPECT_EQ(rerun.size(), plan.grid.size() - before.size());
 }
+
+TEST(Sweep, KilledSweepResumesWithEveryTrialExactlyOnce) { killAndResume(SIGKILL); }
+TEST(Sweep, TerminatedSweepResumesWithEveryTrialExactlyOnce) { killAndResume(SIGTERM); }
+TEST(Sweep, InterruptedSweepResumesWithEveryTrialExactlyOnce) { killAndResume(SIGINT); }
 
 TEST(Sweep, ShardsMergedEqualTheUnshardedSweep) {
   TempDir tmp;
