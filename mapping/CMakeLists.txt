@@ -13,9 +13,10 @@ ooe_add_tests(mapping ooe::mapping
   tests/tsdf_test.cc
   tests/esdf_test.cc
   tests/wavefront_test.cc
-  tests/checkpoint_test.cc)
+  tests/checkpoint_test.cc
+  tests/checkpoint_corrupt_test.cc)
 # The PLY test reads the export with assimp, as a user's tools would (test only: mapping/ itself
 # never links assimp).
 if(TARGET ooe_mapping_tests)
-  target_link_libraries(ooe_mapping_tests PRIVATE assimp::assimp)
+  target_link_libraries(ooe_mapping_tests PRIVATE assimp::assimp ZLIB::ZLIB)
 endif()

@@ -20,6 +20,11 @@
 //     float exponents)
 //     u32 labelled voxel count, then per voxel (sorted): i32 x, y, z; u16 label; u8 frontier;
 //         f32 confidence; f32 direction x, y, z
+// The reader trusts no length (a corrupt or hostile file must fail fast and small): the payload
+// sizes are checked against the file's bytes, the declared uncompressed size against zlib's
+// 1032:1 ceiling and kMaxPayloadBytes, the stream is inflated into a buffer grown with the bytes
+// it really yields, and every count against the payload bytes left before anything is sized by
+// it.
 // Version 2 stores only observed voxels (a third of an explored maze's block voxels): the explored
 // paper maze's save took ~80-100 ms in version 1, most of it building, zeroing and copying a 4 MB
 // payload. The ESDF is not stored: it is rebuilt (rebuildEsdf()) at the first ESDF read of a
@@ -29,6 +34,7 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -45,6 +51,14 @@ namespace {
 constexpr char kMagic[8] = {'O', 'O', 'E', 'M', 'A', 'P', '\r', '\n'};
 constexpr uint32_t kVersion = 2;
 constexpr size_t kHeaderBytes = 8 + 4 + 8 + 4 + 8 + 8 + 4;
+// Deflate codes at most 258 bytes in 2 bits: no stream expands more than this.
+constexpr uint64_t kMaxDeflateRatio = 1032;
+// Far above any map (the explored paper maze is ~3 MB): a header claiming more is corrupt.
+constexpr uint64_t kMaxPayloadBytes = uint64_t{1} << 30;
+// Config field count, block count and label count: the smallest valid payload.
+constexpr uint64_t kMinPayloadBytes = 12;
+// Per labelled voxel: i32 x 3, u16 label, u8 frontier, f32 confidence, f32 direction x 3.
+constexpr size_t kLabelledVoxelBytes = 12 + 2 + 1 + 4 + 12;
 
 class Writer {
  public:
@@ -108,6 +122,7 @@ class Reader {
     pos_ += n;
   }
   bool atEnd() const { return pos_ == size_; }
+  size_t remaining() const { return size_ - pos_; }
 
  private:
   const uint8_t* data_;
@@ -176,6 +191,106 @@ struct Header {
   uint64_t raw_size, comp_size;
   uint32_t crc;
 };
+
+[[noreturn]] void corrupt(const std::string& path, const std::string& what) {
+  throw InputError(path + ": corrupt map file (" + what + ")");
+}
+
+// Reads and checks the header, then the compressed payload: its size is checked against the file
+// before a byte of it is read, and the declared uncompressed size against what those bytes can
+// hold (so no corrupt header sizes an allocation).
+std::vector<uint8_t> readCompressed(const std::string& path, Header* h) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open map file");
+  in.seekg(0, std::ios::end);
+  const std::streamoff end = in.tellg();
+  in.seekg(0, std::ios::beg);
+  if (end < 0 || !in) throw InputError(path + ": cannot read map file");
+  const uint64_t file_size = static_cast<uint64_t>(end);
+  uint8_t head[kHeaderBytes];
+  const size_t head_size = static_cast<size_t>(std::min<uint64_t>(file_size, kHeaderBytes));
+  if (!in.read(reinterpret_cast<char*>(head), static_cast<std::streamsize>(head_size)))
+    throw InputError(path + ": cannot read map file");
+  if (head_size < 8 || std::memcmp(head, kMagic, 8) != 0)
+    throw InputError(path + ": not an ooe map file (bad magic)");
+  if (head_size < kHeaderBytes)
+    throw InputError(path + ": truncated map file (header is " + std::to_string(head_size) +
+                     " of " + std::to_string(kHeaderBytes) + " bytes)");
+  Reader hr(head + 8, kHeaderBytes - 8, path);
+  h->version = hr.get<uint32_t>("header");
+  if (h->version > kVersion)
+    throw InputError(path + ": map format version " + std::to_string(h->version) +
+                     " is newer than this ooe supports (version " + std::to_string(kVersion) +
+                     "); use a newer ooe");
+  if (h->version == 0) corrupt(path, "version 0");
+  h->voxel_size = hr.get<double>("header");
+  h->voxels_per_side = hr.get<uint32_t>("header");
+  h->raw_size = hr.get<uint64_t>("header");
+  h->comp_size = hr.get<uint64_t>("header");
+  h->crc = hr.get<uint32_t>("header");
+  if (!std::isfinite(h->voxel_size) || !(h->voxel_size > 0))
+    corrupt(path, "header voxel size " + std::to_string(h->voxel_size));
+  const uint64_t present = file_size - kHeaderBytes;
+  if (present < h->comp_size)
+    throw InputError(path + ": truncated map file (" + std::to_string(present) + " of " +
+                     std::to_string(h->comp_size) + " payload bytes)");
+  if (present > h->comp_size) corrupt(path, "trailing bytes after the payload");
+  const std::string sizes = "declared uncompressed size " + std::to_string(h->raw_size);
+  if (h->raw_size < kMinPayloadBytes)
+    corrupt(path, sizes + " is below the smallest payload, " + std::to_string(kMinPayloadBytes));
+  if (h->raw_size > kMaxPayloadBytes)
+    corrupt(path, sizes + " exceeds the limit of " + std::to_string(kMaxPayloadBytes) + " bytes");
+  if (h->raw_size > kMaxDeflateRatio * h->comp_size)
+    corrupt(path, sizes + " is more than zlib's " + std::to_string(kMaxDeflateRatio) +
+                      ":1 can hold in " + std::to_string(h->comp_size) + " compressed bytes");
+  if (h->comp_size > compressBound(static_cast<uLong>(h->raw_size)))
+    corrupt(path, "compressed size " + std::to_string(h->comp_size) + " exceeds zlib's bound for " +
+                      std::to_string(h->raw_size) + " bytes");
+  std::vector<uint8_t> comp(static_cast<size_t>(h->comp_size));
+  if (!in.read(reinterpret_cast<char*>(comp.data()), static_cast<std::streamsize>(comp.size())))
+    throw InputError(path + ": cannot read the map file's payload");
+  return comp;
+}
+
+// Inflates exactly h.raw_size bytes. The buffer grows with the bytes the stream really yields
+// (starting small, doubling), never to the declared size up front: a header whose size is wrong
+// costs what the stream holds, and a stream that goes on past the declared size stops there.
+std::vector<uint8_t> inflatePayload(const std::string& path, const std::vector<uint8_t>& comp,
+                                    const Header& h) {
+  std::vector<uint8_t> raw(static_cast<size_t>(std::min<uint64_t>(h.raw_size, 4 * comp.size())));
+  z_stream zs{};
+  if (inflateInit(&zs) != Z_OK) throw std::runtime_error(path + ": zlib inflateInit failed");
+  zs.next_in = const_cast<Bytef*>(comp.data());
+  zs.avail_in = static_cast<uInt>(comp.size());  // <= compressBound(kMaxPayloadBytes).
+  uint8_t spare = 0;                             // Room for a byte past the declared size.
+  int ret = Z_OK;
+  for (;;) {
+    const size_t done = zs.total_out;
+    if (done == raw.size() && done < h.raw_size)
+      raw.resize(static_cast<size_t>(std::min<uint64_t>(h.raw_size, 2 * raw.size() + 4096)));
+    if (done < raw.size()) {
+      zs.next_out = raw.data() + done;
+      zs.avail_out = static_cast<uInt>(raw.size() - done);
+    } else {
+      zs.next_out = &spare;
+      zs.avail_out = 1;
+    }
+    ret = inflate(&zs, Z_NO_FLUSH);
+    if (ret != Z_OK || zs.total_out > h.raw_size) break;
+  }
+  const uint64_t produced = zs.total_out;
+  const bool input_left = zs.avail_in != 0;
+  inflateEnd(&zs);
+  if (produced > h.raw_size)
+    corrupt(path,
+            "payload decodes to more than the declared " + std::to_string(h.raw_size) + " bytes");
+  if (ret != Z_STREAM_END) corrupt(path, "compressed payload does not decode");
+  if (produced != h.raw_size)
+    corrupt(path, "payload decodes to " + std::to_string(produced) +
+                      " bytes, the header declares " + std::to_string(h.raw_size));
+  if (input_left) corrupt(path, "bytes after the compressed stream");
+  return raw;
+}
 
 }  // namespace
 
@@ -298,46 +413,17 @@ std::vector<LabelledVoxel> SemanticMap::loadLabelledVoxels(const std::string& pa
 }
 
 SemanticMap SemanticMap::read(const std::string& path, std::vector<LabelledVoxel>* labels_only) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open map file");
-  std::vector<uint8_t> file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (file.size() < 8 || std::memcmp(file.data(), kMagic, 8) != 0)
-    throw InputError(path + ": not an ooe map file (bad magic)");
-  if (file.size() < kHeaderBytes)
-    throw InputError(path + ": truncated map file (header is " + std::to_string(file.size()) +
-                     " of " + std::to_string(kHeaderBytes) + " bytes)");
-  Reader hr(file.data() + 8, kHeaderBytes - 8, path);
   Header h;
-  h.version = hr.get<uint32_t>("header");
-  if (h.version > kVersion)
-    throw InputError(path + ": map format version " + std::to_string(h.version) +
-                     " is newer than this ooe supports (version " + std::to_string(kVersion) +
-                     "); use a newer ooe");
-  if (h.version == 0) throw InputError(path + ": corrupt map file (version 0)");
-  h.voxel_size = hr.get<double>("header");
-  h.voxels_per_side = hr.get<uint32_t>("header");
-  h.raw_size = hr.get<uint64_t>("header");
-  h.comp_size = hr.get<uint64_t>("header");
-  h.crc = hr.get<uint32_t>("header");
-  if (file.size() - kHeaderBytes < h.comp_size)
-    throw InputError(path + ": truncated map file (" + std::to_string(file.size() - kHeaderBytes) +
-                     " of " + std::to_string(h.comp_size) + " payload bytes)");
-  if (file.size() - kHeaderBytes > h.comp_size)
-    throw InputError(path + ": corrupt map file (trailing bytes after the payload)");
-  if (h.raw_size > (uint64_t{1} << 34))
-    throw InputError(path + ": corrupt map file (implausible payload size)");
-  std::vector<uint8_t> raw(h.raw_size);
-  uLongf raw_size = h.raw_size;
-  if (uncompress(raw.data(), &raw_size, file.data() + kHeaderBytes, h.comp_size) != Z_OK ||
-      raw_size != h.raw_size)
-    throw InputError(path + ": corrupt map file (compressed payload does not decode)");
+  const std::vector<uint8_t> comp = readCompressed(path, &h);
+  const std::vector<uint8_t> raw = inflatePayload(path, comp, h);
   if (static_cast<uint32_t>(crc32(0L, raw.data(), static_cast<uInt>(raw.size()))) != h.crc)
-    throw InputError(path + ": corrupt map file (CRC mismatch)");
+    corrupt(path, "CRC mismatch");
 
   Reader r(raw.data(), raw.size(), path);
   MapConfig config;
   const uint32_t fields = r.get<uint32_t>("config");
-  if (fields > 1000) throw InputError(path + ": corrupt map file (config field count)");
+  // A field is at least a name length, a type and a one-byte value.
+  if (fields > 1000 || fields > r.remaining() / 6) corrupt(path, "config field count");
   for (uint32_t f = 0; f < fields; ++f) {
     ConfigSetter s;
     s.name = r.getString("config");
@@ -356,7 +442,7 @@ SemanticMap SemanticMap::read(const std::string& path, std::vector<LabelledVoxel
         s.s = r.getString("config");
         break;
       default:
-        throw InputError(path + ": corrupt map file (config field type)");
+        corrupt(path, "config field type");
     }
     config.visit(s);
   }
@@ -364,68 +450,82 @@ SemanticMap SemanticMap::read(const std::string& path, std::vector<LabelledVoxel
   if (!config.isValid(&why)) throw InputError(path + ": stored map config invalid: " + why);
   if (config.voxel_size_m != h.voxel_size ||
       static_cast<uint32_t>(config.voxels_per_side) != h.voxels_per_side)
-    throw InputError(path + ": corrupt map file (header and config disagree on the layout)");
+    corrupt(path, "header and config disagree on the layout");
 
   SemanticMap map(config);
   Impl& m = *map.impl_;
+  const size_t n3 = static_cast<size_t>(m.n3);
+  const size_t mask_bytes = (n3 + 7) / 8;
   const uint32_t num_blocks = r.get<uint32_t>("block count");
-  std::vector<float> dist(m.n3), weight(m.n3);
-  std::vector<uint8_t> mask(static_cast<size_t>(m.n3 + 7) / 8);
+  // Each block takes at least its index and its voxels (version 1) or its count and mask.
+  const size_t min_block_bytes = 12 + (h.version == 1 ? 8 * n3 : 4 + mask_bytes);
+  if (num_blocks > r.remaining() / min_block_bytes)
+    corrupt(path, "block count " + std::to_string(num_blocks) + " needs at least " +
+                      std::to_string(static_cast<uint64_t>(num_blocks) * min_block_bytes) +
+                      " payload bytes, " + std::to_string(r.remaining()) + " remain");
+  std::vector<float> dist, weight;
+  std::vector<uint8_t> mask(num_blocks > 0 ? mask_bytes : 0);
   std::unordered_set<uint64_t> block_keys;
+  block_keys.reserve(num_blocks);
   for (uint32_t k = 0; k < num_blocks; ++k) {
     BlockIndex bi;
     bi.x() = r.get<int32_t>("block index");
     bi.y() = r.get<int32_t>("block index");
     bi.z() = r.get<int32_t>("block index");
-    if ((bi.array().abs() > (1 << 19)).any())
-      throw InputError(path + ": corrupt map file (block index out of range)");
-    if (!block_keys.insert(packIndex(bi)).second)
-      throw InputError(path + ": corrupt map file (duplicate block)");
+    if ((bi.array().abs() > (1 << 19)).any()) corrupt(path, "block index out of range");
+    if (!block_keys.insert(packIndex(bi)).second) corrupt(path, "duplicate block");
     // Which voxels are stored: version 1 all n^3, version 2 a count and a bitmask.
-    uint32_t count = static_cast<uint32_t>(m.n3);
+    uint32_t count = static_cast<uint32_t>(n3);
     if (h.version == 1) {
       std::fill(mask.begin(), mask.end(), uint8_t{0xFF});
     } else {
       count = r.get<uint32_t>("TSDF block");
-      if (count > static_cast<uint32_t>(m.n3))
-        throw InputError(path + ": corrupt map file (observed voxel count of a block)");
+      if (count > n3) corrupt(path, "observed voxel count of a block");
       for (uint8_t& byte : mask) byte = r.get<uint8_t>("TSDF block mask");
       uint32_t set = 0;
       for (uint8_t byte : mask) set += static_cast<uint32_t>(__builtin_popcount(byte));
-      if (set != count)
-        throw InputError(path + ": corrupt map file (block mask and count disagree)");
+      if (set != count) corrupt(path, "block mask and count disagree");
     }
     if (labels_only != nullptr) {  // Skip the TSDF: no blocks are built.
       r.skip(8 * static_cast<size_t>(count), "TSDF block");
       continue;
     }
+    r.need(8 * static_cast<size_t>(count), "TSDF block");
+    dist.resize(count);
+    weight.resize(count);
     r.getPlanar(dist.data(), count, "TSDF block");
     r.getPlanar(weight.data(), count, "TSDF block");
+    for (uint32_t j = 0; j < count; ++j)
+      if (!std::isfinite(dist[j]) || !std::isfinite(weight[j]) || weight[j] < 0)
+        corrupt(path, "non-finite TSDF value");
     Block* b = m.allocate(bi);
     uint32_t j = 0;
-    for (int i = 0; i < m.n3; ++i) {
+    for (size_t i = 0; i < n3; ++i) {
       if (!(mask[i >> 3] & (1u << (i & 7)))) continue;
-      if (!std::isfinite(dist[j]) || !std::isfinite(weight[j]) || weight[j] < 0)
-        throw InputError(path + ": corrupt map file (non-finite TSDF value)");
       b->tsdf[i].distance = dist[j];
       b->tsdf[i].weight = weight[j];
       ++j;
     }
   }
   const uint32_t num_labelled = r.get<uint32_t>("label count");
+  // The labels end the payload: their count must fill it exactly.
+  if (static_cast<uint64_t>(num_labelled) * kLabelledVoxelBytes != r.remaining())
+    corrupt(path, "label count " + std::to_string(num_labelled) + " needs " +
+                      std::to_string(static_cast<uint64_t>(num_labelled) * kLabelledVoxelBytes) +
+                      " payload bytes, " + std::to_string(r.remaining()) + " remain");
+  if (labels_only != nullptr) labels_only->reserve(labels_only->size() + num_labelled);
   for (uint32_t k = 0; k < num_labelled; ++k) {
     Eigen::Vector3i v;
     v.x() = r.get<int32_t>("labelled voxel");
     v.y() = r.get<int32_t>("labelled voxel");
     v.z() = r.get<int32_t>("labelled voxel");
-    if ((v.array().abs() > (1 << 20) - 64).any())
-      throw InputError(path + ": corrupt map file (voxel index out of range)");
+    if ((v.array().abs() > (1 << 20) - 64).any()) corrupt(path, "voxel index out of range");
     SemanticVoxel s;
     s.label = r.get<uint16_t>("labelled voxel");
     s.frontier = r.get<uint8_t>("labelled voxel");
     s.confidence = r.get<float>("labelled voxel");
     for (float& d : s.direction) d = r.get<float>("labelled voxel");
-    if (s.label == 0) throw InputError(path + ": corrupt map file (label 0 stored)");
+    if (s.label == 0) corrupt(path, "label 0 stored");
     if (labels_only != nullptr) {
       labels_only->push_back(m.labelledOf(v, s));
       continue;
@@ -434,7 +534,7 @@ SemanticMap SemanticMap::read(const std::string& path, std::vector<LabelledVoxel
     if (t->label == 0) m.findW(m.blockOf(v))->markLabelled(m.linearOf(v));
     *t = s;
   }
-  if (!r.atEnd()) throw InputError(path + ": corrupt map file (unread payload bytes)");
+  if (!r.atEnd()) corrupt(path, "unread payload bytes");
   // The ESDF is rebuilt at its first read (or now, with esdf_update = every_frame): the analysis
   // only counts labels.
   m.esdf_rebuild = true;
