@@ -24,7 +24,8 @@
 // sizes are checked against the file's bytes, the declared uncompressed size against zlib's
 // 1032:1 ceiling and kMaxPayloadBytes, the stream is inflated into a buffer grown with the bytes
 // it really yields, and every count against the payload bytes left before anything is sized by
-// it.
+// it. A repeated block or labelled voxel is corruption for load() and loadLabelledVoxels() alike,
+// and both check the same TSDF and label values, so they accept exactly the same files.
 // Version 2 stores only observed voxels (a third of an explored maze's block voxels): the explored
 // paper maze's save took ~80-100 ms in version 1, most of it building, zeroing and copying a 4 MB
 // payload. The ESDF is not stored: it is rebuilt (rebuildEsdf()) at the first ESDF read of a
@@ -116,10 +117,6 @@ class Reader {
       std::memcpy(&v[i], b, 4);
     }
     pos_ += 4 * count;
-  }
-  void skip(size_t n, const char* what) {
-    need(n, what);
-    pos_ += n;
   }
   bool atEnd() const { return pos_ == size_; }
   size_t remaining() const { return size_ - pos_; }
@@ -473,7 +470,9 @@ SemanticMap SemanticMap::read(const std::string& path, std::vector<LabelledVoxel
     bi.y() = r.get<int32_t>("block index");
     bi.z() = r.get<int32_t>("block index");
     if ((bi.array().abs() > (1 << 19)).any()) corrupt(path, "block index out of range");
-    if (!block_keys.insert(packIndex(bi)).second) corrupt(path, "duplicate block");
+    if (!block_keys.insert(packIndex(bi)).second)
+      corrupt(path, "block (" + std::to_string(bi.x()) + ", " + std::to_string(bi.y()) + ", " +
+                        std::to_string(bi.z()) + ") repeats");
     // Which voxels are stored: version 1 all n^3, version 2 a count and a bitmask.
     uint32_t count = static_cast<uint32_t>(n3);
     if (h.version == 1) {
@@ -486,10 +485,7 @@ SemanticMap SemanticMap::read(const std::string& path, std::vector<LabelledVoxel
       for (uint8_t byte : mask) set += static_cast<uint32_t>(__builtin_popcount(byte));
       if (set != count) corrupt(path, "block mask and count disagree");
     }
-    if (labels_only != nullptr) {  // Skip the TSDF: no blocks are built.
-      r.skip(8 * static_cast<size_t>(count), "TSDF block");
-      continue;
-    }
+    // Both readers check the values (they accept the same files); only load() builds blocks.
     r.need(8 * static_cast<size_t>(count), "TSDF block");
     dist.resize(count);
     weight.resize(count);
@@ -498,6 +494,7 @@ SemanticMap SemanticMap::read(const std::string& path, std::vector<LabelledVoxel
     for (uint32_t j = 0; j < count; ++j)
       if (!std::isfinite(dist[j]) || !std::isfinite(weight[j]) || weight[j] < 0)
         corrupt(path, "non-finite TSDF value");
+    if (labels_only != nullptr) continue;
     Block* b = m.allocate(bi);
     uint32_t j = 0;
     for (size_t i = 0; i < n3; ++i) {
@@ -513,6 +510,8 @@ SemanticMap SemanticMap::read(const std::string& path, std::vector<LabelledVoxel
     corrupt(path, "label count " + std::to_string(num_labelled) + " needs " +
                       std::to_string(static_cast<uint64_t>(num_labelled) * kLabelledVoxelBytes) +
                       " payload bytes, " + std::to_string(r.remaining()) + " remain");
+  std::unordered_set<uint64_t> label_keys;
+  label_keys.reserve(num_labelled);
   if (labels_only != nullptr) labels_only->reserve(labels_only->size() + num_labelled);
   for (uint32_t k = 0; k < num_labelled; ++k) {
     Eigen::Vector3i v;
@@ -520,18 +519,24 @@ SemanticMap SemanticMap::read(const std::string& path, std::vector<LabelledVoxel
     v.y() = r.get<int32_t>("labelled voxel");
     v.z() = r.get<int32_t>("labelled voxel");
     if ((v.array().abs() > (1 << 20) - 64).any()) corrupt(path, "voxel index out of range");
+    if (!label_keys.insert(packIndex(v)).second)
+      corrupt(path, "labelled voxel (" + std::to_string(v.x()) + ", " + std::to_string(v.y()) +
+                        ", " + std::to_string(v.z()) + ") repeats");
     SemanticVoxel s;
     s.label = r.get<uint16_t>("labelled voxel");
     s.frontier = r.get<uint8_t>("labelled voxel");
     s.confidence = r.get<float>("labelled voxel");
     for (float& d : s.direction) d = r.get<float>("labelled voxel");
     if (s.label == 0) corrupt(path, "label 0 stored");
+    if (!std::isfinite(s.confidence) || !std::isfinite(s.direction[0]) ||
+        !std::isfinite(s.direction[1]) || !std::isfinite(s.direction[2]))
+      corrupt(path, "non-finite label value");
     if (labels_only != nullptr) {
       labels_only->push_back(m.labelledOf(v, s));
       continue;
     }
     SemanticVoxel* t = m.semanticW(v);
-    if (t->label == 0) m.findW(m.blockOf(v))->markLabelled(m.linearOf(v));
+    m.findW(m.blockOf(v))->markLabelled(m.linearOf(v));  // Each voxel once (checked above).
     *t = s;
   }
   if (!r.atEnd()) corrupt(path, "unread payload bytes");

@@ -199,7 +199,8 @@ class SemanticMap {
   static std::vector<LabelledVoxel> loadLabelledVoxels(const std::string& path);
 
  private:
-  // load() and loadLabelledVoxels(): with labels_only, fills it and skips the TSDF.
+  // load() and loadLabelledVoxels(): with labels_only, fills it and builds no blocks (both check
+  // the whole file alike).
   static SemanticMap read(const std::string& path, std::vector<LabelledVoxel>* labels_only);
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -1,6 +1,6 @@
 // Corrupt checkpoints: every size and count a file declares is checked against the bytes present
-// before anything is sized by it, by both readers (load, loadLabelledVoxels). The work a corrupt
-// file costs is bounded by counting the bytes the reader allocates.
+// before anything is sized by it, and both readers (load, loadLabelledVoxels) refuse the same
+// files. The work a corrupt file costs is bounded by counting the bytes the reader allocates.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -301,6 +301,42 @@ TEST_F(CorruptCheckpoint, CountsInsideThePayloadAreCheckedAgainstItsBytes) {
   // Config: the field count, and the first field name's length.
   expectRefused(withPayloadU32(0, 0xFFFFFFFFu), "config field count", "2^32-1 fields");
   expectRefused(withPayloadU32(4, 0xFFFFFFF0u), "payload ends inside config", "name length");
+}
+
+// A repeat is corruption for both readers (the full load used to keep the last copy of a
+// labelled voxel and the labels-only read to list both).
+TEST_F(CorruptCheckpoint, RepeatedLabelledVoxelOrBlockIsRefusedByBothReaders) {
+  MapFile f = valid_;
+  const auto label = f.payload.begin() + static_cast<std::ptrdiff_t>(f.first_label_at);
+  const Bytes first_label(label, label + kLabelBytes);
+  Bytes changed = first_label;
+  changed[14] ^= 1;  // The repeat disagrees on the frontier flag: still the same voxel.
+  f.payload.insert(label + kLabelBytes, changed.begin(), changed.end());
+  setAt<uint32_t>(&f.payload, f.label_count_at, getAt<uint32_t>(f.payload, f.label_count_at) + 1);
+  const std::string where = "(" + std::to_string(getAt<int32_t>(first_label, 0)) + ", " +
+                            std::to_string(getAt<int32_t>(first_label, 4)) + ", " +
+                            std::to_string(getAt<int32_t>(first_label, 8)) + ")";
+  expectRefused(join(f), "labelled voxel " + where + " repeats", "repeated label");
+
+  f = valid_;
+  const auto block = f.payload.begin() + static_cast<std::ptrdiff_t>(f.first_block_at);
+  const Bytes first_block(block, block + static_cast<std::ptrdiff_t>(f.first_block_bytes));
+  f.payload.insert(block + static_cast<std::ptrdiff_t>(f.first_block_bytes), first_block.begin(),
+                   first_block.end());
+  setAt<uint32_t>(&f.payload, f.block_count_at, getAt<uint32_t>(f.payload, f.block_count_at) + 1);
+  expectRefused(join(f), "repeats", "repeated block");
+}
+
+// The labels-only read checks the TSDF values it skips, as the full load does.
+TEST_F(CorruptCheckpoint, BothReadersRefuseANonFiniteTsdfValue) {
+  MapFile f = valid_;
+  const uint32_t n = getAt<uint32_t>(good_, kVoxelsPerSideAt);
+  const size_t observed = getAt<uint32_t>(f.payload, f.first_block_at + 12);
+  // The first distance's bytes are planar: byte k at dist_at + k * observed. 0x7FC00000 is a NaN.
+  const size_t dist_at = f.first_block_at + 16 + (static_cast<size_t>(n) * n * n + 7) / 8;
+  const uint8_t nan[4] = {0x00, 0x00, 0xC0, 0x7F};
+  for (int k = 0; k < 4; ++k) f.payload[dist_at + k * observed] = nan[k];
+  expectRefused(join(f), "non-finite TSDF value", "NaN distance");
 }
 
 }  // namespace
