@@ -29,6 +29,9 @@ if(OOE_BUILD_TESTS)
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/ci_regress $<TARGET_FILE:ooe>
                    ${PROJECT_BINARY_DIR}/ci_regression)
   set_tests_properties(runner.cli.ci_regression PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+  add_test(NAME runner.cli.merge_incomplete
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_merge_test.sh $<TARGET_FILE:ooe>
+                   ${PROJECT_SOURCE_DIR})
   add_test(NAME runner.cli.strict_arguments
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_strict_test.sh $<TARGET_FILE:ooe>
                    ${PROJECT_SOURCE_DIR})

@@ -376,6 +376,30 @@ SweepReport runSweep(const SweepPlan& plan, const TrialFunction& trial,
   return report;
 }
 
+namespace {
+// The tree src as dst: files hard-linked where the file system allows (a 90-trial sweep is
+// ~1.6 GB; ooe replaces files by rename, never in place, so a link cannot change behind a
+// merge), copied elsewhere.
+void linkOrCopyTree(const fs::path& src, const fs::path& dst, MergeReport* report) {
+  fs::create_directories(dst);
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(src)) {
+    const fs::path to = dst / fs::relative(e.path(), src);
+    if (e.is_directory()) {
+      fs::create_directories(to);
+    } else {
+      std::error_code ec;
+      fs::create_hard_link(e.path(), to, ec);
+      if (!ec) {
+        ++report->files_linked;
+      } else {
+        fs::copy_file(e.path(), to, fs::copy_options::overwrite_existing);
+        ++report->files_copied;
+      }
+    }
+  }
+}
+}  // namespace
+
 MergeReport mergeSweeps(const std::string& out_dir, const std::vector<std::string>& dirs) {
   if (dirs.empty()) throw InputError("merge: give at least one sweep folder to merge");
   std::error_code ec;
@@ -420,7 +444,7 @@ MergeReport mergeSweeps(const std::string& out_dir, const std::vector<std::strin
       fs::remove_all(tmp);
       fs::remove_all(dst);  // An incomplete leftover.
       fs::create_directories(fs::path(dst).parent_path());
-      fs::copy(src, tmp, fs::copy_options::recursive);
+      linkOrCopyTree(src, tmp, &report);
       fs::rename(tmp, dst);
       ++report.copied;
     }

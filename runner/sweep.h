@@ -97,7 +97,9 @@ SweepReport runSweep(const SweepPlan& plan, const TrialFunction& trial,
                      const SweepOptions& options);
 
 struct MergeReport {
-  int copied = 0;                    // Trial folders copied.
+  int copied = 0;                    // Trial folders brought into out_dir.
+  int files_linked = 0;              // Their files hard-linked (same file system).
+  int files_copied = 0;              // Their files copied (another file system, or no links).
   int identical_duplicates = 0;      // Present in several inputs with equal trial.json: kept once.
   std::vector<std::string> missing;  // Grid keys no input has.
 };

@@ -331,6 +331,11 @@ TEST(Sweep, ShardsMergedEqualTheUnshardedSweep) {
   const MergeReport m = mergeSweeps(merged, shard_dirs);
   EXPECT_EQ(m.copied, static_cast<int>(plan.grid.size()));
   EXPECT_TRUE(m.missing.empty());
+  // Same file system: every file is a hard link to its shard's, nothing copied.
+  EXPECT_EQ(m.files_linked, 2 * static_cast<int>(plan.grid.size()));  // trial.json, trajectory.csv
+  EXPECT_EQ(m.files_copied, 0);
+  EXPECT_TRUE(fs::equivalent(trialDir(merged, plan.grid[0]) + "/trial.json",
+                             trialDir(shard_dirs[0], plan.grid[0]) + "/trial.json"));
   for (const auto& t : plan.grid) {
     const std::string a = trialDir(tmp / "all", t), b = trialDir(merged, t);
     EXPECT_EQ(comparableTrialJson(readJson(a + "/trial.json")),
