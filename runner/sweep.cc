@@ -148,6 +148,38 @@ class Progress {
 
 }  // namespace
 
+ShardSpec shardFromSlurm(const std::function<const char*(const char*)>& env) {
+  const auto number = [&](const char* name, bool required, long fallback) {
+    const char* v = env(name);
+    if (v == nullptr || *v == '\0') {
+      if (required) {
+        throw InputError(std::string("--shard auto: ") + name +
+                         " is not set (run inside a Slurm job array: sbatch --array=...)");
+      }
+      return fallback;
+    }
+    char* end = nullptr;
+    errno = 0;
+    const long n = std::strtol(v, &end, 10);
+    if (end == v || *end != '\0' || errno != 0)
+      throw InputError(std::string("--shard auto: ") + name + "='" + v + "' is not an integer");
+    return n;
+  };
+  const long id = number("SLURM_ARRAY_TASK_ID", true, 0);
+  const long count = number("SLURM_ARRAY_TASK_COUNT", true, 0);
+  const long min = number("SLURM_ARRAY_TASK_MIN", true, 0);
+  const long step = number("SLURM_ARRAY_TASK_STEP", false, 1);
+  if (count < 1 || step < 1 || id < min || (id - min) % step != 0 || (id - min) / step >= count) {
+    throw InputError("--shard auto: task " + std::to_string(id) + " is not one of " +
+                     std::to_string(count) + " tasks from " + std::to_string(min) +
+                     " in steps of " + std::to_string(step));
+  }
+  ShardSpec s;
+  s.index = static_cast<int>((id - min) / step) + 1;
+  s.count = static_cast<int>(count);
+  return s;
+}
+
 int defaultJobs() {
   long cpus = 0;
   cpu_set_t set;
@@ -180,7 +212,8 @@ ShardSpec parseShard(const std::string& text, const std::string& what) {
     throw InputError(what + ": expected I/N (e.g. 2/8), got '" + text + "'");
   }
   if (s.count < 1 || s.index < 1 || s.index > s.count) {
-    throw InputError(what + ": need 1 <= I <= N, got '" + text + "'");
+    throw InputError(what + ": need 1 <= I <= N, got '" + text +
+                     "' (in a Slurm job array of any base: --shard auto)");
   }
   return s;
 }

@@ -49,6 +49,11 @@ struct ShardSpec {
 
 // Parses "I/N" (1 <= I <= N); throws InputError naming `what`.
 ShardSpec parseShard(const std::string& text, const std::string& what = "--shard");
+// The shard of a Slurm job-array task, whatever the array's base (--array=0-7 or 1-8, a step):
+// its position among SLURM_ARRAY_TASK_MIN..MAX (in steps of SLURM_ARRAY_TASK_STEP) out of
+// SLURM_ARRAY_TASK_COUNT. `env` reads a variable (nullptr when unset). InputError naming the
+// variable when one is missing or not a number.
+ShardSpec shardFromSlurm(const std::function<const char*(const char*)>& env);
 // The trials of one shard: grid index % count == index - 1 (deterministic, balanced).
 std::vector<scenarios::TrialSpec> shardTrials(const std::vector<scenarios::TrialSpec>& grid,
                                               const ShardSpec& shard);

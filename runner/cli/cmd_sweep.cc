@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "common/status.h"
@@ -28,6 +29,8 @@ constexpr const char* kUsage =
     "  --retry-failed  with --resume, also rerun trials recorded as failed\n"
     "  --shard I/N     run only trials with grid index % N == I-1 (cluster job arrays: one shard\n"
     "                  per task, each with its own --out; join them with `ooe merge`)\n"
+    "  --shard auto    the shard of this Slurm array task (SLURM_ARRAY_TASK_ID, _COUNT, _MIN,\n"
+    "                  _STEP: any base, --array=0-7 or 1-8)\n"
     "  --progress      print progress (the default): on a terminal one line kept up to date,\n"
     "                  into a file or pipe one line per finished trial (no carriage returns)\n"
     "  --quiet         print no progress\n"
@@ -50,7 +53,13 @@ int runSweepCommand(int argc, char** argv) {
   opt.resume = args.has("resume");
   opt.retry_failed = args.has("retry-failed");
   if (opt.retry_failed && !opt.resume) throw ooe::InputError("--retry-failed: needs --resume");
-  if (args.has("shard")) opt.shard = ooe::runner::parseShard(args.require("shard"));
+  if (args.has("shard")) {
+    const std::string shard = args.require("shard");
+    opt.shard = shard == "auto" ? ooe::runner::shardFromSlurm([](const char* name) {
+      return static_cast<const char*>(std::getenv(name));
+    })
+                                : ooe::runner::parseShard(shard);
+  }
   if (args.has("progress") && args.has("quiet")) {
     throw ooe::InputError("--progress and --quiet: choose one");
   }

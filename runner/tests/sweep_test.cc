@@ -92,6 +92,41 @@ TEST(Sweep, ParseShardAndPartition) {
   for (const auto& t : plan.grid) EXPECT_EQ(all.count(trialKey(t)), 1u);
 }
 
+// --shard auto: the task's position in its array, whatever the base and step.
+TEST(Sweep, ShardFromSlurmArraysOfAnyBase) {
+  std::map<std::string, std::string> vars;
+  const auto env = [&](const char* name) -> const char* {
+    const auto it = vars.find(name);
+    return it == vars.end() ? nullptr : it->second.c_str();
+  };
+  vars = {{"SLURM_ARRAY_TASK_ID", "0"},
+          {"SLURM_ARRAY_TASK_COUNT", "2"},
+          {"SLURM_ARRAY_TASK_MIN", "0"},
+          {"SLURM_ARRAY_TASK_MAX", "1"}};
+  EXPECT_EQ(shardFromSlurm(env), (ShardSpec{1, 2}));  // --array=0-1, task 0.
+  vars["SLURM_ARRAY_TASK_ID"] = "1";
+  EXPECT_EQ(shardFromSlurm(env), (ShardSpec{2, 2}));
+  vars = {
+      {"SLURM_ARRAY_TASK_ID", "8"}, {"SLURM_ARRAY_TASK_COUNT", "8"}, {"SLURM_ARRAY_TASK_MIN", "1"}};
+  EXPECT_EQ(shardFromSlurm(env), (ShardSpec{8, 8}));  // --array=1-8, the last task.
+  vars = {{"SLURM_ARRAY_TASK_ID", "14"},
+          {"SLURM_ARRAY_TASK_COUNT", "4"},
+          {"SLURM_ARRAY_TASK_MIN", "10"},
+          {"SLURM_ARRAY_TASK_STEP", "2"}};
+  EXPECT_EQ(shardFromSlurm(env), (ShardSpec{3, 4}));  // --array=10-16:2 = 10, 12, 14, 16.
+  vars["SLURM_ARRAY_TASK_ID"] = "13";                 // Not on the step.
+  EXPECT_THROW(shardFromSlurm(env), InputError);
+  vars.erase("SLURM_ARRAY_TASK_COUNT");
+  try {
+    shardFromSlurm(env);
+    FAIL() << "no SLURM_ARRAY_TASK_COUNT passed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("SLURM_ARRAY_TASK_COUNT is not set"), std::string::npos);
+  }
+  vars["SLURM_ARRAY_TASK_COUNT"] = "four";
+  EXPECT_THROW(shardFromSlurm(env), InputError);
+}
+
 TEST(Sweep, AtomicWriteLeavesOnlyTheFile) {
   TempDir tmp;
   writeFileAtomic(tmp / "sub/x.txt", "hello");
