@@ -1,5 +1,6 @@
 #include "runner/trial.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -46,13 +47,20 @@ Json vec3(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()});
 
 Json optTime(const std::optional<double>& t) { return t ? Json(*t) : Json(nullptr); }
 
-std::string checkpointName(double t_s) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "checkpoints/%06ld.map", std::lround(std::ceil(t_s - 1e-9)));
+}  // namespace
+
+// Milliseconds, not whole seconds: with whole seconds t = 0.5 and t = 1.0 shared a file.
+std::string checkpointName(double t_s, long* last_ms) {
+  long ms = std::lround(std::ceil(t_s * 1000.0 - 1e-6));
+  ms = std::max(ms, *last_ms + 1);
+  *last_ms = ms;
+  char buf[48];
+  if (ms % 1000 == 0)
+    std::snprintf(buf, sizeof(buf), "checkpoints/%06ld.map", ms / 1000);
+  else
+    std::snprintf(buf, sizeof(buf), "checkpoints/%06ld_%03ld.map", ms / 1000, ms % 1000);
   return buf;
 }
-
-}  // namespace
 
 Json trialSkeleton(const scenarios::Scenario& scenario, const scenarios::LoadedWorld* world) {
   Json j = Json::object();
@@ -215,11 +223,12 @@ TrialResult Trial::run(const std::string& out_dir) {
     }
     return n_obj > 0;
   };
+  long last_checkpoint_ms = -1;  // checkpointName() of the previous checkpoint.
   const auto checkpoint = [&](double time_s) {
     StageTimer timer(&r.stages.checkpoint);
     checkFound(time_s, &r.found_checkpoint_s);
     if (!options_.write_checkpoints) return;
-    const std::string rel = checkpointName(time_s);
+    const std::string rel = checkpointName(time_s, &last_checkpoint_ms);
     const Status st = map.save(out_dir + "/" + rel);
     if (!st.ok()) throw std::runtime_error("checkpoint " + rel + ": " + st.message());
     r.checkpoint_times_s.push_back(time_s);

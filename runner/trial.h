@@ -8,11 +8,12 @@
 //     the new one against the world mesh and every object (a real collision is with anything);
 //   - at the camera rate: render at T_W_B(t) * T_B_C, add depth noise, detect, integrate the map,
 //     run the Wavefront Raycast (label), test every object online (countLabelled >= n_vox);
-//   - every checkpoint_period_s: save the map to checkpoints/NNNNNN.map (simulated second) and test
-//     every object on it (the paper's offline criterion, also recomputed by `ooe analyze`); record
-//     the coverage (observed fraction of the world's explorable free volume, sim/free_space.h:
-//     free space in the bounds under the planner's ceiling, reachable from the start) and the
-//     labelled surface / map-frontier voxel counts (when the object term can steer).
+//   - every checkpoint_period_s: save the map to checkpoints/SSSSSS.map (simulated second;
+//     SSSSSS_mmm.map off the whole second, trial.cc checkpointName) and test every object on it
+//     (the paper's offline criterion, also recomputed by `ooe analyze`); record the coverage
+//     (observed fraction of the world's explorable free volume, sim/free_space.h: free space in
+//     the bounds under the planner's ceiling, reachable from the start) and the labelled surface /
+//     map-frontier voxel counts (when the object term can steer).
 // Ends: mission_s reached (completed); a collision (collided, with where and when); the planner
 // says kExhausted, or kFailed kMaxConsecutivePlanFailures times in a row (exhausted); all objects
 // found when stop_when_all_found (completed). An early end writes one last checkpoint at its time.
@@ -104,5 +105,13 @@ class Trial {
 // Scenario-level trial.json keys (scenario, objects, found with null times, config ...), the
 // skeleton of a failed trial's record.
 Json trialSkeleton(const scenarios::Scenario& scenario, const scenarios::LoadedWorld* world);
+
+// A checkpoint's file, relative to the trial folder: its simulated time in milliseconds rounded
+// up, checkpoints/SSSSSS.map on a whole second (what integer periods always give) and
+// checkpoints/SSSSSS_mmm.map otherwise; both sort in time order ('.' < '_'). A checkpoint within
+// a millisecond of the one before (an early end just after a periodic one) takes the next
+// millisecond, so no two checkpoints of a trial share a file. *last_ms: the previous checkpoint's
+// milliseconds (-1 before the first), updated.
+std::string checkpointName(double t_s, long* last_ms);
 
 }  // namespace ooe::runner

@@ -210,7 +210,8 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
     geometry_ok = false;
   }
   if (!(s.mission_s > 0)) err("mission_s", "must be > 0");
-  if (!(s.checkpoint_period_s > 0)) err("checkpoint_period_s", "must be > 0");
+  if (!(s.checkpoint_period_s >= kMinCheckpointPeriodS))
+    err("checkpoint_period_s", "must be >= 0.1 s (each checkpoint writes a map file)");
   if (s.found_min_voxels < 1) err("found_min_voxels", "must be >= 1");
 
   // Start clearance against the world's triangles (a start inside a wall is an error).

@@ -87,6 +87,10 @@ struct ObjectSpec {
   }
 };
 
+// Smallest checkpoint period: each checkpoint saves a map file (tens of ms on an explored maze),
+// and names in milliseconds stay apart.
+inline constexpr double kMinCheckpointPeriodS = 0.1;
+
 struct Scenario {
   std::string name = "scenario";                  // Used in results paths.
   std::string source_path;                        // The file it came from (not a YAML key).
@@ -98,7 +102,7 @@ struct Scenario {
   std::vector<double> start_m = {1.25, 1.25, 1.2};   // Start position.
   double start_yaw_deg = 0.0;                        // Start heading.
   double mission_s = 900.0;                          // Mission length (15 min, paper §IV-A).
-  double checkpoint_period_s = 30.0;                 // Map checkpoint period (paper §IV-A).
+  double checkpoint_period_s = 30.0;                 // Map checkpoint period (§IV-A), >= 0.1 s.
   bool stop_when_all_found = false;                  // Off for paper runs (full 15 min).
   int found_min_voxels = 20;                         // n_vox (paper §IV-A).
   CameraConfig camera;
@@ -123,7 +127,7 @@ struct Scenario {
     v("start_m", start_m, "start position [m]");
     v("start_yaw_deg", start_yaw_deg, "start heading [deg]");
     v("mission_s", mission_s, "mission length [s]");
-    v("checkpoint_period_s", checkpoint_period_s, "map checkpoint period [s]");
+    v("checkpoint_period_s", checkpoint_period_s, "map checkpoint period [s], >= 0.1");
     v("stop_when_all_found", stop_when_all_found, "end the trial when every object is found");
     v("found_min_voxels", found_min_voxels, "n_vox: labelled voxels in the box to count as found");
     v.section("camera", camera);

@@ -2,11 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <set>
 
+#include "analysis/found_times.h"
+#include "analysis/results.h"
 #include "common/rng.h"
 #include "common/status.h"
 #include "mapping/semantic_map.h"
@@ -261,6 +265,87 @@ TEST(Trial, ConfigRecordsThePlannersPresetApplied) {
                      planner == "ours" ? 1234.0 : 0.0)
         << planner;
     EXPECT_DOUBLE_EQ(j["config"]["planner"]["v_max_m_s"].get<double>(), sc.planner.v_max_m_s);
+  }
+}
+
+TEST(Trial, CheckpointNamesAreMillisecondsSortedAndNeverRepeat) {
+  long last = -1;
+  std::vector<std::string> names;
+  const auto name = [&](double t) { return names.emplace_back(checkpointName(t, &last)); };
+  EXPECT_EQ(name(0.5), "checkpoints/000000_500.map");
+  EXPECT_EQ(name(1.0 - 1e-12), "checkpoints/000001.map");  // A step time's rounding error.
+  EXPECT_EQ(name(1.5), "checkpoints/000001_500.map");
+  EXPECT_EQ(name(2.1), "checkpoints/000002_100.map");
+  EXPECT_EQ(name(30.000000000004), "checkpoints/000030.map");  // The usual 30 s name.
+  // An early end 0.2 ms after a periodic checkpoint, then one in that same millisecond.
+  EXPECT_EQ(name(30.0002), "checkpoints/000030_001.map");
+  EXPECT_EQ(name(30.0004), "checkpoints/000030_002.map");
+  EXPECT_EQ(name(1234.5678), "checkpoints/001234_568.map");
+  EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
+}
+
+// Checkpoints every 0.5 s (whole-second names gave t = 0.5 and t = 1.0 one file, holding t = 1.0):
+// every trial.json entry names its own file, which holds the map of its time: the labels counted
+// then, a TSDF weight that grows with every frame, and the analysis (reading the files through the
+// entries) finds the objects when the trial did.
+TEST(Trial, HalfSecondCheckpointsEachHoldTheirOwnTimesMap) {
+  registerTestPlanners();
+  TempDir tmp;
+  // Spinning completes the mission; flying straight ends in a collision (with the person) between
+  // checkpoints.
+  for (const std::string planner : {"test_spin", "test_straight"}) {
+    SCOPED_TRACE(planner);
+    scenarios::Scenario sc = corridor(true);
+    sc.checkpoint_period_s = 0.5;
+    sc.mission_s = 12;
+    const TrialResult r = Trial(sc, planner, 5).run(tmp / planner);
+    ASSERT_NE(r.status, "failed") << r.message;
+    const std::string dir = tmp / planner;
+    const Json j = readJson(dir + "/trial.json");
+    const Json& cps = j["checkpoints"];
+    ASSERT_GE(cps.size(), 6u);
+    std::set<std::string> files;
+    std::vector<std::string> in_order;
+    double last_weight = -1;
+    for (size_t i = 0; i < cps.size(); ++i) {
+      const double time_s = cps[i]["time_s"].get<double>();
+      const std::string file = cps[i]["file"].get<std::string>();
+      SCOPED_TRACE(file);
+      EXPECT_TRUE(files.insert(file).second) << "shared by two checkpoints";
+      in_order.push_back(file);
+      if (i + 1 < cps.size() || r.status == "completed")
+        EXPECT_NEAR(time_s, 0.5 * static_cast<double>(i + 1), 1e-6);
+      else
+        EXPECT_DOUBLE_EQ(time_s, r.sim_time_s);  // The collision's own checkpoint.
+      const mapping::SemanticMap map = mapping::SemanticMap::load(dir + "/" + file);
+      int surface = 0, frontier = 0;
+      for (const mapping::LabelledVoxel& v : map.labelledVoxels())
+        (v.frontier ? frontier : surface)++;
+      EXPECT_EQ(surface, cps[i]["labelled_surface"].get<int>());
+      EXPECT_EQ(frontier, cps[i]["labelled_frontier"].get<int>());
+      double weight = 0;
+      for (const mapping::VoxelIndex& v : map.observedVoxels()) {
+        double d = 0, w = 0;
+        ASSERT_TRUE(map.tsdf(v, &d, &w));
+        weight += w;
+      }
+      EXPECT_GT(weight, last_weight);  // Five frames more than the checkpoint before.
+      last_weight = weight;
+    }
+    EXPECT_TRUE(std::is_sorted(in_order.begin(), in_order.end()));
+    EXPECT_EQ(in_order[1], "checkpoints/000001.map");  // Whole seconds keep their name.
+    EXPECT_EQ(in_order[0], "checkpoints/000000_500.map");
+
+    const analysis::TrialRecord trial = analysis::readTrial(dir + "/trial.json");
+    analysis::MapCheckpoints maps(trial);
+    const auto offline = analysis::foundTimes(maps, trial.objects, trial.found_min_voxels);
+    ASSERT_EQ(offline.size(), r.found_checkpoint_s.size());
+    for (size_t i = 0; i < offline.size(); ++i) EXPECT_EQ(offline[i], r.found_checkpoint_s[i]);
+    if (planner == "test_spin") {
+      ASSERT_TRUE(r.found_checkpoint_s[0].has_value());  // The person is found, at a checkpoint.
+      EXPECT_GT(*r.found_checkpoint_s[0], 0);
+    }
   }
 }
 

@@ -127,6 +127,20 @@ TEST(Scenario, OutOfRangeValuesNameTheField) {
   EXPECT_HAS(e, "checkpoint_period_s");
 }
 
+// Each checkpoint writes a map file: a period below 0.1 s (down to 1e-300, which gave one
+// checkpoint per controller step) is refused, naming the key; 0.1 s and 0.5 s are accepted.
+TEST(Scenario, CheckpointPeriodHasAMinimum) {
+  for (const char* bad : {"1e-300", "0.05", "0.0999", "0", "-1"}) {
+    const std::string e = errorOf(std::string("name: x\ncheckpoint_period_s: ") + bad + "\n");
+    EXPECT_HAS(e, "bad.yaml:2: checkpoint_period_s: must be >= 0.1 s");
+  }
+  for (const double ok : {0.1, 0.5, 30.0}) {
+    const Scenario s =
+        loadScenario(writeFile("period.yaml", "checkpoint_period_s: " + std::to_string(ok) + "\n"));
+    EXPECT_EQ(s.checkpoint_period_s, ok);
+  }
+}
+
 TEST(Scenario, MissingMeshesAreErrors) {
   std::string e = errorOf("objects:\n  - {id: a, mesh: nothere.obj, position_m: [6, 6, 0]}\n",
                           "missing_obj.yaml");
