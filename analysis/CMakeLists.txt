@@ -40,5 +40,6 @@ ooe_add_tests(analysis ooe::analysis
   tests/found_times_test.cc
   ${PROJECT_SOURCE_DIR}/mapping/tests/test_scenes.cc
   tests/regress_test.cc
+  tests/results_test.cc
   tests/report_test.cc
   tests/stats_test.cc)

@@ -102,6 +102,36 @@ std::optional<double> optNumber(const json& j, const char* key, const std::strin
   return d;
 }
 
+// An int in [lo, hi] at j[key] (a whole number written as 20.0 too). The range is checked before
+// the conversion: a double beyond int's range (1e300) converts with undefined behaviour, and 20.5
+// would quietly become 20.
+int getInt(const json& j, const char* key, const std::string& file, const std::string& field,
+           bool required, int fallback, int lo, int hi) {
+  const json* v = member(j, key);
+  if (v == nullptr) {
+    if (required) bad(file, field, "missing");
+    return fallback;
+  }
+  const std::string want =
+      "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  if (v->is_number_unsigned()) {
+    const unsigned long long u = v->get<unsigned long long>();
+    if (hi < 0 || u > static_cast<unsigned long long>(hi) ||
+        (lo > 0 && u < static_cast<unsigned long long>(lo)))
+      bad(file, field, want + ", got " + std::to_string(u));
+    return static_cast<int>(u);
+  }
+  if (v->is_number_integer()) {
+    const long long n = v->get<long long>();
+    if (n < lo || n > hi) bad(file, field, want + ", got " + std::to_string(n));
+    return static_cast<int>(n);
+  }
+  if (!v->is_number()) bad(file, field, want);
+  const double d = v->get<double>();
+  if (!(d >= lo && d <= hi) || d != std::floor(d)) bad(file, field, want + ", got " + fmtBound(d));
+  return static_cast<int>(d);
+}
+
 // A count: an integer >= 0.
 long long countValue(const json& v, const std::string& file, const std::string& field) {
   if (!v.is_number_integer()) bad(file, field, "must be an integer");
@@ -218,8 +248,8 @@ TrialRecord readTrial(const std::string& path) {
     if (!(t.checkpoint_period_s >= 0) || !std::isfinite(t.checkpoint_period_s))
       bad(path, "config.checkpoint_period_s", "must be a finite number >= 0");
   }
-  t.found_min_voxels = static_cast<int>(getNumber(j, "found_min_voxels", path, !t.failed(), 20));
-  if (t.found_min_voxels < 1) bad(path, "found_min_voxels", "must be >= 1");
+  t.found_min_voxels = getInt(j, "found_min_voxels", path, "found_min_voxels", !t.failed(), 20, 1,
+                              std::numeric_limits<int>::max());
 
   if (const json* objs = member(j, "objects")) {
     if (!objs->is_array()) bad(path, "objects", "must be an array");
@@ -229,9 +259,8 @@ TrialRecord readTrial(const std::string& path) {
       ObjectInfo info;
       info.id = getString(o, "id", path, true);
       info.cls = getString(o, "class", path, true);
-      const json* cid = member(o, "class_id");
-      if (cid == nullptr || !cid->is_number_integer()) bad(path, where + "class_id", "integer");
-      info.class_id = cid->get<int>();
+      info.class_id = getInt(o, "class_id", path, where + "class_id", true, 0, 0,
+                             std::numeric_limits<int>::max());
       info.gt_box_W.min = getVec3(o, "gt_box_min", path, where);
       info.gt_box_W.max = getVec3(o, "gt_box_max", path, where);
       if ((info.gt_box_W.max.array() < info.gt_box_W.min.array()).any()) {
