@@ -1,6 +1,7 @@
 #include "analysis/analyze.h"
 
 #include <filesystem>
+#include <set>
 #include <sstream>
 
 #include "analysis/io.h"
@@ -26,6 +27,23 @@ std::unique_ptr<Analysis> analyzeDir(const std::string& dir, const AnalyzeOption
     a->outcomes.push_back(std::move(o));
   }
   a->stats = computeStats(a->outcomes);
+  // Planned but absent: the manifest's grid against the trial folders present.
+  if (a->manifest.is_object() && a->manifest.contains("grid") && a->manifest["grid"].is_array()) {
+    std::set<std::string> present;
+    for (const auto& t : a->trials)
+      present.insert(t.scenario + "/" + t.planner + "/" + std::to_string(t.seed));
+    for (const auto& key : a->manifest["grid"]) {
+      if (!key.is_string()) continue;
+      ++a->planned;
+      if (!present.count(key.get<std::string>())) a->missing.push_back(key.get<std::string>());
+    }
+    if (!a->missing.empty()) {
+      a->warnings.insert(a->warnings.begin(),
+                         std::to_string(a->missing.size()) + " of " + std::to_string(a->planned) +
+                             " planned trials (manifest.json) have no trial.json, first " +
+                             a->missing.front() + ": the statistics cover only the trials present");
+    }
+  }
   return a;
 }
 
@@ -69,6 +87,21 @@ std::string summaryCsv(const Analysis& a) {
   return out.str();
 }
 
+std::string timeToKCsv(const Analysis& a) {
+  std::ostringstream out;
+  out << "scenario,planner,seed,k,time_s,censored\n";
+  for (const auto& o : a.outcomes) {
+    const TrialRecord& t = *o.trial;
+    if (t.failed()) continue;
+    for (size_t k = 1; k <= t.objects.size(); ++k) {
+      const CensoredTime c = timeToFindK(o.found.times_s, static_cast<int>(k), t.mission_s);
+      out << csvField(t.scenario) << "," << csvField(t.planner) << "," << t.seed << "," << k << ","
+          << formatDouble(c.value_s) << "," << (c.censored ? "true" : "false") << "\n";
+    }
+  }
+  return out.str();
+}
+
 json analysisProvenance(const Analysis& a, const json& analysis_provenance) {
   json p = json::object();
   if (a.manifest.is_object() && a.manifest.contains("provenance")) {
@@ -91,11 +124,16 @@ json analysisProvenance(const Analysis& a, const json& analysis_provenance) {
     sources[s] = sources.value(s, 0) + 1;
   }
   p["found_time_sources"] = sources;
+  if (a.planned > 0) {
+    p["planned_trials"] = a.planned;
+    p["missing_trials"] = a.missing;
+  }
   return p;
 }
 
 void writeAnalysis(const Analysis& a, const json& analysis_provenance) {
   writeFileAtomic((fs::path(a.dir) / "summary.csv").string(), summaryCsv(a));
+  writeFileAtomic((fs::path(a.dir) / "time_to_k.csv").string(), timeToKCsv(a));
   const json stats = statsToJson(a.stats, analysisProvenance(a, analysis_provenance));
   writeFileAtomic((fs::path(a.dir) / "stats.json").string(), stats.dump(2) + "\n");
 }

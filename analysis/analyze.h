@@ -22,6 +22,9 @@ struct Analysis {
   std::vector<TrialOutcome> outcomes;  // One per trial, same order (points into trials).
   std::vector<ScenarioStats> stats;
   nlohmann::json manifest;  // DIR/manifest.json or null.
+  int planned = 0;          // Trials the manifest plans (its grid); 0 without a manifest.
+  // Planned trials with no trial.json under DIR (a shard not run or not merged), in grid order.
+  std::vector<std::string> missing;
   std::vector<std::string> warnings;
 
   Analysis() = default;
@@ -37,11 +40,15 @@ std::unique_ptr<Analysis> analyzeDir(const std::string& dir, const AnalyzeOption
 // coverage_t50_s,coverage_t90_s,object_gain_share on each of its rows (empty when absent or null).
 std::string summaryCsv(const Analysis& a);
 
+// time_to_k.csv text, one row per non-failed trial and k = 1..K (a box plot per k straight into
+// pandas or R): scenario,planner,seed,k,time_s,censored (time_s = mission_s when censored).
+std::string timeToKCsv(const Analysis& a);
+
 // The provenance block of stats.json: the sweep's manifest provenance when present, else the first
 // trial's, plus `analysis` (given by the caller: the ooe that ran the analysis).
 nlohmann::json analysisProvenance(const Analysis& a, const nlohmann::json& analysis_provenance);
 
-// Writes DIR/summary.csv and DIR/stats.json.
+// Writes DIR/summary.csv, DIR/time_to_k.csv and DIR/stats.json.
 void writeAnalysis(const Analysis& a, const nlohmann::json& analysis_provenance);
 
 }  // namespace ooe::analysis

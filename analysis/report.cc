@@ -248,6 +248,12 @@ ReportFiles writeReport(const Analysis& a, const json& provenance, const std::st
        "head><body>\n"
     << "<h1>Object-oriented exploration: time to find</h1>\n<p>Results folder: <code>" << esc(a.dir)
     << "</code>, " << a.trials.size() << " trials.</p>\n";
+  if (!a.missing.empty()) {
+    h << "<p class=\"warn\"><b>Incomplete: " << a.missing.size() << " of " << a.planned
+      << " planned trials are missing</b> (no trial.json; a shard not run or not merged), e.g. "
+      << esc(a.missing.front()) << ". Every figure and table below covers only the "
+      << a.trials.size() << " trials present.</p>\n";
+  }
 
   for (const auto& st : a.stats) {
     const std::string base = (fs::path(out_dir) / safeName(st.scenario)).string();

@@ -167,6 +167,52 @@ TEST(Analyze, SummaryCsvOneRowPerTrialAndObjectFailedListed) {
   EXPECT_EQ(stats["provenance"]["results"]["git_hash"], "abc123");
 }
 
+// time_to_k.csv: the k-th found time per trial, censored at the mission when fewer were found;
+// failed trials have no rows.
+TEST(Analyze, TimeToKCsvOneRowPerTrialAndK) {
+  testing::TempDir dir("time_to_k");
+  testing::writeTrial(dir.path(), testing::trialJson("ours", 1, "completed", {90.0, 30.0}));
+  testing::writeTrial(dir.path(), testing::trialJson("ours", 2, "collided", {60.0, std::nullopt}));
+  testing::writeTrial(dir.path(), testing::trialJson("ours", 3, "failed", {}));
+  const auto a = analyzeDir(dir.str(), {.from_checkpoints = false});
+  EXPECT_EQ(timeToKCsv(*a),
+            "scenario,planner,seed,k,time_s,censored\n"
+            "tiny,ours,1,1,30,false\n"
+            "tiny,ours,1,2,90,false\n"
+            "tiny,ours,2,1,60,false\n"
+            "tiny,ours,2,2,300,true\n");
+  writeAnalysis(*a, nlohmann::json{{"version", "test"}});
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "time_to_k.csv"));
+}
+
+// A manifest that plans more trials than the folder holds: counted, named, warned about first,
+// written to stats.json; a complete folder has none missing.
+TEST(Analyze, PlannedTrialsMissingAreCountedAndWarnedAbout) {
+  testing::TempDir dir("missing");
+  testing::writeTrial(dir.path(), testing::trialJson("ours", 1, "completed", {30.0, 90.0}));
+  testing::writeTrial(dir.path(), testing::trialJson("ours", 2, "completed", {60.0, 90.0}));
+  nlohmann::json manifest = {
+      {"grid", {"tiny/ours/1", "tiny/ours/2", "tiny/ours/3", "tiny/aeos/1"}}};
+  testing::writeText(dir.path() / "manifest.json", manifest.dump());
+  const auto a = analyzeDir(dir.str(), {.from_checkpoints = false});
+  EXPECT_EQ(a->planned, 4);
+  EXPECT_EQ(a->missing, (std::vector<std::string>{"tiny/ours/3", "tiny/aeos/1"}));
+  ASSERT_FALSE(a->warnings.empty());
+  EXPECT_NE(a->warnings.front().find("2 of 4 planned trials"), std::string::npos)
+      << a->warnings.front();
+  writeAnalysis(*a, nlohmann::json{{"version", "test"}});
+  const auto stats = nlohmann::json::parse(std::ifstream(dir.path() / "stats.json"));
+  EXPECT_EQ(stats["provenance"]["planned_trials"], 4);
+  EXPECT_EQ(stats["provenance"]["missing_trials"].size(), 2u);
+
+  manifest["grid"] = {"tiny/ours/1", "tiny/ours/2"};
+  testing::writeText(dir.path() / "manifest.json", manifest.dump());
+  const auto complete = analyzeDir(dir.str(), {.from_checkpoints = false});
+  EXPECT_EQ(complete->planned, 2);
+  EXPECT_TRUE(complete->missing.empty());
+  EXPECT_TRUE(complete->warnings.empty());
+}
+
 TEST(Analyze, SingleTrialFolderAndEmptyFolder) {
   testing::TempDir dir("single");
   testing::writeText(dir.path() / "trial.json",

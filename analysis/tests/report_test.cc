@@ -97,6 +97,21 @@ TEST_F(ReportTest, HtmlReferencesOnlyExistingFilesAndPngHasExpectedSize) {
   }
 }
 
+// An incomplete folder says so at the top of the report, before any figure.
+TEST_F(ReportTest, MissingPlannedTrialsAreNamedAtTheTop) {
+  nlohmann::json manifest = {{"grid",
+                              {"tiny/ours/1", "tiny/ours/2", "tiny/ours/3", "tiny/ours/4",
+                               "tiny/aeos/1", "tiny/aeos/2", "tiny/aeos/3"}}};
+  testing::writeText(dir_.path() / "manifest.json", manifest.dump());
+  const auto a = analyzeDir(dir_.str(), {.from_checkpoints = false});
+  const std::string out = (dir_.path() / "report_missing").string();
+  const std::string html = readFile(writeReport(*a, {{"version", "test"}}, out, {}).index_html);
+  const size_t warn = html.find("Incomplete: 1 of 7 planned trials are missing");
+  ASSERT_NE(warn, std::string::npos);
+  EXPECT_LT(warn, html.find("<figure"));
+  EXPECT_NE(html.find("tiny/ours/4"), std::string::npos);
+}
+
 TEST_F(ReportTest, FastestRunIsMostFoundThenEarliest) {
   const auto a = analyzeDir(dir_.str(), {.from_checkpoints = false});
   const auto& st = a->stats.at(0);
