@@ -361,12 +361,25 @@ Status SemanticMap::save(const std::string& path) const {
     for (float d : s->direction) w.put<float>(d);
   }
 
-  uLongf comp_size = compressBound(w.buf.size());
+  // Level 1 with run-length matching only (Z_RLE): the byte planes of distances and weights are
+  // runs, not repeated strings; an explored 25 m maze's 2.7 MB payload takes 24 ms / 1.65 MB
+  // against 42 ms / 1.57 MB with the default matcher (54 ms / 942 kB at level 6 for the paper
+  // maze). Any zlib inflate reads it.
+  z_stream zs{};
+  if (deflateInit2(&zs, 1, Z_DEFLATED, 15, 8, Z_RLE) != Z_OK)
+    return Status::Internal(path + ": zlib deflateInit2 failed");
+  const uLong bound = std::max(deflateBound(&zs, static_cast<uLong>(w.buf.size())),
+                               compressBound(static_cast<uLong>(w.buf.size())));
   std::vector<uint8_t>& comp = m.save_compressed;
-  if (comp.size() < comp_size) comp.resize(comp_size);
-  // Level 1: explored paper maze (seed 3, 900 s) 34 ms / 979 kB against 54 ms / 942 kB at 6.
-  if (compress2(comp.data(), &comp_size, w.buf.data(), w.buf.size(), 1) != Z_OK)
-    return Status::Internal(path + ": zlib compression failed");
+  if (comp.size() < bound) comp.resize(bound);
+  zs.next_in = w.buf.data();
+  zs.avail_in = static_cast<uInt>(w.buf.size());
+  zs.next_out = comp.data();
+  zs.avail_out = static_cast<uInt>(bound);
+  const int rc = deflate(&zs, Z_FINISH);
+  const uLongf comp_size = zs.total_out;
+  deflateEnd(&zs);
+  if (rc != Z_STREAM_END) return Status::Internal(path + ": zlib compression failed");
   const uint32_t crc =
       static_cast<uint32_t>(crc32(0L, w.buf.data(), static_cast<uInt>(w.buf.size())));
   const uint64_t raw_size = w.buf.size();
