@@ -248,7 +248,7 @@ void checkSurface(cairo_surface_t* s, const std::string& path) {
 FigureFiles render(const std::string& base, const FigureOptions& o,
                    const std::function<void(cairo_t*)>& draw) {
   const fs::path bp(base);
-  if (bp.has_parent_path()) fs::create_directories(bp.parent_path());
+  if (bp.has_parent_path()) createDirectories(bp.parent_path().string());
   const std::string suffix = ".tmp." + std::to_string(::getpid());
   FigureFiles files;
   files.png = base + ".png";
@@ -275,7 +275,7 @@ FigureFiles render(const std::string& base, const FigureOptions& o,
     const std::string tmp = files.png + suffix;
     const cairo_status_t st = cairo_surface_write_to_png(s, tmp.c_str());
     cairo_surface_destroy(s);
-    if (st != CAIRO_STATUS_SUCCESS) throw std::runtime_error(tmp + ": cannot write PNG");
+    if (st != CAIRO_STATUS_SUCCESS) throw OutputError(tmp + ": cannot write PNG");
     fs::rename(tmp, files.png);
   }
   // The vector formats: one surface constructor each, the same paint / finish / rename.

@@ -17,20 +17,20 @@ namespace fs = std::filesystem;
 
 void writeFileAtomic(const std::string& path, const std::string& content) {
   const fs::path target(path);
-  if (target.has_parent_path()) fs::create_directories(target.parent_path());
+  if (target.has_parent_path()) createDirectories(target.parent_path().string());
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
+    if (!out) throw OutputError("cannot write " + tmp);
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.flush();
-    if (!out) throw std::runtime_error("write failed: " + tmp);
+    if (!out) throw OutputError("cannot write " + tmp + " (disk full?)");
   }
   std::error_code ec;
   fs::rename(tmp, target, ec);
   if (ec) {
     fs::remove(tmp);
-    throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());
+    throw OutputError("cannot rename " + tmp + " to " + path + ": " + ec.message());
   }
 }
 

@@ -235,7 +235,7 @@ std::string coverageSection(const ScenarioStats& st, const std::string& base,
 ReportFiles writeReport(const Analysis& a, const json& provenance, const std::string& out_dir,
                         const ReportOptions& options) {
   ReportFiles out;
-  fs::create_directories(out_dir);
+  createDirectories(out_dir);
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
     << "<title>ooe report: " << esc(a.dir) << "</title>\n<style>\n"

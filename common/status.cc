@@ -1,5 +1,7 @@
 #include "common/status.h"
 
+#include <filesystem>
+
 namespace ooe {
 
 std::string Status::toString() const {
@@ -16,6 +18,14 @@ std::string Status::toString() const {
       return "internal: " + message_;
   }
   return message_;
+}
+
+void createDirectories(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::create_directories(path, ec);
+  if (ec) throw OutputError(path + ": cannot create folder: " + ec.message());
+  if (!std::filesystem::is_directory(path, ec))
+    throw OutputError(path + ": cannot create folder: a file of that name exists");
 }
 
 }  // namespace ooe

@@ -39,4 +39,13 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Thrown when a result cannot be written (a folder that cannot be created, no permission, a full
+// disk); the message names the path and the reason. The CLI maps it to exit 4 in every command.
+struct OutputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// std::filesystem::create_directories, throwing OutputError naming `path` and the reason.
+void createDirectories(const std::string& path);
+
 }  // namespace ooe

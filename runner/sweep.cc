@@ -283,6 +283,7 @@ SweepReport runSweep(const SweepPlan& plan, const TrialFunction& trial,
                      const SweepOptions& options) {
   if (options.out_dir.empty()) throw InputError("--out: an output folder is required");
   if (options.jobs < 1) throw InputError("--jobs: must be >= 1");
+  createDirectories(options.out_dir);
   const auto t0 = std::chrono::steady_clock::now();
   SweepReport report;
   report.grid = static_cast<int>(plan.grid.size());
@@ -358,7 +359,7 @@ SweepReport runSweep(const SweepPlan& plan, const TrialFunction& trial,
       queue.pop_front();
       const std::string dir = trialDir(options.out_dir, spec);
       fs::remove_all(dir);  // A rerun starts clean (no half-written files of a killed run).
-      fs::create_directories(dir);
+      createDirectories(dir);
       std::fflush(nullptr);  // Buffered output must not be written twice.
       const pid_t pid = ::fork();
       if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
@@ -414,18 +415,21 @@ namespace {
 // ~1.6 GB; ooe replaces files by rename, never in place, so a link cannot change behind a
 // merge), copied elsewhere.
 void linkOrCopyTree(const fs::path& src, const fs::path& dst, MergeReport* report) {
-  fs::create_directories(dst);
+  createDirectories(dst.string());
   for (const fs::directory_entry& e : fs::recursive_directory_iterator(src)) {
     const fs::path to = dst / fs::relative(e.path(), src);
     if (e.is_directory()) {
-      fs::create_directories(to);
+      createDirectories(to.string());
     } else {
       std::error_code ec;
       fs::create_hard_link(e.path(), to, ec);
       if (!ec) {
         ++report->files_linked;
       } else {
-        fs::copy_file(e.path(), to, fs::copy_options::overwrite_existing);
+        fs::copy_file(e.path(), to, fs::copy_options::overwrite_existing, ec);
+        if (ec)
+          throw OutputError(to.string() + ": cannot copy from " + e.path().string() + ": " +
+                            ec.message());
         ++report->files_copied;
       }
     }
@@ -435,6 +439,7 @@ void linkOrCopyTree(const fs::path& src, const fs::path& dst, MergeReport* repor
 
 MergeReport mergeSweeps(const std::string& out_dir, const std::vector<std::string>& dirs) {
   if (dirs.empty()) throw InputError("merge: give at least one sweep folder to merge");
+  createDirectories(out_dir);
   std::error_code ec;
   std::vector<Json> manifests;
   for (const auto& d : dirs) {
@@ -476,7 +481,7 @@ MergeReport mergeSweeps(const std::string& out_dir, const std::vector<std::strin
       const std::string tmp = dst + ".merge-tmp";
       fs::remove_all(tmp);
       fs::remove_all(dst);  // An incomplete leftover.
-      fs::create_directories(fs::path(dst).parent_path());
+      createDirectories(fs::path(dst).parent_path().string());
       linkOrCopyTree(src, tmp, &report);
       fs::rename(tmp, dst);
       ++report.copied;

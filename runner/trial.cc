@@ -110,8 +110,8 @@ TrialResult Trial::run(const std::string& out_dir) {
   const scenarios::Scenario& sc = scenario_;
   TrialResult r;
   r.mission_s = sc.mission_s;
-  fs::create_directories(out_dir);
-  if (options_.write_checkpoints) fs::create_directories(out_dir + "/checkpoints");
+  createDirectories(out_dir);
+  if (options_.write_checkpoints) createDirectories(out_dir + "/checkpoints");
 
   // --- Setup: world, renderer, collisions, detector, map, planner (seeds from one master seed).
   const scenarios::LoadedWorld world = scenarios::loadWorld(sc);
@@ -230,7 +230,7 @@ TrialResult Trial::run(const std::string& out_dir) {
     if (!options_.write_checkpoints) return;
     const std::string rel = checkpointName(time_s, &last_checkpoint_ms);
     const Status st = map.save(out_dir + "/" + rel);
-    if (!st.ok()) throw std::runtime_error("checkpoint " + rel + ": " + st.message());
+    if (!st.ok()) throw OutputError("checkpoint " + rel + ": " + st.message());
     r.checkpoint_times_s.push_back(time_s);
     r.checkpoint_files.push_back(rel);
     r.checkpoint_coverage.push_back(coverage());
@@ -308,7 +308,7 @@ TrialResult Trial::run(const std::string& out_dir) {
         ++r.actions[plan.stats.action.empty() ? "none" : plan.stats.action];
         sum_samples += plan.stats.samples_drawn;
         sum_nodes += plan.stats.nodes_in_tree;
-        // The chosen segment (its goal) goes with the step's figures (issue 6 item 6).
+        // The chosen segment's goal goes into the step's row of planner_steps.csv.
         const planners::Viewpoint goal =
             plan.segment.waypoints.empty() ? in.current : plan.segment.waypoints.back();
         std::snprintf(line, sizeof(line),

@@ -1,4 +1,4 @@
-// Implementation of sim/mesh.h (issue 2 item 6): assimp import/export of triangle meshes.
+// Implementation of sim/mesh.h: assimp import/export of triangle meshes.
 #include "sim/mesh.h"
 
 #include <assimp/postprocess.h>
@@ -218,7 +218,7 @@ void saveMesh(const TriangleMesh& mesh, const std::string& path) {
 
   Assimp::Exporter exporter;
   if (exporter.Export(scene.get(), format, path) != AI_SUCCESS) {
-    throw InputError(path + ": cannot write mesh: " + exporter.GetErrorString());
+    throw OutputError(path + ": cannot write mesh: " + exporter.GetErrorString());
   }
 }
 

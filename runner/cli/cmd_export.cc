@@ -38,10 +38,7 @@ int runExport(int argc, char** argv) {
   options.points = args.has("points");
   ooe::mapping::PlyStats stats;
   const ooe::Status s = ooe::mapping::exportPly(map, out, options, &stats);
-  if (!s.ok()) {
-    std::fprintf(stderr, "ooe export: error: %s\n", s.message().c_str());
-    return 2;
-  }
+  if (!s.ok()) throw ooe::OutputError(s.message());
   const auto labelled = map.labelledVoxels();
   size_t frontier = 0;
   for (const auto& l : labelled) frontier += l.frontier ? 1 : 0;

@@ -17,7 +17,9 @@
 namespace {
 
 namespace fs = std::filesystem;
+using ooe::createDirectories;
 using ooe::InputError;
+using ooe::OutputError;
 
 constexpr const char* kHelp =
     "usage: ooe maze --seed N [--rows R --cols C --cell-m S --wall-m T --height-m H\n"
@@ -41,7 +43,7 @@ void writeAtomically(const std::string& path, WriteFn write) {
   const fs::path p(path);
   const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
   std::error_code ec;
-  fs::create_directories(dir, ec);
+  createDirectories(dir.string());
   const fs::path tmp = dir / (".tmp-" + std::to_string(::getpid()) + "-" + p.stem().string() +
                               p.extension().string());
   try {
@@ -53,7 +55,7 @@ void writeAtomically(const std::string& path, WriteFn write) {
   fs::rename(tmp, p, ec);
   if (ec) {
     fs::remove(tmp, ec);
-    throw InputError(path + ": cannot write: " + ec.message());
+    throw OutputError(path + ": cannot write: " + ec.message());
   }
 }
 
@@ -122,7 +124,7 @@ int runMaze(int argc, char** argv) {
       std::ofstream f(tmp, std::ios::binary);
       f << yaml;
       f.close();
-      if (!f) throw InputError(*out + ": cannot write");
+      if (!f) throw OutputError(*out + ": cannot write");
     });
     std::printf("wrote %s: scenario '%s' with %zu people\n", out->c_str(), s.name.c_str(),
                 placements.size());

@@ -43,7 +43,7 @@ constexpr const char* kUsage =
 
 void writeImageAtomically(const fs::path& path, const cv::Mat& image) {
   const fs::path tmp = path.parent_path() / ("." + path.stem().string() + ".tmp.png");
-  if (!cv::imwrite(tmp.string(), image)) throw InputError("cannot write " + tmp.string());
+  if (!cv::imwrite(tmp.string(), image)) throw OutputError("cannot write " + tmp.string());
   fs::rename(tmp, path);
 }
 
@@ -52,7 +52,7 @@ void writeTextAtomically(const fs::path& path, const std::string& text) {
   {
     std::ofstream out(tmp);
     out << text;
-    if (!out) throw InputError("cannot write " + tmp.string());
+    if (!out) throw OutputError("cannot write " + tmp.string());
   }
   fs::rename(tmp, path);
 }
@@ -94,9 +94,7 @@ int runRender(int argc, char** argv) {
     sim::applyDepthNoise(scenario.depth_noise, rng, &frame.depth_m);
   }
 
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) throw InputError("--out: cannot create " + out_dir.string() + ": " + ec.message());
+  createDirectories(out_dir.string());
   const int W = frame.camera.width(), H = frame.camera.height();
   cv::Mat rgb(H, W, CV_8UC3), depth(H, W, CV_16UC1), ids(H, W, CV_16UC1);
   int returns = 0;

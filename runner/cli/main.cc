@@ -1,5 +1,6 @@
 // The `ooe` command. Subcommands live one per file in runner/cli/cmd_*.cc and register themselves.
-// Exit codes: 0 success, 2 bad input (message names file, line, key), 1 internal failure.
+// Exit codes: 0 success, 2 bad input (message names file, line, key), 4 output that cannot be
+// written (the message names the path), 1 internal failure; `ooe merge` 3 when trials are missing.
 
 #include <algorithm>
 #include <cstdio>
@@ -17,7 +18,8 @@ void printUsage() {
   std::sort(reg.begin(), reg.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   std::printf(
       "ooe %s (%s): benchmarks object-oriented exploration for aerial robots.\n\n"
-      "usage: ooe <command> [options]    (ooe help <command> or ooe <command> --help: its options)\n\ncommands:\n",
+      "usage: ooe <command> [options]    (ooe help <command> or ooe <command> --help: its "
+      "options)\n\ncommands:\n",
       OOE_VERSION, OOE_GIT_HASH);
   for (const auto& c : reg) std::printf("  %-10s %s\n", c.name.c_str(), c.summary.c_str());
 }
@@ -56,6 +58,9 @@ int main(int argc, char** argv) {
     } catch (const ooe::InputError& e) {
       std::fprintf(stderr, "ooe %s: error: %s\n", name.c_str(), e.what());
       return 2;
+    } catch (const ooe::OutputError& e) {
+      std::fprintf(stderr, "ooe %s: cannot write output: %s\n", name.c_str(), e.what());
+      return 4;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "ooe %s: internal error: %s\n", name.c_str(), e.what());
       return 1;
