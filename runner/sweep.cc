@@ -1,6 +1,8 @@
 #include "runner/sweep.h"
 
+#include <fcntl.h>
 #include <sched.h>
+#include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -279,11 +281,51 @@ Json failedTrialJson(const TrialSpec& spec, const Json& skeleton, const std::str
   return j;
 }
 
+namespace {
+// One writer per results folder: an advisory lock (flock) on DIR/.ooe-lock, held while the sweep
+// runs (its workers inherit it) and released by the kernel however the sweep ends. The file holds
+// the holder's pid for the refusal message.
+class FolderLock {
+ public:
+  explicit FolderLock(const std::string& dir) {
+    const std::string path = dir + "/.ooe-lock";
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT, 0644);
+    if (fd_ < 0)
+      throw OutputError(path + ": cannot open the folder's lock: " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      const int err = errno;
+      char buf[32] = {0};
+      const ssize_t n = ::pread(fd_, buf, sizeof(buf) - 1, 0);
+      ::close(fd_);
+      fd_ = -1;
+      if (err != EWOULDBLOCK) throw OutputError(path + ": cannot lock: " + std::strerror(err));
+      std::string holder = n > 0 ? std::string(buf, static_cast<size_t>(n)) : "?";
+      while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
+      throw InputError(dir + ": another ooe (pid " + holder +
+                       ") is writing this results folder; wait for it or choose another --out");
+    }
+    const std::string pid = std::to_string(::getpid()) + "\n";
+    if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) < 0) {
+      // The lock holds without the pid; only the message of a refused writer loses it.
+    }
+  }
+  ~FolderLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+}  // namespace
+
 SweepReport runSweep(const SweepPlan& plan, const TrialFunction& trial,
                      const SweepOptions& options) {
   if (options.out_dir.empty()) throw InputError("--out: an output folder is required");
   if (options.jobs < 1) throw InputError("--jobs: must be >= 1");
   createDirectories(options.out_dir);
+  const FolderLock lock(options.out_dir);
   const auto t0 = std::chrono::steady_clock::now();
   SweepReport report;
   report.grid = static_cast<int>(plan.grid.size());

@@ -344,6 +344,60 @@ TEST(Sweep, KilledSweepResumesWithEveryTrialExactlyOnce) { killAndResume(SIGKILL
 TEST(Sweep, TerminatedSweepResumesWithEveryTrialExactlyOnce) { killAndResume(SIGTERM); }
 TEST(Sweep, InterruptedSweepResumesWithEveryTrialExactlyOnce) { killAndResume(SIGINT); }
 
+// One writer per results folder: a second sweep into a folder being written is refused at once,
+// naming the writer's pid; once that sweep is gone (even by kill -9) the folder can be resumed.
+TEST(Sweep, SecondWriterOfAFolderIsRefusedWithTheHoldersPid) {
+  TempDir tmp;
+  const SweepPlan plan = makePlan({"ours"}, 4);
+  const std::string out = tmp / "out", log = tmp / "log.txt";
+  SweepOptions opt;
+  opt.out_dir = out;
+  opt.jobs = 1;
+  opt.progress = 0;
+  std::fflush(nullptr);
+  const pid_t sweeper = ::fork();
+  ASSERT_GE(sweeper, 0);
+  if (sweeper == 0) {
+    runSweep(
+        plan,
+        [&](const TrialSpec& spec, const std::string& dir) {
+          std::ofstream(log, std::ios::app) << trialKey(spec) << "\n";
+          std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+          return fakeTrial(spec, dir);
+        },
+        opt);
+    ::_exit(0);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!fs::exists(log) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_TRUE(fs::exists(log)) << "the first sweep never started a trial";
+  opt.resume = true;
+  try {
+    runSweep(plan, fakeTrial, opt);
+    FAIL() << "a second writer was let in";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("another ooe (pid " + std::to_string(sweeper) + ")"),
+              std::string::npos)
+        << e.what();
+  }
+  ASSERT_EQ(::kill(sweeper, SIGKILL), 0);
+  int ws = 0;
+  ASSERT_EQ(::waitpid(sweeper, &ws, 0), sweeper);
+  // Its worker dies with it (a parent-death signal): then the lock is free.
+  SweepReport rep;
+  for (int attempt = 0;; ++attempt) {
+    try {
+      rep = runSweep(plan, fakeTrial, opt);
+      break;
+    } catch (const InputError&) {
+      ASSERT_LT(attempt, 100) << "the lock outlived the killed sweep";
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  }
+  EXPECT_EQ(rep.ran + rep.skipped, 4);
+}
+
 TEST(Sweep, ShardsMergedEqualTheUnshardedSweep) {
   TempDir tmp;
   const SweepPlan plan = makePlan({"ours", "aeos", "volumetric"}, 3);
