@@ -5,7 +5,10 @@
 namespace ooe::mapping {
 
 bool MapConfig::isValid(std::string* why) const {
-  if (!(voxel_size_m > 0)) return invalid(why, "voxel_size_m", "must be > 0");
+  // A voxel finer than 1 cm or coarser than 5 m is no map of a room (and 1e-300 overflowed the
+  // voxel indices).
+  if (!(voxel_size_m >= 0.01 && voxel_size_m <= 5.0))
+    return invalid(why, "voxel_size_m", "must be in [0.01, 5] m");
   if (voxels_per_side < 2 || voxels_per_side > 64 || (voxels_per_side & (voxels_per_side - 1)))
     return invalid(why, "voxels_per_side", "must be a power of two in [2, 64]");
   if (!(truncation_voxels >= 1)) return invalid(why, "truncation_voxels", "must be >= 1");

@@ -7,7 +7,7 @@
 namespace ooe::mapping {
 
 struct MapConfig {
-  double voxel_size_m = 0.2;        // Voxel size r (Table I).
+  double voxel_size_m = 0.2;        // Voxel size r (Table I), in [0.01, 5] m.
   int voxels_per_side = 16;         // Block edge in voxels (power of two; Voxblox uses 16).
   double truncation_voxels = 3.0;   // TSDF truncation distance, in voxels.
   double max_weight = 10000.0;      // TSDF weight cap.

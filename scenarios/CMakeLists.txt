@@ -11,6 +11,7 @@ target_link_libraries(ooe_scenarios PUBLIC ooe::sim ooe::detection ooe::mapping 
 ooe_add_tests(scenarios ooe::scenarios
   tests/maze_test.cc
   tests/mesh_test.cc
+  tests/ranges_test.cc
   tests/scenario_test.cc
   tests/sweep_test.cc)
 

@@ -154,6 +154,20 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
   if (s.world.type != "maze" && s.world.type != "mesh") {
     err("world.type", "must be maze or mesh, got '" + s.world.type + "'");
   }
+  // A key that has no effect for the world's type is an error, never ignored (a resolved file
+  // from toYaml lists every key with its default: only values that differ count).
+  const auto isDefault = [](auto section) {
+    decltype(section) fresh;
+    return yamlio::writeConfig(section) == yamlio::writeConfig(fresh);
+  };
+  if (s.world.type == "maze") {
+    if (!s.world.mesh.empty())
+      err("world.mesh", "has no effect for world type maze (set type: mesh)");
+    if (!isDefault(s.world.import))
+      err("world.import", "has no effect for world type maze (set type: mesh)");
+  } else if (s.world.type == "mesh" && !isDefault(s.world.maze)) {
+    err("world.maze", "has no effect for world type mesh");
+  }
   bool world_ok = s.world.type == "maze";
   if (s.world.type == "mesh") {
     std::error_code ec;
@@ -195,6 +209,14 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
   if (s.start_m.size() != 3) err("start_m", "must be 3 numbers (x, y, z)"), geometry_ok = false;
   if (geometry_ok) {
     for (int a = 0; a < 3; ++a) {
+      // 10 km: beyond it the map's voxel and block indices lose their meaning.
+      if (!(std::fabs(s.bounds_min_m[a]) <= kMaxCoordinateM &&
+            std::fabs(s.bounds_max_m[a]) <= kMaxCoordinateM)) {
+        err(std::fabs(s.bounds_min_m[a]) <= kMaxCoordinateM ? "bounds_max_m" : "bounds_min_m",
+            "coordinates must be within +-10000 m");
+        geometry_ok = false;
+        break;
+      }
       if (!(s.bounds_min_m[a] < s.bounds_max_m[a])) {
         err("bounds_max_m", "must exceed bounds_min_m on every axis: min " + fmt3(s.bounds_min_m) +
                                 ", max " + fmt3(s.bounds_max_m));
@@ -209,7 +231,8 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
                        fmt3(s.bounds_max_m));
     geometry_ok = false;
   }
-  if (!(s.mission_s > 0)) err("mission_s", "must be > 0");
+  if (!(s.mission_s > 0 && s.mission_s <= kMaxMissionS)) err("mission_s", "must be in (0, 1e6] s");
+  if (!(std::fabs(s.start_yaw_deg) <= 360.0)) err("start_yaw_deg", "must be in [-360, 360]");
   if (!(s.checkpoint_period_s >= kMinCheckpointPeriodS))
     err("checkpoint_period_s", "must be >= 0.1 s (each checkpoint writes a map file)");
   if (s.found_min_voxels < 1) err("found_min_voxels", "must be >= 1");

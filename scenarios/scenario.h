@@ -90,6 +90,10 @@ struct ObjectSpec {
 // Smallest checkpoint period: each checkpoint saves a map file (tens of ms on an explored maze),
 // and names in milliseconds stay apart.
 inline constexpr double kMinCheckpointPeriodS = 0.1;
+// The longest mission a scenario (or --minutes) may ask for [s]: 1e6 s, 11.6 simulated days.
+inline constexpr double kMaxMissionS = 1e6;
+// Bounds and poses stay within this distance of the origin on every axis [m].
+inline constexpr double kMaxCoordinateM = 1e4;
 
 struct Scenario {
   std::string name = "scenario";                  // Used in results paths.

@@ -1,4 +1,4 @@
-// Sweep files: scenarios x planners x seeds (spec/experiment.md).
+// Sweep files: scenarios x planners x seeds (grid expansion; format in sweep.h).
 #include "scenarios/sweep.h"
 
 #include <yaml-cpp/yaml.h>
@@ -164,8 +164,9 @@ SweepSpec loadSweep(const std::string& path) {
     double m = 0;
     if (!yamlio::parseScalar(croot["mission_minutes"], &m, &err)) {
       sink.add(lineOf("mission_minutes"), "mission_minutes", err);
-    } else if (!(m > 0)) {
-      sink.add(lineOf("mission_minutes"), "mission_minutes", "must be > 0");
+    } else if (!(m > 0 && m * 60.0 <= kMaxMissionS)) {
+      sink.add(lineOf("mission_minutes"), "mission_minutes",
+               "must be in (0, " + std::to_string(kMaxMissionS / 60.0) + "]");
     } else {
       sweep.mission_minutes = m;
     }

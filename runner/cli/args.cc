@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
@@ -62,6 +63,7 @@ double Args::getDouble(const std::string& key, double fallback) const {
   const double d = std::strtod(v->c_str(), &end);
   if (end == v->c_str() || *end != '\0' || errno != 0)
     throw InputError("option --" + key + ": '" + *v + "' is not a number");
+  if (!std::isfinite(d)) throw InputError("option --" + key + ": '" + *v + "' is not finite");
   return d;
 }
 
@@ -106,12 +108,25 @@ std::vector<double> parseNumberList(const std::string& text, size_t count,
     const double d = std::strtod(item.c_str(), &end);
     if (item.empty() || end == item.c_str() || *end != '\0')
       throw InputError(what + ": '" + item + "' is not a number in '" + text + "'");
+    if (!std::isfinite(d))
+      throw InputError(what + ": '" + item + "' is not a finite number in '" + text + "'");
     out.push_back(d);
   }
   if (out.size() != count)
     throw InputError(what + ": expected " + std::to_string(count) +
                      " comma-separated numbers, got '" + text + "'");
   return out;
+}
+
+std::vector<double> parsePose(const std::string& text, const std::string& what) {
+  std::vector<double> pose = parseNumberList(text, 4, what);
+  for (int a = 0; a < 3; ++a) {
+    if (!(std::fabs(pose[a]) <= 1e4))
+      throw InputError(what + ": x, y and z must be within +-10000 m, got '" + text + "'");
+  }
+  if (!(std::fabs(pose[3]) <= 360.0))
+    throw InputError(what + ": yaw must be in [-360, 360] degrees, got '" + text + "'");
+  return pose;
 }
 
 std::vector<Command>& commandRegistry() {

@@ -38,6 +38,8 @@ class Args {
 
 // Parses "X,Y,Z,YAW_DEG" into four numbers; throws InputError naming `what`.
 std::vector<double> parseNumberList(const std::string& text, size_t count, const std::string& what);
+// A pose "X,Y,Z,YAW_DEG": four finite numbers, |x|, |y|, |z| <= 10 km, |yaw| <= 360 degrees.
+std::vector<double> parsePose(const std::string& text, const std::string& what);
 
 // A subcommand: `run` gets argv after the subcommand name (argv[0] = subcommand name).
 struct Command {

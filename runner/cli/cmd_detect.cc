@@ -55,7 +55,7 @@ int runDetect(int argc, char** argv) {
   if (args.positionals().size() != 1)
     throw ooe::InputError("detect: expected one scenario file (see ooe detect --help)");
   const std::string path = args.positional(0, "SCENARIO.yaml");
-  const std::vector<double> pose = ooe::cli::parseNumberList(args.require("pose"), 4, "--pose");
+  const std::vector<double> pose = ooe::cli::parsePose(args.require("pose"), "--pose");
   const std::string out_dir = args.require("out");
   const int64_t seed = args.getInt("seed", 1);
   if (seed < 0) throw ooe::InputError("--seed: must be >= 0");

@@ -65,7 +65,7 @@ int runRender(int argc, char** argv) {
   }
   args.allowOnly({"pose", "out", "size", "seed", "help"}, 1);
   const std::string scenario_path = args.positional(0, "SCENARIO.yaml");
-  const std::vector<double> pose = cli::parseNumberList(args.require("pose"), 4, "--pose");
+  const std::vector<double> pose = cli::parsePose(args.require("pose"), "--pose");
   const fs::path out_dir = args.require("out");
   scenarios::Scenario scenario = scenarios::loadScenario(scenario_path);
   if (const auto size = args.get("size")) {

@@ -7,6 +7,7 @@
 #include "runner/cli/args.h"
 #include "runner/sweep.h"
 #include "runner/sweep_plan.h"
+#include "scenarios/scenario.h"
 
 namespace {
 
@@ -38,7 +39,12 @@ int runRun(int argc, char** argv) {
   const int64_t seed = args.getInt("seed", 1);
   if (seed < 0) throw ooe::InputError("--seed: must be >= 0");
   std::optional<double> minutes;
-  if (args.has("minutes")) minutes = args.getDouble("minutes", 0);
+  if (args.has("minutes")) {
+    minutes = args.getDouble("minutes", 0);
+    if (!(*minutes > 0 && *minutes * 60.0 <= ooe::scenarios::kMaxMissionS))
+      throw ooe::InputError("--minutes: must be in (0, " +
+                            std::to_string(ooe::scenarios::kMaxMissionS / 60.0) + "]");
+  }
   const std::string out = args.getOr("out", "results/run");
 
   const ooe::runner::LoadedSweep loaded =

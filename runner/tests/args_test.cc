@@ -62,5 +62,18 @@ TEST(Args, StrayPositionalsAndMisspeltOptionsAreErrorsWhereverTheyStand) {
   EXPECT_THROW(c.getInt("seed", 1), InputError);
 }
 
+TEST(Args, NonFiniteAndOutOfRangeNumbersAreInputErrors) {
+  for (const char* bad : {"inf", "-inf", "nan", "1e309"}) {
+    const char* argv[] = {"run", "--minutes", bad};
+    Args a(3, const_cast<char**>(argv));
+    EXPECT_THROW(a.getDouble("minutes", 0), InputError) << bad;
+  }
+  EXPECT_THROW(parsePose("nan,1,1,0", "--pose"), InputError);
+  EXPECT_THROW(parsePose("1,inf,1,0", "--pose"), InputError);
+  EXPECT_THROW(parsePose("1e308,1,1,0", "--pose"), InputError);
+  EXPECT_THROW(parsePose("1,1,1,1e308", "--pose"), InputError);
+  EXPECT_EQ(parsePose("-10000,2.5,1.2,-360", "--pose")[0], -10000.0);
+}
+
 }  // namespace
 }  // namespace ooe::cli

@@ -43,6 +43,10 @@ fails "unknown option --resmue" sweep "$SRC/scenarios/ci_sweep.yaml" --out "$TMP
 fails "unknown option --ot" sweep "$SRC/scenarios/ci_sweep.yaml" --ot "$TMP/s" --jobs 1
 fails "option --seed needs a value" run "$SC" --planner ours --seed
 fails "unknown command 'nosuch'" help nosuch
+fails "option --minutes: 'inf' is not finite" run "$SC" --planner ours --minutes inf --out "$TMP/r"
+fails "--minutes: must be in (0," run "$SC" --planner ours --minutes 1e308 --out "$TMP/r"
+fails "--pose: 'nan' is not a finite number" render "$SC" --pose nan,1,1,0 --out "$TMP/v"
+fails "--pose: x, y and z must be within" detect "$SC" --pose 1e308,1,1,0 --out "$TMP/d"
 # Nothing was written by the refused commands.
 test ! -e "$TMP/s" && test ! -e "$TMP/r" && test ! -e "$TMP/m.obj"
 "$OOE" help run > "$TMP/help.txt"

@@ -1,4 +1,4 @@
-// Scenario files (issue 2 item 4): defaults, every kind of bad input, the paper maze, toYaml.
+// Scenario files: defaults, every kind of bad input, the paper maze, toYaml.
 #include "scenarios/scenario.h"
 
 #include <gtest/gtest.h>
@@ -108,9 +108,9 @@ TEST(Scenario, WrongTypesAreErrors) {
 
 TEST(Scenario, OutOfRangeValuesNameTheField) {
   std::string e = errorOf("name: x\nmapper:\n  voxel_size_m: -0.2\n", "negvox.yaml");
-  EXPECT_HAS(e, "negvox.yaml:3: mapper.voxel_size_m: must be > 0");
+  EXPECT_HAS(e, "negvox.yaml:3: mapper.voxel_size_m: must be in [0.01, 5] m");
   EXPECT_HAS(errorOf("world:\n  maze:\n    cell_m: 1.0\n"), "world.maze.cell_m: corridors");
-  EXPECT_HAS(errorOf("mission_s: 0\n"), "mission_s: must be > 0");
+  EXPECT_HAS(errorOf("mission_s: 0\n"), "mission_s: must be in (0, 1e6] s");
   EXPECT_HAS(errorOf("found_min_voxels: 0\n"), "found_min_voxels: must be >= 1");
   EXPECT_HAS(errorOf("bounds_min_m: [0, 0, 3]\n"), "bounds_max_m: must exceed bounds_min_m");
   EXPECT_HAS(errorOf("world: {color_rgb: [2, 0, 0]}\n"), "world.color_rgb: must be 3 numbers");

@@ -1,4 +1,4 @@
-// Sweep files: grid expansion, seeds forms, overrides, and bad input (issue 2 / issue 7 contract).
+// Sweep files: grid expansion, seeds forms, overrides, and bad input (the format in sweep.h).
 #include "scenarios/sweep.h"
 
 #include <gtest/gtest.h>
@@ -98,7 +98,7 @@ TEST(Sweep, UnknownKeysAreErrorsWithFileAndLine) {
   EXPECT_HAS(errorOf("scenarios: [" + sc +
                      "]\nplanners: [ours]\nseeds: [1]\noverrides:\n"
                      "  mapper: {voxel_size_m: -1}\n"),
-             "overrides.mapper.voxel_size_m: must be > 0");
+             "overrides.mapper.voxel_size_m: must be in [0.01, 5] m");
 }
 
 TEST(Sweep, BadSeedsAreErrors) {
@@ -126,7 +126,7 @@ TEST(Sweep, OtherBadInput) {
   EXPECT_HAS(errorOf("scenarios: [" + sc + "]\nplanners: [a/b]\nseeds: [1]\n"),
              "bad planner name 'a/b'");
   EXPECT_HAS(errorOf("scenarios: [" + sc + "]\nplanners: [ours]\nseeds: [1]\nmission_minutes: 0\n"),
-             "mission_minutes: must be > 0");
+             "mission_minutes: must be in (0, ");
   try {
     loadSweep("/nonexistent/sweep.yaml");
     ADD_FAILURE();
