@@ -1,4 +1,5 @@
-// Checkpoints: versioned, zlib-compressed binary map files (issue 4 item 7).
+// Checkpoints: versioned, zlib-compressed binary map files. A trial saves one every
+// checkpoint_period_s (30 s, paper §IV-A); the analysis recomputes found times from them offline.
 //
 // File layout (little-endian):
 //   char[8]  magic "OOEMAP\r\n"
@@ -9,8 +10,8 @@
 //   u64      payload size, compressed
 //   u32      CRC-32 of the uncompressed payload
 //   payload (zlib):
-//     u32 config field count, then per field: str name, u8 type (0 double, 1 int, 2 bool, 3 str),
-//     value
+//     u32 config field count, then per field: str name, u8 type (0 double, 1 int, 2 bool,
+//       3 str), value
 //     u32 TSDF block count, then per block (sorted by index): i32 x, y, z; then
 //       version 2: u32 count of observed voxels (weight > 0), n^3 / 8 bytes bitmask of them (bit i
 //         of byte i / 8 = voxel i, linear index x + n (y + n z)), then their distances and their

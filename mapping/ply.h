@@ -1,6 +1,6 @@
 #pragma once
-// PLY export of a SemanticMap (issue 4 item 7): occupied voxels coloured by height (grey scale, as
-// the paper's Fig. 4), labelled surface voxels red, labelled map-frontier voxels blue.
+// PLY export of a SemanticMap: occupied voxels coloured by height (grey scale, as the paper's
+// Fig. 4), labelled surface voxels red, labelled map-frontier voxels blue.
 //
 // Default geometry: every exported voxel is a cube of the voxel size; only the faces that do not
 // touch another exported voxel are written (the inside of a wall is not), each face as a quad with

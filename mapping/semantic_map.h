@@ -1,10 +1,11 @@
 #pragma once
-// The semantic volumetric map (paper §III-C; spec/mapping.md): Voxblox-style TSDF + incremental
+// The semantic volumetric map (paper §III-C; docs/mapping.md): Voxblox-style TSDF + incremental
 // ESDF over hashed voxel blocks, plus a semantic layer (label, confidence, object direction) filled
 // by the Wavefront Raycast (Algorithm 1).
 //
-// CONTRACT (written by the lead before implementation; the mapping issue fills it in and may add):
-// other modules (planners, runner, analysis) rely on exactly these declarations.
+// Other modules see only this header, config.h and ply.h (the planners through
+// planners/map_view.h, the runner, the analysis); the layers behind them are private to mapping/
+// (map_impl.h).
 //
 // Voxel classes (see voxelClass()):
 //   unknown  : TSDF weight <= epsilon (never observed);
@@ -13,7 +14,7 @@
 // Surface voxel: occupied with at least one free 26-neighbour. Map-frontier voxel: unknown with at
 // least one free 26-neighbour (paper §III-C).
 //
-// Choices (issue 4), used everywhere in this module:
+// Choices, used everywhere in this module:
 //  - Layout: blocks of n^3 voxels (n = voxels_per_side) in one hash map keyed by block index; each
 //    block holds the TSDF, ESDF and (allocated on first label) semantic layer as flat arrays in the
 //    same voxel order. Blocks are never freed while the map lives. Queries cache the last block
@@ -28,7 +29,7 @@
 //    point lies in the same voxel are bundled (mean point, summed weight) into one ray cast to the
 //    camera. Pixels are sampled every pixel_stride pixels (auto: the largest stride whose rays are
 //    still < r/2 apart at the camera's range). No-return pixels (depth 0) carve free space up to
-//    range_m only when carve_no_return is set (default off: they leave space unknown).
+//    range_m when carve_no_return is set (the default; off, they leave space unknown).
 //  - ESDF: incremental (Voxblox-style) from the voxels the TSDF updated since the last update
 //    (esdf_update = on_demand, the default: queued by integrate(), processed at the next ESDF
 //    read, thread-safe for concurrent const readers; every_frame: inside integrate()): fixed band
@@ -44,21 +45,19 @@
 //    distance() is the nearest voxel's value; gradient() central differences (one-sided where a
 //    neighbour is unobserved), normalised.
 //  - Eq. (2): the paper writes g_c . g_w < g_TH, which keeps *dissimilar* normals and would
-//  propagate
-//    through the floor; its stated intent is "similar gradient". gradient_test = "similar"
-//    (default) uses g_c . g_w >= g_TH; "as_written" uses the paper's literal '<'. Tests check both
-//    on a box standing on a floor.
+//    propagate through the floor; its stated intent is "similar gradient". gradient_test =
+//    "similar" (default) uses g_c . g_w >= g_TH; "as_written" uses the paper's literal '<'. Tests
+//    check both on a box standing on a floor.
 //  - Labels: one label per voxel (class_id + 1). Same class: conf += alpha (conf_det - conf). Other
 //    class: the new detection replaces label, confidence and direction when conf_det > conf, else
 //    the voxel is left unchanged. Labelling stores c_m - x_W and whether the voxel was a
 //    map-frontier.
 //  - Map growth (Fig. 2), after every integrate(): a labelled surface voxel that became free is
-//  reset;
-//    a labelled frontier voxel that became occupied stays (it is now on the mapped object, flagged
-//    surface); one that became free (or lost its free neighbours) is projected along its stored
-//    direction, up to frontier_projection_max_m, onto the first surface or map-frontier voxel,
-//    which inherits label, confidence and direction when it is unlabelled; then the old voxel is
-//    reset.
+//    reset; a labelled frontier voxel that became occupied stays (it is now on the mapped object,
+//    flagged surface); one that became free (or lost its free neighbours) is projected along its
+//    stored direction, up to frontier_projection_max_m, onto the first surface or map-frontier
+//    voxel, which inherits label, confidence and direction when it is unlabelled; then the old
+//    voxel is reset.
 //  - Checkpoint: magic "OOEMAP\r\n", version, voxel size, block size, config, then a zlib stream of
 //    the TSDF blocks (sorted; version 2: observed voxels only, byte-planar floats) and the labelled
 //    voxels, with a CRC-32. The ESDF is not stored: a loaded map rebuilds it (rebuildEsdf()) at its
@@ -166,7 +165,8 @@ class SemanticMap {
   size_t numBlocks() const;
   size_t memoryBytes() const;
 
-  // Additions (mapping engineer).
+  // Per-voxel access to the layers, control of the ESDF update, statistics (used by the runner,
+  // the planners' map view, tests and benchmarks).
   // TSDF of a voxel; false when unobserved.
   bool tsdf(const VoxelIndex& index, double* distance_m, double* weight) const;
   // ESDF value stored in a voxel; false when it carries none.
@@ -190,7 +190,8 @@ class SemanticMap {
   // Pixel stride integrate() uses for this camera.
   int pixelStride(const PinholeCamera& camera) const;
 
-  // Checkpoints: versioned, compressed binary file (issue 4 item 7). Written atomically.
+  // Checkpoints (a trial saves one every checkpoint_period_s, 30 s as in paper §IV-A): versioned,
+  // compressed binary file, format in checkpoint.cc. Written atomically.
   Status save(const std::string& path) const;
   // Throws InputError naming the file for a corrupt, truncated or future-version file.
   static SemanticMap load(const std::string& path);

@@ -1,17 +1,17 @@
 #pragma once
 // "aeos": Autonomous Exploration and simultaneous Object Search (Dang, Papachristos, Alexis, IEEE
-// Aerospace 2018), the paper's baseline (spec/planners.md §2).
+// Aerospace 2018), the baseline of the paper's §IV-A (docs/paper-map.md, docs/planners.md).
 //
-// WHAT FOLLOWS WHOM. The AEOS paper's text and code are not at hand, so the structure follows its
+// What follows whom. The AEOS paper's text and code are not at hand, so the structure follows its
 // parent planners:
 //  - the tree and the step (Bircher et al., ICRA 2016, ethz-asl/nbvplanner): a new RRT rooted at
-//  the
-//    vehicle every step; the remaining nodes of the previous best branch re-inserted first (edges
-//    re-checked, gains recomputed); uniform samples in the bounds, connected from the nearest node,
-//    clipped to the extension range (l_max), rejected when not traversable; yaw uniform in [-pi,
-//    pi); accumulated gain G(n) = G(parent) + g(n) * exp(-lambda * d(root, n)), lambda = 0.5, d the
-//    path length; sample until >= N_init nodes exist and the best G > 0, give up at N_max nodes
-//    ("no gain found": exploration ends); execute the first edge of the best branch.
+//    the vehicle every step; the remaining nodes of the previous best branch re-inserted first
+//    (edges re-checked, gains recomputed); uniform samples in the bounds, connected from the
+//    nearest node, clipped to the extension range (l_max), rejected when not traversable; yaw
+//    uniform in [-pi, pi); accumulated gain G(n) = G(parent) + g(n) * exp(-lambda * d(root, n)),
+//    lambda = 0.5, d the path length; sample until >= N_init nodes exist and the best G > 0, give
+//    up at N_max nodes ("no gain found": exploration ends); execute the first edge of the best
+//    branch.
 //  - the volumetric term (nbvplanner): g_vol = unknown voxels in Vis(n) times the voxel volume.
 //  - the object term (Dang's saliency planner VSEP's resolution factor): g_obj = gamma * sum over
 //    labelled voxels v in Vis(n) of exp(-tau * z^2 / (f_x f_y)), z the depth of v in the candidate

@@ -1,5 +1,5 @@
 #pragma once
-// Config of the planners (paper §III-D, Table I and III; spec/planners.md). Conventions:
+// Config of the planners (paper §III-D, Table I and III; docs/planners.md). Conventions:
 // common/config.h. One struct for all planners: fields a planner does not use are ignored by it.
 
 #include <string>
@@ -30,10 +30,10 @@ struct PlannerConfig {
   double camera_v_fov_deg = 50.0;   // Planner camera vertical FoV (Table I).
   int camera_width_px = 320;        // Image width, for the focal length f_x (AEOS resolution term).
   int camera_height_px = 200;       // Image height, for f_y.
-  double check_step_m = 0.05;       // Traversability check spacing along a segment (spec).
-  int yaw_directions = 12;  // Candidate yaws per viewpoint, evenly spaced (spec: 12 x 30 deg).
-  double min_edge_length_m = 0.5;    // Shorter extensions are rejected (spec, step 1).
-  double crop_margin_m = 0.3;        // Blocked extensions are cropped this far before the block.
+  double check_step_m = 0.05;       // Traversability check spacing along a segment.
+  int yaw_directions = 12;          // Candidate yaws per viewpoint, evenly spaced (12 x 30 deg).
+  double min_edge_length_m = 0.5;   // Shorter tree extensions are rejected.
+  double crop_margin_m = 0.3;       // Blocked extensions are cropped this far before the block.
   double min_node_distance_m = 1.0;  // No new node this close to an existing one.
   double rewire_radius_m = 1.6;      // RRT* neighbourhood radius.
   int rewire_max_neighbours = 20;    // RRT* neighbourhood size cap.

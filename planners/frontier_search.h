@@ -6,8 +6,7 @@
 //
 // One search:
 //  1. Frontier: the map-frontier voxels (unknown, with a free 26-neighbour) whose centres lie in
-//  the
-//     exploration bounds and under the flight ceiling.
+//     the exploration bounds and under the flight ceiling.
 //  2. Reachable space: Dijkstra over a lattice of points frontier_lattice_m apart in the flight
 //     volume (bounds, floor_m..ceiling_m), from the vehicle; a point is a node when it is
 //     traversable (planners/traversability.h: observed, clear of the ESDF by radius + margin, of

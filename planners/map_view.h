@@ -1,8 +1,9 @@
 #pragma once
-// The planners' narrow view of the map (spec/planners.md "Shared vocabulary"). The algorithms are
-// written against this interface so they can be tested on a dense grid (grid_map.h) and run on the
-// real mapping::SemanticMap through SemanticMapView (semantic_map_view.h). Index convention as in
-// mapping/semantic_map.h: index = floor(p / voxel_size), centre = (index + 0.5) * voxel_size.
+// The planners' narrow view of the map: voxel classes, map-frontier voxels, labels and the ESDF
+// distance. The algorithms are written against this interface so they can be tested on a dense
+// grid (grid_map.h) and run on the real mapping::SemanticMap through SemanticMapView
+// (semantic_map_view.h). Index convention as in mapping/semantic_map.h: index = floor(p /
+// voxel_size), centre = (index + 0.5) * voxel_size.
 
 #include <Eigen/Core>
 #include <cmath>

@@ -1,9 +1,7 @@
 #pragma once
-// One interface for every planner (spec/planners.md). The runner calls plan() whenever the vehicle
-// reaches the end of its current segment.
-//
-// CONTRACT (written by the lead; the planners issue fills it in and may add): the runner relies on
-// these declarations.
+// One interface for every planner (docs/paper-map.md lists the planners and the paper sections they
+// implement). The runner calls plan() whenever the vehicle reaches the end of its current segment;
+// it sees planners only through these declarations (and the registry at the end).
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -51,10 +49,11 @@ struct PlanStats {
   double sampling_ms = 0.0;     // Breakdown.
   double collision_ms = 0.0;
   double gain_ms = 0.0;
-  // Added by the planners issue: work counts and what the step did.
+  // Work counts and what the step did.
   int gain_evaluations = 0;  // Vis(xi) casts this step.
   int collision_checks = 0;  // Traversability point checks this step.
-  std::string action;        // "tree" (tree segment), "rotate", "backtrack" (RotateReverse).
+  // "tree" (tree segment), "rotate", "backtrack" (RotateReverse), "frontier" (frontier_search.h).
+  std::string action;
 };
 
 struct PlanResult {
@@ -68,8 +67,8 @@ class MapView;  // planners/map_view.h
 
 struct PlannerInput {
   const mapping::SemanticMap* map = nullptr;
-  // Optional (added by the planners issue): when set, planners read this instead of `map` (unit
-  // tests and benchmarks on planners/grid_map.h). Otherwise plan() wraps `map`.
+  // Optional: when set, planners read this instead of `map` (unit tests and benchmarks on
+  // planners/grid_map.h). Otherwise plan() wraps `map`.
   const MapView* view = nullptr;
   Viewpoint current;
   double time_s = 0.0;

@@ -2,10 +2,9 @@
 // "ours" and "volumetric": the RRT*-based receding-horizon NBV planner after Schmid et al., RA-L
 // 2020 (ethz-asl/mav_active_3d_planning), with the paper's gain g = g_expl + beta * g_obj (eq. 3-5,
 // §III-D). beta = 3000 is "ours"; beta = 0 is the pure volumetric explorer of Schmid et al.
-// (spec/planners.md §1). The tree survives between planning steps:
+// (docs/paper-map.md). The tree survives between planning steps:
 //   1. keep: move the root to the vehicle, re-check every kept segment against the updated map
-//   (drop
-//      subtrees whose edge now collides), re-evaluate gains within r_update of the vehicle;
+//      (drop subtrees whose edge now collides), re-evaluate gains within r_update of the vehicle;
 //   2. expand: samples_per_step samples (n_local on a shell of r_local after a root change, then
 //      uniform in bounds); connect from the nearest node, clip to l_max, crop at the first blocked
 //      point minus crop_margin, reject short or crowded extensions; best yaw of 12; RRT* parent

@@ -1,7 +1,7 @@
 #pragma once
-// Traversability against the ESDF (spec/planners.md "Shared vocabulary"): a point is traversable
-// when it lies inside the exploration bounds, between floor_m and ceiling_m, and where observed has
-// ESDF distance > collision_radius_m + esdf_margin_m. Unobserved space is not traversable, except
+// Traversability against the ESDF, the same for every planner: a point is traversable when it lies
+// inside the exploration bounds, between floor_m and ceiling_m, and where observed has ESDF
+// distance > collision_radius_m + esdf_margin_m. Unobserved space is not traversable, except
 // within clearing_radius_m of the start position (needed at start-up). Nor is space closer than
 // object_clearance_m to a voxel labelled as an object of interest (setKeepOut(): the planner knows
 // its map only, never the ground truth; a person's arms and head are thinner than the map's

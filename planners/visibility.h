@@ -1,5 +1,5 @@
 #pragma once
-// Vis(xi): the voxels visible from a viewpoint (paper §III-D, eq. 3-4; spec/planners.md).
+// Vis(xi): the voxels visible from a viewpoint (paper §III-D, eq. 3-4), whose counts are the gains.
 //
 // Rays fan out on an azimuth x elevation grid over the 50 deg vertical FoV (pitch 0) and either the
 // full circle (one cast serves all 12 candidate yaws, binned by azimuth) or one 80 deg FoV. Angular

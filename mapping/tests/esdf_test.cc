@@ -222,7 +222,7 @@ void checkRoom(double band_voxels, double bound, double max_mean_error_m, double
   EXPECT_GT(g.z(), 0.9);  // Near the floor the distance grows upwards.
 }
 
-// Bound to brute force: with a one-voxel band the 8 % holds (7.5 % measured); with the
+// Bound to brute force: with a one-voxel band an 8 % bound holds (7.5 % measured); with the
 // default two-voxel band, paths relayed through band voxels start from their projective TSDF
 // values and reach 9.3 %, inside the 11.5 % chamfer bound. Error against the true room (mean /
 // worst): measured 0.051 / 0.149 m (one-voxel band) and 0.029 / 0.162 m (default band); the field
