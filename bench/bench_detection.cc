@@ -1,4 +1,4 @@
-// Per-frame time of each detector at 320 x 200 (issue 5). Goals: ground_truth <= 0.2 ms,
+// Per-frame time of each detector at 320 x 200 (paper §III-B). Goals: ground_truth <= 0.2 ms,
 // color <= 1 ms. Frames are synthetic (two shaded orange humanoids on a noisy grey maze wall, with
 // instance ids and depth, as detection/tests draw them) so the figures do not depend on the
 // renderer. The dnn rows time letterbox + forward + decode with a tiny random-weight Darknet net

@@ -1,6 +1,6 @@
-// Mapping benchmark (issue 4): TSDF + ESDF update per 320x200 frame at 0.2 m on the paper maze, the
-// same frames through OctoMap (insertPointCloud, 0.2 m, same max range), the memory of a fully
-// explored map and the size of its checkpoint.
+// Mapping benchmark (paper §III-C): TSDF + ESDF update per 320x200 frame at 0.2 m on the paper
+// maze, the same frames through OctoMap (insertPointCloud, 0.2 m, same max range), the memory of a
+// fully explored map and the size of its checkpoint.
 //
 // Frames are synthesised analytically: depth by exact ray-box intersection against the generated
 // paper maze's wall boxes and floor (scenarios::generateMaze, the default paper maze), along a tour

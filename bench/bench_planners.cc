@@ -1,6 +1,5 @@
-// Planning step time of each planner on a half-explored paper maze (issue 6, "Speed"): median and
-// p95 per step, with the breakdown into sampling, collision checks and gain ray casting. Goal:
-// median
+// Planning step time of each planner on a half-explored paper maze: median and p95 per step, with
+// the breakdown into sampling, collision checks and gain ray casting (eq. 3-5). Goal: median
 // <= 10 ms per step for "ours" on one core.
 //
 // World: the paper maze (scenarios::generateMaze, seed 7, 8 x 8 cells of 2.5 m, 2.5 m walls) on a

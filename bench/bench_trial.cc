@@ -1,6 +1,6 @@
-// Real-time factor of one trial (issue 7 "Speed"): simulated seconds per wall second of one
-// mission of a planner on the paper maze, on one core, with the wall time per stage and the peak
-// resident memory. Goal: >= 100x real time, <= 200 MB.
+// Real-time factor of one trial: simulated seconds per wall second of one mission of a planner on
+// the paper maze, on one core, with the wall time per stage and the peak resident memory. Goal:
+// >= 100x real time, <= 200 MB.
 //   bench_trial [--minutes M] [--planner ours] [--seed 1] [--scenario scenarios/paper_maze.yaml]
 //               [--json bench_trial.json]
 #include <unistd.h>

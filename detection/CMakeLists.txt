@@ -1,4 +1,4 @@
-# ooe::detection: frames -> boxes (issue 5). Never includes sim/ (runs on a real drone).
+# ooe::detection: frames -> boxes (paper §III-B). Never includes sim/ (runs on a real drone).
 add_library(ooe_detection
   color_detector.cc
   config.cc

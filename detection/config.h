@@ -1,5 +1,5 @@
 #pragma once
-// Configs of the detectors (issue 5). Conventions: common/config.h.
+// Configs of the detectors (paper §III-B). Conventions: common/config.h.
 
 #include <string>
 #include <vector>

@@ -3,13 +3,12 @@
 // visible pixels of each object, degraded by a seeded noise model (GroundTruthConfig, config.h).
 //
 // Per frame, for each object k with visible pixels (instance id k + 2, common/frame.h):
-//  1. Measure: n = visible pixels; box = the tight box of those pixels, (x, y) = (min col, min
-//  row),
-//     w = max col - min col + 1, h likewise (pixel i covers [i, i + 1)); distance d = mean depth
-//     (along the optical axis) of its pixels with a return (no depth image: d = 0). Colour and ids
-//     see farther than depth (common/camera.h): when some of its pixels have no return, d is the
-//     optical-axis depth of the centre of its world box (DetectorContext::object_bounds_W), or
-//     without the box at least the depth range.
+//  1. Measure: n = visible pixels; box = the tight box of those pixels, (x, y) = (min col,
+//     min row), w = max col - min col + 1, h likewise (pixel i covers [i, i + 1)); distance
+//     d = mean depth (along the optical axis) of its pixels with a return (no depth image:
+//     d = 0). Colour and ids see farther than depth (common/camera.h): when some of its pixels
+//     have no return, d is the optical-axis depth of the centre of its world box
+//     (DetectorContext::object_bounds_W), or without the box at least the depth range.
 //  2. Visible fraction v in [0, 1], the complement of occlusion:
 //       v = v_box * v_extent
 //     v_box = n / (n + m), m = pixels inside the box that belong to something else (world or
@@ -27,10 +26,11 @@
 //       p_miss = 1 - (1 - p_dist) * (1 - occlusion_miss_gain * (1 - v))
 //     one uniform01 draw u per detectable object; missed when u < p_miss. With
 //     occlusion_miss_gain = 0 and near = far, p_miss is exactly that constant.
-//  5. Jitter (noise on): centre += jitter_center_px * N(0, 1) in u and v; w, h *= 1 +
-//     jitter_size_frac * N(0, 1) (each its own draw); clipped to the image, at least 1 px.
-//  6. Confidence (always): confidence_max * ((1 - a) + a * v) * (1 - b * t), a =
-//     confidence_visibility_weight, b = confidence_distance_drop.
+//  5. Jitter (noise on): centre += jitter_center_px * N(0, 1) in u and v;
+//     w, h *= 1 + jitter_size_frac * N(0, 1) (each its own draw); clipped to the image, at least
+//     1 px.
+//  6. Confidence (always): confidence_max * ((1 - a) + a * v) * (1 - b * t),
+//     a = confidence_visibility_weight, b = confidence_distance_drop.
 //  7. False positives (noise on): a Poisson(false_positives_per_frame) count of boxes with sides
 //     uniform in [false_positive_min_px, false_positive_max_px], placed uniformly with their centre
 //     on background (not on an object's pixel; up to 8 tries), class false_positive_class,

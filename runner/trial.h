@@ -1,5 +1,5 @@
 #pragma once
-// One trial (scenario, planner, seed): the closed loop on simulated time (issue 7 item 1).
+// One trial (scenario, planner, seed): the closed loop on simulated time (paper §IV-A protocol).
 //
 // Loop, at the controller rate (vehicle.controller_rate_hz, step dt):
 //   - at a segment end (or at the start) ask the planner for the next segment and turn it into a

@@ -1,5 +1,5 @@
 #pragma once
-// Seeded perfect-maze generator (issue 2 item 5; paper §IV-A: 20 x 20 x 2.5 m maze without roof).
+// Seeded perfect-maze generator (paper §IV-A: 20 x 20 x 2.5 m maze without roof).
 //
 // Layout: cell (row r, col c) spans x in [c, c + 1] * cell_m, y in [r, r + 1] * cell_m. Interior
 // walls are centred on the grid lines; the outer walls lie inside the footprint ([0, wall_m] and

@@ -1,4 +1,4 @@
-# The measured comparison behind the default value computer of `ours` (spec/planners.md step 2):
+# The measured comparison behind the default value computer of `ours` (PlannerConfig::value):
 # the same 10 seeds as result_sweep.yaml with `exponential` (lambda = 3.0) instead of `relative`.
 scenarios: [paper_maze.yaml]
 planners: [ours]

@@ -13,9 +13,8 @@
 //    integral of squared snap. The segment-time allocation is optimised by Ceres (L-BFGS on
 //    log-times of J_snap(T) + lambda * sum T); then all times are scaled by one factor so that the
 //    peak speed, acceleration and yaw rate meet the limits (times 0.995). The result is checked
-//    afterwards at
-//    >= 1 kHz (limits, end pose, finite values); if the check fails the path is flown with the
-//    trapezoidal generator instead, and *fallbacks is incremented.
+//    afterwards at >= 1 kHz (limits, end pose, finite values); if the check fails the path is
+//    flown with the trapezoidal generator instead, and *fallbacks is incremented.
 // Both trajectories start at path[0] and end exactly at path.back() at rest.
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #!/bin/sh
-# CLI checks for `ooe maze` and `ooe validate` (issue 2 "done when"). Usage: cli_test.sh OOE SRC_DIR
+# CLI checks for `ooe maze` and `ooe validate`. Usage: cli_test.sh OOE SRC_DIR
 set -eu
 OOE="$1"
 SRC="$2"

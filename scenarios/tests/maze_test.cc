@@ -1,5 +1,5 @@
 // Maze generator: determinism, reachability, size, non-overlapping walls, exposed outward faces,
-// people placement, and the assimp export/import round trip (issue 2 item 5).
+// people placement, and the assimp export/import round trip.
 #include "scenarios/maze.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Mesh loading through assimp (issue 2 item 6): formats, up axis and scale, the default person,
+// Mesh loading through assimp: formats, up axis and scale, the default person,
 // and broken/empty/missing files as errors that name the file.
 #include "sim/mesh.h"
 
