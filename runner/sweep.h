@@ -1,5 +1,5 @@
 #pragma once
-// Sweeps (issue 7 item 2): a grid of trials run in parallel worker processes, resumable, shardable
+// Sweeps: a grid of trials run in parallel worker processes, resumable, shardable
 // over a cluster job array, with a manifest.json of provenance and resolved configs, and merge of
 // shard folders. Results layout: docs/results-format.md.
 //

@@ -1,4 +1,4 @@
-// Scenario files (issue 2 item 4): YAML -> Scenario with defaults, validation and world building.
+// Scenario files: YAML -> Scenario with defaults, validation and world building.
 #include "scenarios/scenario.h"
 
 #include <yaml-cpp/yaml.h>

@@ -1,5 +1,5 @@
 #pragma once
-// A scenario: everything one trial needs, read from one YAML file (spec/experiment.md).
+// A scenario: everything one trial needs, read from one YAML file.
 // scenarios/ is the only YAML reader in ooe; every section maps onto a module's Config struct
 // through its visit() list (common/config.h), so defaults live in one place: the Config
 // declarations.

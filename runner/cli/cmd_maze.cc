@@ -1,5 +1,4 @@
-// `ooe maze`: writes a seeded maze mesh and, optionally, a scenario file with people in it (issue
-// 2).
+// `ooe maze`: writes a seeded maze mesh and, optionally, a scenario file with people in it.
 #include <unistd.h>
 
 #include <cstdio>
