@@ -703,7 +703,7 @@ void Renderer::render(const Transformation& T_W_C, Frame* frame, RenderChannels 
       V4 d;
       std::memcpy(&d, src_d + col, sizeof(d));
       const V4 zm = nf / (f - (d < v_dmax ? d : v_dmax) * fmn);
-      const V4 z = (d < v_one) & (zm <= range) & (zm >= n) ? zm : v_zero;
+      const V4 z = ((d < v_one) & (zm <= range) & (zm >= n)) ? zm : v_zero;
       std::memcpy(dst_d + col, &z, sizeof(z));
     }
     for (; col < W; ++col) {

@@ -1,0 +1,86 @@
+#include "fuzz/harnesses.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "analysis/results.h"
+#include "common/status.h"
+#include "fuzz/fuzz_input.h"
+#include "mapping/semantic_map.h"
+#include "scenarios/scenario.h"
+#include "scenarios/scenario_io.h"
+#include "scenarios/sweep.h"
+
+namespace ooe::fuzz {
+
+int fuzzScenario(const uint8_t* data, size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    const scenarios::Scenario s = scenarios::parseScenario(text, "fuzz.yaml", "/nowhere");
+    const std::string resolved = scenarios::toYaml(s);
+    // Same file name: toYaml cites it.
+    const scenarios::Scenario again = scenarios::parseScenario(resolved, "fuzz.yaml", "/nowhere");
+    if (scenarios::toYaml(again) != resolved) std::abort();  // toYaml must round-trip.
+  } catch (const InputError&) {
+  }
+  return 0;
+}
+
+namespace {
+// The sweep input sits in a folder that also holds the small maze scenario, so a sweep naming
+// small_maze.yaml reaches the scenario checks and the grid expansion.
+std::string sweepPath() {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(inputPath("_sweep"));
+  fs::create_directories(dir);
+  fs::copy_file(fs::path(OOE_SOURCE_DIR) / "scenarios" / "small_maze.yaml", dir / "small_maze.yaml",
+                fs::copy_options::overwrite_existing);
+  return (dir / "sweep.yaml").string();
+}
+}  // namespace
+
+int fuzzSweep(const uint8_t* data, size_t size) {
+  static const std::string path = sweepPath();
+  if (!writeInput(path, data, size)) return 0;
+  try {
+    const scenarios::SweepSpec sweep = scenarios::loadSweep(path);
+    (void)scenarios::expandTrials(sweep);
+  } catch (const InputError&) {
+  }
+  return 0;
+}
+
+int fuzzTrialJson(const uint8_t* data, size_t size) {
+  static const std::string path = inputPath(".json");
+  if (!writeInput(path, data, size)) return 0;
+  try {
+    const analysis::TrialRecord t = analysis::readTrial(path);
+    (void)t.hasCoverage();
+  } catch (const InputError&) {
+  }
+  return 0;
+}
+
+int fuzzCheckpoint(const uint8_t* data, size_t size) {
+  static const std::string path = inputPath(".map");
+  if (!writeInput(path, data, size)) return 0;
+  bool full_ok = false, labels_ok = false;
+  size_t full_labels = 0, labels_only = 0;
+  try {
+    const mapping::SemanticMap map = mapping::SemanticMap::load(path);
+    full_labels = map.labelledVoxels().size();
+    full_ok = true;
+  } catch (const InputError&) {
+  }
+  try {
+    labels_only = mapping::SemanticMap::loadLabelledVoxels(path).size();
+    labels_ok = true;
+  } catch (const InputError&) {
+  }
+  // Both readers accept the same files, with the same labels.
+  if (full_ok != labels_ok || full_labels != labels_only) std::abort();
+  return 0;
+}
+
+}  // namespace ooe::fuzz
