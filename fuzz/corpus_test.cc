@@ -32,6 +32,9 @@ TEST(FuzzCorpus, Scenario) { EXPECT_GE(replay("scenario", fuzzScenario), 3); }
 TEST(FuzzCorpus, Sweep) { EXPECT_GE(replay("sweep", fuzzSweep), 2); }
 TEST(FuzzCorpus, TrialJson) { EXPECT_GE(replay("trial_json", fuzzTrialJson), 2); }
 TEST(FuzzCorpus, Checkpoint) { EXPECT_GE(replay("checkpoint", fuzzCheckpoint), 2); }
+TEST(FuzzCorpus, CheckpointPayload) {
+  EXPECT_GE(replay("checkpoint_payload", fuzzCheckpointPayload), 2);
+}
 
 }  // namespace
 }  // namespace ooe::fuzz

@@ -1,8 +1,12 @@
 #include "fuzz/harnesses.h"
 
+#include <zlib.h>
+
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "analysis/results.h"
 #include "common/status.h"
@@ -81,6 +85,32 @@ int fuzzCheckpoint(const uint8_t* data, size_t size) {
   // Both readers accept the same files, with the same labels.
   if (full_ok != labels_ok || full_labels != labels_only) std::abort();
   return 0;
+}
+
+int fuzzCheckpointPayload(const uint8_t* data, size_t size) {
+  // Header: magic, version 2, voxel size 0.5 m, 4 voxels per block side (fuzz/corpus/
+  // checkpoint_payload holds payloads of such maps), sizes, CRC; then the deflated payload.
+  std::vector<uint8_t> comp(compressBound(static_cast<uLong>(size)));
+  uLongf comp_size = comp.size();
+  if (compress2(comp.data(), &comp_size, data, static_cast<uLong>(size), 1) != Z_OK) return 0;
+  const uint32_t crc = static_cast<uint32_t>(crc32(0L, data, static_cast<uInt>(size)));
+  std::vector<uint8_t> file;
+  const auto put = [&](const void* p, size_t n) {
+    file.insert(file.end(), static_cast<const uint8_t*>(p), static_cast<const uint8_t*>(p) + n);
+  };
+  const char magic[8] = {'O', 'O', 'E', 'M', 'A', 'P', '\r', '\n'};
+  const uint32_t version = 2, side = 4;
+  const double voxel = 0.5;
+  const uint64_t raw64 = size, comp64 = comp_size;
+  put(magic, 8);
+  put(&version, 4);
+  put(&voxel, 8);
+  put(&side, 4);
+  put(&raw64, 8);
+  put(&comp64, 8);
+  put(&crc, 4);
+  put(comp.data(), comp_size);
+  return fuzzCheckpoint(file.data(), file.size());
 }
 
 }  // namespace ooe::fuzz

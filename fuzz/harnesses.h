@@ -13,5 +13,8 @@ int fuzzScenario(const uint8_t* data, size_t size);    // parseScenario, toYaml 
 int fuzzSweep(const uint8_t* data, size_t size);       // loadSweep, expandTrials.
 int fuzzTrialJson(const uint8_t* data, size_t size);   // analysis::readTrial.
 int fuzzCheckpoint(const uint8_t* data, size_t size);  // SemanticMap::load and labels-only read.
+// The same on a well-formed file around the input as its uncompressed payload (header, sizes and
+// CRC right), so that mutations reach the block and label parsers past zlib and the CRC.
+int fuzzCheckpointPayload(const uint8_t* data, size_t size);
 
 }  // namespace ooe::fuzz
