@@ -278,6 +278,20 @@ ReportFiles writeReport(const Analysis& a, const json& provenance, const std::st
       for (const auto* p : {&f.png, &f.svg, &f.pdf}) out.files.push_back(*p);
     }
 
+    // How the runs ended: a median rests on these (runs that stopped early are censored).
+    h << "<h3>How the runs ended</h3>\n<table><tr><th class=\"l\">planner</th><th>runs</th>"
+         "<th>completed</th><th>exhausted</th><th>collided</th><th>failed</th><th>found all "
+      << st.num_objects << "</th></tr>\n";
+    for (const auto& pl : st.planners) {
+      const int completed = pl.trials - pl.failed - pl.collided - pl.exhausted;
+      h << "<tr><td class=\"l\">" << esc(pl.planner) << "</td><td>" << pl.trials << "</td><td>"
+        << completed << "</td><td>" << pl.exhausted << "</td><td>" << pl.collided << "</td><td>"
+        << pl.failed << "</td><td>" << pl.found_all << "</td></tr>\n";
+    }
+    h << "</table>\n<p>completed: the mission ran its length (or stopped with every object "
+         "found); exhausted: the planner found nothing left to explore; collided: the vehicle "
+         "touched the world; failed: the trial did not run (its message is in trial.json).</p>\n";
+
     h << "<h3>Time to find k objects [s]</h3>\n<table><tr><th class=\"l\">planner</th><th>k</th>"
          "<th>runs</th><th>censored</th><th>min</th><th>Q1</th><th>median</th><th>Q3</th>"
          "<th>max</th><th>found all</th><th>failed</th></tr>\n";

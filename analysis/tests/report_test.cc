@@ -86,6 +86,15 @@ TEST_F(ReportTest, HtmlReferencesOnlyExistingFilesAndPngHasExpectedSize) {
   EXPECT_EQ(readFile(out + "/tiny_time_to_find.pdf").substr(0, 5), "%PDF-");
   EXPECT_NE(readFile(out + "/tiny_time_to_find.svg").find("<svg"), std::string::npos);
 
+  // How the runs ended: ours 2 completed + 1 collided, aeos 2 completed + 1 failed.
+  EXPECT_NE(html.find("<h3>How the runs ended</h3>"), std::string::npos);
+  EXPECT_NE(html.find("<tr><td class=\"l\">ours</td><td>3</td><td>2</td><td>0</td><td>1</td>"
+                      "<td>0</td><td>2</td></tr>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<tr><td class=\"l\">aeos</td><td>3</td><td>2</td><td>0</td><td>0</td>"
+                      "<td>1</td><td>1</td></tr>"),
+            std::string::npos);
+  EXPECT_NE(html.find("found all 2</th>"), std::string::npos);  // The scenario's 2 objects.
   // Statistics table, failed trial and provenance are in the page.
   EXPECT_NE(html.find("Mann&ndash;Whitney"), std::string::npos);
   EXPECT_NE(html.find("feedbeef"), std::string::npos);

@@ -41,8 +41,12 @@ int runAnalyze(int argc, char** argv) {
       std::printf("scenario %s (%d objects, mission %.0f s)\n", s.scenario.c_str(), s.num_objects,
                   s.mission_s);
       for (const auto& p : s.planners) {
-        std::printf("  %-12s trials %d (failed %d)  found all %d  median time to find k [s]:",
-                    p.planner.c_str(), p.trials, p.failed, p.found_all);
+        const int completed = p.trials - p.failed - p.collided - p.exhausted;
+        std::printf(
+            "  %-12s trials %d (completed %d, exhausted %d, collided %d, failed %d)  found all %d "
+            "%d/%d  median time to find k [s]:",
+            p.planner.c_str(), p.trials, completed, p.exhausted, p.collided, p.failed,
+            s.num_objects, p.found_all, p.trials - p.failed);
         for (const auto& b : p.box) std::printf(" %.1f%s", b.median, b.censored ? "*" : "");
         std::printf("\n");
       }
