@@ -36,8 +36,9 @@ void addScenario(LoadedSweep* out, const scenarios::Scenario& sc) {
 
 }  // namespace
 
-LoadedSweep loadSweepPlan(const std::string& sweep_path) {
-  const scenarios::SweepSpec spec = scenarios::loadSweep(sweep_path);
+LoadedSweep loadSweepPlan(const std::string& sweep_path, const std::vector<std::string>& sets) {
+  scenarios::SweepSpec spec = scenarios::loadSweep(sweep_path);
+  scenarios::addSetOverrides(sets, "--set", &spec);
   for (const auto& p : spec.planners) checkPlannerName(p, sweep_path + ": planners");
   LoadedSweep out;
   for (const auto& path : spec.scenario_paths) {
@@ -58,10 +59,15 @@ LoadedSweep loadSweepPlan(const std::string& sweep_path) {
 }
 
 LoadedSweep singleTrialPlan(const std::string& scenario_path, const std::string& planner,
-                            uint64_t seed, std::optional<double> mission_minutes) {
+                            uint64_t seed, std::optional<double> mission_minutes,
+                            const std::vector<std::string>& sets) {
   checkPlannerName(planner, "--planner");
   if (mission_minutes && !(*mission_minutes > 0)) throw InputError("--minutes: must be > 0");
-  scenarios::Scenario sc = scenarios::loadScenario(scenario_path);
+  scenarios::SweepSpec overrides;
+  overrides.source_path = "--set";
+  scenarios::addSetOverrides(sets, "--set", &overrides);
+  scenarios::Scenario sc = scenarios::loadScenarioForSweep(scenario_path, overrides);
+  sc.source_path = scenario_path;
   if (mission_minutes) sc.mission_s = *mission_minutes * 60.0;
   LoadedSweep out;
   addScenario(&out, sc);
@@ -71,6 +77,7 @@ LoadedSweep singleTrialPlan(const std::string& scenario_path, const std::string&
   s["planner"] = planner;
   s["seed"] = seed;
   s["mission_minutes"] = mission_minutes ? Json(*mission_minutes) : Json(nullptr);
+  s["overrides_yaml"] = overrides.overrides_yaml;
   out.plan.sweep = s;
   return out;
 }

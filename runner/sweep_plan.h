@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "runner/sweep.h"
 #include "scenarios/scenario.h"
@@ -20,10 +21,13 @@ struct LoadedSweep {
 
 // Throws InputError (file, line, key) for a bad sweep or scenario file, an unknown planner or two
 // scenarios with the same name (their trials would share folders).
-LoadedSweep loadSweepPlan(const std::string& sweep_path);
-// One trial as a sweep of one (`ooe run`): the scenario file, with mission_minutes when given.
+// `sets`: command-line overrides "key=value" (--set), applied over the file's overrides.
+LoadedSweep loadSweepPlan(const std::string& sweep_path, const std::vector<std::string>& sets = {});
+// One trial as a sweep of one (`ooe run`): the scenario file, with mission_minutes and the
+// "key=value" overrides when given.
 LoadedSweep singleTrialPlan(const std::string& scenario_path, const std::string& planner,
-                            uint64_t seed, std::optional<double> mission_minutes);
+                            uint64_t seed, std::optional<double> mission_minutes,
+                            const std::vector<std::string>& sets = {});
 // Runs Trial(scenarios.at(spec.scenario_path), spec.planner, spec.seed) into the trial folder.
 TrialFunction scenarioTrialFunction(const std::map<std::string, scenarios::Scenario>& scenarios);
 // Throws InputError listing the known planners when `name` is not one.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
+#include <sstream>
 
 #include "common/status.h"
 #include "scenarios/scenario_io.h"
@@ -186,6 +187,48 @@ SweepSpec loadSweep(const std::string& path) {
   }
   if (!sink.errors.empty()) throw InputError(sink.joined());
   return sweep;
+}
+
+void addSetOverrides(const std::vector<std::string>& sets, const std::string& what,
+                     SweepSpec* sweep) {
+  if (sets.empty()) return;
+  YAML::Node merged = sweep->overrides_yaml.empty() ? YAML::Node(YAML::NodeType::Map)
+                                                    : YAML::Load(sweep->overrides_yaml);
+  for (const std::string& set : sets) {
+    const size_t eq = set.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == set.size())
+      throw InputError(what + ": expected key=value (e.g. planner.object_gain_factor=0), got '" +
+                       set + "'");
+    const std::string key = set.substr(0, eq);
+    YAML::Node value;
+    try {
+      value = YAML::Load(set.substr(eq + 1));
+    } catch (const YAML::Exception& e) {
+      throw InputError(what + " " + key + ": invalid value: " + e.msg);
+    }
+    // a.b.c=v as {a: {b: {c: v}}}.
+    std::stringstream parts(key);
+    std::vector<std::string> names;
+    for (std::string part; std::getline(parts, part, '.');) {
+      if (part.empty()) throw InputError(what + ": empty key part in '" + key + "'");
+      names.push_back(part);
+    }
+    YAML::Node node = value;
+    for (auto it = names.rbegin(); it != names.rend(); ++it) {
+      YAML::Node parent(YAML::NodeType::Map);
+      parent[*it] = node;
+      node = parent;
+    }
+    merged = mergeYaml(merged, node);
+  }
+  // The keys must be scenario keys: checked as the file's overrides are.
+  ErrorSink sink{what, {}};
+  Scenario probe;
+  yamlio::readConfig(merged, "", &probe, &sink);
+  if (!sink.errors.empty()) throw InputError(sink.joined());
+  YAML::Emitter e;
+  e << YAML::Flow << merged;
+  sweep->overrides_yaml = e.c_str();
 }
 
 Scenario loadScenarioForSweep(const std::string& scenario_path, const SweepSpec& sweep) {

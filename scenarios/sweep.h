@@ -36,6 +36,11 @@ struct TrialSpec {
 
 // Throws InputError "FILE:LINE: KEY: message".
 SweepSpec loadSweep(const std::string& path);
+// Adds command-line overrides "key.path=value" (value in YAML: 0.5, [4, 6], mesh) to the sweep's
+// overrides, after and over those of the file; the keys are checked like a scenario's (an unknown
+// one is an InputError naming `what` and the key).
+void addSetOverrides(const std::vector<std::string>& sets, const std::string& what,
+                     SweepSpec* sweep);
 // Loads a scenario and applies the sweep's overrides and mission length (validated after).
 Scenario loadScenarioForSweep(const std::string& scenario_path, const SweepSpec& sweep);
 // The grid in a fixed order: scenario-major, then planner, then seed.

@@ -19,6 +19,7 @@ Args::Args(int argc, char** argv, const std::vector<std::string>& flags) {
       const size_t eq = key.find('=');
       if (eq != std::string::npos) {
         options_[key.substr(0, eq)] = key.substr(eq + 1);
+        all_.emplace_back(key.substr(0, eq), key.substr(eq + 1));
       } else if (std::find(flags.begin(), flags.end(), key) != flags.end() || key == "help") {
         options_[key] = "true";
       } else {
@@ -29,6 +30,7 @@ Args::Args(int argc, char** argv, const std::vector<std::string>& flags) {
           continue;
         }
         options_[key] = argv[++i];
+        all_.emplace_back(key, options_[key]);
       }
     } else {
       positionals_.push_back(a);
@@ -43,6 +45,14 @@ std::optional<std::string> Args::get(const std::string& key) const {
   auto it = options_.find(key);
   if (it == options_.end()) return std::nullopt;
   return it->second;
+}
+
+std::vector<std::string> Args::getAll(const std::string& key) const {
+  if (key == missing_value_) throw InputError("option --" + key + " needs a value");
+  std::vector<std::string> out;
+  for (const auto& [k, v] : all_)
+    if (k == key) out.push_back(v);
+  return out;
 }
 
 std::string Args::getOr(const std::string& key, const std::string& fallback) const {

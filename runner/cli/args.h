@@ -16,8 +16,9 @@ class Args {
   // `flags` are options that take no value (e.g. "resume", "help").
   Args(int argc, char** argv, const std::vector<std::string>& flags = {});
 
-  bool has(const std::string& key) const;  // Flag or option given.
-  std::optional<std::string> get(const std::string& key) const;
+  bool has(const std::string& key) const;                         // Flag or option given.
+  std::optional<std::string> get(const std::string& key) const;   // The last value given.
+  std::vector<std::string> getAll(const std::string& key) const;  // Every value, in order.
   std::string getOr(const std::string& key, const std::string& fallback) const;
   std::string require(const std::string& key) const;
   double getDouble(const std::string& key, double fallback) const;
@@ -33,6 +34,7 @@ class Args {
  private:
   std::map<std::string, std::string> options_;
   std::vector<std::string> positionals_;
+  std::vector<std::pair<std::string, std::string>> all_;  // Every option with a value, in order.
   std::string missing_value_;  // An option given last without its value ("" when none).
 };
 

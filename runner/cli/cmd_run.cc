@@ -13,6 +13,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: ooe run SCENARIO.yaml --planner NAME [--seed N] [--out DIR] [--minutes M]\n"
+    "               [--set KEY=VALUE ...]\n"
     "\n"
     "Runs one trial (scenario, planner, seed) on simulated time and writes\n"
     "DIR/trials/<scenario>/<planner>/<seed>/{trial.json, trajectory.csv, planner_steps.csv,\n"
@@ -24,6 +25,9 @@ constexpr const char* kUsage =
     "  --seed N        master seed of the trial (default 1)\n"
     "  --out DIR       results folder (default results/run)\n"
     "  --minutes M     mission length in simulated minutes (default: the scenario's mission_s)\n"
+    "  --set KEY=VALUE override one scenario key (repeatable), e.g. --set "
+    "planner.object_gain_factor=0\n"
+    "                  or --set detector.ground_truth.max_distance_m=6 (value in YAML)\n"
     "\n"
     "Exit status: 0 when the trial ran (any status but failed), 1 when it failed, 2 bad input.\n";
 
@@ -33,7 +37,7 @@ int runRun(int argc, char** argv) {
     std::printf("%s", kUsage);
     return 0;
   }
-  args.allowOnly({"planner", "seed", "out", "minutes"}, 1);
+  args.allowOnly({"planner", "seed", "out", "minutes", "set"}, 1);
   const std::string scenario = args.positional(0, "SCENARIO.yaml");
   const std::string planner = args.require("planner");
   const int64_t seed = args.getInt("seed", 1);
@@ -47,8 +51,8 @@ int runRun(int argc, char** argv) {
   }
   const std::string out = args.getOr("out", "results/run");
 
-  const ooe::runner::LoadedSweep loaded =
-      ooe::runner::singleTrialPlan(scenario, planner, static_cast<uint64_t>(seed), minutes);
+  const ooe::runner::LoadedSweep loaded = ooe::runner::singleTrialPlan(
+      scenario, planner, static_cast<uint64_t>(seed), minutes, args.getAll("set"));
   ooe::runner::SweepOptions opt;
   opt.out_dir = out;
   opt.overwrite = true;

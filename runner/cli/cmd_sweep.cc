@@ -14,7 +14,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: ooe sweep SWEEP.yaml --out DIR [--jobs N] [--resume [--retry-failed]] [--shard I/N]\n"
-    "                 [--progress | --quiet]\n"
+    "                 [--progress | --quiet] [--set KEY=VALUE ...]\n"
     "\n"
     "Runs every trial of a sweep file (scenarios x planners x seeds, see scenarios/sweep.h) in\n"
     "parallel worker processes. A trial that crashes or throws is recorded as failed (with its\n"
@@ -34,6 +34,8 @@ constexpr const char* kUsage =
     "  --progress      print progress (the default): on a terminal one line kept up to date,\n"
     "                  into a file or pipe one line per finished trial (no carriage returns)\n"
     "  --quiet         print no progress\n"
+    "  --set KEY=VALUE override one scenario key in every scenario (repeatable; over the sweep\n"
+    "                  file's overrides; part of the sweep: --resume needs the same --set)\n"
     "\n"
     "Exit status: 0 when the sweep ran (failed trials are results), 2 bad input, 1 internal "
     "error.\n";
@@ -44,7 +46,7 @@ int runSweepCommand(int argc, char** argv) {
     std::printf("%s", kUsage);
     return 0;
   }
-  args.allowOnly({"out", "jobs", "resume", "retry-failed", "shard", "progress", "quiet"}, 1);
+  args.allowOnly({"out", "jobs", "resume", "retry-failed", "shard", "progress", "quiet", "set"}, 1);
   const std::string sweep_path = args.positional(0, "SWEEP.yaml");
   ooe::runner::SweepOptions opt;
   opt.out_dir = args.require("out");
@@ -65,7 +67,8 @@ int runSweepCommand(int argc, char** argv) {
   }
   opt.progress = args.has("progress") ? 1 : args.has("quiet") ? 0 : -1;
 
-  const ooe::runner::LoadedSweep loaded = ooe::runner::loadSweepPlan(sweep_path);
+  const ooe::runner::LoadedSweep loaded =
+      ooe::runner::loadSweepPlan(sweep_path, args.getAll("set"));
   const ooe::runner::SweepReport rep =
       ooe::runner::runSweep(loaded.plan, ooe::runner::scenarioTrialFunction(loaded.scenarios), opt);
   std::string statuses;

@@ -42,12 +42,23 @@ fails "unknown option --quiet" run "$SC" --planner ours --quiet
 fails "unknown option --resmue" sweep "$SRC/scenarios/ci_sweep.yaml" --out "$TMP/s" --resmue
 fails "unknown option --ot" sweep "$SRC/scenarios/ci_sweep.yaml" --ot "$TMP/s" --jobs 1
 fails "option --seed needs a value" run "$SC" --planner ours --seed
+fails "planner.object_gain_factr: unknown key" run "$SC" --planner ours --out "$TMP/r" \
+  --set planner.object_gain_factr=0
+fails "--set: expected key=value" sweep "$SRC/scenarios/ci_sweep.yaml" --out "$TMP/s" \
+  --set planner.object_gain_factor
 fails "unknown command 'nosuch'" help nosuch
 fails "option --minutes: 'inf' is not finite" run "$SC" --planner ours --minutes inf --out "$TMP/r"
 fails "--minutes: must be in (0," run "$SC" --planner ours --minutes 1e308 --out "$TMP/r"
 fails "--pose: 'nan' is not a finite number" render "$SC" --pose nan,1,1,0 --out "$TMP/v"
 fails "--pose: x, y and z must be within" detect "$SC" --pose 1e308,1,1,0 --out "$TMP/d"
 # Nothing was written by the refused commands.
+test ! -e "$TMP/s" && test ! -e "$TMP/r" && test ! -e "$TMP/m.obj"
+# --set reaches the trial: its config records the value.
+"$OOE" run "$SC" --planner ours --minutes 0.05 --out "$TMP/set" --set planner.object_gain_factor=7 \
+  --set camera.range_m=3.5 > /dev/null 2>&1
+grep -q '"object_gain_factor": 7.0' "$TMP/set/trials/small_maze/ours/1/trial.json"
+grep -q '"range_m": 3.5' "$TMP/set/trials/small_maze/ours/1/trial.json"
+rm -rf "$TMP/set"
 test ! -e "$TMP/s" && test ! -e "$TMP/r" && test ! -e "$TMP/m.obj"
 "$OOE" help run > "$TMP/help.txt"
 "$OOE" run --help > "$TMP/help2.txt"

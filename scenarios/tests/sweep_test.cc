@@ -85,6 +85,40 @@ TEST(Sweep, SeedRangeRelativePathsMissionAndOverrides) {
   EXPECT_EQ(expandTrials(s).size(), 4u);
 }
 
+// --set key=value: over the file's overrides (a later --set wins), YAML values, nested keys;
+// unknown keys and malformed sets are InputErrors naming --set and the key.
+TEST(Sweep, SetOverridesGoOverTheFilesOverrides) {
+  const std::string rel = fs::relative(kScenarios + "/small_maze.yaml", testDir()).string();
+  const std::string path = writeFile(
+      "set.yaml", "scenarios: [" + rel +
+                      "]\nplanners: [ours]\nseeds: [1]\n"
+                      "overrides:\n  planner: {samples_per_step: 40, object_gain_factor: 10}\n");
+  SweepSpec s = loadSweep(path);
+  addSetOverrides({"planner.object_gain_factor=0", "detector.ground_truth.max_distance_m=6",
+                   "camera.range_m=5", "camera.range_m=6"},
+                  "--set", &s);
+  const Scenario sc = loadScenarioForSweep(s.scenario_paths[0], s);
+  EXPECT_EQ(sc.planner.object_gain_factor, 0.0);  // The --set over the file's 10.
+  EXPECT_EQ(sc.planner.samples_per_step, 40);     // The file's, untouched by --set.
+  EXPECT_EQ(sc.detector.ground_truth.max_distance_m, 6.0);
+  EXPECT_EQ(sc.camera.range_m, 6.0);  // The last --set of a key wins.
+  for (const auto& [set, message] : std::vector<std::pair<std::string, std::string>>{
+           {"planner.object_gain_factr=0", "planner.object_gain_factr: unknown key"},
+           {"planner.object_gain_factor", "expected key=value"},
+           {"=3", "expected key=value"},
+           {"planner..x=1", "empty key part"},
+           {"planner.object_gain_factor=abc", "planner.object_gain_factor: expected a number"}}) {
+    SweepSpec t = loadSweep(path);
+    try {
+      addSetOverrides({set}, "--set", &t);
+      ADD_FAILURE() << set << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_HAS(e.what(), message);
+      EXPECT_HAS(e.what(), "--set");
+    }
+  }
+}
+
 TEST(Sweep, UnknownKeysAreErrorsWithFileAndLine) {
   const std::string sc = kScenarios + "/small_maze.yaml";
   EXPECT_HAS(errorOf("scenarios: [" + sc + "]\nplanners: [ours]\nseeds: [1]\nplaners: [x]\n",
