@@ -6,6 +6,7 @@
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
 #include <chrono>
 #include <csignal>
@@ -33,9 +34,36 @@ Json keysOf(const std::vector<TrialSpec>& trials) {
 }
 
 // The parts of a manifest that identify a sweep (not when or where it ran).
+// A resolved scenario's YAML without its comments (they document the keys and change with ooe's
+// wording, not with the experiment): parsed and emitted again.
+std::string withoutComments(const std::string& yaml) {
+  try {
+    YAML::Emitter e;
+    e << YAML::Load(yaml);
+    return e.c_str();
+  } catch (const YAML::Exception&) {
+    return yaml;
+  }
+}
+
 bool sameSweep(const Json& a, const Json& b) {
-  for (const char* k : {"sweep", "scenarios", "grid"}) {
+  for (const char* k : {"sweep", "grid"}) {
     if (!a.contains(k) || !b.contains(k) || a[k] != b[k]) return false;
+  }
+  if (!a.contains("scenarios") || !b.contains("scenarios")) return false;
+  const Json& sa = a["scenarios"];
+  const Json& sb = b["scenarios"];
+  if (!sa.is_object() || !sb.is_object() || sa.size() != sb.size()) return sa == sb;
+  for (auto it = sa.begin(); it != sa.end(); ++it) {
+    if (!sb.contains(it.key())) return false;
+    const Json& x = *it;
+    const Json& y = sb[it.key()];
+    if (x.is_string() && y.is_string()) {
+      if (withoutComments(x.get<std::string>()) != withoutComments(y.get<std::string>()))
+        return false;
+    } else if (x != y) {
+      return false;
+    }
   }
   return true;
 }

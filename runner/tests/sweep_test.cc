@@ -398,6 +398,23 @@ TEST(Sweep, SecondWriterOfAFolderIsRefusedWithTheHoldersPid) {
   EXPECT_EQ(rep.ran + rep.skipped, 4);
 }
 
+// Resume compares the resolved scenarios by value: comments (they document keys and change with
+// ooe's wording) do not make a sweep another one; a changed value does.
+TEST(Sweep, ResumeIgnoresCommentsInResolvedScenariosNotValues) {
+  TempDir tmp;
+  SweepPlan plan = makePlan({"ours"}, 2);
+  plan.scenarios["toy"] = "name: toy  # the scenario's name\nmission_s: 60.0  # [s]\n";
+  SweepOptions opt;
+  opt.out_dir = tmp.str();
+  opt.progress = 0;
+  runSweep(plan, fakeTrial, opt);
+  opt.resume = true;
+  plan.scenarios["toy"] = "name: toy  # reworded\nmission_s: 60.0  # mission length [s], > 0\n";
+  EXPECT_EQ(runSweep(plan, fakeTrial, opt).skipped, 2);
+  plan.scenarios["toy"] = "name: toy\nmission_s: 90.0\n";
+  EXPECT_THROW(runSweep(plan, fakeTrial, opt), InputError);
+}
+
 TEST(Sweep, ShardsMergedEqualTheUnshardedSweep) {
   TempDir tmp;
   const SweepPlan plan = makePlan({"ours", "aeos", "volumetric"}, 3);
