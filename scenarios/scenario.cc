@@ -349,6 +349,60 @@ LoadedWorld loadWorld(const Scenario& s) {
   return w;
 }
 
+WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
+  WorldSummary out;
+  out.triangles = w.world_mesh_W.triangles.size();
+  if (out.triangles == 0) {
+    out.warnings.push_back("world: the mesh has no triangles");
+    return out;
+  }
+  out.extent_W = w.world_mesh_W.bounds();
+  const Eigen::Vector3d e = out.extent_W.size();
+  char buf[256];
+  // Buildings and mazes are wider than tall: the other way round is a wrong up axis.
+  if (e.z() > std::max(e.x(), e.y())) {
+    std::snprintf(buf, sizeof(buf),
+                  "world: %.2f m tall but %.2f x %.2f m wide: a wrong up axis? "
+                  "(world.import.up_axis)",
+                  e.z(), e.x(), e.y());
+    out.warnings.push_back(buf);
+  }
+  if (e.maxCoeff() < 2.0 || e.maxCoeff() > 2000.0) {
+    std::snprintf(buf, sizeof(buf),
+                  "world: %.3g m across: a wrong scale? (world.import.scale; meshes in "
+                  "centimetres need 0.01)",
+                  e.maxCoeff());
+    out.warnings.push_back(buf);
+  }
+  // How much of the exploration bounds the world covers (in x-y: the flight volume above it).
+  const AlignedBox b = s.bounds();
+  double overlap = 1.0, area = 1.0;
+  for (int a = 0; a < 2; ++a) {
+    overlap *= std::max(
+        0.0, std::min(b.max[a], out.extent_W.max[a]) - std::max(b.min[a], out.extent_W.min[a]));
+    area *= b.max[a] - b.min[a];
+  }
+  if (area > 0 && overlap < 0.5 * area) {
+    std::snprintf(buf, sizeof(buf),
+                  "bounds_min_m / bounds_max_m: the world covers %.0f %% of the bounds' floor area",
+                  100.0 * overlap / area);
+    out.warnings.push_back(buf);
+  }
+  // People stand on the floor: the lowest of the bounds and the world's top of the floor (0 for a
+  // maze, whose floor slab lies below z = 0).
+  const double floor_z = std::max(b.min.z(), std::min(0.0, out.extent_W.min.z()));
+  for (const LoadedObject& o : w.objects) {
+    const double foot = o.mesh_W.triangles.empty() ? o.gt_box_W.min.z() : o.mesh_W.bounds().min.z();
+    if (foot > floor_z + 0.1 || foot < floor_z - 0.1) {
+      std::snprintf(buf, sizeof(buf), "object %s: its feet are %.2f m %s the floor (z = %.2f)",
+                    o.id.c_str(), std::fabs(foot - floor_z), foot > floor_z ? "above" : "below",
+                    floor_z);
+      out.warnings.push_back(buf + std::string(" (objects[].position_m)"));
+    }
+  }
+  return out;
+}
+
 std::string toYaml(const Scenario& scenario) {
   Scenario copy = scenario;  // visit() takes non-const references.
   std::string out = "# ooe scenario, resolved: every field with its value (defaults filled in).\n";

@@ -161,6 +161,15 @@ struct LoadedWorld {
   std::vector<AlignedBox> wall_boxes_W;  // For generated mazes: each wall as a box (else empty).
 };
 
+// What a world loaded as: its size, and what looks wrong though it is valid (a wrong up axis or
+// scale, bounds beside the world, a person floating or sunk), for `ooe validate` to say.
+struct WorldSummary {
+  size_t triangles = 0;
+  AlignedBox extent_W;                // The world mesh's bounding box [m].
+  std::vector<std::string> warnings;  // Each names the key to look at.
+};
+WorldSummary describeWorld(const Scenario& scenario, const LoadedWorld& world);
+
 // Reads and validates a scenario file. Throws InputError "FILE:LINE: KEY: message" for unknown
 // keys, wrong types, invalid values (Config::isValid), missing meshes, a start pose outside the
 // bounds or inside a wall.

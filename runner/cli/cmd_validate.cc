@@ -17,7 +17,10 @@ int runValidate(int argc, char** argv) {
         "isValid), missing meshes, the start pose outside the bounds or within the vehicle's\n"
         "collision radius of the world. Errors name file, line and key (exit 2). On success "
         "prints\n"
-        "the resolved scenario, every default filled in, as YAML (--quiet: print nothing).\n");
+        "the resolved scenario, every default filled in, as YAML, and on stderr the world's size;\n"
+        "warns (exit 0) when the world looks wrong though valid: taller than wide (up axis),\n"
+        "a few cm or km across (scale), beside the bounds, a person floating or sunk\n"
+        "(--quiet: only the warnings).\n");
     return 0;
   }
   args.allowOnly({"help", "quiet"}, 1);
@@ -25,7 +28,20 @@ int runValidate(int argc, char** argv) {
     throw ooe::InputError("validate: expected one scenario file (see ooe validate --help)");
   }
   const ooe::scenarios::Scenario s = ooe::scenarios::loadScenario(args.positional(0, "FILE.yaml"));
-  if (!args.has("quiet")) std::fputs(ooe::scenarios::toYaml(s).c_str(), stdout);
+  const ooe::scenarios::WorldSummary w =
+      ooe::scenarios::describeWorld(s, ooe::scenarios::loadWorld(s));
+  if (!args.has("quiet")) {
+    std::fputs(ooe::scenarios::toYaml(s).c_str(), stdout);
+    const Eigen::Vector3d e = w.extent_W.size();
+    std::fprintf(stderr,
+                 "ooe validate: world %zu triangles, extent (%.2f, %.2f, %.2f) - (%.2f, %.2f, "
+                 "%.2f) m = %.2f x %.2f x %.2f m; %zu objects\n",
+                 w.triangles, w.extent_W.min.x(), w.extent_W.min.y(), w.extent_W.min.z(),
+                 w.extent_W.max.x(), w.extent_W.max.y(), w.extent_W.max.z(), e.x(), e.y(), e.z(),
+                 s.objects.size());
+  }
+  for (const auto& warning : w.warnings)
+    std::fprintf(stderr, "ooe validate: warning: %s: %s\n", s.source_path.c_str(), warning.c_str());
   return 0;
 }
 

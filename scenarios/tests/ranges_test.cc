@@ -1,7 +1,10 @@
 // Numbers and keys that would pass validation only to fail (or do nothing) inside a trial: out of
 // their documented range, or a world key that has no effect for the world's type.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "common/status.h"
@@ -58,6 +61,60 @@ TEST(Ranges, WorldKeysWithoutEffectForTheTypeAreErrors) {
   EXPECT_EQ(
       errorOf("world: {type: maze, maze: {rows: 3, cols: 3}}\nbounds_max_m: [7.5, 7.5, 2.5]\n"),
       "");
+}
+
+bool hasWarning(const WorldSummary& w, const std::string& text) {
+  for (const auto& m : w.warnings)
+    if (m.find(text) != std::string::npos) return true;
+  return false;
+}
+
+// describeWorld (ooe validate): a valid world that looks wrong is named with the key to look at.
+TEST(Ranges, WorldsThatLookWrongAreWarnedAbout) {
+  const std::string head =
+      "name: t\nclasses: [person]\nworld: {maze: {rows: 2, cols: 2}}\n"
+      "bounds_max_m: [5, 5, 2.5]\nstart_m: [1.25, 1.25, 1.2]\n";
+  const Scenario ok =
+      parseScenario(head + "objects:\n  - {id: p, class: person, position_m: [3.75, 3.75, 0]}\n",
+                    "ok.yaml", "/nowhere");
+  const WorldSummary good = describeWorld(ok, loadWorld(ok));
+  EXPECT_TRUE(good.warnings.empty()) << good.warnings.front();
+  EXPECT_GT(good.triangles, 0u);
+  EXPECT_NEAR(good.extent_W.max.x(), 5.0, 1e-9);
+  EXPECT_NEAR(good.extent_W.max.z(), 2.5, 1e-9);
+
+  const Scenario floating =
+      parseScenario(head + "objects:\n  - {id: p, class: person, position_m: [3.75, 3.75, 0.5]}\n",
+                    "f.yaml", "/nowhere");
+  EXPECT_TRUE(hasWarning(describeWorld(floating, loadWorld(floating)),
+                         "object p: its feet are 0.50 m above the floor"));
+  const Scenario sunk =
+      parseScenario(head + "objects:\n  - {id: p, class: person, position_m: [3.75, 3.75, -0.3]}\n",
+                    "s.yaml", "/nowhere");
+  EXPECT_TRUE(hasWarning(describeWorld(sunk, loadWorld(sunk)), "0.30 m below the floor"));
+  // Bounds four times the maze: it covers a quarter of their floor.
+  const Scenario wide = parseScenario(
+      "name: t\nclasses: [person]\nworld: {maze: {rows: 2, cols: 2}}\nbounds_max_m: [10, 10, "
+      "2.5]\nstart_m: [1.25, 1.25, 1.2]\n",
+      "w.yaml", "/nowhere");
+  EXPECT_TRUE(hasWarning(describeWorld(wide, loadWorld(wide)), "the world covers 25 % of the"));
+
+  // A mesh world lying on its side (5 m tall, 1 m wide) and one in centimetres.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("ooe_ranges_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "tower.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 5\nf 1 2 3\nf 1 3 4\n";
+  const Scenario tower = parseScenario(
+      "name: t\nclasses: [person]\nworld: {type: mesh, mesh: tower.obj}\n"
+      "bounds_min_m: [-5, -5, 0]\nbounds_max_m: [5, 5, 6]\nstart_m: [3, 3, 1]\n",
+      "t.yaml", dir.string());
+  EXPECT_TRUE(hasWarning(describeWorld(tower, loadWorld(tower)), "a wrong up axis?"));
+  const Scenario cm = parseScenario(
+      "name: t\nclasses: [person]\nworld: {type: mesh, mesh: tower.obj, import: {scale: "
+      "0.01}}\nbounds_min_m: [-5, -5, 0]\nbounds_max_m: [5, 5, 6]\nstart_m: [3, 3, 1]\n",
+      "c.yaml", dir.string());
+  EXPECT_TRUE(hasWarning(describeWorld(cm, loadWorld(cm)), "a wrong scale?"));
+  fs::remove_all(dir);
 }
 
 }  // namespace
