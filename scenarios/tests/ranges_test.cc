@@ -78,7 +78,8 @@ TEST(Ranges, WorldsThatLookWrongAreWarnedAbout) {
       parseScenario(head + "objects:\n  - {id: p, class: person, position_m: [3.75, 3.75, 0]}\n",
                     "ok.yaml", "/nowhere");
   const WorldSummary good = describeWorld(ok, loadWorld(ok));
-  EXPECT_TRUE(good.warnings.empty()) << good.warnings.front();
+  for (const char* wrong : {"up axis", "scale", "covers", "feet"})
+    EXPECT_FALSE(hasWarning(good, wrong)) << wrong;
   EXPECT_GT(good.triangles, 0u);
   EXPECT_NEAR(good.extent_W.max.x(), 5.0, 1e-9);
   EXPECT_NEAR(good.extent_W.max.z(), 2.5, 1e-9);
@@ -115,6 +116,25 @@ TEST(Ranges, WorldsThatLookWrongAreWarnedAbout) {
       "c.yaml", dir.string());
   EXPECT_TRUE(hasWarning(describeWorld(cm, loadWorld(cm)), "a wrong scale?"));
   fs::remove_all(dir);
+}
+
+// In a generated maze: a person mid-corridor closes the way on (0.6 m clearance each side of a
+// 0.5 m wide person does not fit in 2.3 m), one with its back to a wall does not.
+TEST(Ranges, PeopleWhoClosePassagesOrStandInWallsAreNamed) {
+  const auto summary = [](double y) {
+    const Scenario s = parseScenario(
+        "name: t\nclasses: [person]\nworld: {maze: {rows: 1, cols: 3}}\n"
+        "bounds_max_m: [7.5, 2.5, 2.5]\nstart_m: [1.25, 1.25, 1.2]\nobjects:\n"
+        "  - {id: p, class: person, position_m: [3.75, " +
+            std::to_string(y) + ", 0], yaw_deg: 90}\n",
+        "c.yaml", "/nowhere");
+    return describeWorld(s, loadWorld(s));
+  };
+  const WorldSummary middle = summary(1.25);
+  EXPECT_TRUE(hasWarning(middle, "object p closes a passage"));
+  EXPECT_TRUE(hasWarning(middle, "planner.collision_radius_m + planner.esdf_margin_m"));
+  const WorldSummary side = summary(0.5);
+  EXPECT_FALSE(hasWarning(side, "closes a passage")) << side.warnings.front();
 }
 
 }  // namespace
