@@ -24,7 +24,7 @@ constexpr const char* kUsage =
     "\n"
     "Exit status: 0 merged and complete; 3 merged but planned trials are missing (they are\n"
     "listed, and OUT/manifest.json names them; rerun their shards with --resume and merge\n"
-    "again); 2 bad input; 1 internal error.\n";
+    "again); 2 bad input; 4 OUT cannot be written; 1 internal error.\n";
 
 int runMerge(int argc, char** argv) {
   ooe::cli::Args args(argc, argv, {"help", "allow-incomplete"});

@@ -29,7 +29,8 @@ constexpr const char* kUsage =
     "planner.object_gain_factor=0\n"
     "                  or --set detector.ground_truth.max_distance_m=6 (value in YAML)\n"
     "\n"
-    "Exit status: 0 when the trial ran (any status but failed), 1 when it failed, 2 bad input.\n";
+    "Exit status: 0 when the trial ran (any status but failed), 1 when it failed, 2 bad input\n"
+    "(also: DIR is being written by another ooe), 4 DIR cannot be written.\n";
 
 int runRun(int argc, char** argv) {
   ooe::cli::Args args(argc, argv, {"help"});

@@ -37,7 +37,8 @@ constexpr const char* kUsage =
     "  --set KEY=VALUE override one scenario key in every scenario (repeatable; over the sweep\n"
     "                  file's overrides; part of the sweep: --resume needs the same --set)\n"
     "\n"
-    "Exit status: 0 when the sweep ran (failed trials are results), 2 bad input, 1 internal "
+    "Exit status: 0 when the sweep ran (failed trials are results), 2 bad input (also: DIR is\n"
+    "being written by another ooe, whose pid is named), 4 DIR cannot be written, 1 internal\n"
     "error.\n";
 
 int runSweepCommand(int argc, char** argv) {
