@@ -82,7 +82,7 @@ TEST(ResultsDoc, EveryKeyAndColumnWrittenIsDocumented) {
         << path << ": key \"" << key << "\" is not in docs/results-format.md";
   }
   // CSV headers: every column is named in the document.
-  for (const fs::path csv :
+  for (const fs::path& csv :
        {fs::path(opt.out_dir) / "summary.csv", fs::path(opt.out_dir) / "time_to_k.csv",
         trial_dir / "trajectory.csv", trial_dir / "planner_steps.csv"}) {
     std::ifstream in(csv);
