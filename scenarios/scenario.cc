@@ -4,7 +4,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -127,6 +130,32 @@ bool validName(const std::string& s) {
   return s != "." && s != "..";
 }
 
+// A user world mesh, loaded once per process: a sweep loads its world to validate the scenario,
+// again for the failed-trial skeleton, and once more in every forked worker (which inherits this
+// cache); a 2 M-triangle OBJ took ~4 s in assimp each time. Keyed by path, import options and the
+// file's size and modification time, so an edited file is read again.
+sim::TriangleMesh cachedWorldMesh(const std::string& path, const sim::MeshImportOptions& import) {
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  const auto mtime = fs::last_write_time(path, ec).time_since_epoch().count();
+  char opts[64];
+  std::snprintf(opts, sizeof(opts), "|%s|%.17g|%llu|%lld", import.up_axis.c_str(), import.scale,
+                static_cast<unsigned long long>(size), static_cast<long long>(mtime));
+  const std::string key = path + opts;
+  static std::mutex mutex;
+  static std::map<std::string, sim::TriangleMesh> cache;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto it = cache.find(key);
+    if (it != cache.end()) return it->second;
+  }
+  sim::TriangleMesh mesh = sim::loadMesh(path, import);
+  std::lock_guard<std::mutex> lock(mutex);
+  if (cache.size() >= 4) cache.erase(cache.begin());  // A few worlds per sweep at most.
+  cache[key] = mesh;
+  return mesh;
+}
+
 // The world mesh for validation and loadWorld: the maze (with its wall boxes) or the user mesh.
 void buildWorldMesh(const Scenario& s, sim::TriangleMesh* mesh, std::vector<AlignedBox>* walls) {
   if (s.world.type == "maze") {
@@ -134,7 +163,7 @@ void buildWorldMesh(const Scenario& s, sim::TriangleMesh* mesh, std::vector<Alig
     *mesh = std::move(maze.mesh_W);
     *walls = std::move(maze.wall_boxes_W);
   } else {
-    *mesh = sim::loadMesh(s.world.mesh, s.world.import);
+    *mesh = cachedWorldMesh(s.world.mesh, s.world.import);
     walls->clear();
   }
 }

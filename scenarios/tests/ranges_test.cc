@@ -118,6 +118,23 @@ TEST(Ranges, WorldsThatLookWrongAreWarnedAbout) {
   fs::remove_all(dir);
 }
 
+// A world mesh is read once per process, and again when the file changes.
+TEST(Ranges, WorldMeshIsReadAgainWhenTheFileChanges) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("ooe_mesh_cache_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string yaml =
+      "name: t\nclasses: [person]\nworld: {type: mesh, mesh: floor.obj}\n"
+      "bounds_min_m: [-5, -5, 0]\nbounds_max_m: [5, 5, 3]\nstart_m: [0, 0, 1]\n";
+  std::ofstream(dir / "floor.obj") << "v -5 -5 0\nv 5 -5 0\nv 5 5 0\nv -5 5 0\nf 1 2 3\n";
+  const Scenario a = parseScenario(yaml, "a.yaml", dir.string());
+  EXPECT_EQ(loadWorld(a).world_mesh_W.triangles.size(), 1u);
+  EXPECT_EQ(loadWorld(a).world_mesh_W.triangles.size(), 1u);  // From the cache: the same.
+  std::ofstream(dir / "floor.obj") << "v -5 -5 0\nv 5 -5 0\nv 5 5 0\nv -5 5 0\nf 1 2 3\nf 1 3 4\n";
+  EXPECT_EQ(loadWorld(a).world_mesh_W.triangles.size(), 2u);  // Edited: read again.
+  fs::remove_all(dir);
+}
+
 // In a generated maze: a person mid-corridor closes the way on (0.6 m clearance each side of a
 // 0.5 m wide person does not fit in 2.3 m), one with its back to a wall does not.
 TEST(Ranges, PeopleWhoClosePassagesOrStandInWallsAreNamed) {
