@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -149,7 +150,17 @@ sim::TriangleMesh cachedWorldMesh(const std::string& path, const sim::MeshImport
     const auto it = cache.find(key);
     if (it != cache.end()) return it->second;
   }
+  // Progress for big files (assimp reads ~20 MB/s of OBJ): nothing else moves meanwhile.
+  const bool big = size > 10'000'000;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (big)
+    std::fprintf(stderr, "ooe: reading world mesh %s (%.0f MB)...\n", path.c_str(), size / 1e6);
   sim::TriangleMesh mesh = sim::loadMesh(path, import);
+  if (big) {
+    std::fprintf(stderr, "ooe: world mesh %s: %zu triangles in %.1f s\n", path.c_str(),
+                 mesh.triangles.size(),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
   std::lock_guard<std::mutex> lock(mutex);
   if (cache.size() >= 4) cache.erase(cache.begin());  // A few worlds per sweep at most.
   cache[key] = mesh;
