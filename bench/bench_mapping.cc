@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
 
   // 1. Full tour: TSDF + ESDF per frame into one map (fully explored at the end).
   const double rss_before = ooe::bench::peakRssMiB();
-  ooe::mapping::MapConfig config;  // 0.2 m, fast integrator.
+  ooe::mapping::MapConfig config;      // 0.2 m, fast integrator.
   config.esdf_update = "every_frame";  // Per-frame ESDF figures; on_demand is timed in 1b.
   ooe::mapping::SemanticMap map(config);
   std::vector<double> total_ms, cpu_ms, tsdf_ms, esdf_ms;
