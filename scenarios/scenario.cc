@@ -428,15 +428,19 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
                   100.0 * overlap / area);
     out.warnings.push_back(buf);
   }
+  // Each object's own extent: its mesh's bounds (the ground-truth box is larger).
+  std::vector<AlignedBox> extents;
+  for (const LoadedObject& o : w.objects)
+    extents.push_back(o.mesh_W.triangles.empty() ? o.gt_box_W : o.mesh_W.bounds());
   // People stand on the floor: the lowest of the bounds and the world's top of the floor (0 for a
   // maze, whose floor slab lies below z = 0).
   const double floor_z = std::max(b.min.z(), std::min(0.0, out.extent_W.min.z()));
-  for (const LoadedObject& o : w.objects) {
-    const double foot = o.mesh_W.triangles.empty() ? o.gt_box_W.min.z() : o.mesh_W.bounds().min.z();
+  for (size_t k = 0; k < w.objects.size(); ++k) {
+    const double foot = extents[k].min.z();
     if (foot > floor_z + 0.1 || foot < floor_z - 0.1) {
       std::snprintf(buf, sizeof(buf), "object %s: its feet are %.2f m %s the floor (z = %.2f)",
-                    o.id.c_str(), std::fabs(foot - floor_z), foot > floor_z ? "above" : "below",
-                    floor_z);
+                    w.objects[k].id.c_str(), std::fabs(foot - floor_z),
+                    foot > floor_z ? "above" : "below", floor_z);
       out.warnings.push_back(buf + std::string(" (objects[].position_m)"));
     }
   }
@@ -445,9 +449,6 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
   // to fly over under the ceiling with that clearance). A person in a wall is a validation error.
   if (!w.wall_boxes_W.empty()) {
     const double r = s.planner.collision_radius_m + s.planner.esdf_margin_m;
-    const auto footprint = [](const LoadedObject& o) {
-      return o.mesh_W.triangles.empty() ? o.gt_box_W : o.mesh_W.bounds();
-    };
     const double cell = 0.1;
     const int nx = std::max(1, static_cast<int>(std::ceil((b.max.x() - b.min.x()) / cell)));
     const int ny = std::max(1, static_cast<int>(std::ceil((b.max.y() - b.min.y()) / cell)));
@@ -468,7 +469,7 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
             break;
           }
         for (size_t k = 0; k < w.objects.size(); ++k)
-          object_blocked[k][c] = distance2(x, y, footprint(w.objects[k])) < r * r;
+          object_blocked[k][c] = distance2(x, y, extents[k]) < r * r;
       }
     // The free cells reachable from the start with every object but `skip` in place.
     const auto reachable = [&](size_t skip) {

@@ -137,7 +137,7 @@ TEST(Ranges, WorldMeshIsReadAgainWhenTheFileChanges) {
 
 // In a generated maze: a person mid-corridor closes the way on (0.6 m clearance each side of a
 // 0.5 m wide person does not fit in 2.3 m), one with its back to a wall does not.
-TEST(Ranges, PeopleWhoClosePassagesOrStandInWallsAreNamed) {
+TEST(Ranges, PeopleWhoClosePassagesAreNamed) {
   const auto summary = [](double y) {
     const Scenario s = parseScenario(
         "name: t\nclasses: [person]\nworld: {maze: {rows: 1, cols: 3}}\n"
