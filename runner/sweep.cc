@@ -8,6 +8,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -178,6 +179,16 @@ class Progress {
 
 }  // namespace
 
+namespace {
+// A whole decimal number filling `text` (environment variables of a job scheduler).
+bool parseLong(const char* text, long* out) {
+  char* end = nullptr;
+  errno = 0;
+  *out = std::strtol(text, &end, 10);
+  return end != text && *end == '\0' && errno == 0;
+}
+}  // namespace
+
 ShardSpec shardFromSlurm(const std::function<const char*(const char*)>& env) {
   const auto number = [&](const char* name, bool required, long fallback) {
     const char* v = env(name);
@@ -188,10 +199,8 @@ ShardSpec shardFromSlurm(const std::function<const char*(const char*)>& env) {
       }
       return fallback;
     }
-    char* end = nullptr;
-    errno = 0;
-    const long n = std::strtol(v, &end, 10);
-    if (end == v || *end != '\0' || errno != 0)
+    long n = 0;
+    if (!parseLong(v, &n))
       throw InputError(std::string("--shard auto: ") + name + "='" + v + "' is not an integer");
     return n;
   };
@@ -216,11 +225,10 @@ int defaultJobs() {
   CPU_ZERO(&set);
   if (::sched_getaffinity(0, sizeof(set), &set) == 0) cpus = CPU_COUNT(&set);
   if (cpus <= 0) cpus = ::sysconf(_SC_NPROCESSORS_ONLN);
-  if (const char* slurm = std::getenv("SLURM_CPUS_PER_TASK")) {
-    char* end = nullptr;
-    const long n = std::strtol(slurm, &end, 10);
-    if (end != slurm && *end == '\0' && n > 0 && (cpus <= 0 || n < cpus)) cpus = n;
-  }
+  long n = 0;
+  if (const char* slurm = std::getenv("SLURM_CPUS_PER_TASK");
+      slurm != nullptr && parseLong(slurm, &n) && n > 0 && (cpus <= 0 || n < cpus))
+    cpus = n;
   return static_cast<int>(std::max(1L, cpus));
 }
 
@@ -332,10 +340,9 @@ class FolderLock {
       throw InputError(dir + ": another ooe (pid " + holder +
                        ") is writing this results folder; wait for it or choose another --out");
     }
+    // Best effort: without the pid the lock still holds; only a refused writer's message lacks it.
     const std::string pid = std::to_string(::getpid()) + "\n";
-    if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) < 0) {
-      // The lock holds without the pid; only the message of a refused writer loses it.
-    }
+    (void)(::ftruncate(fd_, 0) == 0 && ::pwrite(fd_, pid.data(), pid.size(), 0) >= 0);
   }
   ~FolderLock() {
     if (fd_ >= 0) ::close(fd_);
