@@ -67,7 +67,6 @@ LoadedSweep singleTrialPlan(const std::string& scenario_path, const std::string&
   overrides.source_path = "--set";
   scenarios::addSetOverrides(sets, "--set", &overrides);
   scenarios::Scenario sc = scenarios::loadScenarioForSweep(scenario_path, overrides);
-  sc.source_path = scenario_path;
   if (mission_minutes) sc.mission_s = *mission_minutes * 60.0;
   LoadedSweep out;
   addScenario(&out, sc);
