@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/status.h"
+#include "scenarios/scenario.h"
 
 namespace ooe::cli {
 
@@ -131,7 +132,7 @@ std::vector<double> parseNumberList(const std::string& text, size_t count,
 std::vector<double> parsePose(const std::string& text, const std::string& what) {
   std::vector<double> pose = parseNumberList(text, 4, what);
   for (int a = 0; a < 3; ++a) {
-    if (!(std::fabs(pose[a]) <= 1e4))
+    if (!(std::fabs(pose[a]) <= scenarios::kMaxCoordinateM))
       throw InputError(what + ": x, y and z must be within +-10000 m, got '" + text + "'");
   }
   if (!(std::fabs(pose[3]) <= 360.0))
