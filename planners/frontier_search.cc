@@ -72,11 +72,9 @@ bool FrontierSearch::isBarred(const Eigen::Vector3d& p) const {
   return false;
 }
 
-bool FrontierSearch::search(const MapView& map, const CachedMapView& cache,
-                            VisibilityCaster* caster, const Traversability& trav,
-                            const Viewpoint& from, double beta, FrontierGoal* goal,
-                            FrontierSearchStats* stats, PlanStats* plan_stats) {
-  (void)cache;  // The gain casts read the search's class grid through their own memo.
+bool FrontierSearch::search(const MapView& map, VisibilityCaster* caster,
+                            const Traversability& trav, const Viewpoint& from, double beta,
+                            FrontierGoal* goal, FrontierSearchStats* stats, PlanStats* plan_stats) {
   *stats = FrontierSearchStats{};
   stats->barred = barredCount();
 

@@ -61,10 +61,10 @@ class FrontierSearch {
   FrontierSearch(const PlannerConfig& config, const AlignedBox& bounds_W);
 
   // Best goal from `from` (step 3); false when there is none. `caster` is the planner's (its gain
-  // casts read this search's class grid through a memo of their own; `cache` is not read).
-  bool search(const MapView& map, const CachedMapView& cache, VisibilityCaster* caster,
-              const Traversability& trav, const Viewpoint& from, double beta, FrontierGoal* goal,
-              FrontierSearchStats* stats, PlanStats* plan_stats);
+  // casts read this search's class grid through a memo of their own).
+  bool search(const MapView& map, VisibilityCaster* caster, const Traversability& trav,
+              const Viewpoint& from, double beta, FrontierGoal* goal, FrontierSearchStats* stats,
+              PlanStats* plan_stats);
   // Bars goals within frontier_blacklist_radius_m of p for the rest of the mission (a goal that
   // was reached and left the planner at a dead end again: its gain is not observable).
   void bar(const Eigen::Vector3d& p_W) { barred_.push_back(p_W); }

@@ -47,17 +47,13 @@ struct Search {
   AlignedBox bounds;
   FrontierSearch search;
   VisibilityCaster caster;
-  CachedMapView cache;
   Traversability trav;
   Search(const PlannerConfig& c, const AlignedBox& b, const MapView& map, const Eigen::Vector3d& s)
-      : config(c), bounds(b), search(c, b), caster(c, b, map.voxelSize()), trav(c, b, s) {
-    cache.reset(&map, b);
-    cache.beginStep(&map);
-  }
+      : config(c), bounds(b), search(c, b), caster(c, b, map.voxelSize()), trav(c, b, s) {}
   bool run(const MapView& map, const Viewpoint& from, double beta, FrontierGoal* g,
            FrontierSearchStats* st) {
     PlanStats ps;
-    return search.search(map, cache, &caster, trav, from, beta, g, st, &ps);
+    return search.search(map, &caster, trav, from, beta, g, st, &ps);
   }
 };
 
