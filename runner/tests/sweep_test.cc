@@ -71,6 +71,18 @@ TrialOutcome fakeTrial(const TrialSpec& spec, const std::string& dir) {
   return {};
 }
 
+// Runs the sweep in a forked child, a sweep process the test can signal; returns its pid (< 0 when
+// fork failed).
+pid_t sweepInChild(const SweepPlan& plan, const TrialFunction& trial, const SweepOptions& opt) {
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    runSweep(plan, trial, opt);
+    ::_exit(0);
+  }
+  return pid;
+}
+
 std::string readAll(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
@@ -287,13 +299,8 @@ void killAndResume(int signal) {
   opt.out_dir = out;
   opt.jobs = 2;
   opt.progress = 0;
-  std::fflush(nullptr);
-  const pid_t sweeper = ::fork();
+  const pid_t sweeper = sweepInChild(plan, slowTrial(log1), opt);
   ASSERT_GE(sweeper, 0);
-  if (sweeper == 0) {
-    runSweep(plan, slowTrial(log1), opt);
-    ::_exit(0);
-  }
   const auto countComplete = [&] {
     int n = 0;
     for (const auto& t : plan.grid) n += trialComplete(trialDir(out, t) + "/trial.json");
@@ -354,20 +361,15 @@ TEST(Sweep, SecondWriterOfAFolderIsRefusedWithTheHoldersPid) {
   opt.out_dir = out;
   opt.jobs = 1;
   opt.progress = 0;
-  std::fflush(nullptr);
-  const pid_t sweeper = ::fork();
+  const pid_t sweeper = sweepInChild(
+      plan,
+      [&](const TrialSpec& spec, const std::string& dir) {
+        std::ofstream(log, std::ios::app) << trialKey(spec) << "\n";
+        std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+        return fakeTrial(spec, dir);
+      },
+      opt);
   ASSERT_GE(sweeper, 0);
-  if (sweeper == 0) {
-    runSweep(
-        plan,
-        [&](const TrialSpec& spec, const std::string& dir) {
-          std::ofstream(log, std::ios::app) << trialKey(spec) << "\n";
-          std::this_thread::sleep_for(std::chrono::milliseconds(2000));
-          return fakeTrial(spec, dir);
-        },
-        opt);
-    ::_exit(0);
-  }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (!fs::exists(log) && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
