@@ -42,4 +42,5 @@ ooe_add_tests(analysis ooe::analysis
   tests/regress_test.cc
   tests/results_test.cc
   tests/report_test.cc
-  tests/stats_test.cc)
+  tests/stats_test.cc
+  tests/variants_test.cc)

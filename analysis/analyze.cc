@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "analysis/io.h"
+#include "common/trial_key.h"
 
 namespace ooe::analysis {
 
@@ -26,12 +27,24 @@ std::unique_ptr<Analysis> analyzeDir(const std::string& dir, const AnalyzeOption
     }
     a->outcomes.push_back(std::move(o));
   }
-  a->stats = computeStats(a->outcomes);
+  // The sweep file's variant order, for tables and figures.
+  std::vector<std::string> variant_order;
+  if (a->manifest.is_object() && a->manifest.contains("sweep") &&
+      a->manifest["sweep"].is_object()) {
+    const json& s = a->manifest["sweep"];
+    if (s.contains("variants") && s["variants"].is_array()) {
+      for (const auto& v : s["variants"]) {
+        if (v.is_object() && v.contains("name") && v["name"].is_string())
+          variant_order.push_back(v["name"].get<std::string>());
+      }
+    }
+  }
+  a->stats = computeStats(a->outcomes, variant_order);
   // Planned but absent: the manifest's grid against the trial folders present.
   if (a->manifest.is_object() && a->manifest.contains("grid") && a->manifest["grid"].is_array()) {
     std::set<std::string> present;
     for (const auto& t : a->trials)
-      present.insert(t.scenario + "/" + t.planner + "/" + std::to_string(t.seed));
+      present.insert(trialKey(t.scenario, t.variant, t.planner, static_cast<uint64_t>(t.seed)));
     for (const auto& key : a->manifest["grid"]) {
       if (!key.is_string()) continue;
       ++a->planned;
@@ -65,12 +78,14 @@ std::string trialColumns(const TrialRecord& t) {
 
 std::string summaryCsv(const Analysis& a) {
   std::ostringstream out;
-  out << "scenario,planner,seed,status,object_id,class,found,time_s,mission_s,coverage_final,"
+  out << "scenario,variant,planner,seed,status,object_id,class,found,time_s,mission_s,coverage_"
+         "final,"
          "coverage_t50_s,coverage_t90_s,object_gain_share\n";
   for (const auto& o : a.outcomes) {
     const TrialRecord& t = *o.trial;
-    const std::string head = csvField(t.scenario) + "," + csvField(t.planner) + "," +
-                             std::to_string(t.seed) + "," + csvField(t.status) + ",";
+    const std::string head = csvField(t.scenario) + "," + csvField(t.variant) + "," +
+                             csvField(t.planner) + "," + std::to_string(t.seed) + "," +
+                             csvField(t.status) + ",";
     const std::string tail = trialColumns(t);
     if (t.objects.empty()) {
       // A failed trial that did not get as far as its objects.
@@ -89,14 +104,15 @@ std::string summaryCsv(const Analysis& a) {
 
 std::string timeToKCsv(const Analysis& a) {
   std::ostringstream out;
-  out << "scenario,planner,seed,k,time_s,censored\n";
+  out << "scenario,variant,planner,seed,k,time_s,censored\n";
   for (const auto& o : a.outcomes) {
     const TrialRecord& t = *o.trial;
     if (t.failed()) continue;
     for (size_t k = 1; k <= t.objects.size(); ++k) {
       const CensoredTime c = timeToFindK(o.found.times_s, static_cast<int>(k), t.mission_s);
-      out << csvField(t.scenario) << "," << csvField(t.planner) << "," << t.seed << "," << k << ","
-          << formatDouble(c.value_s) << "," << (c.censored ? "true" : "false") << "\n";
+      out << csvField(t.scenario) << "," << csvField(t.variant) << "," << csvField(t.planner) << ","
+          << t.seed << "," << k << "," << formatDouble(c.value_s) << ","
+          << (c.censored ? "true" : "false") << "\n";
     }
   }
   return out.str();

@@ -383,7 +383,7 @@ FigureFiles boxPlot(const ScenarioStats& st, const std::string& base, const Figu
     for (size_t p = 0; p < st.planners.size(); ++p) {
       entries.push_back(boxSwatch(
           plannerColor(p),
-          st.planners[p].planner + " (" + std::to_string(st.planners[p].runs.size()) + " runs)"));
+          st.planners[p].label() + " (" + std::to_string(st.planners[p].runs.size()) + " runs)"));
     }
     entries.push_back(crossSwatch("censored at mission end (count)"));
     legend(cr, entries, o.width_pt - 8, ax.top);
@@ -433,7 +433,7 @@ FigureFiles foundFraction(const ScenarioStats& st, const std::string& base,
       cairo_line_to(cr, ax.px(ax.x1), ax.py(f));
       cairo_stroke(cr);
       entries.push_back(
-          lineSwatch(c, 2.0, pl.planner + " (mean of " + std::to_string(n) + " runs)"));
+          lineSwatch(c, 2.0, pl.label() + " (mean of " + std::to_string(n) + " runs)"));
     }
     drawFrame(cr, ax);
     axisLabels(cr, ax, "mission time [min]",
@@ -488,7 +488,7 @@ FigureFiles coverageOverTime(const ScenarioStats& st, const std::string& base,
       cairo_stroke(cr);
       cairo_restore(cr);
       entries.push_back(lineSwatch(
-          col, 2.0, st.planners[p].planner + " (median of " + std::to_string(c.runs) + " runs)"));
+          col, 2.0, st.planners[p].label() + " (median of " + std::to_string(c.runs) + " runs)"));
     }
     drawFrame(cr, ax);
     axisLabels(cr, ax, "simulated time [s]", "observed fraction of explorable volume");

@@ -50,7 +50,9 @@ json makeBaseline(const Analysis& a, const json& provenance) {
                       {"times_s", times},
                       {"censored_flags", cens}});
       }
-      planners.push_back({{"planner", p.planner}, {"seeds", p.seeds}, {"k", ks}});
+      json jp = {{"planner", p.planner}, {"seeds", p.seeds}, {"k", ks}};
+      if (!p.variant.empty()) jp["variant"] = p.variant;  // Absent: the sweep has no variants.
+      planners.push_back(jp);
     }
     js["planners"] = planners;
     scenarios.push_back(js);
@@ -97,10 +99,16 @@ RegressResult compareToBaseline(const Analysis& a, const json& b, const RegressO
       continue;
     }
     for (const json& bp : need(bs, "planners", "scenarios[].", name)) {
-      const std::string pname = need(bp, "planner", "planners[].", name).get<std::string>();
+      const std::string planner = need(bp, "planner", "planners[].", name).get<std::string>();
+      const json* bv = bp.is_object() && bp.contains("variant") ? &bp["variant"] : nullptr;
+      if (bv != nullptr && !bv->is_string()) {
+        throw InputError(name + ": " + sname + "/" + planner + ": 'variant' must be a string");
+      }
+      const std::string variant = bv != nullptr ? bv->get<std::string>() : "";
+      const std::string pname = variant.empty() ? planner : variant + "/" + planner;
       const PlannerStats* p = nullptr;
       for (const auto& x : s->planners) {
-        if (x.planner == pname) p = &x;
+        if (x.planner == planner && x.variant == variant) p = &x;
       }
       if (p == nullptr) {
         r.notes.push_back(sname + "/" + pname + " is in the baseline but not in the sweep");
@@ -125,7 +133,8 @@ RegressResult compareToBaseline(const Analysis& a, const json& b, const RegressO
         }
         RegressRow row;
         row.scenario = sname;
-        row.planner = pname;
+        row.planner = planner;
+        row.variant = variant;
         row.k = k;
         row.base_median_s = boxStats(base).median;
         row.new_median_s = p->box[k - 1].median;
@@ -140,8 +149,12 @@ RegressResult compareToBaseline(const Analysis& a, const json& b, const RegressO
     for (const auto& p : s.planners) {
       bool in_base = false;
       for (const auto& row : r.rows)
-        in_base |= row.scenario == s.scenario && row.planner == p.planner;
-      if (!in_base) r.notes.push_back(s.scenario + "/" + p.planner + " is not in the baseline");
+        in_base |=
+            row.scenario == s.scenario && row.planner == p.planner && row.variant == p.variant;
+      if (!in_base) {
+        r.notes.push_back(s.scenario + "/" + (p.variant.empty() ? "" : p.variant + "/") +
+                          p.planner + " is not in the baseline");
+      }
     }
   }
   if (r.rows.empty()) throw InputError(name + ": nothing in the baseline matches the sweep");

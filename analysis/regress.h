@@ -32,6 +32,7 @@ nlohmann::json makeBaseline(const Analysis& a, const nlohmann::json& provenance)
 
 struct RegressRow {
   std::string scenario, planner;
+  std::string variant;  // "" when the sweep has none.
   int k = 0;
   double base_median_s = 0, new_median_s = 0;
   MannWhitney test;  // a = new, b = baseline.

@@ -1,8 +1,10 @@
 #include "analysis/report.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <sstream>
 
 #include "analysis/io.h"
@@ -119,7 +121,7 @@ std::vector<TopViewPanel> topViewPanels(const ScenarioStats& st,
     const TrialOutcome& o = *pl.runs[static_cast<size_t>(i)];
     const TrialRecord& t = *o.trial;
     TopViewPanel p;
-    p.planner = pl.planner;
+    p.planner = pl.label();
     p.seed = t.seed;
     p.objects = t.objects;
     int found = 0;
@@ -162,6 +164,44 @@ std::vector<TopViewPanel> topViewPanels(const ScenarioStats& st,
     panels.push_back(std::move(p));
   }
   return panels;
+}
+
+// The scenario's variants in the order of its planner groups ("" alone: the sweep has none).
+std::vector<std::string> variantsOf(const ScenarioStats& st) {
+  std::vector<std::string> out;
+  for (const auto& pl : st.planners) {
+    if (std::find(out.begin(), out.end(), pl.variant) == out.end()) out.push_back(pl.variant);
+  }
+  return out;
+}
+
+// The planners of one variant, named by planner alone (the title names the variant).
+ScenarioStats variantView(const ScenarioStats& st, const std::string& variant) {
+  ScenarioStats v = st;
+  v.scenario = st.scenario + ", variant " + variant;
+  v.planners.clear();
+  v.comparisons.clear();
+  for (const auto& pl : st.planners) {
+    if (pl.variant != variant) continue;
+    v.planners.push_back(pl);
+    v.planners.back().variant.clear();
+  }
+  return v;
+}
+
+// One planner in every variant, each named by its variant.
+ScenarioStats plannerView(const ScenarioStats& st, const std::string& planner) {
+  ScenarioStats v = st;
+  v.scenario = st.scenario + ", " + planner + " by variant";
+  v.planners.clear();
+  v.comparisons.clear();
+  for (const auto& pl : st.planners) {
+    if (pl.planner != planner) continue;
+    v.planners.push_back(pl);
+    v.planners.back().planner = pl.variant;
+    v.planners.back().variant.clear();
+  }
+  return v;
 }
 
 // A median cell; "–" when no run records the value.
@@ -215,7 +255,7 @@ std::string coverageSection(const ScenarioStats& st, const std::string& base,
        "</tr>\n";
   for (const auto& pl : st.planners) {
     const auto& c = pl.coverage;
-    h << "<tr><td class=\"l\">" << esc(pl.planner) << "</td><td>" << c.runs << "/" << pl.runs.size()
+    h << "<tr><td class=\"l\">" << esc(pl.label()) << "</td><td>" << c.runs << "/" << pl.runs.size()
       << "</td><td>" << medianCell(c.final, 3) << "</td><td>" << coverageTimeCell(c.t50)
       << "</td><td>" << coverageTimeCell(c.t90) << "</td><td>"
       << medianCell(c.object_gain_share, 1, 100.0, " %") << "</td><td>"
@@ -262,20 +302,49 @@ ReportFiles writeReport(const Analysis& a, const json& provenance, const std::st
       << " s). Time to find k = time the k-th object was localised (&ge; found_min_voxels "
          "labelled voxels in its ground-truth box at a checkpoint), censored at the mission "
          "length.</p>\n";
-    const auto box = boxPlot(st, base + "_time_to_find", options.figure);
-    h << figureHtml(box, "Time to find k objects per planner (paper Fig. 3).");
-    const auto frac = foundFraction(st, base + "_found_fraction", options.figure);
-    h << figureHtml(frac, "Mean fraction of objects found over mission time.");
-    const auto panels = topViewPanels(st, &out.warnings);
-    if (!panels.empty()) {
-      const auto top = topView(panels, base + "_top_view", options.top_view);
-      h << figureHtml(top,
-                      "Fastest run of each planner until it found its last object (paper "
-                      "Fig. 4): trajectory, labelled voxels, ground-truth boxes.");
-      for (const auto* f : {&top.png, &top.svg, &top.pdf}) out.files.push_back(*f);
-    }
-    for (const auto& f : {box, frac}) {
-      for (const auto* p : {&f.png, &f.svg, &f.pdf}) out.files.push_back(*p);
+    // The paper's figures for a set of planners (the scenario's, or one variant's).
+    const auto figures = [&](const ScenarioStats& view, const std::string& fbase, bool top_view) {
+      const auto box = boxPlot(view, fbase + "_time_to_find", options.figure);
+      h << figureHtml(box, "Time to find k objects per planner (paper Fig. 3).");
+      const auto frac = foundFraction(view, fbase + "_found_fraction", options.figure);
+      h << figureHtml(frac, "Mean fraction of objects found over mission time.");
+      for (const auto& f : {box, frac}) {
+        for (const auto* p : {&f.png, &f.svg, &f.pdf}) out.files.push_back(*p);
+      }
+      const auto panels =
+          top_view ? topViewPanels(view, &out.warnings) : std::vector<TopViewPanel>{};
+      if (!panels.empty()) {
+        const auto top = topView(panels, fbase + "_top_view", options.top_view);
+        h << figureHtml(top,
+                        "Fastest run of each planner until it found its last object (paper "
+                        "Fig. 4): trajectory, labelled voxels, ground-truth boxes.");
+        for (const auto* f : {&top.png, &top.svg, &top.pdf}) out.files.push_back(*f);
+      }
+    };
+    const std::vector<std::string> variants = variantsOf(st);
+    if (variants.size() <= 1) {
+      figures(st, base, true);
+    } else {
+      // Grouped by variant: the planners within each variant, then each planner across variants.
+      std::set<std::string> used;
+      const auto fileBase = [&](const std::string& name) {
+        std::string b = base + "_" + safeName(name);
+        for (int i = 2; !used.insert(b).second; ++i)
+          b = base + "_" + safeName(name) + "_" + std::to_string(i);
+        return b;
+      };
+      for (const std::string& v : variants) {
+        h << "<h3>Variant " << esc(v) << "</h3>\n";
+        figures(variantView(st, v), fileBase(v), true);
+      }
+      std::set<std::string> planners;
+      for (const auto& pl : st.planners) planners.insert(pl.planner);
+      for (const std::string& p : planners) {
+        const ScenarioStats view = plannerView(st, p);
+        if (view.planners.size() < 2) continue;
+        h << "<h3>Planner " << esc(p) << " across variants</h3>\n";
+        figures(view, fileBase(p + "_variants"), false);
+      }
     }
 
     // How the runs ended: a median rests on these (runs that stopped early are censored).
@@ -284,7 +353,7 @@ ReportFiles writeReport(const Analysis& a, const json& provenance, const std::st
       << st.num_objects << "</th></tr>\n";
     for (const auto& pl : st.planners) {
       const int completed = pl.trials - pl.failed - pl.collided - pl.exhausted;
-      h << "<tr><td class=\"l\">" << esc(pl.planner) << "</td><td>" << pl.trials << "</td><td>"
+      h << "<tr><td class=\"l\">" << esc(pl.label()) << "</td><td>" << pl.trials << "</td><td>"
         << completed << "</td><td>" << pl.exhausted << "</td><td>" << pl.collided << "</td><td>"
         << pl.failed << "</td><td>" << pl.found_all << "</td></tr>\n";
     }
@@ -298,7 +367,7 @@ ReportFiles writeReport(const Analysis& a, const json& provenance, const std::st
     for (const auto& pl : st.planners) {
       for (size_t k = 0; k < pl.box.size(); ++k) {
         const auto& b = pl.box[k];
-        h << "<tr><td class=\"l\">" << esc(pl.planner) << "</td><td>" << k + 1 << "</td><td>" << b.n
+        h << "<tr><td class=\"l\">" << esc(pl.label()) << "</td><td>" << k + 1 << "</td><td>" << b.n
           << "</td><td>" << b.censored << "</td><td>" << num(b.min, 1) << "</td><td>"
           << num(b.q1, 1) << "</td><td>" << num(b.median, 1) << "</td><td>" << num(b.q3, 1)
           << "</td><td>" << num(b.max, 1) << "</td><td>" << pl.found_all << "/" << pl.runs.size()
@@ -313,9 +382,9 @@ ReportFiles writeReport(const Analysis& a, const json& provenance, const std::st
            "<th>U<sub>a</sub></th><th>p (two-sided)</th><th class=\"l\">method</th>"
            "<th>Cliff's &delta;</th></tr>\n";
       for (const auto& c : st.comparisons) {
-        h << "<tr><td class=\"l\">" << esc(c.planner_a) << "</td><td class=\"l\">"
-          << esc(c.planner_b) << "</td><td>" << c.k << "</td><td>" << c.test.n_a << "</td><td>"
-          << c.test.n_b << "</td><td>" << num(c.test.u_a, 1) << "</td><td>" << pValue(c.test.p)
+        h << "<tr><td class=\"l\">" << esc(c.label_a) << "</td><td class=\"l\">" << esc(c.label_b)
+          << "</td><td>" << c.k << "</td><td>" << c.test.n_a << "</td><td>" << c.test.n_b
+          << "</td><td>" << num(c.test.u_a, 1) << "</td><td>" << pValue(c.test.p)
           << "</td><td class=\"l\">" << (c.test.exact ? "exact" : "normal, tie + continuity corr.")
           << "</td><td>" << num(c.test.cliffs_delta, 3) << "</td></tr>\n";
       }

@@ -220,6 +220,7 @@ TrialRecord readTrial(const std::string& path) {
   t.path = path;
   t.dir = fs::path(path).parent_path().string();
   t.scenario = getString(j, "scenario", path, true);
+  t.variant = getString(j, "variant", path, false);
   t.planner = getString(j, "planner", path, true);
   {
     const json* s = member(j, "seed");

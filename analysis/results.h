@@ -60,6 +60,7 @@ struct TrialRecord {
   std::string path;  // trial.json path.
   std::string dir;   // Its folder (checkpoints and trajectory.csv are relative to it).
   std::string scenario;
+  std::string variant;  // The sweep variant ("" when none, or not recorded).
   std::string planner;
   long long seed = 0;
   std::string status;  // completed | collided | exhausted | failed.

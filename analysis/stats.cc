@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <tuple>
 
 #include "common/status.h"
 
@@ -236,10 +237,21 @@ CoverageCurve coverageCurve(const PlannerStats& p) {
   return c;
 }
 
-std::vector<ScenarioStats> computeStats(const std::vector<TrialOutcome>& outcomes) {
-  // scenario -> planner -> outcomes (std::map: sorted by name, deterministic).
-  std::map<std::string, std::map<std::string, std::vector<const TrialOutcome*>>> groups;
-  for (const auto& o : outcomes) groups[o.trial->scenario][o.trial->planner].push_back(&o);
+std::vector<ScenarioStats> computeStats(const std::vector<TrialOutcome>& outcomes,
+                                        const std::vector<std::string>& variant_order) {
+  // scenario -> (variant rank, variant, planner) -> outcomes (std::map: deterministic order).
+  std::map<std::string, size_t> rank;
+  for (size_t i = 0; i < variant_order.size(); ++i) rank.emplace(variant_order[i], i);
+  const auto rankOf = [&](const std::string& v) {
+    const auto it = rank.find(v);
+    return it != rank.end() ? it->second : variant_order.size();
+  };
+  using Group = std::tuple<size_t, std::string, std::string>;
+  std::map<std::string, std::map<Group, std::vector<const TrialOutcome*>>> groups;
+  for (const auto& o : outcomes) {
+    groups[o.trial->scenario][{rankOf(o.trial->variant), o.trial->variant, o.trial->planner}]
+        .push_back(&o);
+  }
 
   std::vector<ScenarioStats> out;
   for (const auto& [scenario, planners] : groups) {
@@ -269,7 +281,8 @@ std::vector<ScenarioStats> computeStats(const std::vector<TrialOutcome>& outcome
     const int K = s.num_objects;
     for (const auto& [name, list] : planners) {
       PlannerStats p;
-      p.planner = name;
+      p.variant = std::get<1>(name);
+      p.planner = std::get<2>(name);
       p.times.resize(static_cast<size_t>(K));
       for (const auto* o : list) {
         ++p.trials;
@@ -297,12 +310,15 @@ std::vector<ScenarioStats> computeStats(const std::vector<TrialOutcome>& outcome
     }
     for (size_t i = 0; i < s.planners.size(); ++i) {
       for (size_t j = i + 1; j < s.planners.size(); ++j) {
+        const PlannerStats& a = s.planners[i];
+        const PlannerStats& b = s.planners[j];
+        if (a.variant != b.variant && a.planner != b.planner) continue;
         for (int k = 1; k <= K; ++k) {
-          const auto& ta = s.planners[i].times[static_cast<size_t>(k - 1)];
-          const auto& tb = s.planners[j].times[static_cast<size_t>(k - 1)];
+          const auto& ta = a.times[static_cast<size_t>(k - 1)];
+          const auto& tb = b.times[static_cast<size_t>(k - 1)];
           if (ta.empty() || tb.empty()) continue;
-          s.comparisons.push_back(
-              {s.planners[i].planner, s.planners[j].planner, k, mannWhitneyU(ta, tb)});
+          s.comparisons.push_back({a.planner, b.planner, a.variant, b.variant, a.label(), b.label(),
+                                   k, mannWhitneyU(ta, tb)});
         }
       }
     }
@@ -379,6 +395,7 @@ json statsToJson(const std::vector<ScenarioStats>& stats, const json& provenance
     for (const auto& p : s.planners) {
       json jp = json::object();
       jp["planner"] = p.planner;
+      jp["variant"] = p.variant;
       jp["trials"] = p.trials;
       jp["failed"] = p.failed;
       jp["failed_trials"] = p.failed_trials;
@@ -418,6 +435,8 @@ json statsToJson(const std::vector<ScenarioStats>& stats, const json& provenance
       json jc = json::object();
       jc["planner_a"] = c.planner_a;
       jc["planner_b"] = c.planner_b;
+      jc["variant_a"] = c.variant_a;
+      jc["variant_b"] = c.variant_b;
       jc["k"] = c.k;
       jc["n_a"] = c.test.n_a;
       jc["n_b"] = c.test.n_b;

@@ -103,8 +103,12 @@ struct TrialOutcome {
   TrialFoundTimes found;
 };
 
+// One planner in one sweep variant (variant "" when the sweep has none).
 struct PlannerStats {
   std::string planner;
+  std::string variant;
+  // "planner" or "planner [variant]": how figures and tables name the group.
+  std::string label() const { return variant.empty() ? planner : planner + " [" + variant + "]"; }
   int trials = 0;                          // All trials, failed included.
   int failed = 0;                          // status == failed: excluded from the time statistics.
   std::vector<std::string> failed_trials;  // Their trial.json paths.
@@ -122,6 +126,8 @@ CoverageCurve coverageCurve(const PlannerStats& planner);
 
 struct Comparison {
   std::string planner_a, planner_b;
+  std::string variant_a, variant_b;
+  std::string label_a, label_b;  // PlannerStats::label() of each side.
   int k = 0;
   MannWhitney test;
 };
@@ -130,13 +136,17 @@ struct ScenarioStats {
   std::string scenario;
   int num_objects = 0;  // K.
   double mission_s = 0;
-  std::vector<PlannerStats> planners;   // Sorted by name.
-  std::vector<Comparison> comparisons;  // Every planner pair (a < b by name), k = 1..K.
+  std::vector<PlannerStats> planners;  // Sorted by variant, then planner name.
+  // k = 1..K: every pair of planners of one variant (a < b by name), and every pair of variants of
+  // one planner (a < b by variant name); not pairs that differ in both.
+  std::vector<Comparison> comparisons;
 };
 
-// Groups outcomes by scenario and planner (sorted by name). Throws InputError when trials of one
-// scenario disagree on the number of objects or the mission length.
-std::vector<ScenarioStats> computeStats(const std::vector<TrialOutcome>& outcomes);
+// Groups outcomes by scenario, variant and planner. Variants come in `variant_order` (the sweep
+// file's order, from manifest.json), those not in it after, by name; planners by name. Throws
+// InputError when trials of one scenario disagree on the number of objects or the mission length.
+std::vector<ScenarioStats> computeStats(const std::vector<TrialOutcome>& outcomes,
+                                        const std::vector<std::string>& variant_order = {});
 
 // stats.json content ("format": "ooe.stats/1").
 nlohmann::json statsToJson(const std::vector<ScenarioStats>& stats,

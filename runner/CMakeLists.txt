@@ -36,6 +36,9 @@ if(OOE_BUILD_TESTS)
   add_test(NAME runner.cli.unwritable_output
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_output_test.sh $<TARGET_FILE:ooe>
                    ${PROJECT_SOURCE_DIR})
+  add_test(NAME runner.cli.variants
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_variants_test.sh $<TARGET_FILE:ooe>
+                   ${PROJECT_SOURCE_DIR})
   add_test(NAME runner.cli.strict_arguments
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_strict_test.sh $<TARGET_FILE:ooe>
                    ${PROJECT_SOURCE_DIR})

@@ -8,6 +8,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -16,7 +17,9 @@
 #include <cstring>
 #include <deque>
 #include <filesystem>
+#include <iterator>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "common/status.h"
@@ -89,7 +92,7 @@ bool isEmptyDir(const fs::path& p) {
 void writeFailed(const TrialSpec& spec, const SweepPlan& plan, const std::string& dir,
                  const std::string& message, double wall_s) {
   static const Json kEmpty = Json::object();
-  const auto it = plan.failed_skeleton.find(spec.scenario_path);
+  const auto it = plan.failed_skeleton.find(spec.scenarioKey());
   writeJsonAtomic(dir + "/trial.json",
                   failedTrialJson(spec, it == plan.failed_skeleton.end() ? kEmpty : it->second,
                                   message, wall_s));
@@ -264,9 +267,7 @@ std::vector<TrialSpec> shardTrials(const std::vector<TrialSpec>& grid, const Sha
   return out;
 }
 
-std::string trialKey(const TrialSpec& spec) {
-  return spec.scenario_name + "/" + spec.planner + "/" + std::to_string(spec.seed);
-}
+std::string trialKey(const TrialSpec& spec) { return spec.key(); }
 
 std::string trialDir(const std::string& out_dir, const TrialSpec& spec) {
   return out_dir + "/trials/" + trialKey(spec);
@@ -303,6 +304,7 @@ Json failedTrialJson(const TrialSpec& spec, const Json& skeleton, const std::str
   j["format"] = "ooe.trial/1";
   j["scenario"] = spec.scenario_name;
   j["scenario_path"] = spec.scenario_path;
+  j["variant"] = spec.variant;
   j["planner"] = spec.planner;
   j["seed"] = spec.seed;
   j["status"] = "failed";
@@ -591,6 +593,99 @@ MergeReport mergeSweeps(const std::string& out_dir, const std::vector<std::strin
   manifest["missing"] = report.missing;
   writeJsonAtomic(out_manifest, manifest);
   return report;
+}
+
+namespace {
+
+// Trial keys (paths under trials/ of folders holding a complete trial.json), sorted.
+std::vector<std::string> completeTrialKeys(const std::string& dir) {
+  const fs::path root = fs::path(dir) / "trials";
+  std::error_code ec;
+  if (!fs::is_directory(root, ec))
+    throw InputError(dir + ": no trials/ folder (not a results folder)");
+  std::vector<std::string> keys;
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(root)) {
+    if (e.is_regular_file() && e.path().filename() == "trial.json" &&
+        trialComplete(e.path().string())) {
+      keys.push_back(fs::relative(e.path().parent_path(), root).generic_string());
+    }
+  }
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
+// A CSV without its wall-clock column `time_ms` (planner_steps.csv: the time a planning step took
+// on this host), so that two runs of one trial compare equal; other files as they are.
+std::string withoutWallClock(const std::string& name, std::string text) {
+  if (name.size() < 4 || name.compare(name.size() - 4, 4, ".csv") != 0) return text;
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line)) return text;
+  std::vector<std::string> header;
+  {
+    std::istringstream h(line);
+    for (std::string c; std::getline(h, c, ',');) header.push_back(c);
+  }
+  const auto it = std::find(header.begin(), header.end(), "time_ms");
+  if (it == header.end()) return text;
+  const size_t col = static_cast<size_t>(it - header.begin());
+  std::string out;
+  do {
+    std::istringstream cells(line);
+    size_t i = 0;
+    bool first = true;
+    for (std::string c; std::getline(cells, c, ',');) {
+      if (i++ == col) continue;
+      out += (first ? "" : ",") + c;
+      first = false;
+    }
+    out += "\n";
+  } while (std::getline(in, line));
+  return out;
+}
+
+// Files under a trial folder, relative, sorted.
+std::vector<std::string> filesUnder(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) out.push_back(fs::relative(e.path(), dir).generic_string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+DiffReport diffResults(const std::string& dir_a, const std::string& dir_b) {
+  const std::vector<std::string> a = completeTrialKeys(dir_a), b = completeTrialKeys(dir_b);
+  DiffReport r;
+  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(r.only_a));
+  std::set_difference(b.begin(), b.end(), a.begin(), a.end(), std::back_inserter(r.only_b));
+  std::vector<std::string> common;
+  std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(common));
+  for (const std::string& key : common) {
+    const fs::path ta = fs::path(dir_a) / "trials" / key, tb = fs::path(dir_b) / "trials" / key;
+    const size_t before = r.different.size();
+    std::vector<std::string> fa = filesUnder(ta), fb = filesUnder(tb);
+    std::vector<std::string> all;
+    std::set_union(fa.begin(), fa.end(), fb.begin(), fb.end(), std::back_inserter(all));
+    for (const std::string& f : all) {
+      const bool in_a = std::binary_search(fa.begin(), fa.end(), f);
+      const bool in_b = std::binary_search(fb.begin(), fb.end(), f);
+      if (!in_a || !in_b) {
+        r.different.push_back(key + ": " + f + " only in " + (in_a ? dir_a : dir_b));
+      } else if (f == "trial.json") {
+        if (comparableTrialJson(readJson((ta / f).string())) !=
+            comparableTrialJson(readJson((tb / f).string())))
+          r.different.push_back(key + ": trial.json");
+      } else if (withoutWallClock(f, readFile((ta / f).string())) !=
+                 withoutWallClock(f, readFile((tb / f).string()))) {
+        r.different.push_back(key + ": " + f);
+      }
+    }
+    if (r.different.size() == before) ++r.same;
+  }
+  return r;
 }
 
 }  // namespace ooe::runner

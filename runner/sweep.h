@@ -35,9 +35,11 @@ using TrialFunction =
 struct SweepPlan {
   std::vector<scenarios::TrialSpec> grid;  // The whole grid, in expandTrials() order.
   Json sweep = Json::object();             // The sweep spec, for the manifest.
-  Json scenarios = Json::object();         // Scenario name -> fully resolved YAML text.
-  // Scenario path -> the scenario-level keys of a trial.json (scenario, objects, found with null
-  // times, config, ...), used to fill the trial.json of a trial that failed before writing one.
+  // TrialSpec::scenarioKey() ("<name>", or "<name>/<variant>") -> fully resolved YAML text.
+  Json scenarios = Json::object();
+  // TrialSpec::scenarioKey() -> the scenario-level keys of a trial.json (scenario, objects, found
+  // with null times, config, ...), used to fill the trial.json of a trial that failed before
+  // writing one.
   std::map<std::string, Json> failed_skeleton;
 };
 
@@ -80,7 +82,7 @@ struct SweepReport {
   int failed() const;
 };
 
-// "<scenario>/<planner>/<seed>": the trial's key and its folder under trials/.
+// TrialSpec::key(), "<scenario>[/<variant>]/<planner>/<seed>": the trial's folder under trials/.
 std::string trialKey(const scenarios::TrialSpec& spec);
 // Worker processes a sweep starts by default: the CPUs of this process's affinity mask (what
 // taskset or a cluster allocation grants, not every CPU of the node), at most SLURM_CPUS_PER_TASK
@@ -113,5 +115,21 @@ struct MergeReport {
 // (InputError) inputs of different sweeps and duplicates whose comparable trial.json differ, and
 // writes a manifest of the union.
 MergeReport mergeSweeps(const std::string& out_dir, const std::vector<std::string>& dirs);
+
+// Two results folders, trial by trial (the trials/ folders' keys): what a reproducibility check or
+// a sharded-against-unsharded comparison needs.
+struct DiffReport {
+  int same = 0;                        // Trials present in both and identical.
+  std::vector<std::string> only_a;     // Trial keys only in the first folder.
+  std::vector<std::string> only_b;     // ... only in the second.
+  std::vector<std::string> different;  // "KEY: FILE" for each differing file of a shared trial.
+  bool identical() const { return only_a.empty() && only_b.empty() && different.empty(); }
+};
+
+// Compares every complete trial: trial.json as comparableTrialJson() (timing and provenance date,
+// host, cpu aside) and every other file of its folder (trajectory, planner steps, checkpoints)
+// byte for byte, CSV columns named time_ms (wall-clock step times) aside. Throws InputError when a
+// folder has no trials/.
+DiffReport diffResults(const std::string& dir_a, const std::string& dir_b);
 
 }  // namespace ooe::runner

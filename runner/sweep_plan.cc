@@ -21,17 +21,18 @@ void checkPlannerName(const std::string& name, const std::string& what) {
 
 namespace {
 
-void addScenario(LoadedSweep* out, const scenarios::Scenario& sc) {
-  for (const auto& [path, other] : out->scenarios) {
-    if (other.name == sc.name && path != sc.source_path) {
+// `key`: the trials' TrialSpec::scenarioKey().
+void addScenario(LoadedSweep* out, const scenarios::Scenario& sc, const std::string& key) {
+  for (const auto& [k, other] : out->scenarios) {
+    if (other.name == sc.name && other.source_path != sc.source_path) {
       throw InputError(sc.source_path + ": scenario name '" + sc.name + "' is also the name of " +
-                       path + " (trial folders would clash)");
+                       other.source_path + " (trial folders would clash)");
     }
   }
-  out->scenarios[sc.source_path] = sc;
-  out->plan.scenarios[sc.name] = scenarios::toYaml(sc);
+  out->scenarios[key] = sc;
+  out->plan.scenarios[key] = scenarios::toYaml(sc);
   const scenarios::LoadedWorld world = scenarios::loadWorld(sc);
-  out->plan.failed_skeleton[sc.source_path] = trialSkeleton(sc, &world);
+  out->plan.failed_skeleton[key] = trialSkeleton(sc, &world);
 }
 
 }  // namespace
@@ -42,9 +43,17 @@ LoadedSweep loadSweepPlan(const std::string& sweep_path, const std::vector<std::
   for (const auto& p : spec.planners) checkPlannerName(p, sweep_path + ": planners");
   LoadedSweep out;
   for (const auto& path : spec.scenario_paths) {
-    scenarios::Scenario sc = scenarios::loadScenarioForSweep(path, spec);
-    sc.source_path = path;  // Keys the trial specs (expandTrials uses these paths).
-    addScenario(&out, sc);
+    std::vector<const scenarios::Variant*> variants;
+    for (const auto& v : spec.variants) variants.push_back(&v);
+    if (variants.empty()) variants.push_back(nullptr);
+    for (const scenarios::Variant* v : variants) {
+      scenarios::Scenario sc = scenarios::loadScenarioForSweep(path, spec, v);
+      sc.source_path = path;
+      scenarios::TrialSpec probe;
+      probe.scenario_name = sc.name;
+      probe.variant = v != nullptr ? v->name : "";
+      addScenario(&out, sc, probe.scenarioKey());
+    }
   }
   out.plan.grid = scenarios::expandTrials(spec);
   Json s = Json::object();
@@ -54,6 +63,13 @@ LoadedSweep loadSweepPlan(const std::string& sweep_path, const std::vector<std::
   s["seeds"] = spec.seeds;
   s["mission_minutes"] = spec.mission_minutes ? Json(*spec.mission_minutes) : Json(nullptr);
   s["overrides_yaml"] = spec.overrides_yaml;
+  // Only with variants, so the manifests of sweeps without them stay as they were (resume).
+  if (!spec.variants.empty()) {
+    Json vs = Json::array();
+    for (const auto& v : spec.variants)
+      vs.push_back({{"name", v.name}, {"overrides_yaml", v.overrides_yaml}});
+    s["variants"] = vs;
+  }
   out.plan.sweep = s;
   return out;
 }
@@ -69,8 +85,13 @@ LoadedSweep singleTrialPlan(const std::string& scenario_path, const std::string&
   scenarios::Scenario sc = scenarios::loadScenarioForSweep(scenario_path, overrides);
   if (mission_minutes) sc.mission_s = *mission_minutes * 60.0;
   LoadedSweep out;
-  addScenario(&out, sc);
-  out.plan.grid.push_back(scenarios::TrialSpec{sc.source_path, sc.name, planner, seed});
+  scenarios::TrialSpec t;
+  t.scenario_path = sc.source_path;
+  t.scenario_name = sc.name;
+  t.planner = planner;
+  t.seed = seed;
+  addScenario(&out, sc, t.scenarioKey());
+  out.plan.grid.push_back(t);
   Json s = Json::object();
   s["run"] = fs::absolute(scenario_path).lexically_normal().string();
   s["planner"] = planner;
@@ -83,9 +104,11 @@ LoadedSweep singleTrialPlan(const std::string& scenario_path, const std::string&
 
 TrialFunction scenarioTrialFunction(const std::map<std::string, scenarios::Scenario>& scenarios) {
   return [&scenarios](const scenarios::TrialSpec& spec, const std::string& dir) {
-    const auto it = scenarios.find(spec.scenario_path);
-    if (it == scenarios.end()) throw InputError(spec.scenario_path + ": scenario not loaded");
-    Trial trial(it->second, spec.planner, spec.seed);
+    const auto it = scenarios.find(spec.scenarioKey());
+    if (it == scenarios.end()) throw InputError(spec.scenarioKey() + ": scenario not loaded");
+    TrialOptions options;
+    options.variant = spec.variant;
+    Trial trial(it->second, spec.planner, spec.seed, options);
     const TrialResult r = trial.run(dir);
     return TrialOutcome{r.status, r.message};
   };

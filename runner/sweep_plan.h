@@ -16,7 +16,8 @@ namespace ooe::runner {
 
 struct LoadedSweep {
   SweepPlan plan;
-  std::map<std::string, scenarios::Scenario> scenarios;  // By scenario path, fully resolved.
+  // By TrialSpec::scenarioKey() ("<name>" or "<name>/<variant>"), fully resolved.
+  std::map<std::string, scenarios::Scenario> scenarios;
 };
 
 // Throws InputError (file, line, key) for a bad sweep or scenario file, an unknown planner or two
@@ -28,7 +29,7 @@ LoadedSweep loadSweepPlan(const std::string& sweep_path, const std::vector<std::
 LoadedSweep singleTrialPlan(const std::string& scenario_path, const std::string& planner,
                             uint64_t seed, std::optional<double> mission_minutes,
                             const std::vector<std::string>& sets = {});
-// Runs Trial(scenarios.at(spec.scenario_path), spec.planner, spec.seed) into the trial folder.
+// Runs Trial(scenarios.at(spec.scenarioKey()), spec.planner, spec.seed) into the trial folder.
 TrialFunction scenarioTrialFunction(const std::map<std::string, scenarios::Scenario>& scenarios);
 // Throws InputError listing the known planners when `name` is not one.
 void checkPlannerName(const std::string& name, const std::string& what);

@@ -435,6 +435,7 @@ TrialResult Trial::run(const std::string& out_dir) {
   j["format"] = "ooe.trial/1";
   j["scenario"] = sc.name;
   j["scenario_path"] = sc.source_path;
+  j["variant"] = options_.variant;
   j["planner"] = planner_;
   j["seed"] = seed_;
   j["status"] = r.status;

@@ -83,6 +83,7 @@ struct TrialResult {
 struct TrialOptions {
   std::optional<double> mission_s;  // Overrides the scenario's mission length.
   bool write_checkpoints = true;    // Off only in benchmarks that time the loop alone.
+  std::string variant;              // The sweep variant run, recorded in trial.json ("": none).
 };
 
 class Trial {

@@ -3,12 +3,15 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include "common/status.h"
+#include "common/trial_key.h"
 #include "scenarios/scenario_io.h"
 #include "scenarios/yaml_io.h"
 
@@ -17,8 +20,10 @@ namespace ooe::scenarios {
 namespace fs = std::filesystem;
 using yamlio::ErrorSink;
 
-std::string TrialSpec::key() const {
-  return scenario_name + "/" + planner + "/" + std::to_string(seed);
+std::string TrialSpec::key() const { return trialKey(scenario_name, variant, planner, seed); }
+
+std::string TrialSpec::scenarioKey() const {
+  return variant.empty() ? scenario_name : scenario_name + "/" + variant;
 }
 
 YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& top) {
@@ -46,6 +51,192 @@ bool validName(const std::string& s) {
   return true;
 }
 
+// {a: {b: {c: value}}} from the key parts [a, b, c]. `value` is used as is (its marks stay, so
+// errors in it name its line).
+// Recursive, not a loop over `node = parent`: assigning a YAML::Node that shares `value` would
+// overwrite `value` itself (yaml-cpp's reference semantics).
+YAML::Node nestKey(const std::vector<std::string>& names, const YAML::Node& value, size_t i = 0) {
+  if (i == names.size()) return value;
+  YAML::Node map(YAML::NodeType::Map);
+  map[names[i]] = nestKey(names, value, i + 1);
+  return map;
+}
+
+// True when the map `node` holds names[i].names[i+1]... (recursive: see nestKey).
+bool hasKeyPath(const YAML::Node& node, const std::vector<std::string>& names, size_t i = 0) {
+  if (i == names.size()) return true;
+  if (!node.IsMap()) return false;
+  const YAML::Node child = node[names[i]];
+  return child.IsDefined() && hasKeyPath(child, names, i + 1);
+}
+
+std::vector<std::string> splitKey(const std::string& key) {
+  std::stringstream parts(key);
+  std::vector<std::string> names;
+  for (std::string part; std::getline(parts, part, '.');) names.push_back(part);
+  if (!key.empty() && key.back() == '.') names.push_back("");
+  return names;
+}
+
+std::string flowYaml(const YAML::Node& node) {
+  YAML::Emitter e;
+  e << YAML::Flow << node;
+  return e.c_str();
+}
+
+// Checks overrides against the scenario schema; each error goes to `sink` at `line0` under `key`
+// (the location inside a synthesized node would be meaningless).
+void checkOverrides(const YAML::Node& overrides, int line0, const std::string& key,
+                    ErrorSink* sink) {
+  ErrorSink local{"", {}};
+  Scenario probe;
+  yamlio::readConfig(overrides, "", &probe, &local);
+  for (std::string e : local.errors) {
+    // Drop the local sink's ":LINE: " / ": " prefix.
+    const size_t colon = e.find(": ");
+    if (colon != std::string::npos) e = e.substr(colon + 2);
+    sink->add(line0, key, e);
+  }
+}
+
+constexpr size_t kMaxVariants = 10000;
+
+// grid: {dotted.key: [values]} -> one variant per combination (first key slowest).
+std::vector<Variant> readGrid(const YAML::Node& grid, int grid_line, ErrorSink* sink) {
+  struct Dim {
+    std::string key;
+    std::vector<std::string> names;
+    std::vector<YAML::Node> values;
+    std::vector<std::string> texts;
+  };
+  std::vector<Dim> dims;
+  if (!grid.IsMap() || grid.size() == 0) {
+    sink->add(grid_line, "grid", "expected a mapping of scenario keys to lists of values");
+    return {};
+  }
+  bool ok = true;
+  for (auto it = grid.begin(); it != grid.end(); ++it) {
+    Dim d;
+    d.key = it->first.Scalar();
+    const int line = it->first.Mark().line;
+    const std::string what = "grid." + d.key;
+    d.names = splitKey(d.key);
+    if (std::any_of(d.names.begin(), d.names.end(), [](const auto& n) { return n.empty(); })) {
+      sink->add(line, what, "empty key part (write dotted scenario keys: planner.v_max_m_s)");
+      ok = false;
+      continue;
+    }
+    const YAML::Node& values = it->second;
+    if (!values.IsSequence() || values.size() == 0) {
+      sink->add(line, what, "expected a non-empty list of values, e.g. [0, 3000]");
+      ok = false;
+      continue;
+    }
+    std::set<std::string> seen;
+    for (size_t i = 0; i < values.size(); ++i) {
+      const YAML::Node v = values[i];
+      const std::string vwhat = what + "[" + std::to_string(i) + "]";
+      if (!v.IsScalar()) {
+        sink->add(v.Mark().line, vwhat,
+                  "grid values are scalars (give lists or maps as named `variants:`)");
+        ok = false;
+        continue;
+      }
+      if (!validName(v.Scalar())) {
+        sink->add(v.Mark().line, vwhat,
+                  "value '" + v.Scalar() +
+                      "' cannot name a results folder (letters, digits, _ - . only); give it "
+                      "as a named `variants:` entry");
+        ok = false;
+        continue;
+      }
+      if (!seen.insert(v.Scalar()).second) {
+        sink->add(v.Mark().line, vwhat, "duplicate value '" + v.Scalar() + "'");
+        ok = false;
+        continue;
+      }
+      const size_t before = sink->errors.size();
+      checkOverrides(nestKey(d.names, v), v.Mark().line, vwhat, sink);
+      if (sink->errors.size() != before) {
+        ok = false;
+        continue;
+      }
+      d.values.push_back(v);
+      d.texts.push_back(v.Scalar());
+    }
+    dims.push_back(std::move(d));
+  }
+  if (!ok) return {};
+  // A key's label: its last part, or the whole key when two keys share the last part.
+  std::map<std::string, int> last_count;
+  for (const auto& d : dims) ++last_count[d.names.back()];
+  size_t total = 1;
+  for (const auto& d : dims) {
+    total *= d.values.size();
+    if (total > kMaxVariants) {
+      sink->add(grid_line, "grid", "more than " + std::to_string(kMaxVariants) + " combinations");
+      return {};
+    }
+  }
+  std::vector<Variant> out;
+  std::vector<size_t> index(dims.size(), 0);
+  for (size_t n = 0; n < total; ++n) {
+    Variant v;
+    YAML::Node merged(YAML::NodeType::Map);
+    for (size_t i = 0; i < dims.size(); ++i) {
+      const Dim& d = dims[i];
+      const std::string label = last_count[d.names.back()] > 1 ? d.key : d.names.back();
+      v.name += (i ? "+" : "") + label + "=" + d.texts[index[i]];
+      merged = mergeYaml(merged, nestKey(d.names, YAML::Clone(d.values[index[i]])));
+    }
+    v.overrides_yaml = flowYaml(merged);
+    out.push_back(v);
+    // Odometer: the last key fastest.
+    for (size_t i = dims.size(); i-- > 0;) {
+      if (++index[i] < dims[i].values.size()) break;
+      index[i] = 0;
+    }
+  }
+  return out;
+}
+
+// variants: {name: {scenario keys}} in file order.
+std::vector<Variant> readVariants(const YAML::Node& variants, int line, ErrorSink* sink) {
+  if (!variants.IsMap() || variants.size() == 0) {
+    sink->add(line, "variants", "expected a mapping of variant names to scenario overrides");
+    return {};
+  }
+  std::vector<Variant> out;
+  std::set<std::string> names;
+  for (auto it = variants.begin(); it != variants.end(); ++it) {
+    Variant v;
+    v.name = it->first.Scalar();
+    const int kline = it->first.Mark().line;
+    const std::string what = "variants." + v.name;
+    if (!validName(v.name)) {
+      sink->add(kline, what, "a variant name is letters, digits, _ - . (it names a folder)");
+      continue;
+    }
+    if (!names.insert(v.name).second) {
+      sink->add(kline, what, "duplicate variant");
+      continue;
+    }
+    const YAML::Node& o = it->second;
+    if (o.IsNull()) {
+      v.overrides_yaml = "{}";  // The sweep's settings as they are: a reference variant.
+    } else if (!o.IsMap()) {
+      sink->add(kline, what, "expected a mapping of scenario keys ({} for none)");
+      continue;
+    } else {
+      Scenario probe;
+      yamlio::readConfig(o, what, &probe, sink);
+      v.overrides_yaml = flowYaml(o);
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
 }  // namespace
 
 SweepSpec loadSweep(const std::string& path) {
@@ -63,12 +254,13 @@ SweepSpec loadSweep(const std::string& path) {
   SweepSpec sweep;
   sweep.source_path = path;
   const std::string base = fs::absolute(path, ec).parent_path().string();
-  const std::set<std::string> known = {"scenarios", "planners", "seeds", "mission_minutes",
-                                       "overrides"};
+  const std::set<std::string> known = {"scenarios",       "planners",  "seeds",   "grid",
+                                       "mission_minutes", "overrides", "variants"};
   for (auto it = root.begin(); it != root.end(); ++it) {
     if (!known.count(it->first.Scalar())) {
       sink.add(it->first.Mark().line, it->first.Scalar(),
-               "unknown key (known: scenarios, planners, seeds, mission_minutes, overrides)");
+               "unknown key (known: scenarios, planners, seeds, mission_minutes, overrides, grid, "
+               "variants)");
     }
   }
   const YAML::Node& croot = root;
@@ -185,6 +377,26 @@ SweepSpec loadSweep(const std::string& path) {
       sweep.overrides_yaml = e.c_str();
     }
   }
+  // variants x grid points.
+  std::vector<Variant> named, points;
+  if (croot["variants"].IsDefined()) {
+    named = readVariants(croot["variants"], lineOf("variants"), &sink);
+  }
+  if (croot["grid"].IsDefined()) points = readGrid(croot["grid"], lineOf("grid"), &sink);
+  if (named.empty() || points.empty()) {
+    sweep.variants = named.empty() ? points : named;
+  } else if (named.size() * points.size() > kMaxVariants) {
+    sink.add(lineOf("grid"), "grid",
+             "variants x grid is more than " + std::to_string(kMaxVariants) + " combinations");
+  } else {
+    for (const auto& v : named) {
+      for (const auto& g : points) {
+        sweep.variants.push_back(
+            {v.name + "+" + g.name,
+             flowYaml(mergeYaml(YAML::Load(v.overrides_yaml), YAML::Load(g.overrides_yaml)))});
+      }
+    }
+  }
   if (!sink.errors.empty()) throw InputError(sink.joined());
   return sweep;
 }
@@ -207,32 +419,31 @@ void addSetOverrides(const std::vector<std::string>& sets, const std::string& wh
       throw InputError(what + " " + key + ": invalid value: " + e.msg);
     }
     // a.b.c=v as {a: {b: {c: v}}}.
-    std::stringstream parts(key);
-    std::vector<std::string> names;
-    for (std::string part; std::getline(parts, part, '.');) {
+    const std::vector<std::string> names = splitKey(key);
+    for (const auto& part : names) {
       if (part.empty()) throw InputError(what + ": empty key part in '" + key + "'");
-      names.push_back(part);
     }
-    YAML::Node node = value;
-    for (auto it = names.rbegin(); it != names.rend(); ++it) {
-      YAML::Node parent(YAML::NodeType::Map);
-      parent[*it] = node;
-      node = parent;
+    // A key a variant sets (or a section holding one) would make the variants equal.
+    for (const Variant& v : sweep->variants) {
+      if (hasKeyPath(YAML::Load(v.overrides_yaml), names)) {
+        throw InputError(what + " " + key + ": the sweep's variant '" + v.name +
+                         "' sets it (grid or variants): change it there");
+      }
     }
-    merged = mergeYaml(merged, node);
+    merged = mergeYaml(merged, nestKey(names, value));
   }
   // The keys must be scenario keys: checked as the file's overrides are.
   ErrorSink sink{what, {}};
   Scenario probe;
   yamlio::readConfig(merged, "", &probe, &sink);
   if (!sink.errors.empty()) throw InputError(sink.joined());
-  YAML::Emitter e;
-  e << YAML::Flow << merged;
-  sweep->overrides_yaml = e.c_str();
+  sweep->overrides_yaml = flowYaml(merged);
 }
 
-Scenario loadScenarioForSweep(const std::string& scenario_path, const SweepSpec& sweep) {
-  if (sweep.overrides_yaml.empty() && !sweep.mission_minutes) return loadScenario(scenario_path);
+Scenario loadScenarioForSweep(const std::string& scenario_path, const SweepSpec& sweep,
+                              const Variant* variant) {
+  if (sweep.overrides_yaml.empty() && !sweep.mission_minutes && variant == nullptr)
+    return loadScenario(scenario_path);
   std::error_code ec;
   if (!fs::is_regular_file(scenario_path, ec)) {
     throw InputError(scenario_path + ": scenario file not found");
@@ -246,10 +457,14 @@ Scenario loadScenarioForSweep(const std::string& scenario_path, const SweepSpec&
   }
   if (!root.IsMap()) throw InputError(scenario_path + ": expected a mapping of scenario keys");
   if (!sweep.overrides_yaml.empty()) root = mergeYaml(root, YAML::Load(sweep.overrides_yaml));
+  if (variant != nullptr) root = mergeYaml(root, YAML::Load(variant->overrides_yaml));
   if (sweep.mission_minutes) root["mission_s"] = *sweep.mission_minutes * 60.0;
   const std::string base = fs::absolute(scenario_path, ec).parent_path().string();
   Scenario s = readScenarioNode(
-      root, scenario_path + " (with overrides from " + sweep.source_path + ")", base);
+      root,
+      scenario_path + " (with overrides from " + sweep.source_path +
+          (variant != nullptr ? ", variant " + variant->name : std::string()) + ")",
+      base);
   s.source_path = scenario_path;
   return s;
 }
@@ -263,14 +478,20 @@ std::vector<TrialSpec> expandTrials(const SweepSpec& sweep) {
       throw InputError(sweep.source_path + ": scenarios: two scenarios are named '" + s.name +
                        "' (trial keys would collide)");
     }
-    for (const auto& planner : sweep.planners) {
-      for (uint64_t seed : sweep.seeds) {
-        TrialSpec t;
-        t.scenario_path = path;
-        t.scenario_name = s.name;
-        t.planner = planner;
-        t.seed = seed;
-        out.push_back(t);
+    std::vector<std::string> variants;
+    for (const auto& v : sweep.variants) variants.push_back(v.name);
+    if (variants.empty()) variants.push_back("");
+    for (const auto& variant : variants) {
+      for (const auto& planner : sweep.planners) {
+        for (uint64_t seed : sweep.seeds) {
+          TrialSpec t;
+          t.scenario_path = path;
+          t.scenario_name = s.name;
+          t.variant = variant;
+          t.planner = planner;
+          t.seed = seed;
+          out.push_back(t);
+        }
       }
     }
   }

@@ -144,14 +144,15 @@ TEST(Coverage, SummaryCsvAppendsTrialColumns) {
   testing::writeTrial(dir.path(), testing::trialJson("aeos", 1, "completed", {150.0, {}}));
   testing::writeTrial(dir.path(), testing::trialJson("aeos", 2, "failed", {}));
   const auto a = analyzeDir(dir.str(), {.from_checkpoints = false});
-  EXPECT_EQ(summaryCsv(*a),
-            "scenario,planner,seed,status,object_id,class,found,time_s,mission_s,coverage_final,"
-            "coverage_t50_s,coverage_t90_s,object_gain_share\n"
-            "tiny,aeos,1,completed,person_0,person,true,150,300,,,,\n"
-            "tiny,aeos,1,completed,person_1,person,false,,300,,,,\n"
-            "tiny,aeos,2,failed,,,false,,,,,,\n"
-            "tiny,ours,1,completed,person_0,person,true,30,300,0.8,60,,0.25\n"
-            "tiny,ours,1,completed,person_1,person,true,60,300,0.8,60,,0.25\n");
+  EXPECT_EQ(
+      summaryCsv(*a),
+      "scenario,variant,planner,seed,status,object_id,class,found,time_s,mission_s,coverage_final,"
+      "coverage_t50_s,coverage_t90_s,object_gain_share\n"
+      "tiny,,aeos,1,completed,person_0,person,true,150,300,,,,\n"
+      "tiny,,aeos,1,completed,person_1,person,false,,300,,,,\n"
+      "tiny,,aeos,2,failed,,,false,,,,,,\n"
+      "tiny,,ours,1,completed,person_0,person,true,30,300,0.8,60,,0.25\n"
+      "tiny,,ours,1,completed,person_1,person,true,60,300,0.8,60,,0.25\n");
 }
 
 // A hand-made record (no objects: the coverage statistics do not need them).

@@ -115,9 +115,11 @@ inline void addCoverage(nlohmann::json& j, const std::vector<double>& coverage,
   j["planner_stats"] = ps;
 }
 
-// Writes DIR/trials/tiny/<planner>/<seed>/trial.json and a straight-line trajectory.csv.
+// Writes DIR/trials/tiny/[<variant>/]<planner>/<seed>/trial.json and a straight-line
+// trajectory.csv.
 inline std::filesystem::path writeTrial(const std::filesystem::path& dir, const nlohmann::json& j) {
-  const auto folder = dir / "trials" / j["scenario"].get<std::string>() /
+  const std::string variant = j.value("variant", "");
+  const auto folder = dir / "trials" / j["scenario"].get<std::string>() / variant /
                       j["planner"].get<std::string>() / std::to_string(j["seed"].get<int>());
   writeText(folder / "trial.json", j.dump(2));
   std::string traj = "time_s,x,y,z,yaw_rad\n";

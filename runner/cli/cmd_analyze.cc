@@ -45,15 +45,23 @@ int runAnalyze(int argc, char** argv) {
         std::printf(
             "  %-12s trials %d (completed %d, exhausted %d, collided %d, failed %d)  found all %d "
             "%d/%d  median time to find k [s]:",
-            p.planner.c_str(), p.trials, completed, p.exhausted, p.collided, p.failed,
+            p.label().c_str(), p.trials, completed, p.exhausted, p.collided, p.failed,
             s.num_objects, p.found_all, p.trials - p.failed);
         for (const auto& b : p.box) std::printf(" %.1f%s", b.median, b.censored ? "*" : "");
         std::printf("\n");
       }
-      for (const auto& c : s.comparisons) {
-        std::printf("  %s vs %s, k=%d: U=%.1f p=%.4g (%s) delta=%.3f\n", c.planner_a.c_str(),
-                    c.planner_b.c_str(), c.k, c.test.u_a, c.test.p,
-                    c.test.exact ? "exact" : "normal", c.test.cliffs_delta);
+      // One line per pair, every k on it (stats.json has U, z and the method).
+      for (size_t i = 0; i < s.comparisons.size(); ++i) {
+        const auto& c = s.comparisons[i];
+        const bool first = i == 0 || s.comparisons[i - 1].label_a != c.label_a ||
+                           s.comparisons[i - 1].label_b != c.label_b;
+        if (first) std::printf("  %s vs %s:", c.label_a.c_str(), c.label_b.c_str());
+        std::printf("%s k=%d p=%.3g delta=%+.2f", first ? "" : " |", c.k, c.test.p,
+                    c.test.cliffs_delta);
+        const bool last = i + 1 == s.comparisons.size() ||
+                          s.comparisons[i + 1].label_a != c.label_a ||
+                          s.comparisons[i + 1].label_b != c.label_b;
+        if (last) std::printf("\n");
       }
     }
     std::printf("wrote %s/summary.csv and %s/stats.json  (* = some runs censored)\n", dir.c_str(),

@@ -10,6 +10,11 @@
 
 namespace {
 
+// "planner" or "variant/planner", as the trial folders name it.
+std::string label(const ooe::analysis::RegressRow& row) {
+  return row.variant.empty() ? row.planner : row.variant + "/" + row.planner;
+}
+
 int runRegress(int argc, char** argv) {
   ooe::cli::Args args(argc, argv, {"help", "from-trial-json"});
   if (args.has("help")) {
@@ -61,7 +66,7 @@ int runRegress(int argc, char** argv) {
   for (const auto& n : r.notes) std::printf("note: %s\n", n.c_str());
   for (const auto& row : r.rows) {
     std::printf("%s %s/%s k=%d: median %.1f s -> %.1f s, p=%.4g, delta=%.3f\n",
-                row.worse ? "WORSE" : "ok   ", row.scenario.c_str(), row.planner.c_str(), row.k,
+                row.worse ? "WORSE" : "ok   ", row.scenario.c_str(), label(row).c_str(), row.k,
                 row.base_median_s, row.new_median_s, row.test.p, row.test.cliffs_delta);
   }
   if (r.anyWorse()) {
@@ -70,7 +75,7 @@ int runRegress(int argc, char** argv) {
       std::fprintf(stderr,
                    "ooe regress: %s: planner %s, k=%d got worse: median time to find %.1f s -> "
                    "%.1f s (> %.0f %% and > %.1f s), Mann-Whitney p=%.4g < %.3g\n",
-                   row.scenario.c_str(), row.planner.c_str(), row.k, row.base_median_s,
+                   row.scenario.c_str(), label(row).c_str(), row.k, row.base_median_s,
                    row.new_median_s, 100 * opt.tolerance, r.min_increase_s, row.test.p, opt.alpha);
     }
     return 1;

@@ -42,7 +42,7 @@ SweepPlan makePlan(const std::vector<std::string>& planners, int seeds) {
   SweepPlan plan;
   for (const auto& p : planners) {
     for (int s = 1; s <= seeds; ++s) {
-      plan.grid.push_back(TrialSpec{"/nowhere/toy.yaml", "toy", p, static_cast<uint64_t>(s)});
+      plan.grid.push_back(TrialSpec{"/nowhere/toy.yaml", "toy", "", p, static_cast<uint64_t>(s)});
     }
   }
   plan.sweep["source_path"] = "/nowhere/toy_sweep.yaml";
@@ -52,7 +52,7 @@ SweepPlan makePlan(const std::vector<std::string>& planners, int seeds) {
   Json skeleton = Json::object();
   skeleton["objects"] = Json::array({Json{{"id", "person_0"}}});
   skeleton["found"] = Json::array({Json{{"id", "person_0"}, {"time_s", nullptr}}});
-  plan.failed_skeleton["/nowhere/toy.yaml"] = skeleton;
+  plan.failed_skeleton["toy"] = skeleton;
   return plan;
 }
 

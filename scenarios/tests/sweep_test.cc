@@ -119,6 +119,136 @@ TEST(Sweep, SetOverridesGoOverTheFilesOverrides) {
   }
 }
 
+// grid: every combination of the listed values, first key slowest, named by its values; each
+// variant's scenario carries its values over the file's overrides.
+TEST(Sweep, GridExpandsEveryCombinationNamedByItsValues) {
+  const std::string path =
+      writeFile("grid.yaml", "scenarios: [" + kScenarios +
+                                 "/small_maze.yaml]\nplanners: [ours, aeos]\nseeds: [1, 2]\n"
+                                 "overrides: {planner: {samples_per_step: 40}}\n"
+                                 "grid:\n"
+                                 "  planner.object_gain_factor: [0, 3000]\n"
+                                 "  detector.ground_truth.max_distance_m: [4, 6.5, 10]\n");
+  const SweepSpec s = loadSweep(path);
+  ASSERT_EQ(s.variants.size(), 6u);
+  EXPECT_EQ(s.variants[0].name, "object_gain_factor=0+max_distance_m=4");
+  EXPECT_EQ(s.variants[1].name, "object_gain_factor=0+max_distance_m=6.5");
+  EXPECT_EQ(s.variants[3].name, "object_gain_factor=3000+max_distance_m=4");
+  EXPECT_EQ(s.variants[5].name, "object_gain_factor=3000+max_distance_m=10");
+  const Scenario sc = loadScenarioForSweep(s.scenario_paths[0], s, &s.variants[4]);
+  EXPECT_EQ(sc.planner.object_gain_factor, 3000.0);
+  EXPECT_EQ(sc.detector.ground_truth.max_distance_m, 6.5);
+  EXPECT_EQ(sc.planner.samples_per_step, 40);  // The file's overrides stay under the variant's.
+  const Scenario plain = loadScenarioForSweep(s.scenario_paths[0], s);
+  EXPECT_EQ(plain.planner.samples_per_step, 40);
+  const auto trials = expandTrials(s);
+  ASSERT_EQ(trials.size(), 6u * 2u * 2u);  // variant-major, then planner, then seed.
+  EXPECT_EQ(trials[0].key(), "small_maze/object_gain_factor=0+max_distance_m=4/ours/1");
+  EXPECT_EQ(trials[1].key(), "small_maze/object_gain_factor=0+max_distance_m=4/ours/2");
+  EXPECT_EQ(trials[2].key(), "small_maze/object_gain_factor=0+max_distance_m=4/aeos/1");
+  EXPECT_EQ(trials[4].variant, "object_gain_factor=0+max_distance_m=6.5");
+  EXPECT_EQ(trials[4].scenarioKey(), "small_maze/object_gain_factor=0+max_distance_m=6.5");
+  EXPECT_EQ(trials.back().key(), "small_maze/object_gain_factor=3000+max_distance_m=10/aeos/2");
+  // Two keys with the same last part are named in full.
+  const SweepSpec t = loadSweep(
+      writeFile("grid2.yaml",
+                "scenarios: [" + kScenarios +
+                    "/small_maze.yaml]\nplanners: [ours]\nseeds: [1]\n"
+                    "grid:\n  camera.range_m: [3]\n  detector.ground_truth.max_distance_m: [5]\n"
+                    "  planner.ceiling_m: [2.0]\n  mapper.voxel_size_m: [0.2]\n"));
+  ASSERT_EQ(t.variants.size(), 1u);
+  EXPECT_EQ(t.variants[0].name, "range_m=3+max_distance_m=5+ceiling_m=2.0+voxel_size_m=0.2");
+}
+
+// variants: named override sets, in file order ({} or nothing: the sweep as it is); with a grid,
+// every variant with every grid point.
+TEST(Sweep, NamedVariantsAndTheirProductWithAGrid) {
+  const std::string head = "scenarios: [" + kScenarios +
+                           "/small_maze.yaml]\nplanners: [ours]\nseeds: [1]\n"
+                           "variants:\n  reference: {}\n  slow: {planner: {v_max_m_s: 0.5}}\n"
+                           "  blind:\n";
+  const SweepSpec s = loadSweep(writeFile("variants.yaml", head));
+  ASSERT_EQ(s.variants.size(), 3u);
+  EXPECT_EQ(s.variants[0].name, "reference");
+  EXPECT_EQ(s.variants[2].name, "blind");
+  EXPECT_EQ(loadScenarioForSweep(s.scenario_paths[0], s, &s.variants[1]).planner.v_max_m_s, 0.5);
+  const double v_default = loadScenarioForSweep(s.scenario_paths[0], s).planner.v_max_m_s;
+  EXPECT_EQ(loadScenarioForSweep(s.scenario_paths[0], s, &s.variants[0]).planner.v_max_m_s,
+            v_default);
+  const SweepSpec g = loadSweep(
+      writeFile("variants_grid.yaml", head + "grid: {planner.object_gain_factor: [0, 3000]}\n"));
+  ASSERT_EQ(g.variants.size(), 6u);
+  EXPECT_EQ(g.variants[0].name, "reference+object_gain_factor=0");
+  EXPECT_EQ(g.variants[3].name, "slow+object_gain_factor=3000");
+  const Scenario sc = loadScenarioForSweep(g.scenario_paths[0], g, &g.variants[3]);
+  EXPECT_EQ(sc.planner.v_max_m_s, 0.5);
+  EXPECT_EQ(sc.planner.object_gain_factor, 3000.0);
+  EXPECT_EQ(expandTrials(g).size(), 6u);
+}
+
+// Bad grids and variants: errors with file, line and key; --set of a key a variant sets.
+TEST(Sweep, BadGridsAndVariantsAreErrorsWithFileAndLine) {
+  const std::string head =
+      "scenarios: [" + kScenarios + "/small_maze.yaml]\nplanners: [ours]\nseeds: [1]\n";
+  EXPECT_HAS(
+      errorOf(head + "grid:\n  planner.object_gain_factr: [0, 1]\n", "g1.yaml"),
+      "g1.yaml:5: grid.planner.object_gain_factr[0]: planner.object_gain_factr: unknown key");
+  EXPECT_HAS(errorOf(head + "grid:\n  planner.object_gain_factor: 3000\n"),
+             ":5: grid.planner.object_gain_factor: expected a non-empty list of values");
+  EXPECT_HAS(errorOf(head + "grid:\n  planner.object_gain_factor: []\n"),
+             "expected a non-empty list of values");
+  EXPECT_HAS(errorOf(head + "grid:\n  camera.range_m: [3, -1]\n"),
+             "grid.camera.range_m[1]: camera.range_m: must be");
+  EXPECT_HAS(errorOf(head + "grid:\n  planner.object_gain_factor: [1, 1]\n"),
+             "grid.planner.object_gain_factor[1]: duplicate value '1'");
+  EXPECT_HAS(errorOf(head + "grid:\n  world.maze.seed: [[1, 2]]\n"), "grid values are scalars");
+  EXPECT_HAS(errorOf(head + "grid:\n  world.mesh.file: [a/b.obj]\n"),
+             "cannot name a results folder");
+  EXPECT_HAS(errorOf(head + "grid:\n  planner..x: [1]\n"), "empty key part");
+  EXPECT_HAS(errorOf(head + "grid: [1, 2]\n"), ":4: grid: expected a mapping");
+  EXPECT_HAS(errorOf(head + "variants:\n  fast:\n    planner: {v_max_ms: 3}\n", "v1.yaml"),
+             "v1.yaml:6: variants.fast.planner.v_max_ms: unknown key");
+  EXPECT_HAS(errorOf(head + "variants:\n  a/b: {}\n"), ":5: variants.a/b: a variant name is");
+  EXPECT_HAS(errorOf(head + "variants:\n  x+y: {}\n"), "variants.x+y: a variant name is");
+  EXPECT_HAS(errorOf(head + "variants:\n  fast: 3\n"), "variants.fast: expected a mapping");
+  EXPECT_HAS(errorOf(head + "variants: [a, b]\n"), ":4: variants: expected a mapping");
+  EXPECT_HAS(errorOf(head + "varients: {}\n"), "varients: unknown key");
+  // --set of a key that a variant sets would make the variants equal.
+  SweepSpec s = loadSweep(
+      writeFile("set_grid.yaml", head + "grid: {detector.ground_truth.max_distance_m: [4, 6]}\n"));
+  for (const std::string set :
+       {"detector.ground_truth.max_distance_m=5", "detector.ground_truth={max_distance_m: 5}"}) {
+    SweepSpec t = s;
+    try {
+      addSetOverrides({set}, "--set", &t);
+      ADD_FAILURE() << set << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_HAS(e.what(), "--set detector.ground_truth");
+      EXPECT_HAS(e.what(), "variant 'max_distance_m=4' sets it");
+    }
+  }
+  addSetOverrides({"detector.ground_truth.min_visible_px=30"}, "--set", &s);  // Not a grid key.
+  EXPECT_EQ(expandTrials(s).size(), 2u);
+}
+
+// Every sweep file shipped in scenarios/ loads and expands; the ablation is one file of variants.
+TEST(Sweep, ShippedSweepFilesLoad) {
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(kScenarios)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() < 11 || name.substr(name.size() - 11) != "_sweep.yaml") continue;
+    ++files;
+    SCOPED_TRACE(name);
+    const SweepSpec s = loadSweep(e.path().string());
+    EXPECT_FALSE(expandTrials(s).empty());
+  }
+  EXPECT_GE(files, 5);
+  const SweepSpec ablation = loadSweep(kScenarios + "/ablation_sweep.yaml");
+  ASSERT_EQ(ablation.variants.size(), 6u);
+  EXPECT_EQ(ablation.variants[0].name, "object_gain_factor=0+max_distance_m=4");
+  EXPECT_EQ(expandTrials(ablation).size(), 180u);
+}
+
 TEST(Sweep, UnknownKeysAreErrorsWithFileAndLine) {
   const std::string sc = kScenarios + "/small_maze.yaml";
   EXPECT_HAS(errorOf("scenarios: [" + sc + "]\nplanners: [ours]\nseeds: [1]\nplaners: [x]\n",
