@@ -37,6 +37,7 @@ target_link_libraries(ooe_analysis PUBLIC ooe::mapping ooe::common nlohmann_json
 ooe_add_tests(analysis ooe::analysis
   tests/checkpoint_test.cc
   tests/coverage_test.cc
+  tests/figures_test.cc
   tests/found_times_test.cc
   ${PROJECT_SOURCE_DIR}/mapping/tests/test_scenes.cc
   tests/regress_test.cc

@@ -10,8 +10,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <map>
 #include <stdexcept>
+#include <tuple>
 
 namespace ooe::analysis {
 
@@ -65,11 +67,7 @@ double textWidth(cairo_t* cr, const std::string& s) {
   return e.x_advance;
 }
 
-std::string fmt(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
-  return buf;
-}
+std::string fmt(double v, int decimals) { return tickLabel(v, decimals); }
 
 // "Nice" tick step for a range (1, 2, 5 x 10^n) giving about `target` ticks.
 double niceStep(double range, int target) {
@@ -153,6 +151,14 @@ struct LegendEntry {
   std::string label;
 };
 
+// Width of legend() for these entries [pt].
+double legendWidth(cairo_t* cr, const std::vector<LegendEntry>& entries) {
+  font(cr, 11);
+  double w = 0;
+  for (const auto& e : entries) w = std::max(w, textWidth(cr, e.label));
+  return w + 18 + 3 * 6;
+}
+
 void legend(cairo_t* cr, const std::vector<LegendEntry>& entries, double right, double top) {
   font(cr, 11);
   double w = 0;
@@ -212,6 +218,34 @@ LegendEntry lineSwatch(const Rgb& c, double width, const std::string& label, boo
           label};
 }
 
+// Per planner index a line width and dash pattern: curves that coincide stay visible (a later,
+// thinner or dashed one over an earlier, wider one).
+struct LineStyle {
+  double width = 2.0;
+  std::vector<double> dash;  // Empty: solid.
+  void apply(cairo_t* cr) const {
+    cairo_set_line_width(cr, width);
+    cairo_set_dash(cr, dash.empty() ? nullptr : dash.data(), static_cast<int>(dash.size()), 0);
+  }
+};
+
+LineStyle lineStyle(size_t i) {
+  static const std::vector<double> kDashes[] = {{}, {7, 3}, {2, 2}, {8, 3, 2, 3}};
+  return {std::max(1.2, 3.4 - 0.7 * static_cast<double>(i % 4)), kDashes[i % 4]};
+}
+
+LegendEntry styledSwatch(const Rgb& c, const LineStyle& style, const std::string& label) {
+  return {[c, style](cairo_t* cr, double x, double y) {
+            setColor(cr, c);
+            style.apply(cr);
+            cairo_move_to(cr, x, y);
+            cairo_line_to(cr, x + 18, y);
+            cairo_stroke(cr);
+            cairo_set_dash(cr, nullptr, 0, 0);
+          },
+          label};
+}
+
 void cross(cairo_t* cr, double x, double y, double r) {
   cairo_move_to(cr, x - r, y - r);
   cairo_line_to(cr, x + r, y + r);
@@ -225,6 +259,17 @@ LegendEntry crossSwatch(const std::string& label) {
             cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
             cairo_set_line_width(cr, 1.6);
             cross(cr, x + 9, y, 4);
+          },
+          label};
+}
+
+LegendEntry outlierSwatch(const std::string& label) {
+  return {[](cairo_t* cr, double x, double y) {
+            cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+            cairo_set_line_width(cr, 1.2);
+            cairo_new_path(cr);
+            cairo_arc(cr, x + 9, y, 3, 0, 2 * M_PI);
+            cairo_stroke(cr);
           },
           label};
 }
@@ -300,16 +345,25 @@ FigureFiles boxPlot(const ScenarioStats& st, const std::string& base, const Figu
   return render(base, o, [&](cairo_t* cr) {
     const int K = std::max(1, st.num_objects);
     const size_t P = std::max<size_t>(1, st.planners.size());
-    const double mission_min = st.mission_s / 60.0;
-    // Legend right of the plot, where no box can hide it.
+    const double mission_s = st.mission_s;
+    std::vector<LegendEntry> entries;
+    for (size_t p = 0; p < st.planners.size(); ++p) {
+      entries.push_back(boxSwatch(
+          plannerColor(p),
+          st.planners[p].label() + " (" + std::to_string(st.planners[p].runs.size()) + " runs)"));
+    }
+    entries.push_back(outlierSwatch("run beyond the whiskers"));
+    entries.push_back(crossSwatch("censored at mission end (count)"));
+    // Legend right of the plot, as wide as its longest label, where no box can hide it.
+    const double legend_w = legendWidth(cr, entries);
     Axes ax{70,
             40,
-            o.width_pt - 90 - 230,
+            std::max(160.0, o.width_pt - 70 - 20 - legend_w),
             o.height_pt - 40 - 62,
             0.5,
             K + 0.5,
             0,
-            std::max(1e-3, mission_min * 1.08)};
+            std::max(1e-3, mission_s * 1.08)};
     title(cr, "Time to find k objects: " + st.scenario, o.width_pt);
     drawYTicks(cr, ax, niceStep(ax.y1, 6), true);
     // Mission end: where censored runs sit.
@@ -317,13 +371,13 @@ FigureFiles boxPlot(const ScenarioStats& st, const std::string& base, const Figu
     cairo_set_line_width(cr, 1.0);
     const double dash[] = {5, 4};
     cairo_set_dash(cr, dash, 2, 0);
-    cairo_move_to(cr, ax.left, ax.py(mission_min));
-    cairo_line_to(cr, ax.left + ax.width, ax.py(mission_min));
+    cairo_move_to(cr, ax.left, ax.py(mission_s));
+    cairo_line_to(cr, ax.left + ax.width, ax.py(mission_s));
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0);
     font(cr, 10);
-    text(cr, "mission end " + fmt(mission_min, 1) + " min", ax.left + 4, ax.py(mission_min) - 3,
-         0.0, 1.0);
+    text(cr, "mission end " + fmt(mission_s, 0) + " s", ax.left + 4, ax.py(mission_s) - 3, 0.0,
+         1.0);
     const double group_w = ax.width / K;
     const double box_w = std::min(40.0, 0.8 * group_w / static_cast<double>(P));
     for (int k = 1; k <= K; ++k) {
@@ -339,24 +393,24 @@ FigureFiles boxPlot(const ScenarioStats& st, const std::string& base, const Figu
         const auto& pl = st.planners[p];
         if (static_cast<size_t>(k) > pl.box.size() || pl.box[k - 1].n == 0) continue;
         const auto& b = pl.box[k - 1];
+        const Whiskers wh = tukeyWhiskers(pl.times[static_cast<size_t>(k - 1)], b);
         const double x =
             cx + (static_cast<double>(p) - (static_cast<double>(P) - 1) / 2) * box_w * 1.15;
         const Rgb c = plannerColor(p);
-        const double m = 1.0 / 60.0;
-        // Whiskers: min to max.
+        // Whiskers: Tukey's 1.5 IQR.
         setColor(cr, c);
         cairo_set_line_width(cr, 1.2);
-        cairo_move_to(cr, x, ax.py(b.min * m));
-        cairo_line_to(cr, x, ax.py(b.q1 * m));
-        cairo_move_to(cr, x, ax.py(b.q3 * m));
-        cairo_line_to(cr, x, ax.py(b.max * m));
-        cairo_move_to(cr, x - box_w / 4, ax.py(b.min * m));
-        cairo_line_to(cr, x + box_w / 4, ax.py(b.min * m));
-        cairo_move_to(cr, x - box_w / 4, ax.py(b.max * m));
-        cairo_line_to(cr, x + box_w / 4, ax.py(b.max * m));
+        cairo_move_to(cr, x, ax.py(wh.low));
+        cairo_line_to(cr, x, ax.py(b.q1));
+        cairo_move_to(cr, x, ax.py(b.q3));
+        cairo_line_to(cr, x, ax.py(wh.high));
+        cairo_move_to(cr, x - box_w / 4, ax.py(wh.low));
+        cairo_line_to(cr, x + box_w / 4, ax.py(wh.low));
+        cairo_move_to(cr, x - box_w / 4, ax.py(wh.high));
+        cairo_line_to(cr, x + box_w / 4, ax.py(wh.high));
         cairo_stroke(cr);
         // Box: quartiles.
-        const double y3 = ax.py(b.q3 * m), y1 = ax.py(b.q1 * m);
+        const double y3 = ax.py(b.q3), y1 = ax.py(b.q1);
         cairo_rectangle(cr, x - box_w / 2, y3, box_w, std::max(0.8, y1 - y3));
         setColor(cr, c, 0.45);
         cairo_fill_preserve(cr);
@@ -365,33 +419,35 @@ FigureFiles boxPlot(const ScenarioStats& st, const std::string& base, const Figu
         // Median.
         cairo_set_source_rgb(cr, 0.05, 0.05, 0.05);
         cairo_set_line_width(cr, 2.4);
-        cairo_move_to(cr, x - box_w / 2, ax.py(b.median * m));
-        cairo_line_to(cr, x + box_w / 2, ax.py(b.median * m));
+        cairo_move_to(cr, x - box_w / 2, ax.py(b.median));
+        cairo_line_to(cr, x + box_w / 2, ax.py(b.median));
+        cairo_stroke(cr);
+        // Outliers: open circles (censored ones are the cross at the mission end).
+        setColor(cr, c);
+        cairo_set_line_width(cr, 1.2);
+        for (const auto& t : wh.outliers) {
+          if (t.censored) continue;
+          cairo_new_sub_path(cr);
+          cairo_arc(cr, x, ax.py(t.value_s), 3, 0, 2 * M_PI);
+        }
         cairo_stroke(cr);
         if (b.censored > 0) {
           cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
           cairo_set_line_width(cr, 1.6);
-          cross(cr, x, ax.py(mission_min), 4);
+          cross(cr, x, ax.py(mission_s), 4);
           font(cr, 10);
-          text(cr, std::to_string(b.censored), x, ax.py(mission_min) - 7, 0.5, 1.0);
+          text(cr, std::to_string(b.censored), x, ax.py(mission_s) - 7, 0.5, 1.0);
         }
       }
     }
     drawFrame(cr, ax);
-    axisLabels(cr, ax, "objects found k", "time to find k objects [min]");
-    std::vector<LegendEntry> entries;
-    for (size_t p = 0; p < st.planners.size(); ++p) {
-      entries.push_back(boxSwatch(
-          plannerColor(p),
-          st.planners[p].label() + " (" + std::to_string(st.planners[p].runs.size()) + " runs)"));
-    }
-    entries.push_back(crossSwatch("censored at mission end (count)"));
+    axisLabels(cr, ax, "objects found k", "time to find k objects [s]");
     legend(cr, entries, o.width_pt - 8, ax.top);
     font(cr, 10);
     cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
     const double note_y = ax.top + 17.0 * static_cast<double>(entries.size()) + 16;
-    text(cr, "box: quartiles (type 7)", o.width_pt - 8, note_y, 1.0, 0.0);
-    text(cr, "bar: median; whiskers: min, max", o.width_pt - 8, note_y + 14, 1.0, 0.0);
+    text(cr, "box: quartiles (type 7); bar: median", o.width_pt - 8, note_y, 1.0, 0.0);
+    text(cr, "whiskers: furthest runs within 1.5 IQR", o.width_pt - 8, note_y + 14, 1.0, 0.0);
     text(cr, "censored runs count at mission end", o.width_pt - 8, note_y + 28, 1.0, 0.0);
   });
 }
@@ -399,9 +455,8 @@ FigureFiles boxPlot(const ScenarioStats& st, const std::string& base, const Figu
 FigureFiles foundFraction(const ScenarioStats& st, const std::string& base,
                           const FigureOptions& o) {
   return render(base, o, [&](cairo_t* cr) {
-    const double mission_min = st.mission_s / 60.0;
-    Axes ax{70, 40,  o.width_pt - 90, o.height_pt - 40 - 62, 0, std::max(1e-3, mission_min),
-            0,  1.05};
+    const double mission_s = st.mission_s;
+    Axes ax{70, 40, o.width_pt - 90, o.height_pt - 40 - 62, 0, std::max(1e-3, mission_s), 0, 1.05};
     title(cr, "Fraction of objects found over time: " + st.scenario, o.width_pt);
     drawYTicks(cr, ax, 0.2, true);
     drawXTicks(cr, ax, niceStep(ax.x1, 8));
@@ -415,14 +470,15 @@ FigureFiles foundFraction(const ScenarioStats& st, const std::string& base,
       std::vector<double> events;
       for (const auto& tk : pl.times) {
         for (const auto& t : tk) {
-          if (!t.censored) events.push_back(t.value_s / 60.0);
+          if (!t.censored) events.push_back(t.value_s);
         }
       }
       std::sort(events.begin(), events.end());
       const double inc = 1.0 / (static_cast<double>(K) * static_cast<double>(n));
       const Rgb c = plannerColor(p);
+      const LineStyle style = lineStyle(p);
       setColor(cr, c);
-      cairo_set_line_width(cr, 2.0);
+      style.apply(cr);
       double f = 0;
       cairo_move_to(cr, ax.px(0), ax.py(0));
       for (double e : events) {
@@ -432,12 +488,12 @@ FigureFiles foundFraction(const ScenarioStats& st, const std::string& base,
       }
       cairo_line_to(cr, ax.px(ax.x1), ax.py(f));
       cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0);
       entries.push_back(
-          lineSwatch(c, 2.0, pl.label() + " (mean of " + std::to_string(n) + " runs)"));
+          styledSwatch(c, style, pl.label() + " (mean of " + std::to_string(n) + " runs)"));
     }
     drawFrame(cr, ax);
-    axisLabels(cr, ax, "mission time [min]",
-               "objects found [fraction of " + std::to_string(K) + "]");
+    axisLabels(cr, ax, "mission time [s]", "objects found [fraction of " + std::to_string(K) + "]");
     legend(cr, entries, ax.left + ax.width - 6, ax.top + ax.height - 6 - 17.0 * entries.size() - 6);
   });
 }
@@ -475,7 +531,7 @@ FigureFiles coverageOverTime(const ScenarioStats& st, const std::string& base,
       const Rgb col = plannerColor(p);
       cairo_save(cr);
       setColor(cr, col);
-      cairo_set_line_width(cr, 2.0);
+      lineStyle(p).apply(cr);
       cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
       cairo_move_to(cr, ax.px(c.time_s[0]), ax.py(c.median[0]));
       for (size_t i = 1; i < c.time_s.size(); ++i) {
@@ -487,8 +543,9 @@ FigureFiles coverageOverTime(const ScenarioStats& st, const std::string& base,
       }
       cairo_stroke(cr);
       cairo_restore(cr);
-      entries.push_back(lineSwatch(
-          col, 2.0, st.planners[p].label() + " (median of " + std::to_string(c.runs) + " runs)"));
+      entries.push_back(styledSwatch(
+          col, lineStyle(p),
+          st.planners[p].label() + " (median of " + std::to_string(c.runs) + " runs)"));
     }
     drawFrame(cr, ax);
     axisLabels(cr, ax, "simulated time [s]", "observed fraction of explorable volume");
@@ -519,42 +576,157 @@ int fastestRun(const PlannerStats& pl) {
   return best;
 }
 
-FigureFiles topView(const std::vector<TopViewPanel>& panels, const std::string& base,
-                    const FigureOptions& o) {
-  return render(base, o, [&](cairo_t* cr) {
-    title(cr, "Fastest run of each planner, seen from above", o.width_pt);
-    // One data range for all panels, so they compare directly.
-    Eigen::Vector2d lo(1e18, 1e18), hi(-1e18, -1e18);
-    double zlo = 1e18, zhi = -1e18;
-    auto grow = [&](const Eigen::Vector3d& p) {
-      lo = lo.cwiseMin(p.head<2>());
-      hi = hi.cwiseMax(p.head<2>());
-    };
-    for (const auto& pn : panels) {
-      if (pn.map) {
-        for (const auto& c : pn.map->occupied_W) {
-          grow(c);
-          zlo = std::min(zlo, c.z());
-          zhi = std::max(zhi, c.z());
+std::vector<GrayRect> topViewColumns(const MapSnapshot& map, double zlo, double zhi) {
+  const double r = map.voxel_size_m;
+  std::map<std::pair<long, long>, double> top_z;  // (y, x) -> top z: rows in order.
+  for (const auto& c : map.occupied_W) {
+    const auto key =
+        std::make_pair(std::lround(std::floor(c.y() / r)), std::lround(std::floor(c.x() / r)));
+    auto it = top_z.find(key);
+    if (it == top_z.end() || c.z() > it->second) top_z[key] = c.z();
+  }
+  const auto levelOf = [&](double z) {
+    const int l = static_cast<int>(std::floor((z - zlo) / (zhi - zlo) * kGrayLevels));
+    return std::clamp(l, 0, kGrayLevels - 1);
+  };
+  std::vector<GrayRect> done;
+  std::map<std::tuple<long, long, int>, GrayRect> open;  // Rectangles reaching the row before.
+  long row = std::numeric_limits<long>::min();
+  std::map<std::tuple<long, long, int>, GrayRect> next;
+  const auto closeRow = [&] {
+    for (auto& [k, rect] : open) done.push_back(rect);  // Not continued in this row.
+    open.swap(next);
+    next.clear();
+  };
+  for (auto it = top_z.begin(); it != top_z.end();) {
+    const long y = it->first.first;
+    if (y != row) {
+      if (row != std::numeric_limits<long>::min()) {
+        if (y != row + 1) {  // A gap of rows: nothing continues.
+          closeRow();
+          closeRow();
+        } else {
+          closeRow();
         }
-        for (const auto& v : pn.map->labelled) grow(v.center_W);
       }
-      for (const auto& s : pn.trajectory) grow(s.p_W);
-      for (const auto& ob : pn.objects) {
-        grow(ob.gt_box_W.min);
-        grow(ob.gt_box_W.max);
+      row = y;
+    }
+    // One run: consecutive x of one level.
+    const long x0 = it->first.second;
+    const int level = levelOf(it->second);
+    long x1 = x0 + 1;
+    ++it;
+    while (it != top_z.end() && it->first.first == y && it->first.second == x1 &&
+           levelOf(it->second) == level) {
+      ++x1;
+      ++it;
+    }
+    const auto key = std::make_tuple(x0, x1, level);
+    const auto prev = open.find(key);
+    if (prev != open.end()) {
+      GrayRect grown = prev->second;
+      grown.y1 = y + 1;
+      next[key] = grown;
+      open.erase(prev);
+    } else {
+      next[key] = GrayRect{x0, x1, y, y + 1, level};
+    }
+  }
+  closeRow();
+  closeRow();
+  return done;
+}
+
+std::vector<Eigen::Vector2d> simplifyPolyline(const std::vector<Eigen::Vector2d>& points,
+                                              double tolerance) {
+  if (points.size() <= 2) return points;
+  std::vector<bool> keep(points.size(), false);
+  keep.front() = keep.back() = true;
+  // Douglas-Peucker with an explicit stack (a 15-minute trajectory has ~9000 samples).
+  std::vector<std::pair<size_t, size_t>> stack = {{0, points.size() - 1}};
+  while (!stack.empty()) {
+    const auto [a, b] = stack.back();
+    stack.pop_back();
+    const Eigen::Vector2d ab = points[b] - points[a];
+    const double len = ab.norm();
+    double worst = -1;
+    size_t at = a;
+    for (size_t i = a + 1; i < b; ++i) {
+      const Eigen::Vector2d ap = points[i] - points[a];
+      const double d = len > 1e-12 ? std::abs(ab.x() * ap.y() - ab.y() * ap.x()) / len : ap.norm();
+      if (d > worst) {
+        worst = d;
+        at = i;
       }
     }
-    if (lo.x() > hi.x()) lo = hi = Eigen::Vector2d::Zero();
-    lo -= Eigen::Vector2d::Constant(0.5);
-    hi += Eigen::Vector2d::Constant(0.5);
-    if (!(zhi > zlo)) zhi = zlo + 1;
-    const size_t n = std::max<size_t>(1, panels.size());
-    const double legend_h = 44, top = 48, gap = 60;
-    const double avail_w =
-        (o.width_pt - 20 - gap * static_cast<double>(n)) / static_cast<double>(n);
-    const double avail_h = o.height_pt - top - legend_h - 40;
-    const double scale = std::min(avail_w / (hi.x() - lo.x()), avail_h / (hi.y() - lo.y()));
+    if (worst > tolerance) {
+      keep[at] = true;
+      stack.push_back({a, at});
+      stack.push_back({at, b});
+    }
+  }
+  std::vector<Eigen::Vector2d> out;
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (keep[i]) out.push_back(points[i]);
+  }
+  return out;
+}
+
+std::string tickLabel(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
+  // A tick at -0.0001 prints "-0": a zero has no sign.
+  const std::string s = buf;
+  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) return s.substr(1);
+  return s;
+}
+
+FigureFiles topView(const std::vector<TopViewPanel>& panels, const std::string& base,
+                    const FigureOptions& options) {
+  // One data range for all panels, so they compare directly: the map, the trajectories, every
+  // ground-truth box, the world's extent and the exploration bounds.
+  Eigen::Vector2d lo(1e18, 1e18), hi(-1e18, -1e18);
+  double zlo = 1e18, zhi = -1e18;
+  auto grow = [&](const Eigen::Vector3d& p) {
+    lo = lo.cwiseMin(p.head<2>());
+    hi = hi.cwiseMax(p.head<2>());
+  };
+  for (const auto& pn : panels) {
+    if (pn.map) {
+      for (const auto& c : pn.map->occupied_W) {
+        grow(c);
+        zlo = std::min(zlo, c.z());
+        zhi = std::max(zhi, c.z());
+      }
+      for (const auto& v : pn.map->labelled) grow(v.center_W);
+    }
+    for (const auto& s : pn.trajectory) grow(s.p_W);
+    for (const auto& ob : pn.objects) {
+      grow(ob.gt_box_W.min);
+      grow(ob.gt_box_W.max);
+    }
+    for (const auto* b : {&pn.world_extent_W, &pn.bounds_W}) {
+      if (*b) {
+        grow((*b)->min);
+        grow((*b)->max);
+      }
+    }
+  }
+  if (lo.x() > hi.x()) lo = hi = Eigen::Vector2d::Zero();
+  lo -= Eigen::Vector2d::Constant(0.5);
+  hi += Eigen::Vector2d::Constant(0.5);
+  if (!(zhi > zlo)) zhi = zlo + 1;
+  // Layout: panels side by side; the figure is as tall as they need (no empty band).
+  const size_t n = std::max<size_t>(1, panels.size());
+  const double top = 48, gap = 60, below = 56, legend_h = 48;  // Legend: two rows.
+  const double avail_w =
+      (options.width_pt - 20 - gap * static_cast<double>(n)) / static_cast<double>(n);
+  const double max_h = options.height_pt - top - below - legend_h;
+  const double scale = std::min(avail_w / (hi.x() - lo.x()), max_h / (hi.y() - lo.y()));
+  FigureOptions o = options;
+  o.height_pt = std::ceil(top + scale * (hi.y() - lo.y()) + below + legend_h);
+  return render(base, o, [&](cairo_t* cr) {
+    title(cr, "Fastest run of each planner, seen from above", o.width_pt);
     const Rgb kLabel{0.85, 0.1, 0.1}, kFrontier{0.1, 0.3, 0.95}, kTraj{0.0, 0.55, 0.25};
     for (size_t i = 0; i < panels.size(); ++i) {
       const auto& pn = panels[i];
@@ -572,28 +744,50 @@ FigureFiles topView(const std::vector<TopViewPanel>& panels, const std::string& 
       cairo_clip(cr);
       if (pn.map) {
         const double r = pn.map->voxel_size_m;
-        // Top-most occupied voxel per column, drawn in gray by its height (low light, high dark).
-        std::map<std::pair<long, long>, double> top_z;
-        for (const auto& c : pn.map->occupied_W) {
-          const auto key = std::make_pair(std::lround(std::floor(c.x() / r)),
-                                          std::lround(std::floor(c.y() / r)));
-          auto it = top_z.find(key);
-          if (it == top_z.end() || c.z() > it->second) top_z[key] = c.z();
-        }
-        for (const auto& [key, z] : top_z) {
-          const double g = 0.85 - 0.65 * (z - zlo) / (zhi - zlo);
+        // Occupied columns in gray by height (low light, high dark): one path per level.
+        std::vector<std::vector<GrayRect>> by_level(kGrayLevels);
+        for (const GrayRect& g : topViewColumns(*pn.map, zlo, zhi)) by_level[g.level].push_back(g);
+        for (int l = 0; l < kGrayLevels; ++l) {
+          if (by_level[l].empty()) continue;
+          const double g = 0.85 - 0.65 * (l + 0.5) / kGrayLevels;
           cairo_set_source_rgb(cr, g, g, g);
-          const double x = (static_cast<double>(key.first) + 0.5) * r,
-                       y = (static_cast<double>(key.second) + 0.5) * r;
-          cairo_rectangle(cr, ax.px(x - r / 2), ax.py(y + r / 2), r * scale + 0.3, r * scale + 0.3);
+          for (const GrayRect& q : by_level[l]) {
+            const double x0 = ax.px(static_cast<double>(q.x0) * r),
+                         y1 = ax.py(static_cast<double>(q.y1) * r);
+            cairo_rectangle(cr, x0, y1, static_cast<double>(q.x1 - q.x0) * r * scale + 0.3,
+                            static_cast<double>(q.y1 - q.y0) * r * scale + 0.3);
+          }
           cairo_fill(cr);
         }
-        for (const auto& v : pn.map->labelled) {
-          setColor(cr, v.frontier ? kFrontier : kLabel);
-          cairo_rectangle(cr, ax.px(v.center_W.x() - r / 2), ax.py(v.center_W.y() + r / 2),
-                          r * scale + 0.3, r * scale + 0.3);
+        for (const bool frontier : {false, true}) {
+          setColor(cr, frontier ? kFrontier : kLabel);
+          for (const auto& v : pn.map->labelled) {
+            if (v.frontier != frontier) continue;
+            cairo_rectangle(cr, ax.px(v.center_W.x() - r / 2), ax.py(v.center_W.y() + r / 2),
+                            r * scale + 0.3, r * scale + 0.3);
+          }
           cairo_fill(cr);
         }
+      }
+      // The world's outline (its mesh's extent) and the exploration bounds.
+      if (pn.world_extent_W) {
+        const AlignedBox& b = *pn.world_extent_W;
+        cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
+        cairo_set_line_width(cr, 1.0);
+        cairo_rectangle(cr, ax.px(b.min.x()), ax.py(b.max.y()), b.size().x() * scale,
+                        b.size().y() * scale);
+        cairo_stroke(cr);
+      }
+      if (pn.bounds_W) {
+        const AlignedBox& b = *pn.bounds_W;
+        cairo_set_source_rgb(cr, 0.55, 0.25, 0.65);
+        cairo_set_line_width(cr, 1.0);
+        const double d[] = {6, 3};
+        cairo_set_dash(cr, d, 2, 0);
+        cairo_rectangle(cr, ax.px(b.min.x()), ax.py(b.max.y()), b.size().x() * scale,
+                        b.size().y() * scale);
+        cairo_stroke(cr);
+        cairo_set_dash(cr, nullptr, 0, 0);
       }
       // Ground-truth boxes.
       cairo_set_source_rgb(cr, 0, 0, 0);
@@ -611,8 +805,13 @@ FigureFiles topView(const std::vector<TopViewPanel>& panels, const std::string& 
         setColor(cr, kTraj);
         cairo_set_line_width(cr, 1.6);
         cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-        cairo_move_to(cr, ax.px(pn.trajectory[0].p_W.x()), ax.py(pn.trajectory[0].p_W.y()));
-        for (const auto& s : pn.trajectory) cairo_line_to(cr, ax.px(s.p_W.x()), ax.py(s.p_W.y()));
+        // In page coordinates, simplified to within 0.2 pt: invisible, and the SVG stays small.
+        std::vector<Eigen::Vector2d> page;
+        page.reserve(pn.trajectory.size());
+        for (const auto& s : pn.trajectory) page.emplace_back(ax.px(s.p_W.x()), ax.py(s.p_W.y()));
+        page = simplifyPolyline(page, 0.2);
+        cairo_move_to(cr, page[0].x(), page[0].y());
+        for (const auto& q : page) cairo_line_to(cr, q.x(), q.y());
         cairo_stroke(cr);
         cairo_arc(cr, ax.px(pn.trajectory[0].p_W.x()), ax.py(pn.trajectory[0].p_W.y()), 5, 0,
                   2 * M_PI);
@@ -638,21 +837,25 @@ FigureFiles topView(const std::vector<TopViewPanel>& panels, const std::string& 
       text(cr, pn.caption + (pn.map ? "" : "; no checkpoint map"), ax.left + ax.width / 2,
            ax.top + ax.height + 36, 0.5, 0.0);
     }
-    // Legend along the bottom.
-    std::vector<LegendEntry> entries = {
-        squareSwatch({0.55, 0.55, 0.55}, "occupied (darker = higher)"),
-        squareSwatch(kLabel, "labelled voxel"), squareSwatch(kFrontier, "labelled frontier voxel"),
-        lineSwatch(kTraj, 1.6, "trajectory (o = start)"),
-        lineSwatch({0, 0, 0}, 1.2, "ground-truth box", true)};
-    font(cr, 11);
-    double x = 20;
-    const double y = o.height_pt - 14;
-    for (const auto& e : entries) {
-      e.swatch(cr, x, y);
-      cairo_set_source_rgb(cr, 0, 0, 0);
-      font(cr, 11);
-      text(cr, e.label, x + 24, y, 0.0, 0.5);
-      x += 24 + textWidth(cr, e.label) + 16;
+    // Legend along the bottom, two rows: what the map shows, then the lines.
+    const std::vector<std::vector<LegendEntry>> rows = {
+        {squareSwatch({0.55, 0.55, 0.55}, "occupied (darker = higher)"),
+         squareSwatch(kLabel, "labelled voxel"),
+         squareSwatch(kFrontier, "labelled frontier voxel")},
+        {lineSwatch(kTraj, 1.6, "trajectory (o = start)"),
+         lineSwatch({0, 0, 0}, 1.2, "ground-truth box", true),
+         lineSwatch({0.35, 0.35, 0.35}, 1.0, "world extent"),
+         lineSwatch({0.55, 0.25, 0.65}, 1.0, "bounds", true)}};
+    for (size_t r = 0; r < rows.size(); ++r) {
+      double x = 20;
+      const double y = o.height_pt - 32 + 18 * static_cast<double>(r);
+      for (const auto& e : rows[r]) {
+        e.swatch(cr, x, y);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        font(cr, 11);
+        text(cr, e.label, x + 24, y, 0.0, 0.5);
+        x += 24 + textWidth(cr, e.label) + 16;
+      }
     }
   });
 }

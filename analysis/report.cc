@@ -124,6 +124,8 @@ std::vector<TopViewPanel> topViewPanels(const ScenarioStats& st,
     p.planner = pl.label();
     p.seed = t.seed;
     p.objects = t.objects;
+    p.world_extent_W = t.world_extent_W;
+    p.bounds_W = t.bounds_W;
     int found = 0;
     double t_end = t.sim_time_s;
     for (const auto& tk : pl.times) {
@@ -133,9 +135,9 @@ std::vector<TopViewPanel> topViewPanels(const ScenarioStats& st,
       }
     }
     const bool all = found == st.num_objects && found > 0;
-    p.caption = all ? "all " + std::to_string(found) + " found at " + num(t_end / 60.0, 1) + " min"
+    p.caption = all ? "all " + std::to_string(found) + " found at " + num(t_end, 0) + " s"
                     : std::to_string(found) + " of " + std::to_string(st.num_objects) +
-                          " found in " + num(t.sim_time_s / 60.0, 1) + " min";
+                          " found in " + num(t.sim_time_s, 0) + " s";
     if (!all) t_end = t.sim_time_s;
     // Paper Fig. 4: the run until it locates the last object: the checkpoint at that time (first
     // one at or after t_end) and the trajectory up to it.
@@ -298,8 +300,9 @@ ReportFiles writeReport(const Analysis& a, const json& provenance, const std::st
   for (const auto& st : a.stats) {
     const std::string base = (fs::path(out_dir) / safeName(st.scenario)).string();
     h << "<h2>Scenario " << esc(st.scenario) << "</h2>\n<p>" << st.num_objects
-      << " objects, mission " << num(st.mission_s / 60.0, 1) << " min (" << num(st.mission_s, 0)
-      << " s). Time to find k = time the k-th object was localised (&ge; found_min_voxels "
+      << " objects, mission " << num(st.mission_s, 0) << " s (" << num(st.mission_s / 60.0, 1)
+      << " min); all times in seconds. Time to find k = time the k-th object was localised (&ge; "
+         "found_min_voxels "
          "labelled voxels in its ground-truth box at a checkpoint), censored at the mission "
          "length.</p>\n";
     // The paper's figures for a set of planners (the scenario's, or one variant's).

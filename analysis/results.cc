@@ -61,6 +61,18 @@ Eigen::Vector3d getVec3(const json& j, const char* key, const std::string& file,
   return out;
 }
 
+// A box from two [x, y, z] keys, min <= max (finite).
+AlignedBox boxOf(const json& j, const char* min_key, const char* max_key, const std::string& file,
+                 const std::string& where) {
+  AlignedBox b;
+  b.min = getVec3(j, min_key, file, where);
+  b.max = getVec3(j, max_key, file, where);
+  if (!b.min.allFinite() || !b.max.allFinite() || (b.max.array() < b.min.array()).any()) {
+    bad(file, where + max_key, std::string("must be finite and >= ") + min_key);
+  }
+  return b;
+}
+
 std::vector<FoundEntry> getFound(const json& j, const char* key, const std::string& file) {
   std::vector<FoundEntry> out;
   const json* arr = member(j, key);
@@ -248,6 +260,13 @@ TrialRecord readTrial(const std::string& path) {
     t.checkpoint_period_s = getNumber(*c, "checkpoint_period_s", path, false);
     if (!(t.checkpoint_period_s >= 0) || !std::isfinite(t.checkpoint_period_s))
       bad(path, "config.checkpoint_period_s", "must be a finite number >= 0");
+    if (member(*c, "bounds_min_m") != nullptr && member(*c, "bounds_max_m") != nullptr) {
+      t.bounds_W = boxOf(*c, "bounds_min_m", "bounds_max_m", path, "config.");
+    }
+  }
+  if (const json* w = member(j, "world"); w != nullptr && !w->is_null()) {
+    if (!w->is_object()) bad(path, "world", "must be an object");
+    t.world_extent_W = boxOf(*w, "extent_min_m", "extent_max_m", path, "world.");
   }
   t.found_min_voxels = getInt(j, "found_min_voxels", path, "found_min_voxels", !t.failed(), 20, 1,
                               std::numeric_limits<int>::max());

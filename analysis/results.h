@@ -71,6 +71,8 @@ struct TrialRecord {
   int found_min_voxels = 20;
   double checkpoint_period_s = 0;  // config.checkpoint_period_s; 0: not recorded.
   std::vector<ObjectInfo> objects;
+  std::optional<AlignedBox> world_extent_W;   // trial.json world.extent_min_m / _max_m.
+  std::optional<AlignedBox> bounds_W;         // config.bounds_min_m / _max_m.
   std::vector<FoundEntry> found;              // Online, every frame.
   std::vector<FoundEntry> found_checkpoints;  // At checkpoints (the paper's offline method).
   std::vector<CheckpointRef> checkpoints;     // Sorted by time.

@@ -67,6 +67,27 @@ BoxStats boxStats(const std::vector<CensoredTime>& times) {
   return b;
 }
 
+Whiskers tukeyWhiskers(const std::vector<CensoredTime>& times, const BoxStats& box) {
+  Whiskers w;
+  if (times.empty()) return w;
+  const double iqr = box.q3 - box.q1;
+  const double lo_fence = box.q1 - 1.5 * iqr, hi_fence = box.q3 + 1.5 * iqr;
+  // Start inside the box: a whisker never turns back into it.
+  w.low = box.q1;
+  w.high = box.q3;
+  std::vector<CensoredTime> sorted = times;
+  std::sort(sorted.begin(), sorted.end(), censoredLess);
+  for (const auto& t : sorted) {
+    if (t.value_s < lo_fence || t.value_s > hi_fence) {
+      w.outliers.push_back(t);
+    } else {
+      w.low = std::min(w.low, t.value_s);
+      w.high = std::max(w.high, t.value_s);
+    }
+  }
+  return w;
+}
+
 BoxStats boxStatsOf(const std::vector<double>& values) {
   std::vector<CensoredTime> t;
   t.reserve(values.size());

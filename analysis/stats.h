@@ -52,6 +52,15 @@ struct BoxStats {
 };
 BoxStats boxStats(const std::vector<CensoredTime>& times);
 
+// Tukey's whiskers (as matplotlib's boxplot, whis = 1.5): each reaches the most extreme value
+// within 1.5 IQR of its quartile (fences q1 - 1.5 IQR, q3 + 1.5 IQR); values beyond are outliers,
+// drawn as points. Censored values take part at mission_s.
+struct Whiskers {
+  double low = 0, high = 0;
+  std::vector<CensoredTime> outliers;  // Ascending.
+};
+Whiskers tukeyWhiskers(const std::vector<CensoredTime>& times, const BoxStats& box);
+
 struct MannWhitney {
   double u_a = 0;  // U of sample a: #(a > b) + 0.5 #(a = b).
   double u_b = 0;  // n_a n_b - u_a.

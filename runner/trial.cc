@@ -86,6 +86,12 @@ Json trialSkeleton(const scenarios::Scenario& scenario, const scenarios::LoadedW
     }
   }
   j["objects"] = objects;
+  if (world != nullptr) {
+    const AlignedBox extent = world->world_mesh_W.bounds();
+    j["world"] = Json{{"triangles", world->world_mesh_W.triangles.size()},
+                      {"extent_min_m", vec3(extent.min)},
+                      {"extent_max_m", vec3(extent.max)}};
+  }
   j["found"] = found;
   j["found_checkpoints"] = found;
   j["config"] = configToJson(scenario);
@@ -445,6 +451,7 @@ TrialResult Trial::run(const std::string& out_dir) {
   j["path_length_m"] = r.path_length_m;
   j["found_min_voxels"] = sc.found_min_voxels;
   j["objects"] = skeleton["objects"];
+  j["world"] = skeleton["world"];
   Json found = Json::array(), found_cp = Json::array();
   for (size_t i = 0; i < n_obj; ++i) {
     const auto& o = world.objects[i];

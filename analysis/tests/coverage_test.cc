@@ -360,15 +360,17 @@ TEST(Coverage, ReportDrawsOneMedianPathPerPlannerWithDataAndTheTable) {
   }
   EXPECT_EQ(readFile(out + "/tiny_coverage.pdf").substr(0, 5), "%PDF-");
 
-  // The median lines are the only 2-pt strokes in the planner colours (Okabe-Ito, in name order)
-  // besides their legend swatches: one path per planner with data, none for zeta.
+  // The median lines are the only round-joined strokes in the planner colours (Okabe-Ito, in
+  // name order; each planner its own width: 3.4, 2.7, 2 pt) besides their legend swatches: one
+  // path per planner with data, none for zeta.
   const std::string svg = readFile(out + "/tiny_coverage.svg");
-  const auto strokes = [&](const std::string& rgb) {
-    return count(svg, "stroke-width:2;stroke-linecap:butt;stroke-linejoin:round;stroke:" + rgb);
+  const auto strokes = [&](const std::string& width, const std::string& rgb) {
+    return count(
+        svg, "stroke-width:" + width + ";stroke-linecap:butt;stroke-linejoin:round;stroke:" + rgb);
   };
-  EXPECT_EQ(strokes("rgb(0%,44.7%,69.8%)"), 1);  // aeos.
-  EXPECT_EQ(strokes("rgb(90.2%,62.4%,0%)"), 1);  // ours.
-  EXPECT_EQ(strokes("rgb(0%,62%,45.1%)"), 0);    // zeta: no coverage data.
+  EXPECT_EQ(strokes("3.4", "rgb(0%,44.7%,69.8%)"), 1);  // aeos.
+  EXPECT_EQ(strokes("2.7", "rgb(90.2%,62.4%,0%)"), 1);  // ours.
+  EXPECT_EQ(strokes("2", "rgb(0%,62%,45.1%)"), 0);      // zeta: no coverage data.
 
   const std::string html = readFile(files.index_html);
   EXPECT_NE(html.find("<h3>Coverage of the explorable free volume</h3>"), std::string::npos);

@@ -82,7 +82,10 @@ TEST_F(ReportTest, HtmlReferencesOnlyExistingFilesAndPngHasExpectedSize) {
   const std::string png = out + "/tiny_time_to_find.png";
   EXPECT_NE(html.find("data:image/png;base64," + base64(readFile(png))), std::string::npos);
   EXPECT_EQ(pngSize(png), std::make_pair(600, 450));
-  EXPECT_EQ(pngSize(out + "/tiny_top_view.png"), std::make_pair(1800, 1040));  // 900x520 pt x 2.
+  // 900 pt wide x 2; as tall as its panels need, never more than 520 pt.
+  const auto top = pngSize(out + "/tiny_top_view.png");
+  EXPECT_EQ(top.first, 1800);
+  EXPECT_LE(top.second, 1040);
   EXPECT_EQ(readFile(out + "/tiny_time_to_find.pdf").substr(0, 5), "%PDF-");
   EXPECT_NE(readFile(out + "/tiny_time_to_find.svg").find("<svg"), std::string::npos);
 

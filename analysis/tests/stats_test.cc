@@ -34,6 +34,37 @@ TEST(Stats, QuantilesType7ByHand) {
   EXPECT_DOUBLE_EQ(b.max, 900);
 }
 
+// Tukey's rule on values worked by hand: 1..9 and 30: Q1 = 3.25, Q3 = 7.75, IQR = 4.5, fences
+// -3.5 and 14.5: whiskers 1 and 9, 30 an outlier (matplotlib draws the same).
+TEST(Stats, TukeyWhiskersByHand) {
+  std::vector<CensoredTime> t;
+  for (int i = 1; i <= 9; ++i) t.push_back({static_cast<double>(i), false});
+  t.push_back({30.0, true});
+  const BoxStats b = boxStats(t);
+  EXPECT_DOUBLE_EQ(b.q1, 3.25);
+  EXPECT_DOUBLE_EQ(b.q3, 7.75);
+  const Whiskers w = tukeyWhiskers(t, b);
+  EXPECT_DOUBLE_EQ(w.low, 1.0);
+  EXPECT_DOUBLE_EQ(w.high, 9.0);
+  ASSERT_EQ(w.outliers.size(), 1u);
+  EXPECT_DOUBLE_EQ(w.outliers[0].value_s, 30.0);
+  EXPECT_TRUE(w.outliers[0].censored);
+  // All equal: no spread, no outliers, whiskers on the box.
+  const std::vector<CensoredTime> same(5, {60.0, false});
+  const Whiskers ws = tukeyWhiskers(same, boxStats(same));
+  EXPECT_DOUBLE_EQ(ws.low, 60.0);
+  EXPECT_DOUBLE_EQ(ws.high, 60.0);
+  EXPECT_TRUE(ws.outliers.empty());
+  // A low outlier: 100, 101, 102, 103 and 10.
+  const std::vector<CensoredTime> low = {
+      {100, false}, {101, false}, {102, false}, {103, false}, {10, false}};
+  const Whiskers wl = tukeyWhiskers(low, boxStats(low));
+  EXPECT_DOUBLE_EQ(wl.low, 100.0);
+  EXPECT_DOUBLE_EQ(wl.high, 103.0);
+  ASSERT_EQ(wl.outliers.size(), 1u);
+  EXPECT_DOUBLE_EQ(wl.outliers[0].value_s, 10.0);
+}
+
 TEST(Stats, MannWhitneyExactNoTies) {
   // a = {1,2,3}, b = {4,5}: U_a = 0; P(U <= 0) = 1 / C(5,2) = 0.1; two-sided p = 0.2.
   const auto r = mannWhitneyU({obs(1), obs(2), obs(3)}, {obs(4), obs(5)});
