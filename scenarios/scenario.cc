@@ -208,6 +208,17 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
   } else if (s.world.type == "mesh" && !isDefault(s.world.maze)) {
     err("world.maze", "has no effect for world type mesh");
   }
+  // Likewise a detector section other than the chosen type's.
+  const std::pair<const char*, bool> detector_sections[] = {
+      {"ground_truth", isDefault(s.detector.ground_truth)},
+      {"color", isDefault(s.detector.color)},
+      {"dnn", isDefault(s.detector.dnn)}};
+  for (const auto& [name, is_default] : detector_sections) {
+    if (!is_default && s.detector.type != name) {
+      err(std::string("detector.") + name, "has no effect for detector type " + s.detector.type +
+                                               " (set detector.type: " + name + ")");
+    }
+  }
   bool world_ok = s.world.type == "maze";
   if (s.world.type == "mesh") {
     std::error_code ec;

@@ -17,6 +17,7 @@
 #include "runner/io.h"
 #include "runner/provenance.h"
 #include "scenarios/scenario.h"
+#include "scenarios/sweep.h"
 #include "sim/renderer.h"
 
 namespace {
@@ -60,8 +61,13 @@ int runDetect(int argc, char** argv) {
   const int64_t seed = args.getInt("seed", 1);
   if (seed < 0) throw ooe::InputError("--seed: must be >= 0");
 
-  ooe::scenarios::Scenario sc = ooe::scenarios::loadScenario(path);
-  if (auto type = args.get("detector")) sc.detector.type = *type;
+  // --detector as an override before validation: the file's sections are checked against it.
+  ooe::scenarios::SweepSpec overrides;
+  overrides.source_path = "--detector";
+  if (auto type = args.get("detector")) {
+    ooe::scenarios::addSetOverrides({"detector.type=" + *type}, "--detector", &overrides);
+  }
+  ooe::scenarios::Scenario sc = ooe::scenarios::loadScenarioForSweep(path, overrides);
   const ooe::scenarios::LoadedWorld world = ooe::scenarios::loadWorld(sc);
 
   ooe::detection::DetectorContext ctx;

@@ -63,6 +63,23 @@ TEST(Ranges, WorldKeysWithoutEffectForTheTypeAreErrors) {
       "");
 }
 
+// A detector section other than the chosen type's was silently ignored.
+TEST(Ranges, DetectorSectionsWithoutEffectForTheTypeAreErrors) {
+  EXPECT_NE(errorOf("detector: {color: {min_area_px: 50}}\n")
+                .find("bad.yaml:3: detector.color: has no effect for detector type ground_truth "
+                      "(set detector.type: color)"),
+            std::string::npos);
+  EXPECT_NE(errorOf("detector:\n  type: color\n  ground_truth: {max_distance_m: 6}\n")
+                .find("detector.ground_truth: has no effect for detector type color"),
+            std::string::npos);
+  EXPECT_NE(errorOf("detector: {dnn: {input_size_px: 320}}\n")
+                .find("detector.dnn: has no effect for detector type ground_truth"),
+            std::string::npos);
+  // The chosen type's own section passes.
+  EXPECT_EQ(errorOf("detector: {type: color, color: {min_area_px: 50}}\n"), "");
+  EXPECT_EQ(errorOf("detector: {ground_truth: {max_distance_m: 6}}\n"), "");
+}
+
 bool hasWarning(const WorldSummary& w, const std::string& text) {
   for (const auto& m : w.warnings)
     if (m.find(text) != std::string::npos) return true;
