@@ -39,6 +39,13 @@ if(OOE_BUILD_TESTS)
   add_test(NAME runner.cli.variants
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_variants_test.sh $<TARGET_FILE:ooe>
                    ${PROJECT_SOURCE_DIR})
+  # A real one-node Slurm on localhost (scripts/slurm_local; needs root and the slurm/munge packages,
+  # skipped without): a 2-task job array of --shard auto, merged and compared with the unsharded sweep.
+  add_test(NAME runner.cli.slurm_array
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_slurm_test.sh $<TARGET_FILE:ooe>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(runner.cli.slurm_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 360
+                                                         RUN_SERIAL TRUE)
   add_test(NAME runner.cli.strict_arguments
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_strict_test.sh $<TARGET_FILE:ooe>
                    ${PROJECT_SOURCE_DIR})
