@@ -34,6 +34,19 @@ double seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The smallest complete trial.json (what trialComplete() and merge need).
+ooe::runner::TrialOutcome writeMinimalTrialJson(const ooe::scenarios::TrialSpec& spec,
+                                                const std::string& dir) {
+  ooe::runner::Json j = ooe::runner::Json::object();
+  j["format"] = "ooe.trial/1";
+  j["scenario"] = spec.scenario_name;
+  j["planner"] = spec.planner;
+  j["seed"] = spec.seed;
+  j["status"] = "completed";
+  ooe::runner::writeJsonAtomic(dir + "/trial.json", j);
+  return {};
+}
+
 // A sweep file of `count` trials of ours on `scenario`, `minutes` long.
 std::string writeSweep(const fs::path& dir, const std::string& scenario, int count,
                        double minutes) {
@@ -65,14 +78,7 @@ std::vector<std::string> fakeShards(const fs::path& dir) {
     fs::create_directories(d + "/checkpoints");
     for (int c = 1; c <= 30; ++c)
       std::ofstream(d + "/checkpoints/" + std::to_string(c) + ".map") << blob;
-    ooe::runner::Json j = ooe::runner::Json::object();
-    j["format"] = "ooe.trial/1";
-    j["scenario"] = spec.scenario_name;
-    j["planner"] = spec.planner;
-    j["seed"] = spec.seed;
-    j["status"] = "completed";
-    ooe::runner::writeJsonAtomic(d + "/trial.json", j);
-    return ooe::runner::TrialOutcome{};
+    return writeMinimalTrialJson(spec, d);
   };
   std::vector<std::string> shards;
   for (int i = 1; i <= 3; ++i) {
@@ -126,14 +132,7 @@ int main(int argc, char** argv) {
       plan.sweep["source_path"] = "/bench/toy_sweep.yaml";
       plan.scenarios["toy"] = "name: toy\n";
       const auto trial = [](const ooe::scenarios::TrialSpec& spec, const std::string& d) {
-        ooe::runner::Json j = ooe::runner::Json::object();
-        j["format"] = "ooe.trial/1";
-        j["scenario"] = spec.scenario_name;
-        j["planner"] = spec.planner;
-        j["seed"] = spec.seed;
-        j["status"] = "completed";
-        ooe::runner::writeJsonAtomic(d + "/trial.json", j);
-        return ooe::runner::TrialOutcome{};
+        return writeMinimalTrialJson(spec, d);
       };
       ooe::runner::SweepOptions o;
       o.out_dir = (dir / "machinery").string();
