@@ -77,6 +77,12 @@ function(ooe_add_tests module lib)
                        WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 endfunction()
 
+# Sources include each other as "ooe/<module>/<file>.h", as an installed tree has them
+# (<prefix>/include/ooe/<module>/): in the build tree include/ooe is a link to the source root.
+# The namespace keeps our common/ and config.h from shadowing a user's own.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/include)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/include/ooe SYMBOLIC)
+
 add_subdirectory(common)
 add_subdirectory(sim)
 add_subdirectory(detection)

@@ -1,11 +1,11 @@
-#include "analysis/analyze.h"
+#include "ooe/analysis/analyze.h"
 
 #include <filesystem>
 #include <set>
 #include <sstream>
 
-#include "analysis/io.h"
-#include "common/trial_key.h"
+#include "ooe/analysis/io.h"
+#include "ooe/common/trial_key.h"
 
 namespace ooe::analysis {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/results.h"
-#include "analysis/stats.h"
+#include "ooe/analysis/results.h"
+#include "ooe/analysis/stats.h"
 
 namespace ooe::analysis {
 

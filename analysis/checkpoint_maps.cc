@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <optional>
 
-#include "analysis/found_times.h"
-#include "common/status.h"
+#include "ooe/analysis/found_times.h"
+#include "ooe/common/status.h"
 
 namespace ooe::analysis {
 

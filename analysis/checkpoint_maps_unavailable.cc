@@ -1,8 +1,8 @@
 // Built instead of checkpoint_maps.cc while mapping/ does not yet define SemanticMap::load (see
 // analysis/CMakeLists.txt): found times then come from trial.json found_checkpoints, and top views
 // draw no voxels. Every entry point says so instead of pretending.
-#include "analysis/found_times.h"
-#include "common/status.h"
+#include "ooe/analysis/found_times.h"
+#include "ooe/common/status.h"
 
 namespace ooe::analysis {
 

@@ -1,4 +1,4 @@
-#include "analysis/figures.h"
+#include "ooe/analysis/figures.h"
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>

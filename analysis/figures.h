@@ -21,9 +21,9 @@
 #include <string>
 #include <vector>
 
-#include "analysis/found_times.h"
-#include "analysis/results.h"
-#include "analysis/stats.h"
+#include "ooe/analysis/found_times.h"
+#include "ooe/analysis/results.h"
+#include "ooe/analysis/stats.h"
 
 namespace ooe::analysis {
 

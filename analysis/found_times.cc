@@ -1,9 +1,9 @@
-#include "analysis/found_times.h"
+#include "ooe/analysis/found_times.h"
 
 #include <cmath>
 #include <filesystem>
 
-#include "analysis/io.h"
+#include "ooe/analysis/io.h"
 
 namespace ooe::analysis {
 

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "analysis/results.h"
-#include "common/geometry.h"
-#include "mapping/semantic_map.h"
+#include "ooe/analysis/results.h"
+#include "ooe/common/geometry.h"
+#include "ooe/mapping/semantic_map.h"
 
 namespace ooe::analysis {
 

@@ -1,4 +1,4 @@
-#include "analysis/io.h"
+#include "ooe/analysis/io.h"
 
 #include <unistd.h>
 
@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "common/status.h"
+#include "ooe/common/status.h"
 
 namespace ooe::analysis {
 

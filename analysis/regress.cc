@@ -1,9 +1,9 @@
-#include "analysis/regress.h"
+#include "ooe/analysis/regress.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "common/status.h"
+#include "ooe/common/status.h"
 
 namespace ooe::analysis {
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/analyze.h"
+#include "ooe/analysis/analyze.h"
 
 namespace ooe::analysis {
 

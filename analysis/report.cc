@@ -1,4 +1,4 @@
-#include "analysis/report.h"
+#include "ooe/analysis/report.h"
 
 #include <algorithm>
 #include <cctype>
@@ -7,8 +7,8 @@
 #include <set>
 #include <sstream>
 
-#include "analysis/io.h"
-#include "common/status.h"
+#include "ooe/analysis/io.h"
+#include "ooe/common/status.h"
 
 namespace ooe::analysis {
 

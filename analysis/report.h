@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/analyze.h"
-#include "analysis/figures.h"
+#include "ooe/analysis/analyze.h"
+#include "ooe/analysis/figures.h"
 
 namespace ooe::analysis {
 

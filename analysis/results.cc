@@ -1,4 +1,4 @@
-#include "analysis/results.h"
+#include "ooe/analysis/results.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <limits>
 #include <sstream>
 
-#include "analysis/io.h"
-#include "common/status.h"
+#include "ooe/analysis/io.h"
+#include "ooe/common/status.h"
 
 namespace ooe::analysis {
 

@@ -1,4 +1,4 @@
-#include "analysis/stats.h"
+#include "ooe/analysis/stats.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "common/status.h"
+#include "ooe/common/status.h"
 
 namespace ooe::analysis {
 

@@ -24,8 +24,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/found_times.h"
-#include "analysis/results.h"
+#include "ooe/analysis/found_times.h"
+#include "ooe/analysis/results.h"
 
 namespace ooe::analysis {
 

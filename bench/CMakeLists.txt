@@ -2,7 +2,7 @@
 # `bench_<name>` (Release build); scripts/bench runs them. They print tables and ratios and write
 # bench_<name>.json.
 add_library(ooe_bench_harness harness.cc)
-target_include_directories(ooe_bench_harness PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(ooe_bench_harness PUBLIC ${PROJECT_BINARY_DIR}/include)
 
 add_executable(bench_harness_selftest harness_selftest.cc)
 target_link_libraries(bench_harness_selftest PRIVATE ooe_bench_harness)

@@ -13,13 +13,13 @@
 #include <string>
 #include <vector>
 
-#include "bench/harness.h"
-#include "common/rng.h"
-#include "detection/color_detector.h"
-#include "detection/detector.h"
-#include "detection/dnn_detector.h"
-#include "detection/ground_truth_detector.h"
-#include "detection/tests/test_frames.h"
+#include "ooe/bench/harness.h"
+#include "ooe/common/rng.h"
+#include "ooe/detection/color_detector.h"
+#include "ooe/detection/detector.h"
+#include "ooe/detection/dnn_detector.h"
+#include "ooe/detection/ground_truth_detector.h"
+#include "ooe/detection/tests/test_frames.h"
 
 namespace {
 

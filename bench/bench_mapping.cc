@@ -22,11 +22,11 @@
 #include <string>
 #include <vector>
 
-#include "bench/harness.h"
-#include "common/camera.h"
-#include "common/frame.h"
-#include "mapping/semantic_map.h"
-#include "scenarios/maze.h"
+#include "ooe/bench/harness.h"
+#include "ooe/common/camera.h"
+#include "ooe/common/frame.h"
+#include "ooe/mapping/semantic_map.h"
+#include "ooe/scenarios/maze.h"
 
 namespace {
 

@@ -15,10 +15,10 @@
 #include <unordered_map>
 #include <vector>
 
-#include "bench/harness.h"
-#include "planners/grid_map.h"
-#include "planners/planner.h"
-#include "scenarios/maze.h"
+#include "ooe/bench/harness.h"
+#include "ooe/planners/grid_map.h"
+#include "ooe/planners/planner.h"
+#include "ooe/scenarios/maze.h"
 
 namespace {
 

@@ -12,14 +12,14 @@
 #include <string>
 #include <vector>
 
-#include "bench/harness.h"
-#include "common/frame.h"
-#include "common/geometry.h"
-#include "common/rng.h"
-#include "scenarios/scenario.h"
-#include "sim/collision.h"
-#include "sim/renderer.h"
-#include "sim/trajectory.h"
+#include "ooe/bench/harness.h"
+#include "ooe/common/frame.h"
+#include "ooe/common/geometry.h"
+#include "ooe/common/rng.h"
+#include "ooe/scenarios/scenario.h"
+#include "ooe/sim/collision.h"
+#include "ooe/sim/renderer.h"
+#include "ooe/sim/trajectory.h"
 
 namespace {
 

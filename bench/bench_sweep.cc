@@ -19,12 +19,12 @@
 #include <fstream>
 #include <string>
 
-#include "bench/harness.h"
-#include "runner/io.h"
-#include "runner/sweep.h"
-#include "runner/sweep_plan.h"
-#include "runner/trial.h"
-#include "scenarios/scenario.h"
+#include "ooe/bench/harness.h"
+#include "ooe/runner/io.h"
+#include "ooe/runner/sweep.h"
+#include "ooe/runner/sweep_plan.h"
+#include "ooe/runner/trial.h"
+#include "ooe/scenarios/scenario.h"
 
 namespace fs = std::filesystem;
 

@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <string>
 
-#include "bench/harness.h"
-#include "runner/trial.h"
-#include "scenarios/scenario.h"
+#include "ooe/bench/harness.h"
+#include "ooe/runner/trial.h"
+#include "ooe/scenarios/scenario.h"
 
 int main(int argc, char** argv) {
   double minutes = 15.0;

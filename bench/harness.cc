@@ -1,4 +1,4 @@
-#include "bench/harness.h"
+#include "ooe/bench/harness.h"
 
 #include <algorithm>
 #include <chrono>

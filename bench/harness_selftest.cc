@@ -3,7 +3,7 @@
 #include <numeric>
 #include <vector>
 
-#include "bench/harness.h"
+#include "ooe/bench/harness.h"
 
 int main() {
   std::vector<double> v(1 << 20, 1.0);

@@ -5,7 +5,8 @@ add_library(ooe_common
   rng.cc
   status.cc)
 add_library(ooe::common ALIAS ooe_common)
-target_include_directories(ooe_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(ooe_common PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+                                             $<INSTALL_INTERFACE:include>)
 target_link_libraries(ooe_common PUBLIC Eigen3::Eigen)
 
 ooe_add_tests(common ooe::common

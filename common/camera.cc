@@ -1,8 +1,8 @@
-#include "common/camera.h"
+#include "ooe/common/camera.h"
 
 #include <cmath>
 
-#include "common/config.h"
+#include "ooe/common/config.h"
 
 namespace ooe {
 

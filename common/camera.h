@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "common/geometry.h"
+#include "ooe/common/geometry.h"
 
 namespace ooe {
 

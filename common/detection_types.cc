@@ -1,4 +1,4 @@
-#include "common/detection_types.h"
+#include "ooe/common/detection_types.h"
 
 #include <algorithm>
 

@@ -2,9 +2,9 @@
 // One camera frame: what the simulator renders (or a real RGB-D camera delivers) and what the
 // detectors and the map consume. Lives in common/ so detection/ and mapping/ never include sim/.
 
-#include "common/camera.h"
-#include "common/geometry.h"
-#include "common/image.h"
+#include "ooe/common/camera.h"
+#include "ooe/common/geometry.h"
+#include "ooe/common/image.h"
 
 namespace ooe {
 

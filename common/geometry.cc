@@ -1,4 +1,4 @@
-#include "common/geometry.h"
+#include "ooe/common/geometry.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "common/rng.h"
+#include "ooe/common/rng.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "common/status.h"
+#include "ooe/common/status.h"
 
 #include <filesystem>
 

@@ -1,9 +1,9 @@
-#include "detection/color_detector.h"
+#include "ooe/detection/color_detector.h"
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "detection/opencv_image.h"
+#include "ooe/detection/opencv_image.h"
 
 namespace ooe::detection {
 

@@ -13,7 +13,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "detection/detector.h"
+#include "ooe/detection/detector.h"
 
 namespace ooe::detection {
 

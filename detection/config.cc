@@ -1,8 +1,8 @@
-#include "detection/config.h"
+#include "ooe/detection/config.h"
 
 #include <utility>
 
-#include "common/config.h"
+#include "ooe/common/config.h"
 
 namespace ooe::detection {
 

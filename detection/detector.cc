@@ -1,11 +1,11 @@
-#include "detection/detector.h"
+#include "ooe/detection/detector.h"
 
 #include <algorithm>
 
-#include "common/status.h"
-#include "detection/color_detector.h"
-#include "detection/dnn_detector.h"
-#include "detection/ground_truth_detector.h"
+#include "ooe/common/status.h"
+#include "ooe/detection/color_detector.h"
+#include "ooe/detection/dnn_detector.h"
+#include "ooe/detection/ground_truth_detector.h"
 
 namespace ooe::detection {
 

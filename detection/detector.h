@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "common/detection_types.h"
-#include "common/frame.h"
-#include "common/geometry.h"
-#include "detection/config.h"
+#include "ooe/common/detection_types.h"
+#include "ooe/common/frame.h"
+#include "ooe/common/geometry.h"
+#include "ooe/detection/config.h"
 
 namespace ooe::detection {
 

@@ -1,4 +1,4 @@
-#include "detection/dnn_detector.h"
+#include "ooe/detection/dnn_detector.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <map>
 #include <opencv2/imgproc.hpp>
 
-#include "common/status.h"
-#include "detection/opencv_image.h"
+#include "ooe/common/status.h"
+#include "ooe/detection/opencv_image.h"
 
 namespace ooe::detection {
 

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "detection/detector.h"
+#include "ooe/detection/detector.h"
 
 namespace ooe::detection {
 

@@ -1,10 +1,10 @@
-#include "detection/ground_truth_detector.h"
+#include "ooe/detection/ground_truth_detector.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 
-#include "common/status.h"
+#include "ooe/common/status.h"
 
 namespace ooe::detection {
 

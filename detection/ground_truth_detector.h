@@ -41,8 +41,8 @@
 #include <limits>
 #include <vector>
 
-#include "common/rng.h"
-#include "detection/detector.h"
+#include "ooe/common/rng.h"
+#include "ooe/detection/detector.h"
 
 namespace ooe::detection {
 

@@ -1,4 +1,4 @@
-#include "detection/opencv_image.h"
+#include "ooe/detection/opencv_image.h"
 
 #include <cstdio>
 #include <opencv2/imgproc.hpp>

@@ -4,8 +4,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "common/detection_types.h"
-#include "common/image.h"
+#include "ooe/common/detection_types.h"
+#include "ooe/common/image.h"
 
 namespace ooe::detection {
 

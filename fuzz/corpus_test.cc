@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "fuzz/harnesses.h"
+#include "ooe/fuzz/harnesses.h"
 
 namespace ooe::fuzz {
 namespace {

@@ -1,4 +1,4 @@
-#include "fuzz/harnesses.h"
+#include "ooe/fuzz/harnesses.h"
 
 #include <zlib.h>
 
@@ -8,13 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "analysis/results.h"
-#include "common/status.h"
-#include "fuzz/fuzz_input.h"
-#include "mapping/semantic_map.h"
-#include "scenarios/scenario.h"
-#include "scenarios/scenario_io.h"
-#include "scenarios/sweep.h"
+#include "ooe/analysis/results.h"
+#include "ooe/common/status.h"
+#include "ooe/fuzz/fuzz_input.h"
+#include "ooe/mapping/semantic_map.h"
+#include "ooe/scenarios/scenario.h"
+#include "ooe/scenarios/scenario_io.h"
+#include "ooe/scenarios/sweep.h"
 
 namespace ooe::fuzz {
 

@@ -43,8 +43,8 @@
 #include <sstream>
 #include <unordered_set>
 
-#include "common/status.h"
-#include "mapping/map_impl.h"
+#include "ooe/common/status.h"
+#include "ooe/mapping/map_impl.h"
 
 namespace ooe::mapping {
 

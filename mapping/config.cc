@@ -1,6 +1,6 @@
-#include "mapping/config.h"
+#include "ooe/mapping/config.h"
 
-#include "common/config.h"
+#include "ooe/common/config.h"
 
 namespace ooe::mapping {
 

@@ -13,7 +13,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "mapping/map_impl.h"
+#include "ooe/mapping/map_impl.h"
 
 namespace ooe::mapping {
 

@@ -13,7 +13,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "mapping/semantic_map.h"
+#include "ooe/mapping/semantic_map.h"
 
 namespace ooe::mapping {
 

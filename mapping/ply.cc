@@ -1,4 +1,4 @@
-#include "mapping/ply.h"
+#include "ooe/mapping/ply.h"
 
 #include <unistd.h>
 
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "mapping/map_impl.h"
+#include "ooe/mapping/map_impl.h"
 
 namespace ooe::mapping {
 

@@ -15,8 +15,8 @@
 #include <cstddef>
 #include <string>
 
-#include "common/status.h"
-#include "mapping/semantic_map.h"
+#include "ooe/common/status.h"
+#include "ooe/mapping/semantic_map.h"
 
 namespace ooe::mapping {
 

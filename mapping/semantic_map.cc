@@ -1,6 +1,6 @@
 // Layers, queries and the TSDF integrators of SemanticMap (choices documented in semantic_map.h).
 
-#include "mapping/semantic_map.h"
+#include "ooe/mapping/semantic_map.h"
 
 #include <algorithm>
 #include <atomic>
@@ -9,7 +9,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "mapping/map_impl.h"
+#include "ooe/mapping/map_impl.h"
 
 namespace ooe::mapping {
 

@@ -69,11 +69,11 @@
 #include <string>
 #include <vector>
 
-#include "common/detection_types.h"
-#include "common/frame.h"
-#include "common/geometry.h"
-#include "common/status.h"
-#include "mapping/config.h"
+#include "ooe/common/detection_types.h"
+#include "ooe/common/frame.h"
+#include "ooe/common/geometry.h"
+#include "ooe/common/status.h"
+#include "ooe/mapping/config.h"
 
 namespace ooe::mapping {
 

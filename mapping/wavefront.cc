@@ -6,7 +6,7 @@
 #include <deque>
 #include <unordered_set>
 
-#include "mapping/map_impl.h"
+#include "ooe/mapping/map_impl.h"
 
 namespace ooe::mapping {
 

@@ -1,9 +1,9 @@
-#include "planners/aeos_planner.h"
+#include "ooe/planners/aeos_planner.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "planners/planner_util.h"
+#include "ooe/planners/planner_util.h"
 
 namespace ooe::planners {
 

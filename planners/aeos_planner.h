@@ -23,12 +23,12 @@
 #include <memory>
 #include <vector>
 
-#include "common/rng.h"
-#include "planners/map_view.h"
-#include "planners/node_grid.h"
-#include "planners/planner.h"
-#include "planners/traversability.h"
-#include "planners/visibility.h"
+#include "ooe/common/rng.h"
+#include "ooe/planners/map_view.h"
+#include "ooe/planners/node_grid.h"
+#include "ooe/planners/planner.h"
+#include "ooe/planners/traversability.h"
+#include "ooe/planners/visibility.h"
 
 namespace ooe::planners {
 

@@ -1,6 +1,6 @@
-#include "planners/config.h"
+#include "ooe/planners/config.h"
 
-#include "common/config.h"
+#include "ooe/common/config.h"
 
 namespace ooe::planners {
 

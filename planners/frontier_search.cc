@@ -1,4 +1,4 @@
-#include "planners/frontier_search.h"
+#include "ooe/planners/frontier_search.h"
 
 #include <algorithm>
 #include <cmath>

@@ -30,12 +30,12 @@
 #include <utility>
 #include <vector>
 
-#include "common/geometry.h"
-#include "planners/config.h"
-#include "planners/map_view.h"
-#include "planners/planner.h"
-#include "planners/traversability.h"
-#include "planners/visibility.h"
+#include "ooe/common/geometry.h"
+#include "ooe/planners/config.h"
+#include "ooe/planners/map_view.h"
+#include "ooe/planners/planner.h"
+#include "ooe/planners/traversability.h"
+#include "ooe/planners/visibility.h"
 
 namespace ooe::planners {
 

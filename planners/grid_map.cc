@@ -1,4 +1,4 @@
-#include "planners/grid_map.h"
+#include "ooe/planners/grid_map.h"
 
 #include <algorithm>
 #include <cmath>

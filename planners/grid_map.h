@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "planners/map_view.h"
+#include "ooe/planners/map_view.h"
 
 namespace ooe::planners {
 

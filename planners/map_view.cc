@@ -1,4 +1,4 @@
-#include "planners/map_view.h"
+#include "ooe/planners/map_view.h"
 
 #include <algorithm>
 

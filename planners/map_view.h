@@ -10,8 +10,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/geometry.h"
-#include "mapping/semantic_map.h"
+#include "ooe/common/geometry.h"
+#include "ooe/mapping/semantic_map.h"
 
 namespace ooe::planners {
 

@@ -1,4 +1,4 @@
-#include "planners/node_grid.h"
+#include "ooe/planners/node_grid.h"
 
 #include <algorithm>
 #include <cmath>

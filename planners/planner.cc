@@ -1,11 +1,11 @@
-#include "planners/planner.h"
+#include "ooe/planners/planner.h"
 
 #include <map>
 #include <mutex>
 
-#include "common/status.h"
-#include "planners/aeos_planner.h"
-#include "planners/rrt_star_planner.h"
+#include "ooe/common/status.h"
+#include "ooe/planners/aeos_planner.h"
+#include "ooe/planners/rrt_star_planner.h"
 
 namespace ooe::planners {
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "common/geometry.h"
-#include "common/rng.h"
-#include "planners/config.h"
+#include "ooe/common/geometry.h"
+#include "ooe/common/rng.h"
+#include "ooe/planners/config.h"
 
 namespace ooe::mapping {
 class SemanticMap;

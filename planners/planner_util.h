@@ -5,12 +5,12 @@
 #include <utility>
 #include <vector>
 
-#include "common/timer.h"
-#include "planners/map_view.h"
-#include "planners/planner.h"
-#include "planners/semantic_map_view.h"
-#include "planners/traversability.h"
-#include "planners/visibility.h"
+#include "ooe/common/timer.h"
+#include "ooe/planners/map_view.h"
+#include "ooe/planners/planner.h"
+#include "ooe/planners/semantic_map_view.h"
+#include "ooe/planners/traversability.h"
+#include "ooe/planners/visibility.h"
 
 namespace ooe::planners {
 

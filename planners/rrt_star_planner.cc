@@ -1,4 +1,4 @@
-#include "planners/rrt_star_planner.h"
+#include "ooe/planners/rrt_star_planner.h"
 
 #include <algorithm>
 #include <cassert>
@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "planners/planner_util.h"
+#include "ooe/planners/planner_util.h"
 
 namespace ooe::planners {
 

@@ -1,4 +1,4 @@
-#include "planners/semantic_map_view.h"
+#include "ooe/planners/semantic_map_view.h"
 
 namespace ooe::planners {
 

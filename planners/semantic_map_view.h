@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "planners/map_view.h"
+#include "ooe/planners/map_view.h"
 
 namespace ooe::planners {
 

@@ -1,4 +1,4 @@
-#include "planners/traversability.h"
+#include "ooe/planners/traversability.h"
 
 #include <algorithm>
 #include <array>

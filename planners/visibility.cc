@@ -1,4 +1,4 @@
-#include "planners/visibility.h"
+#include "ooe/planners/visibility.h"
 
 #include <algorithm>
 #include <cassert>

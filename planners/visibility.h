@@ -18,9 +18,9 @@
 
 #include <vector>
 
-#include "common/geometry.h"
-#include "planners/config.h"
-#include "planners/map_view.h"
+#include "ooe/common/geometry.h"
+#include "ooe/planners/config.h"
+#include "ooe/planners/map_view.h"
 
 namespace ooe::planners {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "runner/io.h"
+#include "ooe/runner/io.h"
 
 namespace ooe::runner {
 

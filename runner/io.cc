@@ -1,4 +1,4 @@
-#include "runner/io.h"
+#include "ooe/runner/io.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -10,7 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "common/status.h"
+#include "ooe/common/status.h"
 
 namespace ooe::runner {
 

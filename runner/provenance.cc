@@ -1,4 +1,4 @@
-#include "runner/provenance.h"
+#include "ooe/runner/provenance.h"
 
 #include <unistd.h>
 

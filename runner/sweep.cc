@@ -1,4 +1,4 @@
-#include "runner/sweep.h"
+#include "ooe/runner/sweep.h"
 
 #include <fcntl.h>
 #include <sched.h>
@@ -22,8 +22,8 @@
 #include <sstream>
 #include <thread>
 
-#include "common/status.h"
-#include "runner/provenance.h"
+#include "ooe/common/status.h"
+#include "ooe/runner/provenance.h"
 
 namespace ooe::runner {
 namespace fs = std::filesystem;

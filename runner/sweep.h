@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "runner/io.h"
-#include "scenarios/sweep.h"
+#include "ooe/runner/io.h"
+#include "ooe/scenarios/sweep.h"
 
 namespace ooe::runner {
 

@@ -1,10 +1,10 @@
-#include "runner/sweep_plan.h"
+#include "ooe/runner/sweep_plan.h"
 
 #include <filesystem>
 
-#include "common/status.h"
-#include "planners/planner.h"
-#include "runner/trial.h"
+#include "ooe/common/status.h"
+#include "ooe/planners/planner.h"
+#include "ooe/runner/trial.h"
 
 namespace ooe::runner {
 namespace fs = std::filesystem;

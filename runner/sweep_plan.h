@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "runner/sweep.h"
-#include "scenarios/scenario.h"
-#include "scenarios/sweep.h"
+#include "ooe/runner/sweep.h"
+#include "ooe/scenarios/scenario.h"
+#include "ooe/scenarios/sweep.h"
 
 namespace ooe::runner {
 

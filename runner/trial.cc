@@ -1,4 +1,4 @@
-#include "runner/trial.h"
+#include "ooe/runner/trial.h"
 
 #include <algorithm>
 #include <chrono>
@@ -9,20 +9,20 @@
 #include <memory>
 #include <sstream>
 
-#include "common/frame.h"
-#include "common/rng.h"
-#include "common/status.h"
-#include "common/timer.h"
-#include "detection/detector.h"
-#include "mapping/semantic_map.h"
-#include "planners/planner.h"
-#include "runner/config_json.h"
-#include "runner/provenance.h"
-#include "sim/collision.h"
-#include "sim/depth_noise.h"
-#include "sim/free_space.h"
-#include "sim/renderer.h"
-#include "sim/trajectory.h"
+#include "ooe/common/frame.h"
+#include "ooe/common/rng.h"
+#include "ooe/common/status.h"
+#include "ooe/common/timer.h"
+#include "ooe/detection/detector.h"
+#include "ooe/mapping/semantic_map.h"
+#include "ooe/planners/planner.h"
+#include "ooe/runner/config_json.h"
+#include "ooe/runner/provenance.h"
+#include "ooe/sim/collision.h"
+#include "ooe/sim/depth_noise.h"
+#include "ooe/sim/free_space.h"
+#include "ooe/sim/renderer.h"
+#include "ooe/sim/trajectory.h"
 
 namespace ooe::runner {
 namespace fs = std::filesystem;

@@ -32,8 +32,8 @@
 #include <string>
 #include <vector>
 
-#include "runner/io.h"
-#include "scenarios/scenario.h"
+#include "ooe/runner/io.h"
+#include "ooe/scenarios/scenario.h"
 
 namespace ooe::runner {
 

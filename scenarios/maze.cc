@@ -1,11 +1,11 @@
-#include "scenarios/maze.h"
+#include "ooe/scenarios/maze.h"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "common/rng.h"
-#include "common/status.h"
+#include "ooe/common/rng.h"
+#include "ooe/common/status.h"
 
 namespace ooe::scenarios {
 

@@ -13,9 +13,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/geometry.h"
-#include "scenarios/scenario.h"
-#include "sim/mesh.h"
+#include "ooe/common/geometry.h"
+#include "ooe/scenarios/scenario.h"
+#include "ooe/sim/mesh.h"
 
 namespace ooe::scenarios {
 

@@ -1,4 +1,4 @@
-#include "scenarios/objects.h"
+#include "ooe/scenarios/objects.h"
 
 #include <cmath>
 #include <cstdio>
@@ -7,7 +7,7 @@
 #include <map>
 #include <mutex>
 
-#include "common/status.h"
+#include "ooe/common/status.h"
 
 namespace ooe::scenarios {
 

@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "sim/mesh.h"
+#include "ooe/sim/mesh.h"
 
 namespace ooe::scenarios {
 

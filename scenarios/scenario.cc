@@ -1,5 +1,5 @@
 // Scenario files: YAML -> Scenario with defaults, validation and world building.
-#include "scenarios/scenario.h"
+#include "ooe/scenarios/scenario.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -12,12 +12,12 @@
 #include <set>
 #include <sstream>
 
-#include "common/config.h"
-#include "common/status.h"
-#include "scenarios/maze.h"
-#include "scenarios/objects.h"
-#include "scenarios/scenario_io.h"
-#include "scenarios/yaml_io.h"
+#include "ooe/common/config.h"
+#include "ooe/common/status.h"
+#include "ooe/scenarios/maze.h"
+#include "ooe/scenarios/objects.h"
+#include "ooe/scenarios/scenario_io.h"
+#include "ooe/scenarios/yaml_io.h"
 
 namespace ooe::scenarios {
 

@@ -8,14 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "common/camera.h"
-#include "common/geometry.h"
-#include "common/image.h"
-#include "detection/config.h"
-#include "mapping/config.h"
-#include "planners/config.h"
-#include "sim/config.h"
-#include "sim/mesh.h"
+#include "ooe/common/camera.h"
+#include "ooe/common/geometry.h"
+#include "ooe/common/image.h"
+#include "ooe/detection/config.h"
+#include "ooe/mapping/config.h"
+#include "ooe/planners/config.h"
+#include "ooe/sim/config.h"
+#include "ooe/sim/mesh.h"
 
 namespace ooe::scenarios {
 

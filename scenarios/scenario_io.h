@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "scenarios/scenario.h"
+#include "ooe/scenarios/scenario.h"
 
 namespace ooe::scenarios {
 

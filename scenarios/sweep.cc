@@ -1,5 +1,5 @@
 // Sweep files: scenarios x planners x seeds (grid expansion; format in sweep.h).
-#include "scenarios/sweep.h"
+#include "ooe/scenarios/sweep.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -10,10 +10,10 @@
 #include <set>
 #include <sstream>
 
-#include "common/status.h"
-#include "common/trial_key.h"
-#include "scenarios/scenario_io.h"
-#include "scenarios/yaml_io.h"
+#include "ooe/common/status.h"
+#include "ooe/common/trial_key.h"
+#include "ooe/scenarios/scenario_io.h"
+#include "ooe/scenarios/yaml_io.h"
 
 namespace ooe::scenarios {
 

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/scenario.h"
+#include "ooe/scenarios/scenario.h"
 
 namespace ooe::scenarios {
 

@@ -1,4 +1,4 @@
-#include "scenarios/yaml_io.h"
+#include "ooe/scenarios/yaml_io.h"
 
 #include <algorithm>
 #include <charconv>

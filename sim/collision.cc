@@ -1,4 +1,4 @@
-#include "sim/collision.h"
+#include "ooe/sim/collision.h"
 
 #include <btBulletCollisionCommon.h>
 
@@ -6,8 +6,8 @@
 #include <cmath>
 #include <string>
 
-#include "common/status.h"
-#include "sim/trajectory.h"
+#include "ooe/common/status.h"
+#include "ooe/sim/trajectory.h"
 
 namespace ooe::sim {
 namespace {

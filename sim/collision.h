@@ -9,7 +9,7 @@
 #include <memory>
 #include <optional>
 
-#include "sim/mesh.h"
+#include "ooe/sim/mesh.h"
 
 namespace ooe::sim {
 

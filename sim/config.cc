@@ -1,6 +1,6 @@
-#include "sim/config.h"
+#include "ooe/sim/config.h"
 
-#include "common/config.h"
+#include "ooe/common/config.h"
 
 namespace ooe::sim {
 

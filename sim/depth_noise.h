@@ -13,9 +13,9 @@
 
 #include <cstddef>  // common/image.h uses size_t without including it.
 
-#include "common/image.h"
-#include "common/rng.h"
-#include "sim/config.h"
+#include "ooe/common/image.h"
+#include "ooe/common/rng.h"
+#include "ooe/sim/config.h"
 
 namespace ooe::sim {
 

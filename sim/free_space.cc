@@ -1,4 +1,4 @@
-#include "sim/free_space.h"
+#include "ooe/sim/free_space.h"
 
 #include <algorithm>
 #include <array>

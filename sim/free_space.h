@@ -17,8 +17,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "common/geometry.h"
-#include "sim/mesh.h"
+#include "ooe/common/geometry.h"
+#include "ooe/sim/mesh.h"
 
 namespace ooe::sim {
 

@@ -1,5 +1,5 @@
 // Implementation of sim/mesh.h: assimp import/export of triangle meshes.
-#include "sim/mesh.h"
+#include "ooe/sim/mesh.h"
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -15,8 +15,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "common/config.h"
-#include "common/status.h"
+#include "ooe/common/config.h"
+#include "ooe/common/status.h"
 
 namespace ooe::sim {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "common/geometry.h"
+#include "ooe/common/geometry.h"
 
 namespace ooe::sim {
 

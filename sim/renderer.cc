@@ -1,4 +1,4 @@
-#include "sim/renderer.h"
+#include "ooe/sim/renderer.h"
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
@@ -15,7 +15,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "common/status.h"
+#include "ooe/common/status.h"
 
 namespace ooe::sim {
 namespace {

@@ -35,12 +35,12 @@
 #include <memory>
 #include <vector>
 
-#include "common/camera.h"
-#include "common/frame.h"
-#include "common/geometry.h"
-#include "common/image.h"
-#include "sim/config.h"
-#include "sim/mesh.h"
+#include "ooe/common/camera.h"
+#include "ooe/common/frame.h"
+#include "ooe/common/geometry.h"
+#include "ooe/common/image.h"
+#include "ooe/sim/config.h"
+#include "ooe/sim/mesh.h"
 
 namespace ooe::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/trajectory.h"
+#include "ooe/sim/trajectory.h"
 
 #include <ceres/ceres.h>
 
@@ -8,8 +8,8 @@
 #include <cmath>
 #include <string>
 
-#include "common/geometry.h"
-#include "common/status.h"
+#include "ooe/common/geometry.h"
+#include "ooe/common/status.h"
 
 namespace ooe::sim {
 

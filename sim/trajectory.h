@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/config.h"
+#include "ooe/sim/config.h"
 
 namespace ooe::sim {
 

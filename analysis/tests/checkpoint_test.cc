@@ -4,12 +4,12 @@
 
 #include <filesystem>
 
-#include "analysis/analyze.h"
-#include "analysis/io.h"
-#include "analysis/report.h"
-#include "analysis/tests/fixtures.h"
-#include "mapping/semantic_map.h"
-#include "mapping/tests/test_scenes.h"
+#include "ooe/analysis/analyze.h"
+#include "ooe/analysis/io.h"
+#include "ooe/analysis/report.h"
+#include "ooe/analysis/tests/fixtures.h"
+#include "ooe/mapping/semantic_map.h"
+#include "ooe/mapping/tests/test_scenes.h"
 
 namespace ooe::analysis {
 namespace {

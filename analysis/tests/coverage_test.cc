@@ -7,14 +7,14 @@
 #include <functional>
 #include <memory>
 
-#include "analysis/analyze.h"
-#include "analysis/io.h"
-#include "analysis/report.h"
-#include "analysis/results.h"
-#include "analysis/stats.h"
-#include "analysis/tests/fixtures.h"
-#include "common/status.h"
-#include "mapping/semantic_map.h"
+#include "ooe/analysis/analyze.h"
+#include "ooe/analysis/io.h"
+#include "ooe/analysis/report.h"
+#include "ooe/analysis/results.h"
+#include "ooe/analysis/stats.h"
+#include "ooe/analysis/tests/fixtures.h"
+#include "ooe/common/status.h"
+#include "ooe/mapping/semantic_map.h"
 
 namespace ooe::analysis {
 namespace {

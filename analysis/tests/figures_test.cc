@@ -1,5 +1,5 @@
 // The top view's gray layer and size, and tick labels, on inputs whose answer is known.
-#include "analysis/figures.h"
+#include "ooe/analysis/figures.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <map>
 #include <random>
 
-#include "analysis/io.h"
-#include "analysis/tests/fixtures.h"
+#include "ooe/analysis/io.h"
+#include "ooe/analysis/tests/fixtures.h"
 
 namespace ooe::analysis {
 namespace {

@@ -1,13 +1,13 @@
-#include "analysis/found_times.h"
+#include "ooe/analysis/found_times.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "analysis/analyze.h"
-#include "analysis/tests/fixtures.h"
-#include "common/status.h"
+#include "ooe/analysis/analyze.h"
+#include "ooe/analysis/tests/fixtures.h"
+#include "ooe/common/status.h"
 
 namespace ooe::analysis {
 namespace {

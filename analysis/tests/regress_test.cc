@@ -1,9 +1,9 @@
-#include "analysis/regress.h"
+#include "ooe/analysis/regress.h"
 
 #include <gtest/gtest.h>
 
-#include "analysis/tests/fixtures.h"
-#include "common/status.h"
+#include "ooe/analysis/tests/fixtures.h"
+#include "ooe/common/status.h"
 
 namespace ooe::analysis {
 namespace {

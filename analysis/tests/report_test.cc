@@ -1,4 +1,4 @@
-#include "analysis/report.h"
+#include "ooe/analysis/report.h"
 
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 #include <fstream>
 #include <set>
 
-#include "analysis/io.h"
-#include "analysis/tests/fixtures.h"
+#include "ooe/analysis/io.h"
+#include "ooe/analysis/tests/fixtures.h"
 
 namespace ooe::analysis {
 namespace {

@@ -1,14 +1,14 @@
 // trial.json integers: checked for range before they are converted (a double beyond int's range
 // converts with undefined behaviour), the error naming the file and the key.
-#include "analysis/results.h"
+#include "ooe/analysis/results.h"
 
 #include <gtest/gtest.h>
 
 #include <functional>
 #include <limits>
 
-#include "analysis/tests/fixtures.h"
-#include "common/status.h"
+#include "ooe/analysis/tests/fixtures.h"
+#include "ooe/common/status.h"
 
 namespace ooe::analysis {
 namespace {

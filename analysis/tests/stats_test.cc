@@ -1,4 +1,4 @@
-#include "analysis/stats.h"
+#include "ooe/analysis/stats.h"
 
 #include <gtest/gtest.h>
 

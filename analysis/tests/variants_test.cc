@@ -5,11 +5,11 @@
 
 #include <filesystem>
 
-#include "analysis/analyze.h"
-#include "analysis/io.h"
-#include "analysis/regress.h"
-#include "analysis/report.h"
-#include "analysis/tests/fixtures.h"
+#include "ooe/analysis/analyze.h"
+#include "ooe/analysis/io.h"
+#include "ooe/analysis/regress.h"
+#include "ooe/analysis/report.h"
+#include "ooe/analysis/tests/fixtures.h"
 
 namespace ooe::analysis {
 namespace {

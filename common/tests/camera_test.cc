@@ -1,4 +1,4 @@
-#include "common/camera.h"
+#include "ooe/common/camera.h"
 
 #include <gtest/gtest.h>
 

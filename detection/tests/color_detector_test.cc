@@ -1,18 +1,18 @@
-#include "detection/color_detector.h"
+#include "ooe/detection/color_detector.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "common/rng.h"
-#include "common/status.h"
-#include "detection/ground_truth_detector.h"
-#include "detection/tests/test_frames.h"
+#include "ooe/common/rng.h"
+#include "ooe/common/status.h"
+#include "ooe/detection/ground_truth_detector.h"
+#include "ooe/detection/tests/test_frames.h"
 
 #ifdef OOE_DETECTION_TEST_SIM
-#include "sim/mesh.h"
-#include "sim/renderer.h"
+#include "ooe/sim/mesh.h"
+#include "ooe/sim/renderer.h"
 #endif
 
 namespace ooe::detection {

@@ -1,4 +1,4 @@
-#include "detection/dnn_detector.h"
+#include "ooe/detection/dnn_detector.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "common/rng.h"
-#include "common/status.h"
-#include "detection/tests/test_frames.h"
+#include "ooe/common/rng.h"
+#include "ooe/common/status.h"
+#include "ooe/detection/tests/test_frames.h"
 
 namespace ooe::detection {
 namespace {

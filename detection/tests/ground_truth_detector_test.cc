@@ -1,11 +1,11 @@
-#include "detection/ground_truth_detector.h"
+#include "ooe/detection/ground_truth_detector.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "common/status.h"
-#include "detection/tests/test_frames.h"
+#include "ooe/common/status.h"
+#include "ooe/detection/tests/test_frames.h"
 
 namespace ooe::detection {
 namespace {

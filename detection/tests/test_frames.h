@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/camera.h"
-#include "common/frame.h"
-#include "common/rng.h"
+#include "ooe/common/camera.h"
+#include "ooe/common/frame.h"
+#include "ooe/common/rng.h"
 
 namespace ooe::detection::testing {
 

@@ -15,8 +15,8 @@
 #include <limits>
 #include <new>
 
-#include "mapping/semantic_map.h"
-#include "mapping/tests/test_scenes.h"
+#include "ooe/mapping/semantic_map.h"
+#include "ooe/mapping/tests/test_scenes.h"
 
 // While armed, every allocation is counted and one above kRefuseBytes is refused, so a reader
 // that sizes a buffer from a corrupt field fails the test with bad_alloc instead of taking the

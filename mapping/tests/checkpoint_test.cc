@@ -15,9 +15,9 @@
 #include <set>
 #include <sstream>
 
-#include "mapping/ply.h"
-#include "mapping/semantic_map.h"
-#include "mapping/tests/test_scenes.h"
+#include "ooe/mapping/ply.h"
+#include "ooe/mapping/semantic_map.h"
+#include "ooe/mapping/tests/test_scenes.h"
 
 namespace ooe::mapping {
 namespace {

@@ -11,8 +11,8 @@
 #include <thread>
 #include <vector>
 
-#include "mapping/semantic_map.h"
-#include "mapping/tests/test_scenes.h"
+#include "ooe/mapping/semantic_map.h"
+#include "ooe/mapping/tests/test_scenes.h"
 
 namespace ooe::mapping {
 namespace {

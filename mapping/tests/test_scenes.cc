@@ -1,4 +1,4 @@
-#include "mapping/tests/test_scenes.h"
+#include "ooe/mapping/tests/test_scenes.h"
 
 #include <algorithm>
 #include <cmath>

@@ -6,9 +6,9 @@
 #include <limits>
 #include <vector>
 
-#include "common/camera.h"
-#include "common/frame.h"
-#include "common/geometry.h"
+#include "ooe/common/camera.h"
+#include "ooe/common/frame.h"
+#include "ooe/common/geometry.h"
 
 namespace ooe::mapping::test {
 

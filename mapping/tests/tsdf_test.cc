@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "mapping/semantic_map.h"
-#include "mapping/tests/test_scenes.h"
+#include "ooe/mapping/semantic_map.h"
+#include "ooe/mapping/tests/test_scenes.h"
 
 namespace ooe::mapping {
 namespace {

@@ -1,10 +1,10 @@
-#include "planners/frontier_search.h"
+#include "ooe/planners/frontier_search.h"
 
 #include <gtest/gtest.h>
 
-#include "planners/grid_map.h"
-#include "planners/planner.h"
-#include "planners/rrt_star_planner.h"
+#include "ooe/planners/grid_map.h"
+#include "ooe/planners/planner.h"
+#include "ooe/planners/rrt_star_planner.h"
 
 namespace ooe::planners {
 namespace {

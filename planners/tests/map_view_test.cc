@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "common/rng.h"
-#include "planners/grid_map.h"
-#include "planners/node_grid.h"
+#include "ooe/common/rng.h"
+#include "ooe/planners/grid_map.h"
+#include "ooe/planners/node_grid.h"
 
 namespace ooe::planners {
 namespace {

@@ -1,15 +1,15 @@
-#include "planners/planner.h"
+#include "ooe/planners/planner.h"
 
 #include <gtest/gtest.h>
 
 #include <set>
 #include <tuple>
 
-#include "common/status.h"
-#include "planners/aeos_planner.h"
-#include "planners/grid_map.h"
-#include "planners/rrt_star_planner.h"
-#include "planners/traversability.h"
+#include "ooe/common/status.h"
+#include "ooe/planners/aeos_planner.h"
+#include "ooe/planners/grid_map.h"
+#include "ooe/planners/rrt_star_planner.h"
+#include "ooe/planners/traversability.h"
 
 namespace ooe::planners {
 namespace {

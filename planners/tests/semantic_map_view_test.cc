@@ -1,12 +1,12 @@
 // The planners on the real mapping::SemanticMap, through PlannerInput::map (the runner's path).
-#include "planners/semantic_map_view.h"
+#include "ooe/planners/semantic_map_view.h"
 
 #include <gtest/gtest.h>
 
-#include "common/camera.h"
-#include "common/frame.h"
-#include "mapping/semantic_map.h"
-#include "planners/planner.h"
+#include "ooe/common/camera.h"
+#include "ooe/common/frame.h"
+#include "ooe/mapping/semantic_map.h"
+#include "ooe/planners/planner.h"
 
 namespace ooe::planners {
 namespace {

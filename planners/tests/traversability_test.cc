@@ -1,10 +1,10 @@
-#include "planners/traversability.h"
+#include "ooe/planners/traversability.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "planners/grid_map.h"
+#include "ooe/planners/grid_map.h"
 
 namespace ooe::planners {
 namespace {

@@ -1,10 +1,10 @@
-#include "planners/visibility.h"
+#include "ooe/planners/visibility.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "planners/grid_map.h"
+#include "ooe/planners/grid_map.h"
 
 namespace ooe::planners {
 namespace {

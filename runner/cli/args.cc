@@ -1,4 +1,4 @@
-#include "runner/cli/args.h"
+#include "ooe/runner/cli/args.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "common/status.h"
-#include "scenarios/scenario.h"
+#include "ooe/common/status.h"
+#include "ooe/scenarios/scenario.h"
 
 namespace ooe::cli {
 

@@ -2,10 +2,10 @@
 // stats.json in DIR.
 #include <cstdio>
 
-#include "analysis/analyze.h"
-#include "analysis/io.h"
-#include "runner/cli/args.h"
-#include "runner/provenance.h"
+#include "ooe/analysis/analyze.h"
+#include "ooe/analysis/io.h"
+#include "ooe/runner/cli/args.h"
+#include "ooe/runner/provenance.h"
 
 namespace {
 

@@ -7,18 +7,18 @@
 #include <string>
 #include <vector>
 
-#include "common/rng.h"
-#include "common/status.h"
-#include "detection/detector.h"
-#include "detection/ground_truth_detector.h"
-#include "detection/opencv_image.h"
-#include "runner/cli/args.h"
-#include "runner/config_json.h"
-#include "runner/io.h"
-#include "runner/provenance.h"
-#include "scenarios/scenario.h"
-#include "scenarios/sweep.h"
-#include "sim/renderer.h"
+#include "ooe/common/rng.h"
+#include "ooe/common/status.h"
+#include "ooe/detection/detector.h"
+#include "ooe/detection/ground_truth_detector.h"
+#include "ooe/detection/opencv_image.h"
+#include "ooe/runner/cli/args.h"
+#include "ooe/runner/config_json.h"
+#include "ooe/runner/io.h"
+#include "ooe/runner/provenance.h"
+#include "ooe/scenarios/scenario.h"
+#include "ooe/scenarios/sweep.h"
+#include "ooe/sim/renderer.h"
 
 namespace {
 

@@ -2,8 +2,8 @@
 #include <cstdio>
 #include <string>
 
-#include "runner/cli/args.h"
-#include "runner/sweep.h"
+#include "ooe/runner/cli/args.h"
+#include "ooe/runner/sweep.h"
 
 namespace {
 

@@ -3,10 +3,10 @@
 
 #include <cstdio>
 
-#include "common/status.h"
-#include "mapping/ply.h"
-#include "mapping/semantic_map.h"
-#include "runner/cli/args.h"
+#include "ooe/common/status.h"
+#include "ooe/mapping/ply.h"
+#include "ooe/mapping/semantic_map.h"
+#include "ooe/runner/cli/args.h"
 
 namespace {
 

@@ -6,12 +6,12 @@
 #include <fstream>
 #include <string>
 
-#include "common/status.h"
-#include "runner/cli/args.h"
-#include "scenarios/maze.h"
-#include "scenarios/scenario.h"
-#include "scenarios/scenario_io.h"
-#include "sim/mesh.h"
+#include "ooe/common/status.h"
+#include "ooe/runner/cli/args.h"
+#include "ooe/scenarios/maze.h"
+#include "ooe/scenarios/scenario.h"
+#include "ooe/scenarios/scenario_io.h"
+#include "ooe/sim/mesh.h"
 
 namespace {
 

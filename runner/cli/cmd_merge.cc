@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "common/status.h"
-#include "runner/cli/args.h"
-#include "runner/sweep.h"
+#include "ooe/common/status.h"
+#include "ooe/runner/cli/args.h"
+#include "ooe/runner/sweep.h"
 
 namespace {
 

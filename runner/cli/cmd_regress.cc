@@ -2,11 +2,11 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "analysis/io.h"
-#include "analysis/regress.h"
-#include "common/status.h"
-#include "runner/cli/args.h"
-#include "runner/provenance.h"
+#include "ooe/analysis/io.h"
+#include "ooe/analysis/regress.h"
+#include "ooe/common/status.h"
+#include "ooe/runner/cli/args.h"
+#include "ooe/runner/provenance.h"
 
 namespace {
 

@@ -12,14 +12,14 @@
 #include <string>
 #include <vector>
 
-#include "common/frame.h"
-#include "common/geometry.h"
-#include "common/rng.h"
-#include "common/status.h"
-#include "runner/cli/args.h"
-#include "scenarios/scenario.h"
-#include "sim/depth_noise.h"
-#include "sim/renderer.h"
+#include "ooe/common/frame.h"
+#include "ooe/common/geometry.h"
+#include "ooe/common/rng.h"
+#include "ooe/common/status.h"
+#include "ooe/runner/cli/args.h"
+#include "ooe/scenarios/scenario.h"
+#include "ooe/sim/depth_noise.h"
+#include "ooe/sim/renderer.h"
 
 namespace {
 

@@ -2,10 +2,10 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "analysis/io.h"
-#include "analysis/report.h"
-#include "runner/cli/args.h"
-#include "runner/provenance.h"
+#include "ooe/analysis/io.h"
+#include "ooe/analysis/report.h"
+#include "ooe/runner/cli/args.h"
+#include "ooe/runner/provenance.h"
 
 namespace {
 

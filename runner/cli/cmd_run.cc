@@ -3,11 +3,11 @@
 #include <optional>
 #include <string>
 
-#include "common/status.h"
-#include "runner/cli/args.h"
-#include "runner/sweep.h"
-#include "runner/sweep_plan.h"
-#include "scenarios/scenario.h"
+#include "ooe/common/status.h"
+#include "ooe/runner/cli/args.h"
+#include "ooe/runner/sweep.h"
+#include "ooe/runner/sweep_plan.h"
+#include "ooe/scenarios/scenario.h"
 
 namespace {
 

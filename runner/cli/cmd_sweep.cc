@@ -5,10 +5,10 @@
 #include <cstdlib>
 #include <string>
 
-#include "common/status.h"
-#include "runner/cli/args.h"
-#include "runner/sweep.h"
-#include "runner/sweep_plan.h"
+#include "ooe/common/status.h"
+#include "ooe/runner/cli/args.h"
+#include "ooe/runner/sweep.h"
+#include "ooe/runner/sweep_plan.h"
 
 namespace {
 

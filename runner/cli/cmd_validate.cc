@@ -2,9 +2,9 @@
 #include <cstdio>
 #include <string>
 
-#include "common/status.h"
-#include "runner/cli/args.h"
-#include "scenarios/scenario.h"
+#include "ooe/common/status.h"
+#include "ooe/runner/cli/args.h"
+#include "ooe/scenarios/scenario.h"
 
 namespace {
 

@@ -1,8 +1,8 @@
 #include <cstdio>
 
+#include "ooe/runner/cli/args.h"
+#include "ooe/runner/provenance.h"
 #include "ooe_version.h"
-#include "runner/cli/args.h"
-#include "runner/provenance.h"
 
 namespace {
 

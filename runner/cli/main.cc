@@ -7,9 +7,9 @@
 #include <exception>
 #include <string>
 
-#include "common/status.h"
+#include "ooe/common/status.h"
+#include "ooe/runner/cli/args.h"
 #include "ooe_version.h"
-#include "runner/cli/args.h"
 
 namespace {
 

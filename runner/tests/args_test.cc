@@ -1,8 +1,8 @@
-#include "runner/cli/args.h"
+#include "ooe/runner/cli/args.h"
 
 #include <gtest/gtest.h>
 
-#include "common/status.h"
+#include "ooe/common/status.h"
 
 namespace ooe::cli {
 namespace {

@@ -11,15 +11,15 @@
 #include <memory>
 #include <optional>
 
-#include "detection/detector.h"
-#include "mapping/semantic_map.h"
-#include "planners/planner.h"
-#include "planners/rrt_star_planner.h"
-#include "planners/semantic_map_view.h"
-#include "planners/visibility.h"
-#include "runner/trial.h"
-#include "scenarios/scenario.h"
-#include "sim/renderer.h"
+#include "ooe/detection/detector.h"
+#include "ooe/mapping/semantic_map.h"
+#include "ooe/planners/planner.h"
+#include "ooe/planners/rrt_star_planner.h"
+#include "ooe/planners/semantic_map_view.h"
+#include "ooe/planners/visibility.h"
+#include "ooe/runner/trial.h"
+#include "ooe/scenarios/scenario.h"
+#include "ooe/sim/renderer.h"
 
 namespace ooe::runner {
 namespace {

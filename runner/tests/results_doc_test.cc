@@ -10,11 +10,11 @@
 #include <sstream>
 #include <string>
 
-#include "analysis/analyze.h"
-#include "runner/io.h"
-#include "runner/provenance.h"
-#include "runner/sweep.h"
-#include "runner/sweep_plan.h"
+#include "ooe/analysis/analyze.h"
+#include "ooe/runner/io.h"
+#include "ooe/runner/provenance.h"
+#include "ooe/runner/sweep.h"
+#include "ooe/runner/sweep_plan.h"
 
 namespace ooe::runner {
 namespace {

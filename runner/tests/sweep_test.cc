@@ -1,4 +1,4 @@
-#include "runner/sweep.h"
+#include "ooe/runner/sweep.h"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -17,7 +17,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "common/status.h"
+#include "ooe/common/status.h"
 
 namespace ooe::runner {
 namespace {

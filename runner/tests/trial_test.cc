@@ -1,4 +1,4 @@
-#include "runner/trial.h"
+#include "ooe/runner/trial.h"
 
 #include <gtest/gtest.h>
 
@@ -9,13 +9,13 @@
 #include <memory>
 #include <set>
 
-#include "analysis/found_times.h"
-#include "analysis/results.h"
-#include "common/rng.h"
-#include "common/status.h"
-#include "mapping/semantic_map.h"
-#include "planners/planner.h"
-#include "sim/collision.h"
+#include "ooe/analysis/found_times.h"
+#include "ooe/analysis/results.h"
+#include "ooe/common/rng.h"
+#include "ooe/common/status.h"
+#include "ooe/mapping/semantic_map.h"
+#include "ooe/planners/planner.h"
+#include "ooe/sim/collision.h"
 
 namespace ooe::runner {
 namespace {

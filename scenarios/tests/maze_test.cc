@@ -1,6 +1,6 @@
 // Maze generator: determinism, reachability, size, non-overlapping walls, exposed outward faces,
 // people placement, and the assimp export/import round trip.
-#include "scenarios/maze.h"
+#include "ooe/scenarios/maze.h"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 #include <set>
 #include <sstream>
 
-#include "common/status.h"
-#include "sim/mesh.h"
+#include "ooe/common/status.h"
+#include "ooe/sim/mesh.h"
 
 namespace ooe::scenarios {
 namespace {

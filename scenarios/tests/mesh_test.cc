@@ -1,14 +1,14 @@
 // Mesh loading through assimp: formats, up axis and scale, the default person,
 // and broken/empty/missing files as errors that name the file.
-#include "sim/mesh.h"
+#include "ooe/sim/mesh.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "common/status.h"
-#include "scenarios/objects.h"
+#include "ooe/common/status.h"
+#include "ooe/scenarios/objects.h"
 
 namespace ooe::scenarios {
 namespace {

@@ -7,9 +7,9 @@
 #include <fstream>
 #include <string>
 
-#include "common/status.h"
-#include "scenarios/scenario.h"
-#include "scenarios/scenario_io.h"
+#include "ooe/common/status.h"
+#include "ooe/scenarios/scenario.h"
+#include "ooe/scenarios/scenario_io.h"
 
 namespace ooe::scenarios {
 namespace {

@@ -1,5 +1,5 @@
 // Scenario files: defaults, every kind of bad input, the paper maze, toYaml.
-#include "scenarios/scenario.h"
+#include "ooe/scenarios/scenario.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -8,9 +8,9 @@
 #include <fstream>
 #include <set>
 
-#include "common/status.h"
-#include "scenarios/maze.h"
-#include "scenarios/scenario_io.h"
+#include "ooe/common/status.h"
+#include "ooe/scenarios/maze.h"
+#include "ooe/scenarios/scenario_io.h"
 
 namespace ooe::scenarios {
 namespace {

@@ -1,5 +1,5 @@
 // Sweep files: grid expansion, seeds forms, overrides, and bad input (the format in sweep.h).
-#include "scenarios/sweep.h"
+#include "ooe/scenarios/sweep.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "common/status.h"
+#include "ooe/common/status.h"
 
 namespace ooe::scenarios {
 namespace {

@@ -1,10 +1,10 @@
-#include "sim/collision.h"
+#include "ooe/sim/collision.h"
 
 #include <gtest/gtest.h>
 
-#include "common/status.h"
-#include "sim/tests/test_meshes.h"
-#include "sim/trajectory.h"
+#include "ooe/common/status.h"
+#include "ooe/sim/tests/test_meshes.h"
+#include "ooe/sim/trajectory.h"
 
 namespace ooe::sim {
 namespace {

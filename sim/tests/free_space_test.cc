@@ -1,8 +1,8 @@
-#include "sim/free_space.h"
+#include "ooe/sim/free_space.h"
 
 #include <gtest/gtest.h>
 
-#include "sim/tests/test_meshes.h"
+#include "ooe/sim/tests/test_meshes.h"
 
 namespace ooe::sim {
 namespace {

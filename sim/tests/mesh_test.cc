@@ -1,12 +1,12 @@
 // Vertex clustering (the renderer's object level of detail) against analytic geometry.
 
-#include "sim/mesh.h"
+#include "ooe/sim/mesh.h"
 
 #include <gtest/gtest.h>
 
 #include <set>
 
-#include "sim/tests/test_meshes.h"
+#include "ooe/sim/tests/test_meshes.h"
 
 namespace ooe::sim {
 namespace {

@@ -1,15 +1,15 @@
-#include "sim/renderer.h"
+#include "ooe/sim/renderer.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "common/frame.h"
-#include "common/rng.h"
-#include "common/status.h"
-#include "sim/depth_noise.h"
-#include "sim/tests/test_meshes.h"
+#include "ooe/common/frame.h"
+#include "ooe/common/rng.h"
+#include "ooe/common/status.h"
+#include "ooe/sim/depth_noise.h"
+#include "ooe/sim/tests/test_meshes.h"
 
 namespace ooe::sim {
 namespace {

@@ -8,8 +8,8 @@
 #include <optional>
 #include <vector>
 
-#include "common/geometry.h"
-#include "sim/mesh.h"
+#include "ooe/common/geometry.h"
+#include "ooe/sim/mesh.h"
 
 namespace ooe::sim::testing {
 

@@ -1,12 +1,12 @@
-#include "sim/trajectory.h"
+#include "ooe/sim/trajectory.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "common/geometry.h"
-#include "common/rng.h"
-#include "common/status.h"
+#include "ooe/common/geometry.h"
+#include "ooe/common/rng.h"
+#include "ooe/common/status.h"
 
 namespace ooe::sim {
 namespace {
