@@ -1,6 +1,7 @@
 add_library(ooe_planners
   aeos_planner.cc
   config.cc
+  frontier_planner.cc
   frontier_search.cc
   grid_map.cc
   map_view.cc
@@ -18,5 +19,6 @@ ooe_add_tests(planners ooe::planners
   tests/visibility_test.cc
   tests/traversability_test.cc
   tests/planner_test.cc
+  tests/frontier_planner_test.cc
   tests/frontier_search_test.cc
   tests/semantic_map_view_test.cc)

@@ -52,6 +52,8 @@ bool PlannerConfig::isValid(std::string* why) const {
   if (!(frontier_min_gain > 0)) return invalid(why, "frontier_min_gain", "must be > 0");
   if (!(frontier_blacklist_radius_m >= 0 && frontier_blacklist_radius_m <= 100))
     return invalid(why, "frontier_blacklist_radius_m", "must be in [0, 100]");
+  if (frontier_min_cluster_voxels < 1 || frontier_min_cluster_voxels > 1000000)
+    return invalid(why, "frontier_min_cluster_voxels", "must be in [1, 1000000]");
   if (!(aeos_lambda >= 0)) return invalid(why, "aeos_lambda", "must be >= 0");
   if (!(aeos_gamma >= 0)) return invalid(why, "aeos_gamma", "must be >= 0");
   if (!(aeos_tau >= 0)) return invalid(why, "aeos_tau", "must be >= 0");

@@ -70,6 +70,9 @@ struct PlannerConfig {
   double frontier_min_gain = 1.0;            // A goal must see at least this gain (voxels).
   double frontier_blacklist_radius_m = 1.0;  // A goal reached without a gain of its own is barred
                                              // this far around for the rest of the mission [m].
+  // "frontier" (Yamauchi 1997 in 3-D): frontier voxels in 26-connected clusters of fewer voxels
+  // are ignored (Yamauchi's minimum region size: specks of noise are not worth a flight).
+  int frontier_min_cluster_voxels = 10;
   // "aeos" (Dang et al. 2018 on Bircher et al. 2016).
   double aeos_lambda = 0.5;     // Distance discount lambda (Table III).
   double aeos_gamma = 0.3;      // Object term weight gamma (Table III).
@@ -122,6 +125,8 @@ struct PlannerConfig {
     v("frontier_min_gain", frontier_min_gain, "min. gain of a frontier goal [voxels]");
     v("frontier_blacklist_radius_m", frontier_blacklist_radius_m,
       "goals without gain of their own are barred this far around [m]");
+    v("frontier_min_cluster_voxels", frontier_min_cluster_voxels,
+      "frontier planner: smaller frontier clusters are ignored [voxels]");
     v("aeos_lambda", aeos_lambda, "AEOS distance discount lambda");
     v("aeos_gamma", aeos_gamma, "AEOS object term weight gamma");
     v("aeos_tau", aeos_tau, "AEOS resolution factor tau");

@@ -74,7 +74,8 @@ bool FrontierSearch::isBarred(const Eigen::Vector3d& p) const {
 
 bool FrontierSearch::search(const MapView& map, VisibilityCaster* caster,
                             const Traversability& trav, const Viewpoint& from, double beta,
-                            FrontierGoal* goal, FrontierSearchStats* stats, PlanStats* plan_stats) {
+                            FrontierGoal* goal, FrontierSearchStats* stats, PlanStats* plan_stats,
+                            const FrontierSearchMode& mode) {
   *stats = FrontierSearchStats{};
   stats->barred = barredCount();
 
@@ -94,11 +95,59 @@ bool FrontierSearch::search(const MapView& map, VisibilityCaster* caster,
   map.voxelClasses(lo, d, cls.data());
   int offsets[27];
   for (int k = 0; k < 27; ++k) offsets[k] = lin(k % 3, (k / 3) % 3, k / 9) - lin(1, 1, 1);
-  const int max_steps = std::max(
-      1, std::min(250,
-                  static_cast<int>(std::ceil(config_.frontier_view_distance_m / map.voxelSize()))));
+  const double view_distance_m =
+      mode.view_distance_m > 0 ? mode.view_distance_m : config_.frontier_view_distance_m;
+  const int max_steps =
+      std::max(1, std::min(250, static_cast<int>(std::ceil(view_distance_m / map.voxelSize()))));
   std::vector<uint8_t> steps(nv, 255);
   std::vector<int> wave, next_wave;
+  // Clusters below the minimum size: their voxels are marked and seed nothing.
+  std::vector<uint8_t> small_cluster;
+  if (mode.min_cluster_voxels > 1) {
+    small_cluster.assign(nv, 0);
+    std::vector<uint8_t> is_frontier(nv, 0);
+    for (int z = 1; z + 1 < d.z(); ++z) {
+      const double cz = map.centerOf(lo + VoxelIndex(0, 0, z)).z();
+      if (cz < bounds_.min.z() || cz > bounds_.max.z() || cz > config_.ceiling_m) continue;
+      for (int y = 1; y + 1 < d.y(); ++y)
+        for (int x = 1; x + 1 < d.x(); ++x) {
+          const int i = lin(x, y, z);
+          if (cls[i] != kUnknown || !bounds_.contains(map.centerOf(lo + VoxelIndex(x, y, z))))
+            continue;
+          for (const int o : offsets) {
+            if (cls[i + o] == kFree) {
+              is_frontier[i] = 1;
+              break;
+            }
+          }
+        }
+    }
+    std::vector<uint8_t> seen(nv, 0);
+    std::vector<int> cluster, stack;
+    for (int i = 0; i < nv; ++i) {
+      if (!is_frontier[i] || seen[i]) continue;
+      cluster.clear();
+      stack.assign(1, i);
+      seen[i] = 1;
+      while (!stack.empty()) {
+        const int c = stack.back();
+        stack.pop_back();
+        cluster.push_back(c);
+        for (const int o : offsets) {
+          const int j = c + o;  // Frontier voxels are interior: j stays in the grid.
+          if (is_frontier[j] && !seen[j]) {
+            seen[j] = 1;
+            stack.push_back(j);
+          }
+        }
+      }
+      if (static_cast<int>(cluster.size()) < mode.min_cluster_voxels) {
+        for (const int c : cluster) small_cluster[c] = 1;
+      } else {
+        ++stats->frontier_clusters;
+      }
+    }
+  }
   for (int z = 1; z + 1 < d.z(); ++z) {
     const double cz = map.centerOf(lo + VoxelIndex(0, 0, z)).z();
     if (cz < bounds_.min.z() || cz > bounds_.max.z() || cz > config_.ceiling_m) continue;
@@ -106,6 +155,7 @@ bool FrontierSearch::search(const MapView& map, VisibilityCaster* caster,
       for (int x = 1; x + 1 < d.x(); ++x) {
         const int i = lin(x, y, z);
         if (cls[i] != kUnknown) continue;
+        if (!small_cluster.empty() && small_cluster[i]) continue;
         if (!bounds_.contains(map.centerOf(lo + VoxelIndex(x, y, z)))) continue;
         bool frontier = false;
         for (const int o : offsets) {
@@ -228,6 +278,7 @@ bool FrontierSearch::search(const MapView& map, VisibilityCaster* caster,
           best_score = score;
           best_yaw = yaw;
           best_counts = c;
+          if (mode.nearest) break;  // Dijkstra order: the first acceptable goal is the nearest.
         }
       }
     }

@@ -45,15 +45,29 @@ struct FrontierGoal {
   double gain = 0, gain_expl = 0, gain_obj = 0;  // At the goal, eq. (3)-(5).
 };
 
+// How a search chooses (the defaults are the global layer of "ours" described above).
+struct FrontierSearchMode {
+  // True: the nearest reachable goal (by path length) whose gain reaches frontier_min_gain, as
+  // Yamauchi's frontier explorer flies to the nearest frontier region; false: the best gain per
+  // travel time among the candidates.
+  bool nearest = false;
+  // Frontier voxels in 26-connected clusters of fewer voxels do not make goals (1: every one).
+  int min_cluster_voxels = 1;
+  // A goal lies this close to a frontier voxel through free space [m]; 0: the config's
+  // frontier_view_distance_m.
+  double view_distance_m = 0.0;
+};
+
 // reached and candidates stop counting once a goal is chosen (the evaluation budget spent); a
 // search without a goal counts them all.
 struct FrontierSearchStats {
-  int lattice_points = 0;   // Lattice points in the flight volume.
-  int reached = 0;          // Lattice points reached through seen free space.
-  int frontier_voxels = 0;  // Map-frontier voxels in the bounds under the ceiling.
-  int candidates = 0;       // Reached points near a frontier voxel (barred ones excluded).
-  int evaluated = 0;        // Gains evaluated.
-  int barred = 0;           // Barred goal regions so far.
+  int lattice_points = 0;     // Lattice points in the flight volume.
+  int reached = 0;            // Lattice points reached through seen free space.
+  int frontier_voxels = 0;    // Map-frontier voxels in the bounds under the ceiling.
+  int frontier_clusters = 0;  // Their 26-connected clusters kept (min_cluster_voxels > 1 only).
+  int candidates = 0;         // Reached points near a frontier voxel (barred ones excluded).
+  int evaluated = 0;          // Gains evaluated.
+  int barred = 0;             // Barred goal regions so far.
 };
 
 class FrontierSearch {
@@ -64,7 +78,7 @@ class FrontierSearch {
   // casts read this search's class grid through a memo of their own).
   bool search(const MapView& map, VisibilityCaster* caster, const Traversability& trav,
               const Viewpoint& from, double beta, FrontierGoal* goal, FrontierSearchStats* stats,
-              PlanStats* plan_stats);
+              PlanStats* plan_stats, const FrontierSearchMode& mode = {});
   // Bars goals within frontier_blacklist_radius_m of p for the rest of the mission (a goal that
   // was reached and left the planner at a dead end again: its gain is not observable).
   void bar(const Eigen::Vector3d& p_W) { barred_.push_back(p_W); }

@@ -5,6 +5,7 @@
 
 #include "ooe/common/status.h"
 #include "ooe/planners/aeos_planner.h"
+#include "ooe/planners/frontier_planner.h"
 #include "ooe/planners/rrt_star_planner.h"
 
 namespace ooe::planners {
@@ -49,6 +50,11 @@ void registerBuiltinPlanners() {
                             return std::make_unique<AeosPlanner>(c);
                           },
                           {}};
+    // Yamauchi's nearest-frontier explorer: no object term, so beta is 0 in what it records.
+    registry()["frontier"] = {[](const PlannerContext& c) -> std::unique_ptr<Planner> {
+                                return std::make_unique<FrontierPlanner>(c);
+                              },
+                              [](PlannerConfig* c) { c->object_gain_factor = 0.0; }};
   });
 }
 }  // namespace

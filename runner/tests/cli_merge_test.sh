@@ -14,8 +14,8 @@ set +e
 rc=$?
 set -e
 test "$rc" -eq 3 || { echo "incomplete merge exited $rc, expected 3" >&2; cat "$TMP/err.txt" >&2; exit 1; }
-grep -q "4 planned trial(s) are in no input" "$TMP/err.txt"
-test "$(grep -c '^  missing ' "$TMP/err.txt")" -eq 4
+grep -q "6 planned trial(s) are in no input" "$TMP/err.txt"
+test "$(grep -c '^  missing ' "$TMP/err.txt")" -eq 6
 "$OOE" merge "$TMP/m" "$TMP/s1" "$TMP/s2" --allow-incomplete > /dev/null 2>&1
 "$OOE" sweep "$SWEEP" --out "$TMP/s3" --shard 3/4 --jobs 2 --quiet > /dev/null
 "$OOE" sweep "$SWEEP" --out "$TMP/s4" --shard 4/4 --jobs 2 --quiet > /dev/null

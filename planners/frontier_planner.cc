@@ -1,0 +1,115 @@
+#include "ooe/planners/frontier_planner.h"
+
+#include <cstdio>
+
+#include "ooe/planners/planner_util.h"
+
+namespace ooe::planners {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+FrontierPlanner::FrontierPlanner(const PlannerContext& context)
+    : context_(context),
+      config_(context_.config),
+      trav_(context_.config, context_.bounds_W, context_.start_W),
+      search_(context_.config, context_.bounds_W) {}
+
+PlanResult FrontierPlanner::plan(const PlannerInput& input) {
+  PlanResult result;
+  PlanStats& stats = result.stats;
+  ScopedTimer total(&stats.time_ms);
+  std::unique_ptr<MapView> holder;
+  const MapView* map = resolveView(input, &holder);
+  if (map == nullptr) {
+    result.status = PlanStatus::kFailed;
+    result.message = "no map: PlannerInput has neither view nor a linked SemanticMap";
+    return result;
+  }
+  beginGainStep(config_, context_.bounds_W, map, &caster_, &cache_);
+  setKeepOutFromMap(config_, *map, &trav_);
+  const int checks0 = trav_.checks();
+  const Viewpoint& cur = input.current;
+
+  // 3. Look around (at the start and at each goal reached).
+  if (turns_left_ > 0) {
+    --turns_left_;
+    stats.action = "rotate";
+    result.segment = rotateSegment(config_, cur, 0.5 * kPi);
+    result.status = PlanStatus::kOk;
+    result.message = "looking around";
+    return result;
+  }
+
+  // 1-2. The nearest reachable frontier cluster.
+  const FrontierSearchMode mode{.nearest = true,
+                                .min_cluster_voxels = config_.frontier_min_cluster_voxels,
+                                .view_distance_m = kGoalToFrontierM};
+  FrontierGoal g;
+  bool found = false;
+  {
+    ScopedTimer t(&stats.gain_ms);
+    for (int attempt = 0; attempt <= kMaxResearches; ++attempt) {
+      found =
+          search_.search(*map, caster_.get(), trav_, cur, 0.0, &g, &search_stats_, &stats, mode);
+      if (!found && trav_.hasKeepOut()) {
+        // Boxed in by keep-outs: move on the ESDF's clearance alone for this search.
+        const std::vector<Eigen::Vector3d> keep_out = trav_.keepOut();
+        trav_.setKeepOut({});
+        found =
+            search_.search(*map, caster_.get(), trav_, cur, 0.0, &g, &search_stats_, &stats, mode);
+        trav_.setKeepOut(keep_out);
+      }
+      // The goal just reached, chosen again: its frontier cannot be seen from there.
+      const bool again = found && goal_active_ &&
+                         (g.waypoints.back().position - cur.position).norm() <=
+                             config_.frontier_blacklist_radius_m &&
+                         (goal_W_ - cur.position).norm() <= config_.frontier_blacklist_radius_m;
+      if (!again) break;
+      search_.bar(cur.position);
+      goal_active_ = false;
+      found = false;
+    }
+  }
+  stats.collision_checks = trav_.checks() - checks0;
+  if (!found) {
+    goal_active_ = false;
+    if (++failures_ < 2) {
+      // Once more after another look around: the map may still be catching up.
+      turns_left_ = kQuarterTurns - 1;
+      stats.action = "rotate";
+      result.segment = rotateSegment(config_, cur, 0.5 * kPi);
+      result.status = PlanStatus::kOk;
+      result.message = "no reachable frontier yet: looking around";
+      return result;
+    }
+    char msg[320];
+    std::snprintf(msg, sizeof(msg),
+                  "no reachable frontier: %d frontier voxels in %d clusters of >= %d voxels in the "
+                  "bounds under the ceiling, %d of %d lattice points reached, %d goal candidates "
+                  "(%d evaluated, %d regions barred)",
+                  search_stats_.frontier_voxels, search_stats_.frontier_clusters,
+                  config_.frontier_min_cluster_voxels, search_stats_.reached,
+                  search_stats_.lattice_points, search_stats_.candidates, search_stats_.evaluated,
+                  search_stats_.barred);
+    result.status = PlanStatus::kExhausted;
+    result.message = msg;
+    return result;
+  }
+  failures_ = 0;
+  stats.action = "frontier";
+  stats.best_value = g.gain;
+  stats.best_gain_expl = g.gain_expl;
+  stats.best_gain_obj = 0.0;
+  result.segment.waypoints = g.waypoints;
+  result.segment.cost_s = g.travel_s;
+  goal_active_ = true;
+  goal_W_ = g.waypoints.back().position;
+  turns_left_ = kQuarterTurns;
+  result.status = PlanStatus::kOk;
+  result.message = "flying to the nearest frontier";
+  return result;
+}
+
+}  // namespace ooe::planners

@@ -1,0 +1,132 @@
+// The nearest-frontier baseline on dense test maps whose answer is known: it looks around first,
+// flies to the nearest frontier (not the larger one), ignores specks below the cluster size, and
+// ends exhausted when no frontier is reachable.
+#include "ooe/planners/frontier_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ooe/planners/grid_map.h"
+#include "ooe/planners/planner.h"
+
+namespace ooe::planners {
+namespace {
+
+// A corridor along x in solid rock (y in [0.4, 2.4], z in [0.2, 2.5]) from x = 0.4 to 11.6, seen
+// free except its two ends: the west end (x < 0.8) and the larger east end (x > 10.0). The vehicle
+// is at x = 4: the west frontier is ~3 m away, the east one ~6 m.
+struct Corridor {
+  DenseGridMap map{Eigen::Vector3d(-0.4, -0.4, -0.4), Eigen::Vector3i(66, 20, 16), 0.2};
+  AlignedBox bounds{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(12, 2.8, 2.5)};
+  Viewpoint from{Eigen::Vector3d(4.0, 1.4, 1.2), 0.0};
+  explicit Corridor(bool sealed = false) {
+    map.fillBox({Eigen::Vector3d(-0.4, -0.4, -0.4), Eigen::Vector3d(13, 3.6, 3)},
+                VoxelClass::kOccupied);
+    map.fillBox({Eigen::Vector3d(0.4, 0.4, 0.2), Eigen::Vector3d(11.6, 2.4, 2.5)},
+                VoxelClass::kFree);
+    map.fillBox({Eigen::Vector3d(0.4, 0.4, 0.2), Eigen::Vector3d(0.8, 2.4, 2.5)},
+                VoxelClass::kUnknown);
+    map.fillBox({Eigen::Vector3d(10.0, 0.4, 0.2), Eigen::Vector3d(11.6, 2.4, 2.5)},
+                VoxelClass::kUnknown);
+    if (sealed) {  // Walls in front of both ends: nothing unknown is reachable.
+      for (double x : {1.6, 9.0})
+        map.fillBox({Eigen::Vector3d(x, 0.4, 0.2), Eigen::Vector3d(x + 0.4, 2.4, 2.5)},
+                    VoxelClass::kOccupied);
+    }
+    map.updateEsdf();
+  }
+  PlannerContext context(int min_cluster_voxels = 10) const {
+    PlannerContext c;
+    c.config.frontier_min_cluster_voxels = min_cluster_voxels;
+    c.bounds_W = bounds;
+    c.start_W = from.position;
+    c.seed = 3;
+    return c;
+  }
+};
+
+PlanResult step(Planner& p, const MapView& map, const Viewpoint& at) {
+  PlannerInput in;
+  in.view = &map;
+  in.current = at;
+  return p.plan(in);
+}
+
+// Four quarter turns, each from where the last ended, then the goal.
+PlanResult afterLookingAround(Planner& p, const MapView& map, Viewpoint at) {
+  for (int i = 0; i < 4; ++i) {
+    const PlanResult r = step(p, map, at);
+    EXPECT_EQ(r.status, PlanStatus::kOk);
+    EXPECT_EQ(r.stats.action, "rotate") << "step " << i;
+    EXPECT_EQ(r.segment.waypoints.back().position, at.position);
+    EXPECT_NEAR(std::abs(wrapAngle(r.segment.waypoints.back().yaw_rad - at.yaw_rad)), M_PI / 2,
+                1e-9);
+    at = r.segment.waypoints.back();
+  }
+  return step(p, map, at);
+}
+
+TEST(FrontierPlanner, LooksAroundThenFliesToTheNearestFrontier) {
+  Corridor w;
+  const auto planner = makePlanner("frontier", w.context());
+  const PlanResult r = afterLookingAround(*planner, w.map, w.from);
+  ASSERT_EQ(r.status, PlanStatus::kOk) << r.message;
+  EXPECT_EQ(r.stats.action, "frontier");
+  const Eigen::Vector3d goal = r.segment.waypoints.back().position;
+  // At the west frontier (x < 0.8), within a metre of it: not the larger east end.
+  EXPECT_LT(goal.x(), 0.8 + 1.0 + 0.2) << goal.transpose();
+  EXPECT_GT(r.stats.best_gain_expl, 0.0);
+  EXPECT_EQ(r.stats.best_gain_obj, 0.0);
+  // Then it looks around there again.
+  const PlanResult next = step(*planner, w.map, r.segment.waypoints.back());
+  EXPECT_EQ(next.stats.action, "rotate");
+}
+
+TEST(FrontierPlanner, IgnoresFrontierClustersBelowTheMinimumSize) {
+  // A speck of 2 unknown voxels in the corridor's wall 1 m from the vehicle.
+  Corridor w;
+  w.map.fillBox({Eigen::Vector3d(4.8, 2.4, 1.0), Eigen::Vector3d(5.2, 2.6, 1.2)},
+                VoxelClass::kUnknown);
+  w.map.updateEsdf();
+  for (const int min_cluster : {1, 10}) {
+    const auto planner = makePlanner("frontier", w.context(min_cluster));
+    const PlanResult r = afterLookingAround(*planner, w.map, w.from);
+    ASSERT_EQ(r.status, PlanStatus::kOk) << r.message;
+    const Eigen::Vector3d goal = r.segment.waypoints.back().position;
+    if (min_cluster == 1) {
+      EXPECT_GT(goal.x(), 3.0) << "min 1: the speck is the nearest frontier, " << goal.transpose();
+      EXPECT_LT(goal.x(), 6.5) << goal.transpose();
+    } else {
+      EXPECT_LT(goal.x(), 2.0) << "min 10: the speck is ignored, " << goal.transpose();
+    }
+  }
+}
+
+TEST(FrontierPlanner, EndsExhaustedWhenNoFrontierIsReachable) {
+  Corridor w(true);
+  const auto planner = makePlanner("frontier", w.context());
+  Viewpoint at = w.from;
+  PlanResult r;
+  int steps = 0;
+  for (; steps < 20; ++steps) {
+    r = step(*planner, w.map, at);
+    if (r.status != PlanStatus::kOk) break;
+    EXPECT_EQ(r.stats.action, "rotate");  // Never a flight: there is nowhere to go.
+    at = r.segment.waypoints.back();
+  }
+  ASSERT_EQ(r.status, PlanStatus::kExhausted);
+  EXPECT_NE(r.message.find("no reachable frontier"), std::string::npos) << r.message;
+  EXPECT_EQ(steps, 4 + 4);  // The first look around, one more, then the verdict.
+}
+
+TEST(FrontierPlanner, IsRegisteredWithoutTheObjectTerm) {
+  PlannerConfig c;
+  c.object_gain_factor = 3000;
+  EXPECT_EQ(plannerConfigFor("frontier", c).object_gain_factor, 0.0);
+  const auto names = plannerNames();
+  EXPECT_NE(std::find(names.begin(), names.end(), "frontier"), names.end());
+}
+
+}  // namespace
+}  // namespace ooe::planners
