@@ -113,6 +113,7 @@ void buildWorld(World* w) {
 
 struct Breakdown {
   std::vector<double> total, sampling, collision, gain;
+  std::vector<double> frontier;  // Steps that flew to a frontier (a global search each).
   std::vector<double> nodes, evals;
 };
 
@@ -135,6 +136,7 @@ Breakdown runPlanner(const std::string& name, const World& w, const MapView& vie
     b.gain.push_back(r.stats.gain_ms);
     b.nodes.push_back(r.stats.nodes_in_tree);
     b.evals.push_back(r.stats.gain_evaluations);
+    if (r.stats.action == "frontier") b.frontier.push_back(r.stats.time_ms);
     if (r.status == PlanStatus::kOk && !r.segment.waypoints.empty())
       in.current = r.segment.waypoints.back();
   }
@@ -155,7 +157,7 @@ int main(int argc, char** argv) {
   buildWorld(&w);
   BlockHashView hashed(w.map, w.origin);
   ooe::bench::Suite suite("planners");
-  for (const char* name : {"ours", "volumetric", "aeos"}) {
+  for (const char* name : {"ours", "volumetric", "aeos", "frontier"}) {
     for (int backend = 0; backend < 2; ++backend) {
       const MapView& view = backend == 0 ? static_cast<const MapView&>(w.map) : hashed;
       const std::string tag = std::string(name) + (backend == 0 ? "_grid" : "_hashed");
@@ -167,6 +169,7 @@ int main(int argc, char** argv) {
       suite.addSamples(tag + "_sampling", b.sampling, o);
       suite.addSamples(tag + "_collision", b.collision, o);
       suite.addSamples(tag + "_gain", b.gain, o);
+      if (!b.frontier.empty()) suite.addSamples(tag + "_frontier_search_step", b.frontier, o);
       suite.note(tag + "_steps", std::to_string(b.total.size()));
       suite.note(tag + "_median_nodes", std::to_string(median(b.nodes)));
       suite.note(tag + "_median_gain_evals", std::to_string(median(b.evals)));
