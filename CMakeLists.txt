@@ -95,3 +95,6 @@ if(OOE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 add_subdirectory(fuzz)
+
+# Install rules, the ooe CMake package (find_package(ooe)) and its test install.cmake_export.
+include(cmake/OoeInstall.cmake)

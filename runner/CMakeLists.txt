@@ -8,7 +8,8 @@ add_library(ooe_runner
 add_library(ooe::runner ALIAS ooe_runner)
 target_link_libraries(ooe_runner PUBLIC ooe::scenarios ooe::analysis ooe::sim ooe::detection
                       ooe::mapping ooe::planners ooe::common nlohmann_json::nlohmann_json)
-target_include_directories(ooe_runner PUBLIC ${PROJECT_BINARY_DIR}/generated)
+# Build tree only: the installed ooe_version.h lies beside the runner headers (OoeInstall.cmake).
+target_include_directories(ooe_runner PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 add_dependencies(ooe_runner ooe_version_header)
 
 # The `ooe` command: one file per subcommand under cli/, each registering itself.
