@@ -82,6 +82,30 @@ fi
 "$TMP/consumer/whole_package" | grep -qx "whole_package 9 functions, version 0.1.0" ||
   fail "whole_package printed something else"
 
+# A planner of our own, swept by ooe's machinery beside ours, analysed and reported by the
+# installed ooe: no edit of ooe.
+configure custom "$SRC/examples/custom_planner_sweep"
+cat > "$TMP/custom_sweep.yaml" <<YAML
+scenarios: [$SRC/scenarios/small_maze.yaml]
+planners: [random_hop, ours]
+seeds: [1, 2]
+mission_minutes: 0.3
+YAML
+"$TMP/custom/custom_planner_sweep" "$TMP/custom_sweep.yaml" "$TMP/custom_out" 2 > "$TMP/custom.txt" 2>&1 ||
+  { cat "$TMP/custom.txt" >&2; fail "custom_planner_sweep failed"; }
+grep -q "4 trials run, 0 failed" "$TMP/custom.txt" || fail "custom sweep: $(cat "$TMP/custom.txt")"
+for s in 1 2; do
+  grep -q '"planner": "random_hop"' "$TMP/custom_out/trials/small_maze/random_hop/$s/trial.json" ||
+    fail "no random_hop trial $s"
+done
+grep -q '"hop"' "$TMP/custom_out/trials/small_maze/random_hop/1/trial.json" ||
+  fail "random_hop's actions not recorded"
+"$P/bin/ooe" analyze "$TMP/custom_out" > "$TMP/analyze.txt" 2>&1 ||
+  { cat "$TMP/analyze.txt" >&2; fail "ooe analyze of the custom sweep"; }
+grep -q "ours vs random_hop:" "$TMP/analyze.txt" || fail "analyze: $(cat "$TMP/analyze.txt")"
+"$P/bin/ooe" report "$TMP/custom_out" > /dev/null 2>&1 || fail "ooe report of the custom sweep"
+grep -q "random_hop" "$TMP/custom_out/report/index.html" || fail "report without random_hop"
+
 # Version policy (SameMinorVersion): 0.1.0 satisfies 0.1, not 0.2 nor 0.0.
 mkdir "$TMP/probe"
 cat > "$TMP/probe/CMakeLists.txt" <<'PROBE'
