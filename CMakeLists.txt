@@ -30,8 +30,10 @@ if(OOE_SANITIZE)
     # Out-of-range float-to-int conversions are UB that GCC's UBSan does not check.
     string(APPEND OOE_SANITIZERS ",float-cast-overflow")
   endif()
+  # -O1 -g1, as the sanitizers' documentation advises: fast enough to run, fast to build, and
+  # line tables for the reports (the sanitizer build is a stage of scripts/test and of CI).
   add_compile_options(-fsanitize=${OOE_SANITIZERS} -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=${OOE_SANITIZERS})
 endif()
 if(OOE_WERROR)

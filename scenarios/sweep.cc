@@ -100,6 +100,9 @@ void checkOverrides(const YAML::Node& overrides, int line0, const std::string& k
 }
 
 constexpr size_t kMaxVariants = 10000;
+constexpr const char* kNameFixed =
+    "a variant cannot change the scenario's name (it names the results folder; the variant is "
+    "a folder level of its own)";
 
 // grid: {dotted.key: [values]} -> one variant per combination (first key slowest).
 std::vector<Variant> readGrid(const YAML::Node& grid, int grid_line, ErrorSink* sink) {
@@ -121,12 +124,17 @@ std::vector<Variant> readGrid(const YAML::Node& grid, int grid_line, ErrorSink* 
     const int line = it->first.Mark().line;
     const std::string what = "grid." + d.key;
     d.names = splitKey(d.key);
+    if (d.names.size() == 1 && d.names[0] == "name") {
+      sink->add(line, what, kNameFixed);
+      ok = false;
+      continue;
+    }
     if (std::any_of(d.names.begin(), d.names.end(), [](const auto& n) { return n.empty(); })) {
       sink->add(line, what, "empty key part (write dotted scenario keys: planner.v_max_m_s)");
       ok = false;
       continue;
     }
-    const YAML::Node& values = it->second;
+    const YAML::Node values = it->second;  // A copy: it-> is a temporary proxy.
     if (!values.IsSequence() || values.size() == 0) {
       sink->add(line, what, "expected a non-empty list of values, e.g. [0, 3000]");
       ok = false;
@@ -221,11 +229,14 @@ std::vector<Variant> readVariants(const YAML::Node& variants, int line, ErrorSin
       sink->add(kline, what, "duplicate variant");
       continue;
     }
-    const YAML::Node& o = it->second;
+    const YAML::Node o = it->second;  // A copy: it-> is a temporary proxy.
     if (o.IsNull()) {
       v.overrides_yaml = "{}";  // The sweep's settings as they are: a reference variant.
     } else if (!o.IsMap()) {
       sink->add(kline, what, "expected a mapping of scenario keys ({} for none)");
+      continue;
+    } else if (o["name"].IsDefined()) {
+      sink->add(kline, what + ".name", kNameFixed);
       continue;
     } else {
       Scenario probe;

@@ -213,6 +213,9 @@ TEST(Sweep, BadGridsAndVariantsAreErrorsWithFileAndLine) {
   EXPECT_HAS(errorOf(head + "variants:\n  fast: 3\n"), "variants.fast: expected a mapping");
   EXPECT_HAS(errorOf(head + "variants: [a, b]\n"), ":4: variants: expected a mapping");
   EXPECT_HAS(errorOf(head + "varients: {}\n"), "varients: unknown key");
+  EXPECT_HAS(errorOf(head + "grid:\n  name: [a, b]\n"), ":5: grid.name: a variant cannot change");
+  EXPECT_HAS(errorOf(head + "variants:\n  x: {name: other}\n"),
+             "variants.x.name: a variant cannot change");
   // --set of a key that a variant sets would make the variants equal.
   SweepSpec s = loadSweep(
       writeFile("set_grid.yaml", head + "grid: {detector.ground_truth.max_distance_m: [4, 6]}\n"));
