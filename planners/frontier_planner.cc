@@ -21,14 +21,9 @@ PlanResult FrontierPlanner::plan(const PlannerInput& input) {
   PlanStats& stats = result.stats;
   ScopedTimer total(&stats.time_ms);
   std::unique_ptr<MapView> holder;
-  const MapView* map = resolveView(input, &holder);
-  if (map == nullptr) {
-    result.status = PlanStatus::kFailed;
-    result.message = "no map: PlannerInput has neither view nor a linked SemanticMap";
-    return result;
-  }
-  beginGainStep(config_, context_.bounds_W, map, &caster_, &cache_);
-  setKeepOutFromMap(config_, *map, &trav_);
+  const MapView* map =
+      beginPlanStep(input, config_, context_.bounds_W, &holder, &caster_, &cache_, &trav_, &result);
+  if (map == nullptr) return result;
   const int checks0 = trav_.checks();
   const Viewpoint& cur = input.current;
 

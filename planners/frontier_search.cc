@@ -101,27 +101,33 @@ bool FrontierSearch::search(const MapView& map, VisibilityCaster* caster,
       std::max(1, std::min(250, static_cast<int>(std::ceil(view_distance_m / map.voxelSize()))));
   std::vector<uint8_t> steps(nv, 255);
   std::vector<int> wave, next_wave;
-  // Clusters below the minimum size: their voxels are marked and seed nothing.
-  std::vector<uint8_t> small_cluster;
-  if (mode.min_cluster_voxels > 1) {
-    small_cluster.assign(nv, 0);
-    std::vector<uint8_t> is_frontier(nv, 0);
+  // Each unknown voxel of the grid's interior whose centre lies in the bounds, under the ceiling.
+  const auto forEachUnknownInBounds = [&](const auto& fn) {
     for (int z = 1; z + 1 < d.z(); ++z) {
       const double cz = map.centerOf(lo + VoxelIndex(0, 0, z)).z();
       if (cz < bounds_.min.z() || cz > bounds_.max.z() || cz > config_.ceiling_m) continue;
       for (int y = 1; y + 1 < d.y(); ++y)
         for (int x = 1; x + 1 < d.x(); ++x) {
           const int i = lin(x, y, z);
-          if (cls[i] != kUnknown || !bounds_.contains(map.centerOf(lo + VoxelIndex(x, y, z))))
-            continue;
-          for (const int o : offsets) {
-            if (cls[i + o] == kFree) {
-              is_frontier[i] = 1;
-              break;
-            }
-          }
+          if (cls[i] != kUnknown) continue;
+          if (!bounds_.contains(map.centerOf(lo + VoxelIndex(x, y, z)))) continue;
+          fn(i);
         }
     }
+  };
+  // Clusters below the minimum size: their voxels are marked and seed nothing.
+  std::vector<uint8_t> small_cluster;
+  if (mode.min_cluster_voxels > 1) {
+    small_cluster.assign(nv, 0);
+    std::vector<uint8_t> is_frontier(nv, 0);
+    forEachUnknownInBounds([&](int i) {
+      for (const int o : offsets) {
+        if (cls[i + o] == kFree) {
+          is_frontier[i] = 1;
+          break;
+        }
+      }
+    });
     std::vector<uint8_t> seen(nv, 0);
     std::vector<int> cluster, stack;
     for (int i = 0; i < nv; ++i) {
@@ -148,29 +154,21 @@ bool FrontierSearch::search(const MapView& map, VisibilityCaster* caster,
       }
     }
   }
-  for (int z = 1; z + 1 < d.z(); ++z) {
-    const double cz = map.centerOf(lo + VoxelIndex(0, 0, z)).z();
-    if (cz < bounds_.min.z() || cz > bounds_.max.z() || cz > config_.ceiling_m) continue;
-    for (int y = 1; y + 1 < d.y(); ++y)
-      for (int x = 1; x + 1 < d.x(); ++x) {
-        const int i = lin(x, y, z);
-        if (cls[i] != kUnknown) continue;
-        if (!small_cluster.empty() && small_cluster[i]) continue;
-        if (!bounds_.contains(map.centerOf(lo + VoxelIndex(x, y, z)))) continue;
-        bool frontier = false;
-        for (const int o : offsets) {
-          const int j = i + o;
-          if (cls[j] == kFree) {
-            frontier = true;
-            if (steps[j] == 255) {
-              steps[j] = 1;
-              wave.push_back(j);
-            }
-          }
+  forEachUnknownInBounds([&](int i) {
+    if (!small_cluster.empty() && small_cluster[i]) return;
+    bool frontier = false;
+    for (const int o : offsets) {
+      const int j = i + o;
+      if (cls[j] == kFree) {
+        frontier = true;
+        if (steps[j] == 255) {
+          steps[j] = 1;
+          wave.push_back(j);
         }
-        stats->frontier_voxels += frontier;
       }
-  }
+    }
+    stats->frontier_voxels += frontier;
+  });
   for (int step = 2; step <= max_steps && !wave.empty(); ++step) {
     next_wave.clear();
     for (const int i : wave) {

@@ -45,6 +45,24 @@ inline void setKeepOutFromMap(const PlannerConfig& config, const MapView& map,
   trav->setKeepOut(std::move(centres));
 }
 
+// The start of a planning step shared by the planners: the map view (owned by *holder when
+// adapted), the gain casts' per-step set-up and the step's keep-out. nullptr when the input has no
+// map: then *result is the failed step to return.
+inline const MapView* beginPlanStep(const PlannerInput& input, const PlannerConfig& config,
+                                    const AlignedBox& bounds_W, std::unique_ptr<MapView>* holder,
+                                    std::unique_ptr<VisibilityCaster>* caster, CachedMapView* cache,
+                                    Traversability* trav, PlanResult* result) {
+  const MapView* map = resolveView(input, holder);
+  if (map == nullptr) {
+    result->status = PlanStatus::kFailed;
+    result->message = "no map: PlannerInput has neither view nor a linked SemanticMap";
+    return nullptr;
+  }
+  beginGainStep(config, bounds_W, map, caster, cache);
+  setKeepOutFromMap(config, *map, trav);
+  return map;
+}
+
 // A rotate-in-place segment at the current viewpoint.
 inline Segment rotateSegment(const PlannerConfig& config, const Viewpoint& current, double dyaw) {
   Segment s;

@@ -292,14 +292,9 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
   PlanStats& stats = result.stats;
   ScopedTimer total(&stats.time_ms);
   std::unique_ptr<MapView> holder;
-  map_ = resolveView(input, &holder);
-  if (map_ == nullptr) {
-    result.status = PlanStatus::kFailed;
-    result.message = "no map: PlannerInput has neither view nor a linked SemanticMap";
-    return result;
-  }
-  beginGainStep(config_, context_.bounds_W, map_, &caster_, &cache_);
-  setKeepOutFromMap(config_, *map_, &trav_);
+  map_ =
+      beginPlanStep(input, config_, context_.bounds_W, &holder, &caster_, &cache_, &trav_, &result);
+  if (map_ == nullptr) return result;
   const int checks0 = trav_.checks();
   const Viewpoint& cur = input.current;
 
