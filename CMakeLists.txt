@@ -46,7 +46,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 include(cmake/OoeVersion.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs dnn)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs dnn objdetect)
 find_package(Bullet REQUIRED)
 find_package(assimp REQUIRED)
 find_package(Ceres REQUIRED)

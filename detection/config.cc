@@ -1,5 +1,6 @@
 #include "ooe/detection/config.h"
 
+#include <cmath>
 #include <utility>
 
 #include "ooe/common/config.h"
@@ -86,6 +87,21 @@ bool DnnConfig::isValid(std::string* why) const {
   return true;
 }
 
+bool HogConfig::isValid(std::string* why) const {
+  if (class_name.empty()) return invalid(why, "class_name", "must not be empty");
+  if (!(upscale >= 0.5 && upscale <= 8)) return invalid(why, "upscale", "must be in [0.5, 8]");
+  if (!std::isfinite(hit_threshold)) return invalid(why, "hit_threshold", "must be finite");
+  if (win_stride_px < 1 || win_stride_px > 64)
+    return invalid(why, "win_stride_px", "must be in [1, 64]");
+  if (!(scale_step > 1.0 && scale_step <= 2.0))
+    return invalid(why, "scale_step", "must be in (1, 2]");
+  if (!(group_threshold >= 0 && group_threshold <= 100))
+    return invalid(why, "group_threshold", "must be in [0, 100]");
+  if (!(confidence_scale > 0 && std::isfinite(confidence_scale)))
+    return invalid(why, "confidence_scale", "must be > 0");
+  return true;
+}
+
 bool DetectorConfig::isValid(std::string* why) const {
   std::string inner;
   if (type == "ground_truth") {
@@ -95,8 +111,10 @@ bool DetectorConfig::isValid(std::string* why) const {
   } else if (type == "dnn") {
     if (!dnn.isValid(&inner)) return invalidNested(why, "dnn", inner);
     if (dnn.model_path.empty()) return invalid(why, "dnn.model_path", "is required for type dnn");
+  } else if (type == "hog") {
+    if (!hog.isValid(&inner)) return invalidNested(why, "hog", inner);
   } else {
-    return invalid(why, "type", "must be ground_truth, color or dnn, got '" + type + "'");
+    return invalid(why, "type", "must be ground_truth, color, dnn or hog, got '" + type + "'");
   }
   return true;
 }

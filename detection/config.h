@@ -132,19 +132,46 @@ struct DnnConfig {
   }
 };
 
-struct DetectorConfig {
-  std::string type = "ground_truth";  // ground_truth | color | dnn.
-  GroundTruthConfig ground_truth;     // Used when type is ground_truth.
-  ColorConfig color;                  // Used when type is color.
-  DnnConfig dnn;                      // Used when type is dnn.
+// OpenCV's HOG + linear SVM people detector (Dalal & Triggs 2005, its built-in people model):
+// the paper's "legacy computer vision" option that needs no weights of one's own.
+struct HogConfig {
+  std::string class_name = "person";  // Scenario class of its boxes.
+  double upscale = 2.0;          // Image scale before detection: the model's window is 64 x 128 px,
+                                 // so at 320 x 200 only people over 128 px tall would be seen.
+  double hit_threshold = 0.0;    // SVM margin a window must pass.
+  int win_stride_px = 8;         // Window stride in the scaled image [px].
+  double scale_step = 1.05;      // Pyramid scale between levels.
+  double group_threshold = 2.0;  // Overlapping windows needed to keep a box (OpenCV's grouping).
+  double confidence_scale = 1.0;  // Confidence = 1 - exp(-score / confidence_scale).
 
   bool isValid(std::string* why) const;
   template <class V>
   void visit(V& v) {
-    v("type", type, "detector: ground_truth | color | dnn");
+    v("class_name", class_name, "scenario class of the boxes");
+    v("upscale", upscale, "image scale before detection");
+    v("hit_threshold", hit_threshold, "min. SVM margin of a window");
+    v("win_stride_px", win_stride_px, "window stride [px]");
+    v("scale_step", scale_step, "pyramid scale step");
+    v("group_threshold", group_threshold, "windows needed to keep a box");
+    v("confidence_scale", confidence_scale, "confidence = 1 - exp(-score / confidence_scale)");
+  }
+};
+
+struct DetectorConfig {
+  std::string type = "ground_truth";  // ground_truth | color | dnn | hog.
+  GroundTruthConfig ground_truth;     // Used when type is ground_truth.
+  ColorConfig color;                  // Used when type is color.
+  DnnConfig dnn;                      // Used when type is dnn.
+  HogConfig hog;                      // Used when type is hog.
+
+  bool isValid(std::string* why) const;
+  template <class V>
+  void visit(V& v) {
+    v("type", type, "detector: ground_truth | color | dnn | hog");
     v.section("ground_truth", ground_truth);
     v.section("color", color);
     v.section("dnn", dnn);
+    v.section("hog", hog);
   }
 };
 

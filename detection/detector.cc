@@ -6,6 +6,7 @@
 #include "ooe/detection/color_detector.h"
 #include "ooe/detection/dnn_detector.h"
 #include "ooe/detection/ground_truth_detector.h"
+#include "ooe/detection/hog_detector.h"
 
 namespace ooe::detection {
 
@@ -26,6 +27,7 @@ std::unique_ptr<Detector> makeDetector(const DetectorConfig& config,
     return std::make_unique<GroundTruthDetector>(config.ground_truth, context);
   if (config.type == "color") return std::make_unique<ColorDetector>(config.color, context);
   if (config.type == "dnn") return std::make_unique<DnnDetector>(config.dnn, context);
+  if (config.type == "hog") return std::make_unique<HogDetector>(config.hog, context);
   throw InputError("detector.type: unknown detector '" + config.type + "'");
 }
 

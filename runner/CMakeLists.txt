@@ -23,6 +23,7 @@ ooe_add_tests(runner ooe::runner
   tests/sweep_test.cc
   tests/trial_test.cc
   tests/object_term_test.cc
+  tests/hog_test.cc
   tests/results_doc_test.cc)
 
 # CI's regression check: a small seeded sweep compared with results/baselines/ci_small_maze.json.

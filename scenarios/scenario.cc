@@ -212,7 +212,8 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
   const std::pair<const char*, bool> detector_sections[] = {
       {"ground_truth", isDefault(s.detector.ground_truth)},
       {"color", isDefault(s.detector.color)},
-      {"dnn", isDefault(s.detector.dnn)}};
+      {"dnn", isDefault(s.detector.dnn)},
+      {"hog", isDefault(s.detector.hog)}};
   for (const auto& [name, is_default] : detector_sections) {
     if (!is_default && s.detector.type != name) {
       err(std::string("detector.") + name, "has no effect for detector type " + s.detector.type +

@@ -11,8 +11,7 @@
 #include "ooe/detection/tests/test_frames.h"
 
 #ifdef OOE_DETECTION_TEST_SIM
-#include "ooe/sim/mesh.h"
-#include "ooe/sim/renderer.h"
+#include "ooe/detection/tests/rendered_frames.h"
 #endif
 
 namespace ooe::detection {
@@ -22,16 +21,7 @@ using testing::backgroundFrame;
 using testing::blankFrame;
 using testing::drawHumanoid;
 using testing::shade;
-
-Detection truthBox(const Frame& f) {
-  GroundTruthConfig c;
-  c.noise = false;
-  c.min_visible_px = 1;
-  GroundTruthDetector gt(c, DetectorContext{});
-  const Detections d = gt.detect(f);
-  EXPECT_EQ(d.size(), 1u);
-  return d.empty() ? Detection{} : d[0];
-}
+using testing::truthBox;
 
 TEST(Color, FindsAnOrangeHumanoidWithHighIoU) {
   ColorDetector det(ColorConfig{}, DetectorContext{});
@@ -127,44 +117,7 @@ TEST(Color, UnknownClassIsAnInputErrorNamingTheKey) {
 }
 
 #ifdef OOE_DETECTION_TEST_SIM
-// A quad facing -x (CCW seen from the camera looking along +x) or +z (a floor).
-sim::TriangleMesh quad(Eigen::Vector3f a, Eigen::Vector3f b, Eigen::Vector3f c, Eigen::Vector3f d) {
-  sim::TriangleMesh m;
-  m.vertices = {a, b, c, d};
-  m.triangles = {Eigen::Vector3i(0, 1, 2), Eigen::Vector3i(0, 2, 3)};
-  return m;
-}
-
-sim::TriangleMesh humanMesh() {
-  sim::MeshImportOptions opt;
-  opt.up_axis = "y";
-  sim::TriangleMesh m = sim::loadMesh("/usr/share/assimp/models/Collada/human.zae", opt);
-  AlignedBox b = m.bounds();
-  const Eigen::Vector3d size = b.size();
-  // Scale to 1.75 m tall, feet on z = 0, centred at (3, 0).
-  const double s = 1.75 / size.z();
-  Transformation T = Transformation::Identity();
-  T.linear() *= s;
-  T.translation() = Eigen::Vector3d(3.0, 0.0, 0.0) -
-                    s * Eigen::Vector3d(b.center().x(), b.center().y(), b.min.z());
-  m.transform(T);
-  return m;
-}
-
-Frame renderScene(bool with_person) {
-  // Maze-grey wall 6 m ahead and a floor; camera 1.2 m high looking along +x.
-  const Rgb8 grey{191, 191, 184};
-  sim::TriangleMesh world = quad({6, 5, 0}, {6, -5, 0}, {6, -5, 3}, {6, 5, 3});
-  world.append(quad({-1, -5, 0}, {7, -5, 0}, {7, 5, 0}, {-1, 5, 0}));
-  std::vector<std::pair<sim::TriangleMesh, Rgb8>> objects;
-  if (with_person) objects.push_back({humanMesh(), Rgb8{255, 115, 0}});
-  const sim::Scene scene = sim::makeScene(world, grey, objects);
-  CameraConfig cam;
-  sim::RendererConfig rc;
-  rc.llvmpipe_threads = 1;
-  sim::Renderer renderer(scene, cam, rc);
-  return renderer.render(poseFromXyzYaw(0, 0, 1.2, 0) * cam.T_B_C());
-}
+using testing::renderScene;
 
 TEST(Color, RenderedOrangePersonOverlapsTheGroundTruthBox) {
   const Frame f = renderScene(true);

@@ -7,6 +7,7 @@
 #include "ooe/common/camera.h"
 #include "ooe/common/frame.h"
 #include "ooe/common/rng.h"
+#include "ooe/detection/ground_truth_detector.h"
 
 namespace ooe::detection::testing {
 
@@ -85,6 +86,16 @@ inline void drawHumanoid(Frame* f, int cx, int top, int height, uint64_t seed, i
       f->instance_ids.at(c, r) = instanceIdOfObject(k);
       f->depth_m.at(c, r) = depth_m;
     }
+}
+
+// The box of the one visible object, from the instance ids (no noise).
+inline Detection truthBox(const Frame& f) {
+  GroundTruthConfig c;
+  c.noise = false;
+  c.min_visible_px = 1;
+  GroundTruthDetector gt(c, DetectorContext{});
+  const Detections d = gt.detect(f);
+  return d.empty() ? Detection{} : d[0];
 }
 
 }  // namespace ooe::detection::testing
