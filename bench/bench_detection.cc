@@ -18,8 +18,8 @@
 #include "ooe/detection/color_detector.h"
 #include "ooe/detection/detector.h"
 #include "ooe/detection/dnn_detector.h"
-#include "ooe/detection/hog_detector.h"
 #include "ooe/detection/ground_truth_detector.h"
+#include "ooe/detection/hog_detector.h"
 #include "ooe/detection/tests/test_frames.h"
 
 namespace {
@@ -77,15 +77,13 @@ int main() {
   suite.note("color_boxes_on_frame", std::to_string(color.detect(frame).size()));
   // HOG people detector at its default 2x upscale (a 640 x 400 pyramid) and without it.
   HogDetector hog(HogConfig{}, ctx);
-  suite.run(
-      "hog", [&] { boxes += hog.detect(frame).size(); },
-      {.warmup = 2, .repetitions = 20, .items_per_call = 1, .unit = "frame"});
+  suite.run("hog", [&] { boxes += hog.detect(frame).size(); },
+            {.warmup = 2, .repetitions = 20, .items_per_call = 1, .unit = "frame"});
   HogConfig hog1;
   hog1.upscale = 1.0;
   HogDetector hog_native(hog1, ctx);
-  suite.run(
-      "hog_no_upscale", [&] { boxes += hog_native.detect(frame).size(); },
-      {.warmup = 2, .repetitions = 20, .items_per_call = 1, .unit = "frame"});
+  suite.run("hog_no_upscale", [&] { boxes += hog_native.detect(frame).size(); },
+            {.warmup = 2, .repetitions = 20, .items_per_call = 1, .unit = "frame"});
   suite.compare("color_vs_hog", "color", "hog");
 
   // Decoding alone on a YOLOv3-416 sized output (10647 rows x 85), 20 rows above threshold.
