@@ -383,16 +383,21 @@ ReportFiles writeReport(const Analysis& a, const json& provenance, const std::st
       h << "<h3>Mann&ndash;Whitney U between planners</h3>\n<table><tr><th class=\"l\">a</th>"
            "<th class=\"l\">b</th><th>k</th><th>n<sub>a</sub></th><th>n<sub>b</sub></th>"
            "<th>U<sub>a</sub></th><th>p (two-sided)</th><th class=\"l\">method</th>"
-           "<th>Cliff's &delta;</th></tr>\n";
+           "<th>Cliff's &delta;</th><th>paired p (seeds)</th></tr>\n";
       for (const auto& c : st.comparisons) {
         h << "<tr><td class=\"l\">" << esc(c.label_a) << "</td><td class=\"l\">" << esc(c.label_b)
           << "</td><td>" << c.k << "</td><td>" << c.test.n_a << "</td><td>" << c.test.n_b
           << "</td><td>" << num(c.test.u_a, 1) << "</td><td>" << pValue(c.test.p)
           << "</td><td class=\"l\">" << (c.test.exact ? "exact" : "normal, tie + continuity corr.")
-          << "</td><td>" << num(c.test.cliffs_delta, 3) << "</td></tr>\n";
+          << "</td><td>" << num(c.test.cliffs_delta, 3) << "</td><td>"
+          << (c.paired ? pValue(c.paired->p) + " (" + std::to_string(c.paired->pairs) + ")"
+                       : std::string("&ndash;"))
+          << "</td></tr>\n";
       }
       h << "</table>\n<p>Censored times rank above every observed time (tied with each other). "
-           "&delta; &gt; 0: planner a takes longer.</p>\n";
+           "&delta; &gt; 0: planner a takes longer. Paired: for two variants of one planner, the "
+           "Wilcoxon signed-rank test on the seeds both ran (the same seed draws the same random "
+           "numbers in both).</p>\n";
     }
     h << coverageSection(st, base, options.figure, &out.files);
     bool any_failed = false;

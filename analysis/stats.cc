@@ -88,6 +88,61 @@ Whiskers tukeyWhiskers(const std::vector<CensoredTime>& times, const BoxStats& b
   return w;
 }
 
+WilcoxonSignedRank wilcoxonSignedRank(const std::vector<CensoredTime>& a,
+                                      const std::vector<CensoredTime>& b) {
+  if (a.size() != b.size()) throw std::invalid_argument("wilcoxonSignedRank: unpaired samples");
+  WilcoxonSignedRank r;
+  r.pairs = static_cast<int>(a.size());
+  std::vector<double> d;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const double x = a[i].value_s - b[i].value_s;
+    if (x != 0) d.push_back(x);
+  }
+  const int n = static_cast<int>(d.size());
+  r.nonzero = n;
+  if (n == 0) return r;
+  std::vector<size_t> order(d.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](size_t i, size_t j) { return std::abs(d[i]) < std::abs(d[j]); });
+  std::vector<double> rank(d.size());
+  double tie_term = 0;
+  bool ties = false;
+  for (size_t s = 0; s < order.size();) {
+    size_t e = s;
+    while (e + 1 < order.size() && std::abs(d[order[e + 1]]) == std::abs(d[order[s]])) ++e;
+    const double avg = 0.5 * static_cast<double>(s + e) + 1.0;
+    for (size_t q = s; q <= e; ++q) rank[order[q]] = avg;
+    const double t = static_cast<double>(e - s + 1);
+    if (t > 1) {
+      ties = true;
+      tie_term += t * t * t - t;
+    }
+    s = e + 1;
+  }
+  for (size_t i = 0; i < d.size(); ++i) (d[i] > 0 ? r.w_plus : r.w_minus) += rank[i];
+  const double mean = n * (n + 1) / 4.0;
+  if (!ties && n <= 30) {
+    // Counts of sign patterns by W+ (ranks 1..n): a subset-sum table.
+    const int max_sum = n * (n + 1) / 2;
+    std::vector<double> count(static_cast<size_t>(max_sum) + 1, 0.0);
+    count[0] = 1;
+    for (int k = 1; k <= n; ++k)
+      for (int s = max_sum; s >= k; --s) count[s] += count[s - k];
+    const int w = static_cast<int>(std::lround(std::min(r.w_plus, r.w_minus)));
+    double tail = 0;
+    for (int s = 0; s <= w; ++s) tail += count[s];
+    r.exact = true;
+    r.p = std::min(1.0, 2.0 * tail / std::ldexp(1.0, n));
+    return r;
+  }
+  const double var = n * (n + 1.0) * (2.0 * n + 1.0) / 24.0 - tie_term / 48.0;
+  if (!(var > 0)) return r;
+  r.z = std::max(0.0, (std::abs(r.w_plus - mean) - 0.5) / std::sqrt(var));
+  r.p = std::min(1.0, std::erfc(r.z / std::sqrt(2.0)));
+  return r;
+}
+
 BoxStats boxStatsOf(const std::vector<double>& values) {
   std::vector<CensoredTime> t;
   t.reserve(values.size());
@@ -338,8 +393,21 @@ std::vector<ScenarioStats> computeStats(const std::vector<TrialOutcome>& outcome
           const auto& ta = a.times[static_cast<size_t>(k - 1)];
           const auto& tb = b.times[static_cast<size_t>(k - 1)];
           if (ta.empty() || tb.empty()) continue;
-          s.comparisons.push_back({a.planner, b.planner, a.variant, b.variant, a.label(), b.label(),
-                                   k, mannWhitneyU(ta, tb)});
+          Comparison c{a.planner,   b.planner, a.variant, b.variant,
+                       a.label(),   b.label(), k,         mannWhitneyU(ta, tb),
+                       std::nullopt};
+          if (a.planner == b.planner) {
+            // Matched by seed: the seeds both variants ran.
+            std::vector<CensoredTime> pa, pb;
+            for (size_t x = 0; x < a.seeds.size(); ++x)
+              for (size_t y = 0; y < b.seeds.size(); ++y)
+                if (a.seeds[x] == b.seeds[y]) {
+                  pa.push_back(ta[x]);
+                  pb.push_back(tb[y]);
+                }
+            if (!pa.empty()) c.paired = wilcoxonSignedRank(pa, pb);
+          }
+          s.comparisons.push_back(c);
         }
       }
     }
@@ -402,6 +470,10 @@ json statsToJson(const std::vector<ScenarioStats>& stats, const json& provenance
        "and n <= 30 per sample, else normal approximation with tie and continuity "
        "correction"},
       {"cliffs_delta", "(#(a>b) - #(a<b)) / (n_a n_b); positive: planner_a takes longer"},
+      {"paired",
+       "variants of one planner, matched by seed: Wilcoxon signed-rank, two-sided, censored at "
+       "mission_s, zero differences dropped, average ranks; exact without ties and n <= 30, else "
+       "normal with tie and continuity correction"},
       {"coverage",
        "observed fraction of the explorable free volume; time_to_50 / time_to_90: first "
        "checkpoint with coverage >= 0.5 / 0.9, censored at mission_s when never reached; type 7 "
@@ -467,6 +539,18 @@ json statsToJson(const std::vector<ScenarioStats>& stats, const json& provenance
       jc["p"] = c.test.p;
       jc["method"] = c.test.exact ? "exact" : "normal";
       jc["cliffs_delta"] = c.test.cliffs_delta;
+      if (c.paired) {
+        jc["paired"] = {{"test", "wilcoxon_signed_rank"},
+                        {"pairs", c.paired->pairs},
+                        {"nonzero", c.paired->nonzero},
+                        {"w_plus", c.paired->w_plus},
+                        {"w_minus", c.paired->w_minus},
+                        {"z", c.paired->z},
+                        {"p", c.paired->p},
+                        {"method", c.paired->exact ? "exact" : "normal"}};
+      } else {
+        jc["paired"] = nullptr;
+      }
       comps.push_back(jc);
     }
     js["comparisons"] = comps;

@@ -73,6 +73,27 @@ struct MannWhitney {
 // Throws std::invalid_argument if a sample is empty.
 MannWhitney mannWhitneyU(const std::vector<CensoredTime>& a, const std::vector<CensoredTime>& b);
 
+// Wilcoxon signed-rank test, two-sided, on paired times (a[i] with b[i], the same seed: two
+// variants of one planner draw the same random numbers, so a seed's runs differ only by the
+// variant). Differences a - b with censored values at mission_s; zero differences dropped
+// (Wilcoxon's method), |d| ranked with average ranks for ties. W+ = sum of the ranks of positive
+// differences. p: exact (the distribution of W+ over the 2^n sign patterns) when no |d| ties and
+// n <= 30; else the normal approximation with tie correction
+//   sigma^2 = n (n + 1) (2n + 1) / 24 - sum(t^3 - t) / 48, z = (|W+ - n (n + 1) / 4| - 0.5) /
+//   sigma.
+// n = 0 (all pairs equal): p = 1.
+struct WilcoxonSignedRank {
+  int pairs = 0;    // Pairs compared.
+  int nonzero = 0;  // n: pairs with a difference.
+  double w_plus = 0, w_minus = 0;
+  double z = 0;  // 0 when exact.
+  double p = 1;
+  bool exact = false;
+};
+// Throws std::invalid_argument if the samples differ in length.
+WilcoxonSignedRank wilcoxonSignedRank(const std::vector<CensoredTime>& a,
+                                      const std::vector<CensoredTime>& b);
+
 // Type-7 box statistics of plain (uncensored) values; n = 0 for none.
 BoxStats boxStatsOf(const std::vector<double>& values);
 
@@ -139,6 +160,9 @@ struct Comparison {
   std::string label_a, label_b;  // PlannerStats::label() of each side.
   int k = 0;
   MannWhitney test;
+  // Two variants of one planner run on the same seeds: the paired test on those seeds (the
+  // seeds both sides ran, matched); empty otherwise.
+  std::optional<WilcoxonSignedRank> paired;
 };
 
 struct ScenarioStats {

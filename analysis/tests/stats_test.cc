@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace ooe::analysis {
 namespace {
 
@@ -63,6 +65,46 @@ TEST(Stats, TukeyWhiskersByHand) {
   EXPECT_DOUBLE_EQ(wl.high, 103.0);
   ASSERT_EQ(wl.outliers.size(), 1u);
   EXPECT_DOUBLE_EQ(wl.outliers[0].value_s, 10.0);
+}
+
+// Wilcoxon signed-rank by hand. d = 1..5 (all a > b): W+ = 15, exact two-sided p = 2/32.
+// d = -1, 2, 3, -4, 5, 6: W+ = 16, W- = 5; sign patterns of 1..6 with W+ <= 5 are 10 of 64, so
+// p = 20/64 = 0.3125 (scipy.stats.wilcoxon gives the same). Zero differences are dropped; ties
+// take the normal approximation.
+TEST(Stats, WilcoxonSignedRankByHand) {
+  const auto times = [](std::vector<double> v) {
+    std::vector<CensoredTime> t;
+    for (double x : v) t.push_back({x, false});
+    return t;
+  };
+  const auto zeros = times({100, 100, 100, 100, 100});
+  const WilcoxonSignedRank all = wilcoxonSignedRank(times({101, 102, 103, 104, 105}), zeros);
+  EXPECT_EQ(all.nonzero, 5);
+  EXPECT_DOUBLE_EQ(all.w_plus, 15.0);
+  EXPECT_DOUBLE_EQ(all.w_minus, 0.0);
+  EXPECT_TRUE(all.exact);
+  EXPECT_DOUBLE_EQ(all.p, 2.0 / 32.0);
+  const auto base = times({10, 10, 10, 10, 10, 10, 10});
+  const WilcoxonSignedRank mixed = wilcoxonSignedRank(times({9, 12, 13, 6, 15, 16, 10}), base);
+  EXPECT_EQ(mixed.pairs, 7);
+  EXPECT_EQ(mixed.nonzero, 6);  // The 10 - 10 pair is dropped.
+  EXPECT_DOUBLE_EQ(mixed.w_plus, 16.0);
+  EXPECT_DOUBLE_EQ(mixed.w_minus, 5.0);
+  EXPECT_DOUBLE_EQ(mixed.p, 20.0 / 64.0);
+  // Swapping the sides swaps W+ and W-, not p.
+  const WilcoxonSignedRank swapped = wilcoxonSignedRank(base, times({9, 12, 13, 6, 15, 16, 10}));
+  EXPECT_DOUBLE_EQ(swapped.w_plus, 5.0);
+  EXPECT_DOUBLE_EQ(swapped.p, mixed.p);
+  // Ties in |d| (1, 1, 2, 3): normal approximation; average ranks 1.5, 1.5, 3, 4, W+ = 10,
+  // mean 5, sigma^2 = 4*5*9/24 - (8 - 2)/48 = 7.375, z = (5 - 0.5) / sqrt(7.375).
+  const WilcoxonSignedRank tied = wilcoxonSignedRank(times({1, 1, 2, 3}), times({0, 0, 0, 0}));
+  EXPECT_FALSE(tied.exact);
+  EXPECT_DOUBLE_EQ(tied.w_plus, 10.0);
+  EXPECT_NEAR(tied.z, 4.5 / std::sqrt(7.375), 1e-12);
+  EXPECT_NEAR(tied.p, std::erfc(tied.z / std::sqrt(2.0)), 1e-12);
+  // All equal: nothing to test.
+  EXPECT_DOUBLE_EQ(wilcoxonSignedRank(base, base).p, 1.0);
+  EXPECT_THROW(wilcoxonSignedRank(base, zeros), std::invalid_argument);
 }
 
 TEST(Stats, MannWhitneyExactNoTies) {

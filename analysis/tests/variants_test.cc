@@ -64,6 +64,15 @@ TEST(Variants, GroupsInSweepOrderAndComparisonsWithinAVariantOrAPlanner) {
       EXPECT_EQ(c.variant_b, "b0");
       EXPECT_DOUBLE_EQ(c.test.cliffs_delta, -1.0);  // b3000 always sooner.
       EXPECT_LT(c.test.p, 0.001);                   // Exact test, disjoint samples of 8.
+      // Paired by seed: all 8 differences -300 s, tied: normal approximation, W- = 36.
+      ASSERT_TRUE(c.paired.has_value());
+      EXPECT_EQ(c.paired->pairs, 8);
+      EXPECT_DOUBLE_EQ(c.paired->w_plus, 0.0);
+      EXPECT_DOUBLE_EQ(c.paired->w_minus, 36.0);
+      EXPECT_LT(c.paired->p, 0.02);
+    }
+    if (c.planner_a != c.planner_b) {
+      EXPECT_FALSE(c.paired.has_value());  // Two planners: different random streams, unpaired.
     }
     if (c.planner_a == "aeos" && c.planner_b == "aeos") {
       EXPECT_DOUBLE_EQ(c.test.p, 1.0);

@@ -58,6 +58,7 @@ int runAnalyze(int argc, char** argv) {
         if (first) std::printf("  %s vs %s:", c.label_a.c_str(), c.label_b.c_str());
         std::printf("%s k=%d p=%.3g delta=%+.2f", first ? "" : " |", c.k, c.test.p,
                     c.test.cliffs_delta);
+        if (c.paired) std::printf(" paired p=%.3g", c.paired->p);
         const bool last = i + 1 == s.comparisons.size() ||
                           s.comparisons[i + 1].label_a != c.label_a ||
                           s.comparisons[i + 1].label_b != c.label_b;
