@@ -1,5 +1,6 @@
 #include "ooe/planners/planner.h"
 
+#include <algorithm>
 #include <map>
 #include <mutex>
 
@@ -50,11 +51,18 @@ void registerBuiltinPlanners() {
                             return std::make_unique<AeosPlanner>(c);
                           },
                           {}};
-    // Yamauchi's nearest-frontier explorer: no object term, so beta is 0 in what it records.
+    // Yamauchi's nearest-frontier explorer: no object term, so beta is 0 in what it records. Its
+    // goals lie at the frontier, beside what is only partly mapped (a person's thin arm, labels
+    // still unsure): it keeps clear of every labelled voxel and 0.1 m more of the ESDF (with the
+    // defaults, 4 of 10 runs in one of our mazes touched a person's arm).
     registry()["frontier"] = {[](const PlannerContext& c) -> std::unique_ptr<Planner> {
                                 return std::make_unique<FrontierPlanner>(c);
                               },
-                              [](PlannerConfig* c) { c->object_gain_factor = 0.0; }};
+                              [](PlannerConfig* c) {
+                                c->object_gain_factor = 0.0;
+                                c->object_clearance_min_confidence = 0.0;
+                                c->esdf_margin_m = std::max(c->esdf_margin_m, 0.3);
+                              }};
   });
 }
 }  // namespace

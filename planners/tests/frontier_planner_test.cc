@@ -124,6 +124,8 @@ TEST(FrontierPlanner, IsRegisteredWithoutTheObjectTerm) {
   PlannerConfig c;
   c.object_gain_factor = 3000;
   EXPECT_EQ(plannerConfigFor("frontier", c).object_gain_factor, 0.0);
+  EXPECT_EQ(plannerConfigFor("frontier", c).object_clearance_min_confidence, 0.0);
+  EXPECT_EQ(plannerConfigFor("frontier", c).esdf_margin_m, 0.3);
   const auto names = plannerNames();
   EXPECT_NE(std::find(names.begin(), names.end(), "frontier"), names.end());
 }
