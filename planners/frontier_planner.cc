@@ -46,16 +46,8 @@ PlanResult FrontierPlanner::plan(const PlannerInput& input) {
   {
     ScopedTimer t(&stats.gain_ms);
     for (int attempt = 0; attempt <= kMaxResearches; ++attempt) {
-      found =
-          search_.search(*map, caster_.get(), trav_, cur, 0.0, &g, &search_stats_, &stats, mode);
-      if (!found && trav_.hasKeepOut()) {
-        // Boxed in by keep-outs: move on the ESDF's clearance alone for this search.
-        const std::vector<Eigen::Vector3d> keep_out = trav_.keepOut();
-        trav_.setKeepOut({});
-        found =
-            search_.search(*map, caster_.get(), trav_, cur, 0.0, &g, &search_stats_, &stats, mode);
-        trav_.setKeepOut(keep_out);
-      }
+      found = search_.searchReleasingKeepOut(*map, caster_.get(), &trav_, cur, 0.0, true, &g,
+                                             &search_stats_, &stats, mode);
       // The goal just reached, chosen again: its frontier cannot be seen from there.
       const bool again = found && goal_active_ &&
                          (g.waypoints.back().position - cur.position).norm() <=

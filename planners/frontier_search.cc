@@ -347,4 +347,18 @@ bool FrontierSearch::search(const MapView& map, VisibilityCaster* caster,
   return true;
 }
 
+bool FrontierSearch::searchReleasingKeepOut(const MapView& map, VisibilityCaster* caster,
+                                            Traversability* trav, const Viewpoint& from,
+                                            double beta, bool release_keep_out, FrontierGoal* goal,
+                                            FrontierSearchStats* stats, PlanStats* plan_stats,
+                                            const FrontierSearchMode& mode) {
+  if (search(map, caster, *trav, from, beta, goal, stats, plan_stats, mode)) return true;
+  if (!release_keep_out || !trav->hasKeepOut()) return false;
+  const std::vector<Eigen::Vector3d> keep_out = trav->keepOut();
+  trav->setKeepOut({});
+  const bool found = search(map, caster, *trav, from, beta, goal, stats, plan_stats, mode);
+  trav->setKeepOut(keep_out);
+  return found;
+}
+
 }  // namespace ooe::planners

@@ -79,6 +79,14 @@ class FrontierSearch {
   bool search(const MapView& map, VisibilityCaster* caster, const Traversability& trav,
               const Viewpoint& from, double beta, FrontierGoal* goal, FrontierSearchStats* stats,
               PlanStats* plan_stats, const FrontierSearchMode& mode = {});
+  // search(), and when it finds no goal, `release_keep_out` is set and `trav` keeps clear of
+  // labels, once more on the ESDF's clearance alone: labels on walls beside a person (where the
+  // detector's ray missed its thin body) can leave no way out clear of them. `trav`'s keep-out is
+  // restored after.
+  bool searchReleasingKeepOut(const MapView& map, VisibilityCaster* caster, Traversability* trav,
+                              const Viewpoint& from, double beta, bool release_keep_out,
+                              FrontierGoal* goal, FrontierSearchStats* stats, PlanStats* plan_stats,
+                              const FrontierSearchMode& mode = {});
   // Bars goals within frontier_blacklist_radius_m of p for the rest of the mission (a goal that
   // was reached and left the planner at a dead end again: its gain is not observable).
   void bar(const Eigen::Vector3d& p_W) { barred_.push_back(p_W); }

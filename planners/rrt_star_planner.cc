@@ -374,18 +374,10 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
     FrontierGoal g;
     {
       ScopedTimer t(&stats.gain_ms);
-      bool found =
-          frontier_.search(*map_, caster_.get(), trav_, cur, beta_, &g, &frontier_stats_, &stats);
-      if (!found && frontier_failures_ >= 1 && trav_.hasKeepOut()) {
-        // Boxed in by keep-outs (labels on walls beside a person, where the detector's ray missed
-        // its thin body, can leave no way out clear of them): rather than end the mission, move
-        // on the ESDF's clearance alone for this search.
-        const std::vector<Eigen::Vector3d> keep_out = trav_.keepOut();
-        trav_.setKeepOut({});
-        found =
-            frontier_.search(*map_, caster_.get(), trav_, cur, beta_, &g, &frontier_stats_, &stats);
-        trav_.setKeepOut(keep_out);
-      }
+      // The keep-out released only on the second search in a row without a goal.
+      const bool found =
+          frontier_.searchReleasingKeepOut(*map_, caster_.get(), &trav_, cur, beta_,
+                                           frontier_failures_ >= 1, &g, &frontier_stats_, &stats);
       stats.collision_checks = trav_.checks() - checks0;
       if (!found && ++frontier_failures_ < 2) {
         // Once more after another look around: the map may still be catching up.
