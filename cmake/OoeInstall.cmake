@@ -45,7 +45,7 @@ if(OOE_SANITIZE)
   target_link_options(ooe_common INTERFACE $<INSTALL_INTERFACE:-fsanitize=${OOE_SANITIZERS}>)
 endif()
 
-install(TARGETS ${_ooe_install_targets} ooe
+install(TARGETS ${_ooe_install_targets} ooe ooe_plugin
         EXPORT ooeTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

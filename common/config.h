@@ -8,6 +8,7 @@
 // Helpers for isValid():
 
 #include <string>
+#include <vector>
 
 namespace ooe {
 
@@ -22,6 +23,29 @@ inline bool invalid(std::string* why, const std::string& field, const std::strin
 inline bool invalidNested(std::string* why, const std::string& section, const std::string& inner) {
   if (why != nullptr) *why = section + "." + inner;
   return false;
+}
+
+// The top-level keys of a Config (its visit() names, sections and lists included).
+struct ConfigKeyCollector {
+  std::vector<std::string> keys;
+  template <class T>
+  void operator()(const char* name, T& /*field*/, const char* /*comment*/) {
+    keys.push_back(name);
+  }
+  template <class C>
+  void section(const char* name, C& /*sub*/) {
+    keys.push_back(name);
+  }
+  template <class C>
+  void list(const char* name, std::vector<C>& /*items*/) {
+    keys.push_back(name);
+  }
+};
+template <class C>
+std::vector<std::string> configKeys(C config) {
+  ConfigKeyCollector k;
+  config.visit(k);
+  return k.keys;
 }
 
 }  // namespace ooe

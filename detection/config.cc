@@ -1,5 +1,6 @@
 #include "ooe/detection/config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -114,9 +115,14 @@ bool DetectorConfig::isValid(std::string* why) const {
   } else if (type == "hog") {
     if (!hog.isValid(&inner)) return invalidNested(why, "hog", inner);
   } else {
-    return invalid(why, "type", "must be ground_truth, color, dnn or hog, got '" + type + "'");
+    const std::vector<std::string> types = detectorTypes();
+    if (std::find(types.begin(), types.end(), type) == types.end()) {
+      std::string known;
+      for (const auto& t : types) known += (known.empty() ? "" : ", ") + t;
+      return invalid(why, "type", "must be one of " + known + ", got '" + type + "'");
+    }
   }
-  return true;
+  return sectionsValid(params, why);
 }
 
 }  // namespace ooe::detection

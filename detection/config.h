@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "ooe/common/params.h"
+
 namespace ooe::detection {
 
 // Noise model of the ground-truth detector (detection/ground_truth_detector.h documents it in
@@ -157,21 +159,29 @@ struct HogConfig {
   }
 };
 
+// The parameter sections of detectors registered with parameters of their own (detector.h
+// registerDetector): one `detector.<type>:` section each, with its defaults.
+ParamSections registeredDetectorParams();
+// Every detector type: the built-ins and the registered ones.
+std::vector<std::string> detectorTypes();
+
 struct DetectorConfig {
-  std::string type = "ground_truth";  // ground_truth | color | dnn | hog.
+  std::string type = "ground_truth";  // ground_truth | color | dnn | hog | a registered type.
   GroundTruthConfig ground_truth;     // Used when type is ground_truth.
   ColorConfig color;                  // Used when type is color.
   DnnConfig dnn;                      // Used when type is dnn.
   HogConfig hog;                      // Used when type is hog.
+  ParamSections params = registeredDetectorParams();  // Registered types' own sections.
 
   bool isValid(std::string* why) const;
   template <class V>
   void visit(V& v) {
-    v("type", type, "detector: ground_truth | color | dnn | hog");
+    v("type", type, "detector: ground_truth | color | dnn | hog | a registered type");
     v.section("ground_truth", ground_truth);
     v.section("color", color);
     v.section("dnn", dnn);
     v.section("hog", hog);
+    visitSections(v, params);
   }
 };
 

@@ -1,13 +1,16 @@
 #pragma once
 // The detector interface (paper §III-B): one RGB(-D) frame in, bounding boxes
 // {x, y, w, h (pixels), class, confidence} out, the input of the Wavefront Raycast.
-// Three implementations, chosen by name from the scenario's `detector:` section:
+// Built-in implementations, chosen by name from the scenario's `detector:` section:
 //   ground_truth  boxes from the instance-id image plus a seeded noise model
-//   (ground_truth_detector.h) color         HSV thresholding + morphology + connected components
-//   (color_detector.h) dnn           OpenCV dnn running a Darknet YOLO or an ONNX model
-//   (dnn_detector.h)
+//                 (ground_truth_detector.h)
+//   color         HSV thresholding + morphology + connected components (color_detector.h)
+//   dnn           OpenCV dnn running a Darknet YOLO or an ONNX model (dnn_detector.h)
+//   hog           OpenCV's HOG + linear SVM people detector (hog_detector.h)
+// and any registered with registerDetector() below.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,6 +50,16 @@ class Detector {
 // `detector.dnn.model_path`).
 std::unique_ptr<Detector> makeDetector(const DetectorConfig& config,
                                        const DetectorContext& context);
+
+// Builds a detector of a registered type from the whole (validated) detector config; a
+// registered type reads its own section, config.params.at(type).
+using DetectorFactory =
+    std::function<std::unique_ptr<Detector>(const DetectorConfig&, const DetectorContext&)>;
+// Registers detector `type` (in a user's program, or in a plugin: runner/plugin.h), chosen by
+// `detector.type: <type>`. `params` (may be empty) declares its own `detector.<type>:` section.
+// The type must be a YAML key (lower case, digits, _) and not a built-in's; registering a type
+// again replaces it. Throws std::invalid_argument for a bad type.
+void registerDetector(const std::string& type, DetectorFactory factory, Params params = {});
 
 // Index of `name` in context.classes; throws InputError "<key>: class '<name>' is not one of the
 // scenario's classes" when absent.

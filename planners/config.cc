@@ -61,7 +61,7 @@ bool PlannerConfig::isValid(std::string* why) const {
   if (aeos_n_max < aeos_n_init) return invalid(why, "aeos_n_max", "must be >= aeos_n_init");
   if (aeos_max_samples < aeos_n_max)
     return invalid(why, "aeos_max_samples", "must be >= aeos_n_max");
-  return true;
+  return sectionsValid(params, why);
 }
 
 }  // namespace ooe::planners

@@ -4,7 +4,13 @@
 
 #include <string>
 
+#include "ooe/common/params.h"
+
 namespace ooe::planners {
+
+// The parameter sections of the planners registered with parameters of their own (planner.h
+// registerPlanner): one `planner.<name>:` section each, with its defaults.
+ParamSections registeredPlannerParams();
 
 struct PlannerConfig {
   // Shared.
@@ -80,6 +86,8 @@ struct PlannerConfig {
   int aeos_n_init = 15;         // Min. tree size per step.
   int aeos_n_max = 200;         // Max. tree size before "no gain".
   int aeos_max_samples = 2000;  // Sample cap per step (rejected samples add no node).
+  // Registered planners' own parameters (`planner.<name>:`), by planner name.
+  ParamSections params = registeredPlannerParams();
 
   bool isValid(std::string* why) const;
   template <class V>
@@ -133,6 +141,7 @@ struct PlannerConfig {
     v("aeos_n_init", aeos_n_init, "AEOS min. nodes per step");
     v("aeos_n_max", aeos_n_max, "AEOS max. nodes before no-gain");
     v("aeos_max_samples", aeos_max_samples, "AEOS sample cap per step");
+    visitSections(v, params);
   }
 };
 

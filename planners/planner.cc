@@ -4,6 +4,7 @@
 #include <map>
 #include <mutex>
 
+#include "ooe/common/config.h"
 #include "ooe/common/status.h"
 #include "ooe/planners/aeos_planner.h"
 #include "ooe/planners/frontier_planner.h"
@@ -13,8 +14,11 @@ namespace ooe::planners {
 
 namespace {
 struct Entry {
+  Entry(PlannerFactory f = {}, PlannerPreset p = {}, Params q = {})
+      : factory(std::move(f)), preset(std::move(p)), params(std::move(q)) {}
   PlannerFactory factory;
   PlannerPreset preset;  // Empty: the scenario's config as it is.
+  Params params;         // The planner's own section (empty for the built-ins).
 };
 std::map<std::string, Entry>& registry() {
   static std::map<std::string, Entry> r;
@@ -67,10 +71,26 @@ void registerBuiltinPlanners() {
 }
 }  // namespace
 
-void registerPlanner(const std::string& name, PlannerFactory factory, PlannerPreset preset) {
+void registerPlanner(const std::string& name, PlannerFactory factory, PlannerPreset preset,
+                     Params params) {
+  if (!params.empty()) {
+    // The shared keys, without the sections of planners registered before.
+    PlannerConfig shared;
+    shared.params.clear();
+    checkComponentName("planner", name, configKeys(shared));
+  }
   std::lock_guard<std::mutex> lock(registryMutex());
   registerBuiltinPlanners();
-  registry()[name] = {std::move(factory), std::move(preset)};
+  registry()[name] = {std::move(factory), std::move(preset), std::move(params)};
+}
+
+ParamSections registeredPlannerParams() {
+  std::lock_guard<std::mutex> lock(registryMutex());
+  registerBuiltinPlanners();
+  ParamSections sections;
+  for (const auto& [name, e] : registry())
+    if (!e.params.empty()) sections.emplace(name, e.params);
+  return sections;
 }
 
 std::vector<std::string> plannerNames() {

@@ -90,13 +90,20 @@ class Planner {
   virtual PlanResult plan(const PlannerInput& input) = 0;
 };
 
-// Factory by name: "ours", "volumetric", "aeos", and whatever a user registers.
+// Factory by name: "ours", "volumetric", "aeos", "frontier", and whatever a user registers (in
+// their own program, or in a plugin loaded by `ooe --plugin`: runner/plugin.h).
 using PlannerFactory = std::function<std::unique_ptr<Planner>(const PlannerContext&)>;
 // What a preset changes in the scenario's planner config before its factory sees it.
 using PlannerPreset = std::function<void(PlannerConfig*)>;
 // `preset` (may be empty) is configuration, not a hidden override: plannerConfigFor() returns the
 // config the planner runs with, and the runner records that one (e.g. volumetric = ours, β = 0).
-void registerPlanner(const std::string& name, PlannerFactory factory, PlannerPreset preset = {});
+// `params` (may be empty) declares the planner's own parameters: the scenario's `planner.<name>:`
+// section, read, validated, printed and recorded like the shared keys; the planner reads them as
+// context.config.params.at(name). A planner with parameters needs a name that is a YAML key
+// (lower case, digits, _) and not a shared key; registering a name again replaces it. Throws
+// std::invalid_argument for a bad name.
+void registerPlanner(const std::string& name, PlannerFactory factory, PlannerPreset preset = {},
+                     Params params = {});
 std::vector<std::string> plannerNames();
 // The config planner `name` runs with when the scenario gives `config`: its preset applied.
 // Throws InputError for an unknown name.

@@ -2,6 +2,7 @@ add_library(ooe_runner
   cli/args.cc
   provenance.cc
   io.cc
+  plugin.cc
   sweep.cc
   sweep_plan.cc
   trial.cc)
@@ -15,8 +16,27 @@ add_dependencies(ooe_runner ooe_version_header)
 # The `ooe` command: one file per subcommand under cli/, each registering itself.
 file(GLOB OOE_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_*.cc)
 add_executable(ooe cli/main.cc ${OOE_COMMAND_SOURCES})
-target_link_libraries(ooe PRIVATE ooe::runner)
-set_target_properties(ooe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# Plugins (plugin.h) find ooe's symbols in this executable: every ooe library is linked whole (a
+# plugin may call what ooe itself never does) and the executable exports its symbols.
+set(_ooe_whole)
+foreach(_m common sim detection mapping planners scenarios runner analysis)
+  list(APPEND _ooe_whole ooe_${_m})
+endforeach()
+target_link_libraries(ooe PRIVATE -Wl,--whole-archive ${_ooe_whole} -Wl,--no-whole-archive
+                                  ooe::runner ${CMAKE_DL_LIBS})
+set_target_properties(ooe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+                                     ENABLE_EXPORTS ON)
+
+# ooe::plugin: what a plugin compiles against. Headers only: linking ooe's static libraries into
+# a plugin would give it registries of its own, so its registrations would never reach `ooe`.
+add_library(ooe_plugin INTERFACE)
+add_library(ooe::plugin ALIAS ooe_plugin)
+set_target_properties(ooe_plugin PROPERTIES EXPORT_NAME plugin)
+target_include_directories(ooe_plugin INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(ooe_plugin INTERFACE Eigen3::Eigen)
+target_compile_features(ooe_plugin INTERFACE cxx_std_20)
 
 ooe_add_tests(runner ooe::runner
   tests/args_test.cc
@@ -25,6 +45,24 @@ ooe_add_tests(runner ooe::runner
   tests/object_term_test.cc
   tests/hog_test.cc
   tests/results_doc_test.cc)
+
+# Plugins loaded into `ooe` (examples/plugin; and libraries that are not plugins, or of another
+# version): ooe run/sweep/validate with --plugin and a sweep file's plugins:.
+if(OOE_BUILD_TESTS)
+  add_library(ooe_test_plugin MODULE ${PROJECT_SOURCE_DIR}/examples/plugin/plugin.cc)
+  target_link_libraries(ooe_test_plugin PRIVATE ooe::plugin)
+  add_library(ooe_test_not_a_plugin MODULE tests/plugin_fakes.cc)
+  add_library(ooe_test_other_version MODULE tests/plugin_fakes.cc)
+  target_link_libraries(ooe_test_other_version PRIVATE ooe::plugin)
+  target_compile_definitions(ooe_test_other_version PRIVATE OOE_TEST_OTHER_VERSION)
+  add_dependencies(ooe_test_plugin ooe_version_header)
+  add_dependencies(ooe_test_other_version ooe_version_header)
+  add_test(NAME runner.cli.plugins
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_plugin_test.sh $<TARGET_FILE:ooe>
+                   ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ooe_test_plugin>
+                   $<TARGET_FILE:ooe_test_not_a_plugin> $<TARGET_FILE:ooe_test_other_version>)
+  set_tests_properties(runner.cli.plugins PROPERTIES TIMEOUT 300)
+endif()
 
 # CI's regression check: a small seeded sweep compared with results/baselines/ci_small_maze.json.
 if(OOE_BUILD_TESTS)

@@ -5,6 +5,7 @@
 #include <ctime>
 #include <fstream>
 
+#include "ooe/runner/plugin.h"
 #include "ooe_version.h"
 
 namespace ooe::runner {
@@ -16,6 +17,14 @@ nlohmann::ordered_json provenanceJson(const Provenance& p) {
   j["host"] = p.host;
   j["cpu"] = p.cpu;
   j["date_utc"] = p.date_utc;
+  // The plugins that may have run (the components they add are named in the config).
+  const std::vector<LoadedPlugin> loaded = loadedPlugins();
+  if (!loaded.empty()) {
+    nlohmann::ordered_json arr = nlohmann::ordered_json::array();
+    for (const LoadedPlugin& l : loaded)
+      arr.push_back({{"path", l.path}, {"version", l.version}, {"git_hash", l.git_hash}});
+    j["plugins"] = arr;
+  }
   return j;
 }
 

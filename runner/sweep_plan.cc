@@ -4,6 +4,7 @@
 
 #include "ooe/common/status.h"
 #include "ooe/planners/planner.h"
+#include "ooe/runner/plugin.h"
 #include "ooe/runner/trial.h"
 
 namespace ooe::runner {
@@ -38,6 +39,8 @@ void addScenario(LoadedSweep* out, const scenarios::Scenario& sc, const std::str
 }  // namespace
 
 LoadedSweep loadSweepPlan(const std::string& sweep_path, const std::vector<std::string>& sets) {
+  // Its plugins first: they add planner names and scenario sections that the rest may use.
+  for (const std::string& plugin : scenarios::sweepPlugins(sweep_path)) loadPlugin(plugin);
   scenarios::SweepSpec spec = scenarios::loadSweep(sweep_path);
   scenarios::addSetOverrides(sets, "--set", &spec);
   for (const auto& p : spec.planners) checkPlannerName(p, sweep_path + ": planners");

@@ -15,6 +15,9 @@ ooe_add_tests(scenarios ooe::scenarios
   tests/scenario_test.cc
   tests/sweep_test.cc)
 
+# Registering components changes every scenario in the process: their own binary.
+ooe_add_tests(scenarios_registry ooe::scenarios tests/registry_test.cc)
+
 # The `ooe maze` / `ooe validate` commands end to end (the ooe target is defined in runner/).
 if(OOE_BUILD_TESTS)
   add_test(NAME scenarios.cli.maze_and_validate

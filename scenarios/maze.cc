@@ -14,35 +14,6 @@ namespace {
 // Face of a box: axis a (0 x, 1 y, 2 z) and side (+1 max, -1 min).
 enum Face { kMinX = 0, kMaxX, kMinY, kMaxY, kMinZ, kMaxZ };
 
-// Appends the faces of `box` whose bit is set in `faces` (bit f for Face f), each as two triangles
-// CCW seen from outside, with the face normal on its four vertices.
-void addBox(const AlignedBox& box, unsigned faces, sim::TriangleMesh* mesh) {
-  for (int f = 0; f < 6; ++f) {
-    if ((faces & (1u << f)) == 0) continue;
-    const int a = f / 2;
-    const bool positive = (f % 2) == 1;
-    // u x v = outward normal: cyclic order for +, swapped for -.
-    int u = (a + 1) % 3, v = (a + 2) % 3;
-    if (!positive) std::swap(u, v);
-    Eigen::Vector3f n = Eigen::Vector3f::Zero();
-    n[a] = positive ? 1.f : -1.f;
-    const double fixed = positive ? box.max[a] : box.min[a];
-    const int base = static_cast<int>(mesh->vertices.size());
-    const double us[4] = {box.min[u], box.max[u], box.max[u], box.min[u]};
-    const double vs[4] = {box.min[v], box.min[v], box.max[v], box.max[v]};
-    for (int k = 0; k < 4; ++k) {
-      Eigen::Vector3d p;
-      p[a] = fixed;
-      p[u] = us[k];
-      p[v] = vs[k];
-      mesh->vertices.push_back(p.cast<float>());
-      mesh->normals.push_back(n);
-    }
-    mesh->triangles.emplace_back(base, base + 1, base + 2);
-    mesh->triangles.emplace_back(base, base + 2, base + 3);
-  }
-}
-
 constexpr unsigned kAllFaces = 0x3f;
 
 }  // namespace
@@ -161,7 +132,7 @@ Maze generateMaze(const MazeConfig& config) {
   if (config.floor) {
     maze.floor_box_W.min = Eigen::Vector3d(0, 0, -kFloorThicknessM);
     maze.floor_box_W.max = Eigen::Vector3d(W, H, 0);
-    addBox(maze.floor_box_W, kAllFaces, &maze.mesh_W);
+    sim::appendBox(maze.floor_box_W, &maze.mesh_W, kAllFaces);
   }
   const unsigned side_faces = (1u << kMinY) | (1u << kMaxY) | (1u << kMaxZ) | bottom;
   for (int j = 0; j <= R; ++j) {
@@ -170,7 +141,7 @@ Maze generateMaze(const MazeConfig& config) {
       if (!hPanel(j, i)) continue;
       const AlignedBox b = box(span(i, C, W).second, span(i + 1, C, W).first, y0, y1);
       maze.wall_boxes_W.push_back(b);
-      addBox(b, side_faces, &maze.mesh_W);  // Ends touch posts: not emitted.
+      sim::appendBox(b, &maze.mesh_W, side_faces);  // Ends touch posts: not emitted.
     }
   }
   const unsigned front_faces = (1u << kMinX) | (1u << kMaxX) | (1u << kMaxZ) | bottom;
@@ -180,7 +151,7 @@ Maze generateMaze(const MazeConfig& config) {
       if (!vPanel(i, j)) continue;
       const AlignedBox b = box(x0, x1, span(j, R, H).second, span(j + 1, R, H).first);
       maze.wall_boxes_W.push_back(b);
-      addBox(b, front_faces, &maze.mesh_W);
+      sim::appendBox(b, &maze.mesh_W, front_faces);
     }
   }
   for (int j = 0; j <= R; ++j) {
@@ -197,7 +168,7 @@ Maze generateMaze(const MazeConfig& config) {
       const auto [y0, y1] = span(j, R, H);
       const AlignedBox b = box(x0, x1, y0, y1);
       maze.wall_boxes_W.push_back(b);
-      addBox(b, faces, &maze.mesh_W);
+      sim::appendBox(b, &maze.mesh_W, faces);
     }
   }
   return maze;

@@ -13,31 +13,6 @@ namespace ooe::scenarios {
 
 namespace {
 
-// Appends a closed box (CCW from outside, face normals).
-void addBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, sim::TriangleMesh* mesh) {
-  for (int f = 0; f < 6; ++f) {
-    const int a = f / 2;
-    const bool positive = f % 2 == 1;
-    int u = (a + 1) % 3, v = (a + 2) % 3;
-    if (!positive) std::swap(u, v);
-    Eigen::Vector3f n = Eigen::Vector3f::Zero();
-    n[a] = positive ? 1.f : -1.f;
-    const int base = static_cast<int>(mesh->vertices.size());
-    const double us[4] = {lo[u], hi[u], hi[u], lo[u]};
-    const double vs[4] = {lo[v], lo[v], hi[v], hi[v]};
-    for (int k = 0; k < 4; ++k) {
-      Eigen::Vector3d p;
-      p[a] = positive ? hi[a] : lo[a];
-      p[u] = us[k];
-      p[v] = vs[k];
-      mesh->vertices.push_back(p.cast<float>());
-      mesh->normals.push_back(n);
-    }
-    mesh->triangles.emplace_back(base, base + 1, base + 2);
-    mesh->triangles.emplace_back(base, base + 2, base + 3);
-  }
-}
-
 struct Cache {
   std::mutex mutex;
   std::map<std::string, std::pair<sim::TriangleMesh, bool>> meshes;  // path -> (mesh, fallback).
@@ -52,14 +27,17 @@ Cache& cache() {
 
 sim::TriangleMesh boxHumanoid() {
   sim::TriangleMesh m;
+  const auto box = [&m](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    sim::appendBox(AlignedBox{lo, hi}, &m);
+  };
   // Normalised to height 1 (proportions of a standing adult), facing +x.
-  addBox({-0.06, -0.14, 0.0}, {0.06, -0.03, 0.47}, &m);   // Left leg.
-  addBox({-0.06, 0.03, 0.0}, {0.06, 0.14, 0.47}, &m);     // Right leg.
-  addBox({-0.09, -0.17, 0.47}, {0.09, 0.17, 0.82}, &m);   // Torso.
-  addBox({-0.05, -0.25, 0.45}, {0.05, -0.17, 0.80}, &m);  // Left arm.
-  addBox({-0.05, 0.17, 0.45}, {0.05, 0.25, 0.80}, &m);    // Right arm.
-  addBox({-0.05, -0.04, 0.82}, {0.05, 0.04, 0.86}, &m);   // Neck.
-  addBox({-0.07, -0.065, 0.86}, {0.07, 0.065, 1.0}, &m);  // Head.
+  box({-0.06, -0.14, 0.0}, {0.06, -0.03, 0.47});   // Left leg.
+  box({-0.06, 0.03, 0.0}, {0.06, 0.14, 0.47});     // Right leg.
+  box({-0.09, -0.17, 0.47}, {0.09, 0.17, 0.82});   // Torso.
+  box({-0.05, -0.25, 0.45}, {0.05, -0.17, 0.80});  // Left arm.
+  box({-0.05, 0.17, 0.45}, {0.05, 0.25, 0.80});    // Right arm.
+  box({-0.05, -0.04, 0.82}, {0.05, 0.04, 0.86});   // Neck.
+  box({-0.07, -0.065, 0.86}, {0.07, 0.065, 1.0});  // Head.
   return m;
 }
 

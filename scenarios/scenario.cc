@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "ooe/common/config.h"
 #include "ooe/common/status.h"
@@ -167,16 +169,49 @@ sim::TriangleMesh cachedWorldMesh(const std::string& path, const sim::MeshImport
   return mesh;
 }
 
-// The world mesh for validation and loadWorld: the maze (with its wall boxes) or the user mesh.
+struct WorldEntry {
+  WorldEntry(WorldSource b = {}, Params p = {}) : build(std::move(b)), params(std::move(p)) {}
+  WorldSource build;
+  Params params;  // The type's own section (empty for maze and mesh: they have Config structs).
+};
+std::map<std::string, WorldEntry>& worldRegistry() {
+  static std::map<std::string, WorldEntry> r;
+  return r;
+}
+std::mutex& worldRegistryMutex() {
+  static std::mutex m;
+  return m;
+}
+// The built-ins, on first use (static registrars in a static library can be dropped).
+void registerBuiltinWorlds() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    worldRegistry()["maze"] = {[](const WorldSpec& w, const WorldSourceContext&) {
+      Maze maze = generateMaze(w.maze);
+      return WorldGeometry{std::move(maze.mesh_W), std::move(maze.wall_boxes_W)};
+    }};
+    worldRegistry()["mesh"] = {[](const WorldSpec& w, const WorldSourceContext&) {
+      return WorldGeometry{cachedWorldMesh(w.mesh, w.import), {}};
+    }};
+  });
+}
+WorldSource findWorldSource(const std::string& type) {
+  std::lock_guard<std::mutex> lock(worldRegistryMutex());
+  registerBuiltinWorlds();
+  const auto it = worldRegistry().find(type);
+  return it == worldRegistry().end() ? WorldSource() : it->second.build;
+}
+
+// The world mesh for validation and loadWorld, from the source that world.type names.
 void buildWorldMesh(const Scenario& s, sim::TriangleMesh* mesh, std::vector<AlignedBox>* walls) {
-  if (s.world.type == "maze") {
-    Maze maze = generateMaze(s.world.maze);
-    *mesh = std::move(maze.mesh_W);
-    *walls = std::move(maze.wall_boxes_W);
-  } else {
-    *mesh = cachedWorldMesh(s.world.mesh, s.world.import);
-    walls->clear();
+  const WorldSource build = findWorldSource(s.world.type);
+  if (!build) throw InputError("world.type: unknown world source '" + s.world.type + "'");
+  WorldGeometry g = build(s.world, WorldSourceContext{s.base_dir});
+  if (g.mesh_W.triangles.empty() && s.world.type != "mesh") {
+    throw InputError("world source '" + s.world.type + "' built no triangles");
   }
+  *mesh = std::move(g.mesh_W);
+  *walls = std::move(g.wall_boxes_W);
 }
 
 void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink) {
@@ -191,8 +226,13 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
     if (!classes.insert(c).second) err("classes", "duplicate class '" + c + "'");
   }
   // World.
-  if (s.world.type != "maze" && s.world.type != "mesh") {
-    err("world.type", "must be maze or mesh, got '" + s.world.type + "'");
+  const std::vector<std::string> world_types = worldTypes();
+  const bool known_world =
+      std::find(world_types.begin(), world_types.end(), s.world.type) != world_types.end();
+  if (!known_world) {
+    std::string known;
+    for (const auto& t : world_types) known += (known.empty() ? "" : ", ") + t;
+    err("world.type", "must be one of " + known + ", got '" + s.world.type + "'");
   }
   // A key that has no effect for the world's type is an error, never ignored (a resolved file
   // from toYaml lists every key with its default: only values that differ count).
@@ -200,13 +240,40 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
     decltype(section) fresh;
     return yamlio::writeConfig(section) == yamlio::writeConfig(fresh);
   };
+  const auto sameValues = [](Params a, Params b) {
+    return yamlio::writeConfig(a) == yamlio::writeConfig(b);
+  };
   if (s.world.type == "maze") {
     if (!s.world.mesh.empty())
       err("world.mesh", "has no effect for world type maze (set type: mesh)");
     if (!isDefault(s.world.import))
       err("world.import", "has no effect for world type maze (set type: mesh)");
-  } else if (s.world.type == "mesh" && !isDefault(s.world.maze)) {
-    err("world.maze", "has no effect for world type mesh");
+  } else {
+    if (s.world.type != "mesh") {
+      if (!s.world.mesh.empty())
+        err("world.mesh", "has no effect for world type " + s.world.type + " (set type: mesh)");
+      if (!isDefault(s.world.import))
+        err("world.import", "has no effect for world type " + s.world.type + " (set type: mesh)");
+    }
+    if (!isDefault(s.world.maze))
+      err("world.maze", "has no effect for world type " + s.world.type + " (set type: maze)");
+  }
+  // And a registered source's section, or a registered detector's, for another type.
+  const auto fresh_world = registeredWorldParams();
+  for (const auto& [type, params] : s.world.params) {
+    const auto it = fresh_world.find(type);
+    if (s.world.type != type && it != fresh_world.end() && !sameValues(params, it->second)) {
+      err("world." + type,
+          "has no effect for world type " + s.world.type + " (set world.type: " + type + ")");
+    }
+  }
+  const auto fresh_detector = detection::registeredDetectorParams();
+  for (const auto& [type, params] : s.detector.params) {
+    const auto it = fresh_detector.find(type);
+    if (s.detector.type != type && it != fresh_detector.end() && !sameValues(params, it->second)) {
+      err("detector." + type, "has no effect for detector type " + s.detector.type +
+                                  " (set detector.type: " + type + ")");
+    }
   }
   // Likewise a detector section other than the chosen type's.
   const std::pair<const char*, bool> detector_sections[] = {
@@ -220,7 +287,7 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
                                                " (set detector.type: " + name + ")");
     }
   }
-  bool world_ok = s.world.type == "maze";
+  bool world_ok = known_world && s.world.type != "mesh";
   if (s.world.type == "mesh") {
     std::error_code ec;
     if (s.world.mesh.empty()) {
@@ -296,7 +363,8 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
   try {
     buildWorldMesh(s, &mesh, &walls);
   } catch (const InputError& e) {
-    err("world.mesh", e.what());
+    // A registered source's message is about its own section.
+    err(s.world.type == "mesh" ? "world.mesh" : "world." + s.world.type, e.what());
     return;
   }
   const Eigen::Vector3d p(s.start_m[0], s.start_m[1], s.start_m[2]);
@@ -332,6 +400,34 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
 
 }  // namespace
 
+void registerWorldSource(const std::string& type, WorldSource build, Params params) {
+  WorldSpec built_in;
+  built_in.params.clear();
+  checkComponentName("world source", type, configKeys(built_in));
+  if (type == "maze" || type == "mesh")
+    throw std::invalid_argument("world source '" + type + "' is built in");
+  std::lock_guard<std::mutex> lock(worldRegistryMutex());
+  registerBuiltinWorlds();
+  worldRegistry()[type] = {std::move(build), std::move(params)};
+}
+
+ParamSections registeredWorldParams() {
+  std::lock_guard<std::mutex> lock(worldRegistryMutex());
+  registerBuiltinWorlds();
+  ParamSections sections;
+  for (const auto& [type, e] : worldRegistry())
+    if (!e.params.empty()) sections.emplace(type, e.params);
+  return sections;
+}
+
+std::vector<std::string> worldTypes() {
+  std::lock_guard<std::mutex> lock(worldRegistryMutex());
+  registerBuiltinWorlds();
+  std::vector<std::string> types;
+  for (const auto& [type, e] : worldRegistry()) types.push_back(type);
+  return types;
+}
+
 Scenario parseScenario(const std::string& yaml_text, const std::string& file,
                        const std::string& base_dir) {
   YAML::Node root;
@@ -352,6 +448,7 @@ Scenario readScenarioNode(const YAML::Node& root, const std::string& file,
   yamlio::readConfig(root, "", &s, &sink);
   if (!sink.errors.empty()) throw InputError(sink.joined());
   s.source_path = file;
+  s.base_dir = base_dir;
   s.world.mesh = resolvePath(s.world.mesh, base_dir);
   for (auto& o : s.objects) o.mesh = resolvePath(o.mesh, base_dir);
   validateScenario(s, root, &sink);

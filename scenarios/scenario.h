@@ -5,12 +5,14 @@
 // declarations.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "ooe/common/camera.h"
 #include "ooe/common/geometry.h"
 #include "ooe/common/image.h"
+#include "ooe/common/params.h"
 #include "ooe/detection/config.h"
 #include "ooe/mapping/config.h"
 #include "ooe/planners/config.h"
@@ -45,22 +47,49 @@ struct MazeConfig {
   }
 };
 
+// The parameter sections of world sources registered with parameters of their own
+// (registerWorldSource below): one `world.<type>:` section each, with its defaults.
+ParamSections registeredWorldParams();
+// Every world type: maze, mesh and the registered ones.
+std::vector<std::string> worldTypes();
+
 struct WorldSpec {
-  std::string type = "maze";      // "maze" (generated) or "mesh" (a file loaded by assimp).
+  std::string type = "maze";      // "maze" (generated), "mesh" (assimp) or a registered source.
   std::string mesh;               // Mesh path for type mesh (relative to the scenario file).
   sim::MeshImportOptions import;  // Up axis and scale of that mesh.
   MazeConfig maze;                // Generator parameters for type maze.
   std::vector<double> color_rgb = {0.75, 0.75, 0.72};  // World colour, linear RGB in [0, 1].
+  ParamSections params = registeredWorldParams();      // Registered sources' own sections.
 
   template <class V>
   void visit(V& v) {
-    v("type", type, "world source: maze | mesh");
+    v("type", type, "world source: maze | mesh | a registered source");
     v("mesh", mesh, "mesh file for type mesh");
     v.section("import", import);
     v.section("maze", maze);
     v("color_rgb", color_rgb, "world colour, RGB in [0, 1]");
+    visitSections(v, params);
   }
 };
+
+// What a world source builds: the static world in the world frame (z up, metres).
+struct WorldGeometry {
+  sim::TriangleMesh mesh_W;
+  // Optional: the world as solid boxes (a generated maze's walls), for exact inside-wall checks of
+  // the start and of objects; empty: the mesh is tested instead.
+  std::vector<AlignedBox> wall_boxes_W;
+};
+struct WorldSourceContext {
+  std::string scenario_dir;  // Folder of the scenario file: relative paths in parameters.
+};
+// Builds a world of a registered type from the scenario's world section (its own parameters:
+// world.params.at(type)). Throws InputError for what it cannot build (naming the key).
+using WorldSource = std::function<WorldGeometry(const WorldSpec&, const WorldSourceContext&)>;
+// Registers world type `type` (in a user's program, or in a plugin: runner/plugin.h), chosen by
+// `world.type: <type>`, with `params` (may be empty) as its `world.<type>:` section. The type must
+// be a YAML key and not a key of the world section; registering it again replaces it. Throws
+// std::invalid_argument for a bad type.
+void registerWorldSource(const std::string& type, WorldSource build, Params params = {});
 
 struct ObjectSpec {
   std::string id = "person";          // Unique name, used in results.
@@ -96,8 +125,9 @@ inline constexpr double kMaxMissionS = 1e6;
 inline constexpr double kMaxCoordinateM = 1e4;
 
 struct Scenario {
-  std::string name = "scenario";                  // Used in results paths.
-  std::string source_path;                        // The file it came from (not a YAML key).
+  std::string name = "scenario";  // Used in results paths.
+  std::string source_path;        // The file it came from (not a YAML key).
+  std::string base_dir;  // Relative paths resolve against it: the file's folder (not a YAML key).
   std::vector<std::string> classes = {"person"};  // Class ids are indices into this list.
   WorldSpec world;
   std::vector<ObjectSpec> objects;

@@ -248,9 +248,31 @@ std::vector<Variant> readVariants(const YAML::Node& variants, int line, ErrorSin
   return out;
 }
 
-}  // namespace
+// `plugins:`, a list of shared libraries (relative to the sweep file), as absolute paths.
+std::vector<std::string> readPlugins(const YAML::Node& root, const std::string& base,
+                                     ErrorSink* sink) {
+  std::vector<std::string> out;
+  const YAML::Node& croot = root;
+  if (!croot["plugins"].IsDefined()) return out;
+  const int line = yamlio::lineOfKey(root, "plugins");
+  std::vector<std::string> files;
+  std::string err;
+  if (!yamlio::parseScalar(croot["plugins"], &files, &err)) {
+    sink->add(line, "plugins", err + " (a list of shared library files)");
+    return out;
+  }
+  std::error_code ec;
+  for (const auto& f : files) {
+    fs::path p(f);
+    if (p.is_relative()) p = fs::path(base) / p;
+    const std::string abs = p.lexically_normal().string();
+    if (!fs::is_regular_file(abs, ec)) sink->add(line, "plugins", "plugin file not found: " + abs);
+    out.push_back(abs);
+  }
+  return out;
+}
 
-SweepSpec loadSweep(const std::string& path) {
+YAML::Node loadSweepYaml(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw InputError(path + ": sweep file not found");
   YAML::Node root;
@@ -260,20 +282,39 @@ SweepSpec loadSweep(const std::string& path) {
     throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
   }
   if (!root.IsMap()) throw InputError(path + ": expected a mapping of sweep keys");
+  return root;
+}
+
+}  // namespace
+
+std::vector<std::string> sweepPlugins(const std::string& path) {
+  const YAML::Node root = loadSweepYaml(path);
+  ErrorSink sink{path, {}};
+  std::error_code ec;
+  const std::vector<std::string> plugins =
+      readPlugins(root, fs::absolute(path, ec).parent_path().string(), &sink);
+  if (!sink.errors.empty()) throw InputError(sink.joined());
+  return plugins;
+}
+
+SweepSpec loadSweep(const std::string& path) {
+  std::error_code ec;
+  const YAML::Node root = loadSweepYaml(path);
   ErrorSink sink{path, {}};
   auto lineOf = [&](const std::string& key) { return yamlio::lineOfKey(root, key); };
   SweepSpec sweep;
   sweep.source_path = path;
   const std::string base = fs::absolute(path, ec).parent_path().string();
-  const std::set<std::string> known = {"scenarios",       "planners",  "seeds",   "grid",
-                                       "mission_minutes", "overrides", "variants"};
+  const std::set<std::string> known = {"scenarios",       "planners",  "seeds",    "grid",
+                                       "mission_minutes", "overrides", "variants", "plugins"};
   for (auto it = root.begin(); it != root.end(); ++it) {
     if (!known.count(it->first.Scalar())) {
       sink.add(it->first.Mark().line, it->first.Scalar(),
                "unknown key (known: scenarios, planners, seeds, mission_minutes, overrides, grid, "
-               "variants)");
+               "variants, plugins)");
     }
   }
+  sweep.plugins = readPlugins(root, base, &sink);
   const YAML::Node& croot = root;
   // scenarios
   std::vector<std::string> scenarios;

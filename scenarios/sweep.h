@@ -11,6 +11,7 @@
 //     detector.ground_truth.max_distance_m: [4, 10]
 //   variants:                           # optional: named override sets
 //     slow: {planner: {v_max_m_s: 0.5}}
+//   plugins: [build/libmy_planner.so]   # optional: loaded before the rest is read
 // Each grid point and each variant is a variant of the sweep: a dimension of its results (a folder
 // level under trials/, a column of summary.csv). A grid point is named by its values
 // ("object_gain_factor=0+max_distance_m=4", a key's last part unless two keys share it); with both
@@ -38,8 +39,9 @@ struct SweepSpec {
   std::vector<std::string> planners;
   std::vector<uint64_t> seeds;
   std::optional<double> mission_minutes;
-  std::string overrides_yaml;     // The `overrides:` node as YAML text ("" if none).
-  std::vector<Variant> variants;  // Grid points x named variants, in file order; empty: none.
+  std::string overrides_yaml;        // The `overrides:` node as YAML text ("" if none).
+  std::vector<Variant> variants;     // Grid points x named variants, in file order; empty: none.
+  std::vector<std::string> plugins;  // `plugins:` as absolute paths (runner/plugin.h loads them).
 };
 
 struct TrialSpec {
@@ -54,8 +56,11 @@ struct TrialSpec {
   std::string scenarioKey() const;
 };
 
-// Throws InputError "FILE:LINE: KEY: message".
+// Throws InputError "FILE:LINE: KEY: message". Planner names and scenario sections are checked
+// against what is registered: load the sweep's plugins (sweepPlugins) first.
 SweepSpec loadSweep(const std::string& path);
+// The sweep file's `plugins:` alone, as absolute paths (each must exist). Throws InputError.
+std::vector<std::string> sweepPlugins(const std::string& path);
 // Adds command-line overrides "key.path=value" (value in YAML: 0.5, [4, 6], mesh) to the sweep's
 // overrides, after and over those of the file; the keys are checked like a scenario's (an unknown
 // one is an InputError naming `what` and the key). A key that a variant of the sweep sets is an

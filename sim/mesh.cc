@@ -20,6 +20,33 @@
 
 namespace ooe::sim {
 
+void appendBox(const AlignedBox& box, TriangleMesh* mesh, unsigned faces) {
+  for (int f = 0; f < 6; ++f) {
+    if ((faces & (1u << f)) == 0) continue;
+    const int a = f / 2;
+    const bool positive = (f % 2) == 1;
+    // u x v = outward normal: cyclic order for +, swapped for -.
+    int u = (a + 1) % 3, v = (a + 2) % 3;
+    if (!positive) std::swap(u, v);
+    Eigen::Vector3f n = Eigen::Vector3f::Zero();
+    n[a] = positive ? 1.f : -1.f;
+    const double fixed = positive ? box.max[a] : box.min[a];
+    const int base = static_cast<int>(mesh->vertices.size());
+    const double us[4] = {box.min[u], box.max[u], box.max[u], box.min[u]};
+    const double vs[4] = {box.min[v], box.min[v], box.max[v], box.max[v]};
+    for (int k = 0; k < 4; ++k) {
+      Eigen::Vector3d p;
+      p[a] = fixed;
+      p[u] = us[k];
+      p[v] = vs[k];
+      mesh->vertices.push_back(p.cast<float>());
+      mesh->normals.push_back(n);
+    }
+    mesh->triangles.emplace_back(base, base + 1, base + 2);
+    mesh->triangles.emplace_back(base, base + 2, base + 3);
+  }
+}
+
 AlignedBox TriangleMesh::bounds() const {
   AlignedBox box;
   if (vertices.empty()) return box;

@@ -22,6 +22,10 @@ struct TriangleMesh {
   void transform(const Transformation& T);
 };
 
+// Appends the faces of `box` whose bit is set in `faces` (bit 0 -x, 1 +x, 2 -y, 3 +y, 4 -z, 5 +z;
+// default all six), each as two triangles CCW from outside with the face normal on its vertices.
+void appendBox(const AlignedBox& box, TriangleMesh* mesh, unsigned faces = 0x3f);
+
 struct MeshImportOptions {
   std::string up_axis = "z";  // Source up axis: z (ROS) or y (glTF, Collada defaults, many tools).
   double scale = 1.0;         // Multiplies coordinates (e.g. 0.01 for centimetres).

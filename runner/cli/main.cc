@@ -9,6 +9,7 @@
 
 #include "ooe/common/status.h"
 #include "ooe/runner/cli/args.h"
+#include "ooe/runner/plugin.h"
 #include "ooe_version.h"
 
 namespace {
@@ -22,6 +23,9 @@ void printUsage() {
       "options)\n\ncommands:\n",
       OOE_VERSION, OOE_GIT_HASH);
   for (const auto& c : reg) std::printf("  %-10s %s\n", c.name.c_str(), c.summary.c_str());
+  std::printf(
+      "\nevery command also takes --plugin LIB.so (repeatable): a shared library that adds\n"
+      "planners, detectors or world sources (docs/adding-a-planner.md)\n");
 }
 
 }  // namespace
@@ -54,6 +58,8 @@ int main(int argc, char** argv) {
   for (const auto& c : ooe::cli::commandRegistry()) {
     if (c.name != name) continue;
     try {
+      // --plugin LIB.so (any command, repeatable): loaded before the command reads anything.
+      argc = ooe::runner::loadPluginArguments(argc, argv, 2);
       return c.run(argc - 1, argv + 1);
     } catch (const ooe::InputError& e) {
       std::fprintf(stderr, "ooe %s: error: %s\n", name.c_str(), e.what());

@@ -1,0 +1,159 @@
+// Components registered at run time (a plugin's, or a user program's) with sections of their own:
+// a planner, a detector and a world source, read from a scenario file like the built-ins' keys.
+// Its own test binary: registering changes every scenario's resolved YAML in the process.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "ooe/common/config.h"
+#include "ooe/common/status.h"
+#include "ooe/detection/detector.h"
+#include "ooe/planners/planner.h"
+#include "ooe/scenarios/scenario.h"
+#include "ooe/sim/mesh.h"
+
+namespace ooe::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string writeFile(const std::string& name, const std::string& text) {
+  const fs::path dir =
+      fs::path(testing::TempDir()) / ("ooe_registry_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / name).string();
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+std::string errorOf(const std::string& text) {
+  try {
+    loadScenario(writeFile("bad.yaml", text));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return "";
+}
+
+#define EXPECT_HAS(haystack, needle) \
+  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << (haystack)
+
+// A world of one wall slab across x = wall_x_m; a detector that sees nothing; a planner that
+// turns in place.
+void registerAll() {
+  static bool done = false;
+  if (done) return;
+  done = true;
+  Params world;
+  world.addDouble("wall_x_m", 5.0, "x of the wall [m]", 0.5, 100.0)
+      .addDouble("height_m", 2.5, "wall height [m]", 0.1, 20.0);
+  registerWorldSource(
+      "slab",
+      [](const WorldSpec& w, const WorldSourceContext&) {
+        const Params& p = w.params.at("slab");
+        if (p.getDouble("height_m") > 10) throw InputError("height_m: taller than the hall");
+        WorldGeometry g;
+        const double x = p.getDouble("wall_x_m");
+        g.wall_boxes_W.push_back(AlignedBox{Eigen::Vector3d(x, -20, 0),
+                                            Eigen::Vector3d(x + 0.2, 20, p.getDouble("height_m"))});
+        sim::appendBox(g.wall_boxes_W.back(), &g.mesh_W);
+        return g;
+      },
+      world);
+  Params detector;
+  detector.addInt("min_pixels", 50, "smallest box [px]", 1, 100000);
+  detection::registerDetector(
+      "blind",
+      [](const detection::DetectorConfig&, const detection::DetectorContext&)
+          -> std::unique_ptr<detection::Detector> { return nullptr; },
+      detector);
+  Params planner;
+  planner.addDouble("turn_deg", 90.0, "turn per step [deg]", 1.0, 360.0)
+      .addCheck([](const Params& p, std::string* why) {
+        if (p.getDouble("turn_deg") != 180.0) return true;
+        return invalid(why, "turn_deg", "180 turns back and forth");
+      });
+  planners::registerPlanner(
+      "spinner", [](const planners::PlannerContext&) { return nullptr; }, {}, planner);
+}
+
+TEST(Registry, SectionsOfRegisteredComponentsReadLikeBuiltIns) {
+  registerAll();
+  const Scenario s = loadScenario(writeFile("ok.yaml",
+                                            "world:\n"
+                                            "  type: slab\n"
+                                            "  slab: {wall_x_m: 8}\n"
+                                            "detector: {type: blind, blind: {min_pixels: 9}}\n"
+                                            "planner: {spinner: {turn_deg: 45}}\n"
+                                            "bounds_max_m: [7, 5, 2.5]\n"));
+  EXPECT_DOUBLE_EQ(s.world.params.at("slab").getDouble("wall_x_m"), 8.0);
+  EXPECT_DOUBLE_EQ(s.world.params.at("slab").getDouble("height_m"), 2.5);  // Default.
+  EXPECT_EQ(s.detector.params.at("blind").getInt("min_pixels"), 9);
+  EXPECT_DOUBLE_EQ(s.planner.params.at("spinner").getDouble("turn_deg"), 45.0);
+  const LoadedWorld w = loadWorld(s);
+  EXPECT_EQ(w.world_mesh_W.triangles.size(), 12u);
+  EXPECT_DOUBLE_EQ(w.world_mesh_W.bounds().min.x(), 8.0);
+  ASSERT_EQ(w.wall_boxes_W.size(), 1u);
+
+  // The resolved scenario prints every section with its defaults and comments, and reads back.
+  const std::string yaml = toYaml(s);
+  EXPECT_HAS(yaml, "  slab:\n    wall_x_m: 8");
+  EXPECT_HAS(yaml, "    height_m: 2.5");
+  EXPECT_HAS(yaml, "# x of the wall [m]");
+  EXPECT_HAS(yaml, "  blind:\n    min_pixels: 9");
+  EXPECT_HAS(yaml, "  spinner:\n    turn_deg: 45");
+  const Scenario again = loadScenario(writeFile("again.yaml", yaml));
+  const std::string again_yaml = toYaml(again);  // The same but for the "# source:" line.
+  EXPECT_EQ(again_yaml.substr(again_yaml.find("\nname:")), yaml.substr(yaml.find("\nname:")));
+
+  const std::vector<std::string> types = worldTypes();
+  EXPECT_NE(std::find(types.begin(), types.end(), "slab"), types.end());
+  const std::vector<std::string> detectors = detection::detectorTypes();
+  EXPECT_NE(std::find(detectors.begin(), detectors.end(), "blind"), detectors.end());
+}
+
+TEST(Registry, BadValuesNameFileLineAndKey) {
+  registerAll();
+  EXPECT_HAS(errorOf("world:\n  type: slab\n  slab: {wall_x: 8}\n"),
+             "bad.yaml:3: world.slab.wall_x: unknown key");
+  EXPECT_HAS(errorOf("world:\n  type: slab\n  slab:\n    wall_x_m: 0.1\n"),
+             "bad.yaml:4: world.slab.wall_x_m: must be in [0.5, 100]");
+  EXPECT_HAS(errorOf("world:\n  type: slab\n  slab: {wall_x_m: .nan}\n"), "world.slab.wall_x_m");
+  EXPECT_HAS(errorOf("planner:\n  spinner: {turn_deg: 180}\n"),
+             "planner.spinner.turn_deg: 180 turns back and forth");
+  EXPECT_HAS(errorOf("detector:\n  blind: {min_pixels: two}\n"), "detector.blind.min_pixels");
+  // A section for a type that is not chosen is an error, never ignored.
+  EXPECT_HAS(errorOf("world:\n  slab: {wall_x_m: 8}\n"),
+             "world.slab: has no effect for world type maze (set world.type: slab)");
+  EXPECT_HAS(errorOf("detector:\n  blind: {min_pixels: 9}\n"),
+             "detector.blind: has no effect for detector type ground_truth");
+  EXPECT_HAS(errorOf("world:\n  type: slab\n  maze: {rows: 3}\n"),
+             "world.maze: has no effect for world type slab");
+  EXPECT_HAS(errorOf("world:\n  type: slab\n  mesh: x.obj\n"),
+             "world.mesh: has no effect for world type slab");
+  // What the source refuses, at validation, with its section's name.
+  EXPECT_HAS(errorOf("world:\n  type: slab\n  slab: {height_m: 12}\n"),
+             "world.slab: height_m: taller than the hall");
+  // A start inside the source's wall.
+  EXPECT_HAS(errorOf("world:\n  type: slab\n  slab: {wall_x_m: 1}\nstart_m: [1.1, 1, 1]\n"),
+             "start_m: (1.1, 1, 1) is inside a wall");
+  EXPECT_HAS(errorOf("world: {type: cloud}\n"), "world.type: must be one of maze, mesh, slab");
+  EXPECT_HAS(errorOf("detector: {type: sharp}\n"), "blind, color, dnn, ground_truth, hog");
+}
+
+TEST(Registry, NamesMustBeFreeKeys) {
+  EXPECT_THROW(registerWorldSource("maze", {}, {}), std::invalid_argument);
+  EXPECT_THROW(registerWorldSource("color_rgb", {}, {}), std::invalid_argument);
+  EXPECT_THROW(detection::registerDetector("dnn", {}, {}), std::invalid_argument);
+  EXPECT_THROW(detection::registerDetector("Blind-2", {}, {}), std::invalid_argument);
+  Params p;
+  p.addInt("n", 1, "n");
+  EXPECT_THROW(planners::registerPlanner("v_max_m_s", {}, {}, p), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ooe::scenarios
