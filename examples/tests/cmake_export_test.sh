@@ -4,7 +4,8 @@
 # files), builds examples/map_a_depth_image against it and checks its ESDF distances and labels
 # against the analytic wall, builds examples/tests/consumer (a program linking ooe::mapping alone,
 # checked to link nothing of sim/, detection/ or analysis/, and one including every installed
-# header and linking the whole package), and checks the version policy (0.2 and 0.0 refused).
+# header and linking the whole package), builds examples/plugin and sweeps, analyses and reports
+# with it through the installed ooe, and checks the version policy (0.2 and 0.0 refused).
 # Usage: cmake_export_test.sh SRC_DIR BUILD_DIR CMAKE CXX GENERATOR MAKE_PROGRAM LIBDIR
 set -eu
 SRC="$1"
@@ -82,29 +83,40 @@ fi
 "$TMP/consumer/whole_package" | grep -qx "whole_package 9 functions, version 0.1.0" ||
   fail "whole_package printed something else"
 
-# A planner of our own, swept by ooe's machinery beside ours, analysed and reported by the
-# installed ooe: no edit of ooe.
-configure custom "$SRC/examples/custom_planner_sweep"
-cat > "$TMP/custom_sweep.yaml" <<YAML
-scenarios: [$SRC/scenarios/small_maze.yaml]
+# A plugin (a planner, a detector and a world source) built against the install, loaded by the
+# installed ooe from a sweep file, swept beside ours, analysed and reported: no edit of ooe.
+configure plugin "$SRC/examples/plugin"
+cat > "$TMP/hall.yaml" <<YAML
+name: hall
+world: {type: pillars, pillars: {rows: 3, cols: 4}}
+detector: {type: id_boxes}
+bounds_max_m: [12, 9, 2.5]
+start_m: [1.5, 1.5, 1.2]
+objects:
+  - {id: near, position_m: [4.5, 1.5, 0]}
+YAML
+cat > "$TMP/plugin_sweep.yaml" <<YAML
+plugins: [$TMP/plugin/libooe_example_plugin.so]
+scenarios: [hall.yaml]
 planners: [random_hop, ours]
 seeds: [1, 2]
 mission_minutes: 0.3
 YAML
-"$TMP/custom/custom_planner_sweep" "$TMP/custom_sweep.yaml" "$TMP/custom_out" 2 > "$TMP/custom.txt" 2>&1 ||
-  { cat "$TMP/custom.txt" >&2; fail "custom_planner_sweep failed"; }
-grep -q "4 trials run, 0 failed" "$TMP/custom.txt" || fail "custom sweep: $(cat "$TMP/custom.txt")"
-for s in 1 2; do
-  grep -q '"planner": "random_hop"' "$TMP/custom_out/trials/small_maze/random_hop/$s/trial.json" ||
-    fail "no random_hop trial $s"
+"$P/bin/ooe" sweep "$TMP/plugin_sweep.yaml" --out "$TMP/plugin_out" --jobs 2 --quiet \
+  > "$TMP/plugin.txt" 2>&1 || { cat "$TMP/plugin.txt" >&2; fail "sweep with the plugin failed"; }
+for p in random_hop ours; do
+  for s in 1 2; do
+    grep -q '"status": "completed"' "$TMP/plugin_out/trials/hall/$p/$s/trial.json" ||
+      fail "plugin sweep: $p/$s did not complete"
+  done
 done
-grep -q '"hop"' "$TMP/custom_out/trials/small_maze/random_hop/1/trial.json" ||
+grep -q ',hop,' "$TMP/plugin_out/trials/hall/random_hop/1/planner_steps.csv" ||
   fail "random_hop's actions not recorded"
-"$P/bin/ooe" analyze "$TMP/custom_out" > "$TMP/analyze.txt" 2>&1 ||
-  { cat "$TMP/analyze.txt" >&2; fail "ooe analyze of the custom sweep"; }
+"$P/bin/ooe" analyze "$TMP/plugin_out" > "$TMP/analyze.txt" 2>&1 ||
+  { cat "$TMP/analyze.txt" >&2; fail "ooe analyze of the plugin sweep"; }
 grep -q "ours vs random_hop:" "$TMP/analyze.txt" || fail "analyze: $(cat "$TMP/analyze.txt")"
-"$P/bin/ooe" report "$TMP/custom_out" > /dev/null 2>&1 || fail "ooe report of the custom sweep"
-grep -q "random_hop" "$TMP/custom_out/report/index.html" || fail "report without random_hop"
+"$P/bin/ooe" report "$TMP/plugin_out" > /dev/null 2>&1 || fail "ooe report of the plugin sweep"
+grep -q "random_hop" "$TMP/plugin_out/report/index.html" || fail "report without random_hop"
 
 # Version policy (SameMinorVersion): 0.1.0 satisfies 0.1, not 0.2 nor 0.0.
 mkdir "$TMP/probe"
