@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
       suite.addSamples("trial_full", {full_s * 1e3}, per_trial);
       char buf[96];
       std::snprintf(buf, sizeof(buf), "%.0f of %.0f s simulated (%s)", r.sim_time_s,
-                    opt.mission_s.value(), r.status.c_str());
+                    opt.mission_s.value(), ooe::runner::toString(r.status));
       suite.note("trial_full_sim", buf);
       // A trial that ended early (exhausted) would shrink the reference: scale it to the mission.
       if (r.sim_time_s > 0) full_s *= opt.mission_s.value() / r.sim_time_s;

@@ -73,7 +73,8 @@ int main(int argc, char** argv) {
     };
     suite.note("scenario", sc.name);
     suite.note("planner", planner);
-    suite.note("status", r.status + (r.message.empty() ? "" : " (" + r.message + ")"));
+    suite.note("status",
+               ooe::runner::toString(r.status) + (r.message.empty() ? "" : " (" + r.message + ")"));
     note("sim_time_s", r.sim_time_s, "%.1f");
     note("wall_s", r.wall_s, "%.2f");
     note("real_time_factor", r.real_time_factor, "%.1f");

@@ -4,8 +4,10 @@ add_library(ooe_runner
   io.cc
   plugin.cc
   sweep.cc
+  sensor_source.cc
   sweep_plan.cc
-  trial.cc)
+  trial.cc
+  trial_recorder.cc)
 add_library(ooe::runner ALIAS ooe_runner)
 target_link_libraries(ooe_runner PUBLIC ooe::scenarios ooe::analysis ooe::sim ooe::detection
                       ooe::mapping ooe::planners ooe::common nlohmann_json::nlohmann_json)

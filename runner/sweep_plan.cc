@@ -113,7 +113,7 @@ TrialFunction scenarioTrialFunction(const std::map<std::string, scenarios::Scena
     options.variant = spec.variant;
     Trial trial(it->second, spec.planner, spec.seed, options);
     const TrialResult r = trial.run(dir);
-    return TrialOutcome{r.status, r.message};
+    return TrialOutcome{toString(r.status), r.message};
   };
 }
 

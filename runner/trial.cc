@@ -4,10 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <memory>
-#include <sstream>
+#include <ostream>
 
 #include "ooe/common/frame.h"
 #include "ooe/common/rng.h"
@@ -18,14 +17,13 @@
 #include "ooe/planners/planner.h"
 #include "ooe/runner/config_json.h"
 #include "ooe/runner/provenance.h"
+#include "ooe/runner/sensor_source.h"
+#include "ooe/runner/trial_recorder.h"
 #include "ooe/sim/collision.h"
-#include "ooe/sim/depth_noise.h"
 #include "ooe/sim/free_space.h"
-#include "ooe/sim/renderer.h"
 #include "ooe/sim/trajectory.h"
 
 namespace ooe::runner {
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -48,6 +46,22 @@ Json vec3(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()});
 Json optTime(const std::optional<double>& t) { return t ? Json(*t) : Json(nullptr); }
 
 }  // namespace
+
+const char* toString(TrialStatus status) {
+  switch (status) {
+    case TrialStatus::kCompleted:
+      return "completed";
+    case TrialStatus::kCollided:
+      return "collided";
+    case TrialStatus::kExhausted:
+      return "exhausted";
+    case TrialStatus::kFailed:
+      return "failed";
+  }
+  return "failed";
+}
+
+std::ostream& operator<<(std::ostream& os, TrialStatus status) { return os << toString(status); }
 
 // Milliseconds, not whole seconds: with whole seconds t = 0.5 and t = 1.0 shared a file.
 std::string checkpointName(double t_s, long* last_ms) {
@@ -98,353 +112,221 @@ Json trialSkeleton(const scenarios::Scenario& scenario, const scenarios::LoadedW
   return j;
 }
 
-Trial::Trial(const scenarios::Scenario& scenario, const std::string& planner, uint64_t seed,
-             TrialOptions options)
-    : scenario_(scenario), planner_(planner), seed_(seed), options_(options) {
-  if (options_.mission_s) scenario_.mission_s = *options_.mission_s;
-  bool known = false;
-  for (const auto& n : planners::plannerNames()) known = known || n == planner;
-  if (!known) {
-    std::string names;
-    for (const auto& n : planners::plannerNames()) names += (names.empty() ? "" : ", ") + n;
-    throw InputError("--planner: unknown planner '" + planner + "' (known: " + names + ")");
+namespace {
+
+// The vehicle's path for a segment (at least one waypoint): from where it is, exactly, with its
+// yaw (a first waypoint on the current position is dropped); a turn in place or a null segment
+// still gives a two-waypoint trajectory.
+std::vector<sim::Waypoint> flightPath(const planners::Segment& segment, const Eigen::Vector3d& pos,
+                                      double yaw) {
+  std::vector<sim::Waypoint> path;
+  path.push_back({pos, yaw});
+  for (size_t i = 0; i < segment.waypoints.size(); ++i) {
+    const auto& w = segment.waypoints[i];
+    if (i == 0 && (w.position - pos).norm() < 1e-6) continue;
+    path.push_back({w.position, w.yaw_rad});
   }
+  if (path.size() < 2) {
+    path.push_back(path.front());
+    path.back().yaw_rad = segment.waypoints.back().yaw_rad;
+  }
+  return path;
 }
 
-TrialResult Trial::run(const std::string& out_dir) {
-  const auto wall0 = Clock::now();
-  const scenarios::Scenario& sc = scenario_;
-  TrialResult r;
-  r.mission_s = sc.mission_s;
-  createDirectories(out_dir);
-  if (options_.write_checkpoints) createDirectories(out_dir + "/checkpoints");
-
-  // --- Setup: world, renderer, collisions, detector, map, planner (seeds from one master seed).
-  const scenarios::LoadedWorld world = scenarios::loadWorld(sc);
-  const size_t n_obj = world.objects.size();
-  std::vector<std::pair<sim::TriangleMesh, Rgb8>> object_meshes;
-  sim::TriangleMesh everything = world.world_mesh_W;
-  detection::DetectorContext dctx;
-  dctx.classes = sc.classes;
-  dctx.seed = deriveSeed(seed_, "detector");
-  for (const auto& o : world.objects) {
-    object_meshes.emplace_back(o.mesh_W, o.color);
-    everything.append(o.mesh_W);
-    dctx.object_class_ids.push_back(o.class_id);
-    dctx.object_bounds_W.push_back(o.mesh_W.bounds());
+// The loop's steps and what they share: the trial's parts (set up by Trial::run), the vehicle and
+// the result so far. A step that returns false ends the trial (r's status and message say why).
+class ClosedLoop {
+ public:
+  ClosedLoop(const scenarios::Scenario& sc, const scenarios::LoadedWorld& world,
+             SensorSource* sensor, detection::Detector* detector, mapping::SemanticMap* map,
+             planners::Planner* planner, const sim::CollisionWorld& collision,
+             TrialRecorder* recorder, TrialResult* r)
+      : sc_(sc),
+        world_(world),
+        sensor_(*sensor),
+        detector_(*detector),
+        map_(*map),
+        planner_(*planner),
+        collision_(collision),
+        recorder_(*recorder),
+        r_(*r),
+        pos_(sc.startPose().translation()),
+        yaw_(yawOf(sc.startPose())) {
+    r_.found_s.assign(world_.objects.size(), std::nullopt);
+    r_.found_checkpoint_s.assign(world_.objects.size(), std::nullopt);
   }
-  sim::Renderer renderer(sim::makeScene(world.world_mesh_W, world.world_color, object_meshes),
-                         sc.camera, sc.renderer);
-  const sim::CollisionWorld collision(everything, sc.vehicle.collision_radius_m);
-  std::unique_ptr<detection::Detector> detector = detection::makeDetector(sc.detector, dctx);
-  mapping::SemanticMap map(sc.mapper);
-  planners::PlannerContext pctx;
-  pctx.config = sc.planner;
-  pctx.bounds_W = sc.bounds();
-  const Transformation T_W_start = sc.startPose();
-  pctx.start_W = T_W_start.translation();
-  pctx.seed = deriveSeed(seed_, "planner");
-  std::unique_ptr<planners::Planner> planner = planners::makePlanner(planner_, pctx);
-  Rng depth_rng = makeRng(seed_, "depth_noise");
-  // Coverage ground truth: free space in the bounds under the ceiling, reachable from the start.
-  const std::vector<Eigen::Vector3i> explorable = sim::explorableFreeVoxels(
-      world.world_mesh_W, dctx.object_bounds_W, sc.bounds(), sc.planner.ceiling_m,
-      sc.mapper.voxel_size_m, T_W_start.translation());
-  r.explorable_voxels = static_cast<int64_t>(explorable.size());
-  // The classes are read a block at a time over the voxels' bounding box (one hashed lookup per
-  // voxel cost 5 ms a checkpoint), then looked up by offset.
-  Eigen::Vector3i cov_lo = Eigen::Vector3i::Zero(), cov_dims = Eigen::Vector3i::Zero();
-  std::vector<size_t> cov_offsets;
-  if (!explorable.empty()) {
-    Eigen::Vector3i hi = explorable.front();
-    cov_lo = hi;
-    for (const Eigen::Vector3i& v : explorable) {
-      cov_lo = cov_lo.cwiseMin(v);
-      hi = hi.cwiseMax(v);
+
+  // A trajectory.csv row at t_s.
+  void record(double t_s) { recorder_.pose(t_s, pos_, yaw_); }
+
+  // A camera frame: capture, detect, integrate, label, online found test. False: all objects
+  // found and the scenario stops then.
+  bool frame(double t_s) {
+    ++r_.frames;
+    {
+      StageTimer timer(&r_.stages.render);
+      sensor_.capture(poseFromXyzYaw(pos_, yaw_), t_s, &frame_);
     }
-    cov_dims = hi - cov_lo + Eigen::Vector3i::Ones();
-    cov_offsets.reserve(explorable.size());
-    for (const Eigen::Vector3i& v : explorable) {
-      const Eigen::Vector3i l = v - cov_lo;
-      cov_offsets.push_back((static_cast<size_t>(l.z()) * cov_dims.y() + l.y()) * cov_dims.x() +
-                            l.x());
+    Detections dets;
+    {
+      StageTimer timer(&r_.stages.detect);
+      dets = detector_.detect(frame_);
     }
+    {
+      StageTimer timer(&r_.stages.integrate);
+      map_.integrate(frame_);
+    }
+    if (!dets.empty()) {
+      StageTimer timer(&r_.stages.esdf);
+      map_.updateEsdf();  // label() reads ESDF gradients (eq. 2).
+    }
+    {
+      StageTimer timer(&r_.stages.label);
+      map_.label(dets, frame_.camera, frame_.T_W_C, pos_);
+      checkFound(t_s, &r_.found_s);
+    }
+    if (sc_.stop_when_all_found && allFound()) {
+      r_.message = "all objects found";
+      return false;
+    }
+    return true;
   }
-  std::vector<uint8_t> cov_classes;
-  const auto coverage = [&] {
-    if (explorable.empty()) return 0.0;
-    cov_classes.resize(static_cast<size_t>(cov_dims.prod()));
-    map.voxelClasses(cov_lo, cov_dims, cov_classes.data());
-    int64_t seen = 0;
-    const uint8_t unknown = static_cast<uint8_t>(mapping::VoxelClass::kUnknown);
-    for (const size_t o : cov_offsets) seen += cov_classes[o] != unknown;
-    return static_cast<double>(seen) / static_cast<double>(explorable.size());
-  };
-  // Colour is rendered only for a detector that reads it (the map uses depth only).
-  // The distant world matters to a detector reading ids only where an object may be seen there.
-  const sim::RenderChannels render_channels{.rgb = detector->usesRgb(),
-                                            .instance_ids = true,
-                                            .distant_world = detector->usesRgb(),
-                                            .distant_objects_max_m = detector->maxDistanceM()};
-  const Transformation T_B_C = sc.camera.T_B_C();
 
-  r.found_s.assign(n_obj, std::nullopt);
-  r.found_checkpoint_s.assign(n_obj, std::nullopt);
-  std::ostringstream traj_csv, steps_csv;
-  traj_csv << "time_s,x,y,z,yaw_rad\n";
-  steps_csv << "time_s,samples,nodes,best_value,gain_expl,gain_obj,action,waypoints,goal_x,goal_y,"
-               "goal_z,goal_yaw,time_ms\n";
-  char line[256];
+  // The offline found test on the map, and the checkpoint's files and numbers.
+  void checkpoint(double t_s) {
+    StageTimer timer(&r_.stages.checkpoint);
+    checkFound(t_s, &r_.found_checkpoint_s);
+    recorder_.checkpoint(t_s, map_, &r_);
+  }
 
-  // Integer step counters keep simulated times exact and identical between runs.
-  const double dt = 1.0 / sc.vehicle.controller_rate_hz;
-  const long n_steps = std::lround(sc.mission_s * sc.vehicle.controller_rate_hz);
-  const double frame_period = 1.0 / sc.camera.rate_hz;
-  const long traj_decimation =
-      std::max(1L, std::lround(sc.vehicle.controller_rate_hz / 10.0));  // trajectory.csv at 10 Hz
-  long next_frame = 0;       // Frame index: next frame at next_frame * frame_period.
-  long next_checkpoint = 1;  // Checkpoint index: at next_checkpoint * checkpoint_period_s.
+  // At a segment end, once a failed step's hover is over.
+  bool wantsPlan(double t_s) const { return !traj_ && t_s + 1e-9 >= hover_until_; }
 
-  Eigen::Vector3d pos = T_W_start.translation();
-  double yaw = yawOf(T_W_start);
-  std::unique_ptr<sim::Trajectory> traj;
-  double traj_t0 = 0;
-  double hover_until = -1;  // After a failed planning step.
-  int consecutive_failures = 0;
-  double sum_samples = 0, sum_nodes = 0;
-  bool stop = false;
-  double t = 0;
-  long k = 0;
+  // One planning step; a segment becomes the trajectory flown from t_s. False: exhausted.
+  bool plan(double t_s) {
+    {
+      StageTimer timer(&r_.stages.esdf);
+      map_.updateEsdf();  // The planner checks its segments against the ESDF.
+    }
+    StageTimer timer(&r_.stages.plan);
+    planners::PlannerInput in;
+    in.map = &map_;
+    in.current.position = pos_;
+    in.current.yaw_rad = yaw_;
+    in.time_s = t_s;
+    const planners::PlanResult plan = planner_.plan(in);
+    ++r_.planner_steps;
+    if (plan.stats.best_gain_obj > 0) ++r_.steps_with_object_gain;
+    ++r_.actions[plan.stats.action.empty() ? "none" : plan.stats.action];
+    sum_samples_ += plan.stats.samples_drawn;
+    sum_nodes_ += plan.stats.nodes_in_tree;
+    r_.mean_samples = sum_samples_ / r_.planner_steps;
+    r_.mean_nodes = sum_nodes_ / r_.planner_steps;
+    recorder_.plannerStep(t_s, in.current, plan);
+    if (plan.status == planners::PlanStatus::kExhausted) {
+      r_.status = TrialStatus::kExhausted;
+      r_.message = "planner: " + (plan.message.empty() ? "nothing left to explore" : plan.message);
+      return false;
+    }
+    if (plan.status == planners::PlanStatus::kFailed || plan.segment.waypoints.empty()) {
+      ++r_.planner_failed_steps;
+      if (++consecutive_failures_ >= kMaxConsecutivePlanFailures) {
+        r_.status = TrialStatus::kExhausted;
+        r_.message = "planner failed " + std::to_string(consecutive_failures_) + " times in a row" +
+                     (plan.message.empty() ? "" : ": " + plan.message);
+        return false;
+      }
+      hover_until_ = t_s + kPlanRetryWaitS;
+      return true;
+    }
+    consecutive_failures_ = 0;
+    int fallbacks = 0;
+    traj_ = sim::makeTrajectory(sc_.vehicle, flightPath(plan.segment, pos_, yaw_), &fallbacks);
+    r_.trajectory_fallbacks += fallbacks;
+    traj_t0_ = t_s;
+    ++r_.segments;
+    return true;
+  }
 
-  const auto checkFound = [&](double time_s, std::vector<std::optional<double>>* found) {
-    for (size_t i = 0; i < n_obj; ++i) {
+  // One controller step from t_s to t_next_s (hover without a trajectory). False: a collision,
+  // recorded where and when the sphere hit.
+  bool fly(double t_s, double t_next_s) {
+    StageTimer timer(&r_.stages.fly);
+    if (!traj_) return true;
+    const double tau = std::min(t_next_s - traj_t0_, traj_->duration_s());
+    const sim::VehicleState s = traj_->sample(tau);
+    // The world is static: a vehicle that does not move (hover, turn) cannot hit it.
+    const bool moved = (s.position - pos_).squaredNorm() > 1e-18;
+    if (const auto frac = moved ? collision_.sweepFraction(pos_, s.position) : std::nullopt) {
+      const double dt = t_next_s - t_s;
+      r_.collided = true;
+      r_.collision_time_s = t_s + *frac * dt;
+      r_.collision_position_W = pos_ + *frac * (s.position - pos_);
+      r_.path_length_m += (r_.collision_position_W - pos_).norm();
+      pos_ = r_.collision_position_W;
+      r_.status = TrialStatus::kCollided;
+      char msg[160];
+      std::snprintf(msg, sizeof(msg), "collision at t = %.3f s, (%.3f, %.3f, %.3f)",
+                    r_.collision_time_s, pos_.x(), pos_.y(), pos_.z());
+      r_.message = msg;
+      recorder_.collision(r_.collision_time_s, pos_, yaw_);
+      return false;
+    }
+    r_.path_length_m += (s.position - pos_).norm();
+    pos_ = s.position;
+    yaw_ = s.yaw_rad;
+    if (t_next_s - traj_t0_ >= traj_->duration_s() - 1e-9) traj_.reset();
+    return true;
+  }
+
+ private:
+  void checkFound(double t_s, std::vector<std::optional<double>>* found) const {
+    for (size_t i = 0; i < world_.objects.size(); ++i) {
       if ((*found)[i]) continue;
-      const auto& o = world.objects[i];
-      if (map.countLabelled(o.gt_box_W, o.class_id) >= sc.found_min_voxels) (*found)[i] = time_s;
+      const auto& o = world_.objects[i];
+      if (map_.countLabelled(o.gt_box_W, o.class_id) >= sc_.found_min_voxels) (*found)[i] = t_s;
     }
-  };
-  const auto allFound = [&] {
-    for (const auto& f : r.found_s) {
+  }
+
+  bool allFound() const {
+    for (const auto& f : r_.found_s) {
       if (!f) return false;
     }
-    return n_obj > 0;
-  };
-  long last_checkpoint_ms = -1;  // checkpointName() of the previous checkpoint.
-  const auto checkpoint = [&](double time_s) {
-    StageTimer timer(&r.stages.checkpoint);
-    checkFound(time_s, &r.found_checkpoint_s);
-    if (!options_.write_checkpoints) return;
-    const std::string rel = checkpointName(time_s, &last_checkpoint_ms);
-    const Status st = map.save(out_dir + "/" + rel);
-    if (!st.ok()) throw OutputError("checkpoint " + rel + ": " + st.message());
-    r.checkpoint_times_s.push_back(time_s);
-    r.checkpoint_files.push_back(rel);
-    r.checkpoint_coverage.push_back(coverage());
-    int surface = 0, frontier = 0;
-    for (const mapping::LabelledVoxel& v : map.labelledVoxels())
-      (v.frontier ? frontier : surface)++;
-    r.checkpoint_labelled_surface.push_back(surface);
-    r.checkpoint_labelled_frontier.push_back(frontier);
-  };
-
-  Frame frame;  // Reused: render() keeps its images when the size matches.
-  try {
-    for (k = 0;; ++k) {
-      t = static_cast<double>(k) * dt;
-      if (k % traj_decimation == 0) {
-        std::snprintf(line, sizeof(line), "%.2f,%.4f,%.4f,%.4f,%.4f\n", t, pos.x(), pos.y(),
-                      pos.z(), yaw);
-        traj_csv << line;
-      }
-      // Camera frame: render, detect, integrate, label, online found test.
-      if (static_cast<double>(next_frame) * frame_period <= t + 1e-9) {
-        ++next_frame;
-        ++r.frames;
-        const Transformation T_W_C = poseFromXyzYaw(pos, yaw) * T_B_C;
-        {
-          StageTimer timer(&r.stages.render);
-          renderer.render(T_W_C, &frame, render_channels);
-          frame.time_s = t;
-          sim::applyDepthNoise(sc.depth_noise, depth_rng, &frame.depth_m);
-        }
-        Detections dets;
-        {
-          StageTimer timer(&r.stages.detect);
-          dets = detector->detect(frame);
-        }
-        {
-          StageTimer timer(&r.stages.integrate);
-          map.integrate(frame);
-        }
-        if (!dets.empty()) {
-          StageTimer timer(&r.stages.esdf);
-          map.updateEsdf();  // label() reads ESDF gradients (eq. 2).
-        }
-        {
-          StageTimer timer(&r.stages.label);
-          map.label(dets, frame.camera, frame.T_W_C, pos);
-          checkFound(t, &r.found_s);
-        }
-        if (sc.stop_when_all_found && allFound()) {
-          r.message = "all objects found";
-          stop = true;
-        }
-      }
-      if (k > 0 && static_cast<double>(next_checkpoint) * sc.checkpoint_period_s <= t + 1e-9) {
-        ++next_checkpoint;
-        checkpoint(t);
-      }
-      if (stop || k >= n_steps) break;
-
-      // Planning at a segment end.
-      if (!traj && t + 1e-9 >= hover_until) {
-        {
-          StageTimer timer(&r.stages.esdf);
-          map.updateEsdf();  // The planner checks its segments against the ESDF.
-        }
-        StageTimer timer(&r.stages.plan);
-        planners::PlannerInput in;
-        in.map = &map;
-        in.current.position = pos;
-        in.current.yaw_rad = yaw;
-        in.time_s = t;
-        const planners::PlanResult plan = planner->plan(in);
-        ++r.planner_steps;
-        if (plan.stats.best_gain_obj > 0) ++r.steps_with_object_gain;
-        ++r.actions[plan.stats.action.empty() ? "none" : plan.stats.action];
-        sum_samples += plan.stats.samples_drawn;
-        sum_nodes += plan.stats.nodes_in_tree;
-        // The chosen segment's goal goes into the step's row of planner_steps.csv.
-        const planners::Viewpoint goal =
-            plan.segment.waypoints.empty() ? in.current : plan.segment.waypoints.back();
-        std::snprintf(line, sizeof(line),
-                      "%.2f,%d,%d,%.6g,%.6g,%.6g,%s,%zu,%.4f,%.4f,%.4f,%.4f,%.3f\n", t,
-                      plan.stats.samples_drawn, plan.stats.nodes_in_tree, plan.stats.best_value,
-                      plan.stats.best_gain_expl, plan.stats.best_gain_obj,
-                      plan.stats.action.empty() ? "-" : plan.stats.action.c_str(),
-                      plan.segment.waypoints.size(), goal.position.x(), goal.position.y(),
-                      goal.position.z(), goal.yaw_rad, plan.stats.time_ms);
-        steps_csv << line;
-        if (plan.status == planners::PlanStatus::kExhausted) {
-          r.status = "exhausted";
-          r.message =
-              "planner: " + (plan.message.empty() ? "nothing left to explore" : plan.message);
-          break;
-        }
-        if (plan.status == planners::PlanStatus::kFailed || plan.segment.waypoints.empty()) {
-          ++r.planner_failed_steps;
-          if (++consecutive_failures >= kMaxConsecutivePlanFailures) {
-            r.status = "exhausted";
-            r.message = "planner failed " + std::to_string(consecutive_failures) +
-                        " times in a row" + (plan.message.empty() ? "" : ": " + plan.message);
-            break;
-          }
-          hover_until = t + kPlanRetryWaitS;
-        } else {
-          consecutive_failures = 0;
-          std::vector<sim::Waypoint> path;
-          path.push_back({pos, yaw});  // The vehicle starts from where it is, exactly.
-          for (size_t i = 0; i < plan.segment.waypoints.size(); ++i) {
-            const auto& w = plan.segment.waypoints[i];
-            if (i == 0 && (w.position - pos).norm() < 1e-6) {
-              path.front().yaw_rad = yaw;
-              continue;
-            }
-            path.push_back({w.position, w.yaw_rad});
-          }
-          if (path.size() < 2) {
-            path.push_back(path.front());  // A turn-in-place or null segment: still a trajectory.
-            path.back().yaw_rad = plan.segment.waypoints.back().yaw_rad;
-          }
-          int fallbacks = 0;
-          traj = sim::makeTrajectory(sc.vehicle, path, &fallbacks);
-          r.trajectory_fallbacks += fallbacks;
-          traj_t0 = t;
-          ++r.segments;
-        }
-      }
-
-      // Fly one controller step (hover when there is no trajectory).
-      {
-        StageTimer timer(&r.stages.fly);
-        if (traj) {
-          const double t_next = static_cast<double>(k + 1) * dt;
-          const double tau = std::min(t_next - traj_t0, traj->duration_s());
-          const sim::VehicleState s = traj->sample(tau);
-          // The world is static: a vehicle that does not move (hover, turn) cannot hit it.
-          const bool moved = (s.position - pos).squaredNorm() > 1e-18;
-          if (const auto frac = moved ? collision.sweepFraction(pos, s.position) : std::nullopt) {
-            r.collided = true;
-            r.collision_time_s = t + *frac * dt;
-            r.collision_position_W = pos + *frac * (s.position - pos);
-            r.path_length_m += (r.collision_position_W - pos).norm();
-            pos = r.collision_position_W;
-            r.status = "collided";
-            char msg[160];
-            std::snprintf(msg, sizeof(msg), "collision at t = %.3f s, (%.3f, %.3f, %.3f)",
-                          r.collision_time_s, pos.x(), pos.y(), pos.z());
-            r.message = msg;
-            t = r.collision_time_s;
-            break;
-          }
-          r.path_length_m += (s.position - pos).norm();
-          pos = s.position;
-          yaw = s.yaw_rad;
-          if (t_next - traj_t0 >= traj->duration_s() - 1e-9) traj.reset();
-        }
-      }
-    }
-  } catch (const std::exception& e) {
-    r.status = "failed";
-    r.message = std::string("exception at t = ") + std::to_string(t) + " s: " + e.what();
-  }
-  r.sim_time_s = r.collided ? r.collision_time_s : t;
-
-  // The end state is always a checkpoint: an early end (or a mission off the checkpoint grid)
-  // writes one last checkpoint at its time.
-  if (r.status != "failed" &&
-      (r.checkpoint_times_s.empty() || r.checkpoint_times_s.back() < r.sim_time_s - 1e-9)) {
-    try {
-      checkpoint(r.sim_time_s);
-    } catch (const std::exception& e) {
-      r.status = "failed";
-      r.message = e.what();
-    }
-  }
-  r.final_coverage = coverage();
-  if (r.status == "exhausted") {
-    char buf[96];
-    std::snprintf(buf, sizeof(buf), "; %.1f %% of the explorable free volume observed",
-                  100.0 * r.final_coverage);
-    r.message += buf;
-  }
-  if (r.planner_steps > 0) {
-    r.mean_samples = sum_samples / r.planner_steps;
-    r.mean_nodes = sum_nodes / r.planner_steps;
+    return !world_.objects.empty();
   }
 
-  // --- Results: trajectory and planner steps first, trial.json last (its presence = complete).
-  if (r.collided) {
-    std::snprintf(line, sizeof(line), "%.3f,%.4f,%.4f,%.4f,%.4f\n", r.collision_time_s, pos.x(),
-                  pos.y(), pos.z(), yaw);
-    traj_csv << line;
-  }
-  writeFileAtomic(out_dir + "/trajectory.csv", traj_csv.str());
-  writeFileAtomic(out_dir + "/planner_steps.csv", steps_csv.str());
+  const scenarios::Scenario& sc_;
+  const scenarios::LoadedWorld& world_;
+  SensorSource& sensor_;
+  detection::Detector& detector_;
+  mapping::SemanticMap& map_;
+  planners::Planner& planner_;
+  const sim::CollisionWorld& collision_;
+  TrialRecorder& recorder_;
+  TrialResult& r_;
+  Frame frame_;  // Reused: capture() keeps its images when the size matches.
+  Eigen::Vector3d pos_;
+  double yaw_;
+  std::unique_ptr<sim::Trajectory> traj_;  // The segment being flown; none: hover.
+  double traj_t0_ = 0;
+  double hover_until_ = -1;  // After a failed planning step.
+  int consecutive_failures_ = 0;
+  double sum_samples_ = 0, sum_nodes_ = 0;
+};
 
-  r.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
-  r.real_time_factor = r.wall_s > 0 ? r.sim_time_s / r.wall_s : 0;
-  r.peak_rss_mib = peakRssMiB();
-
+// trial.json: the scenario's keys (trialSkeleton), then what the trial reached.
+Json trialJson(const scenarios::Scenario& sc, const scenarios::LoadedWorld& world,
+               const std::string& planner, uint64_t seed, const std::string& variant,
+               const TrialResult& r) {
   const Json skeleton = trialSkeleton(sc, &world);
   Json j = Json::object();
   j["format"] = "ooe.trial/1";
   j["scenario"] = sc.name;
   j["scenario_path"] = sc.source_path;
-  j["variant"] = options_.variant;
-  j["planner"] = planner_;
-  j["seed"] = seed_;
-  j["status"] = r.status;
+  j["variant"] = variant;
+  j["planner"] = planner;
+  j["seed"] = seed;
+  j["status"] = toString(r.status);
   j["message"] = r.message;
   j["mission_s"] = sc.mission_s;
   j["sim_time_s"] = r.sim_time_s;
@@ -453,7 +335,7 @@ TrialResult Trial::run(const std::string& out_dir) {
   j["objects"] = skeleton["objects"];
   j["world"] = skeleton["world"];
   Json found = Json::array(), found_cp = Json::array();
-  for (size_t i = 0; i < n_obj; ++i) {
+  for (size_t i = 0; i < world.objects.size(); ++i) {
     const auto& o = world.objects[i];
     found.push_back(Json{{"id", o.id}, {"class", o.class_name}, {"time_s", optTime(r.found_s[i])}});
     found_cp.push_back(
@@ -488,7 +370,7 @@ TrialResult Trial::run(const std::string& out_dir) {
   ps["segments"] = r.segments;
   ps["mean_samples"] = r.mean_samples;
   ps["mean_nodes"] = r.mean_nodes;
-  ps["exhausted"] = r.status == "exhausted";
+  ps["exhausted"] = r.status == TrialStatus::kExhausted;
   ps["trajectory_fallbacks"] = r.trajectory_fallbacks;
   ps["steps_with_object_gain"] = r.steps_with_object_gain;
   ps["object_gain_share"] =
@@ -500,7 +382,7 @@ TrialResult Trial::run(const std::string& out_dir) {
   j["frames"] = r.frames;
   j["config"] = skeleton["config"];
   // What the planner ran with (its preset applied), not only what the scenario gave.
-  j["config"]["planner"] = configToJson(planners::plannerConfigFor(planner_, sc.planner));
+  j["config"]["planner"] = configToJson(planners::plannerConfigFor(planner, sc.planner));
   j["provenance"] = provenanceJson();
   Json timing = Json::object();
   timing["wall_s"] = r.wall_s;
@@ -517,8 +399,122 @@ TrialResult Trial::run(const std::string& out_dir) {
   stages["fly"] = r.stages.fly;
   timing["stages_s"] = stages;
   j["timing"] = timing;
-  r.json = j;
-  writeJsonAtomic(out_dir + "/trial.json", j);
+  return j;
+}
+
+}  // namespace
+
+Trial::Trial(const scenarios::Scenario& scenario, const std::string& planner, uint64_t seed,
+             TrialOptions options)
+    : scenario_(scenario), planner_(planner), seed_(seed), options_(options) {
+  if (options_.mission_s) scenario_.mission_s = *options_.mission_s;
+  bool known = false;
+  for (const auto& n : planners::plannerNames()) known = known || n == planner;
+  if (!known) {
+    std::string names;
+    for (const auto& n : planners::plannerNames()) names += (names.empty() ? "" : ", ") + n;
+    throw InputError("--planner: unknown planner '" + planner + "' (known: " + names + ")");
+  }
+}
+
+TrialResult Trial::run(const std::string& out_dir) {
+  const auto wall0 = Clock::now();
+  const scenarios::Scenario& sc = scenario_;
+  TrialResult r;
+  r.mission_s = sc.mission_s;
+  createDirectories(out_dir);
+  if (options_.write_checkpoints) createDirectories(out_dir + "/checkpoints");
+
+  // --- Set-up: world, collisions, detector, map, planner, sensor, recorder (seeds from one master
+  // seed).
+  const scenarios::LoadedWorld world = scenarios::loadWorld(sc);
+  sim::TriangleMesh everything = world.world_mesh_W;
+  detection::DetectorContext dctx;
+  dctx.classes = sc.classes;
+  dctx.seed = deriveSeed(seed_, "detector");
+  for (const auto& o : world.objects) {
+    everything.append(o.mesh_W);
+    dctx.object_class_ids.push_back(o.class_id);
+    dctx.object_bounds_W.push_back(o.mesh_W.bounds());
+  }
+  const sim::CollisionWorld collision(everything, sc.vehicle.collision_radius_m);
+  std::unique_ptr<detection::Detector> detector = detection::makeDetector(sc.detector, dctx);
+  mapping::SemanticMap map(sc.mapper);
+  planners::PlannerContext pctx;
+  pctx.config = sc.planner;
+  pctx.bounds_W = sc.bounds();
+  const Transformation T_W_start = sc.startPose();
+  pctx.start_W = T_W_start.translation();
+  pctx.seed = deriveSeed(seed_, "planner");
+  std::unique_ptr<planners::Planner> planner = planners::makePlanner(planner_, pctx);
+  SimulatedRgbdCamera sensor(world, sc, seed_, *detector);
+  // Coverage ground truth: free space in the bounds under the ceiling, reachable from the start.
+  TrialRecorder recorder(
+      out_dir, options_.write_checkpoints,
+      CoverageMeter(sim::explorableFreeVoxels(world.world_mesh_W, dctx.object_bounds_W, sc.bounds(),
+                                              sc.planner.ceiling_m, sc.mapper.voxel_size_m,
+                                              T_W_start.translation())));
+  r.explorable_voxels = recorder.explorableVoxels();
+  ClosedLoop loop(sc, world, &sensor, detector.get(), &map, planner.get(), collision, &recorder,
+                  &r);
+
+  // --- The loop. Integer step counters keep simulated times exact and identical between runs.
+  const double dt = 1.0 / sc.vehicle.controller_rate_hz;
+  const long n_steps = std::lround(sc.mission_s * sc.vehicle.controller_rate_hz);
+  const double frame_period = 1.0 / sc.camera.rate_hz;
+  const long traj_decimation =
+      std::max(1L, std::lround(sc.vehicle.controller_rate_hz / 10.0));  // trajectory.csv at 10 Hz
+  long next_frame = 0;       // Frame index: next frame at next_frame * frame_period.
+  long next_checkpoint = 1;  // Checkpoint index: at next_checkpoint * checkpoint_period_s.
+  double t = 0;
+  try {
+    for (long k = 0;; ++k) {
+      t = static_cast<double>(k) * dt;
+      if (k % traj_decimation == 0) loop.record(t);
+      bool stop = false;
+      if (static_cast<double>(next_frame) * frame_period <= t + 1e-9) {
+        ++next_frame;
+        stop = !loop.frame(t);
+      }
+      if (k > 0 && static_cast<double>(next_checkpoint) * sc.checkpoint_period_s <= t + 1e-9) {
+        ++next_checkpoint;
+        loop.checkpoint(t);
+      }
+      if (stop || k >= n_steps) break;
+      if (loop.wantsPlan(t) && !loop.plan(t)) break;
+      if (!loop.fly(t, static_cast<double>(k + 1) * dt)) break;
+    }
+  } catch (const std::exception& e) {
+    r.status = TrialStatus::kFailed;
+    r.message = std::string("exception at t = ") + std::to_string(t) + " s: " + e.what();
+  }
+
+  // --- The end. Its state is always a checkpoint: an early end (or a mission off the checkpoint
+  // grid) writes one last checkpoint at its time.
+  r.sim_time_s = r.collided ? r.collision_time_s : t;
+  if (r.status != TrialStatus::kFailed &&
+      (r.checkpoint_times_s.empty() || r.checkpoint_times_s.back() < r.sim_time_s - 1e-9)) {
+    try {
+      loop.checkpoint(r.sim_time_s);
+    } catch (const std::exception& e) {
+      r.status = TrialStatus::kFailed;
+      r.message = e.what();
+    }
+  }
+  r.final_coverage = recorder.coverage(map);
+  if (r.status == TrialStatus::kExhausted) {
+    char buf[96];
+    std::snprintf(buf, sizeof(buf), "; %.1f %% of the explorable free volume observed",
+                  100.0 * r.final_coverage);
+    r.message += buf;
+  }
+  // Trajectory and planner steps first, trial.json last (its presence = complete).
+  recorder.writeCsv();
+  r.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+  r.real_time_factor = r.wall_s > 0 ? r.sim_time_s / r.wall_s : 0;
+  r.peak_rss_mib = peakRssMiB();
+  r.json = trialJson(sc, world, planner_, seed_, options_.variant, r);
+  writeJsonAtomic(out_dir + "/trial.json", r.json);
   return r;
 }
 

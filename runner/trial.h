@@ -6,14 +6,16 @@
 //     trajectory (sim::makeTrajectory; its first waypoint is the current pose);
 //   - fly one step: sample the trajectory, sweep the collision sphere from the previous position to
 //     the new one against the world mesh and every object (a real collision is with anything);
-//   - at the camera rate: render at T_W_B(t) * T_B_C, add depth noise, detect, integrate the map,
+//   - at the camera rate: the sensor's frame at T_W_B(t) (runner/sensor_source.h: the simulated
+//     RGB-D camera renders at T_W_B(t) * T_B_C and adds depth noise), detect, integrate the map,
 //     run the Wavefront Raycast (label), test every object online (countLabelled >= n_vox);
 //   - every checkpoint_period_s: save the map to checkpoints/SSSSSS.map (simulated second;
-//     SSSSSS_mmm.map off the whole second, trial.cc checkpointName) and test every object on it
+//     SSSSSS_mmm.map off the whole second, checkpointName below) and test every object on it
 //     (the paper's offline criterion, also recomputed by `ooe analyze`); record the coverage
 //     (observed fraction of the world's explorable free volume, sim/free_space.h: free space in
 //     the bounds under the planner's ceiling, reachable from the start) and the labelled surface /
-//     map-frontier voxel counts (when the object term can steer).
+//     map-frontier voxel counts (when the object term can steer). runner/trial_recorder.h keeps
+//     these and writes them with trajectory.csv and planner_steps.csv.
 // Ends: mission_s reached (completed); a collision (collided, with where and when); the planner
 // says kExhausted, or kFailed kMaxConsecutivePlanFailures times in a row (exhausted); all objects
 // found when stop_when_all_found (completed). An early end writes one last checkpoint at its time.
@@ -27,6 +29,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <iosfwd>
 #include <map>
 #include <optional>
 #include <string>
@@ -51,8 +54,14 @@ struct StageTimes {
   }
 };
 
+// How a trial ended (the Ends above); failed: an exception during the loop or the last checkpoint.
+enum class TrialStatus { kCompleted, kCollided, kExhausted, kFailed };
+// trial.json's status: "completed", "collided", "exhausted" or "failed".
+const char* toString(TrialStatus status);
+std::ostream& operator<<(std::ostream& os, TrialStatus status);  // toString(); gtest prints it.
+
 struct TrialResult {
-  std::string status = "completed";  // completed | collided | exhausted | failed
+  TrialStatus status = TrialStatus::kCompleted;
   std::string message;
   double mission_s = 0;
   double sim_time_s = 0;

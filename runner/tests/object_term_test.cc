@@ -295,7 +295,7 @@ TEST(ObjectTerm, ADroneSentPastAMappedPersonKeepsItsDistance) {
       (fs::temp_directory_path() / ("ooe_object_term_" + std::to_string(::getpid()))).string();
   const TrialResult r = Trial(s, "test_checked_ours", 2).run(dir);
   fs::remove_all(dir);
-  EXPECT_NE(r.status, "collided") << r.message;
+  EXPECT_NE(r.status, TrialStatus::kCollided) << r.message;
   EXPECT_GT(CheckedOurs::steps_with_labels, 10) << "the person was mapped and labelled";
   EXPECT_EQ(CheckedOurs::violations, 0);
   EXPECT_GE(CheckedOurs::min_distance, s.planner.object_clearance_m - 0.2);

@@ -147,7 +147,7 @@ TEST(Trial, CollisionEndsTheTrialWhereAndWhenTheSphereHitsTheWall) {
   TempDir tmp;
   const scenarios::Scenario sc = corridor(false);
   const TrialResult r = Trial(sc, "test_straight", 1).run(tmp / "t");
-  ASSERT_EQ(r.status, "collided") << r.message;
+  ASSERT_EQ(r.status, TrialStatus::kCollided) << r.message;
   // End wall face at x = 10 - 0.2; sphere radius 0.4: contact centre at x = 9.4.
   EXPECT_NEAR(r.collision_position_W.x(), 9.4, 0.01);
   EXPECT_NEAR(r.collision_position_W.y(), 1.25, 1e-6);
@@ -169,7 +169,7 @@ TEST(Trial, RepeatedPlanFailuresEndAsExhaustedAfterTheCap) {
   registerTestPlanners();
   TempDir tmp;
   const TrialResult r = Trial(corridor(false), "test_fail", 1).run(tmp / "t");
-  EXPECT_EQ(r.status, "exhausted");
+  EXPECT_EQ(r.status, TrialStatus::kExhausted);
   EXPECT_NE(r.message.find("no sample"), std::string::npos);
   EXPECT_EQ(r.planner_failed_steps, kMaxConsecutivePlanFailures);
   EXPECT_NEAR(r.sim_time_s, (kMaxConsecutivePlanFailures - 1) * kPlanRetryWaitS, 1e-9);
@@ -183,7 +183,7 @@ TEST(Trial, StopsWhenAllFoundAndTheCheckpointAgreesOffline) {
   scenarios::Scenario sc = corridor(true);
   sc.stop_when_all_found = true;
   const TrialResult r = Trial(sc, "test_spin", 3).run(tmp / "t");
-  ASSERT_EQ(r.status, "completed") << r.message;
+  ASSERT_EQ(r.status, TrialStatus::kCompleted) << r.message;
   EXPECT_EQ(r.message, "all objects found");
   ASSERT_EQ(r.found_s.size(), 1u);
   ASSERT_TRUE(r.found_s[0].has_value());
@@ -213,7 +213,7 @@ TEST(Trial, SameSeedTwiceGivesByteIdenticalResults) {
     const std::string a = tmp / (planner + "_a"), b = tmp / (planner + "_b");
     const TrialResult ra = Trial(sc, planner, 11).run(a);
     const TrialResult rb = Trial(sc, planner, 11).run(b);
-    EXPECT_NE(ra.status, "failed") << ra.message;
+    EXPECT_NE(ra.status, TrialStatus::kFailed) << ra.message;
     EXPECT_GT(ra.path_length_m, 0.5) << planner;
     EXPECT_LE(ra.path_length_m, ra.sim_time_s * sc.vehicle.v_max_m_s + 1e-6);
     Json ja = readJson(a + "/trial.json"), jb = readJson(b + "/trial.json");
@@ -229,9 +229,10 @@ TEST(Trial, SameSeedTwiceGivesByteIdenticalResults) {
     // The walker keeps 0.7 m from observed surfaces: it must fly the whole mission. (A real
     // planner may collide: that is a result, recorded as such, and still deterministic.)
     if (planner == "test_walker") {
-      EXPECT_EQ(ra.status, "completed") << ra.message;
+      EXPECT_EQ(ra.status, TrialStatus::kCompleted) << ra.message;
     }
-    EXPECT_TRUE(ra.status == "completed" || ra.status == "collided" || ra.status == "exhausted")
+    EXPECT_TRUE(ra.status == TrialStatus::kCompleted || ra.status == TrialStatus::kCollided ||
+                ra.status == TrialStatus::kExhausted)
         << planner << ": " << ra.status << " " << ra.message;
     if (ra.sim_time_s >= 30) {
       EXPECT_EQ(ra.checkpoint_files.front(), "checkpoints/000030.map");
@@ -241,7 +242,7 @@ TEST(Trial, SameSeedTwiceGivesByteIdenticalResults) {
     }
     // trajectory.csv: header + 10 Hz rows over the mission.
     const std::string csv = readAll(a + "/trajectory.csv");
-    if (ra.status == "completed") {
+    if (ra.status == TrialStatus::kCompleted) {
       EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 401);
     }
     // A different seed flies differently.
@@ -266,6 +267,14 @@ TEST(Trial, ConfigRecordsThePlannersPresetApplied) {
         << planner;
     EXPECT_DOUBLE_EQ(j["config"]["planner"]["v_max_m_s"].get<double>(), sc.planner.v_max_m_s);
   }
+}
+
+TEST(Trial, StatusStringsAreTrialJsons) {
+  EXPECT_STREQ(toString(TrialStatus::kCompleted), "completed");
+  EXPECT_STREQ(toString(TrialStatus::kCollided), "collided");
+  EXPECT_STREQ(toString(TrialStatus::kExhausted), "exhausted");
+  EXPECT_STREQ(toString(TrialStatus::kFailed), "failed");
+  EXPECT_EQ(TrialResult{}.status, TrialStatus::kCompleted);
 }
 
 TEST(Trial, CheckpointNamesAreMillisecondsSortedAndNeverRepeat) {
@@ -300,7 +309,7 @@ TEST(Trial, HalfSecondCheckpointsEachHoldTheirOwnTimesMap) {
     sc.checkpoint_period_s = 0.5;
     sc.mission_s = 12;
     const TrialResult r = Trial(sc, planner, 5).run(tmp / planner);
-    ASSERT_NE(r.status, "failed") << r.message;
+    ASSERT_NE(r.status, TrialStatus::kFailed) << r.message;
     const std::string dir = tmp / planner;
     const Json j = readJson(dir + "/trial.json");
     const Json& cps = j["checkpoints"];
@@ -314,7 +323,7 @@ TEST(Trial, HalfSecondCheckpointsEachHoldTheirOwnTimesMap) {
       SCOPED_TRACE(file);
       EXPECT_TRUE(files.insert(file).second) << "shared by two checkpoints";
       in_order.push_back(file);
-      if (i + 1 < cps.size() || r.status == "completed")
+      if (i + 1 < cps.size() || r.status == TrialStatus::kCompleted)
         EXPECT_NEAR(time_s, 0.5 * static_cast<double>(i + 1), 1e-6);
       else
         EXPECT_DOUBLE_EQ(time_s, r.sim_time_s);  // The collision's own checkpoint.
