@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ooe/common/numbers.h"
 #include "ooe/common/status.h"
 
 namespace ooe::analysis {
@@ -115,7 +116,13 @@ RegressResult compareToBaseline(const Analysis& a, const json& b, const RegressO
         continue;
       }
       for (const json& bk : need(bp, "k", "planners[].", name)) {
-        const int k = need(bk, "k", "k[].", name).get<int>();
+        int k = 0;
+        std::string why;
+        const json& kj = need(bk, "k", "k[].", name);
+        if (!kj.is_number() || !checkedNumber(kj.get<double>(), &k, &why)) {
+          throw InputError(name + ": " + sname + "/" + pname + ": k must be an integer" +
+                           (why.empty() ? "" : " (" + why + ")"));
+        }
         const json& times = need(bk, "times_s", "k[].", name);
         const json& cens = need(bk, "censored_flags", "k[].", name);
         if (!times.is_array() || !cens.is_array() || times.size() != cens.size() || times.empty()) {
@@ -129,7 +136,13 @@ RegressResult compareToBaseline(const Analysis& a, const json& b, const RegressO
         }
         std::vector<CensoredTime> base;
         for (size_t i = 0; i < times.size(); ++i) {
-          base.push_back({times[i].get<double>(), cens[i].get<bool>()});
+          double t = 0;
+          if (!times[i].is_number() || !checkedNumber(times[i].get<double>(), &t, &why) ||
+              !cens[i].is_boolean()) {
+            throw InputError(name + ": " + sname + "/" + pname + " k=" + std::to_string(k) +
+                             ": times_s must be finite numbers, censored_flags true or false");
+          }
+          base.push_back({t, cens[i].get<bool>()});
         }
         RegressRow row;
         row.scenario = sname;

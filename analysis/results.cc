@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "ooe/analysis/io.h"
+#include "ooe/common/numbers.h"
 #include "ooe/common/status.h"
 
 namespace ooe::analysis {
@@ -27,6 +28,16 @@ const json* member(const json& j, const char* key) {
   return &*it;
 }
 
+// A JSON number as a finite double (common/numbers.h): `field` names it in errors.
+double numberAt(const json& v, const std::string& file, const std::string& field,
+                const char* what = "must be a number") {
+  if (!v.is_number()) bad(file, field, what);
+  double d = 0;
+  std::string why;
+  if (!checkedNumber(v.get<double>(), &d, &why)) bad(file, field, why);
+  return d;
+}
+
 std::string getString(const json& j, const char* key, const std::string& file, bool required,
                       const std::string& fallback = "") {
   const json* v = member(j, key);
@@ -45,8 +56,7 @@ double getNumber(const json& j, const char* key, const std::string& file, bool r
     if (required) bad(file, key, "missing");
     return fallback;
   }
-  if (!v->is_number()) bad(file, key, "must be a number");
-  return v->get<double>();
+  return numberAt(*v, file, key);
 }
 
 Eigen::Vector3d getVec3(const json& j, const char* key, const std::string& file,
@@ -55,8 +65,7 @@ Eigen::Vector3d getVec3(const json& j, const char* key, const std::string& file,
   if (v == nullptr || !v->is_array() || v->size() != 3) bad(file, where + key, "must be [x, y, z]");
   Eigen::Vector3d out;
   for (int i = 0; i < 3; ++i) {
-    if (!(*v)[i].is_number()) bad(file, where + key, "must be [x, y, z] numbers");
-    out[i] = (*v)[i].get<double>();
+    out[i] = numberAt((*v)[i], file, where + key, "must be [x, y, z] numbers");
   }
   return out;
 }
@@ -87,8 +96,7 @@ std::vector<FoundEntry> getFound(const json& j, const char* key, const std::stri
     f.id = getString(e, "id", file, true);
     const json* t = member(e, "time_s");
     if (t != nullptr) {
-      if (!t->is_number()) bad(file, where + "time_s", "must be a number or null");
-      f.time_s = t->get<double>();
+      f.time_s = numberAt(*t, file, where + "time_s", "must be a number or null");
     }
     out.push_back(std::move(f));
   }
@@ -107,10 +115,9 @@ std::optional<double> optNumber(const json& j, const char* key, const std::strin
                                 const std::string& field, double lo, double hi) {
   const json* v = member(j, key);
   if (v == nullptr) return std::nullopt;
-  if (!v->is_number()) bad(file, field, "must be a number");
-  const double d = v->get<double>();
-  if (!std::isfinite(d)) bad(file, field, "must be finite");
-  if (d < lo || d > hi) bad(file, field, "must be in [" + fmtBound(lo) + ", " + fmtBound(hi) + "]");
+  const double d = numberAt(*v, file, field);
+  std::string why;
+  if (!numberInRange(d, lo, hi, &why)) bad(file, field, why);
   return d;
 }
 
@@ -126,6 +133,7 @@ int getInt(const json& j, const char* key, const std::string& file, const std::s
   }
   const std::string want =
       "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  // JSON integers are compared exactly; a number written as a double is checked as one.
   if (v->is_number_unsigned()) {
     const unsigned long long u = v->get<unsigned long long>();
     if (hi < 0 || u > static_cast<unsigned long long>(hi) ||
@@ -138,23 +146,24 @@ int getInt(const json& j, const char* key, const std::string& file, const std::s
     if (n < lo || n > hi) bad(file, field, want + ", got " + std::to_string(n));
     return static_cast<int>(n);
   }
-  if (!v->is_number()) bad(file, field, want);
-  const double d = v->get<double>();
-  if (!(d >= lo && d <= hi) || d != std::floor(d)) bad(file, field, want + ", got " + fmtBound(d));
-  return static_cast<int>(d);
+  int n = 0;
+  std::string why;
+  if (!checkedNumber(numberAt(*v, file, field, want.c_str()), &n, &why))
+    bad(file, field, want + ": " + why);
+  if (n < lo || n > hi) bad(file, field, want + ", got " + std::to_string(n));
+  return n;
 }
 
 // A count: an integer >= 0.
 long long countValue(const json& v, const std::string& file, const std::string& field) {
   if (!v.is_number_integer()) bad(file, field, "must be an integer");
-  if (v.is_number_unsigned()) {
-    if (v.get<unsigned long long>() >
-        static_cast<unsigned long long>(std::numeric_limits<long long>::max())) {
-      bad(file, field, "too large");
-    }
-    return static_cast<long long>(v.get<unsigned long long>());
+  int64_t n = 0;
+  std::string why;
+  if (v.is_number_unsigned()
+          ? !checkedNumber(static_cast<double>(v.get<unsigned long long>()), &n, &why)
+          : !checkedNumber(static_cast<double>(v.get<long long>()), &n, &why)) {
+    bad(file, field, why);
   }
-  const long long n = v.get<long long>();
   if (n < 0) bad(file, field, "must be >= 0");
   return n;
 }
@@ -370,11 +379,9 @@ std::vector<TrajectorySample> readTrajectory(const std::string& path) {
     std::string cell;
     int n = 0;
     while (n < 5 && std::getline(ls, cell, ',')) {
-      char* end = nullptr;
-      v[n] = std::strtod(cell.c_str(), &end);
-      if (end == cell.c_str() || !std::isfinite(v[n])) {
-        throw InputError(path + ":" + std::to_string(line_no) + ": not a number: '" + cell + "'");
-      }
+      std::string why;
+      if (!parseNumber(cell, &v[n], &why))
+        throw InputError(path + ":" + std::to_string(line_no) + ": " + why);
       ++n;
     }
     if (n < 4) {

@@ -2,6 +2,7 @@ add_library(ooe_common
   camera.cc
   detection_types.cc
   geometry.cc
+  numbers.cc
   params.cc
   rng.cc
   status.cc)
@@ -13,5 +14,6 @@ target_link_libraries(ooe_common PUBLIC Eigen3::Eigen)
 ooe_add_tests(common ooe::common
   tests/camera_test.cc
   tests/geometry_test.cc
+  tests/numbers_test.cc
   tests/params_test.cc
   tests/rng_test.cc)

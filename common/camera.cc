@@ -11,7 +11,8 @@ bool CameraConfig::isValid(std::string* why) const {
   if (!(v_fov_deg > 0 && v_fov_deg < 179)) return invalid(why, "v_fov_deg", "must be in (0, 179)");
   if (width_px < 8 || width_px > 8192) return invalid(why, "width_px", "must be in [8, 8192]");
   if (height_px < 8 || height_px > 8192) return invalid(why, "height_px", "must be in [8, 8192]");
-  if (!(range_m > 0)) return invalid(why, "range_m", "must be > 0");
+  // A depth sensor of 100 m is already a lidar; beyond it the far plane loses depth precision.
+  if (!(range_m > 0 && range_m <= 100)) return invalid(why, "range_m", "must be in (0, 100] m");
   if (!(near_m > 0 && near_m < range_m)) return invalid(why, "near_m", "must be in (0, range_m)");
   if (!(visible_range_m == 0 || (visible_range_m >= range_m && std::isfinite(visible_range_m))))
     return invalid(why, "visible_range_m", "must be 0 (to the end of the world) or >= range_m");

@@ -43,6 +43,7 @@
 #include <sstream>
 #include <unordered_set>
 
+#include "ooe/common/numbers.h"
 #include "ooe/common/status.h"
 #include "ooe/mapping/map_impl.h"
 
@@ -221,13 +222,13 @@ std::vector<uint8_t> readCompressed(const std::string& path, Header* h) {
                      " is newer than this ooe supports (version " + std::to_string(kVersion) +
                      "); use a newer ooe");
   if (h->version == 0) corrupt(path, "version 0");
-  h->voxel_size = hr.get<double>("header");
+  const double voxel_size = hr.get<double>("header");
   h->voxels_per_side = hr.get<uint32_t>("header");
   h->raw_size = hr.get<uint64_t>("header");
   h->comp_size = hr.get<uint64_t>("header");
   h->crc = hr.get<uint32_t>("header");
-  if (!std::isfinite(h->voxel_size) || !(h->voxel_size > 0))
-    corrupt(path, "header voxel size " + std::to_string(h->voxel_size));
+  if (!checkedNumber(voxel_size, &h->voxel_size, nullptr) || !(h->voxel_size > 0))
+    corrupt(path, "header voxel size " + std::to_string(voxel_size));
   const uint64_t present = file_size - kHeaderBytes;
   if (present < h->comp_size)
     throw InputError(path + ": truncated map file (" + std::to_string(present) + " of " +
@@ -441,7 +442,8 @@ SemanticMap SemanticMap::read(const std::string& path, std::vector<LabelledVoxel
     s.type = r.get<uint8_t>("config");
     switch (s.type) {
       case 0:
-        s.d = r.get<double>("config");
+        if (!checkedNumber(r.get<double>("config"), &s.d, nullptr))
+          corrupt(path, "config field " + s.name + " is not finite");
         break;
       case 1:
         s.i = r.get<int32_t>("config");

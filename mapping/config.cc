@@ -11,11 +11,14 @@ bool MapConfig::isValid(std::string* why) const {
     return invalid(why, "voxel_size_m", "must be in [0.01, 5] m");
   if (voxels_per_side < 2 || voxels_per_side > 64 || (voxels_per_side & (voxels_per_side - 1)))
     return invalid(why, "voxels_per_side", "must be a power of two in [2, 64]");
-  if (!(truncation_voxels >= 1)) return invalid(why, "truncation_voxels", "must be >= 1");
+  // Beyond 20 voxels a ray updates a band wider than any wall is thick; 1e300 never ends.
+  if (!(truncation_voxels >= 1 && truncation_voxels <= 20))
+    return invalid(why, "truncation_voxels", "must be in [1, 20]");
   if (!(max_weight > 0)) return invalid(why, "max_weight", "must be > 0");
   if (integrator != "fast" && integrator != "merged")
     return invalid(why, "integrator", "must be fast or merged, got '" + integrator + "'");
-  if (!(esdf_max_distance_m > 0)) return invalid(why, "esdf_max_distance_m", "must be > 0");
+  if (!(esdf_max_distance_m > 0 && esdf_max_distance_m <= 20))
+    return invalid(why, "esdf_max_distance_m", "must be in (0, 20] m");
   if (!(gradient_threshold >= -1 && gradient_threshold <= 1))
     return invalid(why, "gradient_threshold", "must be in [-1, 1]");
   if (!(confidence_alpha >= 0 && confidence_alpha <= 1))

@@ -12,10 +12,12 @@ bool PlannerConfig::isValid(std::string* why) const {
   if (!(esdf_margin_m >= 0)) return invalid(why, "esdf_margin_m", "must be >= 0");
   if (!(ceiling_m > floor_m)) return invalid(why, "ceiling_m", "must be above floor_m");
   if (!(clearing_radius_m >= 0)) return invalid(why, "clearing_radius_m", "must be >= 0");
-  if (!(camera_range_m > 0)) return invalid(why, "camera_range_m", "must be > 0");
+  if (!(camera_range_m > 0 && camera_range_m <= 100))
+    return invalid(why, "camera_range_m", "must be in (0, 100] m");
   if (!(edge_length_m > 0)) return invalid(why, "edge_length_m", "must be > 0");
   if (!(ray_subsampling >= 1)) return invalid(why, "ray_subsampling", "must be >= 1");
-  if (samples_per_step < 1) return invalid(why, "samples_per_step", "must be >= 1");
+  if (samples_per_step < 1 || samples_per_step > 100000)
+    return invalid(why, "samples_per_step", "must be in [1, 100000]");
   if (!(camera_h_fov_deg > 0 && camera_h_fov_deg <= 360))
     return invalid(why, "camera_h_fov_deg", "must be in (0, 360]");
   if (!(camera_v_fov_deg > 0 && camera_v_fov_deg < 180))
@@ -23,14 +25,16 @@ bool PlannerConfig::isValid(std::string* why) const {
   if (camera_width_px < 1) return invalid(why, "camera_width_px", "must be >= 1");
   if (camera_height_px < 1) return invalid(why, "camera_height_px", "must be >= 1");
   if (!(check_step_m > 0)) return invalid(why, "check_step_m", "must be > 0");
-  if (yaw_directions < 1) return invalid(why, "yaw_directions", "must be >= 1");
+  if (yaw_directions < 1 || yaw_directions > 360)
+    return invalid(why, "yaw_directions", "must be in [1, 360]");
   if (!(min_edge_length_m >= 0)) return invalid(why, "min_edge_length_m", "must be >= 0");
   if (!(min_edge_length_m < edge_length_m))
     return invalid(why, "min_edge_length_m", "must be below edge_length_m");
   if (!(crop_margin_m >= 0)) return invalid(why, "crop_margin_m", "must be >= 0");
   if (!(min_node_distance_m >= 0)) return invalid(why, "min_node_distance_m", "must be >= 0");
   if (!(rewire_radius_m > 0)) return invalid(why, "rewire_radius_m", "must be > 0");
-  if (rewire_max_neighbours < 1) return invalid(why, "rewire_max_neighbours", "must be >= 1");
+  if (rewire_max_neighbours < 1 || rewire_max_neighbours > 10000)
+    return invalid(why, "rewire_max_neighbours", "must be in [1, 10000]");
   if (local_sampling_count < 0) return invalid(why, "local_sampling_count", "must be >= 0");
   if (!(local_sampling_radius_m > 0)) return invalid(why, "local_sampling_radius_m", "must be > 0");
   if (!(updating_radius_m >= 0)) return invalid(why, "updating_radius_m", "must be >= 0");

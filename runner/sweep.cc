@@ -22,6 +22,7 @@
 #include <sstream>
 #include <thread>
 
+#include "ooe/common/numbers.h"
 #include "ooe/common/status.h"
 #include "ooe/runner/provenance.h"
 
@@ -243,13 +244,9 @@ int SweepReport::failed() const {
 ShardSpec parseShard(const std::string& text, const std::string& what) {
   ShardSpec s;
   const size_t slash = text.find('/');
-  try {
-    if (slash == std::string::npos) throw std::invalid_argument("no slash");
-    size_t n1 = 0, n2 = 0;
-    s.index = std::stoi(text.substr(0, slash), &n1);
-    s.count = std::stoi(text.substr(slash + 1), &n2);
-    if (n1 != slash || n2 != text.size() - slash - 1) throw std::invalid_argument("trailing");
-  } catch (const std::exception&) {
+  if (slash == std::string::npos ||
+      !parseNumber(std::string_view(text).substr(0, slash), &s.index, nullptr) ||
+      !parseNumber(std::string_view(text).substr(slash + 1), &s.count, nullptr)) {
     throw InputError(what + ": expected I/N (e.g. 2/8), got '" + text + "'");
   }
   if (s.count < 1 || s.index < 1 || s.index > s.count) {

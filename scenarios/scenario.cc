@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "ooe/common/config.h"
+#include "ooe/common/numbers.h"
 #include "ooe/common/status.h"
 #include "ooe/scenarios/maze.h"
 #include "ooe/scenarios/objects.h"
@@ -83,7 +84,9 @@ int lineOfPath(const YAML::Node& root, const std::string& path) {
     const size_t br = part.find('[');
     if (br != std::string::npos) {
       key = part.substr(0, br);
-      index = std::stoi(part.substr(br + 1));
+      const size_t close = part.find(']', br);
+      if (!parseNumber(std::string_view(part).substr(br + 1, close - br - 1), &index, nullptr))
+        break;
     }
     if (!node.IsMap()) break;
     const int l = lineOfKey(node, key);

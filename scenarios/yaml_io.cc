@@ -1,8 +1,11 @@
 #include "ooe/scenarios/yaml_io.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
+
+#include "ooe/common/numbers.h"
 
 namespace ooe::scenarios::yamlio {
 
@@ -48,38 +51,48 @@ std::string shown(const YAML::Node& n) {
 
 }  // namespace
 
+// Numbers go through common/numbers.h (whole text, finite, within the type's range); YAML's own
+// spellings of infinity and NaN (.inf, .nan) are named as not finite.
 bool parseScalar(const YAML::Node& n, double* out, std::string* err) {
-  double x = 0;
-  if (!n.IsScalar() || !YAML::convert<double>::decode(n, x)) {
+  if (!n.IsScalar()) {
     *err = "expected a number, got " + shown(n);
     return false;
   }
-  if (!std::isfinite(x)) {
+  std::string text = n.Scalar();
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const bool yaml_special = text == ".inf" || text == "-.inf" || text == "+.inf" || text == ".nan";
+  std::string why;
+  if (yaml_special ||
+      (!parseNumber(n.Scalar(), out, &why) && why.find("not finite") != std::string::npos)) {
     *err = "must be a finite number, got " + shown(n);
     return false;
   }
-  *out = x;
+  if (!why.empty()) {
+    *err =
+        why.find("out of range") != std::string::npos ? why : "expected a number, got " + shown(n);
+    return false;
+  }
   return true;
 }
 
 bool parseScalar(const YAML::Node& n, int* out, std::string* err) {
-  int x = 0;
-  if (!n.IsScalar() || !YAML::convert<int>::decode(n, x)) {
-    *err = "expected an integer, got " + shown(n);
+  std::string why;
+  if (!n.IsScalar() || !parseNumber(n.Scalar(), out, &why)) {
+    *err = why.find("out of range") != std::string::npos ? why
+                                                         : "expected an integer, got " + shown(n);
     return false;
   }
-  *out = x;
   return true;
 }
 
 bool parseScalar(const YAML::Node& n, uint64_t* out, std::string* err) {
-  unsigned long long x = 0;
-  if (!n.IsScalar() || n.Scalar().empty() || n.Scalar()[0] == '-' ||
-      !YAML::convert<unsigned long long>::decode(n, x)) {
-    *err = "expected a non-negative integer, got " + shown(n);
+  std::string why;
+  if (!n.IsScalar() || !parseNumber(n.Scalar(), out, &why)) {
+    *err = why.find("out of range") != std::string::npos
+               ? why
+               : "expected a non-negative integer, got " + shown(n);
     return false;
   }
-  *out = static_cast<uint64_t>(x);
   return true;
 }
 

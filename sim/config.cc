@@ -27,7 +27,9 @@ bool VehicleConfig::isValid(std::string* why) const {
   if (!(a_max_m_s2 > 0)) return invalid(why, "a_max_m_s2", "must be > 0");
   if (!(yaw_rate_max_rad_s > 0)) return invalid(why, "yaw_rate_max_rad_s", "must be > 0");
   if (!(collision_radius_m > 0)) return invalid(why, "collision_radius_m", "must be > 0");
-  if (!(controller_rate_hz >= 1)) return invalid(why, "controller_rate_hz", "must be >= 1");
+  // Steps are counted in a long: 1e6 s of mission at 10 kHz is 1e10 of them.
+  if (!(controller_rate_hz >= 1 && controller_rate_hz <= 10000))
+    return invalid(why, "controller_rate_hz", "must be in [1, 10000] Hz");
   if (trajectory != "trapezoidal" && trajectory != "min_snap")
     return invalid(why, "trajectory", "must be trapezoidal or min_snap, got '" + trajectory + "'");
   return true;

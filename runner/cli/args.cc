@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "ooe/common/numbers.h"
 #include "ooe/common/status.h"
 #include "ooe/scenarios/scenario.h"
 
@@ -69,23 +70,18 @@ std::string Args::require(const std::string& key) const {
 double Args::getDouble(const std::string& key, double fallback) const {
   auto v = get(key);
   if (!v) return fallback;
-  char* end = nullptr;
-  errno = 0;
-  const double d = std::strtod(v->c_str(), &end);
-  if (end == v->c_str() || *end != '\0' || errno != 0)
-    throw InputError("option --" + key + ": '" + *v + "' is not a number");
-  if (!std::isfinite(d)) throw InputError("option --" + key + ": '" + *v + "' is not finite");
+  double d = 0;
+  std::string why;
+  if (!parseNumber(*v, &d, &why)) throw InputError("option --" + key + ": " + why);
   return d;
 }
 
 int64_t Args::getInt(const std::string& key, int64_t fallback) const {
   auto v = get(key);
   if (!v) return fallback;
-  char* end = nullptr;
-  errno = 0;
-  const long long n = std::strtoll(v->c_str(), &end, 10);
-  if (end == v->c_str() || *end != '\0' || errno != 0)
-    throw InputError("option --" + key + ": '" + *v + "' is not an integer");
+  int64_t n = 0;
+  std::string why;
+  if (!parseNumber(*v, &n, &why)) throw InputError("option --" + key + ": " + why);
   return n;
 }
 
@@ -115,12 +111,9 @@ std::vector<double> parseNumberList(const std::string& text, size_t count,
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
-    char* end = nullptr;
-    const double d = std::strtod(item.c_str(), &end);
-    if (item.empty() || end == item.c_str() || *end != '\0')
-      throw InputError(what + ": '" + item + "' is not a number in '" + text + "'");
-    if (!std::isfinite(d))
-      throw InputError(what + ": '" + item + "' is not a finite number in '" + text + "'");
+    double d = 0;
+    std::string why;
+    if (!parseNumber(item, &d, &why)) throw InputError(what + ": " + why + " in '" + text + "'");
     out.push_back(d);
   }
   if (out.size() != count)

@@ -49,7 +49,7 @@ fails "--set: expected key=value" sweep "$SRC/scenarios/ci_sweep.yaml" --out "$T
 fails "unknown command 'nosuch'" help nosuch
 fails "option --minutes: 'inf' is not finite" run "$SC" --planner ours --minutes inf --out "$TMP/r"
 fails "--minutes: must be in (0," run "$SC" --planner ours --minutes 1e308 --out "$TMP/r"
-fails "--pose: 'nan' is not a finite number" render "$SC" --pose nan,1,1,0 --out "$TMP/v"
+fails "--pose: 'nan' is not finite in 'nan,1,1,0'" render "$SC" --pose nan,1,1,0 --out "$TMP/v"
 fails "--pose: x, y and z must be within" detect "$SC" --pose 1e308,1,1,0 --out "$TMP/d"
 # Nothing was written by the refused commands.
 test ! -e "$TMP/s" && test ! -e "$TMP/r" && test ! -e "$TMP/m.obj"
