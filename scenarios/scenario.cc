@@ -21,6 +21,7 @@
 #include "ooe/scenarios/objects.h"
 #include "ooe/scenarios/scenario_io.h"
 #include "ooe/scenarios/yaml_io.h"
+#include "ooe/sim/flight_space.h"
 
 namespace ooe::scenarios {
 
@@ -556,83 +557,41 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
       out.warnings.push_back(buf + std::string(" (objects[].position_m)"));
     }
   }
-  // Generated mazes (their walls are boxes): people who close a passage to the vehicle, on a 0.1 m
-  // grid of the floor with the planner's clearance around walls and people (a person is too tall
-  // to fly over under the ceiling with that clearance). A person in a wall is a validation error.
-  if (!w.wall_boxes_W.empty()) {
-    const double r = s.planner.collision_radius_m + s.planner.esdf_margin_m;
-    const double cell = 0.1;
-    const int nx = std::max(1, static_cast<int>(std::ceil((b.max.x() - b.min.x()) / cell)));
-    const int ny = std::max(1, static_cast<int>(std::ceil((b.max.y() - b.min.y()) / cell)));
-    const auto distance2 = [](double x, double y, const AlignedBox& box) {
-      const double dx = std::max({box.min.x() - x, 0.0, x - box.max.x()});
-      const double dy = std::max({box.min.y() - y, 0.0, y - box.max.y()});
-      return dx * dx + dy * dy;
-    };
-    std::vector<uint8_t> wall_blocked(static_cast<size_t>(nx) * ny, 0);
-    std::vector<std::vector<uint8_t>> object_blocked(w.objects.size(), wall_blocked);
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const double x = b.min.x() + (i + 0.5) * cell, y = b.min.y() + (j + 0.5) * cell;
-        const size_t c = static_cast<size_t>(j) * nx + i;
-        for (const AlignedBox& wall : w.wall_boxes_W)
-          if (distance2(x, y, wall) < r * r) {
-            wall_blocked[c] = 1;
-            break;
-          }
-        for (size_t k = 0; k < w.objects.size(); ++k)
-          object_blocked[k][c] = distance2(x, y, extents[k]) < r * r;
-      }
-    // The free cells reachable from the start with every object but `skip` in place.
-    const auto reachable = [&](size_t skip) {
-      const int si = static_cast<int>((s.start_m[0] - b.min.x()) / cell);
-      const int sj = static_cast<int>((s.start_m[1] - b.min.y()) / cell);
-      std::vector<uint8_t> seen(wall_blocked.size(), 0);
-      const auto free = [&](size_t c) {
-        if (wall_blocked[c]) return false;
-        for (size_t k = 0; k < w.objects.size(); ++k)
-          if (k != skip && object_blocked[k][c]) return false;
-        return true;
-      };
-      std::vector<uint8_t> reached(wall_blocked.size(), 0);
-      if (si < 0 || sj < 0 || si >= nx || sj >= ny) return reached;
-      std::vector<size_t> stack{static_cast<size_t>(sj) * nx + si};
-      seen[stack.back()] = 1;
-      while (!stack.empty()) {
-        const size_t c = stack.back();
-        stack.pop_back();
-        if (!free(c)) continue;
-        reached[c] = 1;
-        const int i = static_cast<int>(c % nx), j = static_cast<int>(c / nx);
-        const int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
-        for (int k = 0; k < 4; ++k) {
-          const int a = i + di[k], bb = j + dj[k];
-          if (a < 0 || bb < 0 || a >= nx || bb >= ny) continue;
-          const size_t d = static_cast<size_t>(bb) * nx + a;
-          if (!seen[d]) {
-            seen[d] = 1;
-            stack.push_back(d);
-          }
-        }
-      }
-      return reached;
-    };
-    const std::vector<uint8_t> with_all = reachable(w.objects.size());
-    for (size_t k = 0; k < w.objects.size(); ++k) {
-      // Floor that opens up without person k, beyond the ring around k itself.
-      const std::vector<uint8_t> without = reachable(k);
-      size_t gained = 0;
-      for (size_t c = 0; c < without.size(); ++c)
-        gained += without[c] && !with_all[c] && !object_blocked[k][c];
-      const double gained_m2 = static_cast<double>(gained) * cell * cell;
-      if (gained_m2 >= 1.0) {
-        std::snprintf(buf, sizeof(buf),
-                      "object %s closes a passage: %.1f m^2 of floor are reachable only past it "
-                      "(clearance %.2f m: planner.collision_radius_m + planner.esdf_margin_m)",
-                      w.objects[k].id.c_str(), gained_m2, r);
-        out.warnings.push_back(buf);
-      }
+  // Fairness of the scene, on the flight space of the world's ground truth (sim/flight_space.h,
+  // 0.1 m voxels): a person in the world's solid, and a person who closes a passage, cutting off
+  // flight space the vehicle reaches without them. The clearance is the planner's collision radius
+  // and ESDF margin, from the world and from people alike (its keep-out from labelled people is a
+  // preference it gives up when boxed in), between its floor and ceiling (a person is too tall to
+  // fly over under the paper's ceiling).
+  sim::FlightSpaceConfig fc;
+  fc.world_clearance_m = s.planner.collision_radius_m + s.planner.esdf_margin_m;
+  fc.object_clearance_m = fc.world_clearance_m;
+  fc.floor_m = s.planner.floor_m;
+  fc.ceiling_m = s.planner.ceiling_m;
+  std::string why;
+  if (!fc.isValid(&why) || w.objects.empty()) return out;
+  const sim::FlightSpace space(w.world_mesh_W, b, fc);
+  for (size_t k = 0; k < w.objects.size(); ++k) {
+    if (space.intersectsWorld(extents[k])) {
+      std::snprintf(buf, sizeof(buf),
+                    "object %s intersects the world: its extent (%.2f, %.2f, %.2f) - (%.2f, %.2f, "
+                    "%.2f) m reaches into a wall or the floor (objects[%zu].position_m)",
+                    w.objects[k].id.c_str(), extents[k].min.x(), extents[k].min.y(),
+                    extents[k].min.z(), extents[k].max.x(), extents[k].max.y(), extents[k].max.z(),
+                    k);
+      out.warnings.push_back(buf);
     }
+  }
+  const Eigen::Vector3d start(s.start_m[0], s.start_m[1], s.start_m[2]);
+  const std::vector<double> cut = space.cutOffVolumes(start, extents);
+  for (size_t k = 0; k < w.objects.size(); ++k) {
+    if (cut[k] < kClosesPassageM3) continue;
+    std::snprintf(buf, sizeof(buf),
+                  "object %s closes a passage: %.1f m^3 of flight space are reachable only past it "
+                  "(clearance %.2f m from walls and people: planner.collision_radius_m + "
+                  "planner.esdf_margin_m; objects[%zu].position_m)",
+                  w.objects[k].id.c_str(), cut[k], fc.world_clearance_m, k);
+    out.warnings.push_back(buf);
   }
   return out;
 }

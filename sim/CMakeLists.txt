@@ -2,6 +2,7 @@ add_library(ooe_sim
   collision.cc
   config.cc
   depth_noise.cc
+  flight_space.cc
   free_space.cc
   mesh.cc
   renderer.cc
@@ -17,6 +18,7 @@ target_link_libraries(ooe_sim
 ooe_add_tests(sim ooe::sim
   tests/collision_test.cc
   tests/depth_noise_test.cc
+  tests/flight_space_test.cc
   tests/free_space_test.cc
   tests/mesh_test.cc
   tests/renderer_test.cc

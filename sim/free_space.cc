@@ -36,34 +36,24 @@ bool triangleBoxOverlap(const Eigen::Vector3d& center, const Eigen::Vector3d& ha
   return true;
 }
 
-std::vector<Eigen::Vector3i> explorableFreeVoxels(const TriangleMesh& mesh_W,
-                                                  const std::vector<AlignedBox>& solid_boxes_W,
-                                                  const AlignedBox& bounds_W, double ceiling_m,
-                                                  double voxel_size_m,
-                                                  const Eigen::Vector3d& start_W) {
+SolidGrid voxelizeSolids(const TriangleMesh& mesh_W, const std::vector<AlignedBox>& solid_boxes_W,
+                         const AlignedBox& region_W, double voxel_size_m) {
+  SolidGrid g;
   const double r = voxel_size_m;
+  g.voxel_size_m = r;
   const auto indexOf = [&](const Eigen::Vector3d& p) -> Eigen::Vector3i {
     return (p / r).array().floor().cast<int>();
   };
-  const auto centerOf = [&](const Eigen::Vector3i& v) -> Eigen::Vector3d {
-    return (v.cast<double>().array() + 0.5) * r;
-  };
-  // Voxels whose centres lie in the bounds, up to the ceiling.
-  AlignedBox box = bounds_W;
-  box.max.z() = std::min(box.max.z(), ceiling_m);
-  if (!((box.max.array() >= box.min.array()).all())) return {};
-  const Eigen::Vector3i lo = indexOf(box.min - Eigen::Vector3d::Constant(0.5 * r)) +
+  if (!((region_W.max.array() >= region_W.min.array()).all())) return g;
+  const Eigen::Vector3i lo = indexOf(region_W.min - Eigen::Vector3d::Constant(0.5 * r)) +
                              Eigen::Vector3i::Ones();  // First centre >= min.
-  const Eigen::Vector3i hi = indexOf(box.max - Eigen::Vector3d::Constant(0.5 * r));  // Last <= max.
+  const Eigen::Vector3i hi =
+      indexOf(region_W.max - Eigen::Vector3d::Constant(0.5 * r));  // Last <= max.
   const Eigen::Vector3i dims = (hi - lo + Eigen::Vector3i::Ones()).cwiseMax(0);
-  if ((dims.array() == 0).any()) return {};
-  const auto lin = [&](const Eigen::Vector3i& l) {
-    return (static_cast<size_t>(l.z()) * dims.y() + l.y()) * dims.x() + l.x();
-  };
-  const auto inside = [&](const Eigen::Vector3i& l) {
-    return (l.array() >= 0).all() && (l.array() < dims.array()).all();
-  };
-  std::vector<uint8_t> solid(static_cast<size_t>(dims.x()) * dims.y() * dims.z(), 0);
+  if ((dims.array() == 0).any()) return g;
+  g.lo = lo;
+  g.dims = dims;
+  g.solid.assign(static_cast<size_t>(dims.x()) * dims.y() * dims.z(), 0);
   const Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5 * r * (1.0 + 1e-6));
   for (const Eigen::Vector3i& t : mesh_W.triangles) {
     const Eigen::Vector3d a = mesh_W.vertices[t[0]].cast<double>();
@@ -78,8 +68,8 @@ std::vector<Eigen::Vector3i> explorableFreeVoxels(const TriangleMesh& mesh_W,
       for (int y = t_lo.y(); y <= t_hi.y(); ++y)
         for (int x = t_lo.x(); x <= t_hi.x(); ++x) {
           const Eigen::Vector3i l(x, y, z);
-          uint8_t& s = solid[lin(l)];
-          if (!s && triangleBoxOverlap(centerOf(l + lo), half, a, b, c)) s = 1;
+          uint8_t& s = g.solid[g.linear(l)];
+          if (!s && triangleBoxOverlap(g.center(l), half, a, b, c)) s = 1;
         }
   }
   // Boxes: every voxel whose closed cube overlaps the closed box (within the same 1e-6 slack).
@@ -92,12 +82,33 @@ std::vector<Eigen::Vector3i> explorableFreeVoxels(const TriangleMesh& mesh_W,
       for (int y = b_lo.y(); y <= b_hi.y(); ++y)
         for (int x = b_lo.x(); x <= b_hi.x(); ++x) {
           const Eigen::Vector3i l(x, y, z);
-          const Eigen::Vector3d c = centerOf(l + lo);
+          const Eigen::Vector3d c = g.center(l);
           if (((c - b.min).array() >= -0.5 * r - eps.array()).all() &&
               ((b.max - c).array() >= -0.5 * r - eps.array()).all())
-            solid[lin(l)] = 1;
+            g.solid[g.linear(l)] = 1;
         }
   }
+  return g;
+}
+
+std::vector<Eigen::Vector3i> explorableFreeVoxels(const TriangleMesh& mesh_W,
+                                                  const std::vector<AlignedBox>& solid_boxes_W,
+                                                  const AlignedBox& bounds_W, double ceiling_m,
+                                                  double voxel_size_m,
+                                                  const Eigen::Vector3d& start_W) {
+  const double r = voxel_size_m;
+  const auto indexOf = [&](const Eigen::Vector3d& p) -> Eigen::Vector3i {
+    return (p / r).array().floor().cast<int>();
+  };
+  // Voxels whose centres lie in the bounds, up to the ceiling.
+  AlignedBox box = bounds_W;
+  box.max.z() = std::min(box.max.z(), ceiling_m);
+  const SolidGrid g = voxelizeSolids(mesh_W, solid_boxes_W, box, r);
+  if (g.solid.empty()) return {};
+  const Eigen::Vector3i lo = g.lo;
+  const auto lin = [&](const Eigen::Vector3i& l) { return g.linear(l); };
+  const auto inside = [&](const Eigen::Vector3i& l) { return g.inside(l); };
+  const std::vector<uint8_t>& solid = g.solid;
   // Flood fill (6-connected) from the start voxel, or a free 26-neighbour of it.
   std::vector<uint8_t> seen(solid.size(), 0);
   std::vector<Eigen::Vector3i> stack;

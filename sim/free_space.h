@@ -15,12 +15,36 @@
 // and aligned with the grid is solid; the interior of a thicker solid is enclosed and not reached.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <vector>
 
 #include "ooe/common/geometry.h"
 #include "ooe/sim/mesh.h"
 
 namespace ooe::sim {
+
+// Solid voxels of a world on the map's voxel grid, over the voxels whose centres lie in a region.
+struct SolidGrid {
+  Eigen::Vector3i lo = Eigen::Vector3i::Zero();    // Grid index of the first voxel.
+  Eigen::Vector3i dims = Eigen::Vector3i::Zero();  // Voxels per axis (0: empty region).
+  double voxel_size_m = 0.2;
+  std::vector<uint8_t> solid;  // (z, y, x) order, 1 where a triangle or a box touches the voxel.
+
+  // l: local index (0 <= l < dims).
+  size_t linear(const Eigen::Vector3i& l) const {
+    return (static_cast<size_t>(l.z()) * dims.y() + l.y()) * dims.x() + l.x();
+  }
+  bool inside(const Eigen::Vector3i& l) const {
+    return (l.array() >= 0).all() && (l.array() < dims.array()).all();
+  }
+  Eigen::Vector3d center(const Eigen::Vector3i& l) const {
+    return ((l + lo).cast<double>().array() + 0.5) * voxel_size_m;
+  }
+};
+// Voxels touched by a triangle of mesh_W or overlapping one of the closed boxes (boundary
+// included, as explorableFreeVoxels below).
+SolidGrid voxelizeSolids(const TriangleMesh& mesh_W, const std::vector<AlignedBox>& solid_boxes_W,
+                         const AlignedBox& region_W, double voxel_size_m);
 
 // The explorable voxels, sorted (z, y, x). Solid: voxels touched by a triangle of mesh_W or
 // overlapping one of solid_boxes_W (closed boxes; the trial passes the objects' bounds: a person's

@@ -152,23 +152,38 @@ TEST(Ranges, WorldMeshIsReadAgainWhenTheFileChanges) {
   fs::remove_all(dir);
 }
 
-// In a generated maze: a person mid-corridor closes the way on (0.6 m clearance each side of a
-// 0.5 m wide person does not fit in 2.3 m), one with its back to a wall does not.
+// A person mid-corridor closes the way on (the 0.96 m between them and either wall of the 2.1 m
+// corridor is less than the 0.6 m kept from walls plus the 0.6 m kept from people), one with its
+// back to a wall does not; in 3-D, a low crate in the corridor can be flown over. A person half in
+// a wall is named too. (Any world: the flight space is computed from the mesh.)
 TEST(Ranges, PeopleWhoClosePassagesAreNamed) {
-  const auto summary = [](double y) {
-    const Scenario s = parseScenario(
-        "name: t\nclasses: [person]\nworld: {maze: {rows: 1, cols: 3}}\n"
-        "bounds_max_m: [7.5, 2.5, 2.5]\nstart_m: [1.25, 1.25, 1.2]\nobjects:\n"
-        "  - {id: p, class: person, position_m: [3.75, " +
-            std::to_string(y) + ", 0], yaw_deg: 90}\n",
-        "c.yaml", "/nowhere");
+  const auto summary = [](const std::string& world, const std::string& object) {
+    const Scenario s = parseScenario("name: t\nclasses: [person]\nworld: " + world +
+                                         "\nbounds_max_m: [7.5, 2.5, 2.5]\nstart_m: [1.25, "
+                                         "1.25, 1.2]\nobjects:\n  - " +
+                                         object + "\n",
+                                     "c.yaml", "/nowhere");
     return describeWorld(s, loadWorld(s));
   };
-  const WorldSummary middle = summary(1.25);
+  const auto person = [](double y) {
+    return "{id: p, class: person, position_m: [3.75, " + std::to_string(y) + ", 0], yaw_deg: 90}";
+  };
+  const std::string corridor = "{maze: {rows: 1, cols: 3}}";
+  const WorldSummary middle = summary(corridor, person(1.25));
   EXPECT_TRUE(hasWarning(middle, "object p closes a passage"));
   EXPECT_TRUE(hasWarning(middle, "planner.collision_radius_m + planner.esdf_margin_m"));
-  const WorldSummary side = summary(0.5);
+  EXPECT_TRUE(hasWarning(middle, "0.60 m from walls and people"));
+  const WorldSummary side = summary(corridor, person(0.45));
   EXPECT_FALSE(hasWarning(side, "closes a passage")) << side.warnings.front();
+  EXPECT_FALSE(hasWarning(side, "intersects the world")) << side.warnings.front();
+  // 1 m tall: 1.8 m over it to the 2.25 m ceiling, enough above 0.8 m of keep-out.
+  const WorldSummary crate =
+      summary(corridor, "{id: p, class: person, position_m: [3.75, 1.25, 0], height_m: 1.0}");
+  EXPECT_FALSE(hasWarning(crate, "closes a passage"));
+  // Into the wall at y = 0.2 (its shoulders reach 0.25 m either side of the foot point).
+  const WorldSummary wall =
+      summary(corridor, "{id: p, class: person, position_m: [3.75, 0.3, 0], yaw_deg: 0}");
+  EXPECT_TRUE(hasWarning(wall, "object p intersects the world")) << wall.warnings.size();
 }
 
 }  // namespace

@@ -1,0 +1,226 @@
+#include "ooe/sim/flight_space.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "ooe/common/config.h"
+
+namespace ooe::sim {
+
+namespace {
+
+// A squared distance that stands for "no solid on this line" (finite, so the envelope below stays
+// well defined; any real one is below 3 x 1e4^2 voxels^2).
+constexpr double kFar = 1e30;
+
+// 1-D squared distance transform of f (Felzenszwalb & Huttenlocher 2012): the lower envelope of
+// the parabolas (q - p)^2 + f[p], d[q] = min_p (q - p)^2 + f[p].
+void distanceTransform1d(const std::vector<double>& f, std::vector<double>* d, std::vector<int>* v,
+                         std::vector<double>* z) {
+  const int n = static_cast<int>(f.size());
+  if (n == 0) return;
+  const auto cut = [&](int q, int p) {
+    return ((f[q] + static_cast<double>(q) * q) - (f[p] + static_cast<double>(p) * p)) /
+           (2.0 * (q - p));
+  };
+  int k = 0;
+  (*v)[0] = 0;
+  (*z)[0] = -std::numeric_limits<double>::infinity();
+  (*z)[1] = std::numeric_limits<double>::infinity();
+  for (int q = 1; q < n; ++q) {
+    double s = cut(q, (*v)[k]);
+    while (s <= (*z)[k]) {
+      --k;
+      s = cut(q, (*v)[k]);
+    }
+    ++k;
+    (*v)[k] = q;
+    (*z)[k] = s;
+    (*z)[k + 1] = std::numeric_limits<double>::infinity();
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while ((*z)[k + 1] < q) ++k;
+    const double dq = q - (*v)[k];
+    (*d)[q] = std::min(kFar, dq * dq + f[(*v)[k]]);
+  }
+}
+
+double boxDistance(const AlignedBox& b, const Eigen::Vector3d& p) {
+  return (b.min - p).cwiseMax(p - b.max).cwiseMax(0.0).norm();
+}
+
+}  // namespace
+
+bool FlightSpaceConfig::isValid(std::string* why) const {
+  if (!(voxel_size_m >= 0.02 && voxel_size_m <= 1))
+    return invalid(why, "voxel_size_m", "must be in [0.02, 1] m");
+  if (!(world_clearance_m >= 0 && world_clearance_m <= 10))
+    return invalid(why, "world_clearance_m", "must be in [0, 10] m");
+  if (!(object_clearance_m >= 0 && object_clearance_m <= 10))
+    return invalid(why, "object_clearance_m", "must be in [0, 10] m");
+  if (!(std::isfinite(floor_m) && std::isfinite(ceiling_m) && floor_m <= ceiling_m))
+    return invalid(why, "ceiling_m", "must be finite and >= floor_m");
+  return true;
+}
+
+FlightSpace::FlightSpace(const TriangleMesh& world_W, const AlignedBox& bounds_W,
+                         const FlightSpaceConfig& config)
+    : config_(config), bounds_W_(bounds_W) {
+  std::string why;
+  if (!config.isValid(&why)) throw std::invalid_argument("flight space: " + why);
+  // A wall just outside the bounds still limits the flight space inside them.
+  const double margin =
+      std::max(config.world_clearance_m, config.object_clearance_m) + 2 * config.voxel_size_m;
+  AlignedBox region = bounds_W;
+  region.min.array() -= margin;
+  region.max.array() += margin;
+  grid_ = voxelizeSolids(world_W, {}, region, config.voxel_size_m);
+  const Eigen::Vector3i n = grid_.dims;
+  const size_t total = grid_.solid.size();
+  std::vector<double> d2(total);
+  for (size_t i = 0; i < total; ++i) d2[i] = grid_.solid[i] ? 0.0 : kFar;
+  // Separable: x, then y, then z (squared distances in voxels).
+  const int longest = n.maxCoeff();
+  std::vector<double> f(longest), out(longest), z(longest + 1);
+  std::vector<int> v(longest);
+  for (int axis = 0; axis < 3; ++axis) {
+    const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+    f.resize(n[axis]);
+    for (int i = 0; i < n[a1]; ++i) {
+      for (int j = 0; j < n[a2]; ++j) {
+        Eigen::Vector3i l;
+        l[a1] = i;
+        l[a2] = j;
+        for (int q = 0; q < n[axis]; ++q) {
+          l[axis] = q;
+          f[q] = d2[grid_.linear(l)];
+        }
+        distanceTransform1d(f, &out, &v, &z);
+        for (int q = 0; q < n[axis]; ++q) {
+          l[axis] = q;
+          d2[grid_.linear(l)] = out[q];
+        }
+      }
+    }
+  }
+  const double r = config.voxel_size_m;
+  world_dist_m_.resize(total);  // float: max() below becomes inf, still 'far'.
+  flyable_.assign(total, 0);
+  for (int zi = 0; zi < n.z(); ++zi) {
+    for (int yi = 0; yi < n.y(); ++yi) {
+      for (int xi = 0; xi < n.x(); ++xi) {
+        const Eigen::Vector3i l(xi, yi, zi);
+        const size_t i = grid_.linear(l);
+        const double dist = grid_.solid[i]  ? 0.0
+                            : d2[i] >= kFar ? std::numeric_limits<double>::max()
+                                            : std::sqrt(d2[i]) * r;
+        world_dist_m_[i] = static_cast<float>(dist);
+        const Eigen::Vector3d c = grid_.center(l);
+        flyable_[i] = bounds_W.contains(c) && c.z() >= config.floor_m &&
+                      c.z() <= config.ceiling_m && dist >= config.world_clearance_m;
+      }
+    }
+  }
+}
+
+double FlightSpace::voxelVolume() const { return std::pow(config_.voxel_size_m, 3); }
+
+Eigen::Vector3i FlightSpace::localIndex(const Eigen::Vector3d& p_W) const {
+  return (p_W / config_.voxel_size_m).array().floor().cast<int>().matrix() - grid_.lo;
+}
+
+bool FlightSpace::flyable(const Eigen::Vector3d& p_W) const {
+  const Eigen::Vector3i l = localIndex(p_W);
+  return grid_.inside(l) && flyable_[grid_.linear(l)];
+}
+
+double FlightSpace::worldDistance(const Eigen::Vector3d& p_W) const {
+  const Eigen::Vector3i l = localIndex(p_W);
+  return grid_.inside(l) ? world_dist_m_[grid_.linear(l)] : 0.0;
+}
+
+bool FlightSpace::intersectsWorld(const AlignedBox& box_W) const {
+  // Solid voxel centres more than a voxel inside the box: a person standing on the floor or
+  // touching a wall (whose surface marks the voxels on both sides) does not count.
+  const double h = config_.voxel_size_m;
+  AlignedBox inner = box_W;
+  inner.min.array() += h;
+  inner.max.array() -= h;
+  if (!((inner.max.array() >= inner.min.array()).all())) return false;
+  const Eigen::Vector3i lo = localIndex(inner.min).cwiseMax(0);
+  const Eigen::Vector3i hi = localIndex(inner.max).cwiseMin(grid_.dims - Eigen::Vector3i::Ones());
+  for (int z = lo.z(); z <= hi.z(); ++z)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int x = lo.x(); x <= hi.x(); ++x) {
+        const Eigen::Vector3i l(x, y, z);
+        if (grid_.solid[grid_.linear(l)] && inner.contains(grid_.center(l))) return true;
+      }
+  return false;
+}
+
+std::vector<uint8_t> FlightSpace::reachable(const Eigen::Vector3d& start_W,
+                                            const std::vector<AlignedBox>& objects_W) const {
+  std::vector<uint8_t> blocked = flyable_;  // 1: may enter.
+  for (uint8_t& b : blocked) b = b ? 1 : 0;
+  const double c = config_.object_clearance_m;
+  for (const AlignedBox& o : objects_W) {
+    AlignedBox zone = o;
+    zone.min.array() -= c + config_.voxel_size_m;
+    zone.max.array() += c + config_.voxel_size_m;
+    const Eigen::Vector3i lo = localIndex(zone.min).cwiseMax(0);
+    const Eigen::Vector3i hi = localIndex(zone.max).cwiseMin(grid_.dims - Eigen::Vector3i::Ones());
+    for (int z = lo.z(); z <= hi.z(); ++z)
+      for (int y = lo.y(); y <= hi.y(); ++y)
+        for (int x = lo.x(); x <= hi.x(); ++x) {
+          const Eigen::Vector3i l(x, y, z);
+          if (boxDistance(o, grid_.center(l)) < c) blocked[grid_.linear(l)] = 0;
+        }
+  }
+  std::vector<uint8_t> seen(blocked.size(), 0);
+  const Eigen::Vector3i s = localIndex(start_W);
+  if (!grid_.inside(s) || !blocked[grid_.linear(s)]) return seen;
+  std::vector<Eigen::Vector3i> stack = {s};
+  seen[grid_.linear(s)] = 1;
+  while (!stack.empty()) {
+    const Eigen::Vector3i l = stack.back();
+    stack.pop_back();
+    for (int k = 0; k < 6; ++k) {
+      Eigen::Vector3i q = l;
+      q[k / 2] += (k % 2) ? 1 : -1;
+      if (!grid_.inside(q)) continue;
+      const size_t i = grid_.linear(q);
+      if (!blocked[i] || seen[i]) continue;
+      seen[i] = 1;
+      stack.push_back(q);
+    }
+  }
+  return seen;
+}
+
+std::vector<double> FlightSpace::cutOffVolumes(const Eigen::Vector3d& start_W,
+                                               const std::vector<AlignedBox>& objects_W) const {
+  const std::vector<uint8_t> all = reachable(start_W, objects_W);
+  std::vector<double> out;
+  for (size_t k = 0; k < objects_W.size(); ++k) {
+    std::vector<AlignedBox> others = objects_W;
+    others.erase(others.begin() + static_cast<long>(k));
+    const std::vector<uint8_t> without = reachable(start_W, others);
+    size_t cut = 0;
+    for (int z = 0; z < grid_.dims.z(); ++z)
+      for (int y = 0; y < grid_.dims.y(); ++y)
+        for (int x = 0; x < grid_.dims.x(); ++x) {
+          const Eigen::Vector3i l(x, y, z);
+          const size_t i = grid_.linear(l);
+          if (without[i] && !all[i] &&
+              boxDistance(objects_W[k], grid_.center(l)) >= config_.object_clearance_m)
+            ++cut;
+        }
+    out.push_back(static_cast<double>(cut) * voxelVolume());
+  }
+  return out;
+}
+
+}  // namespace ooe::sim

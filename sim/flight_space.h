@@ -1,0 +1,70 @@
+#pragma once
+// Where the vehicle can fly in a world, from its ground truth, for the fairness of a scene: voxel
+// centres in the exploration bounds between a floor and the ceiling, at least world_clearance_m
+// from the world and object_clearance_m from every object's box, connected (6-neighbours) to the
+// start. An object closes a passage when space the vehicle reaches without it is cut off with it
+// (beyond the object's own clearance zone): a person mid-corridor on the only way to the rest of
+// the maze.
+//
+// The world's clearance is an exact Euclidean distance transform (Felzenszwalb & Huttenlocher
+// 2012) of the solid voxels (voxelizeSolids) between voxel centres: within about a voxel of the
+// distance to the surface (a surface on a voxel face marks the voxels on both sides). An object's
+// is the exact distance to its box.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ooe/common/geometry.h"
+#include "ooe/sim/free_space.h"
+#include "ooe/sim/mesh.h"
+
+namespace ooe::sim {
+
+struct FlightSpaceConfig {
+  double voxel_size_m = 0.1;        // Grid pitch.
+  double world_clearance_m = 0.6;   // Vehicle centre to the world (collision radius + margin).
+  double object_clearance_m = 0.8;  // Vehicle centre to an object's box (the planner's keep-out).
+  double floor_m = 0.5;             // Lowest flight height.
+  double ceiling_m = 2.25;          // Highest flight height.
+
+  bool isValid(std::string* why) const;
+};
+
+class FlightSpace {
+ public:
+  // Throws std::invalid_argument for an invalid config.
+  FlightSpace(const TriangleMesh& world_W, const AlignedBox& bounds_W,
+              const FlightSpaceConfig& config);
+
+  // Voxels (local indices, SolidGrid order) the vehicle reaches from start_W with the given object
+  // boxes in the world: 1 reached. All 0 when the start's voxel is not flyable.
+  std::vector<uint8_t> reachable(const Eigen::Vector3d& start_W,
+                                 const std::vector<AlignedBox>& objects_W) const;
+  // Per object: the volume reachable with every other object but not with it, outside its own
+  // clearance zone [m^3] (0: it closes no passage).
+  std::vector<double> cutOffVolumes(const Eigen::Vector3d& start_W,
+                                    const std::vector<AlignedBox>& objects_W) const;
+  // Whether the vehicle's centre may be at p_W with no object present (in the bounds and height
+  // band, clear of the world).
+  bool flyable(const Eigen::Vector3d& p_W) const;
+  // Distance from p_W to the world's solid voxels [m] (the grid's estimate; 0 inside a solid).
+  double worldDistance(const Eigen::Vector3d& p_W) const;
+  // Whether a box overlaps the world's solid voxels (beyond a voxel of contact).
+  bool intersectsWorld(const AlignedBox& box_W) const;
+
+  const SolidGrid& grid() const { return grid_; }
+  double voxelVolume() const;
+
+ private:
+  Eigen::Vector3i localIndex(const Eigen::Vector3d& p_W) const;
+
+  FlightSpaceConfig config_;
+  AlignedBox bounds_W_;
+  SolidGrid grid_;                   // Covers the bounds and a clearance margin around them.
+  std::vector<float> world_dist_m_;  // Per voxel: distance to the nearest solid.
+  std::vector<uint8_t> flyable_;     // Per voxel, with no object present.
+};
+
+}  // namespace ooe::sim
