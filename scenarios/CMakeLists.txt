@@ -1,6 +1,7 @@
 add_library(ooe_scenarios
   maze.cc
   objects.cc
+  placement.cc
   scenario.cc
   sweep.cc
   yaml_io.cc)
@@ -11,6 +12,7 @@ target_link_libraries(ooe_scenarios PUBLIC ooe::sim ooe::detection ooe::mapping 
 ooe_add_tests(scenarios ooe::scenarios
   tests/maze_test.cc
   tests/mesh_test.cc
+  tests/placement_test.cc
   tests/ranges_test.cc
   tests/scenario_test.cc
   tests/sweep_test.cc)

@@ -21,7 +21,6 @@
 #include "ooe/scenarios/objects.h"
 #include "ooe/scenarios/scenario_io.h"
 #include "ooe/scenarios/yaml_io.h"
-#include "ooe/sim/flight_space.h"
 
 namespace ooe::scenarios {
 
@@ -502,6 +501,19 @@ LoadedWorld loadWorld(const Scenario& s) {
   return w;
 }
 
+double floorHeight(const Scenario& scenario, const AlignedBox& world_extent_W) {
+  return std::max(scenario.bounds().min.z(), std::min(0.0, world_extent_W.min.z()));
+}
+
+sim::FlightSpaceConfig flightSpaceConfig(const Scenario& scenario) {
+  sim::FlightSpaceConfig fc;
+  fc.world_clearance_m = scenario.planner.collision_radius_m + scenario.planner.esdf_margin_m;
+  fc.object_clearance_m = fc.world_clearance_m;
+  fc.floor_m = scenario.planner.floor_m;
+  fc.ceiling_m = scenario.planner.ceiling_m;
+  return fc;
+}
+
 WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
   WorldSummary out;
   out.triangles = w.world_mesh_W.triangles.size();
@@ -545,9 +557,7 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
   std::vector<AlignedBox> extents;
   for (const LoadedObject& o : w.objects)
     extents.push_back(o.mesh_W.triangles.empty() ? o.gt_box_W : o.mesh_W.bounds());
-  // People stand on the floor: the lowest of the bounds and the world's top of the floor (0 for a
-  // maze, whose floor slab lies below z = 0).
-  const double floor_z = std::max(b.min.z(), std::min(0.0, out.extent_W.min.z()));
+  const double floor_z = floorHeight(s, out.extent_W);
   for (size_t k = 0; k < w.objects.size(); ++k) {
     const double foot = extents[k].min.z();
     if (foot > floor_z + 0.1 || foot < floor_z - 0.1) {
@@ -557,17 +567,10 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
       out.warnings.push_back(buf + std::string(" (objects[].position_m)"));
     }
   }
-  // Fairness of the scene, on the flight space of the world's ground truth (sim/flight_space.h,
-  // 0.1 m voxels): a person in the world's solid, and a person who closes a passage, cutting off
-  // flight space the vehicle reaches without them. The clearance is the planner's collision radius
-  // and ESDF margin, from the world and from people alike (its keep-out from labelled people is a
-  // preference it gives up when boxed in), between its floor and ceiling (a person is too tall to
-  // fly over under the paper's ceiling).
-  sim::FlightSpaceConfig fc;
-  fc.world_clearance_m = s.planner.collision_radius_m + s.planner.esdf_margin_m;
-  fc.object_clearance_m = fc.world_clearance_m;
-  fc.floor_m = s.planner.floor_m;
-  fc.ceiling_m = s.planner.ceiling_m;
+  // Fairness of the scene, on the flight space of the world's ground truth: a person in the
+  // world's solid, and a person who closes a passage, cutting off flight space the vehicle reaches
+  // without them (a person is too tall to fly over under the paper's ceiling).
+  const sim::FlightSpaceConfig fc = flightSpaceConfig(s);
   std::string why;
   if (!fc.isValid(&why) || w.objects.empty()) return out;
   const sim::FlightSpace space(w.world_mesh_W, b, fc);

@@ -17,6 +17,7 @@
 #include "ooe/mapping/config.h"
 #include "ooe/planners/config.h"
 #include "ooe/sim/config.h"
+#include "ooe/sim/flight_space.h"
 #include "ooe/sim/mesh.h"
 
 namespace ooe::scenarios {
@@ -204,6 +205,13 @@ struct WorldSummary {
   std::vector<std::string> warnings;  // Each names the key to look at.
 };
 WorldSummary describeWorld(const Scenario& scenario, const LoadedWorld& world);
+// The floor people stand on: the bounds' floor, or z = 0 when the world reaches below it (a
+// maze's floor slab lies under z = 0).
+double floorHeight(const Scenario& scenario, const AlignedBox& world_extent_W);
+// The flight space of the fairness checks (describeWorld, placement.h): 0.1 m voxels, the
+// planner's collision radius and ESDF margin from the world and from people alike (its keep-out
+// from labelled people is a preference it gives up when boxed in), its floor and ceiling.
+sim::FlightSpaceConfig flightSpaceConfig(const Scenario& scenario);
 
 // Reads and validates a scenario file. Throws InputError "FILE:LINE: KEY: message" for unknown
 // keys, wrong types, invalid values (Config::isValid), missing meshes, a start pose outside the

@@ -200,6 +200,22 @@ std::vector<uint8_t> FlightSpace::reachable(const Eigen::Vector3d& start_W,
   return seen;
 }
 
+bool FlightSpace::reachesNear(const std::vector<uint8_t>& reach, const AlignedBox& box_W,
+                              double within_m) const {
+  AlignedBox zone = box_W;
+  zone.min.array() -= within_m;
+  zone.max.array() += within_m;
+  const Eigen::Vector3i lo = localIndex(zone.min).cwiseMax(0);
+  const Eigen::Vector3i hi = localIndex(zone.max).cwiseMin(grid_.dims - Eigen::Vector3i::Ones());
+  for (int z = lo.z(); z <= hi.z(); ++z)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int x = lo.x(); x <= hi.x(); ++x) {
+        const Eigen::Vector3i l(x, y, z);
+        if (reach[grid_.linear(l)] && boxDistance(box_W, grid_.center(l)) <= within_m) return true;
+      }
+  return false;
+}
+
 std::vector<double> FlightSpace::cutOffVolumes(const Eigen::Vector3d& start_W,
                                                const std::vector<AlignedBox>& objects_W) const {
   const std::vector<uint8_t> all = reachable(start_W, objects_W);

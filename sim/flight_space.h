@@ -46,6 +46,10 @@ class FlightSpace {
   // clearance zone [m^3] (0: it closes no passage).
   std::vector<double> cutOffVolumes(const Eigen::Vector3d& start_W,
                                     const std::vector<AlignedBox>& objects_W) const;
+  // Whether a voxel of `reach` (from reachable()) lies within `within_m` of the box: the vehicle
+  // can come that close to it.
+  bool reachesNear(const std::vector<uint8_t>& reach, const AlignedBox& box_W,
+                   double within_m) const;
   // Whether the vehicle's centre may be at p_W with no object present (in the bounds and height
   // band, clear of the world).
   bool flyable(const Eigen::Vector3d& p_W) const;

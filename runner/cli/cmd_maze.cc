@@ -9,6 +9,7 @@
 #include "ooe/common/status.h"
 #include "ooe/runner/cli/args.h"
 #include "ooe/scenarios/maze.h"
+#include "ooe/scenarios/placement.h"
 #include "ooe/scenarios/scenario.h"
 #include "ooe/scenarios/scenario_io.h"
 #include "ooe/sim/mesh.h"
@@ -23,7 +24,7 @@ using ooe::OutputError;
 constexpr const char* kHelp =
     "usage: ooe maze --seed N [--rows R --cols C --cell-m S --wall-m T --height-m H\n"
     "                [--extra-openings F] [--no-floor]] [--out FILE.{obj,ply,stl}]\n"
-    "                [--scenario-out FILE.yaml [--people K] [--name NAME]]\n"
+    "                [--scenario-out FILE.yaml [--people K] [--placement MODE] [--name NAME]]\n"
     "\n"
     "Generates a seeded perfect maze (every cell reachable; --extra-openings removes that "
     "fraction\n"
@@ -32,7 +33,11 @@ constexpr const char* kHelp =
     "extra openings 0.1. Corridors must be at least 2 m wide.\n"
     "  --out FILE           mesh written with assimp's exporter (format from the extension)\n"
     "  --scenario-out FILE  a complete scenario (world: this maze, generated in memory) with K\n"
-    "                       people (default 4) in distinct cells away from the start cell (0, 0)\n"
+    "                       people (default 4), the start in cell (0, 0)\n"
+    "  --placement MODE     anywhere (default) or against_walls: placed as `ooe place` does, on\n"
+    "                       the floor, clear of walls, reachable, none closing a passage; cells:\n"
+    "                       one per cell at random in it, two cells from the start (how the\n"
+    "                       paper maze's people were made: seed 7), passages not checked\n"
     "  --name NAME          scenario name (default: the file's stem)\n"
     "Same arguments give byte-identical files.\n";
 
@@ -65,7 +70,7 @@ int runMaze(int argc, char** argv) {
     return 0;
   }
   args.allowOnly({"help", "seed", "rows", "cols", "cell-m", "wall-m", "height-m", "extra-openings",
-                  "no-floor", "out", "scenario-out", "people", "name"},
+                  "no-floor", "out", "scenario-out", "people", "name", "placement"},
                  0);
   if (!args.has("out") && !args.has("scenario-out")) {
     throw InputError("maze: give --out FILE and/or --scenario-out FILE (see ooe maze --help)");
@@ -107,14 +112,26 @@ int runMaze(int argc, char** argv) {
     s.bounds_max_m = {W, H, maze_config.height_m};
     const Eigen::Vector2d c0 = maze.cellCenter(0, 0);
     s.start_m = {c0.x(), c0.y(), std::min(1.2, 0.5 * maze_config.height_m)};
-    const auto placements = ooe::scenarios::placePeople(maze, people, 0, 0);
-    for (size_t i = 0; i < placements.size(); ++i) {
-      ooe::scenarios::ObjectSpec o;
-      o.id = "person_" + std::to_string(i + 1);
-      o.class_name = "person";
-      o.position_m = {placements[i].foot_W.x(), placements[i].foot_W.y(), 0.0};
-      o.yaw_deg = placements[i].yaw_deg;
-      s.objects.push_back(o);
+    const std::string placement = args.getOr("placement", "anywhere");
+    if (placement == "cells") {
+      for (const auto& p : ooe::scenarios::placePeople(maze, people, 0, 0)) {
+        ooe::scenarios::ObjectSpec o;
+        o.id = "person_" + std::to_string(s.objects.size() + 1);
+        o.class_name = "person";
+        o.position_m = {p.foot_W.x(), p.foot_W.y(), 0.0};
+        o.yaw_deg = p.yaw_deg;
+        s.objects.push_back(o);
+      }
+    } else {
+      ooe::scenarios::PlacementConfig pc;
+      pc.people = people;
+      pc.seed = maze_config.seed;
+      pc.mode = placement;
+      std::string why;
+      if (!pc.isValid(&why))
+        throw InputError("--placement / --people: " + why +
+                         " (modes: anywhere, against_walls, cells)");
+      s.objects = ooe::scenarios::placePeople(s, pc);
     }
     std::string yaml = ooe::scenarios::toYaml(s);
     // Check what we write: it must load (validation included) as a scenario.
@@ -125,12 +142,11 @@ int runMaze(int argc, char** argv) {
       f.close();
       if (!f) throw OutputError(*out + ": cannot write");
     });
-    std::printf("wrote %s: scenario '%s' with %zu people\n", out->c_str(), s.name.c_str(),
-                placements.size());
-    for (size_t i = 0; i < placements.size(); ++i) {
-      std::printf("  %s: cell (%d, %d), foot (%.3f, %.3f, 0), yaw %.1f deg\n",
-                  s.objects[i].id.c_str(), placements[i].row, placements[i].col,
-                  placements[i].foot_W.x(), placements[i].foot_W.y(), placements[i].yaw_deg);
+    std::printf("wrote %s: scenario '%s' with %zu people (placement %s)\n", out->c_str(),
+                s.name.c_str(), s.objects.size(), placement.c_str());
+    for (const auto& o : s.objects) {
+      std::printf("  %s: foot (%.3f, %.3f, %.3f), yaw %.1f deg\n", o.id.c_str(), o.position_m[0],
+                  o.position_m[1], o.position_m[2], o.yaw_deg);
     }
   }
   return 0;

@@ -6,7 +6,7 @@ SRC="$2"
 TMP="$(mktemp -d)"
 trap 'rm -rf "$TMP"' EXIT
 # The maze mesh is readable by assimp's own tool, and byte-identical for the same seed.
-"$OOE" maze --seed 7 --out "$TMP/m.obj" --scenario-out "$TMP/m.yaml" --people 4
+"$OOE" maze --seed 7 --out "$TMP/m.obj" --scenario-out "$TMP/m.yaml" --people 4 --placement cells
 "$OOE" maze --seed 7 --out "$TMP/m2.obj"
 cmp "$TMP/m.obj" "$TMP/m2.obj"
 if command -v assimp >/dev/null 2>&1; then
@@ -24,6 +24,24 @@ for k in 1 2 3 4; do
   grep "person_$k" "$SRC/scenarios/paper_maze.yaml" | sed 's/.*position_m: *\(\[[^]]*\]\).*/position_m:\1/;s/ //g' > "$TMP/b"
   cmp "$TMP/a" "$TMP/b"
 done
+# Fair placement (ooe place, and ooe maze's default): the validator finds nothing to warn about,
+# the same arguments give the same file, too many people is exit 2 saying how many fit.
+"$OOE" place "$SRC/scenarios/small_maze.yaml" --people 3 --seed 2 --out "$TMP/p1.yaml" > /dev/null
+"$OOE" place "$SRC/scenarios/small_maze.yaml" --people 3 --seed 2 --out "$TMP/p2.yaml" > /dev/null
+cmp "$TMP/p1.yaml" "$TMP/p2.yaml"
+test -z "$("$OOE" validate --quiet "$TMP/p1.yaml" 2>&1)"
+grep -c 'id: "person_' "$TMP/p1.yaml" | grep -qx 3
+"$OOE" place "$SRC/scenarios/small_maze.yaml" --people 2 --mode against_walls --out "$TMP/p3.yaml" > /dev/null
+test -z "$("$OOE" validate --quiet "$TMP/p3.yaml" 2>&1)"
+"$OOE" maze --seed 11 --rows 5 --cols 5 --scenario-out "$TMP/m5.yaml" --people 4 > /dev/null
+test -z "$("$OOE" validate --quiet "$TMP/m5.yaml" 2>&1)"
+set +e
+"$OOE" place "$SRC/scenarios/small_maze.yaml" --people 40 --out "$TMP/p4.yaml" 2> "$TMP/err.txt"
+rc=$?
+set -e
+test "$rc" -eq 2
+grep -q "of 40 people fit" "$TMP/err.txt"
+test ! -e "$TMP/p4.yaml"
 # Bad input: exit 2 and a message naming file, line and key.
 printf 'name: x\ncamra: {}\n' > "$TMP/bad.yaml"
 set +e

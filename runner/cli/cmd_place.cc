@@ -1,0 +1,74 @@
+// `ooe place SCENARIO.yaml --people K --out FILE.yaml`: people placed fairly in any world.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "ooe/common/status.h"
+#include "ooe/runner/cli/args.h"
+#include "ooe/runner/io.h"
+#include "ooe/scenarios/placement.h"
+#include "ooe/scenarios/scenario.h"
+#include "ooe/scenarios/scenario_io.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kHelp =
+    "usage: ooe place SCENARIO.yaml --people K --out FILE.yaml [--seed S]\n"
+    "                 [--mode anywhere|against_walls] [--min-separation-m M]\n"
+    "\n"
+    "Writes the scenario (resolved, every default filled in) with its objects replaced by K\n"
+    "people placed so that the scene stays fair, in any world (maze, mesh or a plugin's): each\n"
+    "stands on the floor, clear of the world, where the vehicle can come within 1.5 m, at least\n"
+    "M m (default 2) from the others and 3 m from the start, and no one closes a passage: the\n"
+    "flight space the vehicle reaches without them (the planner's collision radius + ESDF\n"
+    "margin from walls and people, between its floor and ceiling) stays reachable with them\n"
+    "(pockets under 1 m^3 aside). `ooe validate` checks the same on any scenario.\n"
+    "  --mode against_walls  backs to a wall or in a corner (within 0.55 m of the world at\n"
+    "                        1 m height), as rescue scenes have them; anywhere (default)\n"
+    "  --seed S              placement seed (default 1): candidate order and headings\n"
+    "Same arguments give byte-identical files. Exit 2 when fewer than K fit (says how many).\n";
+
+int runPlace(int argc, char** argv) {
+  ooe::cli::Args args(argc, argv, {"help"});
+  if (args.has("help")) {
+    std::printf("%s", kHelp);
+    return 0;
+  }
+  args.allowOnly({"people", "out", "seed", "mode", "min-separation-m"}, 1);
+  const std::string path = args.positional(0, "SCENARIO.yaml");
+  const std::string out = args.require("out");
+  ooe::scenarios::PlacementConfig pc;
+  const int64_t people = args.getInt("people", -1);
+  if (!args.has("people")) throw ooe::InputError("--people: required (how many to place)");
+  if (people < 0 || people > 1000) throw ooe::InputError("--people: must be in [0, 1000]");
+  pc.people = static_cast<int>(people);
+  const int64_t seed = args.getInt("seed", 1);
+  if (seed < 0) throw ooe::InputError("--seed: must be >= 0");
+  pc.seed = static_cast<uint64_t>(seed);
+  pc.mode = args.getOr("mode", pc.mode);
+  pc.min_separation_m = args.getDouble("min-separation-m", pc.min_separation_m);
+  std::string why;
+  if (!pc.isValid(&why)) throw ooe::InputError("--" + why);
+
+  ooe::scenarios::Scenario s = ooe::scenarios::loadScenario(path);
+  s.objects = ooe::scenarios::placePeople(s, pc);
+  const std::string yaml = ooe::scenarios::toYaml(s);
+  // What is written must load (validation included) where it is written: mesh paths are absolute.
+  ooe::scenarios::parseScenario(yaml, out, fs::absolute(out).parent_path().string());
+  ooe::runner::writeFileAtomic(out, yaml);
+  std::printf("wrote %s: scenario '%s' with %zu people (mode %s, seed %llu)\n", out.c_str(),
+              s.name.c_str(), s.objects.size(), pc.mode.c_str(),
+              static_cast<unsigned long long>(pc.seed));
+  for (const auto& o : s.objects) {
+    std::printf("  %s: foot (%.3f, %.3f, %.3f), yaw %.1f deg\n", o.id.c_str(), o.position_m[0],
+                o.position_m[1], o.position_m[2], o.yaw_deg);
+  }
+  return 0;
+}
+
+}  // namespace
+
+OOE_REGISTER_COMMAND(place, "place people fairly in any scenario's world (ooe place --help)",
+                     runPlace);

@@ -1,0 +1,103 @@
+#include "ooe/scenarios/placement.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ooe/common/config.h"
+#include "ooe/common/rng.h"
+#include "ooe/common/status.h"
+#include "ooe/scenarios/objects.h"
+#include "ooe/sim/flight_space.h"
+
+namespace ooe::scenarios {
+
+bool PlacementConfig::isValid(std::string* why) const {
+  if (people < 0 || people > 1000) return invalid(why, "people", "must be in [0, 1000]");
+  if (mode != "anywhere" && mode != "against_walls")
+    return invalid(why, "mode", "must be anywhere or against_walls, got '" + mode + "'");
+  if (!(min_separation_m >= 0 && min_separation_m <= 100))
+    return invalid(why, "min_separation_m", "must be in [0, 100] m");
+  if (!(min_start_distance_m >= 0 && min_start_distance_m <= 1000))
+    return invalid(why, "min_start_distance_m", "must be in [0, 1000] m");
+  if (!(reach_within_m > 0 && reach_within_m <= 10))
+    return invalid(why, "reach_within_m", "must be in (0, 10] m");
+  if (!(wall_distance_max_m > 0 && wall_distance_max_m <= 5))
+    return invalid(why, "wall_distance_max_m", "must be in (0, 5] m");
+  if (!(candidate_pitch_m >= 0.05 && candidate_pitch_m <= 5))
+    return invalid(why, "candidate_pitch_m", "must be in [0.05, 5] m");
+  return true;
+}
+
+std::vector<ObjectSpec> placePeople(const Scenario& scenario, const PlacementConfig& config) {
+  std::string why;
+  if (!config.isValid(&why)) throw InputError("placement: " + why);
+  if (std::find(scenario.classes.begin(), scenario.classes.end(), "person") ==
+      scenario.classes.end())
+    throw InputError("placement: the scenario's classes have no 'person'");
+  Scenario empty = scenario;
+  empty.objects.clear();
+  const LoadedWorld world = loadWorld(empty);
+  const AlignedBox b = scenario.bounds();
+  const double floor_z = floorHeight(scenario, world.world_mesh_W.bounds());
+  const sim::FlightSpace space(world.world_mesh_W, b, flightSpaceConfig(scenario));
+  const Eigen::Vector3d start(scenario.start_m[0], scenario.start_m[1], scenario.start_m[2]);
+  const sim::TriangleMesh figure = defaultPersonMesh();
+  const double height_m = ObjectSpec{}.height_m;
+
+  // Foot points on the floor's grid over the world's solid (a floor to stand on), in seeded order.
+  const double r = space.grid().voxel_size_m, pitch = config.candidate_pitch_m;
+  std::vector<Eigen::Vector2d> candidates;
+  for (double y = b.min.y() + 0.5 * pitch; y < b.max.y(); y += pitch)
+    for (double x = b.min.x() + 0.5 * pitch; x < b.max.x(); x += pitch)
+      if (space.worldDistance({x, y, floor_z - 0.5 * r}) == 0.0) candidates.emplace_back(x, y);
+  Rng rng = makeRng(config.seed, "placement");
+  for (size_t i = 0; i + 1 < candidates.size(); ++i)
+    std::swap(candidates[i], candidates[i + uniformIndex(rng, candidates.size() - i)]);
+
+  std::vector<ObjectSpec> placed;
+  std::vector<AlignedBox> extents;
+  for (const Eigen::Vector2d& c : candidates) {
+    if (static_cast<int>(placed.size()) >= config.people) break;
+    // Millimetres and tenths of a degree: tidy in scenario files, and what is checked is what is
+    // written.
+    const Eigen::Vector3d foot(std::round(c.x() * 1000) / 1000, std::round(c.y() * 1000) / 1000,
+                               floor_z);
+    const double yaw_deg = std::round(uniform(rng, 0.0, 3600.0)) / 10.0;
+    if ((foot.head<2>() - start.head<2>()).norm() < config.min_start_distance_m) continue;
+    bool crowded = false;
+    for (const ObjectSpec& o : placed)
+      crowded =
+          crowded || (foot.head<2>() - Eigen::Vector2d(o.position_m[0], o.position_m[1])).norm() <
+                         config.min_separation_m;
+    if (crowded) continue;
+    if (config.mode == "against_walls" &&
+        space.worldDistance(foot + Eigen::Vector3d(0, 0, 1.0)) > config.wall_distance_max_m)
+      continue;
+    const AlignedBox extent = standMesh(figure, height_m, foot, yaw_deg * M_PI / 180.0).bounds();
+    if (space.intersectsWorld(extent)) continue;
+    std::vector<AlignedBox> boxes = extents;
+    boxes.push_back(extent);
+    if (!space.reachesNear(space.reachable(start, boxes), extent, config.reach_within_m)) continue;
+    const std::vector<double> cut = space.cutOffVolumes(start, boxes);
+    if (*std::max_element(cut.begin(), cut.end()) >= kClosesPassageM3) continue;
+    ObjectSpec o;
+    o.id = "person_" + std::to_string(placed.size() + 1);
+    o.class_name = "person";
+    o.position_m = {foot.x(), foot.y(), foot.z()};
+    o.yaw_deg = yaw_deg;
+    placed.push_back(o);
+    extents.push_back(extent);
+  }
+  if (static_cast<int>(placed.size()) < config.people) {
+    throw InputError("placement: only " + std::to_string(placed.size()) + " of " +
+                     std::to_string(config.people) + " people fit (mode " + config.mode + ", " +
+                     std::to_string(candidates.size()) +
+                     " floor points tried: on the floor, clear of the world, reachable, closing "
+                     "no passage, " +
+                     std::to_string(config.min_separation_m).substr(0, 4) +
+                     " m apart and from the start)");
+  }
+  return placed;
+}
+
+}  // namespace ooe::scenarios
