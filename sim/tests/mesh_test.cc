@@ -1,15 +1,52 @@
-// Vertex clustering (the renderer's object level of detail) against analytic geometry.
+// Vertex clustering (the renderer's object level of detail) against analytic geometry; units and
+// axes of a Collada file as assimp applies them (docs/worlds.md).
 
 #include "ooe/sim/mesh.h"
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <set>
 
 #include "ooe/sim/tests/test_meshes.h"
 
 namespace ooe::sim {
 namespace {
+
+// A Collada file in centimetres, Z up: two triangles spanning 1000 x 500 x 300 units. assimp
+// applies <unit> (10 x 5 x 3 m) and turns the scene to Y up, so up_axis: y gives it back as
+// authored, and up_axis: z leaves it on its side.
+TEST(LoadMesh, ColladaUnitAndUpAxisAsAssimpAppliesThem) {
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("ooe_unit_" + std::to_string(::getpid()) + ".dae"))
+                               .string();
+  std::ofstream(path) << R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="centimeter" meter="0.01"/><up_axis>Z_UP</up_axis></asset>
+  <library_geometries><geometry id="g"><mesh>
+    <source id="p"><float_array id="pa" count="12">0 0 0 1000 0 0 1000 500 0 0 500 300</float_array>
+      <technique_common><accessor source="#pa" count="4" stride="3"><param name="X" type="float"/>
+      <param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common>
+    </source>
+    <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+    <triangles count="2"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2 0 2 3</p></triangles>
+  </mesh></geometry></library_geometries>
+  <library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#g"/></node>
+  </visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>)";
+  MeshImportOptions y_up;
+  y_up.up_axis = "y";
+  const AlignedBox b = loadMesh(path, y_up).bounds();
+  EXPECT_TRUE(b.min.isApprox(Eigen::Vector3d(0, 0, 0), 1e-5)) << b.min.transpose();
+  EXPECT_TRUE(b.max.isApprox(Eigen::Vector3d(10, 5, 3), 1e-5)) << b.max.transpose();
+  const AlignedBox z = loadMesh(path, MeshImportOptions{}).bounds();
+  EXPECT_NEAR(z.size().z(), 5.0, 1e-5);  // On its side: y became z.
+  std::filesystem::remove(path);
+}
 
 TEST(ClusterVertices, SphereKeepsItsShapeWithFarFewerTriangles) {
   const Eigen::Vector3d c(0.3, -0.2, 1.0);
