@@ -6,6 +6,7 @@ add_library(ooe_runner
   sweep.cc
   sensor_source.cc
   sweep_plan.cc
+  top_view.cc
   trial.cc
   trial_recorder.cc)
 add_library(ooe::runner ALIAS ooe_runner)
@@ -47,6 +48,7 @@ ooe_add_tests(runner ooe::runner
   tests/object_term_test.cc
   tests/config_extremes_test.cc
   tests/hog_test.cc
+  tests/top_view_test.cc
   tests/results_doc_test.cc)
 
 # Plugins loaded into `ooe` (examples/plugin; and libraries that are not plugins, or of another

@@ -508,7 +508,7 @@ double floorHeight(const Scenario& scenario, const AlignedBox& world_extent_W) {
 sim::FlightSpaceConfig flightSpaceConfig(const Scenario& scenario) {
   sim::FlightSpaceConfig fc;
   fc.world_clearance_m = scenario.planner.collision_radius_m + scenario.planner.esdf_margin_m;
-  fc.object_clearance_m = fc.world_clearance_m;
+  fc.object_clearance_m = std::max(fc.world_clearance_m, scenario.planner.object_clearance_m);
   fc.floor_m = scenario.planner.floor_m;
   fc.ceiling_m = scenario.planner.ceiling_m;
   return fc;
@@ -591,9 +591,10 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
     if (cut[k] < kClosesPassageM3) continue;
     std::snprintf(buf, sizeof(buf),
                   "object %s closes a passage: %.1f m^3 of flight space are reachable only past it "
-                  "(clearance %.2f m from walls and people: planner.collision_radius_m + "
-                  "planner.esdf_margin_m; objects[%zu].position_m)",
-                  w.objects[k].id.c_str(), cut[k], fc.world_clearance_m, k);
+                  "(clearance %.2f m from walls: planner.collision_radius_m + "
+                  "planner.esdf_margin_m; %.2f m from people: planner.object_clearance_m; "
+                  "objects[%zu].position_m, or place people with ooe place)",
+                  w.objects[k].id.c_str(), cut[k], fc.world_clearance_m, fc.object_clearance_m, k);
     out.warnings.push_back(buf);
   }
   return out;

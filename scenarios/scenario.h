@@ -209,8 +209,10 @@ WorldSummary describeWorld(const Scenario& scenario, const LoadedWorld& world);
 // maze's floor slab lies under z = 0).
 double floorHeight(const Scenario& scenario, const AlignedBox& world_extent_W);
 // The flight space of the fairness checks (describeWorld, placement.h): 0.1 m voxels, the
-// planner's collision radius and ESDF margin from the world and from people alike (its keep-out
-// from labelled people is a preference it gives up when boxed in), its floor and ceiling.
+// planner's collision radius and ESDF margin from the world, its keep-out from people
+// (planner.object_clearance_m, at least that much), its floor and ceiling. The keep-out counts:
+// once a person is mapped, planners do not fly past them closer than that (in generated mazes
+// where a person narrowed a corridor below it, every planner ended exhausted short of the rest).
 sim::FlightSpaceConfig flightSpaceConfig(const Scenario& scenario);
 
 // Reads and validates a scenario file. Throws InputError "FILE:LINE: KEY: message" for unknown

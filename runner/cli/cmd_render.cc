@@ -2,6 +2,7 @@
 // Writes DIR/rgb.png (8-bit), DIR/depth.png (16-bit millimetres, 0 = no return), DIR/instance.png
 // (16-bit ids: 0 background, 1 world, k + 2 object k) and DIR/camera.json (intrinsics, T_W_C as a
 // row-major 4x4, near, far), each written to a temporary file and renamed.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,7 @@
 #include "ooe/common/rng.h"
 #include "ooe/common/status.h"
 #include "ooe/runner/cli/args.h"
+#include "ooe/runner/top_view.h"
 #include "ooe/scenarios/scenario.h"
 #include "ooe/sim/depth_noise.h"
 #include "ooe/sim/renderer.h"
@@ -28,6 +31,7 @@ using namespace ooe;
 
 constexpr const char* kUsage =
     "usage: ooe render SCENARIO.yaml --pose X,Y,Z,YAW_DEG --out DIR [--size WxH] [--seed N]\n"
+    "       ooe render SCENARIO.yaml --top --out DIR [--m-per-px M]\n"
     "\n"
     "Renders one frame of the scenario's camera from the body pose (x, y, z in metres, yaw in\n"
     "degrees; camera pose = T_W_B * camera.T_B_C) and writes into DIR:\n"
@@ -39,7 +43,14 @@ constexpr const char* kUsage =
     "                visible_far (how far colour and ids reached), and the objects' ids\n"
     "Options:\n"
     "  --size WxH    override the camera resolution (e.g. 640x400); the FoV stays\n"
-    "  --seed N      seed of the depth noise when the scenario enables it (default 1)\n";
+    "  --seed N      seed of the depth noise when the scenario enables it (default 1)\n"
+    "\n"
+    "--top writes DIR/top.png, an orthographic floor plan (x right, y up) of the world and the\n"
+    "bounds with a margin: the world's solid by the height of its top (dark: floor, light: 2.5 m\n"
+    "and up), each person's extent filled orange and ground-truth box outlined red, the\n"
+    "exploration bounds blue, the start green with its heading; and DIR/top.json (metres per\n"
+    "pixel, the world position of pixel (0, 0)'s corner, the objects). --m-per-px: 0.05 default,\n"
+    "in [0.01, 1], at most 8192 pixels a side.\n";
 
 void writeImageAtomically(const fs::path& path, const cv::Mat& image) {
   const fs::path tmp = path.parent_path() / ("." + path.stem().string() + ".tmp.png");
@@ -58,13 +69,41 @@ void writeTextAtomically(const fs::path& path, const std::string& text) {
 }
 
 int runRender(int argc, char** argv) {
-  cli::Args args(argc, argv, {"help"});
+  cli::Args args(argc, argv, {"help", "top"});
   if (args.has("help")) {
     std::printf("%s", kUsage);
     return 0;
   }
-  args.allowOnly({"pose", "out", "size", "seed", "help"}, 1);
+  args.allowOnly({"pose", "out", "size", "seed", "help", "top", "m-per-px"}, 1);
   const std::string scenario_path = args.positional(0, "SCENARIO.yaml");
+  if (args.has("top")) {
+    if (args.has("pose") || args.has("size") || args.has("seed"))
+      throw InputError("--top: takes --out and --m-per-px only");
+    const double m_per_px = args.getDouble("m-per-px", 0.05);
+    if (!(m_per_px >= 0.01 && m_per_px <= 1)) throw InputError("--m-per-px: must be in [0.01, 1]");
+    const fs::path out_dir = args.require("out");
+    const scenarios::Scenario scenario = scenarios::loadScenario(scenario_path);
+    const scenarios::LoadedWorld world = scenarios::loadWorld(scenario);
+    runner::TopView view;
+    const cv::Mat img = runner::renderTopView(scenario, world, m_per_px, &view);
+    createDirectories(out_dir.string());
+    writeImageAtomically(out_dir / "top.png", img);
+    nlohmann::ordered_json j;
+    j["m_per_px"] = view.m_per_px;
+    j["x_left_m"] = view.x0;
+    j["y_top_m"] = view.y1;
+    j["width"] = img.cols;
+    j["height"] = img.rows;
+    j["pixel"] = "col = floor((x - x_left_m) / m_per_px), row = floor((y_top_m - y) / m_per_px)";
+    j["scenario"] = scenario_path;
+    nlohmann::ordered_json objects = nlohmann::ordered_json::array();
+    for (const auto& o : world.objects) objects.push_back({{"id", o.id}, {"class", o.class_name}});
+    j["objects"] = objects;
+    writeTextAtomically(out_dir / "top.json", j.dump(2) + "\n");
+    std::printf("wrote %s/top.png: %d x %d px at %.3g m/px\n", out_dir.string().c_str(), img.cols,
+                img.rows, view.m_per_px);
+    return 0;
+  }
   const std::vector<double> pose = cli::parsePose(args.require("pose"), "--pose");
   const fs::path out_dir = args.require("out");
   scenarios::Scenario scenario = scenarios::loadScenario(scenario_path);

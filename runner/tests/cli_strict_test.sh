@@ -51,8 +51,14 @@ fails "option --minutes: 'inf' is not finite" run "$SC" --planner ours --minutes
 fails "--minutes: must be in (0," run "$SC" --planner ours --minutes 1e308 --out "$TMP/r"
 fails "--pose: 'nan' is not finite in 'nan,1,1,0'" render "$SC" --pose nan,1,1,0 --out "$TMP/v"
 fails "--pose: x, y and z must be within" detect "$SC" --pose 1e308,1,1,0 --out "$TMP/d"
+fails "--top: takes --out and --m-per-px only" render "$SC" --top --pose 1,1,1,0 --out "$TMP/t"
+fails "--m-per-px: must be in [0.01, 1]" render "$SC" --top --m-per-px 5 --out "$TMP/t"
 # Nothing was written by the refused commands.
-test ! -e "$TMP/s" && test ! -e "$TMP/r" && test ! -e "$TMP/m.obj"
+test ! -e "$TMP/s" && test ! -e "$TMP/r" && test ! -e "$TMP/m.obj" && test ! -e "$TMP/t"
+# The floor plan: top.png and the pixel mapping in top.json.
+"$OOE" render "$SC" --top --out "$TMP/top" > /dev/null
+test -s "$TMP/top/top.png"
+grep -q '"m_per_px": 0.05' "$TMP/top/top.json"
 # --set reaches the trial: its config records the value.
 "$OOE" run "$SC" --planner ours --minutes 0.05 --out "$TMP/set" --set planner.object_gain_factor=7 \
   --set camera.range_m=3.5 > /dev/null 2>&1

@@ -1,0 +1,55 @@
+// The floor plan of `ooe render --top` against the small maze's known geometry: wall tops light,
+// the floor dark, people orange at their foot points, the start green, the bounds blue.
+#include "ooe/runner/top_view.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ooe/common/status.h"
+
+namespace ooe::runner {
+namespace {
+
+const std::string kScenario = std::string(OOE_SOURCE_DIR) + "/scenarios/small_maze.yaml";
+
+TEST(TopView, ShowsWallsFloorPeopleStartAndBoundsWhereTheyAre) {
+  const scenarios::Scenario s = scenarios::loadScenario(kScenario);
+  const scenarios::LoadedWorld w = scenarios::loadWorld(s);
+  TopView v;
+  const cv::Mat img = renderTopView(s, w, 0.05, &v);
+  // The world (7.5 x 7.5 m, walls a little beyond) and 0.5 m around it.
+  const AlignedBox e = w.world_mesh_W.bounds();
+  EXPECT_NEAR(img.cols * 0.05, e.max.x() - e.min.x() + 1.0, 0.051);
+  EXPECT_NEAR(img.rows * 0.05, e.max.y() - e.min.y() + 1.0, 0.051);
+  EXPECT_NEAR(v.x0, e.min.x() - 0.5, 1e-9);
+  const auto at = [&](double x, double y) { return img.at<cv::Vec3b>(v.px(x, y)); };
+  const auto gray = [](const cv::Vec3b& p) { return p[0] == p[1] && p[1] == p[2]; };
+  // An interior wall's top (2.5 m): light; away from the bounds' outline.
+  int walls = 0;
+  for (const AlignedBox& b : w.wall_boxes_W) {
+    const Eigen::Vector3d c = 0.5 * (b.min + b.max);
+    if (c.x() < 0.5 || c.y() < 0.5 || c.x() > 7.0 || c.y() > 7.0) continue;
+    const cv::Vec3b p = at(c.x(), c.y());
+    EXPECT_TRUE(gray(p) && p[0] > 200) << "wall at " << c.transpose() << ": " << p;
+    ++walls;
+  }
+  EXPECT_GT(walls, 0);
+  // The floor in a cell without a person: dark.
+  const cv::Vec3b floor = at(3.75, 1.25);
+  EXPECT_TRUE(gray(floor) && floor[0] < 100) << floor;
+  // People at their foot points (orange), the start (green), the bounds' edge (blue).
+  for (const auto& o : s.objects)
+    EXPECT_EQ(at(o.position_m[0], o.position_m[1]), cv::Vec3b(0, 140, 255)) << o.id;
+  EXPECT_EQ(at(s.start_m[0], s.start_m[1]), cv::Vec3b(40, 170, 40));
+  const cv::Point edge = v.px(0.0, 3.75);
+  bool blue = false;
+  for (int dx = -1; dx <= 1; ++dx)
+    blue = blue || img.at<cv::Vec3b>(edge + cv::Point(dx, 0)) == cv::Vec3b(200, 90, 20);
+  EXPECT_TRUE(blue);
+  // Too fine for the plan's size limit.
+  EXPECT_THROW(renderTopView(s, w, 0.0005, &v), InputError);
+}
+
+}  // namespace
+}  // namespace ooe::runner
