@@ -103,12 +103,6 @@ std::vector<FoundEntry> getFound(const json& j, const char* key, const std::stri
   return out;
 }
 
-std::string fmtBound(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-
 // Optional finite number in [lo, hi] at j[key]; absent or null gives empty. `field` names it in
 // errors ("coverage.final").
 std::optional<double> optNumber(const json& j, const char* key, const std::string& file,

@@ -1,10 +1,9 @@
 #include "ooe/planners/planner.h"
 
 #include <algorithm>
-#include <map>
-#include <mutex>
 
 #include "ooe/common/config.h"
+#include "ooe/common/registry.h"
 #include "ooe/common/status.h"
 #include "ooe/planners/aeos_planner.h"
 #include "ooe/planners/frontier_planner.h"
@@ -13,20 +12,43 @@
 namespace ooe::planners {
 
 namespace {
-struct Entry {
-  Entry(PlannerFactory f = {}, PlannerPreset p = {}, Params q = {})
-      : factory(std::move(f)), preset(std::move(p)), params(std::move(q)) {}
+
+// What a name stands for: how to build the planner, and its preset (empty: the scenario's config
+// as it is).
+struct PlannerEntry {
   PlannerFactory factory;
-  PlannerPreset preset;  // Empty: the scenario's config as it is.
-  Params params;         // The planner's own section (empty for the built-ins).
+  PlannerPreset preset;
 };
-std::map<std::string, Entry>& registry() {
-  static std::map<std::string, Entry> r;
+
+ComponentRegistry<PlannerEntry>& registry() {
+  static ComponentRegistry<PlannerEntry> r([](ComponentRegistry<PlannerEntry>* b) {
+    b->add("ours", {[](const PlannerContext& c) -> std::unique_ptr<Planner> {
+                      return std::make_unique<RrtStarPlanner>("ours", c);
+                    },
+                    {}});
+    // beta = 0: pure exploration (Schmid et al.), the same planner otherwise.
+    b->add("volumetric", {[](const PlannerContext& c) -> std::unique_ptr<Planner> {
+                            return std::make_unique<RrtStarPlanner>("volumetric", c);
+                          },
+                          [](PlannerConfig* c) { c->object_gain_factor = 0.0; }});
+    b->add("aeos", {[](const PlannerContext& c) -> std::unique_ptr<Planner> {
+                      return std::make_unique<AeosPlanner>(c);
+                    },
+                    {}});
+    // Yamauchi's nearest-frontier explorer: no object term, so beta is 0 in what it records. Its
+    // goals lie at the frontier, beside what is only partly mapped (a person's thin arm, labels
+    // still unsure): it keeps clear of every labelled voxel and 0.1 m more of the ESDF (with the
+    // defaults, 4 of 10 runs in one of our mazes touched a person's arm).
+    b->add("frontier", {[](const PlannerContext& c) -> std::unique_ptr<Planner> {
+                          return std::make_unique<FrontierPlanner>(c);
+                        },
+                        [](PlannerConfig* c) {
+                          c->object_gain_factor = 0.0;
+                          c->object_clearance_min_confidence = 0.0;
+                          c->esdf_margin_m = std::max(c->esdf_margin_m, 0.3);
+                        }});
+  });
   return r;
-}
-std::mutex& registryMutex() {
-  static std::mutex m;
-  return m;
 }
 
 void checkConfig(const std::string& name, const PlannerContext& context) {
@@ -37,38 +59,14 @@ void checkConfig(const std::string& name, const PlannerContext& context) {
     throw InputError("planner '" + name + "': exploration bounds are empty");
 }
 
-// Built-ins are registered on first use (static registrars in a static library can be dropped by
-// the linker). A user planner: one file with its class, plus one registerPlanner() call.
-void registerBuiltinPlanners() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    registry()["ours"] = {[](const PlannerContext& c) -> std::unique_ptr<Planner> {
-                            return std::make_unique<RrtStarPlanner>("ours", c);
-                          },
-                          {}};
-    // beta = 0: pure exploration (Schmid et al.), the same planner otherwise.
-    registry()["volumetric"] = {[](const PlannerContext& c) -> std::unique_ptr<Planner> {
-                                  return std::make_unique<RrtStarPlanner>("volumetric", c);
-                                },
-                                [](PlannerConfig* c) { c->object_gain_factor = 0.0; }};
-    registry()["aeos"] = {[](const PlannerContext& c) -> std::unique_ptr<Planner> {
-                            return std::make_unique<AeosPlanner>(c);
-                          },
-                          {}};
-    // Yamauchi's nearest-frontier explorer: no object term, so beta is 0 in what it records. Its
-    // goals lie at the frontier, beside what is only partly mapped (a person's thin arm, labels
-    // still unsure): it keeps clear of every labelled voxel and 0.1 m more of the ESDF (with the
-    // defaults, 4 of 10 runs in one of our mazes touched a person's arm).
-    registry()["frontier"] = {[](const PlannerContext& c) -> std::unique_ptr<Planner> {
-                                return std::make_unique<FrontierPlanner>(c);
-                              },
-                              [](PlannerConfig* c) {
-                                c->object_gain_factor = 0.0;
-                                c->object_clearance_min_confidence = 0.0;
-                                c->esdf_margin_m = std::max(c->esdf_margin_m, 0.3);
-                              }};
-  });
+PlannerEntry findEntry(const std::string& name) {
+  const auto e = registry().find(name);
+  if (!e) {
+    throw InputError("unknown planner '" + name + "' (known: " + registry().joinedNames() + ")");
+  }
+  return e->value;
 }
+
 }  // namespace
 
 void registerPlanner(const std::string& name, PlannerFactory factory, PlannerPreset preset,
@@ -79,51 +77,22 @@ void registerPlanner(const std::string& name, PlannerFactory factory, PlannerPre
     shared.params.clear();
     checkComponentName("planner", name, configKeys(shared));
   }
-  std::lock_guard<std::mutex> lock(registryMutex());
-  registerBuiltinPlanners();
-  registry()[name] = {std::move(factory), std::move(preset), std::move(params)};
+  registry().add(name, {std::move(factory), std::move(preset)}, std::move(params));
 }
 
-ParamSections registeredPlannerParams() {
-  std::lock_guard<std::mutex> lock(registryMutex());
-  registerBuiltinPlanners();
-  ParamSections sections;
-  for (const auto& [name, e] : registry())
-    if (!e.params.empty()) sections.emplace(name, e.params);
-  return sections;
-}
+ParamSections registeredPlannerParams() { return registry().paramSections(); }
 
-std::vector<std::string> plannerNames() {
-  std::lock_guard<std::mutex> lock(registryMutex());
-  registerBuiltinPlanners();
-  std::vector<std::string> names;
-  for (const auto& [name, e] : registry()) names.push_back(name);
-  return names;
-}
-
-namespace {
-Entry findEntry(const std::string& name) {
-  std::lock_guard<std::mutex> lock(registryMutex());
-  registerBuiltinPlanners();
-  auto it = registry().find(name);
-  if (it == registry().end()) {
-    std::string known;
-    for (const auto& [n, e] : registry()) known += (known.empty() ? "" : ", ") + n;
-    throw InputError("unknown planner '" + name + "' (known: " + known + ")");
-  }
-  return it->second;
-}
-}  // namespace
+std::vector<std::string> plannerNames() { return registry().names(); }
 
 PlannerConfig plannerConfigFor(const std::string& name, const PlannerConfig& config) {
-  const Entry e = findEntry(name);
+  const PlannerEntry e = findEntry(name);
   PlannerConfig c = config;
   if (e.preset) e.preset(&c);
   return c;
 }
 
 std::unique_ptr<Planner> makePlanner(const std::string& name, const PlannerContext& context) {
-  const Entry e = findEntry(name);
+  const PlannerEntry e = findEntry(name);
   PlannerContext c = context;
   if (e.preset) e.preset(&c.config);
   checkConfig(name, c);

@@ -16,6 +16,7 @@
 
 #include "ooe/common/config.h"
 #include "ooe/common/numbers.h"
+#include "ooe/common/registry.h"
 #include "ooe/common/status.h"
 #include "ooe/scenarios/maze.h"
 #include "ooe/scenarios/objects.h"
@@ -172,44 +173,24 @@ sim::TriangleMesh cachedWorldMesh(const std::string& path, const sim::MeshImport
   return mesh;
 }
 
-struct WorldEntry {
-  WorldEntry(WorldSource b = {}, Params p = {}) : build(std::move(b)), params(std::move(p)) {}
-  WorldSource build;
-  Params params;  // The type's own section (empty for maze and mesh: they have Config structs).
-};
-std::map<std::string, WorldEntry>& worldRegistry() {
-  static std::map<std::string, WorldEntry> r;
-  return r;
-}
-std::mutex& worldRegistryMutex() {
-  static std::mutex m;
-  return m;
-}
-// The built-ins, on first use (static registrars in a static library can be dropped).
-void registerBuiltinWorlds() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    worldRegistry()["maze"] = {[](const WorldSpec& w, const WorldSourceContext&) {
+ComponentRegistry<WorldSource>& worldRegistry() {
+  static ComponentRegistry<WorldSource> r([](ComponentRegistry<WorldSource>* b) {
+    b->add("maze", [](const WorldSpec& w, const WorldSourceContext&) {
       Maze maze = generateMaze(w.maze);
       return WorldGeometry{std::move(maze.mesh_W), std::move(maze.wall_boxes_W)};
-    }};
-    worldRegistry()["mesh"] = {[](const WorldSpec& w, const WorldSourceContext&) {
+    });
+    b->add("mesh", [](const WorldSpec& w, const WorldSourceContext&) {
       return WorldGeometry{cachedWorldMesh(w.mesh, w.import), {}};
-    }};
+    });
   });
-}
-WorldSource findWorldSource(const std::string& type) {
-  std::lock_guard<std::mutex> lock(worldRegistryMutex());
-  registerBuiltinWorlds();
-  const auto it = worldRegistry().find(type);
-  return it == worldRegistry().end() ? WorldSource() : it->second.build;
+  return r;
 }
 
 // The world mesh for validation and loadWorld, from the source that world.type names.
 void buildWorldMesh(const Scenario& s, sim::TriangleMesh* mesh, std::vector<AlignedBox>* walls) {
-  const WorldSource build = findWorldSource(s.world.type);
-  if (!build) throw InputError("world.type: unknown world source '" + s.world.type + "'");
-  WorldGeometry g = build(s.world, WorldSourceContext{s.base_dir});
+  const auto entry = worldRegistry().find(s.world.type);
+  if (!entry) throw InputError("world.type: unknown world source '" + s.world.type + "'");
+  WorldGeometry g = entry->value(s.world, WorldSourceContext{s.base_dir});
   if (g.mesh_W.triangles.empty() && s.world.type != "mesh") {
     throw InputError("world source '" + s.world.type + "' built no triangles");
   }
@@ -409,27 +390,12 @@ void registerWorldSource(const std::string& type, WorldSource build, Params para
   checkComponentName("world source", type, configKeys(built_in));
   if (type == "maze" || type == "mesh")
     throw std::invalid_argument("world source '" + type + "' is built in");
-  std::lock_guard<std::mutex> lock(worldRegistryMutex());
-  registerBuiltinWorlds();
-  worldRegistry()[type] = {std::move(build), std::move(params)};
+  worldRegistry().add(type, std::move(build), std::move(params));
 }
 
-ParamSections registeredWorldParams() {
-  std::lock_guard<std::mutex> lock(worldRegistryMutex());
-  registerBuiltinWorlds();
-  ParamSections sections;
-  for (const auto& [type, e] : worldRegistry())
-    if (!e.params.empty()) sections.emplace(type, e.params);
-  return sections;
-}
+ParamSections registeredWorldParams() { return worldRegistry().paramSections(); }
 
-std::vector<std::string> worldTypes() {
-  std::lock_guard<std::mutex> lock(worldRegistryMutex());
-  registerBuiltinWorlds();
-  std::vector<std::string> types;
-  for (const auto& [type, e] : worldRegistry()) types.push_back(type);
-  return types;
-}
+std::vector<std::string> worldTypes() { return worldRegistry().names(); }
 
 Scenario parseScenario(const std::string& yaml_text, const std::string& file,
                        const std::string& base_dir) {
@@ -523,7 +489,7 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
   }
   out.extent_W = w.world_mesh_W.bounds();
   const Eigen::Vector3d e = out.extent_W.size();
-  char buf[256];
+  char buf[512];
   // Buildings and mazes are wider than tall: the other way round is a wrong up axis.
   if (e.z() > std::max(e.x(), e.y())) {
     std::snprintf(buf, sizeof(buf),

@@ -150,15 +150,11 @@ bool FlightSpace::intersectsWorld(const AlignedBox& box_W) const {
   inner.min.array() += h;
   inner.max.array() -= h;
   if (!((inner.max.array() >= inner.min.array()).all())) return false;
-  const Eigen::Vector3i lo = localIndex(inner.min).cwiseMax(0);
-  const Eigen::Vector3i hi = localIndex(inner.max).cwiseMin(grid_.dims - Eigen::Vector3i::Ones());
-  for (int z = lo.z(); z <= hi.z(); ++z)
-    for (int y = lo.y(); y <= hi.y(); ++y)
-      for (int x = lo.x(); x <= hi.x(); ++x) {
-        const Eigen::Vector3i l(x, y, z);
-        if (grid_.solid[grid_.linear(l)] && inner.contains(grid_.center(l))) return true;
-      }
-  return false;
+  bool hit = false;
+  forEachVoxelIn(inner, [&](const Eigen::Vector3i& l) {
+    hit = hit || (grid_.solid[grid_.linear(l)] && inner.contains(grid_.center(l)));
+  });
+  return hit;
 }
 
 std::vector<uint8_t> FlightSpace::reachable(const Eigen::Vector3d& start_W,
@@ -170,14 +166,9 @@ std::vector<uint8_t> FlightSpace::reachable(const Eigen::Vector3d& start_W,
     AlignedBox zone = o;
     zone.min.array() -= c + config_.voxel_size_m;
     zone.max.array() += c + config_.voxel_size_m;
-    const Eigen::Vector3i lo = localIndex(zone.min).cwiseMax(0);
-    const Eigen::Vector3i hi = localIndex(zone.max).cwiseMin(grid_.dims - Eigen::Vector3i::Ones());
-    for (int z = lo.z(); z <= hi.z(); ++z)
-      for (int y = lo.y(); y <= hi.y(); ++y)
-        for (int x = lo.x(); x <= hi.x(); ++x) {
-          const Eigen::Vector3i l(x, y, z);
-          if (boxDistance(o, grid_.center(l)) < c) blocked[grid_.linear(l)] = 0;
-        }
+    forEachVoxelIn(zone, [&](const Eigen::Vector3i& l) {
+      if (boxDistance(o, grid_.center(l)) < c) blocked[grid_.linear(l)] = 0;
+    });
   }
   std::vector<uint8_t> seen(blocked.size(), 0);
   const Eigen::Vector3i s = localIndex(start_W);
@@ -205,15 +196,11 @@ bool FlightSpace::reachesNear(const std::vector<uint8_t>& reach, const AlignedBo
   AlignedBox zone = box_W;
   zone.min.array() -= within_m;
   zone.max.array() += within_m;
-  const Eigen::Vector3i lo = localIndex(zone.min).cwiseMax(0);
-  const Eigen::Vector3i hi = localIndex(zone.max).cwiseMin(grid_.dims - Eigen::Vector3i::Ones());
-  for (int z = lo.z(); z <= hi.z(); ++z)
-    for (int y = lo.y(); y <= hi.y(); ++y)
-      for (int x = lo.x(); x <= hi.x(); ++x) {
-        const Eigen::Vector3i l(x, y, z);
-        if (reach[grid_.linear(l)] && boxDistance(box_W, grid_.center(l)) <= within_m) return true;
-      }
-  return false;
+  bool near = false;
+  forEachVoxelIn(zone, [&](const Eigen::Vector3i& l) {
+    near = near || (reach[grid_.linear(l)] && boxDistance(box_W, grid_.center(l)) <= within_m);
+  });
+  return near;
 }
 
 std::vector<double> FlightSpace::cutOffVolumes(const Eigen::Vector3d& start_W,

@@ -63,6 +63,15 @@ class FlightSpace {
 
  private:
   Eigen::Vector3i localIndex(const Eigen::Vector3d& p_W) const;
+  // Calls f(local index) for every voxel of the grid whose index range meets the box.
+  template <class F>
+  void forEachVoxelIn(const AlignedBox& box_W, F f) const {
+    const Eigen::Vector3i lo = localIndex(box_W.min).cwiseMax(0);
+    const Eigen::Vector3i hi = localIndex(box_W.max).cwiseMin(grid_.dims - Eigen::Vector3i::Ones());
+    for (int z = lo.z(); z <= hi.z(); ++z)
+      for (int y = lo.y(); y <= hi.y(); ++y)
+        for (int x = lo.x(); x <= hi.x(); ++x) f(Eigen::Vector3i(x, y, z));
+  }
 
   FlightSpaceConfig config_;
   AlignedBox bounds_W_;

@@ -48,9 +48,10 @@ TEST(Placement, APersonInACorridorLeavesTheWayOpen) {
     expectFair(s, p);
     // Off the corridor's axis: the way past is on one side of them. (Near the dead end at
     // x = 9.8 the pocket beyond a person is under kClosesPassageM3, so the axis is allowed there.)
-    if (p[0].position_m[0] < 7.0)
+    if (p[0].position_m[0] < 7.0) {
       EXPECT_GT(std::abs(p[0].position_m[1] - 1.25), 0.2)
           << "seed " << seed << " x " << p[0].position_m[0] << " yaw " << p[0].yaw_deg;
+    }
   }
 }
 
