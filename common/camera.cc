@@ -7,18 +7,22 @@
 namespace ooe {
 
 bool CameraConfig::isValid(std::string* why) const {
-  if (!(h_fov_deg > 0 && h_fov_deg < 179)) return invalid(why, "h_fov_deg", "must be in (0, 179)");
-  if (!(v_fov_deg > 0 && v_fov_deg < 179)) return invalid(why, "v_fov_deg", "must be in (0, 179)");
+  // Under 1 degree the focal length (pixels) outgrows the integer image arithmetic.
+  if (!(h_fov_deg >= 1 && h_fov_deg < 179)) return invalid(why, "h_fov_deg", "must be in [1, 179)");
+  if (!(v_fov_deg >= 1 && v_fov_deg < 179)) return invalid(why, "v_fov_deg", "must be in [1, 179)");
   if (width_px < 8 || width_px > 8192) return invalid(why, "width_px", "must be in [8, 8192]");
   if (height_px < 8 || height_px > 8192) return invalid(why, "height_px", "must be in [8, 8192]");
   // A depth sensor of 100 m is already a lidar; beyond it the far plane loses depth precision.
   if (!(range_m > 0 && range_m <= 100)) return invalid(why, "range_m", "must be in (0, 100] m");
   if (!(near_m > 0 && near_m < range_m)) return invalid(why, "near_m", "must be in (0, range_m)");
-  if (!(visible_range_m == 0 || (visible_range_m >= range_m && std::isfinite(visible_range_m))))
-    return invalid(why, "visible_range_m", "must be 0 (to the end of the world) or >= range_m");
+  if (!(visible_range_m == 0 || (visible_range_m >= range_m && visible_range_m <= 1e5)))
+    return invalid(why, "visible_range_m",
+                   "must be 0 (to the end of the world) or in [range_m, 1e5] m");
   if (!(rate_hz > 0)) return invalid(why, "rate_hz", "must be > 0");
-  if (!std::isfinite(offset_x_m + offset_y_m + offset_z_m))
-    return invalid(why, "offset_x_m", "offsets must be finite");
+  // The camera sits on the vehicle: within 10 m of its centre.
+  if (!(std::abs(offset_x_m) <= 10)) return invalid(why, "offset_x_m", "must be in [-10, 10] m");
+  if (!(std::abs(offset_y_m) <= 10)) return invalid(why, "offset_y_m", "must be in [-10, 10] m");
+  if (!(std::abs(offset_z_m) <= 10)) return invalid(why, "offset_z_m", "must be in [-10, 10] m");
   if (!(std::abs(pitch_down_deg) <= 90))
     return invalid(why, "pitch_down_deg", "must be in [-90, 90]");
   return true;

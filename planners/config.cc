@@ -11,10 +11,12 @@ bool PlannerConfig::isValid(std::string* why) const {
   if (!(collision_radius_m > 0)) return invalid(why, "collision_radius_m", "must be > 0");
   if (!(esdf_margin_m >= 0)) return invalid(why, "esdf_margin_m", "must be >= 0");
   if (!(ceiling_m > floor_m)) return invalid(why, "ceiling_m", "must be above floor_m");
-  if (!(clearing_radius_m >= 0)) return invalid(why, "clearing_radius_m", "must be >= 0");
+  if (!(clearing_radius_m >= 0 && clearing_radius_m <= 100))
+    return invalid(why, "clearing_radius_m", "must be in [0, 100] m");
   if (!(camera_range_m > 0 && camera_range_m <= 100))
     return invalid(why, "camera_range_m", "must be in (0, 100] m");
-  if (!(edge_length_m > 0)) return invalid(why, "edge_length_m", "must be > 0");
+  if (!(edge_length_m > 0 && edge_length_m <= 100))
+    return invalid(why, "edge_length_m", "must be in (0, 100] m");
   if (!(ray_subsampling >= 1)) return invalid(why, "ray_subsampling", "must be >= 1");
   if (samples_per_step < 1 || samples_per_step > 100000)
     return invalid(why, "samples_per_step", "must be in [1, 100000]");
@@ -24,20 +26,27 @@ bool PlannerConfig::isValid(std::string* why) const {
     return invalid(why, "camera_v_fov_deg", "must be in (0, 180)");
   if (camera_width_px < 1) return invalid(why, "camera_width_px", "must be >= 1");
   if (camera_height_px < 1) return invalid(why, "camera_height_px", "must be >= 1");
-  if (!(check_step_m > 0)) return invalid(why, "check_step_m", "must be > 0");
+  if (!(check_step_m >= 0.001 && check_step_m <= 10))
+    return invalid(why, "check_step_m", "must be in [0.001, 10] m");
   if (yaw_directions < 1 || yaw_directions > 360)
     return invalid(why, "yaw_directions", "must be in [1, 360]");
   if (!(min_edge_length_m >= 0)) return invalid(why, "min_edge_length_m", "must be >= 0");
   if (!(min_edge_length_m < edge_length_m))
     return invalid(why, "min_edge_length_m", "must be below edge_length_m");
-  if (!(crop_margin_m >= 0)) return invalid(why, "crop_margin_m", "must be >= 0");
-  if (!(min_node_distance_m >= 0)) return invalid(why, "min_node_distance_m", "must be >= 0");
-  if (!(rewire_radius_m > 0)) return invalid(why, "rewire_radius_m", "must be > 0");
+  if (!(crop_margin_m >= 0 && crop_margin_m <= 100))
+    return invalid(why, "crop_margin_m", "must be in [0, 100] m");
+  if (!(min_node_distance_m >= 0 && min_node_distance_m <= 100))
+    return invalid(why, "min_node_distance_m", "must be in [0, 100] m");
+  if (!(rewire_radius_m > 0 && rewire_radius_m <= 100))
+    return invalid(why, "rewire_radius_m", "must be in (0, 100] m");
   if (rewire_max_neighbours < 1 || rewire_max_neighbours > 10000)
     return invalid(why, "rewire_max_neighbours", "must be in [1, 10000]");
-  if (local_sampling_count < 0) return invalid(why, "local_sampling_count", "must be >= 0");
-  if (!(local_sampling_radius_m > 0)) return invalid(why, "local_sampling_radius_m", "must be > 0");
-  if (!(updating_radius_m >= 0)) return invalid(why, "updating_radius_m", "must be >= 0");
+  if (local_sampling_count < 0 || local_sampling_count > 10000)
+    return invalid(why, "local_sampling_count", "must be in [0, 10000]");
+  if (!(local_sampling_radius_m > 0 && local_sampling_radius_m <= 100))
+    return invalid(why, "local_sampling_radius_m", "must be in (0, 100] m");
+  if (!(updating_radius_m >= 0 && updating_radius_m <= 100))
+    return invalid(why, "updating_radius_m", "must be in [0, 100] m");
   if (!(object_gain_factor >= 0)) return invalid(why, "object_gain_factor", "must be >= 0");
   if (value != "relative" && value != "exponential")
     return invalid(why, "value", "must be relative or exponential, got '" + value + "'");

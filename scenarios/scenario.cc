@@ -32,9 +32,10 @@ using yamlio::lineOfKey;
 bool MazeConfig::isValid(std::string* why) const {
   if (rows < 1 || rows > 500) return invalid(why, "rows", "must be in [1, 500]");
   if (cols < 1 || cols > 500) return invalid(why, "cols", "must be in [1, 500]");
-  if (!(cell_m > 0)) return invalid(why, "cell_m", "must be > 0");
-  if (!(wall_m > 0)) return invalid(why, "wall_m", "must be > 0");
-  if (!(height_m > 0)) return invalid(why, "height_m", "must be > 0");
+  // rows x cols x cell_m stays within the +-1e4 m that bounds and poses may span.
+  if (!(cell_m > 0 && cell_m <= 20)) return invalid(why, "cell_m", "must be in (0, 20] m");
+  if (!(wall_m > 0 && wall_m < cell_m)) return invalid(why, "wall_m", "must be in (0, cell_m)");
+  if (!(height_m > 0 && height_m <= 100)) return invalid(why, "height_m", "must be in (0, 100] m");
   if (!(extra_openings >= 0 && extra_openings <= 1)) {
     return invalid(why, "extra_openings", "must be in [0, 1]");
   }

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -85,6 +86,8 @@ TEST_P(ConfigExtremes, ValidatedMeansTheTrialRuns) {
         continue;  // Refused: what the validator is for.
       }
       ++accepted;
+      // Named before it runs: a sanitizer that stops the process shows which value it was.
+      std::fprintf(stderr, "extremes: %s = %s\n", key.c_str(), value.c_str());
       const std::string trial_dir = (dir / std::to_string(tried)).string();
       TrialResult r;
       try {
