@@ -89,6 +89,19 @@ grep -q '"time_s": [0-9]' "$TMP/out/trials/hall/ours/1/trial.json" ||
 grep -q "ours vs random_hop:" "$TMP/analyze.txt" || fail "analyze: $(cat "$TMP/analyze.txt")"
 "$OOE" report "$TMP/out" > /dev/null 2>&1 || fail "report"
 grep -q "random_hop" "$TMP/out/report/index.html" || fail "report without random_hop"
+# A grid over a plugin's own parameter: one variant per value, recorded in each trial's config.
+cat > "$TMP/grid.yaml" <<YAML
+plugins: [$PLUGIN]
+scenarios: [hall.yaml]
+planners: [random_hop]
+seeds: [1]
+mission_minutes: 0.1
+grid:
+  planner.random_hop.hop_radius_m: [1, 3]
+YAML
+"$OOE" sweep "$TMP/grid.yaml" --out "$TMP/grid" --quiet > /dev/null
+grep -q '"hop_radius_m": 3.0' "$TMP/grid/trials/hall/hop_radius_m=3/random_hop/1/trial.json" ||
+  fail "grid over planner.random_hop.hop_radius_m: $(ls "$TMP/grid/trials/hall")"
 # ooe run with --plugin (and the same plugin twice: loaded once).
 "$OOE" run "$TMP/hall.yaml" --plugin "$PLUGIN" --planner random_hop --seed 3 --minutes 0.2 \
   --out "$TMP/run" --plugin "$PLUGIN" > "$TMP/run.txt" 2>&1 || { cat "$TMP/run.txt" >&2; fail "run"; }
