@@ -4,7 +4,6 @@
 #include "ooe/sim/mesh.h"
 
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
@@ -20,9 +19,9 @@ namespace {
 // applies <unit> (10 x 5 x 3 m) and turns the scene to Y up, so up_axis: y gives it back as
 // authored, and up_axis: z leaves it on its side.
 TEST(LoadMesh, ColladaUnitAndUpAxisAsAssimpAppliesThem) {
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("ooe_unit_" + std::to_string(::getpid()) + ".dae"))
-                               .string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("ooe_unit_" + std::to_string(::getpid()) + ".dae"))
+          .string();
   std::ofstream(path) << R"(<?xml version="1.0" encoding="utf-8"?>
 <COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
   <asset><unit name="centimeter" meter="0.01"/><up_axis>Z_UP</up_axis></asset>
