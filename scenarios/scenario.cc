@@ -211,13 +211,10 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
     if (!classes.insert(c).second) err("classes", "duplicate class '" + c + "'");
   }
   // World.
-  const std::vector<std::string> world_types = worldTypes();
-  const bool known_world =
-      std::find(world_types.begin(), world_types.end(), s.world.type) != world_types.end();
+  const bool known_world = worldRegistry().find(s.world.type).has_value();
   if (!known_world) {
-    std::string known;
-    for (const auto& t : world_types) known += (known.empty() ? "" : ", ") + t;
-    err("world.type", "must be one of " + known + ", got '" + s.world.type + "'");
+    err("world.type",
+        "must be one of " + worldRegistry().joinedNames() + ", got '" + s.world.type + "'");
   }
   // A key that has no effect for the world's type is an error, never ignored (a resolved file
   // from toYaml lists every key with its default: only values that differ count).
@@ -243,23 +240,21 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
     if (!isDefault(s.world.maze))
       err("world.maze", "has no effect for world type " + s.world.type + " (set type: maze)");
   }
-  // And a registered source's section, or a registered detector's, for another type.
-  const auto fresh_world = registeredWorldParams();
-  for (const auto& [type, params] : s.world.params) {
-    const auto it = fresh_world.find(type);
-    if (s.world.type != type && it != fresh_world.end() && !sameValues(params, it->second)) {
-      err("world." + type,
-          "has no effect for world type " + s.world.type + " (set world.type: " + type + ")");
+  // And a registered source's section, or a registered detector's, for another type: any value
+  // that differs from the registered defaults.
+  const auto unchosenSections = [&](const std::string& section, const std::string& chosen,
+                                    const ParamSections& given, const ParamSections& defaults) {
+    for (const auto& [type, params] : given) {
+      const auto it = defaults.find(type);
+      if (type != chosen && it != defaults.end() && !sameValues(params, it->second)) {
+        err(section + "." + type, "has no effect for " + section + " type " + chosen + " (set " +
+                                      section + ".type: " + type + ")");
+      }
     }
-  }
-  const auto fresh_detector = detection::registeredDetectorParams();
-  for (const auto& [type, params] : s.detector.params) {
-    const auto it = fresh_detector.find(type);
-    if (s.detector.type != type && it != fresh_detector.end() && !sameValues(params, it->second)) {
-      err("detector." + type, "has no effect for detector type " + s.detector.type +
-                                  " (set detector.type: " + type + ")");
-    }
-  }
+  };
+  unchosenSections("world", s.world.type, s.world.params, registeredWorldParams());
+  unchosenSections("detector", s.detector.type, s.detector.params,
+                   detection::registeredDetectorParams());
   // Likewise a detector section other than the chosen type's.
   const std::pair<const char*, bool> detector_sections[] = {
       {"ground_truth", isDefault(s.detector.ground_truth)},
