@@ -3,12 +3,16 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 
 #include "ooe/common/numbers.h"
 #include "ooe/common/status.h"
+#include "ooe/runner/io.h"
 #include "ooe/scenarios/scenario.h"
+#include "ooe/scenarios/scenario_io.h"
 
 namespace ooe::cli {
 
@@ -136,6 +140,19 @@ std::vector<double> parsePose(const std::string& text, const std::string& what) 
 std::vector<Command>& commandRegistry() {
   static std::vector<Command> registry;
   return registry;
+}
+
+void writeScenarioWithPeople(const scenarios::Scenario& scenario, const std::string& path,
+                             const std::string& how) {
+  const std::string yaml = scenarios::toYaml(scenario);
+  scenarios::parseScenario(yaml, path, std::filesystem::absolute(path).parent_path().string());
+  runner::writeFileAtomic(path, yaml);
+  std::printf("wrote %s: scenario '%s' with %zu people (%s)\n", path.c_str(), scenario.name.c_str(),
+              scenario.objects.size(), how.c_str());
+  for (const auto& o : scenario.objects) {
+    std::printf("  %s: foot (%.3f, %.3f, %.3f), yaw %.1f deg\n", o.id.c_str(), o.position_m[0],
+                o.position_m[1], o.position_m[2], o.yaw_deg);
+  }
 }
 
 }  // namespace ooe::cli

@@ -9,6 +9,10 @@
 #include <string>
 #include <vector>
 
+namespace ooe::scenarios {
+struct Scenario;
+}
+
 namespace ooe::cli {
 
 class Args {
@@ -42,6 +46,12 @@ class Args {
 std::vector<double> parseNumberList(const std::string& text, size_t count, const std::string& what);
 // A pose "X,Y,Z,YAW_DEG": four finite numbers, |x|, |y|, |z| <= 10 km, |yaw| <= 360 degrees.
 std::vector<double> parsePose(const std::string& text, const std::string& what);
+
+// Writes the scenario resolved (every default filled in) to `path`, atomically, after checking
+// that the text loads there (validation included); prints "wrote PATH: scenario 'NAME' with N
+// people (HOW)" and each object's foot point and heading. For `ooe maze` and `ooe place`.
+void writeScenarioWithPeople(const scenarios::Scenario& scenario, const std::string& path,
+                             const std::string& how);
 
 // A subcommand: `run` gets argv after the subcommand name (argv[0] = subcommand name).
 struct Command {

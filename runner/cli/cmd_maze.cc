@@ -3,7 +3,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "ooe/common/status.h"
@@ -11,7 +10,6 @@
 #include "ooe/scenarios/maze.h"
 #include "ooe/scenarios/placement.h"
 #include "ooe/scenarios/scenario.h"
-#include "ooe/scenarios/scenario_io.h"
 #include "ooe/sim/mesh.h"
 
 namespace {
@@ -133,21 +131,7 @@ int runMaze(int argc, char** argv) {
                          " (modes: anywhere, against_walls, cells)");
       s.objects = ooe::scenarios::placePeople(s, pc);
     }
-    std::string yaml = ooe::scenarios::toYaml(s);
-    // Check what we write: it must load (validation included) as a scenario.
-    ooe::scenarios::parseScenario(yaml, *out, fs::absolute(*out).parent_path().string());
-    writeAtomically(*out, [&](const std::string& tmp) {
-      std::ofstream f(tmp, std::ios::binary);
-      f << yaml;
-      f.close();
-      if (!f) throw OutputError(*out + ": cannot write");
-    });
-    std::printf("wrote %s: scenario '%s' with %zu people (placement %s)\n", out->c_str(),
-                s.name.c_str(), s.objects.size(), placement.c_str());
-    for (const auto& o : s.objects) {
-      std::printf("  %s: foot (%.3f, %.3f, %.3f), yaw %.1f deg\n", o.id.c_str(), o.position_m[0],
-                  o.position_m[1], o.position_m[2], o.yaw_deg);
-    }
+    ooe::cli::writeScenarioWithPeople(s, *out, "placement " + placement);
   }
   return 0;
 }

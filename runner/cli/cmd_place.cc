@@ -1,18 +1,13 @@
 // `ooe place SCENARIO.yaml --people K --out FILE.yaml`: people placed fairly in any world.
 #include <cstdio>
-#include <filesystem>
 #include <string>
 
 #include "ooe/common/status.h"
 #include "ooe/runner/cli/args.h"
-#include "ooe/runner/io.h"
 #include "ooe/scenarios/placement.h"
 #include "ooe/scenarios/scenario.h"
-#include "ooe/scenarios/scenario_io.h"
 
 namespace {
-
-namespace fs = std::filesystem;
 
 constexpr const char* kHelp =
     "usage: ooe place SCENARIO.yaml --people K --out FILE.yaml [--seed S]\n"
@@ -54,17 +49,10 @@ int runPlace(int argc, char** argv) {
 
   ooe::scenarios::Scenario s = ooe::scenarios::loadScenario(path);
   s.objects = ooe::scenarios::placePeople(s, pc);
-  const std::string yaml = ooe::scenarios::toYaml(s);
-  // What is written must load (validation included) where it is written: mesh paths are absolute.
-  ooe::scenarios::parseScenario(yaml, out, fs::absolute(out).parent_path().string());
-  ooe::runner::writeFileAtomic(out, yaml);
-  std::printf("wrote %s: scenario '%s' with %zu people (mode %s, seed %llu)\n", out.c_str(),
-              s.name.c_str(), s.objects.size(), pc.mode.c_str(),
-              static_cast<unsigned long long>(pc.seed));
-  for (const auto& o : s.objects) {
-    std::printf("  %s: foot (%.3f, %.3f, %.3f), yaw %.1f deg\n", o.id.c_str(), o.position_m[0],
-                o.position_m[1], o.position_m[2], o.yaw_deg);
-  }
+  // Mesh paths in the resolved scenario are absolute: it loads from the folder it is written to.
+  ooe::cli::writeScenarioWithPeople(
+      s, out,
+      "mode " + pc.mode + ", seed " + std::to_string(static_cast<unsigned long long>(pc.seed)));
   return 0;
 }
 
