@@ -77,8 +77,9 @@ std::vector<ObjectSpec> placePeople(const Scenario& scenario, const PlacementCon
     if (space.intersectsWorld(extent)) continue;
     std::vector<AlignedBox> boxes = extents;
     boxes.push_back(extent);
-    if (!space.reachesNear(space.reachable(start, boxes), extent, config.reach_within_m)) continue;
-    const std::vector<double> cut = space.cutOffVolumes(start, boxes);
+    const std::vector<uint8_t> reach = space.reachable(start, boxes);
+    if (!space.reachesNear(reach, extent, config.reach_within_m)) continue;
+    const std::vector<double> cut = space.cutOffVolumes(start, boxes, reach);
     if (*std::max_element(cut.begin(), cut.end()) >= kClosesPassageM3) continue;
     ObjectSpec o;
     o.id = "person_" + std::to_string(placed.size() + 1);

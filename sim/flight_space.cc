@@ -160,7 +160,6 @@ bool FlightSpace::intersectsWorld(const AlignedBox& box_W) const {
 std::vector<uint8_t> FlightSpace::reachable(const Eigen::Vector3d& start_W,
                                             const std::vector<AlignedBox>& objects_W) const {
   std::vector<uint8_t> blocked = flyable_;  // 1: may enter.
-  for (uint8_t& b : blocked) b = b ? 1 : 0;
   const double c = config_.object_clearance_m;
   for (const AlignedBox& o : objects_W) {
     AlignedBox zone = o;
@@ -205,7 +204,12 @@ bool FlightSpace::reachesNear(const std::vector<uint8_t>& reach, const AlignedBo
 
 std::vector<double> FlightSpace::cutOffVolumes(const Eigen::Vector3d& start_W,
                                                const std::vector<AlignedBox>& objects_W) const {
-  const std::vector<uint8_t> all = reachable(start_W, objects_W);
+  return cutOffVolumes(start_W, objects_W, reachable(start_W, objects_W));
+}
+
+std::vector<double> FlightSpace::cutOffVolumes(const Eigen::Vector3d& start_W,
+                                               const std::vector<AlignedBox>& objects_W,
+                                               const std::vector<uint8_t>& all) const {
   std::vector<double> out;
   for (size_t k = 0; k < objects_W.size(); ++k) {
     std::vector<AlignedBox> others = objects_W;

@@ -46,6 +46,10 @@ class FlightSpace {
   // clearance zone [m^3] (0: it closes no passage).
   std::vector<double> cutOffVolumes(const Eigen::Vector3d& start_W,
                                     const std::vector<AlignedBox>& objects_W) const;
+  // The same, given reachable(start_W, objects_W) already.
+  std::vector<double> cutOffVolumes(const Eigen::Vector3d& start_W,
+                                    const std::vector<AlignedBox>& objects_W,
+                                    const std::vector<uint8_t>& reach_with_all) const;
   // Whether a voxel of `reach` (from reachable()) lies within `within_m` of the box: the vehicle
   // can come that close to it.
   bool reachesNear(const std::vector<uint8_t>& reach, const AlignedBox& box_W,
