@@ -46,7 +46,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 include(cmake/OoeVersion.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs dnn objdetect)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs dnn objdetect videoio)
 find_package(Bullet REQUIRED)
 find_package(assimp REQUIRED)
 find_package(Ceres REQUIRED)
@@ -58,6 +58,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(octomap REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# SDF (Gazebo) world files: XML, read with tinyxml2 (scenarios/sdf_world.cc).
+find_package(tinyxml2 REQUIRED)
 
 if(OOE_BUILD_TESTS)
   enable_testing()

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
 namespace ooe {
 
@@ -23,6 +24,35 @@ struct AlignedBox {
   Eigen::Vector3d corner(int i) const {
     return Eigen::Vector3d((i & 1) ? max.x() : min.x(), (i & 2) ? max.y() : min.y(),
                            (i & 4) ? max.z() : min.z());
+  }
+};
+
+// Whether (x, y) lies inside a simple polygon (even-odd rule; points on an edge may go either way).
+bool pointInPolygon(const std::vector<Eigen::Vector2d>& polygon, double x, double y);
+// The signed area of a polygon (> 0 for counter-clockwise vertices) [m^2].
+double polygonArea(const std::vector<Eigen::Vector2d>& polygon);
+// Whether no two edges of the polygon cross or touch, but neighbours at their shared vertex.
+bool isSimplePolygon(const std::vector<Eigen::Vector2d>& polygon);
+
+// A region of the world: `box`, or the prism of a simple polygon in x-y (counter-clockwise
+// vertices) over box's z range, box then bounding it. Exploration bounds are one: a building that
+// is not a box keeps the outdoors out of the search.
+struct Region {
+  AlignedBox box;                          // The region, or the polygon's bounding box.
+  std::vector<Eigen::Vector2d> polygon_W;  // Empty: the region is the box.
+
+  Region() = default;
+  Region(const AlignedBox& b) : box(b) {}  // NOLINT(google-explicit-constructor): a box is one.
+  // The prism of `polygon` over [z_min, z_max]; box becomes its bounding box.
+  Region(std::vector<Eigen::Vector2d> polygon, double z_min, double z_max);
+
+  bool isBox() const { return polygon_W.empty(); }
+  bool contains(const Eigen::Vector3d& p) const {
+    return box.contains(p) && (polygon_W.empty() || pointInPolygon(polygon_W, p.x(), p.y()));
+  }
+  bool containsXy(double x, double y) const {
+    return x >= box.min.x() && x <= box.max.x() && y >= box.min.y() && y <= box.max.y() &&
+           (polygon_W.empty() || pointInPolygon(polygon_W, x, y));
   }
 };
 

@@ -15,7 +15,7 @@ AeosPlanner::AeosPlanner(const PlannerContext& context)
     : context_(context),
       config_(context_.config),
       rng_(makeRng(context.seed, "planner_aeos")),
-      trav_(context_.config, context_.bounds_W, context_.start_W),
+      trav_(context_.config, context_.region(), context_.start_W),
       grid_(1.0) {
   const double fx = focalFromFov(config_.camera_h_fov_deg, config_.camera_width_px);
   const double fy = focalFromFov(config_.camera_v_fov_deg, config_.camera_height_px);
@@ -51,7 +51,7 @@ PlanResult AeosPlanner::plan(const PlannerInput& input) {
   ScopedTimer total(&stats.time_ms);
   std::unique_ptr<MapView> holder;
   map_ =
-      beginPlanStep(input, config_, context_.bounds_W, &holder, &caster_, &cache_, &trav_, &result);
+      beginPlanStep(input, config_, context_.region(), &holder, &caster_, &cache_, &trav_, &result);
   if (map_ == nullptr) return result;
   const int checks0 = trav_.checks();
   const Viewpoint& cur = input.current;
@@ -97,8 +97,12 @@ PlanResult AeosPlanner::plan(const PlannerInput& input) {
     double yaw;
     {
       ScopedTimer t(&stats.sampling_ms);
-      goal = Eigen::Vector3d(uniform(rng_, b.min.x(), b.max.x()),
-                             uniform(rng_, b.min.y(), b.max.y()), uniform(rng_, z_lo, z_hi));
+      // In a prism, drawn again until inside (a box: the first draw is).
+      for (int tries = 0; tries < kMaxRegionDraws; ++tries) {
+        goal = Eigen::Vector3d(uniform(rng_, b.min.x(), b.max.x()),
+                               uniform(rng_, b.min.y(), b.max.y()), uniform(rng_, z_lo, z_hi));
+        if (insidePolygon(context_, goal)) break;
+      }
       yaw = -kPi + 2.0 * kPi * uniform01(rng_);
       from = grid_.nearest(goal, positions_);
     }

@@ -13,8 +13,8 @@ constexpr double kPi = 3.14159265358979323846;
 FrontierPlanner::FrontierPlanner(const PlannerContext& context)
     : context_(context),
       config_(context_.config),
-      trav_(context_.config, context_.bounds_W, context_.start_W),
-      search_(context_.config, context_.bounds_W) {}
+      trav_(context_.config, context_.region(), context_.start_W),
+      search_(context_.config, context_.region()) {}
 
 PlanResult FrontierPlanner::plan(const PlannerInput& input) {
   PlanResult result;
@@ -22,7 +22,7 @@ PlanResult FrontierPlanner::plan(const PlannerInput& input) {
   ScopedTimer total(&stats.time_ms);
   std::unique_ptr<MapView> holder;
   const MapView* map =
-      beginPlanStep(input, config_, context_.bounds_W, &holder, &caster_, &cache_, &trav_, &result);
+      beginPlanStep(input, config_, context_.region(), &holder, &caster_, &cache_, &trav_, &result);
   if (map == nullptr) return result;
   const int checks0 = trav_.checks();
   const Viewpoint& cur = input.current;

@@ -51,12 +51,12 @@ class GridClassView : public MapView {
 
 }  // namespace
 
-FrontierSearch::FrontierSearch(const PlannerConfig& config, const AlignedBox& bounds_W)
+FrontierSearch::FrontierSearch(const PlannerConfig& config, const Region& bounds_W)
     : config_(config), bounds_(bounds_W), spacing_(config.frontier_lattice_m) {
-  const double z_lo = std::max(bounds_W.min.z(), config.floor_m);
-  const double z_hi = std::min(bounds_W.max.z(), config.ceiling_m);
-  axisLattice(bounds_W.min.x(), bounds_W.max.x(), spacing_, &origin_.x(), &dims_.x());
-  axisLattice(bounds_W.min.y(), bounds_W.max.y(), spacing_, &origin_.y(), &dims_.y());
+  const double z_lo = std::max(bounds_W.box.min.z(), config.floor_m);
+  const double z_hi = std::min(bounds_W.box.max.z(), config.ceiling_m);
+  axisLattice(bounds_W.box.min.x(), bounds_W.box.max.x(), spacing_, &origin_.x(), &dims_.x());
+  axisLattice(bounds_W.box.min.y(), bounds_W.box.max.y(), spacing_, &origin_.y(), &dims_.y());
   axisLattice(z_lo, z_hi, spacing_, &origin_.z(), &dims_.z());
 }
 
@@ -82,8 +82,8 @@ bool FrontierSearch::search(const MapView& map, VisibilityCaster* caster,
   // 1. Voxel classes over the bounds (one voxel of margin), the frontier voxels, and every free
   //    voxel's distance to the nearest one through free space (26-connected breadth-first steps,
   //    up to frontier_view_distance_m): frontier behind a wall is not near.
-  const VoxelIndex lo = map.indexOf(bounds_.min) - VoxelIndex::Ones();
-  const VoxelIndex hi = map.indexOf(bounds_.max) + VoxelIndex::Ones();
+  const VoxelIndex lo = map.indexOf(bounds_.box.min) - VoxelIndex::Ones();
+  const VoxelIndex hi = map.indexOf(bounds_.box.max) + VoxelIndex::Ones();
   const Eigen::Vector3i d = hi - lo + VoxelIndex::Ones();
   auto lin = [&](int x, int y, int z) {
     return static_cast<int>((static_cast<size_t>(z) * d.y() + y) * d.x() + x);
@@ -105,7 +105,7 @@ bool FrontierSearch::search(const MapView& map, VisibilityCaster* caster,
   const auto forEachUnknownInBounds = [&](const auto& fn) {
     for (int z = 1; z + 1 < d.z(); ++z) {
       const double cz = map.centerOf(lo + VoxelIndex(0, 0, z)).z();
-      if (cz < bounds_.min.z() || cz > bounds_.max.z() || cz > config_.ceiling_m) continue;
+      if (cz < bounds_.box.min.z() || cz > bounds_.box.max.z() || cz > config_.ceiling_m) continue;
       for (int y = 1; y + 1 < d.y(); ++y)
         for (int x = 1; x + 1 < d.x(); ++x) {
           const int i = lin(x, y, z);
@@ -195,7 +195,7 @@ bool FrontierSearch::search(const MapView& map, VisibilityCaster* caster,
   const GridClassView fast(map, lo, d, cls);
   // The gain casts read the same classes through the grid (their memo is this search's).
   if (!search_cache_ready_) {
-    search_cache_.reset(&fast, bounds_);
+    search_cache_.reset(&fast, bounds_.box);
     search_cache_ready_ = true;
   }
   search_cache_.beginStep(&fast);

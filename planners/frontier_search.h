@@ -72,7 +72,7 @@ struct FrontierSearchStats {
 
 class FrontierSearch {
  public:
-  FrontierSearch(const PlannerConfig& config, const AlignedBox& bounds_W);
+  FrontierSearch(const PlannerConfig& config, const Region& bounds_W);
 
   // Best goal from `from` (step 3); false when there is none. `caster` is the planner's (its gain
   // casts read this search's class grid through a memo of their own).
@@ -98,7 +98,7 @@ class FrontierSearch {
   bool isBarred(const Eigen::Vector3d& p) const;
 
   PlannerConfig config_;
-  AlignedBox bounds_;
+  Region bounds_;
   double spacing_;
   Eigen::Vector3d origin_;  // Lattice point (0, 0, 0).
   Eigen::Vector3i dims_;

@@ -78,9 +78,18 @@ struct PlannerInput {
 // radius) and a seed derived from the trial's master seed.
 struct PlannerContext {
   PlannerConfig config;
-  AlignedBox bounds_W;
+  AlignedBox bounds_W;  // The exploration bounds, or the bounding box of their polygon.
+  // Where the bounds are a prism: its x-y polygon (counter-clockwise) over bounds_W's z range;
+  // empty for a box. Planners search and fly only inside region().
+  std::vector<Eigen::Vector2d> bounds_polygon_W;
   Eigen::Vector3d start_W = Eigen::Vector3d::Zero();
   uint64_t seed = 0;
+
+  Region region() const {
+    Region r(bounds_W);
+    r.polygon_W = bounds_polygon_W;
+    return r;
+  }
 };
 
 class Planner {

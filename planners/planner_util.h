@@ -22,14 +22,20 @@ inline const MapView* resolveView(const PlannerInput& input, std::unique_ptr<Map
   return holder->get();
 }
 
+// Samples drawn in the bounds' box before one inside their polygon is taken as it comes.
+inline constexpr int kMaxRegionDraws = 64;
+// Whether p lies inside the bounds' polygon in x-y (always, for a box).
+inline bool insidePolygon(const PlannerContext& context, const Eigen::Vector3d& p) {
+  return context.bounds_polygon_W.empty() || pointInPolygon(context.bounds_polygon_W, p.x(), p.y());
+}
+
 // Per-step set-up of the gain ray casting shared by the planners: the caster and the voxel cache
 // are built on the first step (a null caster means not yet), then the cache starts a new step.
-inline void beginGainStep(const PlannerConfig& config, const AlignedBox& bounds_W,
-                          const MapView* map, std::unique_ptr<VisibilityCaster>* caster,
-                          CachedMapView* cache) {
+inline void beginGainStep(const PlannerConfig& config, const Region& bounds_W, const MapView* map,
+                          std::unique_ptr<VisibilityCaster>* caster, CachedMapView* cache) {
   if (*caster == nullptr) {
     *caster = std::make_unique<VisibilityCaster>(config, bounds_W, map->voxelSize());
-    cache->reset(map, bounds_W);
+    cache->reset(map, bounds_W.box);
   }
   cache->beginStep(map);
 }
@@ -49,7 +55,7 @@ inline void setKeepOutFromMap(const PlannerConfig& config, const MapView& map,
 // adapted), the gain casts' per-step set-up and the step's keep-out. nullptr when the input has no
 // map: then *result is the failed step to return.
 inline const MapView* beginPlanStep(const PlannerInput& input, const PlannerConfig& config,
-                                    const AlignedBox& bounds_W, std::unique_ptr<MapView>* holder,
+                                    const Region& bounds_W, std::unique_ptr<MapView>* holder,
                                     std::unique_ptr<VisibilityCaster>* caster, CachedMapView* cache,
                                     Traversability* trav, PlanResult* result) {
   const MapView* map = resolveView(input, holder);

@@ -22,9 +22,9 @@ RrtStarPlanner::RrtStarPlanner(std::string name, const PlannerContext& context)
       beta_(context_.config.object_gain_factor),
       relative_(context_.config.value == "relative"),
       rng_(makeRng(context.seed, "planner_" + name_)),
-      trav_(context_.config, context_.bounds_W, context_.start_W),
+      trav_(context_.config, context_.region(), context_.start_W),
       grid_(1.0),
-      frontier_(context_.config, context_.bounds_W) {}
+      frontier_(context_.config, context_.region()) {}
 
 int RrtStarPlanner::newNode(const Eigen::Vector3d& p, double yaw) {
   int id;
@@ -168,8 +168,12 @@ void RrtStarPlanner::expandOnce(PlanStats* stats) {
       goal = nodes_[root_].pos + config_.local_sampling_radius_m *
                                      Eigen::Vector3d(s * std::cos(phi), s * std::sin(phi), u);
     } else {
-      goal = Eigen::Vector3d(uniform(rng_, b.min.x(), b.max.x()),
-                             uniform(rng_, b.min.y(), b.max.y()), uniform(rng_, z_lo, z_hi));
+      // In a prism, drawn again until inside (a box: the first draw is).
+      for (int tries = 0; tries < kMaxRegionDraws; ++tries) {
+        goal = Eigen::Vector3d(uniform(rng_, b.min.x(), b.max.x()),
+                               uniform(rng_, b.min.y(), b.max.y()), uniform(rng_, z_lo, z_hi));
+        if (insidePolygon(context_, goal)) break;
+      }
     }
   }
   int from;
@@ -293,7 +297,7 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
   ScopedTimer total(&stats.time_ms);
   std::unique_ptr<MapView> holder;
   map_ =
-      beginPlanStep(input, config_, context_.bounds_W, &holder, &caster_, &cache_, &trav_, &result);
+      beginPlanStep(input, config_, context_.region(), &holder, &caster_, &cache_, &trav_, &result);
   if (map_ == nullptr) return result;
   const int checks0 = trav_.checks();
   const Viewpoint& cur = input.current;

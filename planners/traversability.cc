@@ -8,7 +8,7 @@
 
 namespace ooe::planners {
 
-Traversability::Traversability(const PlannerConfig& config, const AlignedBox& bounds_W,
+Traversability::Traversability(const PlannerConfig& config, const Region& bounds_W,
                                const Eigen::Vector3d& start_W)
     : bounds_(bounds_W),
       start_(start_W),
@@ -27,8 +27,8 @@ void Traversability::setKeepOut(std::vector<Eigen::Vector3d> centres_W) {
   ko_cells_.clear();
   if (keep_out_.empty()) return;
   const double c = object_clearance_;
-  ko_origin_ = bounds_.min - Eigen::Vector3d::Constant(c);
-  ko_dims_ = ((bounds_.size() + Eigen::Vector3d::Constant(2 * c)) / c)
+  ko_origin_ = bounds_.box.min - Eigen::Vector3d::Constant(c);
+  ko_dims_ = ((bounds_.box.size() + Eigen::Vector3d::Constant(2 * c)) / c)
                  .array()
                  .ceil()
                  .cast<int>()

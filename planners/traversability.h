@@ -18,7 +18,7 @@ namespace ooe::planners {
 
 class Traversability {
  public:
-  Traversability(const PlannerConfig& config, const AlignedBox& bounds_W,
+  Traversability(const PlannerConfig& config, const Region& bounds_W,
                  const Eigen::Vector3d& start_W);
 
   // With clearance_m: also the ESDF clearance() of p (0 where unobserved).
@@ -52,7 +52,7 @@ class Traversability {
   double clearance(const MapView& map, const Eigen::Vector3d& p_W, bool* observed) const;
 
  private:
-  AlignedBox bounds_;
+  Region bounds_;
   Eigen::Vector3d start_;
   double radius_, bare_radius_, ceiling_, floor_, clearing_, step_;
   mutable int checks_ = 0;

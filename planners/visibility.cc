@@ -26,7 +26,7 @@ double focalFromFov(double fov_deg, int pixels) {
   return 0.5 * pixels / std::tan(0.5 * deg(fov_deg));
 }
 
-VisibilityCaster::VisibilityCaster(const PlannerConfig& config, const AlignedBox& bounds_W,
+VisibilityCaster::VisibilityCaster(const PlannerConfig& config, const Region& bounds_W,
                                    double voxel_size_m)
     : bounds_(bounds_W), vs_(voxel_size_m), range_(config.camera_range_m) {
   h_fov_ = deg(config.camera_h_fov_deg);
@@ -92,7 +92,10 @@ void VisibilityCaster::cast(const CachedMapView& map, const Eigen::Vector3d& p_W
   const double inv_vs2 = inv_vs * inv_vs;
   const VoxelIndex origin = map.view().indexOf(p_W);
   const Eigen::Vector3d axis(std::cos(yaw_axis), std::sin(yaw_axis), 0.0);
-  const Eigen::Vector3d lo = bounds_.min, hi = bounds_.max;
+  const Eigen::Vector3d lo = bounds_.box.min, hi = bounds_.box.max;
+  const auto prism_inside = [this](const Eigen::Vector3d& c) {
+    return bounds_.isBox() || pointInPolygon(bounds_.polygon_W, c.x(), c.y());
+  };
   const bool fov_only = n_az * d_az < kTwoPi - 1e-9;
   int visited = 0;
 
@@ -135,6 +138,15 @@ void VisibilityCaster::cast(const CachedMapView& map, const Eigen::Vector3d& p_W
         if ((c.array() < lo.array()).any() || (c.array() > hi.array()).any()) break;
         ++visited;
         const VoxelInfo info = map.info(v);
+        // A prism's outside within its box (outdoors beyond a window) has nothing to gain, but a
+        // ray may come back in: it goes on, stopped only by what it hits.
+        if (!prism_inside(c)) {
+          if (info.cls == VoxelClass::kOccupied) break;
+          v[a] += step[a];
+          t_enter = t_max[a];
+          t_max[a] += t_delta[a];
+          continue;
+        }
         const double r = 0.5 * (t_enter + t_exit);
         const double lateral = r * r * omega * inv_vs2;  // Tube cross-section, in voxel faces.
         double w = 0.0;

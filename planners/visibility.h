@@ -38,7 +38,7 @@ struct VisCounts {
 
 class VisibilityCaster {
  public:
-  VisibilityCaster(const PlannerConfig& config, const AlignedBox& bounds_W, double voxel_size_m);
+  VisibilityCaster(const PlannerConfig& config, const Region& bounds_W, double voxel_size_m);
 
   // Full-circle cast from p_W; afterwards window(yaw) gives the counts of the FoV at any yaw.
   void castPanorama(const CachedMapView& map, const Eigen::Vector3d& p_W);
@@ -63,7 +63,7 @@ class VisibilityCaster {
   void cast(const CachedMapView& map, const Eigen::Vector3d& p_W, double az0, int n_az, double d_az,
             double yaw_axis, double resolution_coeff);
 
-  AlignedBox bounds_;
+  Region bounds_;
   double vs_;
   double range_;
   double h_fov_;

@@ -28,6 +28,9 @@ cv::Mat renderTopView(const scenarios::Scenario& s, const scenarios::LoadedWorld
   AlignedBox vox = region;
   vox.max.y() = view->y1;
   vox.max.x() = region.min.x() + W * m_per_px;
+  // A roof or ceiling over the bounds would hide the floor plan: solids from a quarter metre above
+  // the bounds' top are left out.
+  vox.max.z() = std::min(vox.max.z(), b.max.z() + 0.25);
   const sim::SolidGrid g = sim::voxelizeSolids(world.world_mesh_W, {}, vox, m_per_px);
   cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
   for (int z = 0; z < g.dims.z(); ++z)
@@ -47,7 +50,13 @@ cv::Mat renderTopView(const scenarios::Scenario& s, const scenarios::LoadedWorld
     cv::rectangle(img, view->px(box.min.x(), box.max.y()), view->px(box.max.x(), box.min.y()),
                   colour, thickness);
   };
-  rect(b, cv::Scalar(200, 90, 20), 2);  // Bounds, blue (BGR).
+  if (s.bounds_polygon_m.empty()) {
+    rect(b, cv::Scalar(200, 90, 20), 2);  // Bounds, blue (BGR).
+  } else {
+    std::vector<cv::Point> poly;
+    for (const auto& v : s.bounds_polygon_m) poly.push_back(view->px(v[0], v[1]));
+    cv::polylines(img, poly, true, cv::Scalar(200, 90, 20), 2);
+  }
   for (const auto& o : world.objects) {
     rect(o.mesh_W.bounds(), cv::Scalar(0, 140, 255), cv::FILLED);  // Orange.
     rect(o.gt_box_W, cv::Scalar(0, 0, 220), 1);                    // Red.

@@ -1,6 +1,7 @@
 #pragma once
 // An orthographic floor plan of a scenario (`ooe render --top`): x right, y up; the world's solid
-// voxels (sim/free_space.h) by the height of their top (dark: the floor, light: 2.5 m and up),
+// voxels (sim/free_space.h) by the height of their top (dark: the floor, light: 2.5 m and up;
+// a roof from 0.25 m above the bounds' top is left out),
 // each object's extent filled orange and its ground-truth box outlined red, the exploration
 // bounds blue, the start green with a line along its heading.
 

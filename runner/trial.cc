@@ -443,6 +443,7 @@ TrialResult Trial::run(const std::string& out_dir) {
   planners::PlannerContext pctx;
   pctx.config = sc.planner;
   pctx.bounds_W = sc.bounds();
+  pctx.bounds_polygon_W = sc.region().polygon_W;
   const Transformation T_W_start = sc.startPose();
   pctx.start_W = T_W_start.translation();
   pctx.seed = deriveSeed(seed_, "planner");
@@ -451,7 +452,7 @@ TrialResult Trial::run(const std::string& out_dir) {
   // Coverage ground truth: free space in the bounds under the ceiling, reachable from the start.
   TrialRecorder recorder(
       out_dir, options_.write_checkpoints,
-      CoverageMeter(sim::explorableFreeVoxels(world.world_mesh_W, dctx.object_bounds_W, sc.bounds(),
+      CoverageMeter(sim::explorableFreeVoxels(world.world_mesh_W, dctx.object_bounds_W, sc.region(),
                                               sc.planner.ceiling_m, sc.mapper.voxel_size_m,
                                               T_W_start.translation())));
   r.explorable_voxels = recorder.explorableVoxels();

@@ -1,21 +1,26 @@
 add_library(ooe_scenarios
+  building.cc
   maze.cc
   objects.cc
   placement.cc
   scenario.cc
   sweep.cc
+  world_files.cc
   yaml_io.cc)
 add_library(ooe::scenarios ALIAS ooe_scenarios)
 target_link_libraries(ooe_scenarios PUBLIC ooe::sim ooe::detection ooe::mapping ooe::planners
                       ooe::common yaml-cpp)
+target_link_libraries(ooe_scenarios PRIVATE tinyxml2::tinyxml2)
 
 ooe_add_tests(scenarios ooe::scenarios
+  tests/building_test.cc
   tests/maze_test.cc
   tests/mesh_test.cc
   tests/placement_test.cc
   tests/ranges_test.cc
   tests/scenario_test.cc
-  tests/sweep_test.cc)
+  tests/sweep_test.cc
+  tests/world_files_test.cc)
 
 # Registering components changes every scenario in the process: their own binary.
 ooe_add_tests(scenarios_registry ooe::scenarios tests/registry_test.cc)
@@ -25,4 +30,10 @@ if(OOE_BUILD_TESTS)
   add_test(NAME scenarios.cli.maze_and_validate
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:ooe>
                    ${PROJECT_SOURCE_DIR})
+endif()
+if(OOE_BUILD_TESTS)
+  add_test(NAME scenarios.cli.gazebo_sweep
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_gazebo_test.sh $<TARGET_FILE:ooe>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenarios.cli.gazebo_sweep PROPERTIES TIMEOUT 300)
 endif()

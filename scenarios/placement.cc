@@ -39,7 +39,8 @@ std::vector<ObjectSpec> placePeople(const Scenario& scenario, const PlacementCon
   const LoadedWorld world = loadWorld(empty);
   const AlignedBox b = scenario.bounds();
   const double floor_z = floorHeight(scenario, world.world_mesh_W.bounds());
-  const sim::FlightSpace space(world.world_mesh_W, b, flightSpaceConfig(scenario));
+  const Region region = scenario.region();
+  const sim::FlightSpace space(world.world_mesh_W, region, flightSpaceConfig(scenario));
   const Eigen::Vector3d start(scenario.start_m[0], scenario.start_m[1], scenario.start_m[2]);
   const sim::TriangleMesh figure = defaultPersonMesh();
   const double height_m = ObjectSpec{}.height_m;
@@ -49,7 +50,8 @@ std::vector<ObjectSpec> placePeople(const Scenario& scenario, const PlacementCon
   std::vector<Eigen::Vector2d> candidates;
   for (double y = b.min.y() + 0.5 * pitch; y < b.max.y(); y += pitch)
     for (double x = b.min.x() + 0.5 * pitch; x < b.max.x(); x += pitch)
-      if (space.worldDistance({x, y, floor_z - 0.5 * r}) == 0.0) candidates.emplace_back(x, y);
+      if (region.containsXy(x, y) && space.worldDistance({x, y, floor_z - 0.5 * r}) == 0.0)
+        candidates.emplace_back(x, y);
   Rng rng = makeRng(config.seed, "placement");
   for (size_t i = 0; i + 1 < candidates.size(); ++i)
     std::swap(candidates[i], candidates[i + uniformIndex(rng, candidates.size() - i)]);

@@ -60,6 +60,12 @@ AlignedBox Scenario::bounds() const {
   return b;
 }
 
+Region Scenario::region() const {
+  Region r(bounds());
+  for (const auto& v : bounds_polygon_m) r.polygon_W.emplace_back(v[0], v[1]);
+  return r;
+}
+
 Transformation Scenario::startPose() const {
   return poseFromXyzYaw(start_m[0], start_m[1], start_m[2], start_yaw_deg * M_PI / 180.0);
 }
@@ -180,8 +186,18 @@ ComponentRegistry<WorldSource>& worldRegistry() {
       Maze maze = generateMaze(w.maze);
       return WorldGeometry{std::move(maze.mesh_W), std::move(maze.wall_boxes_W)};
     });
+    b->add("building", [](const WorldSpec& w, const WorldSourceContext&) {
+      Building building = generateBuilding(w.building);
+      return WorldGeometry{std::move(building.mesh_W), std::move(building.wall_boxes_W)};
+    });
     b->add("mesh", [](const WorldSpec& w, const WorldSourceContext&) {
       return WorldGeometry{cachedWorldMesh(w.mesh, w.import), {}};
+    });
+    b->add("sdf", [](const WorldSpec& w, const WorldSourceContext&) {
+      return WorldGeometry{loadSdfWorld(w.file, w.model_path), {}};
+    });
+    b->add("meshes", [](const WorldSpec& w, const WorldSourceContext&) {
+      return WorldGeometry{loadMeshParts(w.parts), {}};
     });
   });
   return r;
@@ -225,20 +241,21 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
   const auto sameValues = [](Params a, Params b) {
     return yamlio::writeConfig(a) == yamlio::writeConfig(b);
   };
-  if (s.world.type == "maze") {
-    if (!s.world.mesh.empty())
-      err("world.mesh", "has no effect for world type maze (set type: mesh)");
-    if (!isDefault(s.world.import))
-      err("world.import", "has no effect for world type maze (set type: mesh)");
-  } else {
-    if (s.world.type != "mesh") {
-      if (!s.world.mesh.empty())
-        err("world.mesh", "has no effect for world type " + s.world.type + " (set type: mesh)");
-      if (!isDefault(s.world.import))
-        err("world.import", "has no effect for world type " + s.world.type + " (set type: mesh)");
+  // Each built-in type's own keys, and whether they are set.
+  const std::pair<const char*, std::vector<std::pair<const char*, bool>>> type_keys[] = {
+      {"maze", {{"maze", !isDefault(s.world.maze)}}},
+      {"building", {{"building", !isDefault(s.world.building)}}},
+      {"mesh", {{"mesh", !s.world.mesh.empty()}, {"import", !isDefault(s.world.import)}}},
+      {"sdf", {{"file", !s.world.file.empty()}, {"model_path", !s.world.model_path.empty()}}},
+      {"meshes", {{"parts", !s.world.parts.empty()}}}};
+  for (const auto& [type, keys] : type_keys) {
+    if (s.world.type == type) continue;
+    for (const auto& [key, set] : keys) {
+      if (set) {
+        err(std::string("world.") + key, std::string("has no effect for world type ") +
+                                             s.world.type + " (set type: " + type + ")");
+      }
     }
-    if (!isDefault(s.world.maze))
-      err("world.maze", "has no effect for world type " + s.world.type + " (set type: maze)");
   }
   // And a registered source's section, or a registered detector's, for another type: any value
   // that differs from the registered defaults.
@@ -267,15 +284,44 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
                                                " (set detector.type: " + name + ")");
     }
   }
-  bool world_ok = known_world && s.world.type != "mesh";
-  if (s.world.type == "mesh") {
+  bool world_ok = known_world;
+  const auto needFile = [&](const std::string& key, const std::string& path, const char* what) {
     std::error_code ec;
-    if (s.world.mesh.empty()) {
-      err("world.mesh", "required for world type mesh");
-    } else if (!fs::is_regular_file(s.world.mesh, ec)) {
-      err("world.mesh", "mesh file not found: " + s.world.mesh);
-    } else {
-      world_ok = true;
+    if (path.empty()) {
+      err(key, "required for world type " + s.world.type);
+      world_ok = false;
+    } else if (!fs::is_regular_file(path, ec)) {
+      err(key, std::string(what) + " not found: " + path);
+      world_ok = false;
+    }
+  };
+  if (s.world.type == "mesh") needFile("world.mesh", s.world.mesh, "mesh file");
+  if (s.world.type == "sdf") {
+    needFile("world.file", s.world.file, "SDF file");
+    for (size_t i = 0; i < s.world.model_path.size(); ++i) {
+      std::error_code ec;
+      if (!fs::is_directory(s.world.model_path[i], ec)) {
+        err("world.model_path[" + std::to_string(i) + "]",
+            "folder not found: " + s.world.model_path[i]);
+        world_ok = false;
+      }
+    }
+  }
+  if (s.world.type == "meshes") {
+    if (s.world.parts.empty()) {
+      err("world.parts", "required for world type meshes (at least one {file, pose})");
+      world_ok = false;
+    }
+    for (size_t i = 0; i < s.world.parts.size(); ++i) {
+      const std::string k = "world.parts[" + std::to_string(i) + "]";
+      std::string why;
+      if (!isValidPart(s.world.parts[i], &why)) {
+        const auto colon = why.find(':');
+        err(k + "." + why.substr(0, colon), why.substr(colon + 2));
+        world_ok = false;
+      } else {
+        needFile(k + ".file", s.world.parts[i].file, "mesh file");
+      }
     }
   }
   if (!validRgb(s.world.color_rgb)) err("world.color_rgb", "must be 3 numbers in [0, 1]");
@@ -324,6 +370,40 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
       }
     }
   }
+  if (geometry_ok && !s.bounds_polygon_m.empty()) {
+    std::vector<Eigen::Vector2d> poly;
+    for (size_t i = 0; i < s.bounds_polygon_m.size() && geometry_ok; ++i) {
+      const auto& v = s.bounds_polygon_m[i];
+      const std::string at = "vertex " + std::to_string(i);
+      if (v.size() != 2) {
+        err("bounds_polygon_m", at + " must be 2 numbers [x, y]");
+        geometry_ok = false;
+      } else if (!(v[0] >= s.bounds_min_m[0] - 1e-9 && v[0] <= s.bounds_max_m[0] + 1e-9 &&
+                   v[1] >= s.bounds_min_m[1] - 1e-9 && v[1] <= s.bounds_max_m[1] + 1e-9)) {
+        err("bounds_polygon_m", at + " " + fmt3(v) + " lies outside the box bounds_min_m " +
+                                    fmt3(s.bounds_min_m) + " - bounds_max_m " +
+                                    fmt3(s.bounds_max_m) + ", which must hold the polygon");
+        geometry_ok = false;
+      } else {
+        poly.emplace_back(v[0], v[1]);
+      }
+    }
+    if (geometry_ok && poly.size() < 3) {
+      err("bounds_polygon_m", "must have at least 3 vertices");
+      geometry_ok = false;
+    } else if (geometry_ok && !isSimplePolygon(poly)) {
+      err("bounds_polygon_m", "edges must not cross or touch (a simple polygon)");
+      geometry_ok = false;
+    } else if (geometry_ok && !(polygonArea(poly) > 0)) {
+      err("bounds_polygon_m", "vertices must run counter-clockwise (seen from above)");
+      geometry_ok = false;
+    }
+  }
+  if (geometry_ok && !s.bounds_polygon_m.empty() &&
+      !s.region().contains(Eigen::Vector3d(s.start_m[0], s.start_m[1], s.start_m[2]))) {
+    err("start_m", fmt3(s.start_m) + " is outside the bounds polygon (bounds_polygon_m)");
+    geometry_ok = false;
+  }
   if (geometry_ok &&
       !s.bounds().contains(Eigen::Vector3d(s.start_m[0], s.start_m[1], s.start_m[2]))) {
     err("start_m", fmt3(s.start_m) + " is outside the bounds " + fmt3(s.bounds_min_m) + " - " +
@@ -344,7 +424,11 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
     buildWorldMesh(s, &mesh, &walls);
   } catch (const InputError& e) {
     // A registered source's message is about its own section.
-    err(s.world.type == "mesh" ? "world.mesh" : "world." + s.world.type, e.what());
+    const std::string key = s.world.type == "mesh"     ? "world.mesh"
+                            : s.world.type == "sdf"    ? "world.file"
+                            : s.world.type == "meshes" ? "world.parts"
+                                                       : "world." + s.world.type;
+    err(key, e.what());
     return;
   }
   const Eigen::Vector3d p(s.start_m[0], s.start_m[1], s.start_m[2]);
@@ -384,7 +468,7 @@ void registerWorldSource(const std::string& type, WorldSource build, Params para
   WorldSpec built_in;
   built_in.params.clear();
   checkComponentName("world source", type, configKeys(built_in));
-  if (type == "maze" || type == "mesh")
+  if (type == "maze" || type == "building" || type == "mesh" || type == "sdf" || type == "meshes")
     throw std::invalid_argument("world source '" + type + "' is built in");
   worldRegistry().add(type, std::move(build), std::move(params));
 }
@@ -415,6 +499,9 @@ Scenario readScenarioNode(const YAML::Node& root, const std::string& file,
   s.source_path = file;
   s.base_dir = base_dir;
   s.world.mesh = resolvePath(s.world.mesh, base_dir);
+  s.world.file = resolvePath(s.world.file, base_dir);
+  for (auto& d : s.world.model_path) d = resolvePath(d, base_dir);
+  for (auto& p : s.world.parts) p.file = resolvePath(p.file, base_dir);
   for (auto& o : s.objects) o.mesh = resolvePath(o.mesh, base_dir);
   validateScenario(s, root, &sink);
   if (!sink.errors.empty()) throw InputError(sink.joined());
@@ -535,7 +622,7 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
   const sim::FlightSpaceConfig fc = flightSpaceConfig(s);
   std::string why;
   if (!fc.isValid(&why) || w.objects.empty()) return out;
-  const sim::FlightSpace space(w.world_mesh_W, b, fc);
+  const sim::FlightSpace space(w.world_mesh_W, s.region(), fc);
   for (size_t k = 0; k < w.objects.size(); ++k) {
     if (space.intersectsWorld(extents[k])) {
       std::snprintf(buf, sizeof(buf),

@@ -16,6 +16,8 @@
 #include "ooe/detection/config.h"
 #include "ooe/mapping/config.h"
 #include "ooe/planners/config.h"
+#include "ooe/scenarios/building.h"
+#include "ooe/scenarios/world_files.h"
 #include "ooe/sim/config.h"
 #include "ooe/sim/flight_space.h"
 #include "ooe/sim/mesh.h"
@@ -55,19 +57,31 @@ ParamSections registeredWorldParams();
 std::vector<std::string> worldTypes();
 
 struct WorldSpec {
-  std::string type = "maze";      // "maze" (generated), "mesh" (assimp) or a registered source.
+  // "maze" or "building" (generated), "mesh" (one file, assimp), "sdf" (a Gazebo world),
+  // "meshes" (a list of posed mesh files) or a registered source.
+  std::string type = "maze";
   std::string mesh;               // Mesh path for type mesh (relative to the scenario file).
   sim::MeshImportOptions import;  // Up axis and scale of that mesh.
-  MazeConfig maze;                // Generator parameters for type maze.
+  std::string file;               // SDF world file for type sdf (relative to the scenario file).
+  // Folders searched in turn for model://NAME (type sdf), as GAZEBO_MODEL_PATH; relative to the
+  // scenario file. The SDF file's own folder is not searched unless listed.
+  std::vector<std::string> model_path;
+  std::vector<MeshPart> parts;  // The meshes of type meshes, each with its pose.
+  MazeConfig maze;              // Generator parameters for type maze.
+  BuildingConfig building;      // Generator parameters for type building.
   std::vector<double> color_rgb = {0.75, 0.75, 0.72};  // World colour, linear RGB in [0, 1].
   ParamSections params = registeredWorldParams();      // Registered sources' own sections.
 
   template <class V>
   void visit(V& v) {
-    v("type", type, "world source: maze | mesh | a registered source");
+    v("type", type, "world source: maze | building | mesh | sdf | meshes | a registered source");
     v("mesh", mesh, "mesh file for type mesh");
     v.section("import", import);
+    v("file", file, "SDF world file for type sdf");
+    v("model_path", model_path, "folders searched for model:// URIs (type sdf)");
+    v.list("parts", parts);
     v.section("maze", maze);
+    v.section("building", building);
     v("color_rgb", color_rgb, "world colour, RGB in [0, 1]");
     visitSections(v, params);
   }
@@ -134,12 +148,15 @@ struct Scenario {
   std::vector<ObjectSpec> objects;
   std::vector<double> bounds_min_m = {0, 0, 0};      // Exploration bounds, min corner.
   std::vector<double> bounds_max_m = {20, 20, 2.5};  // Exploration bounds, max corner.
-  std::vector<double> start_m = {1.25, 1.25, 1.2};   // Start position.
-  double start_yaw_deg = 0.0;                        // Start heading.
-  double mission_s = 900.0;                          // Mission length (15 min, paper §IV-A).
-  double checkpoint_period_s = 30.0;                 // Map checkpoint period (§IV-A), >= 0.1 s.
-  bool stop_when_all_found = false;                  // Off for paper runs (full 15 min).
-  int found_min_voxels = 20;                         // n_vox (paper §IV-A).
+  // Optional: the bounds as a prism, a simple polygon in x-y ([x, y] vertices, counter-clockwise)
+  // over the z range of bounds_min_m / bounds_max_m, whose box must hold it. Empty: the box.
+  std::vector<std::vector<double>> bounds_polygon_m;
+  std::vector<double> start_m = {1.25, 1.25, 1.2};  // Start position.
+  double start_yaw_deg = 0.0;                       // Start heading.
+  double mission_s = 900.0;                         // Mission length (15 min, paper §IV-A).
+  double checkpoint_period_s = 30.0;                // Map checkpoint period (§IV-A), >= 0.1 s.
+  bool stop_when_all_found = false;                 // Off for paper runs (full 15 min).
+  int found_min_voxels = 20;                        // n_vox (paper §IV-A).
   CameraConfig camera;
   sim::DepthNoiseConfig depth_noise;
   sim::RendererConfig renderer;
@@ -148,7 +165,8 @@ struct Scenario {
   mapping::MapConfig mapper;
   planners::PlannerConfig planner;
 
-  AlignedBox bounds() const;
+  AlignedBox bounds() const;  // The box (around the polygon, if one is given).
+  Region region() const;      // The bounds: the box, or the prism of the polygon.
   Transformation startPose() const;
 
   template <class V>
@@ -159,6 +177,8 @@ struct Scenario {
     v.list("objects", objects);
     v("bounds_min_m", bounds_min_m, "exploration bounds min corner [m]");
     v("bounds_max_m", bounds_max_m, "exploration bounds max corner [m]");
+    v("bounds_polygon_m", bounds_polygon_m,
+      "bounds as a prism: x-y polygon [[x, y], ...], counter-clockwise; [] = the box");
     v("start_m", start_m, "start position [m]");
     v("start_yaw_deg", start_yaw_deg, "start heading [deg]");
     v("mission_s", mission_s, "mission length [s]");

@@ -137,6 +137,22 @@ bool parseScalar(const YAML::Node& n, std::vector<double>* out, std::string* err
   return true;
 }
 
+bool parseScalar(const YAML::Node& n, std::vector<std::vector<double>>* out, std::string* err) {
+  if (!n.IsSequence()) {
+    *err = "expected a list of lists of numbers, got " + shown(n);
+    return false;
+  }
+  std::vector<std::vector<double>> v(n.size());
+  for (size_t i = 0; i < n.size(); ++i) {
+    if (!parseScalar(n[i], &v[i], err)) {
+      *err = "element " + std::to_string(i) + ": " + *err;
+      return false;
+    }
+  }
+  *out = std::move(v);
+  return true;
+}
+
 bool parseScalar(const YAML::Node& n, std::vector<std::string>* out, std::string* err) {
   if (!n.IsSequence()) {
     *err = "expected a list of strings, got " + shown(n);
@@ -191,6 +207,12 @@ std::string Writer::format(const std::string& s) {
 }
 
 std::string Writer::format(const std::vector<double>& v) {
+  std::string out = "[";
+  for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + format(v[i]);
+  return out + "]";
+}
+
+std::string Writer::format(const std::vector<std::vector<double>>& v) {
   std::string out = "[";
   for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + format(v[i]);
   return out + "]";

@@ -31,6 +31,7 @@ bool parseScalar(const YAML::Node& n, uint64_t* out, std::string* err);
 bool parseScalar(const YAML::Node& n, bool* out, std::string* err);
 bool parseScalar(const YAML::Node& n, std::string* out, std::string* err);
 bool parseScalar(const YAML::Node& n, std::vector<double>* out, std::string* err);
+bool parseScalar(const YAML::Node& n, std::vector<std::vector<double>>* out, std::string* err);
 bool parseScalar(const YAML::Node& n, std::vector<std::string>* out, std::string* err);
 
 template <class C>
@@ -169,6 +170,7 @@ class Writer {
   static std::string format(bool x) { return x ? "true" : "false"; }
   static std::string format(const std::string& s);
   static std::string format(const std::vector<double>& v);
+  static std::string format(const std::vector<std::vector<double>>& v);
   static std::string format(const std::vector<std::string>& v);
 
  private:

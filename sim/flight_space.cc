@@ -66,7 +66,7 @@ bool FlightSpaceConfig::isValid(std::string* why) const {
   return true;
 }
 
-FlightSpace::FlightSpace(const TriangleMesh& world_W, const AlignedBox& bounds_W,
+FlightSpace::FlightSpace(const TriangleMesh& world_W, const Region& bounds_W,
                          const FlightSpaceConfig& config)
     : config_(config), bounds_W_(bounds_W) {
   std::string why;
@@ -74,7 +74,7 @@ FlightSpace::FlightSpace(const TriangleMesh& world_W, const AlignedBox& bounds_W
   // A wall just outside the bounds still limits the flight space inside them.
   const double margin =
       std::max(config.world_clearance_m, config.object_clearance_m) + 2 * config.voxel_size_m;
-  AlignedBox region = bounds_W;
+  AlignedBox region = bounds_W.box;
   region.min.array() -= margin;
   region.max.array() += margin;
   grid_ = voxelizeSolids(world_W, {}, region, config.voxel_size_m);

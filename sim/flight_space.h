@@ -35,8 +35,7 @@ struct FlightSpaceConfig {
 class FlightSpace {
  public:
   // Throws std::invalid_argument for an invalid config.
-  FlightSpace(const TriangleMesh& world_W, const AlignedBox& bounds_W,
-              const FlightSpaceConfig& config);
+  FlightSpace(const TriangleMesh& world_W, const Region& bounds_W, const FlightSpaceConfig& config);
 
   // Voxels (local indices, SolidGrid order) the vehicle reaches from start_W with the given object
   // boxes in the world: 1 reached. All 0 when the start's voxel is not flyable.
@@ -78,7 +77,7 @@ class FlightSpace {
   }
 
   FlightSpaceConfig config_;
-  AlignedBox bounds_W_;
+  Region bounds_W_;
   SolidGrid grid_;                   // Covers the bounds and a clearance margin around them.
   std::vector<float> world_dist_m_;  // Per voxel: distance to the nearest solid.
   std::vector<uint8_t> flyable_;     // Per voxel, with no object present.

@@ -93,21 +93,26 @@ SolidGrid voxelizeSolids(const TriangleMesh& mesh_W, const std::vector<AlignedBo
 
 std::vector<Eigen::Vector3i> explorableFreeVoxels(const TriangleMesh& mesh_W,
                                                   const std::vector<AlignedBox>& solid_boxes_W,
-                                                  const AlignedBox& bounds_W, double ceiling_m,
+                                                  const Region& bounds_W, double ceiling_m,
                                                   double voxel_size_m,
                                                   const Eigen::Vector3d& start_W) {
   const double r = voxel_size_m;
   const auto indexOf = [&](const Eigen::Vector3d& p) -> Eigen::Vector3i {
     return (p / r).array().floor().cast<int>();
   };
-  // Voxels whose centres lie in the bounds, up to the ceiling.
-  AlignedBox box = bounds_W;
+  // Voxels whose centres lie in the bounds, up to the ceiling (and, for a prism, in its polygon).
+  AlignedBox box = bounds_W.box;
   box.max.z() = std::min(box.max.z(), ceiling_m);
   const SolidGrid g = voxelizeSolids(mesh_W, solid_boxes_W, box, r);
   if (g.solid.empty()) return {};
   const Eigen::Vector3i lo = g.lo;
   const auto lin = [&](const Eigen::Vector3i& l) { return g.linear(l); };
-  const auto inside = [&](const Eigen::Vector3i& l) { return g.inside(l); };
+  const auto inside = [&](const Eigen::Vector3i& l) {
+    if (!g.inside(l)) return false;
+    if (bounds_W.isBox()) return true;
+    const Eigen::Vector3d c = g.center(l);
+    return pointInPolygon(bounds_W.polygon_W, c.x(), c.y());
+  };
   const std::vector<uint8_t>& solid = g.solid;
   // Flood fill (6-connected) from the start voxel, or a free 26-neighbour of it.
   std::vector<uint8_t> seen(solid.size(), 0);

@@ -50,10 +50,10 @@ SolidGrid voxelizeSolids(const TriangleMesh& mesh_W, const std::vector<AlignedBo
 // overlapping one of solid_boxes_W (closed boxes; the trial passes the objects' bounds: a person's
 // box takes ~60 voxels of the ~80,000 of the paper maze, at a tenth of the cost of its 28,800
 // triangles). Empty when the start voxel and its 26 neighbours are all solid or outside the
-// bounds.
+// bounds. A prism's bounds count only voxels whose centres lie in its polygon.
 std::vector<Eigen::Vector3i> explorableFreeVoxels(const TriangleMesh& mesh_W,
                                                   const std::vector<AlignedBox>& solid_boxes_W,
-                                                  const AlignedBox& bounds_W, double ceiling_m,
+                                                  const Region& bounds_W, double ceiling_m,
                                                   double voxel_size_m,
                                                   const Eigen::Vector3d& start_W);
 

@@ -141,7 +141,8 @@ TEST(Registry, BadValuesNameFileLineAndKey) {
   // A start inside the source's wall.
   EXPECT_HAS(errorOf("world:\n  type: slab\n  slab: {wall_x_m: 1}\nstart_m: [1.1, 1, 1]\n"),
              "start_m: (1.1, 1, 1) is inside a wall");
-  EXPECT_HAS(errorOf("world: {type: cloud}\n"), "world.type: must be one of maze, mesh, slab");
+  EXPECT_HAS(errorOf("world: {type: cloud}\n"),
+             "world.type: must be one of building, maze, mesh, meshes, sdf, slab");
   EXPECT_HAS(errorOf("detector: {type: sharp}\n"), "blind, color, dnn, ground_truth, hog");
 }
 
