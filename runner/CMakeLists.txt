@@ -3,6 +3,7 @@ add_library(ooe_runner
   provenance.cc
   io.cc
   plugin.cc
+  replay.cc
   sweep.cc
   sensor_source.cc
   sweep_plan.cc
@@ -12,6 +13,8 @@ add_library(ooe_runner
 add_library(ooe::runner ALIAS ooe_runner)
 target_link_libraries(ooe_runner PUBLIC ooe::scenarios ooe::analysis ooe::sim ooe::detection
                       ooe::mapping ooe::planners ooe::common nlohmann_json::nlohmann_json)
+# replay.cc writes videos.
+target_link_libraries(ooe_runner PRIVATE opencv_videoio)
 # Build tree only: the installed ooe_version.h lies beside the runner headers (OoeInstall.cmake).
 target_include_directories(ooe_runner PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 add_dependencies(ooe_runner ooe_version_header)
@@ -49,6 +52,8 @@ ooe_add_tests(runner ooe::runner
   tests/config_extremes_test.cc
   tests/hog_test.cc
   tests/top_view_test.cc
+  tests/prism_bounds_test.cc
+  tests/replay_test.cc
   tests/results_doc_test.cc)
 
 # Plugins loaded into `ooe` (examples/plugin; and libraries that are not plugins, or of another
@@ -93,5 +98,8 @@ if(OOE_BUILD_TESTS)
                                                          RUN_SERIAL TRUE)
   add_test(NAME runner.cli.strict_arguments
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_strict_test.sh $<TARGET_FILE:ooe>
+                   ${PROJECT_SOURCE_DIR})
+  add_test(NAME runner.cli.replay
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_replay_test.sh $<TARGET_FILE:ooe>
                    ${PROJECT_SOURCE_DIR})
 endif()
