@@ -373,13 +373,15 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
   if (config_.dead_end == "frontier") {
     // A goal reached that left the planner at a dead end again: its gain is not to be had.
     if (frontier_goal_active_ &&
-        (frontier_goal_ - cur.position).norm() <= config_.frontier_blacklist_radius_m)
+        (frontier_goal_ - cur.position).norm() <= config_.frontier_blacklist_radius_m) {
       frontier_.bar(frontier_goal_);
+      if (fine_frontier_) fine_frontier_->bar(frontier_goal_);
+    }
     FrontierGoal g;
     {
       ScopedTimer t(&stats.gain_ms);
       // The keep-out released only on the second search in a row without a goal.
-      const bool found =
+      bool found =
           frontier_.searchReleasingKeepOut(*map_, caster_.get(), &trav_, cur, beta_,
                                            frontier_failures_ >= 1, &g, &frontier_stats_, &stats);
       stats.collision_checks = trav_.checks() - checks0;
@@ -390,6 +392,16 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
         result.status = PlanStatus::kOk;
         result.message = "no reachable frontier yet: rotating in place";
         return result;
+      }
+      if (!found && config_.frontier_lattice_m > map_->voxelSize() + 1e-9) {
+        if (!fine_frontier_) {
+          PlannerConfig fine = config_;
+          fine.frontier_lattice_m = map_->voxelSize();
+          fine_frontier_ = std::make_unique<FrontierSearch>(fine, context_.region());
+        }
+        found = fine_frontier_->searchReleasingKeepOut(*map_, caster_.get(), &trav_, cur, beta_,
+                                                       true, &g, &frontier_stats_, &stats);
+        stats.collision_checks = trav_.checks() - checks0;
       }
       if (!found) {
         char msg[320];

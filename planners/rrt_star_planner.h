@@ -103,6 +103,10 @@ class RrtStarPlanner : public Planner {
   std::vector<Viewpoint> history_;  // Executed path (segment starts), for back-tracking.
   int rotations_ = 0;               // Rotations in place since the last progress.
   FrontierSearch frontier_;
+  // The same search on a lattice of the map's voxel pitch, the last try before the mission ends
+  // exhausted: a gap past a person or furniture narrower than the lattice's pitch leaves every
+  // coarse point beyond it unreached (built on first use).
+  std::unique_ptr<FrontierSearch> fine_frontier_;
   FrontierSearchStats frontier_stats_;
   bool frontier_goal_active_ = false;  // A frontier flight ended and no tree step followed yet.
   int frontier_failures_ = 0;          // Searches in a row that found no goal.

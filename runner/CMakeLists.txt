@@ -53,6 +53,7 @@ ooe_add_tests(runner ooe::runner
   tests/hog_test.cc
   tests/top_view_test.cc
   tests/prism_bounds_test.cc
+  tests/dead_end_test.cc
   tests/replay_test.cc
   tests/results_doc_test.cc)
 
