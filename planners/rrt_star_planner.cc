@@ -380,10 +380,21 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
     FrontierGoal g;
     {
       ScopedTimer t(&stats.gain_ms);
-      // The keep-out released only on the second search in a row without a goal.
-      bool found =
-          frontier_.searchReleasingKeepOut(*map_, caster_.get(), &trav_, cur, beta_,
-                                           frontier_failures_ >= 1, &g, &frontier_stats_, &stats);
+      // In order: the lattice, then (on the second search in a row without a goal) the map's
+      // voxel pitch, both clear of labelled voxels; then both on the ESDF's clearance alone.
+      const bool last_try = frontier_failures_ >= 1;
+      FrontierSearch* fine = last_try ? fineFrontier() : nullptr;
+      const auto search = [&](FrontierSearch* f) {
+        return f != nullptr &&
+               f->search(*map_, caster_.get(), trav_, cur, beta_, &g, &frontier_stats_, &stats);
+      };
+      bool found = search(&frontier_) || search(fine);
+      if (!found && last_try && trav_.hasKeepOut()) {
+        const std::vector<Eigen::Vector3d> keep_out = trav_.keepOut();
+        trav_.setKeepOut({});
+        found = search(&frontier_) || search(fine);
+        trav_.setKeepOut(keep_out);
+      }
       stats.collision_checks = trav_.checks() - checks0;
       if (!found && ++frontier_failures_ < 2) {
         // Once more after another look around: the map may still be catching up.
@@ -392,16 +403,6 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
         result.status = PlanStatus::kOk;
         result.message = "no reachable frontier yet: rotating in place";
         return result;
-      }
-      if (!found && config_.frontier_lattice_m > map_->voxelSize() + 1e-9) {
-        if (!fine_frontier_) {
-          PlannerConfig fine = config_;
-          fine.frontier_lattice_m = map_->voxelSize();
-          fine_frontier_ = std::make_unique<FrontierSearch>(fine, context_.region());
-        }
-        found = fine_frontier_->searchReleasingKeepOut(*map_, caster_.get(), &trav_, cur, beta_,
-                                                       true, &g, &frontier_stats_, &stats);
-        stats.collision_checks = trav_.checks() - checks0;
       }
       if (!found) {
         char msg[320];
@@ -449,6 +450,16 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
   result.status = PlanStatus::kExhausted;
   result.message = "no node with positive value and nothing left to back-track";
   return result;
+}
+
+FrontierSearch* RrtStarPlanner::fineFrontier() {
+  if (config_.frontier_lattice_m <= map_->voxelSize() + 1e-9) return nullptr;
+  if (!fine_frontier_) {
+    PlannerConfig fine = config_;
+    fine.frontier_lattice_m = map_->voxelSize();
+    fine_frontier_ = std::make_unique<FrontierSearch>(fine, context_.region());
+  }
+  return fine_frontier_.get();
 }
 
 std::vector<TreeNodeInfo> RrtStarPlanner::tree() const {

@@ -64,6 +64,8 @@ class RrtStarPlanner : public Planner {
     bool alive = false;
   };
 
+  // fine_frontier_, built on first use; nullptr where the lattice is already at the voxel pitch.
+  FrontierSearch* fineFrontier();
   int newNode(const Eigen::Vector3d& p, double yaw);
   void freeNode(int id);
   void killSubtree(int id);
