@@ -19,6 +19,10 @@ fi
 grep -q "ceiling_m: 2.25" "$TMP/resolved.yaml"
 "$OOE" validate --quiet "$TMP/resolved.yaml"
 "$OOE" validate --quiet "$SRC/scenarios/small_maze.yaml"
+# The fair mazes and the building floor of the worlds sweep: nothing to warn about.
+for f in fair/fair_a fair/fair_b fair/fair_c fair/fair_d fair/fair_e building_floor; do
+  test -z "$("$OOE" validate --quiet "$SRC/scenarios/$f.yaml" 2>&1)"
+done
 for k in 1 2 3 4; do
   grep -A10 "id: \"person_$k\"" "$TMP/m.yaml" | grep -m1 position_m | sed 's/ *#.*//;s/ //g' > "$TMP/a"
   grep "person_$k" "$SRC/scenarios/paper_maze.yaml" | sed 's/.*position_m: *\(\[[^]]*\]\).*/position_m:\1/;s/ //g' > "$TMP/b"

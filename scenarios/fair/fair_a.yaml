@@ -1,0 +1,19 @@
+# A fair maze for results beyond the paper maze (README "Beyond the paper maze"): made by
+# `ooe maze --seed 21 --rows 6 --cols 6 --extra-openings 0 --people 4 --scenario-out FILE`
+# (people placed by ooe place's rules: none closes a passage), written here with its keys only.
+name: fair_a
+classes: [person]
+world:
+  type: maze
+  maze: {seed: 21, rows: 6, cols: 6, cell_m: 2.5, wall_m: 0.2, height_m: 2.5, extra_openings: 0.0}
+objects:
+  - {id: person_1, class: person, position_m: [2.875, 5.375, 0.0], yaw_deg: 106.6}
+  - {id: person_2, class: person, position_m: [13.375, 13.125, 0.0], yaw_deg: 327.6}
+  - {id: person_3, class: person, position_m: [5.625, 8.625, 0.0], yaw_deg: 104.0}
+  - {id: person_4, class: person, position_m: [3.125, 12.625, 0.0], yaw_deg: 161.2}
+bounds_min_m: [0.0, 0.0, 0.0]
+bounds_max_m: [15.0, 15.0, 2.5]
+start_m: [1.25, 1.25, 1.2]
+start_yaw_deg: 0.0
+mission_s: 900.0
+checkpoint_period_s: 30.0
