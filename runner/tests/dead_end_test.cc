@@ -8,8 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-
+#include "ooe/runner/tests/temp_dir.h"
 #include "ooe/runner/trial.h"
 #include "ooe/scenarios/scenario.h"
 
@@ -42,10 +41,9 @@ TEST(DeadEnd, FineFrontierSearchThreadsAGapPastAPerson) {
   // The scene is fair by the validator's flight space.
   const scenarios::WorldSummary summary = scenarios::describeWorld(s, scenarios::loadWorld(s));
   EXPECT_TRUE(summary.warnings.empty()) << summary.warnings.front();
-  char tmpl[] = "/tmp/ooe_dead_end_XXXXXX";
-  const std::string dir = ::mkdtemp(tmpl);
+  const testutil::TempDir dir("ooe_dead_end_test");
   for (uint64_t seed : {1, 2, 3}) {
-    const TrialResult r = Trial(s, "ours", seed).run(dir + "/" + std::to_string(seed));
+    const TrialResult r = Trial(s, "ours", seed).run(dir / std::to_string(seed));
     ASSERT_NE(r.status, TrialStatus::kFailed) << r.message;
     EXPECT_NE(r.status, TrialStatus::kCollided) << "seed " << seed;
     ASSERT_EQ(r.found_s.size(), 2u);
@@ -53,7 +51,6 @@ TEST(DeadEnd, FineFrontierSearchThreadsAGapPastAPerson) {
     EXPECT_TRUE(r.found_s[1].has_value()) << "seed " << seed << ": " << r.message;
     EXPECT_GT(r.final_coverage, 0.99) << "seed " << seed << ": " << r.message;
   }
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "ooe/common/status.h"
+#include "ooe/runner/tests/temp_dir.h"
 #include "ooe/runner/trial.h"
 #include "ooe/scenarios/scenario.h"
 #include "ooe/sim/mesh.h"
@@ -17,18 +18,7 @@ namespace ooe::runner {
 namespace {
 namespace fs = std::filesystem;
 
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "ooe_prism_test_XXXXXX").string();
-    path_ = ::mkdtemp(tmpl.data());
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string operator/(const std::string& sub) const { return path_ + "/" + sub; }
-
- private:
-  std::string path_;
-};
+using testutil::TempDir;
 
 // The building: outline (0,0) (12,0) (12,5.2) (5.2,5.2) (5.2,12) (0,12), 0.2 m walls 2.5 m high,
 // a 2 m door at x in [8, 10] in the wall y in [5, 5.2] that faces the yard x, y in [5.2, 12].
@@ -93,7 +83,7 @@ int samplesInYard(const std::vector<Eigen::Vector2d>& p) {
 }
 
 TEST(PrismBounds, PlannersStayInTheBuildingAndCoverageCountsItsRoomsOnly) {
-  TempDir tmp;
+  TempDir tmp("ooe_prism_test");
   const std::string mesh = writeBuilding(tmp / "");
   const scenarios::Scenario prism = building(mesh, true);
   Region region = prism.region();
@@ -123,7 +113,7 @@ TEST(PrismBounds, PlannersStayInTheBuildingAndCoverageCountsItsRoomsOnly) {
 }
 
 TEST(PrismBounds, ScenarioChecksThePolygon) {
-  TempDir tmp;
+  TempDir tmp("ooe_prism_test");
   const std::string mesh = writeBuilding(tmp / "");
   const auto errorOf = [&](const std::string& polygon, const std::string& start = "[9, 2, 1.2]") {
     std::ofstream(tmp / "s.yaml") << "name: l\nworld: {type: mesh, mesh: " << mesh

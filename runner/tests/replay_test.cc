@@ -19,6 +19,7 @@
 #include "ooe/common/geometry.h"
 #include "ooe/common/status.h"
 #include "ooe/runner/io.h"
+#include "ooe/runner/tests/temp_dir.h"
 #include "ooe/runner/trial.h"
 #include "ooe/scenarios/scenario.h"
 #include "ooe/sim/renderer.h"
@@ -30,18 +31,7 @@ namespace fs = std::filesystem;
 
 const std::string kScenario = std::string(OOE_SOURCE_DIR) + "/scenarios/small_maze.yaml";
 
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "ooe_replay_test_XXXXXX").string();
-    path_ = ::mkdtemp(tmpl.data());
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string operator/(const std::string& sub) const { return path_ + "/" + sub; }
-
- private:
-  std::string path_;
-};
+using testutil::TempDir;
 
 // trajectory.csv rows as the trial wrote them.
 std::vector<ReplayPose> csvRows(const std::string& path) {
@@ -78,7 +68,7 @@ std::string readAll(const std::string& path) {
 class ReplayTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    tmp_ = new TempDir;
+    tmp_ = new TempDir("ooe_replay_test");
     dir_ = *tmp_ / "trial";
     scenario_ = *tmp_ / "small_maze_5s.yaml";
     std::string yaml = readAll(kScenario);

@@ -18,25 +18,14 @@
 #include <thread>
 
 #include "ooe/common/status.h"
+#include "ooe/runner/tests/temp_dir.h"
 
 namespace ooe::runner {
 namespace {
 namespace fs = std::filesystem;
 using scenarios::TrialSpec;
 
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "ooe_sweep_test_XXXXXX").string();
-    path_ = ::mkdtemp(tmpl.data());
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string operator/(const std::string& sub) const { return path_ + "/" + sub; }
-  const std::string& str() const { return path_; }
-
- private:
-  std::string path_;
-};
+using testutil::TempDir;
 
 SweepPlan makePlan(const std::vector<std::string>& planners, int seeds) {
   SweepPlan plan;
@@ -140,7 +129,7 @@ TEST(Sweep, ShardFromSlurmArraysOfAnyBase) {
 }
 
 TEST(Sweep, AtomicWriteLeavesOnlyTheFile) {
-  TempDir tmp;
+  TempDir tmp("ooe_sweep_test");
   writeFileAtomic(tmp / "sub/x.txt", "hello");
   writeFileAtomic(tmp / "sub/x.txt", "world");
   EXPECT_EQ(readAll(tmp / "sub/x.txt"), "world");
@@ -153,7 +142,7 @@ TEST(Sweep, AtomicWriteLeavesOnlyTheFile) {
 }
 
 TEST(Sweep, ThrowingAndCrashingTrialsAreRecordedAsFailed) {
-  TempDir tmp;
+  TempDir tmp("ooe_sweep_test");
   const SweepPlan plan = makePlan({"ours", "aeos"}, 4);
   const TrialFunction fn = [](const TrialSpec& spec, const std::string& dir) {
     if (spec.seed == 2) throw std::runtime_error("boom in seed 2");
@@ -196,7 +185,7 @@ TEST(Sweep, ThrowingAndCrashingTrialsAreRecordedAsFailed) {
 // Into a file (a cluster job's log): one line per finished trial with the counts, no carriage
 // returns; off with progress = 0.
 TEST(Sweep, ProgressIntoAFileIsOneLinePerFinishedTrial) {
-  TempDir tmp;
+  TempDir tmp("ooe_sweep_test");
   const SweepPlan plan = makePlan({"ours", "aeos"}, 2);
   SweepOptions opt;
   opt.out_dir = tmp.str();
@@ -220,7 +209,7 @@ TEST(Sweep, ProgressIntoAFileIsOneLinePerFinishedTrial) {
   }
   EXPECT_EQ(keys.size(), 4u);  // Each trial named once.
 
-  TempDir quiet;
+  TempDir quiet("ooe_sweep_test");
   opt.out_dir = quiet.str();
   opt.progress = 0;
   ::testing::internal::CaptureStderr();
@@ -257,7 +246,7 @@ TEST(Sweep, DefaultJobsFollowTheAffinityMaskAndSlurm) {
 }
 
 TEST(Sweep, ResumeSkipsCompleteTrialsAndRefusesAnotherSweep) {
-  TempDir tmp;
+  TempDir tmp("ooe_sweep_test");
   const SweepPlan plan = makePlan({"ours"}, 3);
   SweepOptions opt;
   opt.out_dir = tmp.str();
@@ -280,7 +269,7 @@ TEST(Sweep, ResumeSkipsCompleteTrialsAndRefusesAnotherSweep) {
 // kill -9, kill -TERM and Ctrl-C (SIGINT) of a sweep: its workers die with it (the shell sees
 // 137 / 143 / 130), every completed trial is kept, and --resume runs each of the rest once.
 void killAndResume(int signal) {
-  TempDir tmp;
+  TempDir tmp("ooe_sweep_test");
   const SweepPlan plan = makePlan({"ours", "aeos"}, 6);
   const std::string log1 = tmp / "log1.txt", log2 = tmp / "log2.txt";
   const std::string out = tmp / "out";
@@ -354,7 +343,7 @@ TEST(Sweep, InterruptedSweepResumesWithEveryTrialExactlyOnce) { killAndResume(SI
 // One writer per results folder: a second sweep into a folder being written is refused at once,
 // naming the writer's pid; once that sweep is gone (even by kill -9) the folder can be resumed.
 TEST(Sweep, SecondWriterOfAFolderIsRefusedWithTheHoldersPid) {
-  TempDir tmp;
+  TempDir tmp("ooe_sweep_test");
   const SweepPlan plan = makePlan({"ours"}, 4);
   const std::string out = tmp / "out", log = tmp / "log.txt";
   SweepOptions opt;
@@ -403,7 +392,7 @@ TEST(Sweep, SecondWriterOfAFolderIsRefusedWithTheHoldersPid) {
 // Resume compares the resolved scenarios by value: comments (they document keys and change with
 // ooe's wording) do not make a sweep another one; a changed value does.
 TEST(Sweep, ResumeIgnoresCommentsInResolvedScenariosNotValues) {
-  TempDir tmp;
+  TempDir tmp("ooe_sweep_test");
   SweepPlan plan = makePlan({"ours"}, 2);
   plan.scenarios["toy"] = "name: toy  # the scenario's name\nmission_s: 60.0  # [s]\n";
   SweepOptions opt;
@@ -418,7 +407,7 @@ TEST(Sweep, ResumeIgnoresCommentsInResolvedScenariosNotValues) {
 }
 
 TEST(Sweep, ShardsMergedEqualTheUnshardedSweep) {
-  TempDir tmp;
+  TempDir tmp("ooe_sweep_test");
   const SweepPlan plan = makePlan({"ours", "aeos", "volumetric"}, 3);
   SweepOptions opt;
   opt.progress = 0;

@@ -15,6 +15,7 @@
 #include "ooe/common/status.h"
 #include "ooe/mapping/semantic_map.h"
 #include "ooe/planners/planner.h"
+#include "ooe/runner/tests/temp_dir.h"
 #include "ooe/sim/collision.h"
 
 namespace ooe::runner {
@@ -23,18 +24,7 @@ namespace fs = std::filesystem;
 using planners::PlanResult;
 using planners::PlanStatus;
 
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "ooe_trial_test_XXXXXX").string();
-    path_ = ::mkdtemp(tmpl.data());
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string operator/(const std::string& sub) const { return path_ + "/" + sub; }
-
- private:
-  std::string path_;
-};
+using testutil::TempDir;
 
 std::string readAll(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -144,7 +134,7 @@ scenarios::Scenario corridor(bool with_person) {
 
 TEST(Trial, CollisionEndsTheTrialWhereAndWhenTheSphereHitsTheWall) {
   registerTestPlanners();
-  TempDir tmp;
+  TempDir tmp("ooe_trial_test");
   const scenarios::Scenario sc = corridor(false);
   const TrialResult r = Trial(sc, "test_straight", 1).run(tmp / "t");
   ASSERT_EQ(r.status, TrialStatus::kCollided) << r.message;
@@ -167,7 +157,7 @@ TEST(Trial, CollisionEndsTheTrialWhereAndWhenTheSphereHitsTheWall) {
 
 TEST(Trial, RepeatedPlanFailuresEndAsExhaustedAfterTheCap) {
   registerTestPlanners();
-  TempDir tmp;
+  TempDir tmp("ooe_trial_test");
   const TrialResult r = Trial(corridor(false), "test_fail", 1).run(tmp / "t");
   EXPECT_EQ(r.status, TrialStatus::kExhausted);
   EXPECT_NE(r.message.find("no sample"), std::string::npos);
@@ -179,7 +169,7 @@ TEST(Trial, RepeatedPlanFailuresEndAsExhaustedAfterTheCap) {
 
 TEST(Trial, StopsWhenAllFoundAndTheCheckpointAgreesOffline) {
   registerTestPlanners();
-  TempDir tmp;
+  TempDir tmp("ooe_trial_test");
   scenarios::Scenario sc = corridor(true);
   sc.stop_when_all_found = true;
   const TrialResult r = Trial(sc, "test_spin", 3).run(tmp / "t");
@@ -204,7 +194,7 @@ TEST(Trial, StopsWhenAllFoundAndTheCheckpointAgreesOffline) {
 
 TEST(Trial, SameSeedTwiceGivesByteIdenticalResults) {
   registerTestPlanners();
-  TempDir tmp;
+  TempDir tmp("ooe_trial_test");
   scenarios::Scenario sc = corridor(true);
   sc.mission_s = 40;
   for (const std::string planner : {"test_walker", "ours"}) {
@@ -255,7 +245,7 @@ TEST(Trial, SameSeedTwiceGivesByteIdenticalResults) {
 // trial.json's config is what the planner ran with: volumetric records beta = 0, ours the
 // scenario's beta.
 TEST(Trial, ConfigRecordsThePlannersPresetApplied) {
-  TempDir tmp;
+  TempDir tmp("ooe_trial_test");
   scenarios::Scenario sc = corridor(false);
   sc.mission_s = 2;
   sc.planner.object_gain_factor = 1234;
@@ -300,7 +290,7 @@ TEST(Trial, CheckpointNamesAreMillisecondsSortedAndNeverRepeat) {
 // entries) finds the objects when the trial did.
 TEST(Trial, HalfSecondCheckpointsEachHoldTheirOwnTimesMap) {
   registerTestPlanners();
-  TempDir tmp;
+  TempDir tmp("ooe_trial_test");
   // Spinning completes the mission; flying straight ends in a collision (with the person) between
   // checkpoints.
   for (const std::string planner : {"test_spin", "test_straight"}) {

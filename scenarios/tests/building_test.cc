@@ -16,6 +16,7 @@
 #include "ooe/scenarios/placement.h"
 #include "ooe/scenarios/scenario.h"
 #include "ooe/scenarios/scenario_io.h"
+#include "ooe/scenarios/tests/box_util.h"
 #include "ooe/sim/flight_space.h"
 #include "ooe/sim/mesh.h"
 
@@ -42,19 +43,8 @@ double rectDistance(const AlignedBox& a, const AlignedBox& b) {
   return std::hypot(dx, dy);
 }
 
-double overlapVolume(const AlignedBox& a, const AlignedBox& b) {
-  double v = 1.0;
-  for (int k = 0; k < 3; ++k) {
-    const double lo = std::max(a.min[k], b.min[k]), hi = std::min(a.max[k], b.max[k]);
-    if (hi <= lo) return 0.0;
-    v *= hi - lo;
-  }
-  return v;
-}
-
-bool strictlyInside(const AlignedBox& b, const Eigen::Vector3d& p) {
-  return (p.array() > b.min.array()).all() && (p.array() < b.max.array()).all();
-}
+using testutil::overlapVolume;
+using testutil::strictlyInside;
 
 // Whether two boxes touch or overlap in x-y (closed).
 bool touches(const AlignedBox& a, const AlignedBox& b) { return rectDistance(a, b) < 1e-9; }

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "ooe/common/status.h"
+#include "ooe/scenarios/tests/box_util.h"
 #include "ooe/sim/mesh.h"
 
 namespace ooe::scenarios {
@@ -39,19 +40,8 @@ MazeConfig config(uint64_t seed, int rows = 8, int cols = 8, double extra = 0.1)
   return c;
 }
 
-double overlapVolume(const AlignedBox& a, const AlignedBox& b) {
-  double v = 1.0;
-  for (int k = 0; k < 3; ++k) {
-    const double lo = std::max(a.min[k], b.min[k]), hi = std::min(a.max[k], b.max[k]);
-    if (hi <= lo) return 0.0;
-    v *= hi - lo;
-  }
-  return v;
-}
-
-bool strictlyInside(const AlignedBox& b, const Eigen::Vector3d& p) {
-  return (p.array() > b.min.array()).all() && (p.array() < b.max.array()).all();
-}
+using testutil::overlapVolume;
+using testutil::strictlyInside;
 
 int reachableCells(const MazeLayout& L) {
   std::vector<bool> seen(L.rows * L.cols, false);
