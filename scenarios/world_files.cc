@@ -280,7 +280,7 @@ class SdfReader {
       const Eigen::Vector3d size = vector3(e, "size", file, Eigen::Vector3d::Ones());
       positive(size, e, "box <size>", file);
       sim::TriangleMesh m;
-      sim::appendBox(AlignedBox(-0.5 * size, 0.5 * size), &m);
+      sim::appendBox(AlignedBox{-0.5 * size, 0.5 * size}, &m);
       return m;
     }
     if (const auto* e = g->FirstChildElement("cylinder")) {
@@ -331,8 +331,8 @@ class SdfReader {
 
   static sim::TriangleMesh planeMesh(const Eigen::Vector3d& n, double sx, double sy) {
     sim::TriangleMesh m;
-    sim::appendBox(AlignedBox(Eigen::Vector3d(-0.5 * sx, -0.5 * sy, -kPlaneSlabM),
-                              Eigen::Vector3d(0.5 * sx, 0.5 * sy, 0)),
+    sim::appendBox(AlignedBox{Eigen::Vector3d(-0.5 * sx, -0.5 * sy, -kPlaneSlabM),
+                              Eigen::Vector3d(0.5 * sx, 0.5 * sy, 0)},
                    &m);
     Transformation R = Transformation::Identity();
     R.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), n).toRotationMatrix();

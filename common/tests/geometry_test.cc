@@ -63,7 +63,7 @@ TEST(Polygon, SimpleMeansNoEdgesCrossOrTouch) {
 }
 
 TEST(Polygon, RegionIsTheBoxOrThePrism) {
-  const Region box(AlignedBox({0, 0, 0}, {2, 2, 1}));
+  const Region box(AlignedBox{{0, 0, 0}, {2, 2, 1}});
   EXPECT_TRUE(box.isBox());
   EXPECT_TRUE(box.contains({1.5, 1.5, 0.5}));
   const Region prism(kL, 0, 1);

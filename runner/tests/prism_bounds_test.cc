@@ -28,7 +28,7 @@ const std::vector<std::vector<double>> kOutline = {{0, 0},     {12, 0},   {12, 5
 std::string writeBuilding(const std::string& dir) {
   sim::TriangleMesh m;
   const auto box = [&](double x0, double y0, double x1, double y1, double z0 = 0, double z1 = 2.5) {
-    sim::appendBox(AlignedBox({x0, y0, z0}, {x1, y1, z1}), &m);
+    sim::appendBox(AlignedBox{{x0, y0, z0}, {x1, y1, z1}}, &m);
   };
   box(-1, -1, 13, 13, -0.1, 0);  // Ground, building and yard.
   box(0, 0, 12, 0.2);            // South.
