@@ -184,27 +184,33 @@ ComponentRegistry<WorldSource>& worldRegistry() {
   static ComponentRegistry<WorldSource> r([](ComponentRegistry<WorldSource>* b) {
     b->add("maze", [](const WorldSpec& w, const WorldSourceContext&) {
       Maze maze = generateMaze(w.maze);
-      return WorldGeometry{std::move(maze.mesh_W), std::move(maze.wall_boxes_W)};
+      return WorldGeometry{std::move(maze.mesh_W), std::move(maze.wall_boxes_W), {}};
     });
     b->add("building", [](const WorldSpec& w, const WorldSourceContext&) {
       Building building = generateBuilding(w.building);
-      return WorldGeometry{std::move(building.mesh_W), std::move(building.wall_boxes_W)};
+      return WorldGeometry{std::move(building.mesh_W), std::move(building.wall_boxes_W), {}};
     });
     b->add("mesh", [](const WorldSpec& w, const WorldSourceContext&) {
-      return WorldGeometry{cachedWorldMesh(w.mesh, w.import), {}};
+      return WorldGeometry{cachedWorldMesh(w.mesh, w.import), {}, {}};
     });
     b->add("sdf", [](const WorldSpec& w, const WorldSourceContext&) {
-      return WorldGeometry{loadSdfWorld(w.file, w.model_path), {}};
+      SdfWorldInfo info;
+      WorldGeometry g{loadSdfWorld(w.file, w.model_path, &info), {}, {}};
+      g.notes.push_back("sdf: " + std::to_string(info.models) + " models, " +
+                        std::to_string(info.visuals) + " visual geometries");
+      for (const auto& n : info.notes) g.notes.push_back("sdf: " + n);
+      return g;
     });
     b->add("meshes", [](const WorldSpec& w, const WorldSourceContext&) {
-      return WorldGeometry{loadMeshParts(w.parts), {}};
+      return WorldGeometry{loadMeshParts(w.parts), {}, {}};
     });
   });
   return r;
 }
 
 // The world mesh for validation and loadWorld, from the source that world.type names.
-void buildWorldMesh(const Scenario& s, sim::TriangleMesh* mesh, std::vector<AlignedBox>* walls) {
+void buildWorldMesh(const Scenario& s, sim::TriangleMesh* mesh, std::vector<AlignedBox>* walls,
+                    std::vector<std::string>* notes = nullptr) {
   const auto entry = worldRegistry().find(s.world.type);
   if (!entry) throw InputError("world.type: unknown world source '" + s.world.type + "'");
   WorldGeometry g = entry->value(s.world, WorldSourceContext{s.base_dir});
@@ -213,6 +219,7 @@ void buildWorldMesh(const Scenario& s, sim::TriangleMesh* mesh, std::vector<Alig
   }
   *mesh = std::move(g.mesh_W);
   *walls = std::move(g.wall_boxes_W);
+  if (notes) *notes = std::move(g.notes);
 }
 
 void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink) {
@@ -526,7 +533,7 @@ Scenario loadScenario(const std::string& path) {
 
 LoadedWorld loadWorld(const Scenario& s) {
   LoadedWorld w;
-  buildWorldMesh(s, &w.world_mesh_W, &w.wall_boxes_W);
+  buildWorldMesh(s, &w.world_mesh_W, &w.wall_boxes_W, &w.notes);
   w.world_color = toRgb8(s.world.color_rgb);
   for (const auto& o : s.objects) {
     LoadedObject lo;
@@ -566,6 +573,7 @@ sim::FlightSpaceConfig flightSpaceConfig(const Scenario& scenario) {
 WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
   WorldSummary out;
   out.triangles = w.world_mesh_W.triangles.size();
+  out.notes = w.notes;
   if (out.triangles == 0) {
     out.warnings.push_back("world: the mesh has no triangles");
     return out;

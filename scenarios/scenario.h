@@ -93,6 +93,9 @@ struct WorldGeometry {
   // Optional: the world as solid boxes (a generated maze's walls), for exact inside-wall checks of
   // the start and of objects; empty: the mesh is tested instead.
   std::vector<AlignedBox> wall_boxes_W;
+  // What the source read and how, worth saying (ooe validate prints each): an SDF world's models
+  // and visuals, Gazebo models stood in for.
+  std::vector<std::string> notes;
 };
 struct WorldSourceContext {
   std::string scenario_dir;  // Folder of the scenario file: relative paths in parameters.
@@ -210,6 +213,7 @@ struct LoadedWorld {
   Rgb8 world_color;
   std::vector<LoadedObject> objects;
   std::vector<AlignedBox> wall_boxes_W;  // For generated mazes: each wall as a box (else empty).
+  std::vector<std::string> notes;        // The world source's (WorldGeometry::notes).
 };
 
 // Flight space cut off by one object beyond which it closes a passage (describeWorld) [m^3]: a
@@ -222,6 +226,7 @@ inline constexpr double kClosesPassageM3 = 1.0;
 struct WorldSummary {
   size_t triangles = 0;
   AlignedBox extent_W;                // The world mesh's bounding box [m].
+  std::vector<std::string> notes;     // The world source's notes (LoadedWorld::notes).
   std::vector<std::string> warnings;  // Each names the key to look at.
 };
 WorldSummary describeWorld(const Scenario& scenario, const LoadedWorld& world);

@@ -39,6 +39,7 @@ int runValidate(int argc, char** argv) {
                  w.triangles, w.extent_W.min.x(), w.extent_W.min.y(), w.extent_W.min.z(),
                  w.extent_W.max.x(), w.extent_W.max.y(), w.extent_W.max.z(), e.x(), e.y(), e.z(),
                  s.objects.size());
+    for (const auto& note : w.notes) std::fprintf(stderr, "ooe validate: %s\n", note.c_str());
   }
   for (const auto& warning : w.warnings)
     std::fprintf(stderr, "ooe validate: warning: %s: %s\n", s.source_path.c_str(), warning.c_str());

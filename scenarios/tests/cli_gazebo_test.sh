@@ -11,6 +11,9 @@ trap 'rm -rf "$TMP"' EXIT
 "$OOE" validate "$SRC/scenarios/gazebo_hall.yaml" > /dev/null 2> "$TMP/v.txt"
 grep -q "extent (-0.00, -0.00, -0.10) - (14.00, 10.00, 2.50) m" "$TMP/v.txt"
 test "$(grep -c warning "$TMP/v.txt" || true)" = 0
+# What was read: the hall, three crates, two tables, the pillars; 7 + 3 + 2 + 2 visuals; the sun.
+grep -q "sdf: 7 models, 14 visual geometries" "$TMP/v.txt"
+grep -q "sdf: model://sun: a light, nothing to draw" "$TMP/v.txt"
 "$OOE" sweep "$SRC/scenarios/gazebo_sweep.yaml" --out "$TMP/sweep" --quiet
 for p in ours aeos; do
   for s in 1 2; do
