@@ -4,12 +4,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <map>
-#include <mutex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -144,42 +141,6 @@ bool validName(const std::string& s) {
   return s != "." && s != "..";
 }
 
-// A user world mesh, loaded once per process: a sweep loads its world to validate the scenario,
-// again for the failed-trial skeleton, and once more in every forked worker (which inherits this
-// cache); a 2 M-triangle OBJ took ~4 s in assimp each time. Keyed by path, import options and the
-// file's size and modification time, so an edited file is read again.
-sim::TriangleMesh cachedWorldMesh(const std::string& path, const sim::MeshImportOptions& import) {
-  std::error_code ec;
-  const auto size = fs::file_size(path, ec);
-  const auto mtime = fs::last_write_time(path, ec).time_since_epoch().count();
-  char opts[64];
-  std::snprintf(opts, sizeof(opts), "|%s|%.17g|%llu|%lld", import.up_axis.c_str(), import.scale,
-                static_cast<unsigned long long>(size), static_cast<long long>(mtime));
-  const std::string key = path + opts;
-  static std::mutex mutex;
-  static std::map<std::string, sim::TriangleMesh> cache;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    const auto it = cache.find(key);
-    if (it != cache.end()) return it->second;
-  }
-  // Progress for big files (assimp reads ~20 MB/s of OBJ): nothing else moves meanwhile.
-  const bool big = size > 10'000'000;
-  const auto t0 = std::chrono::steady_clock::now();
-  if (big)
-    std::fprintf(stderr, "ooe: reading world mesh %s (%.0f MB)...\n", path.c_str(), size / 1e6);
-  sim::TriangleMesh mesh = sim::loadMesh(path, import);
-  if (big) {
-    std::fprintf(stderr, "ooe: world mesh %s: %zu triangles in %.1f s\n", path.c_str(),
-                 mesh.triangles.size(),
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::lock_guard<std::mutex> lock(mutex);
-  if (cache.size() >= 4) cache.erase(cache.begin());  // A few worlds per sweep at most.
-  cache[key] = mesh;
-  return mesh;
-}
-
 ComponentRegistry<WorldSource>& worldRegistry() {
   static ComponentRegistry<WorldSource> r([](ComponentRegistry<WorldSource>* b) {
     b->add("maze", [](const WorldSpec& w, const WorldSourceContext&) {
@@ -191,7 +152,7 @@ ComponentRegistry<WorldSource>& worldRegistry() {
       return WorldGeometry{std::move(building.mesh_W), std::move(building.wall_boxes_W), {}};
     });
     b->add("mesh", [](const WorldSpec& w, const WorldSourceContext&) {
-      return WorldGeometry{cachedWorldMesh(w.mesh, w.import), {}, {}};
+      return WorldGeometry{loadMeshFile(w.mesh, w.import), {}, {}};
     });
     b->add("sdf", [](const WorldSpec& w, const WorldSourceContext&) {
       SdfWorldInfo info;
@@ -377,8 +338,8 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
       }
     }
   }
+  std::vector<Eigen::Vector2d> poly;
   if (geometry_ok && !s.bounds_polygon_m.empty()) {
-    std::vector<Eigen::Vector2d> poly;
     for (size_t i = 0; i < s.bounds_polygon_m.size() && geometry_ok; ++i) {
       const auto& v = s.bounds_polygon_m[i];
       const std::string at = "vertex " + std::to_string(i);
@@ -406,15 +367,14 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
       geometry_ok = false;
     }
   }
-  if (geometry_ok && !s.bounds_polygon_m.empty() &&
-      !s.region().contains(Eigen::Vector3d(s.start_m[0], s.start_m[1], s.start_m[2]))) {
-    err("start_m", fmt3(s.start_m) + " is outside the bounds polygon (bounds_polygon_m)");
-    geometry_ok = false;
-  }
   if (geometry_ok &&
       !s.bounds().contains(Eigen::Vector3d(s.start_m[0], s.start_m[1], s.start_m[2]))) {
     err("start_m", fmt3(s.start_m) + " is outside the bounds " + fmt3(s.bounds_min_m) + " - " +
                        fmt3(s.bounds_max_m));
+    geometry_ok = false;
+  }
+  if (geometry_ok && !poly.empty() && !pointInPolygon(poly, s.start_m[0], s.start_m[1])) {
+    err("start_m", fmt3(s.start_m) + " is outside the bounds polygon (bounds_polygon_m)");
     geometry_ok = false;
   }
   if (!(s.mission_s > 0 && s.mission_s <= kMaxMissionS)) err("mission_s", "must be in (0, 1e6] s");

@@ -4,9 +4,12 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
+#include <mutex>
 #include <sstream>
 
 #include "ooe/common/numbers.h"
@@ -41,23 +44,12 @@ void scaleMesh(const Eigen::Vector3d& s, sim::TriangleMesh* mesh) {
   }
 }
 
-// A mesh file through assimp, loaded once per world (a model placed many times, one file).
-class MeshFiles {
- public:
-  const sim::TriangleMesh& get(const std::string& path, const std::string& up_axis) {
-    const std::string key = up_axis + "|" + path;
-    auto it = cache_.find(key);
-    if (it == cache_.end()) {
-      sim::MeshImportOptions import;
-      import.up_axis = up_axis == "auto" ? autoUpAxis(path) : up_axis;
-      it = cache_.emplace(key, sim::loadMesh(path, import)).first;
-    }
-    return it->second;
-  }
-
- private:
-  std::map<std::string, sim::TriangleMesh> cache_;
-};
+// Import options for a file with up axis z, y or auto (by its format).
+sim::MeshImportOptions importFor(const std::string& path, const std::string& up_axis) {
+  sim::MeshImportOptions import;
+  import.up_axis = up_axis == "auto" ? autoUpAxis(path) : up_axis;
+  return import;
+}
 
 // Unit primitives, CCW from outside with outward normals.
 sim::TriangleMesh cylinderMesh(double radius, double length) {
@@ -315,7 +307,7 @@ class SdfReader {
       positive(scale, e, "mesh <scale>", file);
       sim::TriangleMesh m;
       try {
-        m = meshes_.get(path, "auto");
+        m = loadMeshFile(path, importFor(path, "auto"));
       } catch (const InputError& err) {
         fail(file, e, err.what());
       }
@@ -476,7 +468,6 @@ class SdfReader {
 
   std::vector<std::string> model_path_;
   SdfWorldInfo* info_;
-  MeshFiles meshes_;
 };
 
 }  // namespace
@@ -519,14 +510,49 @@ std::string autoUpAxis(const std::string& path) {
   return ext == ".dae" || ext == ".zae" || ext == ".gltf" || ext == ".glb" ? "y" : "z";
 }
 
+sim::TriangleMesh loadMeshFile(const std::string& path, const sim::MeshImportOptions& import) {
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  const auto mtime = fs::last_write_time(path, ec).time_since_epoch().count();
+  char opts[64];
+  std::snprintf(opts, sizeof(opts), "|%s|%.17g|%llu|%lld", import.up_axis.c_str(), import.scale,
+                static_cast<unsigned long long>(size), static_cast<long long>(mtime));
+  const std::string key = path + opts;
+  static std::mutex mutex;
+  static std::map<std::string, sim::TriangleMesh> cache;
+  static size_t cached_triangles = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto it = cache.find(key);
+    if (it != cache.end()) return it->second;
+  }
+  // Progress for big files (assimp reads ~20 MB/s of OBJ): nothing else moves meanwhile.
+  const bool big = size > 10'000'000;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (big) std::fprintf(stderr, "ooe: reading mesh %s (%.0f MB)...\n", path.c_str(), size / 1e6);
+  sim::TriangleMesh mesh = sim::loadMesh(path, import);
+  if (big) {
+    std::fprintf(stderr, "ooe: mesh %s: %zu triangles in %.1f s\n", path.c_str(),
+                 mesh.triangles.size(),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::lock_guard<std::mutex> lock(mutex);
+  while (!cache.empty() && cached_triangles + mesh.triangles.size() > kMeshCacheTriangles) {
+    cached_triangles -= cache.begin()->second.triangles.size();
+    cache.erase(cache.begin());
+  }
+  cached_triangles += mesh.triangles.size();
+  cache[key] = mesh;
+  return mesh;
+}
+
 sim::TriangleMesh loadMeshParts(const std::vector<MeshPart>& parts) {
   sim::TriangleMesh out;
-  MeshFiles files;
   for (size_t i = 0; i < parts.size(); ++i) {
     const MeshPart& p = parts[i];
     sim::TriangleMesh m;
     try {
-      m = files.get(p.file, p.up_axis);
+      m = loadMeshFile(p.file, importFor(p.file, p.up_axis));
     } catch (const InputError& e) {
       throw InputError("parts[" + std::to_string(i) + "].file: " + e.what());
     }

@@ -40,6 +40,15 @@ Transformation poseFromXyzRpy(double x, double y, double z, double roll, double 
 // (.gltf, .glb), z for every other format.
 std::string autoUpAxis(const std::string& path);
 
+// A mesh file through sim::loadMesh, read once per process: a sweep loads its world to validate
+// the scenario, again for the failed-trial skeleton, and once more in every forked worker (which
+// inherits this cache); a 2 M-triangle OBJ took ~4 s in assimp each time, and an SDF world reads
+// every model's meshes. Keyed by path, import options and the file's size and modification time,
+// so an edited file is read again; up to kMeshCacheTriangles triangles are kept. Prints progress
+// for files over 10 MB. Throws as sim::loadMesh.
+sim::TriangleMesh loadMeshFile(const std::string& path, const sim::MeshImportOptions& import);
+inline constexpr size_t kMeshCacheTriangles = 8'000'000;  // ~200 MB of meshes.
+
 // The meshes of `parts`, each loaded through assimp, scaled, posed and appended in order. Throws
 // InputError naming parts[i] for a file that cannot be read.
 sim::TriangleMesh loadMeshParts(const std::vector<MeshPart>& parts);
