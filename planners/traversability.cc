@@ -18,8 +18,7 @@ Traversability::Traversability(const PlannerConfig& config, const Region& bounds
       floor_(config.floor_m),
       clearing_(config.clearing_radius_m),
       step_(config.check_step_m),
-      object_clearance_(config.object_clearance_m),
-      blind_below_(radius_ / std::tan(0.5 * config.camera_v_fov_deg * M_PI / 180.0)) {}
+      object_clearance_(config.object_clearance_m) {}
 
 void Traversability::setKeepOut(std::vector<Eigen::Vector3d> centres_W) {
   if (object_clearance_ <= 0) centres_W.clear();
@@ -64,9 +63,8 @@ double Traversability::keepOutDistance(const Eigen::Vector3d& p) const {
 namespace {
 
 // Unit directions to the 8 horizontal neighbours of a voxel: probes for unseen walls around a
-// point. Below the point a separate probe looks for unknown space only (see isTraversable); above
-// it none: the sky over a roofless world is never observed, and with the flight ceiling below the
-// wall tops walls are met sideways.
+// point. Vertical probes are left out: the space straight above the vehicle is rarely in its 50 deg
+// vertical FoV, and with the flight ceiling below the wall tops walls are met sideways.
 const std::array<Eigen::Vector3d, 8>& neighbourDirections() {
   static const std::array<Eigen::Vector3d, 8> dirs = [] {
     std::array<Eigen::Vector3d, 8> d;
@@ -143,27 +141,6 @@ bool Traversability::isTraversable(const MapView& map, const Eigen::Vector3d& p,
       // free voxels next to the wall read the distance to a farther surface).
       if (map.voxelClass(map.indexOf(probe)) != VoxelClass::kFree) return false;
     }
-  }
-  // Below: the top of a box or table just under the flight height is seen by the level camera
-  // only at grazing angles and can stay unknown, out of the ESDF. The voxels straight below, down
-  // to the full radius, are read: two or more unknown block the point (a solid obstacle's unseen
-  // top and its inside); one alone is a hole between the integrator's rays in free space. Occupied
-  // does not count: the floor under a vehicle at the flight floor is a surface the ESDF already
-  // measures. The column stops half a voxel above the bounds' bottom, where the ground lies.
-  // Around the start it is not read: a level camera sees the space radius_ below it only from
-  // radius_ / tan(v_fov / 2) away (1.3 m at Table I's 50 deg), so the ring around the take-off
-  // point stays unknown below, and the start is assumed clear there.
-  if ((p - start_).head<2>().norm() <= blind_below_) return true;
-  const double r = map.voxelSize();
-  const double lowest = bounds_.box.min.z() + 0.5 * r;
-  const int n = static_cast<int>(std::ceil(radius_ / r - 1e-9));
-  int unknown = 0;
-  for (int k = 1; k <= n; ++k) {
-    const double z = p.z() - k * r;
-    if (z < lowest) break;
-    if (map.voxelClass(map.indexOf(Eigen::Vector3d(p.x(), p.y(), z))) == VoxelClass::kUnknown &&
-        ++unknown >= 2)
-      return false;
   }
   return true;
 }

@@ -5,9 +5,7 @@
 // within clearing_radius_m of the start position (needed at start-up). Nor is space closer than
 // object_clearance_m to a voxel labelled as an object of interest (setKeepOut(): the planner knows
 // its map only, never the ground truth; a person's arms and head are thinner than the map's
-// voxels). Around an observed point, unknown or occupied space along 8 horizontal directions and
-// unknown space straight below (at half and full radius) make it non-traversable: the ESDF
-// measures distance to observed surfaces only. Segments are checked every check_step_m (5 cm).
+// voxels). Segments are checked every check_step_m (5 cm).
 
 #include <Eigen/Core>
 #include <vector>
@@ -65,8 +63,6 @@ class Traversability {
   Eigen::Vector3d ko_origin_ = Eigen::Vector3d::Zero();
   Eigen::Vector3i ko_dims_ = Eigen::Vector3i::Zero();
   std::vector<std::vector<int>> ko_cells_;
-  // Horizontal distance from the start within which unknown space below is not probed.
-  double blind_below_ = 0;
 };
 
 // Flight time [s] of a straight segment of length d under v_max / a_max (trapezoidal velocity

@@ -134,45 +134,5 @@ TEST(Traversability, KeepsClearOfLabelledObjects) {
   EXPECT_TRUE(t0.isSegmentTraversable(r.map, a, b));
 }
 
-// A box on the floor whose top the level camera has not seen: unknown space under the vehicle,
-// out of the ESDF, which the horizontal probes at flight height do not reach.
-TEST(Traversability, UnknownSpaceBelowBlocksExceptUnderTheStart) {
-  Room r;
-  const AlignedBox table{Eigen::Vector3d(2.6, 6.6, 0.0), Eigen::Vector3d(3.4, 7.4, 0.8)};
-  r.map.fillBox(table, VoxelClass::kUnknown);
-  r.map.updateEsdf();
-  PlannerConfig c;
-  const double radius = c.collision_radius_m + c.esdf_margin_m;  // 0.6 m.
-  Traversability t(c, r.bounds, Eigen::Vector3d(1, 1, 1));
-  // Over the table's middle at 1.2 m: the probe at full radius (0.6 m) is unknown.
-  const Eigen::Vector3d over(3.0, 7.0, 1.2);
-  double clearance = 0;
-  EXPECT_FALSE(t.isTraversable(r.map, over, &clearance));
-  EXPECT_GT(clearance, radius) << "the ESDF alone would let it pass";
-  // Higher, both probes (1.2 and 0.9 m) are above the unknown table top: traversable.
-  EXPECT_TRUE(t.isTraversable(r.map, Eigen::Vector3d(3.0, 7.0, 1.5)));
-  // Beside it (0.8 m from the table's edge), and along a segment across it.
-  EXPECT_TRUE(t.isTraversable(r.map, Eigen::Vector3d(4.2, 7.0, 1.2)));
-  EXPECT_FALSE(t.isSegmentTraversable(r.map, {1.5, 7.0, 1.2}, {4.5, 7.0, 1.2}));
-  EXPECT_TRUE(t.isSegmentTraversable(r.map, {1.5, 8.2, 1.2}, {4.5, 8.2, 1.2}));
-  // One unknown voxel below in free space is a hole between rays, not an obstacle.
-  Room hole;
-  hole.map.setClass(hole.map.indexOf({3.0, 7.0, 0.7}), VoxelClass::kUnknown);
-  EXPECT_TRUE(t.isTraversable(hole.map, Eigen::Vector3d(3.0, 7.0, 1.2)));
-  // Occupied space below is the ESDF's business, not the probe's: a floor layer under a vehicle
-  // 0.9 m up (0.7 m from the floor voxels' centres).
-  Room floor;
-  floor.map.fillBox({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(10, 10, 0.2)},
-                    VoxelClass::kOccupied);
-  floor.map.updateEsdf();
-  EXPECT_TRUE(t.isTraversable(floor.map, Eigen::Vector3d(3.0, 7.0, 0.9)));
-  // Around the start the level camera has not seen the space below (it sees radius_ below only
-  // from radius_ / tan(25 deg) = 1.29 m away): a start 1.0 m beside the table flies over it.
-  Traversability at_start(c, r.bounds, Eigen::Vector3d(3.0, 6.0, 1.2));
-  EXPECT_TRUE(at_start.isTraversable(r.map, over));
-  Traversability near_start(c, r.bounds, Eigen::Vector3d(3.0, 5.6, 1.2));  // 1.4 m away.
-  EXPECT_FALSE(near_start.isTraversable(r.map, over));
-}
-
 }  // namespace
 }  // namespace ooe::planners
