@@ -45,18 +45,26 @@ PlanResult FrontierPlanner::plan(const PlannerInput& input) {
   bool found = false;
   {
     ScopedTimer t(&stats.gain_ms);
-    for (int attempt = 0; attempt <= kMaxResearches; ++attempt) {
-      found = search_.searchReleasingKeepOut(*map, caster_.get(), &trav_, cur, 0.0, true, &g,
-                                             &search_stats_, &stats, mode);
-      // The goal just reached, chosen again: its frontier cannot be seen from there.
-      const bool again = found && goal_active_ &&
-                         (g.waypoints.back().position - cur.position).norm() <=
-                             config_.frontier_blacklist_radius_m &&
-                         (goal_W_ - cur.position).norm() <= config_.frontier_blacklist_radius_m;
-      if (!again) break;
-      search_.bar(cur.position);
-      goal_active_ = false;
-      found = false;
+    // The lattice; on the last try before the mission ends, then the map's voxel pitch: a gap
+    // the vehicle fits through (past a person, between furniture) can be narrower than the
+    // lattice's pitch threads. Each keeps clear of labelled voxels first, then not.
+    FrontierSearch* fine = failures_ >= 1 ? fineSearch(map->voxelSize()) : nullptr;
+    for (FrontierSearch* search : {&search_, fine}) {
+      if (search == nullptr || found) continue;
+      for (int attempt = 0; attempt <= kMaxResearches; ++attempt) {
+        found = search->searchReleasingKeepOut(*map, caster_.get(), &trav_, cur, 0.0, true, &g,
+                                               &search_stats_, &stats, mode);
+        // The goal just reached, chosen again: its frontier cannot be seen from there.
+        const bool again = found && goal_active_ &&
+                           (g.waypoints.back().position - cur.position).norm() <=
+                               config_.frontier_blacklist_radius_m &&
+                           (goal_W_ - cur.position).norm() <= config_.frontier_blacklist_radius_m;
+        if (!again) break;
+        search_.bar(cur.position);
+        if (fine_search_) fine_search_->bar(cur.position);
+        goal_active_ = false;
+        found = false;
+      }
     }
   }
   stats.collision_checks = trav_.checks() - checks0;
@@ -97,6 +105,16 @@ PlanResult FrontierPlanner::plan(const PlannerInput& input) {
   result.status = PlanStatus::kOk;
   result.message = "flying to the nearest frontier";
   return result;
+}
+
+FrontierSearch* FrontierPlanner::fineSearch(double voxel_size_m) {
+  if (config_.frontier_lattice_m <= voxel_size_m + 1e-9) return nullptr;
+  if (!fine_search_) {
+    PlannerConfig fine = config_;
+    fine.frontier_lattice_m = voxel_size_m;
+    fine_search_ = std::make_unique<FrontierSearch>(fine, context_.region());
+  }
+  return fine_search_.get();
 }
 
 }  // namespace ooe::planners

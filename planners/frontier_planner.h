@@ -12,7 +12,8 @@
 //     sensor sweep at each frontier), then search again.
 // A goal reached that is chosen again at once (its frontier cannot be observed from there) is
 // barred for the rest of the mission, as in the global layer of "ours". No reachable frontier
-// after one more look around: the mission ends `exhausted`. The object term is not used
+// after one more look around: a last search on the map's voxel pitch (a gap narrower than the
+// lattice's pitch threads), then the mission ends `exhausted`. The object term is not used
 // (object_gain_factor 0 by its preset, recorded in trial.json).
 
 #include <Eigen/Core>
@@ -44,7 +45,12 @@ class FrontierPlanner : public Planner {
   Traversability trav_;
   std::unique_ptr<VisibilityCaster> caster_;
   CachedMapView cache_;
+  // fine_search_, built on first use; nullptr where the lattice is already at the voxel pitch.
+  FrontierSearch* fineSearch(double voxel_size_m);
+
   FrontierSearch search_;
+  // The same search on the map's voxel pitch, the last try before the mission ends exhausted.
+  std::unique_ptr<FrontierSearch> fine_search_;
   FrontierSearchStats search_stats_;
   int turns_left_ = kQuarterTurns;  // The start is looked around from first.
   int failures_ = 0;                // Searches in a row without a goal.

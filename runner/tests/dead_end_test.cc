@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "ooe/runner/tests/temp_dir.h"
 #include "ooe/runner/trial.h"
 #include "ooe/scenarios/scenario.h"
@@ -15,7 +17,7 @@
 namespace ooe::runner {
 namespace {
 
-scenarios::Scenario uMaze() {
+scenarios::Scenario uMaze(double turn_x_m = 8.0) {
   scenarios::Scenario s;
   s.name = "u_maze";
   s.source_path = "/virtual/u_maze.yaml";
@@ -28,7 +30,7 @@ scenarios::Scenario uMaze() {
   s.mission_s = 300;
   scenarios::ObjectSpec turn;
   turn.id = "in_the_turn";
-  turn.position_m = {8.0, 2.5, 0.0};
+  turn.position_m = {turn_x_m, 2.5, 0.0};
   scenarios::ObjectSpec dead_end;
   dead_end.id = "in_the_dead_end";
   dead_end.position_m = {4.0, 1.0, 0.0};
@@ -51,6 +53,21 @@ TEST(DeadEnd, FineFrontierSearchThreadsAGapPastAPerson) {
     EXPECT_TRUE(r.found_s[1].has_value()) << "seed " << seed << ": " << r.message;
     EXPECT_GT(r.final_coverage, 0.99) << "seed " << seed << ": " << r.message;
   }
+}
+
+// The frontier baseline has the same last try. In maze_a (6 x 6 cells, no loops, people against
+// walls) its lattice alone left the last frontier unreached: every run ended exhausted with 83 %
+// observed and a person unfound (932 of 7220 lattice points reachable).
+TEST(DeadEnd, FrontierBaselineReachesTheLastFrontier) {
+  const scenarios::Scenario s =
+      scenarios::loadScenario(std::string(OOE_SOURCE_DIR) + "/scenarios/mazes/maze_a.yaml");
+  const testutil::TempDir dir("ooe_dead_end_frontier_test");
+  const TrialResult r = Trial(s, "frontier", 1).run(dir / "1");
+  ASSERT_NE(r.status, TrialStatus::kFailed) << r.message;
+  EXPECT_NE(r.status, TrialStatus::kCollided) << r.message;
+  for (size_t k = 0; k < r.found_s.size(); ++k)
+    EXPECT_TRUE(r.found_s[k].has_value()) << s.objects[k].id << ": " << r.message;
+  EXPECT_GT(r.final_coverage, 0.99) << r.message;
 }
 
 }  // namespace
