@@ -48,7 +48,9 @@ PlanResult FrontierPlanner::plan(const PlannerInput& input) {
     // The lattice; on the last try before the mission ends, then the map's voxel pitch: a gap
     // the vehicle fits through (past a person, between furniture) can be narrower than the
     // lattice's pitch threads. Each keeps clear of labelled voxels first, then not.
-    FrontierSearch* fine = failures_ >= 1 ? fineSearch(map->voxelSize()) : nullptr;
+    FrontierSearch* fine = failures_ >= 1 ? fineFrontierSearch(config_, context_.region(),
+                                                               map->voxelSize(), &fine_search_)
+                                          : nullptr;
     for (FrontierSearch* search : {&search_, fine}) {
       if (search == nullptr || found) continue;
       for (int attempt = 0; attempt <= kMaxResearches; ++attempt) {
@@ -105,16 +107,6 @@ PlanResult FrontierPlanner::plan(const PlannerInput& input) {
   result.status = PlanStatus::kOk;
   result.message = "flying to the nearest frontier";
   return result;
-}
-
-FrontierSearch* FrontierPlanner::fineSearch(double voxel_size_m) {
-  if (config_.frontier_lattice_m <= voxel_size_m + 1e-9) return nullptr;
-  if (!fine_search_) {
-    PlannerConfig fine = config_;
-    fine.frontier_lattice_m = voxel_size_m;
-    fine_search_ = std::make_unique<FrontierSearch>(fine, context_.region());
-  }
-  return fine_search_.get();
 }
 
 }  // namespace ooe::planners

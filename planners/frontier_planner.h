@@ -45,9 +45,6 @@ class FrontierPlanner : public Planner {
   Traversability trav_;
   std::unique_ptr<VisibilityCaster> caster_;
   CachedMapView cache_;
-  // fine_search_, built on first use; nullptr where the lattice is already at the voxel pitch.
-  FrontierSearch* fineSearch(double voxel_size_m);
-
   FrontierSearch search_;
   // The same search on the map's voxel pitch, the last try before the mission ends exhausted.
   std::unique_ptr<FrontierSearch> fine_search_;

@@ -361,4 +361,15 @@ bool FrontierSearch::searchReleasingKeepOut(const MapView& map, VisibilityCaster
   return found;
 }
 
+FrontierSearch* fineFrontierSearch(const PlannerConfig& config, const Region& bounds_W,
+                                   double voxel_size_m, std::unique_ptr<FrontierSearch>* fine) {
+  if (config.frontier_lattice_m <= voxel_size_m + 1e-9) return nullptr;
+  if (!*fine) {
+    PlannerConfig c = config;
+    c.frontier_lattice_m = voxel_size_m;
+    *fine = std::make_unique<FrontierSearch>(c, bounds_W);
+  }
+  return fine->get();
+}
+
 }  // namespace ooe::planners

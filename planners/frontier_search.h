@@ -27,6 +27,7 @@
 // Effort is bounded by the lattice size and the candidate count, never by time.
 
 #include <Eigen/Core>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -107,5 +108,11 @@ class FrontierSearch {
   CachedMapView search_cache_;                  // Memo of the gain casts of one search.
   bool search_cache_ready_ = false;
 };
+
+// The last try of a dead end: a search like config's on a lattice of the map's voxel pitch, where
+// a gap the vehicle fits through is narrower than the coarse lattice threads. Built into *fine on
+// first use; nullptr where config's lattice is already that fine.
+FrontierSearch* fineFrontierSearch(const PlannerConfig& config, const Region& bounds_W,
+                                   double voxel_size_m, std::unique_ptr<FrontierSearch>* fine);
 
 }  // namespace ooe::planners

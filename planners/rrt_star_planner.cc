@@ -453,13 +453,7 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
 }
 
 FrontierSearch* RrtStarPlanner::fineFrontier() {
-  if (config_.frontier_lattice_m <= map_->voxelSize() + 1e-9) return nullptr;
-  if (!fine_frontier_) {
-    PlannerConfig fine = config_;
-    fine.frontier_lattice_m = map_->voxelSize();
-    fine_frontier_ = std::make_unique<FrontierSearch>(fine, context_.region());
-  }
-  return fine_frontier_.get();
+  return fineFrontierSearch(config_, context_.region(), map_->voxelSize(), &fine_frontier_);
 }
 
 std::vector<TreeNodeInfo> RrtStarPlanner::tree() const {
