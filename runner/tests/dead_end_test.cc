@@ -17,7 +17,7 @@
 namespace ooe::runner {
 namespace {
 
-scenarios::Scenario uMaze(double turn_x_m = 8.0) {
+scenarios::Scenario uMaze() {
   scenarios::Scenario s;
   s.name = "u_maze";
   s.source_path = "/virtual/u_maze.yaml";
@@ -30,7 +30,7 @@ scenarios::Scenario uMaze(double turn_x_m = 8.0) {
   s.mission_s = 300;
   scenarios::ObjectSpec turn;
   turn.id = "in_the_turn";
-  turn.position_m = {turn_x_m, 2.5, 0.0};
+  turn.position_m = {8.0, 2.5, 0.0};
   scenarios::ObjectSpec dead_end;
   dead_end.id = "in_the_dead_end";
   dead_end.position_m = {4.0, 1.0, 0.0};
