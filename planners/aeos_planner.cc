@@ -99,8 +99,10 @@ PlanResult AeosPlanner::plan(const PlannerInput& input) {
       ScopedTimer t(&stats.sampling_ms);
       // In a prism, drawn again until inside (a box: the first draw is).
       for (int tries = 0; tries < kMaxRegionDraws; ++tries) {
-        goal = Eigen::Vector3d(uniform(rng_, b.min.x(), b.max.x()),
-                               uniform(rng_, b.min.y(), b.max.y()), uniform(rng_, z_lo, z_hi));
+        // Drawn z, y, x (see RrtStarPlanner's sampling: the same order on every compiler).
+        const double z = uniform(rng_, z_lo, z_hi);
+        const double y = uniform(rng_, b.min.y(), b.max.y());
+        goal = Eigen::Vector3d(uniform(rng_, b.min.x(), b.max.x()), y, z);
         if (insidePolygon(context_, goal)) break;
       }
       yaw = -kPi + 2.0 * kPi * uniform01(rng_);

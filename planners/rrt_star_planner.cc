@@ -170,8 +170,11 @@ void RrtStarPlanner::expandOnce(PlanStats* stats) {
     } else {
       // In a prism, drawn again until inside (a box: the first draw is).
       for (int tries = 0; tries < kMaxRegionDraws; ++tries) {
-        goal = Eigen::Vector3d(uniform(rng_, b.min.x(), b.max.x()),
-                               uniform(rng_, b.min.y(), b.max.y()), uniform(rng_, z_lo, z_hi));
+        // Drawn z, y, x: one statement per draw, as arguments of one call are unsequenced (GCC
+        // drew them right to left, and every result so far was made so).
+        const double z = uniform(rng_, z_lo, z_hi);
+        const double y = uniform(rng_, b.min.y(), b.max.y());
+        goal = Eigen::Vector3d(uniform(rng_, b.min.x(), b.max.x()), y, z);
         if (insidePolygon(context_, goal)) break;
       }
     }

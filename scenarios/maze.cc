@@ -213,7 +213,10 @@ std::vector<PersonPlacement> placePeople(const Maze& maze, int count, int start_
       const double x = lo < hi ? uniform(rng, lo, hi) : free.center()[a];
       return std::round(x * 1000.0) / 1000.0;  // Millimetres: tidy in scenario files.
     };
-    p.foot_W = Eigen::Vector3d(coord(0), coord(1), 0.0);
+    // y before x, one statement each: arguments of one call are unsequenced, and the committed
+    // scenarios were placed by GCC, which drew them right to left.
+    const double y = coord(1);
+    p.foot_W = Eigen::Vector3d(coord(0), y, 0.0);
     p.yaw_deg = std::round(uniform(rng, 0.0, 3600.0)) / 10.0;
     if (p.yaw_deg >= 360.0) p.yaw_deg = 0.0;
     out.push_back(p);
