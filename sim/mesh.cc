@@ -253,9 +253,15 @@ TriangleMesh clusterVertices(const TriangleMesh& mesh, double cell_m) {
   if (!(cell_m > 0)) return mesh;
   const size_t n = mesh.vertices.size();
   const bool normals = mesh.normals.size() == n && n > 0;
-  // 21 bits per axis around the origin: cells of 1 mm cover +-1 km.
+  // 21 bits per axis around the origin: cells of 1 mm cover +-1 km. A mesh reaching past that
+  // range in cells (or a cell so small that the index overflows) is left as it is: clustering
+  // only saves drawing time, and a wrapped key would merge far-apart vertices.
+  constexpr int64_t kOff = 1 << 20;
+  double max_abs = 0;
+  for (const Eigen::Vector3f& p : mesh.vertices)
+    max_abs = std::max(max_abs, static_cast<double>(p.cwiseAbs().maxCoeff()));
+  if (!(max_abs / cell_m < static_cast<double>(kOff - 1))) return mesh;
   auto key = [cell_m](const Eigen::Vector3f& p) {
-    constexpr int64_t kOff = 1 << 20;
     constexpr uint64_t kMask = (1u << 21) - 1;
     const auto axis = [&](float x) {
       return static_cast<uint64_t>(static_cast<int64_t>(std::floor(x / cell_m)) + kOff) & kMask;

@@ -47,7 +47,8 @@ TriangleMesh loadMesh(const std::string& path, const MeshImportOptions& options 
 // Vertex clustering (Rossignac & Borrel 1993): vertices in the same cell_m grid cell merge into
 // their mean (normals: normalised mean); triangles that collapse or repeat are dropped. Every
 // vertex moves by less than a cell diagonal; a mesh whose vertices are all in distinct cells comes
-// back unchanged. Deterministic (clusters numbered by first vertex). cell_m <= 0: a copy.
+// back unchanged. Deterministic (clusters numbered by first vertex). cell_m <= 0, or a mesh
+// reaching past 2^20 cells from the origin on an axis: a copy.
 TriangleMesh clusterVertices(const TriangleMesh& mesh, double cell_m);
 // Writes with assimp's exporter; the format follows the extension (.obj, .ply, .stl).
 // Throws ooe::InputError on failure.

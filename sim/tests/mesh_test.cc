@@ -98,5 +98,18 @@ TEST(ClusterVertices, DistinctCellsComeBackUnchangedAndZeroCellCopies) {
   EXPECT_EQ(clusterVertices(box, 5.0).numTriangles(), 0u);
 }
 
+TEST(ClusterVertices, CellIndicesPastTheKeyRangeLeaveTheMeshAsItIs) {
+  // 1e-300 m cells overflow a 64-bit index; 1 mm cells cover +-1 km, and this box reaches 3 km.
+  const TriangleMesh small = testing::makeBox({0.01, 0.01, 0.01}, {1.01, 0.51, 2.01});
+  const TriangleMesh far = testing::makeBox({2999.0, 0.0, 0.0}, {3000.0, 1.0, 1.0});
+  for (const auto& [mesh, cell] : {std::pair{&small, 1e-300}, std::pair{&far, 1e-3}}) {
+    const TriangleMesh out = clusterVertices(*mesh, cell);
+    ASSERT_EQ(out.vertices.size(), mesh->vertices.size()) << cell;
+    for (size_t i = 0; i < mesh->vertices.size(); ++i)
+      EXPECT_EQ(out.vertices[i], mesh->vertices[i]) << cell;
+    EXPECT_EQ(out.triangles, mesh->triangles) << cell;
+  }
+}
+
 }  // namespace
 }  // namespace ooe::sim
