@@ -14,6 +14,7 @@ option(OOE_BUILD_TESTS "Build the tests" ON)
 option(OOE_BUILD_BENCH "Build the benchmarks" ON)
 option(OOE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OOE_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang; implies OOE_SANITIZE)" OFF)
+option(OOE_UNITY_TESTS "Compile each module's tests as one translation unit" ON)
 
 add_compile_options(-Wall -Wextra)
 if(OOE_FUZZ)
@@ -68,7 +69,12 @@ if(OOE_BUILD_TESTS)
 endif()
 
 # ooe_add_tests(<module> <target-to-link> <sources...>): one gtest binary per module, test names
-# prefixed "<module>." so `ctest -R '^mapping'` runs one module's tests.
+# prefixed "<module>." so `ctest -R '^mapping'` runs one module's tests. With OOE_UNITY_TESTS (the
+# default) a module's test files compile as one unity translation unit: each file alone spent most
+# of its time in the front end (gtest, Eigen and our headers parsed and instantiated again), and
+# the test files were 45 % of the build's CPU time. A test file whose helpers share a name with another file's keeps them in a namespace
+# named after the file. -DOOE_UNITY_TESTS=OFF compiles one object per file (quicker rebuilds
+# while editing one test).
 function(ooe_add_tests module lib)
   if(NOT OOE_BUILD_TESTS)
     return()
@@ -77,6 +83,9 @@ function(ooe_add_tests module lib)
   add_executable(${target} ${ARGN})
   target_link_libraries(${target} PRIVATE ${lib} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE OOE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(OOE_UNITY_TESTS)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
   gtest_discover_tests(${target} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
                        WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 endfunction()

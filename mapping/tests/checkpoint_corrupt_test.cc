@@ -52,7 +52,7 @@ void operator delete(void* p, size_t) noexcept { std::free(p); }
 #pragma GCC diagnostic pop
 #endif
 
-namespace ooe::mapping {
+namespace ooe::mapping::checkpoint_corrupt_test {
 namespace {
 
 using Bytes = std::vector<uint8_t>;
@@ -340,4 +340,4 @@ TEST_F(CorruptCheckpoint, BothReadersRefuseANonFiniteTsdfValue) {
 }
 
 }  // namespace
-}  // namespace ooe::mapping
+}  // namespace ooe::mapping::checkpoint_corrupt_test

@@ -10,7 +10,7 @@
 #include "ooe/planners/grid_map.h"
 #include "ooe/planners/planner.h"
 
-namespace ooe::planners {
+namespace ooe::planners::frontier_planner_test {
 namespace {
 
 // A corridor along x in solid rock (y in [0.4, 2.4], z in [0.2, 2.5]) from x = 0.4 to 11.6, seen
@@ -131,4 +131,4 @@ TEST(FrontierPlanner, IsRegisteredWithoutTheObjectTerm) {
 }
 
 }  // namespace
-}  // namespace ooe::planners
+}  // namespace ooe::planners::frontier_planner_test

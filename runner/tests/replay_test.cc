@@ -24,7 +24,7 @@
 #include "ooe/scenarios/scenario.h"
 #include "ooe/sim/renderer.h"
 
-namespace ooe::runner {
+namespace ooe::runner::replay_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -308,4 +308,4 @@ TEST_F(ReplayTest, BadInputNamesTheFileOrField) {
 }
 
 }  // namespace
-}  // namespace ooe::runner
+}  // namespace ooe::runner::replay_test

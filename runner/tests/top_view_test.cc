@@ -8,7 +8,7 @@
 
 #include "ooe/common/status.h"
 
-namespace ooe::runner {
+namespace ooe::runner::top_view_test {
 namespace {
 
 const std::string kScenario = std::string(OOE_SOURCE_DIR) + "/scenarios/small_maze.yaml";
@@ -52,4 +52,4 @@ TEST(TopView, ShowsWallsFloorPeopleStartAndBoundsWhereTheyAre) {
 }
 
 }  // namespace
-}  // namespace ooe::runner
+}  // namespace ooe::runner::top_view_test

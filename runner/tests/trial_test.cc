@@ -18,7 +18,7 @@
 #include "ooe/runner/tests/temp_dir.h"
 #include "ooe/sim/collision.h"
 
-namespace ooe::runner {
+namespace ooe::runner::trial_test {
 namespace {
 namespace fs = std::filesystem;
 using planners::PlanResult;
@@ -353,4 +353,4 @@ TEST(Trial, UnknownPlannerIsAnInputError) {
 }
 
 }  // namespace
-}  // namespace ooe::runner
+}  // namespace ooe::runner::trial_test

@@ -15,7 +15,7 @@
 #include "ooe/scenarios/tests/box_util.h"
 #include "ooe/sim/mesh.h"
 
-namespace ooe::scenarios {
+namespace ooe::scenarios::maze_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -258,4 +258,4 @@ TEST(Maze, CorridorsMustBeTwoMetresWide) {
 }
 
 }  // namespace
-}  // namespace ooe::scenarios
+}  // namespace ooe::scenarios::maze_test

@@ -10,7 +10,7 @@
 #include "ooe/common/status.h"
 #include "ooe/scenarios/objects.h"
 
-namespace ooe::scenarios {
+namespace ooe::scenarios::mesh_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -189,4 +189,4 @@ TEST(Mesh, PointTriangleDistance) {
 }
 
 }  // namespace
-}  // namespace ooe::scenarios
+}  // namespace ooe::scenarios::mesh_test

@@ -11,7 +11,7 @@
 #include "ooe/scenarios/scenario.h"
 #include "ooe/scenarios/scenario_io.h"
 
-namespace ooe::scenarios {
+namespace ooe::scenarios::ranges_test {
 namespace {
 
 // parseScenario's message for `body` after a minimal header; "" when it is accepted.
@@ -187,4 +187,4 @@ TEST(Ranges, PeopleWhoClosePassagesAreNamed) {
 }
 
 }  // namespace
-}  // namespace ooe::scenarios
+}  // namespace ooe::scenarios::ranges_test

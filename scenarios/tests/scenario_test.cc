@@ -12,7 +12,7 @@
 #include "ooe/scenarios/maze.h"
 #include "ooe/scenarios/scenario_io.h"
 
-namespace ooe::scenarios {
+namespace ooe::scenarios::scenario_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -301,4 +301,4 @@ TEST(Scenario, MeshWorldLoadsRelativeToTheScenarioFile) {
 }
 
 }  // namespace
-}  // namespace ooe::scenarios
+}  // namespace ooe::scenarios::scenario_test

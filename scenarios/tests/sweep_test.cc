@@ -9,7 +9,7 @@
 
 #include "ooe/common/status.h"
 
-namespace ooe::scenarios {
+namespace ooe::scenarios::sweep_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -303,4 +303,4 @@ TEST(Sweep, OtherBadInput) {
 }
 
 }  // namespace
-}  // namespace ooe::scenarios
+}  // namespace ooe::scenarios::sweep_test
