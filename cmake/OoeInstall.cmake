@@ -70,5 +70,5 @@ if(OOE_BUILD_TESTS)
                    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_COMMAND}
                    ${CMAKE_CXX_COMPILER} "${CMAKE_GENERATOR}" ${CMAKE_MAKE_PROGRAM}
                    ${CMAKE_INSTALL_LIBDIR})
-  set_tests_properties(install.cmake_export PROPERTIES TIMEOUT 300)
+  set_tests_properties(install.cmake_export PROPERTIES TIMEOUT 300 LABELS e2e)
 endif()

@@ -72,7 +72,7 @@ if(OOE_BUILD_TESTS)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_plugin_test.sh $<TARGET_FILE:ooe>
                    ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ooe_test_plugin>
                    $<TARGET_FILE:ooe_test_not_a_plugin> $<TARGET_FILE:ooe_test_other_version>)
-  set_tests_properties(runner.cli.plugins PROPERTIES TIMEOUT 300)
+  set_tests_properties(runner.cli.plugins PROPERTIES TIMEOUT 300 LABELS e2e)
 endif()
 
 # CI's regression check: a small seeded sweep compared with results/baselines/ci_small_maze.json.
@@ -80,23 +80,25 @@ if(OOE_BUILD_TESTS)
   add_test(NAME runner.cli.ci_regression
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/ci_regress $<TARGET_FILE:ooe>
                    ${PROJECT_BINARY_DIR}/ci_regression)
-  set_tests_properties(runner.cli.ci_regression PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+  set_tests_properties(runner.cli.ci_regression PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS e2e)
   add_test(NAME runner.cli.merge_incomplete
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_merge_test.sh $<TARGET_FILE:ooe>
                    ${PROJECT_SOURCE_DIR})
+  set_tests_properties(runner.cli.merge_incomplete PROPERTIES LABELS e2e)
   add_test(NAME runner.cli.unwritable_output
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_output_test.sh $<TARGET_FILE:ooe>
                    ${PROJECT_SOURCE_DIR})
   add_test(NAME runner.cli.variants
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_variants_test.sh $<TARGET_FILE:ooe>
                    ${PROJECT_SOURCE_DIR})
+  set_tests_properties(runner.cli.variants PROPERTIES LABELS e2e)
   # A real one-node Slurm on localhost (scripts/slurm_local; needs root and the slurm/munge packages,
   # skipped without): a 2-task job array of --shard auto, merged and compared with the unsharded sweep.
   add_test(NAME runner.cli.slurm_array
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_slurm_test.sh $<TARGET_FILE:ooe>
                    ${PROJECT_SOURCE_DIR})
   set_tests_properties(runner.cli.slurm_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 360
-                                                         RUN_SERIAL TRUE)
+                                                         RUN_SERIAL TRUE LABELS e2e)
   add_test(NAME runner.cli.strict_arguments
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_strict_test.sh $<TARGET_FILE:ooe>
                    ${PROJECT_SOURCE_DIR})

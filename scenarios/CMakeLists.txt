@@ -30,10 +30,11 @@ if(OOE_BUILD_TESTS)
   add_test(NAME scenarios.cli.maze_and_validate
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:ooe>
                    ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenarios.cli.maze_and_validate PROPERTIES LABELS e2e)
 endif()
 if(OOE_BUILD_TESTS)
   add_test(NAME scenarios.cli.gazebo_sweep
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_gazebo_test.sh $<TARGET_FILE:ooe>
                    ${PROJECT_SOURCE_DIR})
-  set_tests_properties(scenarios.cli.gazebo_sweep PROPERTIES TIMEOUT 300)
+  set_tests_properties(scenarios.cli.gazebo_sweep PROPERTIES TIMEOUT 300 LABELS e2e)
 endif()
