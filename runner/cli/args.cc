@@ -142,10 +142,38 @@ std::vector<Command>& commandRegistry() {
   return registry;
 }
 
+namespace {
+
+// p relative to dir, as a scenario file's paths are read, when the two share a folder below the
+// root (a repository, a results tree); otherwise absolute: a file written to /tmp about a world
+// in a checkout keeps loading where it is.
+std::string relativeTo(const std::string& p, const std::filesystem::path& dir) {
+  if (p.empty()) return p;
+  const std::filesystem::path abs = std::filesystem::absolute(p).lexically_normal();
+  auto a = abs.begin(), d = dir.begin();
+  int shared = 0;
+  for (; a != abs.end() && d != dir.end() && *a == *d; ++a, ++d) ++shared;
+  const std::filesystem::path rel = abs.lexically_relative(dir);
+  // shared counts the root: a common folder below it needs two.
+  return shared < 2 || rel.empty() ? abs.string() : rel.generic_string();
+}
+
+}  // namespace
+
 void writeScenarioWithPeople(const scenarios::Scenario& scenario, const std::string& path,
                              const std::string& how) {
-  const std::string yaml = scenarios::toYaml(scenario);
-  scenarios::parseScenario(yaml, path, std::filesystem::absolute(path).parent_path().string());
+  // World and mesh paths relative to the written file's folder: the scenario and its world can
+  // move together (another clone, a cluster node's checkout) and still load.
+  const std::filesystem::path dir =
+      std::filesystem::absolute(path).parent_path().lexically_normal();
+  scenarios::Scenario s = scenario;
+  s.world.mesh = relativeTo(s.world.mesh, dir);
+  s.world.file = relativeTo(s.world.file, dir);
+  for (auto& d : s.world.model_path) d = relativeTo(d, dir);
+  for (auto& part : s.world.parts) part.file = relativeTo(part.file, dir);
+  for (auto& o : s.objects) o.mesh = relativeTo(o.mesh, dir);
+  const std::string yaml = scenarios::toYaml(s);
+  scenarios::parseScenario(yaml, path, dir.string());
   runner::writeFileAtomic(path, yaml);
   std::printf("wrote %s: scenario '%s' with %zu people (%s)\n", path.c_str(), scenario.name.c_str(),
               scenario.objects.size(), how.c_str());

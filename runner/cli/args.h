@@ -49,7 +49,9 @@ std::vector<double> parsePose(const std::string& text, const std::string& what);
 
 // Writes the scenario resolved (every default filled in) to `path`, atomically, after checking
 // that the text loads there (validation included); prints "wrote PATH: scenario 'NAME' with N
-// people (HOW)" and each object's foot point and heading. For `ooe maze` and `ooe place`.
+// people (HOW)" and each object's foot point and heading. World and mesh paths are written
+// relative to the file's folder, or absolute where the two share no folder below the root. For
+// `ooe maze` and `ooe place`.
 void writeScenarioWithPeople(const scenarios::Scenario& scenario, const std::string& path,
                              const std::string& how);
 

@@ -49,7 +49,6 @@ int runPlace(int argc, char** argv) {
 
   ooe::scenarios::Scenario s = ooe::scenarios::loadScenario(path);
   s.objects = ooe::scenarios::placePeople(s, pc);
-  // Mesh paths in the resolved scenario are absolute: it loads from the folder it is written to.
   ooe::cli::writeScenarioWithPeople(
       s, out,
       "mode " + pc.mode + ", seed " + std::to_string(static_cast<unsigned long long>(pc.seed)));

@@ -1,8 +1,14 @@
 #include "ooe/runner/cli/args.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "ooe/common/status.h"
+#include "ooe/scenarios/scenario.h"
 
 namespace ooe::cli {
 namespace {
@@ -73,6 +79,45 @@ TEST(Args, NonFiniteAndOutOfRangeNumbersAreInputErrors) {
   EXPECT_THROW(parsePose("1e308,1,1,0", "--pose"), InputError);
   EXPECT_THROW(parsePose("1,1,1,1e308", "--pose"), InputError);
   EXPECT_EQ(parsePose("-10000,2.5,1.2,-360", "--pose")[0], -10000.0);
+}
+
+// `ooe place` and `ooe maze --scenario-out` write world paths relative to the written file, so a
+// folder holding a scenario and its world can be moved (another clone, a cluster node) and loads.
+TEST(WriteScenarioWithPeople, WorldPathsAreRelativeSoTheFolderCanMove) {
+  namespace fs = std::filesystem;
+  const fs::path tmp = fs::temp_directory_path() / ("ooe_args_" + std::to_string(::getpid()));
+  const fs::path a = tmp / "a", b = tmp / "b";
+  fs::remove_all(tmp);
+  fs::create_directories(a / "worlds");
+  const fs::path src = fs::path(OOE_SOURCE_DIR) / "scenarios";
+  fs::copy(src / "real_flight_room.yaml", a / "room.yaml");
+  fs::copy(src / "worlds" / "real_flight_room", a / "worlds" / "real_flight_room",
+           fs::copy_options::recursive);
+  const scenarios::Scenario s = scenarios::loadScenario((a / "room.yaml").string());
+  ASSERT_EQ(s.world.file, (a / "worlds/real_flight_room/room.world").string());
+  writeScenarioWithPeople(s, (a / "placed" / "room.yaml").string(), "test");
+  std::ifstream in(a / "placed" / "room.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find("file: \"../worlds/real_flight_room/room.world\""), std::string::npos)
+      << text.str().substr(0, 800);
+  // No absolute path left but the provenance comment naming the source file.
+  const std::string body = text.str().substr(text.str().find("\nname:"));
+  EXPECT_EQ(body.find(a.string()), std::string::npos);
+
+  fs::rename(a, b);
+  const scenarios::Scenario moved = scenarios::loadScenario((b / "placed" / "room.yaml").string());
+  EXPECT_EQ(moved.world.file, (b / "worlds/real_flight_room/room.world").string());
+  const scenarios::LoadedWorld w = scenarios::loadWorld(moved);
+  EXPECT_FALSE(w.world_mesh_W.vertices.empty());
+  EXPECT_EQ(w.objects.size(), s.objects.size());
+
+  // Written away from the world (the checkout's scenario into the temporary folder): it loads.
+  const scenarios::Scenario repo =
+      scenarios::loadScenario((src / "real_flight_room.yaml").string());
+  writeScenarioWithPeople(repo, (tmp / "elsewhere.yaml").string(), "test");
+  EXPECT_EQ(scenarios::loadScenario((tmp / "elsewhere.yaml").string()).world.file, repo.world.file);
+  fs::remove_all(tmp);
 }
 
 }  // namespace
