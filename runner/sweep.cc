@@ -24,6 +24,7 @@
 
 #include "ooe/common/numbers.h"
 #include "ooe/common/status.h"
+#include "ooe/runner/plugin.h"
 #include "ooe/runner/provenance.h"
 
 namespace ooe::runner {
@@ -353,6 +354,29 @@ class FolderLock {
   int fd_ = -1;
 };
 }  // namespace
+
+void loadManifestPlugins(const std::string& out_dir) {
+  const std::string path = out_dir + "/manifest.json";
+  std::error_code ec;
+  if (!fs::exists(path, ec) || !loadedPlugins().empty()) return;
+  const Json manifest = readJson(path);
+  const Json provenance = manifest.value("provenance", Json::object());
+  if (!provenance.is_object() || !provenance.contains("plugins")) return;
+  const Json& plugins = provenance["plugins"];
+  if (!plugins.is_array()) throw InputError(path + ": provenance.plugins: expected a list");
+  for (const Json& p : plugins) {
+    const std::string lib = p.is_object() ? p.value("path", std::string()) : std::string();
+    if (lib.empty()) throw InputError(path + ": provenance.plugins: an entry without a path");
+    std::fprintf(stderr, "ooe sweep: resuming with plugin %s (from %s)\n", lib.c_str(),
+                 path.c_str());
+    try {
+      loadPlugin(lib);
+    } catch (const InputError& e) {
+      throw InputError(path + ": the sweep was run with a plugin that does not load now (" +
+                       e.what() + "); rebuild it there, or pass --plugin with its new path");
+    }
+  }
+}
 
 SweepReport runSweep(const SweepPlan& plan, const TrialFunction& trial,
                      const SweepOptions& options) {

@@ -98,6 +98,12 @@ Json comparableTrialJson(const Json& trial);
 Json failedTrialJson(const scenarios::TrialSpec& spec, const Json& skeleton,
                      const std::string& message, double wall_s);
 
+// For a resume: loads again the plugins that the sweep in out_dir was run with (its manifest's
+// provenance.plugins), unless plugins are loaded already (a --plugin given: the user's choice), so
+// that a resumed or requeued sweep needs no repeated --plugin; names each on stderr. Nothing when
+// out_dir has no manifest. Throws InputError naming the manifest for a plugin that does not load.
+void loadManifestPlugins(const std::string& out_dir);
+
 // Runs the shard's trials. Throws InputError when out_dir already holds another sweep (or any
 // results without resume/overwrite).
 SweepReport runSweep(const SweepPlan& plan, const TrialFunction& trial,

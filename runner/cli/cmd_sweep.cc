@@ -26,7 +26,9 @@ constexpr const char* kUsage =
     "  --jobs N        worker processes at once (default: the CPUs this process may run on,\n"
     "                  its affinity mask as taskset or a Slurm allocation sets it, or\n"
     "                  SLURM_CPUS_PER_TASK where that is set and smaller)\n"
-    "  --resume        skip trials whose trial.json is complete; rerun the rest\n"
+    "  --resume        skip trials whose trial.json is complete; rerun the rest (plugins the\n"
+    "                  sweep was run with are loaded again from DIR/manifest.json when no\n"
+    "                  --plugin is given)\n"
     "  --retry-failed  with --resume, also rerun trials recorded as failed\n"
     "  --shard I/N     run only trials with grid index % N == I-1 (cluster job arrays: one shard\n"
     "                  per task, each with its own --out; join them with `ooe merge`)\n"
@@ -70,6 +72,7 @@ int runSweepCommand(int argc, char** argv) {
   }
   opt.progress = args.has("progress") ? 1 : args.has("quiet") ? 0 : -1;
 
+  if (opt.resume) ooe::runner::loadManifestPlugins(opt.out_dir);
   const ooe::runner::LoadedSweep loaded =
       ooe::runner::loadSweepPlan(sweep_path, args.getAll("set"));
   const ooe::runner::SweepReport rep =

@@ -84,6 +84,22 @@ grep -q '"time_s": [0-9]' "$TMP/out/trials/hall/ours/1/trial.json" ||
 # Resume: nothing left to run (the plugin is loaded again by the sweep file).
 "$OOE" sweep "$TMP/sweep.yaml" --out "$TMP/out" --resume --quiet > "$TMP/resume.txt" 2>&1 ||
   { cat "$TMP/resume.txt" >&2; fail "resume failed"; }
+# A sweep given the plugin by --plugin alone resumes without it: the manifest names it.
+grep -v "^plugins:" "$TMP/sweep.yaml" | sed "s/seeds: \[1, 2\]/seeds: [1]/" > "$TMP/sweep_cli.yaml"
+"$OOE" sweep "$TMP/sweep_cli.yaml" --plugin "$PLUGIN" --out "$TMP/out_cli" --quiet > /dev/null 2>&1 ||
+  fail "sweep with --plugin failed"
+rm -r "$TMP/out_cli/trials/hall/random_hop/1"
+"$OOE" sweep "$TMP/sweep_cli.yaml" --out "$TMP/out_cli" --resume --quiet > "$TMP/resume_cli.txt" 2>&1 ||
+  { cat "$TMP/resume_cli.txt" >&2; fail "resume without --plugin failed"; }
+grep -q "resuming with plugin .*$(basename "$PLUGIN")" "$TMP/resume_cli.txt" ||
+  fail "resume did not say it loaded the plugin: $(cat "$TMP/resume_cli.txt")"
+grep -q '"status": "completed"' "$TMP/out_cli/trials/hall/random_hop/1/trial.json" ||
+  fail "resumed random_hop/1 did not complete"
+# A recorded plugin that no longer loads is refused, naming the manifest.
+sed "s|$PLUGIN|$TMP/gone.so|" "$TMP/out_cli/manifest.json" > "$TMP/m.json" &&
+  mv "$TMP/m.json" "$TMP/out_cli/manifest.json"
+expect_error 2 "out_cli/manifest.json: the sweep was run with a plugin that does not load now" \
+  "$OOE" sweep "$TMP/sweep_cli.yaml" --out "$TMP/out_cli" --resume
 # Results need no plugin to be read.
 "$OOE" analyze "$TMP/out" > "$TMP/analyze.txt" 2>&1 || { cat "$TMP/analyze.txt" >&2; fail "analyze"; }
 grep -q "ours vs random_hop:" "$TMP/analyze.txt" || fail "analyze: $(cat "$TMP/analyze.txt")"
