@@ -470,6 +470,8 @@ Scenario readScenarioNode(const YAML::Node& root, const std::string& file,
   for (auto& d : s.world.model_path) d = resolvePath(d, base_dir);
   for (auto& p : s.world.parts) p.file = resolvePath(p.file, base_dir);
   for (auto& o : s.objects) o.mesh = resolvePath(o.mesh, base_dir);
+  s.detector.dnn.model_path = resolvePath(s.detector.dnn.model_path, base_dir);
+  s.detector.dnn.config_path = resolvePath(s.detector.dnn.config_path, base_dir);
   validateScenario(s, root, &sink);
   if (!sink.errors.empty()) throw InputError(sink.joined());
   return s;

@@ -9,8 +9,9 @@
 
 namespace ooe::scenarios {
 
-// Reads and validates a scenario from YAML text; `file` names it in errors, relative mesh paths
-// resolve against base_dir. Throws InputError as loadScenario does.
+// Reads and validates a scenario from YAML text; `file` names it in errors, relative paths (world
+// and object meshes, world files and model folders, the DNN detector's network files) resolve
+// against base_dir. Throws InputError as loadScenario does.
 Scenario parseScenario(const std::string& yaml_text, const std::string& file,
                        const std::string& base_dir);
 // The same from a parsed node.

@@ -172,6 +172,8 @@ void writeScenarioWithPeople(const scenarios::Scenario& scenario, const std::str
   for (auto& d : s.world.model_path) d = relativeTo(d, dir);
   for (auto& part : s.world.parts) part.file = relativeTo(part.file, dir);
   for (auto& o : s.objects) o.mesh = relativeTo(o.mesh, dir);
+  s.detector.dnn.model_path = relativeTo(s.detector.dnn.model_path, dir);
+  s.detector.dnn.config_path = relativeTo(s.detector.dnn.config_path, dir);
   const std::string yaml = scenarios::toYaml(s);
   scenarios::parseScenario(yaml, path, dir.string());
   runner::writeFileAtomic(path, yaml);

@@ -256,6 +256,19 @@ TEST(Scenario, ToYamlRoundTripsEveryField) {
   EXPECT_EQ(back.planner.aeos_tau, 1e5);
 }
 
+TEST(Scenario, DnnNetworkFilesResolveAgainstTheScenarioFolderLikeMeshes) {
+  const std::string y =
+      "name: t\nworld: {type: maze, maze: {rows: 1, cols: 2}}\nbounds_min_m: [0, 0, 0]\n"
+      "bounds_max_m: [5, 2.5, 2.5]\nstart_m: [1.25, 1.25, 1.2]\n"
+      "detector: {type: dnn, dnn: {model_path: nets/yolo.weights, config_path: nets/yolo.cfg}}\n";
+  const Scenario s = parseScenario(y, "t.yaml", "/data/study");
+  EXPECT_EQ(s.detector.dnn.model_path, "/data/study/nets/yolo.weights");
+  EXPECT_EQ(s.detector.dnn.config_path, "/data/study/nets/yolo.cfg");
+  const std::string abs = y.substr(0, y.find("detector:")) +
+                          "detector: {type: dnn, dnn: {model_path: /models/a.onnx}}\n";
+  EXPECT_EQ(parseScenario(abs, "t.yaml", "/data/study").detector.dnn.model_path, "/models/a.onnx");
+}
+
 TEST(Scenario, MeshWorldLoadsRelativeToTheScenarioFile) {
   MazeConfig c;
   c.rows = 2;
