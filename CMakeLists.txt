@@ -72,9 +72,9 @@ endif()
 # prefixed "<module>." so `ctest -R '^mapping'` runs one module's tests. With OOE_UNITY_TESTS (the
 # default) a module's test files compile as one unity translation unit: each file alone spent most
 # of its time in the front end (gtest, Eigen and our headers parsed and instantiated again), and
-# the test files were 45 % of the build's CPU time. A test file whose helpers share a name with another file's keeps them in a namespace
-# named after the file. -DOOE_UNITY_TESTS=OFF compiles one object per file (quicker rebuilds
-# while editing one test).
+# the test files were 45 % of the build's CPU time. A test file whose helpers share a name with
+# another file's keeps them in a namespace named after the file. -DOOE_UNITY_TESTS=OFF compiles
+# one object per file (quicker rebuilds while editing one test).
 function(ooe_add_tests module lib)
   if(NOT OOE_BUILD_TESTS)
     return()

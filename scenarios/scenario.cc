@@ -455,6 +455,16 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& file,
   return readScenarioNode(root, file, base_dir);
 }
 
+void forEachPath(Scenario* s, const std::function<void(std::string*)>& f) {
+  f(&s->world.mesh);
+  f(&s->world.file);
+  for (auto& d : s->world.model_path) f(&d);
+  for (auto& p : s->world.parts) f(&p.file);
+  for (auto& o : s->objects) f(&o.mesh);
+  f(&s->detector.dnn.model_path);
+  f(&s->detector.dnn.config_path);
+}
+
 Scenario readScenarioNode(const YAML::Node& root, const std::string& file,
                           const std::string& base_dir) {
   ErrorSink sink{file, {}};
@@ -465,13 +475,7 @@ Scenario readScenarioNode(const YAML::Node& root, const std::string& file,
   if (!sink.errors.empty()) throw InputError(sink.joined());
   s.source_path = file;
   s.base_dir = base_dir;
-  s.world.mesh = resolvePath(s.world.mesh, base_dir);
-  s.world.file = resolvePath(s.world.file, base_dir);
-  for (auto& d : s.world.model_path) d = resolvePath(d, base_dir);
-  for (auto& p : s.world.parts) p.file = resolvePath(p.file, base_dir);
-  for (auto& o : s.objects) o.mesh = resolvePath(o.mesh, base_dir);
-  s.detector.dnn.model_path = resolvePath(s.detector.dnn.model_path, base_dir);
-  s.detector.dnn.config_path = resolvePath(s.detector.dnn.config_path, base_dir);
+  forEachPath(&s, [&](std::string* p) { *p = resolvePath(*p, base_dir); });
   validateScenario(s, root, &sink);
   if (!sink.errors.empty()) throw InputError(sink.joined());
   return s;

@@ -240,6 +240,11 @@ double floorHeight(const Scenario& scenario, const AlignedBox& world_extent_W);
 // where a person narrowed a corridor below it, every planner ended exhausted short of the rest).
 sim::FlightSpaceConfig flightSpaceConfig(const Scenario& scenario);
 
+// Calls f on every file path the scenario holds (world mesh and file, model folders, mesh parts,
+// object meshes, the DNN detector's network files): the one list that reading resolves against
+// the scenario's folder and that writing makes relative again.
+void forEachPath(Scenario* scenario, const std::function<void(std::string*)>& f);
+
 // Reads and validates a scenario file. Throws InputError "FILE:LINE: KEY: message" for unknown
 // keys, wrong types, invalid values (Config::isValid), missing meshes, a start pose outside the
 // bounds or inside a wall.

@@ -167,13 +167,7 @@ void writeScenarioWithPeople(const scenarios::Scenario& scenario, const std::str
   const std::filesystem::path dir =
       std::filesystem::absolute(path).parent_path().lexically_normal();
   scenarios::Scenario s = scenario;
-  s.world.mesh = relativeTo(s.world.mesh, dir);
-  s.world.file = relativeTo(s.world.file, dir);
-  for (auto& d : s.world.model_path) d = relativeTo(d, dir);
-  for (auto& part : s.world.parts) part.file = relativeTo(part.file, dir);
-  for (auto& o : s.objects) o.mesh = relativeTo(o.mesh, dir);
-  s.detector.dnn.model_path = relativeTo(s.detector.dnn.model_path, dir);
-  s.detector.dnn.config_path = relativeTo(s.detector.dnn.config_path, dir);
+  scenarios::forEachPath(&s, [&](std::string* p) { *p = relativeTo(*p, dir); });
   const std::string yaml = scenarios::toYaml(s);
   scenarios::parseScenario(yaml, path, dir.string());
   runner::writeFileAtomic(path, yaml);
