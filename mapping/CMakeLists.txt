@@ -2,6 +2,7 @@ add_library(ooe_mapping
   checkpoint.cc
   config.cc
   esdf.cc
+  object_hypotheses.cc
   ply.cc
   semantic_map.cc
   wavefront.cc)
@@ -13,6 +14,7 @@ ooe_add_tests(mapping ooe::mapping
   tests/tsdf_test.cc
   tests/esdf_test.cc
   tests/wavefront_test.cc
+  tests/object_hypotheses_test.cc
   tests/checkpoint_test.cc
   tests/checkpoint_corrupt_test.cc)
 # The PLY test reads the export with assimp, as a user's tools would (test only: mapping/ itself

@@ -3,7 +3,7 @@
 //
 // File layout (little-endian):
 //   char[8]  magic "OOEMAP\r\n"
-//   u32      format version (kVersion = 2; load() reads 1 and 2)
+//   u32      format version (kVersion = 3; load() reads 1, 2 and 3)
 //   f64      voxel size [m]
 //   u32      voxels per block side
 //   u64      payload size, uncompressed
@@ -17,10 +17,12 @@
 //         of byte i / 8 = voxel i, linear index x + n (y + n z)), then their distances and their
 //         weights as f32 in voxel order, each array byte-planar;
 //       version 1: all n^3 distances and n^3 weights as f32, each array byte-planar
+//     (versions 2 and 3 store the blocks alike)
 //     (byte-planar: all first bytes, then all second bytes, ...: zlib finds the redundancy of the
 //     float exponents)
 //     u32 labelled voxel count, then per voxel (sorted): i32 x, y, z; u16 label; u8 frontier;
-//         f32 confidence; f32 direction x, y, z
+//         f32 confidence; f32 direction x, y, z; version 3 adds u16 detections, f32 first and
+//         last labelling time [s] (-1: unknown; versions 1-2 load with 0 detections, times -1)
 // The reader trusts no length (a corrupt or hostile file must fail fast and small): the payload
 // sizes are checked against the file's bytes, the declared uncompressed size against zlib's
 // 1032:1 ceiling and kMaxPayloadBytes, the stream is inflated into a buffer grown with the bytes
@@ -52,7 +54,7 @@ namespace ooe::mapping {
 namespace {
 
 constexpr char kMagic[8] = {'O', 'O', 'E', 'M', 'A', 'P', '\r', '\n'};
-constexpr uint32_t kVersion = 2;
+constexpr uint32_t kVersion = 3;
 constexpr size_t kHeaderBytes = 8 + 4 + 8 + 4 + 8 + 8 + 4;
 // Deflate codes at most 258 bytes in 2 bits: no stream expands more than this.
 constexpr uint64_t kMaxDeflateRatio = 1032;
@@ -60,8 +62,10 @@ constexpr uint64_t kMaxDeflateRatio = 1032;
 constexpr uint64_t kMaxPayloadBytes = uint64_t{1} << 30;
 // Config field count, block count and label count: the smallest valid payload.
 constexpr uint64_t kMinPayloadBytes = 12;
-// Per labelled voxel: i32 x 3, u16 label, u8 frontier, f32 confidence, f32 direction x 3.
-constexpr size_t kLabelledVoxelBytes = 12 + 2 + 1 + 4 + 12;
+// Per labelled voxel: i32 x 3, u16 label, u8 frontier, f32 confidence, f32 direction x 3; version
+// 3: u16 detections, f32 first and last time.
+constexpr size_t kLabelledVoxelBytesV2 = 12 + 2 + 1 + 4 + 12;
+constexpr size_t kLabelledVoxelBytes = kLabelledVoxelBytesV2 + 2 + 4 + 4;
 
 class Writer {
  public:
@@ -327,7 +331,7 @@ Status SemanticMap::save(const std::string& path) const {
   // Reserve the payload once (growing a multi-MB buffer copied and zeroed it repeatedly).
   const size_t mask_bytes = static_cast<size_t>(m.n3 + 7) / 8;
   w.buf.reserve(w.buf.size() + 4 + sorted.size() * (16 + mask_bytes) + observed * 8 + 4 +
-                labelled.size() * 31);
+                labelled.size() * kLabelledVoxelBytes);
   std::vector<float> dist, weight;
   dist.reserve(m.n3);
   weight.reserve(m.n3);
@@ -361,6 +365,9 @@ Status SemanticMap::save(const std::string& path) const {
     w.put<uint8_t>(s->frontier);
     w.put<float>(s->confidence);
     for (float d : s->direction) w.put<float>(d);
+    w.put<uint16_t>(s->detections);
+    w.put<float>(s->first_s);
+    w.put<float>(s->last_s);
   }
 
   // Level 1 with run-length matching only (Z_RLE): the byte planes of distances and weights are
@@ -521,10 +528,11 @@ SemanticMap SemanticMap::read(const std::string& path, std::vector<LabelledVoxel
     }
   }
   const uint32_t num_labelled = r.get<uint32_t>("label count");
+  const size_t label_bytes = h.version >= 3 ? kLabelledVoxelBytes : kLabelledVoxelBytesV2;
   // The labels end the payload: their count must fill it exactly.
-  if (static_cast<uint64_t>(num_labelled) * kLabelledVoxelBytes != r.remaining())
+  if (static_cast<uint64_t>(num_labelled) * label_bytes != r.remaining())
     corrupt(path, "label count " + std::to_string(num_labelled) + " needs " +
-                      std::to_string(static_cast<uint64_t>(num_labelled) * kLabelledVoxelBytes) +
+                      std::to_string(static_cast<uint64_t>(num_labelled) * label_bytes) +
                       " payload bytes, " + std::to_string(r.remaining()) + " remain");
   std::unordered_set<uint64_t> label_keys;
   label_keys.reserve(num_labelled);
@@ -543,10 +551,19 @@ SemanticMap SemanticMap::read(const std::string& path, std::vector<LabelledVoxel
     s.frontier = r.get<uint8_t>("labelled voxel");
     s.confidence = r.get<float>("labelled voxel");
     for (float& d : s.direction) d = r.get<float>("labelled voxel");
+    if (h.version >= 3) {
+      s.detections = r.get<uint16_t>("labelled voxel");
+      s.first_s = r.get<float>("labelled voxel");
+      s.last_s = r.get<float>("labelled voxel");
+    }
     if (s.label == 0) corrupt(path, "label 0 stored");
     if (!std::isfinite(s.confidence) || !std::isfinite(s.direction[0]) ||
-        !std::isfinite(s.direction[1]) || !std::isfinite(s.direction[2]))
+        !std::isfinite(s.direction[1]) || !std::isfinite(s.direction[2]) ||
+        !std::isfinite(s.first_s) || !std::isfinite(s.last_s))
       corrupt(path, "non-finite label value");
+    // Unknown times are stored as -1; anything else below 0 is no time.
+    if ((s.first_s < 0 && s.first_s != kNoTime) || (s.last_s < 0 && s.last_s != kNoTime))
+      corrupt(path, "negative labelling time");
     if (labels_only != nullptr) {
       labels_only->push_back(m.labelledOf(v, s));
       continue;

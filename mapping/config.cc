@@ -40,6 +40,9 @@ bool MapConfig::isValid(std::string* why) const {
   if (!(frontier_projection_max_m >= 0))
     return invalid(why, "frontier_projection_max_m", "must be >= 0");
   if (wavefront_max_voxels < 1) return invalid(why, "wavefront_max_voxels", "must be >= 1");
+  if (wavefront_seed_pixels < 1 || wavefront_seed_pixels > kMaxWavefrontSeedPixels)
+    return invalid(why, "wavefront_seed_pixels",
+                   "must be in [1, " + std::to_string(kMaxWavefrontSeedPixels) + "]");
   return true;
 }
 

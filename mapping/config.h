@@ -6,6 +6,9 @@
 
 namespace ooe::mapping {
 
+// Size of the fixed pattern MapConfig::wavefront_seed_pixels draws from.
+inline constexpr int kMaxWavefrontSeedPixels = 9;
+
 struct MapConfig {
   double voxel_size_m = 0.2;        // Voxel size r (Table I), in [0.01, 5] m.
   int voxels_per_side = 16;         // Block edge in voxels (power of two; Voxblox uses 16).
@@ -37,6 +40,15 @@ struct MapConfig {
   std::string gradient_test = "similar";    // Eq. (2): similar (g_c.g_w >= g_TH) | as_written (<).
   double frontier_projection_max_m = 10.0;  // Fig. 2: how far a frontier label is projected [m].
   int wavefront_max_voxels = 20000;  // Safety cap on the voxels one detection's BFS may label.
+  // Label hygiene (docs/mapping.md); the defaults are the paper's Algorithm 1.
+  // Label only voxels inside the region the runner sets (SemanticMap::setLabelRegion: the bounds,
+  // from the floor up to where the camera sees from the flight ceiling): a label the planners'
+  // gain rays never reach, above the bounds or under the floor, steers nowhere.
+  bool label_in_region = false;
+  // Pixels of the box tried for v_center: 1 = the box centre only (the paper); more adds points
+  // of a fixed pattern along the box's centre lines, and the hit nearest the camera wins (a centre
+  // ray that passes a thin body or a gap between legs would label the wall behind).
+  int wavefront_seed_pixels = 1;
 
   bool isValid(std::string* why) const;
   template <class V>
@@ -61,6 +73,10 @@ struct MapConfig {
     v("frontier_projection_max_m", frontier_projection_max_m,
       "max projection distance of frontier labels [m]");
     v("wavefront_max_voxels", wavefront_max_voxels, "cap on voxels labelled per detection");
+    v("label_in_region", label_in_region,
+      "label only inside the bounds, floor to the camera's reach over the ceiling (false: paper)");
+    v("wavefront_seed_pixels", wavefront_seed_pixels,
+      "box pixels tried for v_center, nearest hit wins (1: the centre, the paper)");
   }
 };
 

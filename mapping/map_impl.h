@@ -25,6 +25,8 @@ struct TsdfVoxel {
 };
 
 inline constexpr uint8_t kNoParent = 255;
+// A SemanticVoxel time that was never recorded.
+inline constexpr float kNoTime = -1.f;
 
 struct EsdfVoxel {
   float distance = 0.f;  // Signed: > 0 outside (free side), < 0 inside.
@@ -40,8 +42,11 @@ static_assert(sizeof(EsdfVoxel) == 12);
 struct SemanticVoxel {
   uint16_t label = 0;  // class_id + 1.
   uint8_t frontier = 0;
+  uint16_t detections = 0;  // Detections that labelled or updated it (saturating).
   float confidence = 0.f;
   float direction[3] = {0.f, 0.f, 0.f};
+  float first_s = kNoTime;  // Simulated time of its first and last labelling (kNoTime: unknown,
+  float last_s = kNoTime;   // e.g. a map read from a version 1-2 checkpoint).
 };
 
 struct Block {
@@ -173,6 +178,12 @@ struct SemanticMap::Impl {
   std::unordered_map<uint64_t, std::unique_ptr<Block>, KeyHash> blocks;  // Owner.
   BlockTable block_table;                                                // Lookups.
   std::set<uint64_t> semantic_blocks;  // Blocks with a semantic layer, in key order.
+  // Where labels may go (MapConfig::label_in_region; setLabelRegion()); unset: everywhere.
+  bool has_label_region = false;
+  Region label_region;
+  bool mayLabel(const Eigen::Vector3i& v) const {
+    return !(config.label_in_region && has_label_region) || label_region.contains(centerOf(v));
+  }
 
   // Writer-side block cache.
   mutable uint64_t wc_uid = 0, wc_key = 0;
@@ -219,6 +230,10 @@ struct SemanticMap::Impl {
     lv.class_id = s.label - 1;
     lv.confidence = s.confidence;
     lv.frontier = s.frontier != 0;
+    lv.direction_W = Eigen::Vector3d(s.direction[0], s.direction[1], s.direction[2]);
+    lv.detections = s.detections;
+    lv.first_s = s.first_s >= 0.f ? s.first_s : -1.0;
+    lv.last_s = s.last_s >= 0.f ? s.last_s : -1.0;
     return lv;
   }
   // Global index of voxel `lin` (linearOf order) of block b.

@@ -488,6 +488,11 @@ std::vector<VoxelIndex> SemanticMap::observedVoxels() const {
   return out;
 }
 
+void SemanticMap::setLabelRegion(const Region& region_W) {
+  impl_->label_region = region_W;
+  impl_->has_label_region = true;
+}
+
 int SemanticMap::countLabelled(const AlignedBox& box_W, int class_id) const {
   const Impl& m = *impl_;
   int count = 0;

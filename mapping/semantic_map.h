@@ -88,6 +88,9 @@ struct LabelledVoxel {
   int class_id = 0;
   float confidence = 0;
   bool frontier = false;  // True: a labelled map-frontier voxel; false: a labelled surface voxel.
+  Eigen::Vector3d direction_W = Eigen::Vector3d::Zero();  // c_m - x(t_det) (Fig. 2).
+  int detections = 0;  // Detections that labelled or updated it (0: not recorded, old file).
+  double first_s = -1, last_s = -1;  // Simulated time of its first / last labelling; -1 unknown.
 };
 
 // What a label() call found for one voxel.
@@ -139,9 +142,14 @@ class SemanticMap {
   // map-frontier voxels that stopped being frontier.
   void integrate(const Frame& frame);
   // Wavefront Raycast (Algorithm 1) for each detection seen from camera pose T_W_C while the
-  // vehicle was at x_W (the direction vector stored is c_m - x_W).
+  // vehicle was at x_W (the direction vector stored is c_m - x_W) at simulated time t_s (stored
+  // as each voxel's first / last labelling time; < 0: not recorded).
   LabelStats label(const Detections& detections, const PinholeCamera& camera,
-                   const Transformation& T_W_C, const Eigen::Vector3d& x_W);
+                   const Transformation& T_W_C, const Eigen::Vector3d& x_W, double t_s = -1.0);
+  // Where labels may go when MapConfig::label_in_region is set (the runner passes the exploration
+  // bounds, from the floor to the camera's reach above the flight ceiling). Not saved in
+  // checkpoints: it limits labelling, not what a map holds.
+  void setLabelRegion(const Region& region_W);
 
   // Queries.
   VoxelIndex indexOf(const Eigen::Vector3d& p_W) const;

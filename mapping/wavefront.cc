@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <unordered_set>
 
 #include "ooe/mapping/map_impl.h"
@@ -16,29 +17,42 @@ enum class Kind { kSurface, kFrontier };
 
 // Label update of one voxel (one label per voxel; see semantic_map.h).
 void applyLabel(SemanticVoxel* s, Block* b, int label, float conf_det, float alpha,
-                const Eigen::Vector3d& dir, bool frontier) {
+                const Eigen::Vector3d& dir, bool frontier, float t_s) {
   if (s->label == 0) {
     s->label = static_cast<uint16_t>(label);
     s->confidence = conf_det;
+    s->detections = 0;
+    s->first_s = t_s;
     b->markLabelled(static_cast<int>(s - b->semantic.data()));
   } else if (s->label == label) {
     s->confidence += alpha * (conf_det - s->confidence);
   } else if (conf_det > s->confidence) {
     s->label = static_cast<uint16_t>(label);
     s->confidence = conf_det;
+    s->detections = 0;
+    s->first_s = t_s;
   } else {
     return;  // A weaker detection of another class leaves the voxel as it is.
   }
+  if (s->detections < UINT16_MAX) ++s->detections;
+  s->last_s = t_s;
   s->direction[0] = static_cast<float>(dir.x());
   s->direction[1] = static_cast<float>(dir.y());
   s->direction[2] = static_cast<float>(dir.z());
   s->frontier = frontier ? 1 : 0;
 }
 
+// The pixels tried for v_center (MapConfig::wavefront_seed_pixels), as fractions of the box's
+// width and height from its top-left corner: the centre first, then the vertical and horizontal
+// centre lines outwards (a body's torso and legs, a post at either side of a gap).
+constexpr double kSeedPattern[kMaxWavefrontSeedPixels][2] = {{0.5, 0.5}, {0.5, 0.3},  {0.5, 0.7},
+                                                             {0.3, 0.5}, {0.7, 0.5},  {0.2, 0.5},
+                                                             {0.8, 0.5}, {0.5, 0.15}, {0.5, 0.85}};
+
 }  // namespace
 
 LabelStats SemanticMap::label(const Detections& detections, const PinholeCamera& camera,
-                              const Transformation& T_W_C, const Eigen::Vector3d& x_W) {
+                              const Transformation& T_W_C, const Eigen::Vector3d& x_W, double t_s) {
   Impl& m = *impl_;
   LabelStats stats;
   if (!detections.empty()) m.syncEsdf();  // Eq. (2) reads ESDF gradients.
@@ -48,24 +62,36 @@ LabelStats SemanticMap::label(const Detections& detections, const PinholeCamera&
   const bool similar = m.config.gradient_test == "similar";
   const double g_th = m.config.gradient_threshold;
   const float alpha = static_cast<float>(m.config.confidence_alpha);
+  const float time_s = t_s >= 0 ? static_cast<float>(t_s) : kNoTime;
   for (const Detection& det : detections) {
     // 1. One ray through the bbox centre, walked from the camera: v_center is the first surface or
-    //    map-frontier voxel within range.
-    const Eigen::Vector3d d_W =
-        T_W_C.linear() * camera.rayDirection(Eigen::Vector2d(det.centerU(), det.centerV()));
-    const Eigen::Vector3d end = o + d_W * (camera.rangeM() + m.trunc);
+    //    map-frontier voxel within range (outside the label region, with label_in_region, the
+    //    walk goes on). With wavefront_seed_pixels > 1 more pixels of the box are tried and the
+    //    hit nearest the camera wins.
     Eigen::Vector3i v_center;
     bool found = false;
     Kind kind = Kind::kSurface;
-    traverseVoxels(o, end, m.inv_r, [&](const Eigen::Vector3i& v) {
-      const VoxelClass c = m.classOf(v);
-      if (c == VoxelClass::kFree) return true;
-      if (!m.hasFreeNeighbour(v)) return true;
-      v_center = v;
-      kind = c == VoxelClass::kOccupied ? Kind::kSurface : Kind::kFrontier;
-      found = true;
-      return false;
-    });
+    double best_t = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < m.config.wavefront_seed_pixels; ++k) {
+      const Eigen::Vector2d uv(det.x + kSeedPattern[k][0] * det.w,
+                               det.y + kSeedPattern[k][1] * det.h);
+      const Eigen::Vector3d d_W = T_W_C.linear() * camera.rayDirection(uv);
+      const Eigen::Vector3d end = o + d_W * (camera.rangeM() + m.trunc);
+      traverseVoxels(o, end, m.inv_r, [&](const Eigen::Vector3i& v) {
+        const VoxelClass c = m.classOf(v);
+        if (c == VoxelClass::kFree) return true;
+        if (!m.hasFreeNeighbour(v)) return true;
+        if (!m.mayLabel(v)) return true;
+        const double t = (m.centerOf(v) - o).squaredNorm();
+        if (t < best_t) {
+          best_t = t;
+          v_center = v;
+          kind = c == VoxelClass::kOccupied ? Kind::kSurface : Kind::kFrontier;
+          found = true;
+        }
+        return false;
+      });
+    }
     if (!found) {
       ++stats.detections_dropped;
       continue;
@@ -87,6 +113,7 @@ LabelStats SemanticMap::label(const Detections& detections, const PinholeCamera&
       for (int k = 0; k < 26; ++k) {
         const Eigen::Vector3i w = p + nb.offset[k];
         if (!visited.insert(packIndex(w)).second) continue;  // Marked visited when examined.
+        if (!m.mayLabel(w)) continue;
         // Eq. (1): re-projection of the centre into the image must fall in the bbox.
         Eigen::Vector2d uv;
         if (!camera.project(T_C_W * m.centerOf(w), &uv)) continue;
@@ -111,7 +138,7 @@ LabelStats SemanticMap::label(const Detections& detections, const PinholeCamera&
       SemanticVoxel* s = m.semanticW(v);
       Block* b = m.findW(m.blockOf(v));
       applyLabel(s, b, det.class_id + 1, static_cast<float>(det.confidence), alpha,
-                 m.centerOf(v) - x_W, kind == Kind::kFrontier);
+                 m.centerOf(v) - x_W, kind == Kind::kFrontier, time_s);
       ++stats.voxels_labelled;
     }
   }
@@ -167,6 +194,7 @@ void SemanticMap::Impl::updateLabelsAfterGrowth() {
       if (u == v) return true;
       const VoxelClass cu = classOf(u);
       if (cu == VoxelClass::kFree || !hasFreeNeighbour(u)) return true;
+      if (!mayLabel(u)) return true;
       SemanticVoxel* t = semanticW(u);
       if (t->label == 0) {
         *t = src;

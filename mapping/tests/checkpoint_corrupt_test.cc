@@ -87,7 +87,7 @@ void setAt(Bytes* b, size_t at, T v) {
 // Header offsets (mapping/checkpoint.cc): magic 0, version 8, voxel size 12, voxels per side 20,
 // uncompressed size 24, compressed size 32, CRC 40; the zlib stream from 44.
 constexpr size_t kVoxelsPerSideAt = 20, kRawAt = 24, kCompAt = 32, kCrcAt = 40, kHeader = 44;
-constexpr size_t kLabelBytes = 31;
+constexpr size_t kLabelBytes = 41;  // Version 3 (mapping/checkpoint.cc).
 
 // A checkpoint split into header and payload, with where the payload's counts are.
 struct MapFile {

@@ -128,7 +128,7 @@ uint32_t fileVersion(const std::vector<char>& bytes) {
 
 // mapping/tests/data/checkpoint_v1.map: makeMap() saved by the version-1 writer (all n^3 voxels
 // of a block), before version 2 stored observed voxels only. Counts as printed when it was made.
-TEST(Checkpoint, ReadsVersion1FilesAndRewritesThemAsVersion2) {
+TEST(Checkpoint, ReadsVersion1FilesAndRewritesThemAsVersion3) {
   const std::string v1 = std::string(OOE_SOURCE_DIR) + "/mapping/tests/data/checkpoint_v1.map";
   ASSERT_EQ(fileVersion(readAll(v1)), 1u);
   const SemanticMap old_map = SemanticMap::load(v1);
@@ -138,7 +138,7 @@ TEST(Checkpoint, ReadsVersion1FilesAndRewritesThemAsVersion2) {
   const std::string path = tempPath("v2.map");
   ASSERT_TRUE(old_map.save(path).ok());
   const std::vector<char> v2_bytes = readAll(path);
-  EXPECT_EQ(fileVersion(v2_bytes), 2u);
+  EXPECT_EQ(fileVersion(v2_bytes), 3u);
   EXPECT_LT(v2_bytes.size(), readAll(v1).size());  // Unobserved voxels are not stored.
   expectSameStoredMap(old_map, SemanticMap::load(path));
   std::remove(path.c_str());

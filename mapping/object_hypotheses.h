@@ -1,0 +1,78 @@
+#pragma once
+// Online object hypotheses: the map's labelled voxels grouped into the objects they stand for,
+// from the map alone (no ground truth), so a planner can tell an object already localized from one
+// partly seen (docs/mapping.md, "Object hypotheses").
+//
+//   1. Labelled surface voxels of one class whose centres lie within cluster_distance_m of each
+//      other (single linkage) form one hypothesis.
+//   2. A labelled map-frontier voxel points at its object: the object lies along the ray from its
+//      centre in its stored direction c_m - x(t_det) (paper Fig. 2; the re-projection keeps the
+//      ray). It is attributed to the nearest surface hypothesis of its class, along the ray, whose
+//      centroid lies within attribution_radius_m of the ray ahead of it.
+//   3. The frontier voxels attributed to none are grouped like surface voxels (step 1) into
+//      frontier-only hypotheses: objects seen beyond the mapped space.
+// A hypothesis is localized when it holds localized_min_voxels labelled surface voxels (the
+// paper's n_vox, §IV-A, from the map instead of the ground truth), and unconfirmed when it is not
+// localized although its voxels took unconfirmed_after_detections detections (0: never): a false
+// label on a wall that detections keep hitting without ever growing into an object.
+// The result depends only on the voxels given (in any order): the same map gives the same
+// hypotheses, numbered by their smallest voxel index.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "ooe/common/geometry.h"
+#include "ooe/mapping/semantic_map.h"
+
+namespace ooe::mapping {
+
+struct HypothesisConfig {
+  double cluster_distance_m = 1.0;    // Labelled voxels this close (centre to centre) join up [m].
+  double attribution_radius_m = 1.0;  // A frontier label's ray passing this close to a surface
+                                      // hypothesis's centroid points at it [m].
+  int localized_min_voxels = 20;      // Labelled surface voxels of a localized object (n_vox).
+  int unconfirmed_after_detections = 0;  // Detections after which a hypothesis not localized is
+                                         // unconfirmed (0: never).
+
+  bool isValid(std::string* why) const;
+  template <class V>
+  void visit(V& v) {
+    v("cluster_distance_m", cluster_distance_m, "labelled voxels this close join one object [m]");
+    v("attribution_radius_m", attribution_radius_m,
+      "a frontier label's ray this close to an object's centroid points at it [m]");
+    v("localized_min_voxels", localized_min_voxels,
+      "labelled surface voxels of a localized object (n_vox)");
+    v("unconfirmed_after_detections", unconfirmed_after_detections,
+      "detections after which an object not localized is unconfirmed (0: never)");
+  }
+};
+
+struct ObjectHypothesis {
+  int class_id = 0;
+  int surface_voxels = 0;   // Labelled surface voxels.
+  int frontier_voxels = 0;  // Labelled map-frontier voxels attributed to it (or its own).
+  AlignedBox extent_W;      // Of its surface voxels' centres (of its frontier voxels' if none).
+  Eigen::Vector3d centroid_W = Eigen::Vector3d::Zero();  // Likewise.
+  int detections = 0;                                    // Most detections any of its voxels took.
+  double first_detection_s = -1;  // Earliest / latest labelling time of its voxels; -1: unknown
+  double last_detection_s = -1;   // (a map from a version 1-2 checkpoint).
+  bool localized = false;
+  bool unconfirmed = false;
+  std::vector<int> voxels;  // Indices into the voxels given, surface and frontier.
+
+  // Neither localized nor unconfirmed: what an object-oriented gain should still go for.
+  bool open() const { return !localized && !unconfirmed; }
+};
+
+struct ObjectHypotheses {
+  std::vector<ObjectHypothesis> hypotheses;
+  std::vector<int> of_voxel;  // Per voxel given: its hypothesis index.
+};
+
+// Groups `voxels` (as SemanticMap::labelledVoxels() lists them) into hypotheses. config must be
+// valid (asserted).
+ObjectHypotheses buildHypotheses(const std::vector<LabelledVoxel>& voxels,
+                                 const HypothesisConfig& config);
+
+}  // namespace ooe::mapping
