@@ -6,6 +6,7 @@ add_library(ooe_planners
   grid_map.cc
   map_view.cc
   node_grid.cc
+  object_tracker.cc
   planner.cc
   rrt_star_planner.cc
   traversability.cc
@@ -21,4 +22,5 @@ ooe_add_tests(planners ooe::planners
   tests/planner_test.cc
   tests/frontier_planner_test.cc
   tests/frontier_search_test.cc
-  tests/semantic_map_view_test.cc)
+  tests/semantic_map_view_test.cc
+  tests/object_tracker_test.cc)

@@ -269,7 +269,7 @@ bool FrontierSearch::search(const MapView& map, VisibilityCaster* caster,
         caster->castPanorama(search_cache_, p);
         VisCounts c;
         const double yaw = caster->bestYaw(config_.yaw_directions, beta, &c);
-        const double g = c.unknown + beta * c.labelled_frontier;
+        const double g = c.unknown + beta * caster->objectCount(c);
         const double score = g / travelTime(di);
         if (g >= config_.frontier_min_gain && score > best_score) {
           best = i;
@@ -342,8 +342,8 @@ bool FrontierSearch::search(const MapView& map, VisibilityCaster* caster,
     goal->waypoints.push_back(Viewpoint{path[k], yaw});
   }
   goal->gain_expl = best_counts.unknown;
-  goal->gain_obj = best_counts.labelled_frontier;
-  goal->gain = best_counts.unknown + beta * best_counts.labelled_frontier;
+  goal->gain_obj = caster->objectCount(best_counts);
+  goal->gain = best_counts.unknown + beta * goal->gain_obj;
   return true;
 }
 

@@ -29,6 +29,7 @@ void DenseGridMap::fillBox(const AlignedBox& box_W, VoxelClass cls) {
         if (!box_W.contains(centerOf(l + origin_index_))) continue;
         cls_[linear(l)] = static_cast<uint8_t>(cls);
         label_[linear(l)] = 0;
+        direction_.erase(linear(l));
       }
 }
 
@@ -36,10 +37,38 @@ void DenseGridMap::setClass(const VoxelIndex& index, VoxelClass cls) {
   if (inGrid(index)) cls_[linear(index - origin_index_)] = static_cast<uint8_t>(cls);
 }
 
-void DenseGridMap::setLabel(const VoxelIndex& index, int label, float confidence) {
+void DenseGridMap::setLabel(const VoxelIndex& index, int label, float confidence,
+                            const Eigen::Vector3d& direction_W) {
   if (!inGrid(index)) return;
-  label_[linear(index - origin_index_)] = label;
-  confidence_[linear(index - origin_index_)] = confidence;
+  const size_t i = linear(index - origin_index_);
+  label_[i] = label;
+  confidence_[i] = confidence;
+  if (direction_W.isZero()) {
+    direction_.erase(i);
+  } else {
+    direction_[i] = direction_W;
+  }
+}
+
+std::vector<mapping::LabelledVoxel> DenseGridMap::labelledVoxels() const {
+  std::vector<mapping::LabelledVoxel> out;
+  for (int z = 0; z < dims_.z(); ++z)
+    for (int y = 0; y < dims_.y(); ++y)
+      for (int x = 0; x < dims_.x(); ++x) {
+        const size_t i = linear(VoxelIndex(x, y, z));
+        if (label_[i] <= 0) continue;
+        mapping::LabelledVoxel v;
+        v.index = VoxelIndex(x, y, z) + origin_index_;
+        v.center_W = centerOf(v.index);
+        v.class_id = label_[i] - 1;
+        v.confidence = confidence_[i];
+        v.frontier = isMapFrontier(v.index);
+        const auto d = direction_.find(i);
+        if (d != direction_.end()) v.direction_W = d->second;
+        v.detections = 1;
+        out.push_back(v);
+      }
+  return out;
 }
 
 VoxelClass DenseGridMap::voxelClass(const VoxelIndex& index) const {

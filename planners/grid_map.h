@@ -5,6 +5,7 @@
 // Euclidean distance from a voxel's centre to the nearest occupied voxel centre (as Voxblox's ESDF
 // between voxel centres), capped at max_distance_m, defined only at observed voxels.
 
+#include <map>
 #include <vector>
 
 #include "ooe/planners/map_view.h"
@@ -20,7 +21,9 @@ class DenseGridMap : public MapView {
   // Sets every voxel whose centre lies in box to `cls` (and clears its label).
   void fillBox(const AlignedBox& box_W, VoxelClass cls);
   void setClass(const VoxelIndex& index, VoxelClass cls);
-  void setLabel(const VoxelIndex& index, int label, float confidence = 1.0f);
+  // direction_W: the object direction c_m - x(t_det) a map-frontier label carries (Fig. 2).
+  void setLabel(const VoxelIndex& index, int label, float confidence = 1.0f,
+                const Eigen::Vector3d& direction_W = Eigen::Vector3d::Zero());
   // Recomputes the ESDF; call after edits and before planning.
   void updateEsdf();
 
@@ -31,6 +34,9 @@ class DenseGridMap : public MapView {
   bool distance(const Eigen::Vector3d& p_W, double* distance_m) const override;
   // Labelled occupied voxels of at least that confidence.
   std::vector<VoxelIndex> labelledSurfaceVoxels(double min_confidence) const override;
+  // Every labelled voxel, index order: frontier when it is a map-frontier voxel, one detection,
+  // no times.
+  std::vector<mapping::LabelledVoxel> labelledVoxels() const override;
 
   const Eigen::Vector3i& dims() const { return dims_; }
   bool inGrid(const VoxelIndex& index) const;
@@ -47,6 +53,7 @@ class DenseGridMap : public MapView {
   std::vector<int> label_;
   std::vector<float> confidence_;
   std::vector<float> esdf_;
+  std::map<size_t, Eigen::Vector3d> direction_;  // Of labels given one, by linear index.
 };
 
 }  // namespace ooe::planners

@@ -46,6 +46,10 @@ class MapView {
     return {};
   }
 
+  // Every labelled voxel with its semantic data (SemanticMap::labelledVoxels()), for object
+  // hypotheses (mapping/object_hypotheses.h). A view that cannot list them returns none.
+  virtual std::vector<mapping::LabelledVoxel> labelledVoxels() const { return {}; }
+
   VoxelIndex indexOf(const Eigen::Vector3d& p_W) const {
     const double inv = 1.0 / voxelSize();
     return VoxelIndex(static_cast<int>(std::floor(p_W.x() * inv)),

@@ -7,6 +7,7 @@
 #include "ooe/common/status.h"
 #include "ooe/planners/aeos_planner.h"
 #include "ooe/planners/frontier_planner.h"
+#include "ooe/planners/object_tracker.h"
 #include "ooe/planners/rrt_star_planner.h"
 
 namespace ooe::planners {
@@ -31,6 +32,20 @@ ComponentRegistry<PlannerEntry>& registry() {
                             return std::make_unique<RrtStarPlanner>("volumetric", c);
                           },
                           [](PlannerConfig* c) { c->object_gain_factor = 0.0; }});
+    // ours with the object term on objects not yet found (object_tracker.h): its own section
+    // planner.ours_tracked.
+    b->add("ours_tracked",
+           {[](const PlannerContext& c) -> std::unique_ptr<Planner> {
+              const ObjectTrackerConfig tc =
+                  objectTrackerConfig(c.config.params.at("ours_tracked"));
+              std::string why;
+              if (!tc.isValid(&why))
+                throw InputError("planner 'ours_tracked': planner.ours_tracked." + why);
+              return std::make_unique<RrtStarPlanner>(
+                  "ours_tracked", c, std::make_unique<ObjectTracker>(tc, c.config));
+            },
+            {}},
+           objectTrackerParams());
     b->add("aeos", {[](const PlannerContext& c) -> std::unique_ptr<Planner> {
                       return std::make_unique<AeosPlanner>(c);
                     },

@@ -15,7 +15,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxRotations = 4;  // Quarter turns in place before back-tracking (RotateReverse).
 }  // namespace
 
-RrtStarPlanner::RrtStarPlanner(std::string name, const PlannerContext& context)
+RrtStarPlanner::RrtStarPlanner(std::string name, const PlannerContext& context,
+                               std::unique_ptr<ObjectTracker> tracker)
     : name_(std::move(name)),
       context_(context),
       config_(context_.config),
@@ -23,6 +24,7 @@ RrtStarPlanner::RrtStarPlanner(std::string name, const PlannerContext& context)
       relative_(context_.config.value == "relative"),
       rng_(makeRng(context.seed, "planner_" + name_)),
       trav_(context_.config, context_.region(), context_.start_W),
+      tracker_(std::move(tracker)),
       grid_(1.0),
       frontier_(context_.config, context_.region()) {}
 
@@ -112,7 +114,7 @@ void RrtStarPlanner::evaluateGain(int id, PlanStats* stats) {
   VisCounts c;
   n.yaw = caster_->bestYaw(config_.yaw_directions, beta_, &c);
   n.gain_expl = c.unknown;                  // eq. (3)
-  n.gain_obj = c.labelled_frontier;         // eq. (4)
+  n.gain_obj = caster_->objectCount(c);     // eq. (4) (ours_tracked: open objects' labels)
   n.gain = c.unknown + beta_ * n.gain_obj;  // eq. (5)
   ++stats->gain_evaluations;
 }
@@ -302,6 +304,13 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
   map_ =
       beginPlanStep(input, config_, context_.region(), &holder, &caster_, &cache_, &trav_, &result);
   if (map_ == nullptr) return result;
+  if (tracker_) {
+    // The step reads the map through the tracker's view: labels of open objects only.
+    tracker_->update(*map_, input.current);
+    map_ = &tracker_->view();
+    cache_.beginStep(map_);
+    caster_->setObjectTerm(ObjectTerm::kLabelled);
+  }
   const int checks0 = trav_.checks();
   const Viewpoint& cur = input.current;
 

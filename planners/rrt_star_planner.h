@@ -26,6 +26,7 @@
 #include "ooe/planners/frontier_search.h"
 #include "ooe/planners/map_view.h"
 #include "ooe/planners/node_grid.h"
+#include "ooe/planners/object_tracker.h"
 #include "ooe/planners/planner.h"
 #include "ooe/planners/traversability.h"
 #include "ooe/planners/visibility.h"
@@ -43,7 +44,10 @@ struct TreeNodeInfo {
 
 class RrtStarPlanner : public Planner {
  public:
-  RrtStarPlanner(std::string name, const PlannerContext& context);
+  // With a tracker (ours_tracked), g_obj counts the labels of objects not yet found, surface and
+  // frontier (object_tracker.h); without, the labelled map-frontier voxels of eq. (4).
+  RrtStarPlanner(std::string name, const PlannerContext& context,
+                 std::unique_ptr<ObjectTracker> tracker = nullptr);
   std::string name() const override { return name_; }
   PlanResult plan(const PlannerInput& input) override;
 
@@ -51,6 +55,8 @@ class RrtStarPlanner : public Planner {
   std::vector<TreeNodeInfo> tree() const;
   // What the last frontier search (dead end) found.
   const FrontierSearchStats& lastFrontierStats() const { return frontier_stats_; }
+  // The object tracker (ours_tracked), or nullptr.
+  const ObjectTracker* tracker() const { return tracker_.get(); }
 
  private:
   struct Node {
@@ -92,6 +98,7 @@ class RrtStarPlanner : public Planner {
   Rng rng_;
   Traversability trav_;
   std::unique_ptr<VisibilityCaster> caster_;
+  std::unique_ptr<ObjectTracker> tracker_;
   CachedMapView cache_;
   const MapView* map_ = nullptr;  // Valid during plan().
 

@@ -23,6 +23,9 @@ class SemanticMapView : public MapView {
       if (!v.frontier && v.confidence >= min_confidence) out.push_back(v.index);
     return out;
   }
+  std::vector<mapping::LabelledVoxel> labelledVoxels() const override {
+    return map_.labelledVoxels();
+  }
 
  private:
   const mapping::SemanticMap& map_;

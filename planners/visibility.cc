@@ -230,7 +230,7 @@ double VisibilityCaster::bestYaw(int num_yaws, double beta, VisCounts* counts) c
   for (int i = 0; i < num_yaws; ++i) {
     const double yaw = wrapAngle(i * kTwoPi / num_yaws);
     const VisCounts c = window(yaw);
-    const double g = c.unknown + beta * c.labelled_frontier;
+    const double g = c.unknown + beta * objectCount(c);
     if (g > best + 1e-12) {
       best = g;
       best_yaw = yaw;

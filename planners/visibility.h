@@ -36,6 +36,13 @@ struct VisCounts {
   int voxels_visited = 0;  // Ray-voxel steps taken (work measure).
 };
 
+// Which labelled voxels the object term g_obj counts.
+enum class ObjectTerm {
+  kLabelledFrontier,  // Eq. (4): labelled map-frontier voxels (the paper).
+  kLabelled,          // Every labelled voxel the view's labels show (surface and frontier):
+                      // with a view that shows only objects not yet localized (ours_tracked).
+};
+
 class VisibilityCaster {
  public:
   VisibilityCaster(const PlannerConfig& config, const Region& bounds_W, double voxel_size_m);
@@ -46,8 +53,13 @@ class VisibilityCaster {
   // overlap).
   VisCounts window(double yaw_rad) const;
   // Best of `num_yaws` yaws evenly spaced from 0 for the given gain weights:
-  // gain = unknown + beta * labelled_frontier. Returns the yaw; *counts gets its window.
+  // gain = unknown + beta * objectCount(counts). Returns the yaw; *counts gets its window.
   double bestYaw(int num_yaws, double beta, VisCounts* counts) const;
+  // g_obj of a count: labelled_frontier (eq. 4) or labelled, as setObjectTerm() chose.
+  double objectCount(const VisCounts& c) const {
+    return object_term_ == ObjectTerm::kLabelled ? c.labelled : c.labelled_frontier;
+  }
+  void setObjectTerm(ObjectTerm term) { object_term_ = term; }
   const VisCounts& panoramaTotals() const { return totals_; }
 
   // One FoV at yaw (AEOS). resolution_coeff = tau / (fx fy): labelled voxels at camera depth z add
@@ -63,6 +75,7 @@ class VisibilityCaster {
   void cast(const CachedMapView& map, const Eigen::Vector3d& p_W, double az0, int n_az, double d_az,
             double yaw_axis, double resolution_coeff);
 
+  ObjectTerm object_term_ = ObjectTerm::kLabelledFrontier;
   Region bounds_;
   double vs_;
   double range_;

@@ -1,0 +1,138 @@
+#include "ooe/planners/object_tracker.h"
+
+#include <cmath>
+
+#include "ooe/common/config.h"
+#include "ooe/common/geometry.h"
+
+namespace ooe::planners {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace
+
+bool ObjectTrackerConfig::isValid(std::string* why) const {
+  if (!hypotheses.isValid(why)) return false;
+  if (dismiss_after_views < 0)
+    return invalid(why, "dismiss_after_views", "must be >= 0 (0: never)");
+  if (!(view_distance_m > 0 && view_distance_m <= 100))
+    return invalid(why, "view_distance_m", "must be in (0, 100] m");
+  return true;
+}
+
+Params objectTrackerParams() {
+  const ObjectTrackerConfig d;
+  Params p;
+  p.addDouble("cluster_distance_m", d.hypotheses.cluster_distance_m,
+              "labelled voxels this close join one object hypothesis [m]", 0.05, 10.0)
+      .addDouble("attribution_radius_m", d.hypotheses.attribution_radius_m,
+                 "a frontier label's ray this close to an object's centroid points at it [m]", 0.0,
+                 10.0)
+      .addInt("localized_min_voxels", d.hypotheses.localized_min_voxels,
+              "labelled surface voxels of a localized object, from the map (n_vox)", 1, 1000000)
+      .addInt("unconfirmed_after_detections", d.hypotheses.unconfirmed_after_detections,
+              "detections after which an object not localized stops counting (0: never)", 0,
+              1000000)
+      .addInt("dismiss_after_views", d.dismiss_after_views,
+              "good views without a new label before an object stops counting (0: never)", 0,
+              1000000)
+      .addDouble("view_distance_m", d.view_distance_m,
+                 "a good view starts this close to the object's centroid [m]", 0.1, 100.0);
+  return p;
+}
+
+ObjectTrackerConfig objectTrackerConfig(const Params& p) {
+  ObjectTrackerConfig c;
+  c.hypotheses.cluster_distance_m = p.getDouble("cluster_distance_m");
+  c.hypotheses.attribution_radius_m = p.getDouble("attribution_radius_m");
+  c.hypotheses.localized_min_voxels = p.getInt("localized_min_voxels");
+  c.hypotheses.unconfirmed_after_detections = p.getInt("unconfirmed_after_detections");
+  c.dismiss_after_views = p.getInt("dismiss_after_views");
+  c.view_distance_m = p.getDouble("view_distance_m");
+  return c;
+}
+
+uint64_t ObjectTracker::OpenLabelView::key(const VoxelIndex& v) {
+  constexpr int64_t kOff = 1 << 20;
+  return (static_cast<uint64_t>(v.x() + kOff) << 42) | (static_cast<uint64_t>(v.y() + kOff) << 21) |
+         static_cast<uint64_t>(v.z() + kOff);
+}
+
+int ObjectTracker::OpenLabelView::label(const VoxelIndex& i) const {
+  if (open.empty() || open.find(key(i)) == open.end()) return 0;
+  return base->label(i);
+}
+
+ObjectTracker::ObjectTracker(const ObjectTrackerConfig& config, const PlannerConfig& planner)
+    : config_(config),
+      cos_half_h_fov_(std::cos(0.5 * planner.camera_h_fov_deg * kPi / 180.0)),
+      tan_half_v_fov_(std::tan(0.5 * planner.camera_v_fov_deg * kPi / 180.0)) {}
+
+bool ObjectTracker::goodView(const MapView& map, const Viewpoint& from,
+                             const Eigen::Vector3d& p_W) const {
+  const Eigen::Vector3d d = p_W - from.position;
+  const double range = d.norm();
+  if (!(range <= config_.view_distance_m)) return false;
+  const double h = std::hypot(d.x(), d.y());
+  if (h < 1e-9) return false;
+  if ((d.x() * std::cos(from.yaw_rad) + d.y() * std::sin(from.yaw_rad)) < cos_half_h_fov_ * h)
+    return false;
+  if (std::abs(d.z()) > tan_half_v_fov_ * h) return false;
+  // Line of sight: no occupied voxel before the last half metre (the object's own voxels).
+  const double vs = map.voxelSize();
+  const int steps = static_cast<int>(std::floor((range - 0.5) / (0.5 * vs)));
+  for (int k = 1; k <= steps; ++k) {
+    const Eigen::Vector3d p = from.position + d * (k * 0.5 * vs / range);
+    if (map.voxelClass(map.indexOf(p)) == VoxelClass::kOccupied) return false;
+  }
+  return true;
+}
+
+void ObjectTracker::update(const MapView& map, const Viewpoint& current) {
+  const std::vector<mapping::LabelledVoxel> voxels = map.labelledVoxels();
+  hypotheses_ = mapping::buildHypotheses(voxels, config_.hypotheses);
+  view_.base = &map;
+  view_.open.clear();
+  stats_ = ObjectTrackerStats{};
+  stats_.hypotheses = static_cast<int>(hypotheses_.hypotheses.size());
+  const double match2 =
+      config_.hypotheses.cluster_distance_m * config_.hypotheses.cluster_distance_m;
+  for (const mapping::ObjectHypothesis& h : hypotheses_.hypotheses) {
+    if (h.localized) {
+      ++stats_.localized;
+      continue;
+    }
+    if (h.unconfirmed) {
+      ++stats_.unconfirmed;
+      continue;
+    }
+    const int n = static_cast<int>(h.voxels.size());
+    bool dismissed = false;
+    if (config_.dismiss_after_views > 0) {
+      Record* r = nullptr;
+      for (Record& x : records_)
+        if (x.class_id == h.class_id && (x.centroid_W - h.centroid_W).squaredNorm() <= match2) {
+          r = &x;
+          break;
+        }
+      if (r == nullptr) {
+        records_.push_back(Record{h.class_id, h.centroid_W, n, 0});
+        r = &records_.back();
+      } else if (n > r->voxels) {
+        *r = Record{h.class_id, h.centroid_W, n, 0};  // Grew: open again.
+      }
+      if (r->views < config_.dismiss_after_views && goodView(map, current, h.centroid_W))
+        ++r->views;
+      dismissed = r->views >= config_.dismiss_after_views;
+    }
+    if (dismissed) {
+      ++stats_.dismissed;
+      continue;
+    }
+    ++stats_.open;
+    for (int i : h.voxels) view_.open.insert(OpenLabelView::key(voxels[i].index));
+  }
+  stats_.open_voxels = static_cast<int>(view_.open.size());
+}
+
+}  // namespace ooe::planners

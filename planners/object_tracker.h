@@ -1,0 +1,103 @@
+#pragma once
+// The object term of "ours_tracked": which labelled voxels still lead to an object not yet found.
+// The paper's g_obj (eq. 4) counts every labelled map-frontier voxel, so it also leads back to
+// people already localized (their frontier labels outlive the find) and never to a person seen
+// only in part (its labelled surface voxels do not count). Once per planning step the tracker
+// groups the map's labels into object hypotheses (mapping/object_hypotheses.h) and keeps those
+// still open: not localized, not unconfirmed, not dismissed. Its view() shows the labels of open
+// hypotheses only, surface and frontier, and the gain counts them all (ObjectTerm::kLabelled):
+// "objects of interest partially seen and not yet accurately identified" (paper, abstract).
+//
+// Dismissal ends a hypothesis that was seen well and did not grow: a planning step that starts
+// within view_distance_m of its centroid, with the centroid inside the camera's field of view and
+// no occupied voxel on the line of sight before it, is a good view; after dismiss_after_views of
+// them without a new labelled voxel, the hypothesis no longer counts (a false label on a wall that
+// no detection confirms would otherwise hold the vehicle for the rest of the mission). Any new
+// voxel opens it again. Hypotheses are matched between steps by class and centroid distance.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <unordered_set>
+#include <vector>
+
+#include "ooe/common/params.h"
+#include "ooe/mapping/object_hypotheses.h"
+#include "ooe/planners/config.h"
+#include "ooe/planners/map_view.h"
+#include "ooe/planners/planner.h"
+
+namespace ooe::planners {
+
+struct ObjectTrackerConfig {
+  mapping::HypothesisConfig hypotheses;
+  int dismiss_after_views = 3;   // Good views without growth before a hypothesis is dismissed
+                                 // (0: never).
+  double view_distance_m = 3.5;  // A good view is this close to the centroid [m].
+
+  bool isValid(std::string* why) const;
+};
+
+// The parameters of planner.ours_tracked (registered with the planner) and the config they give.
+Params objectTrackerParams();
+ObjectTrackerConfig objectTrackerConfig(const Params& params);
+
+// What the last update saw.
+struct ObjectTrackerStats {
+  int hypotheses = 0, open = 0, localized = 0, unconfirmed = 0, dismissed = 0;
+  int open_voxels = 0;  // Labelled voxels the view shows.
+};
+
+class ObjectTracker {
+ public:
+  ObjectTracker(const ObjectTrackerConfig& config, const PlannerConfig& planner);
+
+  // Regroups the labels of `map` and updates dismissals for the vehicle at `current`. view() is
+  // valid until the next update and reads `map`, which must outlive it.
+  void update(const MapView& map, const Viewpoint& current);
+  const MapView& view() const { return view_; }
+  const ObjectTrackerStats& stats() const { return stats_; }
+  const mapping::ObjectHypotheses& hypotheses() const { return hypotheses_; }
+
+ private:
+  // A MapView that forwards everything to its base but shows only the open labels.
+  class OpenLabelView : public MapView {
+   public:
+    const MapView* base = nullptr;
+    std::unordered_set<uint64_t> open;  // Packed indices of the labels shown.
+    static uint64_t key(const VoxelIndex& v);
+    double voxelSize() const override { return base->voxelSize(); }
+    VoxelClass voxelClass(const VoxelIndex& i) const override { return base->voxelClass(i); }
+    bool isMapFrontier(const VoxelIndex& i) const override { return base->isMapFrontier(i); }
+    int label(const VoxelIndex& i) const override;
+    bool distance(const Eigen::Vector3d& p_W, double* d) const override {
+      return base->distance(p_W, d);
+    }
+    void voxelClasses(const VoxelIndex& lo, const Eigen::Vector3i& dims,
+                      uint8_t* out) const override {
+      base->voxelClasses(lo, dims, out);
+    }
+    // Every labelled surface voxel is kept clear of, found or not.
+    std::vector<VoxelIndex> labelledSurfaceVoxels(double min_confidence) const override {
+      return base->labelledSurfaceVoxels(min_confidence);
+    }
+    std::vector<mapping::LabelledVoxel> labelledVoxels() const override {
+      return base->labelledVoxels();
+    }
+  };
+  struct Record {
+    int class_id = 0;
+    Eigen::Vector3d centroid_W = Eigen::Vector3d::Zero();
+    int voxels = 0;  // Labelled voxels when last grown.
+    int views = 0;   // Good views since.
+  };
+  bool goodView(const MapView& map, const Viewpoint& from, const Eigen::Vector3d& p_W) const;
+
+  ObjectTrackerConfig config_;
+  double cos_half_h_fov_, tan_half_v_fov_;
+  std::vector<Record> records_;
+  mapping::ObjectHypotheses hypotheses_;
+  OpenLabelView view_;
+  ObjectTrackerStats stats_;
+};
+
+}  // namespace ooe::planners

@@ -1,0 +1,173 @@
+// The object term of ours_tracked (object_tracker.h): which labels it shows, dismissal after good
+// views, and the gain it gives the tree against the paper's eq. (4).
+
+#include "ooe/planners/object_tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "ooe/common/status.h"
+#include "ooe/planners/grid_map.h"
+#include "ooe/planners/rrt_star_planner.h"
+
+namespace ooe::planners {
+namespace object_tracker_test {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A 10 x 6 x 3 m grid: free for x < 8 (floor below z = 0.2), unknown beyond. Object A (24 voxels,
+// localized) at (4.2, 1.2, 1.0); object B (3 voxels) at (2.1, 4.1, 1.1); frontier label F1 at the
+// free space's end pointing at A, F2 pointing into the unknown.
+struct Room {
+  DenseGridMap map{Eigen::Vector3d(0, 0, 0), Eigen::Vector3i(50, 30, 15), 0.2};
+  AlignedBox bounds{Eigen::Vector3d(0.2, 0.2, 0.2), Eigen::Vector3d(9.8, 5.8, 2.8)};
+  VoxelIndex a0, b0, f1, f2;
+  explicit Room(bool with_a = true, bool with_frontier = true) {
+    map.fillBox({Eigen::Vector3d(0.2, 0.2, 0.2), Eigen::Vector3d(8.0, 5.8, 2.8)},
+                VoxelClass::kFree);
+    map.fillBox({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(8.0, 6, 0.2)}, VoxelClass::kOccupied);
+    if (with_a) {
+      const AlignedBox a{Eigen::Vector3d(4.0, 1.0, 0.4), Eigen::Vector3d(4.4, 1.4, 1.6)};
+      map.fillBox(a, VoxelClass::kOccupied);
+      labelBox(a);
+      a0 = map.indexOf(Eigen::Vector3d(4.1, 1.1, 0.5));
+    }
+    const AlignedBox b{Eigen::Vector3d(2.0, 4.0, 0.8), Eigen::Vector3d(2.2, 4.2, 1.4)};
+    map.fillBox(b, VoxelClass::kOccupied);
+    labelBox(b);
+    b0 = map.indexOf(Eigen::Vector3d(2.1, 4.1, 0.9));
+    f1 = map.indexOf(Eigen::Vector3d(8.1, 1.1, 1.1));
+    f2 = map.indexOf(Eigen::Vector3d(8.1, 4.5, 1.1));
+    EXPECT_TRUE(map.isMapFrontier(f1));
+    EXPECT_TRUE(map.isMapFrontier(f2));
+    if (with_frontier) {
+      map.setLabel(f1, 1, 0.8f, Eigen::Vector3d(4.2, 1.2, 1.0) - map.centerOf(f1));
+      map.setLabel(f2, 1, 0.8f, Eigen::Vector3d(1, 0, 0));
+    }
+    map.updateEsdf();
+  }
+  void labelBox(const AlignedBox& box) {
+    for (double z = box.min.z() + 0.1; z < box.max.z(); z += 0.2)
+      for (double y = box.min.y() + 0.1; y < box.max.y(); y += 0.2)
+        for (double x = box.min.x() + 0.1; x < box.max.x(); x += 0.2)
+          map.setLabel(map.indexOf(Eigen::Vector3d(x, y, z)), 1, 0.8f);
+  }
+};
+
+TEST(ObjectTracker, ShowsOnlyTheLabelsOfObjectsNotYetLocalized) {
+  Room room;
+  ObjectTracker tracker(ObjectTrackerConfig{}, PlannerConfig{});
+  tracker.update(room.map, Viewpoint{Eigen::Vector3d(1, 1, 1.2), 0.0});
+  EXPECT_EQ(tracker.stats().hypotheses, 3);  // A with F1, B, F2.
+  EXPECT_EQ(tracker.stats().localized, 1);
+  EXPECT_EQ(tracker.stats().open, 2);
+  EXPECT_EQ(tracker.stats().open_voxels, 4);  // B's 3 and F2.
+  const MapView& view = tracker.view();
+  EXPECT_EQ(view.label(room.a0), 0);  // Localized.
+  EXPECT_EQ(view.label(room.f1), 0);  // Points at A.
+  EXPECT_EQ(view.label(room.b0), 1);  // Partly seen.
+  EXPECT_EQ(view.label(room.f2), 1);  // Seen beyond the map.
+  // Everything else is the map's.
+  EXPECT_EQ(view.voxelClass(room.a0), VoxelClass::kOccupied);
+  EXPECT_TRUE(view.isMapFrontier(room.f2));
+  EXPECT_EQ(view.labelledSurfaceVoxels(0.0).size(), room.map.labelledSurfaceVoxels(0.0).size());
+}
+
+TEST(ObjectTracker, GoodViewsWithoutGrowthDismissAnObjectAndAnewLabelReopensIt) {
+  Room room;
+  ObjectTrackerConfig config;
+  config.dismiss_after_views = 3;
+  ObjectTracker tracker(config, PlannerConfig{});
+  const Viewpoint facing{Eigen::Vector3d(2.1, 2.0, 1.1), 0.5 * kPi};  // B 2.1 m ahead.
+  const Viewpoint away{Eigen::Vector3d(2.1, 2.0, 1.1), -0.5 * kPi};
+  for (int k = 0; k < 10; ++k) tracker.update(room.map, away);
+  EXPECT_EQ(tracker.view().label(room.b0), 1);  // Not seen: stays open.
+  for (int k = 1; k <= 3; ++k) {
+    tracker.update(room.map, facing);
+    EXPECT_EQ(tracker.view().label(room.b0), k < 3 ? 1 : 0) << k;
+  }
+  EXPECT_EQ(tracker.stats().dismissed, 1);
+  EXPECT_EQ(tracker.view().label(room.f2), 1);  // 6.5 m away: never a good view from here.
+  // A wall between the vehicle and B: no good view.
+  Room walled;
+  walled.map.fillBox({Eigen::Vector3d(1.0, 3.0, 0.2), Eigen::Vector3d(3.2, 3.2, 2.8)},
+                     VoxelClass::kOccupied);
+  ObjectTracker blind(config, PlannerConfig{});
+  for (int k = 0; k < 5; ++k) blind.update(walled.map, facing);
+  EXPECT_EQ(blind.view().label(walled.b0), 1);
+  // B grows by one voxel: open again, and three more good views dismiss it again.
+  const VoxelIndex extra = room.map.indexOf(Eigen::Vector3d(2.1, 4.1, 1.5));
+  room.map.setClass(extra, VoxelClass::kOccupied);
+  room.map.setLabel(extra, 1, 0.8f);
+  room.map.updateEsdf();
+  tracker.update(room.map, facing);
+  EXPECT_EQ(tracker.view().label(room.b0), 1);
+  tracker.update(room.map, facing);
+  tracker.update(room.map, facing);
+  EXPECT_EQ(tracker.view().label(room.b0), 0);
+  // 0: never dismissed.
+  config.dismiss_after_views = 0;
+  ObjectTracker never(config, PlannerConfig{});
+  for (int k = 0; k < 10; ++k) never.update(room.map, facing);
+  EXPECT_EQ(never.view().label(room.b0), 1);
+}
+
+TEST(ObjectTracker, UnconfirmedAfterDetections) {
+  Room room;
+  ObjectTrackerConfig config;
+  config.hypotheses.unconfirmed_after_detections = 1;  // Every voxel here took one detection.
+  ObjectTracker tracker(config, PlannerConfig{});
+  tracker.update(room.map, Viewpoint{Eigen::Vector3d(1, 1, 1.2), 0.0});
+  EXPECT_EQ(tracker.stats().unconfirmed, 2);
+  EXPECT_EQ(tracker.stats().open, 0);
+  EXPECT_EQ(tracker.view().label(room.b0), 0);
+}
+
+// The tree's g_obj: eq. (4) counts labelled map-frontier voxels only, so a partly seen object with
+// no frontier label adds nothing; ours_tracked counts its surface labels.
+TEST(ObjectTracker, OursTrackedCountsPartlySeenObjectsWhereEq4CountsNothing) {
+  Room room(/*with_a=*/false, /*with_frontier=*/false);
+  PlannerContext c;
+  c.bounds_W = room.bounds;
+  c.start_W = Eigen::Vector3d(2.1, 2.0, 1.1);
+  c.seed = 5;
+  c.config.esdf_margin_m = 0.1;
+  PlannerInput in;
+  in.view = &room.map;
+  in.current = Viewpoint{c.start_W, 0.0};
+  double max_obj[2] = {0, 0};
+  const char* names[2] = {"ours", "ours_tracked"};
+  for (int k = 0; k < 2; ++k) {
+    std::unique_ptr<Planner> p = makePlanner(names[k], c);
+    auto* rrt = dynamic_cast<RrtStarPlanner*>(p.get());
+    ASSERT_NE(rrt, nullptr);
+    const PlanResult r = p->plan(in);
+    EXPECT_EQ(r.status, PlanStatus::kOk) << r.message;
+    for (const TreeNodeInfo& n : rrt->tree()) max_obj[k] = std::max(max_obj[k], n.gain_obj);
+    EXPECT_EQ(rrt->tracker() != nullptr, k == 1);
+  }
+  EXPECT_EQ(max_obj[0], 0.0);
+  EXPECT_GT(max_obj[1], 0.0);
+  EXPECT_LE(max_obj[1], 3.0);  // B's three voxels at most.
+}
+
+TEST(ObjectTracker, RegisteredWithItsOwnSection) {
+  const std::vector<std::string> names = plannerNames();
+  EXPECT_NE(std::find(names.begin(), names.end(), "ours_tracked"), names.end());
+  PlannerConfig config;
+  ASSERT_TRUE(config.params.count("ours_tracked"));
+  const ObjectTrackerConfig tc = objectTrackerConfig(config.params.at("ours_tracked"));
+  EXPECT_EQ(tc.dismiss_after_views, ObjectTrackerConfig{}.dismiss_after_views);
+  EXPECT_EQ(tc.hypotheses.localized_min_voxels, 20);
+  std::string why;
+  config.params.at("ours_tracked").set("view_distance_m", -1.0);
+  EXPECT_FALSE(config.isValid(&why));
+  EXPECT_NE(why.find("view_distance_m"), std::string::npos) << why;
+  // ours is the paper's: unchanged by the section.
+  EXPECT_TRUE(PlannerConfig{}.isValid(&why));
+}
+
+}  // namespace object_tracker_test
+}  // namespace ooe::planners
