@@ -17,6 +17,10 @@ bool HypothesisConfig::isValid(std::string* why) const {
   if (!(attribution_radius_m >= 0 && attribution_radius_m <= 10))
     return invalid(why, "attribution_radius_m", "must be in [0, 10] m");
   if (localized_min_voxels < 1) return invalid(why, "localized_min_voxels", "must be >= 1");
+  if (!(localized_box_xy_m > 0 && localized_box_xy_m <= 100))
+    return invalid(why, "localized_box_xy_m", "must be in (0, 100] m");
+  if (!(localized_box_z_m > 0 && localized_box_z_m <= 100))
+    return invalid(why, "localized_box_z_m", "must be in (0, 100] m");
   if (unconfirmed_after_detections < 0)
     return invalid(why, "unconfirmed_after_detections", "must be >= 0 (0: never)");
   return true;
@@ -97,6 +101,25 @@ void setShape(const std::vector<LabelledVoxel>& voxels, const std::vector<int>& 
     h->extent_W.max = h->extent_W.max.cwiseMax(c);
   }
   h->centroid_W = sum / static_cast<double>(which.size());
+}
+
+// Most surface voxels of h within a box of the given size centred on one of them.
+int densestBox(const std::vector<LabelledVoxel>& voxels, const ObjectHypothesis& h, double xy,
+               double z) {
+  int best = 0;
+  const double hx = 0.5 * xy + 1e-9, hz = 0.5 * z + 1e-9;
+  for (int i : h.voxels) {
+    if (voxels[i].frontier) continue;
+    const Eigen::Vector3d& c = voxels[i].center_W;
+    int n = 0;
+    for (int j : h.voxels) {
+      if (voxels[j].frontier) continue;
+      const Eigen::Vector3d d = (voxels[j].center_W - c).cwiseAbs();
+      n += d.x() <= hx && d.y() <= hx && d.z() <= hz;
+    }
+    best = std::max(best, n);
+  }
+  return best;
 }
 
 bool indexLess(const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
@@ -199,7 +222,9 @@ ObjectHypotheses buildHypotheses(const std::vector<LabelledVoxel>& voxels,
   }
 
   for (ObjectHypothesis& h : out.hypotheses) {
-    h.localized = h.surface_voxels >= config.localized_min_voxels;
+    h.localized = h.surface_voxels >= config.localized_min_voxels &&
+                  densestBox(voxels, h, config.localized_box_xy_m, config.localized_box_z_m) >=
+                      config.localized_min_voxels;
     h.unconfirmed = !h.localized && config.unconfirmed_after_detections > 0 &&
                     h.detections >= config.unconfirmed_after_detections;
   }

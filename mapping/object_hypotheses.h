@@ -11,8 +11,10 @@
 //      centroid lies within attribution_radius_m of the ray ahead of it.
 //   3. The frontier voxels attributed to none are grouped like surface voxels (step 1) into
 //      frontier-only hypotheses: objects seen beyond the mapped space.
-// A hypothesis is localized when it holds localized_min_voxels labelled surface voxels (the
-// paper's n_vox, §IV-A, from the map instead of the ground truth), and unconfirmed when it is not
+// A hypothesis is localized when a box of the paper's enlarged person size (localized_box_m,
+// §IV-A) centred on one of its surface voxels holds localized_min_voxels of them (n_vox): the
+// paper's found test, from the map instead of the ground truth (labels spread over the wall behind
+// a person do not make it localized). It is unconfirmed when it is not
 // localized although its voxels took unconfirmed_after_detections detections (0: never): a false
 // label on a wall that detections keep hitting without ever growing into an object.
 // The result depends only on the voxels given (in any order): the same map gives the same
@@ -32,6 +34,8 @@ struct HypothesisConfig {
   double attribution_radius_m = 1.0;  // A frontier label's ray passing this close to a surface
                                       // hypothesis's centroid points at it [m].
   int localized_min_voxels = 20;      // Labelled surface voxels of a localized object (n_vox).
+  double localized_box_xy_m = 1.0;    // ... within a box this wide and deep [m]
+  double localized_box_z_m = 2.0;     // ... and this tall, centred on one of them [m].
   int unconfirmed_after_detections = 0;  // Detections after which a hypothesis not localized is
                                          // unconfirmed (0: never).
 
@@ -43,6 +47,8 @@ struct HypothesisConfig {
       "a frontier label's ray this close to an object's centroid points at it [m]");
     v("localized_min_voxels", localized_min_voxels,
       "labelled surface voxels of a localized object (n_vox)");
+    v("localized_box_xy_m", localized_box_xy_m, "... within a box this wide and deep [m]");
+    v("localized_box_z_m", localized_box_z_m, "... and this tall [m]");
     v("unconfirmed_after_detections", unconfirmed_after_detections,
       "detections after which an object not localized is unconfirmed (0: never)");
   }

@@ -30,6 +30,10 @@ Params objectTrackerParams() {
                  10.0)
       .addInt("localized_min_voxels", d.hypotheses.localized_min_voxels,
               "labelled surface voxels of a localized object, from the map (n_vox)", 1, 1000000)
+      .addDouble("localized_box_xy_m", d.hypotheses.localized_box_xy_m,
+                 "... within a box this wide and deep, centred on one of them [m]", 0.05, 100.0)
+      .addDouble("localized_box_z_m", d.hypotheses.localized_box_z_m, "... and this tall [m]", 0.05,
+                 100.0)
       .addInt("unconfirmed_after_detections", d.hypotheses.unconfirmed_after_detections,
               "detections after which an object not localized stops counting (0: never)", 0,
               1000000)
@@ -46,6 +50,8 @@ ObjectTrackerConfig objectTrackerConfig(const Params& p) {
   c.hypotheses.cluster_distance_m = p.getDouble("cluster_distance_m");
   c.hypotheses.attribution_radius_m = p.getDouble("attribution_radius_m");
   c.hypotheses.localized_min_voxels = p.getInt("localized_min_voxels");
+  c.hypotheses.localized_box_xy_m = p.getDouble("localized_box_xy_m");
+  c.hypotheses.localized_box_z_m = p.getDouble("localized_box_z_m");
   c.hypotheses.unconfirmed_after_detections = p.getInt("unconfirmed_after_detections");
   c.dismiss_after_views = p.getInt("dismiss_after_views");
   c.view_distance_m = p.getDouble("view_distance_m");

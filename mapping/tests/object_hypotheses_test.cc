@@ -66,6 +66,25 @@ TEST(ObjectHypotheses, SurfaceClustersSplitByDistanceAndLocalizeAtNVox) {
   EXPECT_EQ(p.hypotheses[1].surface_voxels, 1);
 }
 
+// 30 labels spread over a 3 m patch of wall (false labels behind a person) are one hypothesis
+// but no person-sized box holds n_vox of them.
+TEST(ObjectHypotheses, LabelsSpreadOverAWallAreNotLocalized) {
+  std::vector<LabelledVoxel> wall;
+  brick(&wall, 0, 0, 4, 1, 15, 2);
+  const ObjectHypotheses h = buildHypotheses(wall, HypothesisConfig{});
+  ASSERT_EQ(h.hypotheses.size(), 1u);
+  EXPECT_EQ(h.hypotheses[0].surface_voxels, 30);
+  EXPECT_FALSE(h.hypotheses[0].localized);
+  // A person-sized column beside it: that part is enough.
+  brick(&wall, 1, 0, 0, 2, 2, 5);
+  const ObjectHypotheses p = buildHypotheses(wall, HypothesisConfig{});
+  ASSERT_EQ(p.hypotheses.size(), 1u);
+  EXPECT_TRUE(p.hypotheses[0].localized);
+  HypothesisConfig wide;
+  wide.localized_box_xy_m = 3.2;
+  EXPECT_TRUE(buildHypotheses(wall, wide).hypotheses[0].localized);
+}
+
 TEST(ObjectHypotheses, ClassesNeverMerge) {
   std::vector<LabelledVoxel> v;
   brick(&v, 0, 0, 0, 1, 1, 3, 0);
