@@ -24,6 +24,7 @@ add_library(ooe_analysis
   analyze.cc
   found_times.cc
   io.cc
+  object_search.cc
   results.cc
   figures.cc
   regress.cc
@@ -40,6 +41,7 @@ ooe_add_tests(analysis ooe::analysis
   tests/figures_test.cc
   tests/found_times_test.cc
   ${PROJECT_SOURCE_DIR}/mapping/tests/test_scenes.cc
+  tests/object_search_test.cc
   tests/regress_test.cc
   tests/results_test.cc
   tests/report_test.cc

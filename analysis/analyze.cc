@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "ooe/analysis/io.h"
+#include "ooe/analysis/object_search.h"
 #include "ooe/common/trial_key.h"
 
 namespace ooe::analysis {
@@ -24,6 +25,15 @@ std::unique_ptr<Analysis> analyzeDir(const std::string& dir, const AnalyzeOption
     if (!t.failed()) {
       o.found = trialFoundTimes(t, options.from_checkpoints);
       for (const auto& w : o.found.warnings) a->warnings.push_back(w);
+      o.first_detection_s = firstDetectionTimes(t);
+      // Older or hand-made folders may lack planner_steps.csv: no precision then.
+      const fs::path steps = fs::path(t.dir) / "planner_steps.csv";
+      std::error_code ec;
+      if (fs::is_regular_file(steps, ec)) {
+        o.has_planner_steps = true;
+        o.precision = objectPrecision(readPlannerSteps(steps.string()), t.objects, o.found.times_s,
+                                      options.object_precision_radius_m);
+      }
     }
     a->outcomes.push_back(std::move(o));
   }
@@ -39,7 +49,7 @@ std::unique_ptr<Analysis> analyzeDir(const std::string& dir, const AnalyzeOption
       }
     }
   }
-  a->stats = computeStats(a->outcomes, variant_order);
+  a->stats = computeStats(a->outcomes, variant_order, options.object_precision_radius_m);
   // Planned but absent: the manifest's grid against the trial folders present.
   if (a->manifest.is_object() && a->manifest.contains("grid") && a->manifest["grid"].is_array()) {
     std::set<std::string> present;
@@ -79,24 +89,28 @@ std::string trialColumns(const TrialRecord& t) {
 std::string summaryCsv(const Analysis& a) {
   std::ostringstream out;
   out << "scenario,variant,planner,seed,status,object_id,class,found,time_s,mission_s,coverage_"
-         "final,"
-         "coverage_t50_s,coverage_t90_s,object_gain_share\n";
+         "final,coverage_t50_s,coverage_t90_s,object_gain_share,first_detection_s,object_"
+         "precision\n";
   for (const auto& o : a.outcomes) {
     const TrialRecord& t = *o.trial;
     const std::string head = csvField(t.scenario) + "," + csvField(t.variant) + "," +
                              csvField(t.planner) + "," + std::to_string(t.seed) + "," +
                              csvField(t.status) + ",";
     const std::string tail = trialColumns(t);
+    const std::string precision = optCell(o.objectPrecision());
     if (t.objects.empty()) {
       // A failed trial that did not get as far as its objects.
-      out << head << ",,false,," << tail << "\n";
+      out << head << ",,false,," << tail << ",," << precision << "\n";
       continue;
     }
     for (size_t i = 0; i < t.objects.size(); ++i) {
       const bool found = !t.failed() && i < o.found.times_s.size() && o.found.times_s[i];
+      const bool detected = i < o.first_detection_s.size() && o.first_detection_s[i];
       out << head << csvField(t.objects[i].id) << "," << csvField(t.objects[i].cls) << ","
           << (found ? "true" : "false") << ","
-          << (found ? formatDouble(*o.found.times_s[i]) : std::string()) << "," << tail << "\n";
+          << (found ? formatDouble(*o.found.times_s[i]) : std::string()) << "," << tail << ","
+          << (detected ? formatDouble(*o.first_detection_s[i]) : std::string()) << "," << precision
+          << "\n";
     }
   }
   return out.str();
@@ -104,15 +118,18 @@ std::string summaryCsv(const Analysis& a) {
 
 std::string timeToKCsv(const Analysis& a) {
   std::ostringstream out;
-  out << "scenario,variant,planner,seed,k,time_s,censored\n";
+  out << "scenario,variant,planner,seed,k,time_s,censored,path_length_m\n";
   for (const auto& o : a.outcomes) {
     const TrialRecord& t = *o.trial;
     if (t.failed()) continue;
+    const bool paths = recordsCheckpointPathLength(t);
     for (size_t k = 1; k <= t.objects.size(); ++k) {
       const CensoredTime c = timeToFindK(o.found.times_s, static_cast<int>(k), t.mission_s);
+      std::optional<double> path;
+      if (paths) path = c.censored ? t.path_length_m : pathLengthAtCheckpoint(t, c.value_s);
       out << csvField(t.scenario) << "," << csvField(t.variant) << "," << csvField(t.planner) << ","
           << t.seed << "," << k << "," << formatDouble(c.value_s) << ","
-          << (c.censored ? "true" : "false") << "\n";
+          << (c.censored ? "true" : "false") << "," << optCell(path) << "\n";
     }
   }
   return out.str();

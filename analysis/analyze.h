@@ -14,6 +14,8 @@ namespace ooe::analysis {
 
 struct AnalyzeOptions {
   bool from_checkpoints = true;  // Recompute from the checkpoint maps (false: trial.json times).
+  // Object precision (analysis/object_search.h): goals within this of an unfound object [m].
+  double object_precision_radius_m = kObjectPrecisionRadiusM;
 };
 
 struct Analysis {
@@ -37,11 +39,14 @@ std::unique_ptr<Analysis> analyzeDir(const std::string& dir, const AnalyzeOption
 
 // summary.csv text: scenario,planner,seed,status,object_id,class,found,time_s (time_s empty when
 // not found; failed trials get found=false rows), then the trial's mission_s,coverage_final,
-// coverage_t50_s,coverage_t90_s,object_gain_share on each of its rows (empty when absent or null).
+// coverage_t50_s,coverage_t90_s,object_gain_share on each of its rows (empty when absent or null),
+// then first_detection_s (the object's) and object_precision (the trial's; empty when none).
 std::string summaryCsv(const Analysis& a);
 
 // time_to_k.csv text, one row per non-failed trial and k = 1..K (a box plot per k straight into
-// pandas or R): scenario,planner,seed,k,time_s,censored (time_s = mission_s when censored).
+// pandas or R): scenario,planner,seed,k,time_s,censored (time_s = mission_s when censored),
+// path_length_m (flown by time_s: the checkpoint's path_length_m; censored: the whole path;
+// empty when trial.json records no checkpoint path lengths).
 std::string timeToKCsv(const Analysis& a);
 
 // The provenance block of stats.json: the sweep's manifest provenance when present, else the first

@@ -554,6 +554,130 @@ FigureFiles coverageOverTime(const ScenarioStats& st, const std::string& base,
   });
 }
 
+FigureFiles detectionVsFound(const ScenarioStats& st, const std::string& base,
+                             const FigureOptions& options) {
+  // The planners whose runs record first detections, each its own panel.
+  std::vector<size_t> shown;
+  for (size_t p = 0; p < st.planners.size(); ++p) {
+    if (st.planners[p].object_search.runs > 0) shown.push_back(p);
+  }
+  // Layout: square panels side by side; the figure is as tall as they need (as topView).
+  const size_t n = std::max<size_t>(1, shown.size());
+  const double top = 48, gap = 64, below = 70, legend_h = 44;
+  const double side = std::max(
+      60.0,
+      std::min((options.width_pt - 16 - gap * static_cast<double>(n)) / static_cast<double>(n),
+               options.height_pt - top - below - legend_h));
+  FigureOptions o = options;
+  if (!shown.empty()) o.height_pt = std::ceil(top + side + below + legend_h);
+  return render(base, o, [&](cairo_t* cr) {
+    title(cr, "First detection vs found time: " + st.scenario, o.width_pt);
+    const double mission_s = std::max(1e-3, st.mission_s);
+    const Rgb kGray{0.3, 0.3, 0.3};
+    // Two rows: the marks, then the lines.
+    const std::vector<std::vector<LegendEntry>> rows = {
+        {{[](cairo_t* c, double x, double y) {
+            cairo_set_source_rgba(c, 0.2, 0.2, 0.2, 0.6);
+            cairo_new_path(c);
+            cairo_arc(c, x + 9, y, 3, 0, 2 * M_PI);
+            cairo_fill(c);
+          },
+          "an object of a run: x its first detection, y its found time"},
+         crossSwatch("detected, never found (on the mission end)")},
+        {lineSwatch(kGray, 1.0, "y = x: found when first detected", true),
+         lineSwatch({0.6, 0.6, 0.6}, 1.0, "mission end", true)}};
+    if (shown.empty()) {
+      cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+      font(cr, 13);
+      text(cr, "no run records first detections (trial.json first_detections)", o.width_pt / 2,
+           o.height_pt / 2, 0.5, 0.5);
+      return;
+    }
+    const double used = static_cast<double>(n) * (side + gap);
+    const double x_start = std::max(0.0, (o.width_pt - 16 - used) / 2);
+    const double step = niceStep(mission_s, 5);
+    for (size_t i = 0; i < n; ++i) {
+      const PlannerStats& pl = st.planners[shown[i]];
+      const Rgb c = plannerColor(shown[i]);
+      Axes ax{x_start + gap + static_cast<double>(i) * (side + gap),
+              top,
+              side,
+              side,
+              0,
+              mission_s * 1.08,
+              0,
+              mission_s * 1.08};
+      drawYTicks(cr, ax, step, true);
+      drawXTicks(cr, ax, step);
+      // y = x: found the moment it was first detected; above it: the latency.
+      cairo_set_source_rgb(cr, kGray.r, kGray.g, kGray.b);
+      cairo_set_line_width(cr, 1.0);
+      const double dash[] = {5, 4};
+      cairo_set_dash(cr, dash, 2, 0);
+      cairo_move_to(cr, ax.px(0), ax.py(0));
+      cairo_line_to(cr, ax.px(ax.x1), ax.py(ax.y1));
+      cairo_stroke(cr);
+      // Mission end: where the never-found sit.
+      cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
+      cairo_move_to(cr, ax.left, ax.py(mission_s));
+      cairo_line_to(cr, ax.left + ax.width, ax.py(mission_s));
+      cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0);
+      int never_found = 0;
+      for (const auto* run : pl.runs) {
+        if (!run->trial->records_first_detections) continue;
+        for (size_t k = 0; k < run->first_detection_s.size(); ++k) {
+          const auto& d = run->first_detection_s[k];
+          if (!d) continue;
+          if (k < run->found.times_s.size() && run->found.times_s[k]) {
+            const double f = *run->found.times_s[k];
+            setColor(cr, c, 0.6);
+            cairo_new_path(cr);
+            cairo_arc(cr, ax.px(*d), ax.py(std::min(f, ax.y1)), 3, 0, 2 * M_PI);
+            cairo_fill(cr);
+          } else {
+            ++never_found;
+            setColor(cr, c);
+            cairo_set_line_width(cr, 1.4);
+            cross(cr, ax.px(*d), ax.py(mission_s), 3.5);
+          }
+        }
+      }
+      drawFrame(cr, ax);
+      const ObjectSearchStats& os = pl.object_search;
+      cairo_set_source_rgb(cr, 0, 0, 0);
+      font(cr, 12, true);
+      text(cr, pl.label() + " (" + std::to_string(os.runs) + " runs)", ax.left + ax.width / 2,
+           ax.top - 4, 0.5, 1.0);
+      font(cr, 11);
+      text(cr, "first detection [s]", ax.left + ax.width / 2, ax.top + ax.height + 22, 0.5, 0.0);
+      text(cr, "found [s]", ax.left - 44, ax.top + ax.height / 2, 0.5, 0.5, -M_PI / 2);
+      font(cr, 10);
+      std::string line1 = std::to_string(os.detected) + "/" + std::to_string(os.objects) +
+                          " detected, " + std::to_string(never_found) + " never found";
+      if (os.found_undetected > 0)
+        line1 += ", " + std::to_string(os.found_undetected) + " found undetected";
+      const std::string line2 = os.latency.n > 0
+                                    ? "median latency " + fmt(os.latency.median, 1) + " s"
+                                    : std::string("no object detected and found");
+      text(cr, line1, ax.left + ax.width / 2, ax.top + ax.height + 40, 0.5, 0.0);
+      text(cr, line2, ax.left + ax.width / 2, ax.top + ax.height + 53, 0.5, 0.0);
+    }
+    // Legend along the bottom.
+    for (size_t r = 0; r < rows.size(); ++r) {
+      double x = 20;
+      const double y = o.height_pt - 32 + 18 * static_cast<double>(r);
+      for (const auto& e : rows[r]) {
+        e.swatch(cr, x, y);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        font(cr, 11);
+        text(cr, e.label, x + 24, y, 0.0, 0.5);
+        x += 24 + textWidth(cr, e.label) + 16;
+      }
+    }
+  });
+}
+
 int fastestRun(const PlannerStats& pl) {
   int best = -1;
   int best_found = -1;

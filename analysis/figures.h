@@ -11,6 +11,11 @@
 //  - coverageOverTime: per planner, the median over its runs of the observed fraction of the
 //    explorable free volume at each checkpoint time (coverageCurve), with a band from the first to
 //    the third quartile; planners without checkpoint coverage are left out.
+//  - detectionVsFound: per planner whose runs record first detections, one square panel: each
+//    detected object of each run as a point (x its first detection, y its found time), the
+//    objects detected but never found as crosses on the mission-end line, and y = x (found when
+//    first detected): the height above that line is the detection-to-localization latency. As
+//    tall as its panels need (height_pt bounds them).
 //  - topView: per planner, the fastest run seen from above (paper Fig. 4): occupied voxels in gray
 //    by height (the top-most voxel of each column), labelled voxels red (surface) or blue
 //    (frontier), the trajectory, every ground-truth box, the world's extent, the bounds and the
@@ -45,6 +50,9 @@ FigureFiles foundFraction(const ScenarioStats& stats, const std::string& base_pa
                           const FigureOptions& options = {});
 
 FigureFiles coverageOverTime(const ScenarioStats& stats, const std::string& base_path,
+                             const FigureOptions& options = {});
+
+FigureFiles detectionVsFound(const ScenarioStats& stats, const std::string& base_path,
                              const FigureOptions& options = {});
 
 struct TopViewPanel {

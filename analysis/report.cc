@@ -272,6 +272,60 @@ std::string coverageSection(const ScenarioStats& st, const std::string& base,
   return h.str();
 }
 
+// Whether some run of the view records first detections.
+bool recordsDetections(const ScenarioStats& st) {
+  for (const auto& pl : st.planners) {
+    if (pl.object_search.runs > 0) return true;
+  }
+  return false;
+}
+
+// The object-search table of one scenario: first detection, latency, object precision.
+std::string objectSearchSection(const ScenarioStats& st) {
+  std::ostringstream h;
+  h << "<h3>Detection and object search</h3>\n";
+  bool precision = false;
+  for (const auto& pl : st.planners) precision |= pl.object_search.object_precision.n > 0;
+  if (!recordsDetections(st) && !precision) {
+    h << "<p class=\"note\">No run records first detections (trial.json without "
+         "<code>first_detections</code>) or object precision (no planner_steps.csv): table "
+         "skipped.</p>\n";
+    return h.str();
+  }
+  const auto quartiles = [](const BoxStats& b, int decimals, double scale = 1.0) {
+    if (b.n == 0) return std::string("&ndash;");
+    return num(b.median * scale, decimals) + " [" + num(b.q1 * scale, decimals) + ", " +
+           num(b.q3 * scale, decimals) + "]";
+  };
+  h << "<table><tr><th class=\"l\">planner</th><th>runs</th><th>objects detected</th>"
+       "<th>first detection [s]</th><th>latency found &minus; detected [s]</th>"
+       "<th>found undetected</th><th>object precision [%] (runs)</th>"
+       "<th>pooled [%] (steps)</th></tr>\n";
+  double radius = kObjectPrecisionRadiusM;
+  for (const auto& pl : st.planners) {
+    const auto& o = pl.object_search;
+    radius = o.precision_radius_m;
+    h << "<tr><td class=\"l\">" << esc(pl.label()) << "</td><td>" << o.runs << "/" << pl.runs.size()
+      << "</td><td>" << o.detected << "/" << o.objects << "</td><td>"
+      << quartiles(o.first_detection, 1) << "</td><td>" << quartiles(o.latency, 1) << "</td><td>"
+      << o.found_undetected << "</td><td>" << quartiles(o.object_precision, 1, 100.0) << " ("
+      << o.object_precision.n << ")</td><td>"
+      << (o.precision_steps > 0 ? num(100.0 * o.precision_toward / o.precision_steps, 1) + " (" +
+                                      std::to_string(o.precision_steps) + ")"
+                                : std::string("&ndash;"))
+      << "</td></tr>\n";
+  }
+  h << "</table>\n<p>Median [first quartile, third quartile] (type 7) over the detected objects "
+       "(first detection), the objects detected and found (latency: found time as above minus the "
+       "first camera frame whose detections reported the object; found times are checkpoint "
+       "times, so it includes up to one checkpoint period) and the runs with a value "
+       "(object precision: of the planning steps whose chosen node had g<sub>obj</sub> &gt; 0 "
+       "while an object was not yet found, the share whose goal lies within "
+    << num(radius, 1)
+    << " m of an object not yet found). Runs: recording first detections / all non-failed.</p>\n";
+  return h.str();
+}
+
 }  // namespace
 
 ReportFiles writeReport(const Analysis& a, const json& provenance, const std::string& out_dir,
@@ -313,6 +367,14 @@ ReportFiles writeReport(const Analysis& a, const json& provenance, const std::st
       h << figureHtml(frac, "Mean fraction of objects found over mission time.");
       for (const auto& f : {box, frac}) {
         for (const auto* p : {&f.png, &f.svg, &f.pdf}) out.files.push_back(*p);
+      }
+      if (recordsDetections(view)) {
+        const auto det = detectionVsFound(view, fbase + "_detection_vs_found", options.figure);
+        h << figureHtml(det,
+                        "First detection vs found time of each detected object, per planner: "
+                        "the height above y = x is the detection-to-localization latency; "
+                        "crosses: detected, never found.");
+        for (const auto* p : {&det.png, &det.svg, &det.pdf}) out.files.push_back(*p);
       }
       const auto panels =
           top_view ? topViewPanels(view, &out.warnings) : std::vector<TopViewPanel>{};
@@ -400,6 +462,7 @@ ReportFiles writeReport(const Analysis& a, const json& provenance, const std::st
            "numbers in both).</p>\n";
     }
     h << coverageSection(st, base, options.figure, &out.files);
+    h << objectSearchSection(st);
     bool any_failed = false;
     for (const auto& pl : st.planners) any_failed |= !pl.failed_trials.empty();
     if (any_failed) {

@@ -82,6 +82,8 @@ AlignedBox boxOf(const json& j, const char* min_key, const char* max_key, const 
   return b;
 }
 
+// found / found_checkpoints / first_detections. time_s and path_length_m (found[] only) are
+// numbers or null; the newer keys (first_detections, path_length_m) must be >= 0.
 std::vector<FoundEntry> getFound(const json& j, const char* key, const std::string& file) {
   std::vector<FoundEntry> out;
   const json* arr = member(j, key);
@@ -97,6 +99,12 @@ std::vector<FoundEntry> getFound(const json& j, const char* key, const std::stri
     const json* t = member(e, "time_s");
     if (t != nullptr) {
       f.time_s = numberAt(*t, file, where + "time_s", "must be a number or null");
+      if (std::string(key) == "first_detections" && *f.time_s < 0)
+        bad(file, where + "time_s", "must be >= 0 or null");
+    }
+    if (const json* p = member(e, "path_length_m")) {
+      f.path_length_m = numberAt(*p, file, where + "path_length_m", "must be a number or null");
+      if (*f.path_length_m < 0) bad(file, where + "path_length_m", "must be >= 0 or null");
     }
     out.push_back(std::move(f));
   }
@@ -296,6 +304,8 @@ TrialRecord readTrial(const std::string& path) {
   }
   t.found = getFound(j, "found", path);
   t.found_checkpoints = getFound(j, "found_checkpoints", path);
+  t.records_first_detections = member(j, "first_detections") != nullptr;
+  t.first_detections = getFound(j, "first_detections", path);
   if (const json* cps = member(j, "checkpoints")) {
     if (!cps->is_array()) bad(path, "checkpoints", "must be an array");
     for (size_t i = 0; i < cps->size(); ++i) {
@@ -308,6 +318,7 @@ TrialRecord readTrial(const std::string& path) {
       r.coverage = optNumber(c, "coverage", path, where + "coverage", 0, 1);
       r.labelled_surface = optCount(c, "labelled_surface", path, where + "labelled_surface");
       r.labelled_frontier = optCount(c, "labelled_frontier", path, where + "labelled_frontier");
+      r.path_length_m = optNumber(c, "path_length_m", path, where + "path_length_m", 0, kInf);
       t.checkpoints.push_back(std::move(r));
     }
     std::stable_sort(t.checkpoints.begin(), t.checkpoints.end(),

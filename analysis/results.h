@@ -22,7 +22,8 @@ struct ObjectInfo {
 
 struct FoundEntry {
   std::string id;
-  std::optional<double> time_s;  // Empty: never found.
+  std::optional<double> time_s;         // Empty: never found (or detected).
+  std::optional<double> path_length_m;  // found[] only: path flown when found; empty: not recorded.
 };
 
 struct CheckpointRef {
@@ -31,6 +32,7 @@ struct CheckpointRef {
   std::optional<double> coverage;  // Observed fraction of the explorable free volume, [0, 1].
   std::optional<long long> labelled_surface;   // Labelled surface voxels in the map.
   std::optional<long long> labelled_frontier;  // Labelled map-frontier voxels.
+  std::optional<double> path_length_m;         // Path flown by time_s [m].
 };
 
 // Time at which a trial first reached a coverage level (first checkpoint with coverage >= level).
@@ -75,8 +77,11 @@ struct TrialRecord {
   std::optional<AlignedBox> bounds_W;         // config.bounds_min_m / _max_m.
   std::vector<FoundEntry> found;              // Online, every frame.
   std::vector<FoundEntry> found_checkpoints;  // At checkpoints (the paper's offline method).
-  std::vector<CheckpointRef> checkpoints;     // Sorted by time.
-  std::optional<CoverageSummary> coverage;    // Empty: trial.json has no "coverage".
+  // First frame whose detections reported each object; empty unless records_first_detections.
+  std::vector<FoundEntry> first_detections;
+  bool records_first_detections = false;    // trial.json has "first_detections" (newer runners).
+  std::vector<CheckpointRef> checkpoints;   // Sorted by time.
+  std::optional<CoverageSummary> coverage;  // Empty: trial.json has no "coverage".
   TrialPlannerStats planner_stats;
   nlohmann::json provenance;  // As written by the runner (may be null).
 

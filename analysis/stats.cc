@@ -276,6 +276,39 @@ CoverageStats coverageStats(const PlannerStats& p, double mission_s) {
   return c;
 }
 
+ObjectSearchStats objectSearchStats(const PlannerStats& p, double radius_m) {
+  ObjectSearchStats s;
+  s.precision_radius_m = radius_m;
+  std::vector<double> first, latency, precision;
+  for (const auto* o : p.runs) {
+    const TrialRecord& t = *o->trial;
+    if (t.records_first_detections) {
+      ++s.runs;
+      for (size_t i = 0; i < t.objects.size(); ++i) {
+        ++s.objects;
+        const bool detected = i < o->first_detection_s.size() && o->first_detection_s[i];
+        const bool found = i < o->found.times_s.size() && o->found.times_s[i];
+        if (detected) {
+          ++s.detected;
+          first.push_back(*o->first_detection_s[i]);
+          if (found) latency.push_back(*o->found.times_s[i] - *o->first_detection_s[i]);
+        } else if (found) {
+          ++s.found_undetected;
+        }
+      }
+    }
+    if (const auto v = o->objectPrecision()) {
+      precision.push_back(*v);
+      s.precision_steps += o->precision.steps;
+      s.precision_toward += o->precision.toward_unfound;
+    }
+  }
+  s.first_detection = boxStatsOf(first);
+  s.latency = boxStatsOf(latency);
+  s.object_precision = boxStatsOf(precision);
+  return s;
+}
+
 }  // namespace
 
 CoverageCurve coverageCurve(const PlannerStats& p) {
@@ -314,7 +347,8 @@ CoverageCurve coverageCurve(const PlannerStats& p) {
 }
 
 std::vector<ScenarioStats> computeStats(const std::vector<TrialOutcome>& outcomes,
-                                        const std::vector<std::string>& variant_order) {
+                                        const std::vector<std::string>& variant_order,
+                                        double precision_radius_m) {
   // scenario -> (variant rank, variant, planner) -> outcomes (std::map: deterministic order).
   std::map<std::string, size_t> rank;
   for (size_t i = 0; i < variant_order.size(); ++i) rank.emplace(variant_order[i], i);
@@ -382,6 +416,7 @@ std::vector<ScenarioStats> computeStats(const std::vector<TrialOutcome>& outcome
       }
       for (int k = 1; k <= K; ++k) p.box.push_back(boxStats(p.times[static_cast<size_t>(k - 1)]));
       p.coverage = coverageStats(p, s.mission_s);
+      p.object_search = objectSearchStats(p, precision_radius_m);
       s.planners.push_back(std::move(p));
     }
     for (size_t i = 0; i < s.planners.size(); ++i) {
@@ -457,6 +492,26 @@ json coverageJson(const CoverageStats& c) {
   return j;
 }
 
+json objectSearchJson(const ObjectSearchStats& s) {
+  json j = json::object();
+  j["runs"] = s.runs;
+  j["objects"] = s.objects;
+  j["detected"] = s.detected;
+  j["first_detection_s"] = valueBoxJson(s.first_detection);
+  j["found_undetected"] = s.found_undetected;
+  j["latency_s"] = valueBoxJson(s.latency);
+  json prec = valueBoxJson(s.object_precision);
+  prec["radius_m"] = s.precision_radius_m;
+  prec["steps"] = s.precision_steps;
+  prec["toward_unfound"] = s.precision_toward;
+  prec["pooled"] =
+      s.precision_steps > 0
+          ? json(static_cast<double>(s.precision_toward) / static_cast<double>(s.precision_steps))
+          : json(nullptr);
+  j["object_precision"] = prec;
+  return j;
+}
+
 }  // namespace
 
 json statsToJson(const std::vector<ScenarioStats>& stats, const json& provenance) {
@@ -477,7 +532,18 @@ json statsToJson(const std::vector<ScenarioStats>& stats, const json& provenance
       {"coverage",
        "observed fraction of the explorable free volume; time_to_50 / time_to_90: first "
        "checkpoint with coverage >= 0.5 / 0.9, censored at mission_s when never reached; type 7 "
-       "quantiles over the runs that record each value"}};
+       "quantiles over the runs that record each value"},
+      {"first_detection",
+       "first camera frame whose detections reported the object (trial.json first_detections); "
+       "type 7 quantiles over the detected objects of the runs that record it"},
+      {"detection_latency",
+       "found time (as time_to_find_k) minus first detection, over objects detected and found; "
+       "negative when the map located an object before any box was matched to it"},
+      {"object_precision",
+       "per run: of the planning steps with gain_obj > 0 while an object was not yet found, the "
+       "share whose goal lies within radius_m of an object not yet found (distance to its "
+       "ground-truth box); no value without such steps; type 7 quantiles over runs, pooled = sum "
+       "toward_unfound / sum steps"}};
   json scenarios = json::array();
   for (const auto& s : stats) {
     json js = json::object();
@@ -520,6 +586,7 @@ json statsToJson(const std::vector<ScenarioStats>& stats, const json& provenance
       }
       jp["k"] = ks;
       jp["coverage"] = coverageJson(p.coverage);
+      jp["object_search"] = objectSearchJson(p.object_search);
       planners.push_back(jp);
     }
     js["planners"] = planners;

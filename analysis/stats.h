@@ -18,6 +18,9 @@
 //  - Coverage = observed fraction of the explorable free volume (trial.json "coverage"). Time to
 //    50 % / 90 % coverage = first checkpoint time with coverage >= 0.5 / 0.9, censored at mission_s
 //    when never reached, with the same type-7 quantiles.
+//  - Object search (analysis/object_search.h): first detection time per object, latency = found
+//    time - first detection (objects both detected and found), object precision per run; type-7
+//    quantiles of plain values over the objects / runs that have them (none censored).
 
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -25,6 +28,7 @@
 #include <vector>
 
 #include "ooe/analysis/found_times.h"
+#include "ooe/analysis/object_search.h"
 #include "ooe/analysis/results.h"
 
 namespace ooe::analysis {
@@ -131,6 +135,29 @@ struct CoverageCurve {
 struct TrialOutcome {
   const TrialRecord* trial = nullptr;
   TrialFoundTimes found;
+  // Per trial.objects entry, its first detection (empty: never, or not recorded:
+  // trial->records_first_detections says which).
+  std::vector<std::optional<double>> first_detection_s;
+  bool has_planner_steps = false;  // planner_steps.csv was read (precision below).
+  ObjectPrecision precision;       // Over planner_steps.csv with the found times above.
+  // precision.value() when planner_steps.csv was read; empty otherwise or without such steps.
+  std::optional<double> objectPrecision() const {
+    return has_planner_steps ? precision.value() : std::nullopt;
+  }
+};
+
+// Object search over a planner's non-failed runs (definitions above).
+struct ObjectSearchStats {
+  int runs = 0;              // Runs whose trial.json records first detections.
+  int objects = 0;           // Objects in those runs.
+  int detected = 0;          // Of those, detected at least once.
+  BoxStats first_detection;  // first_detection_s of the detected objects [s].
+  int found_undetected = 0;  // Found objects with no detection recorded (runs above).
+  BoxStats latency;          // found - first_detection over objects detected and found [s].
+  double precision_radius_m = kObjectPrecisionRadiusM;
+  BoxStats object_precision;  // Per run with a value.
+  int precision_steps = 0;    // Pooled over the runs: ObjectPrecision::steps,
+  int precision_toward = 0;   // and ::toward_unfound.
 };
 
 // One planner in one sweep variant (variant "" when the sweep has none).
@@ -150,6 +177,7 @@ struct PlannerStats {
   std::vector<const TrialOutcome*> runs;  // The non-failed trials, same order.
   std::vector<BoxStats> box;              // box[k-1].
   CoverageStats coverage;
+  ObjectSearchStats object_search;
 };
 
 CoverageCurve coverageCurve(const PlannerStats& planner);
@@ -178,8 +206,10 @@ struct ScenarioStats {
 // Groups outcomes by scenario, variant and planner. Variants come in `variant_order` (the sweep
 // file's order, from manifest.json), those not in it after, by name; planners by name. Throws
 // InputError when trials of one scenario disagree on the number of objects or the mission length.
+// precision_radius_m: recorded in ObjectSearchStats (the outcomes' precision was computed with it).
 std::vector<ScenarioStats> computeStats(const std::vector<TrialOutcome>& outcomes,
-                                        const std::vector<std::string>& variant_order = {});
+                                        const std::vector<std::string>& variant_order = {},
+                                        double precision_radius_m = kObjectPrecisionRadiusM);
 
 // stats.json content ("format": "ooe.stats/1").
 nlohmann::json statsToJson(const std::vector<ScenarioStats>& stats,

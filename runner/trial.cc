@@ -76,6 +76,30 @@ std::string checkpointName(double t_s, long* last_ms) {
   return buf;
 }
 
+int detectedObject(const Detection& d, const InstanceImage& ids,
+                   const std::vector<int>& object_class_ids, bool unmatched_are_false_positives) {
+  const int n = static_cast<int>(object_class_ids.size());
+  if (d.object_index >= 0 && d.object_index < n) return d.object_index;
+  if (unmatched_are_false_positives || ids.empty() || n == 0) return -1;
+  // Pixels i whose centre i + 0.5 lies in [x, x + w), clipped to the image.
+  const auto first = [](double lo) { return static_cast<long>(std::ceil(lo - 0.5)); };
+  const long c0 = std::max(0L, first(d.x)), c1 = std::min<long>(ids.width(), first(d.x + d.w));
+  const long r0 = std::max(0L, first(d.y)), r1 = std::min<long>(ids.height(), first(d.y + d.h));
+  if (c1 <= c0 || r1 <= r0) return -1;
+  std::vector<long> count(static_cast<size_t>(n), 0);
+  for (long r = r0; r < r1; ++r) {
+    for (long c = c0; c < c1; ++c) {
+      const int k = objectOfInstanceId(ids.at(static_cast<int>(c), static_cast<int>(r)));
+      if (k >= 0 && k < n) ++count[static_cast<size_t>(k)];
+    }
+  }
+  const auto best = std::max_element(count.begin(), count.end());  // The first of equal counts.
+  const int k = static_cast<int>(best - count.begin());
+  const double share = static_cast<double>(*best) / static_cast<double>((c1 - c0) * (r1 - r0));
+  if (*best == 0 || share < kDetectionMatchMinShare) return -1;
+  return object_class_ids[static_cast<size_t>(k)] == d.class_id ? k : -1;
+}
+
 Json trialSkeleton(const scenarios::Scenario& scenario, const scenarios::LoadedWorld* world) {
   Json j = Json::object();
   j["scenario"] = scenario.name;
@@ -108,6 +132,7 @@ Json trialSkeleton(const scenarios::Scenario& scenario, const scenarios::LoadedW
   }
   j["found"] = found;
   j["found_checkpoints"] = found;
+  j["first_detections"] = found;
   j["config"] = configToJson(scenario);
   return j;
 }
@@ -151,9 +176,15 @@ class ClosedLoop {
         recorder_(*recorder),
         r_(*r),
         pos_(sc.startPose().translation()),
-        yaw_(yawOf(sc.startPose())) {
+        yaw_(yawOf(sc.startPose())),
+        // ground_truth sets object_index on every box it takes from an object: its -1 boxes are
+        // false positives, never matched by instance id.
+        unmatched_are_false_positives_(detector->name() == "ground_truth") {
     r_.found_s.assign(world_.objects.size(), std::nullopt);
     r_.found_checkpoint_s.assign(world_.objects.size(), std::nullopt);
+    r_.first_detection_s.assign(world_.objects.size(), std::nullopt);
+    r_.found_path_length_m.assign(world_.objects.size(), std::nullopt);
+    for (const auto& o : world_.objects) object_class_ids_.push_back(o.class_id);
   }
 
   // A trajectory.csv row at t_s.
@@ -172,6 +203,7 @@ class ClosedLoop {
       StageTimer timer(&r_.stages.detect);
       dets = detector_.detect(frame_);
     }
+    noteDetections(t_s, dets);
     {
       StageTimer timer(&r_.stages.integrate);
       map_.integrate(frame_);
@@ -183,7 +215,7 @@ class ClosedLoop {
     {
       StageTimer timer(&r_.stages.label);
       map_.label(dets, frame_.camera, frame_.T_W_C, pos_);
-      checkFound(t_s, &r_.found_s);
+      checkFound(t_s, &r_.found_s, &r_.found_path_length_m);
     }
     if (sc_.stop_when_all_found && allFound()) {
       r_.message = "all objects found";
@@ -280,11 +312,26 @@ class ClosedLoop {
   }
 
  private:
-  void checkFound(double t_s, std::vector<std::optional<double>>* found) const {
+  // Found objects get t_s in *found and, when given, the path flown so far in *path_length_m.
+  void checkFound(double t_s, std::vector<std::optional<double>>* found,
+                  std::vector<std::optional<double>>* path_length_m = nullptr) const {
     for (size_t i = 0; i < world_.objects.size(); ++i) {
       if ((*found)[i]) continue;
       const auto& o = world_.objects[i];
-      if (map_.countLabelled(o.gt_box_W, o.class_id) >= sc_.found_min_voxels) (*found)[i] = t_s;
+      if (map_.countLabelled(o.gt_box_W, o.class_id) >= sc_.found_min_voxels) {
+        (*found)[i] = t_s;
+        if (path_length_m != nullptr) (*path_length_m)[i] = r_.path_length_m;
+      }
+    }
+  }
+
+  // The first frame at which a detection reports each object.
+  void noteDetections(double t_s, const Detections& dets) {
+    for (const Detection& d : dets) {
+      const int k =
+          detectedObject(d, frame_.instance_ids, object_class_ids_, unmatched_are_false_positives_);
+      if (k >= 0 && !r_.first_detection_s[static_cast<size_t>(k)])
+        r_.first_detection_s[static_cast<size_t>(k)] = t_s;
     }
   }
 
@@ -307,7 +354,9 @@ class ClosedLoop {
   Frame frame_;  // Reused: capture() keeps its images when the size matches.
   Eigen::Vector3d pos_;
   double yaw_;
-  std::unique_ptr<sim::Trajectory> traj_;  // The segment being flown; none: hover.
+  const bool unmatched_are_false_positives_;  // For detectedObject().
+  std::vector<int> object_class_ids_;         // Class id of object k.
+  std::unique_ptr<sim::Trajectory> traj_;     // The segment being flown; none: hover.
   double traj_t0_ = 0;
   double hover_until_ = -1;  // After a failed planning step.
   int consecutive_failures_ = 0;
@@ -334,15 +383,21 @@ Json trialJson(const scenarios::Scenario& sc, const scenarios::LoadedWorld& worl
   j["found_min_voxels"] = sc.found_min_voxels;
   j["objects"] = skeleton["objects"];
   j["world"] = skeleton["world"];
-  Json found = Json::array(), found_cp = Json::array();
+  Json found = Json::array(), found_cp = Json::array(), first_det = Json::array();
   for (size_t i = 0; i < world.objects.size(); ++i) {
     const auto& o = world.objects[i];
-    found.push_back(Json{{"id", o.id}, {"class", o.class_name}, {"time_s", optTime(r.found_s[i])}});
+    found.push_back(Json{{"id", o.id},
+                         {"class", o.class_name},
+                         {"time_s", optTime(r.found_s[i])},
+                         {"path_length_m", optTime(r.found_path_length_m[i])}});
     found_cp.push_back(
         Json{{"id", o.id}, {"class", o.class_name}, {"time_s", optTime(r.found_checkpoint_s[i])}});
+    first_det.push_back(
+        Json{{"id", o.id}, {"class", o.class_name}, {"time_s", optTime(r.first_detection_s[i])}});
   }
   j["found"] = found;
   j["found_checkpoints"] = found_cp;
+  j["first_detections"] = first_det;
   j["collision"] =
       r.collided ? Json{{"time_s", r.collision_time_s}, {"position", vec3(r.collision_position_W)}}
                  : Json(nullptr);
@@ -352,6 +407,7 @@ Json trialJson(const scenarios::Scenario& sc, const scenarios::LoadedWorld& worl
     cps.push_back(Json{{"time_s", r.checkpoint_times_s[i]},
                        {"file", r.checkpoint_files[i]},
                        {"coverage", r.checkpoint_coverage[i]},
+                       {"path_length_m", r.checkpoint_path_length_m[i]},
                        {"labelled_surface", r.checkpoint_labelled_surface[i]},
                        {"labelled_frontier", r.checkpoint_labelled_frontier[i]}});
     if (!t50 && r.checkpoint_coverage[i] >= 0.5) t50 = r.checkpoint_times_s[i];

@@ -7,8 +7,9 @@
 //   - fly one step: sample the trajectory, sweep the collision sphere from the previous position to
 //     the new one against the world mesh and every object (a real collision is with anything);
 //   - at the camera rate: the sensor's frame at T_W_B(t) (runner/sensor_source.h: the simulated
-//     RGB-D camera renders at T_W_B(t) * T_B_C and adds depth noise), detect, integrate the map,
-//     run the Wavefront Raycast (label), test every object online (countLabelled >= n_vox);
+//     RGB-D camera renders at T_W_B(t) * T_B_C and adds depth noise), detect (and note each
+//     object's first detection: detectedObject below), integrate the map, run the Wavefront
+//     Raycast (label), test every object online (countLabelled >= n_vox, noting the path flown);
 //   - every checkpoint_period_s: save the map to checkpoints/SSSSSS.map (simulated second;
 //     SSSSSS_mmm.map off the whole second, checkpointName below) and test every object on it
 //     (the paper's offline criterion, also recomputed by `ooe analyze`); record the coverage
@@ -35,6 +36,8 @@
 #include <string>
 #include <vector>
 
+#include "ooe/common/detection_types.h"
+#include "ooe/common/image.h"
 #include "ooe/runner/io.h"
 #include "ooe/scenarios/scenario.h"
 
@@ -68,6 +71,10 @@ struct TrialResult {
   double path_length_m = 0;
   std::vector<std::optional<double>> found_s;             // Per object, online (every frame).
   std::vector<std::optional<double>> found_checkpoint_s;  // Per object, at checkpoints.
+  // Per object: the first frame whose detections report it (detectedObject below) [s].
+  std::vector<std::optional<double>> first_detection_s;
+  // Per object: path_length_m when it was found online (found_s).
+  std::vector<std::optional<double>> found_path_length_m;
   bool collided = false;
   double collision_time_s = 0;
   Eigen::Vector3d collision_position_W = Eigen::Vector3d::Zero();
@@ -76,6 +83,7 @@ struct TrialResult {
   // Per checkpoint: observed fraction of the explorable free volume (sim/free_space.h) and the
   // labelled surface / map-frontier voxels in the map.
   std::vector<double> checkpoint_coverage;
+  std::vector<double> checkpoint_path_length_m;  // Per checkpoint: path flown by its time [m].
   std::vector<int> checkpoint_labelled_surface, checkpoint_labelled_frontier;
   int64_t explorable_voxels = 0;       // Ground-truth explorable voxels (the coverage denominator).
   double final_coverage = 0;           // At the end of the trial.
@@ -115,6 +123,23 @@ class Trial {
 // Scenario-level trial.json keys (scenario, objects, found with null times, config ...), the
 // skeleton of a failed trial's record.
 Json trialSkeleton(const scenarios::Scenario& scenario, const scenarios::LoadedWorld* world);
+
+// Share of a detection's box that the instance ids of one object must cover for the box to
+// report that object (detectedObject): a person fills roughly half of its tight box, and less
+// of a looser one (HOG's window has margins); below this the box is mostly something else.
+inline constexpr double kDetectionMatchMinShare = 0.25;
+
+// The object (index into the scenario's objects, object k with class object_class_ids[k]) that a
+// detection reports, or -1 for none (a false positive, or a box mostly on the world):
+//  - object_index in range (the ground-truth detector, plugins that know): that object;
+//  - else, when unmatched_are_false_positives (a detector that sets object_index on every true
+//    box, such as ground_truth: its -1 boxes are its false positives): -1;
+//  - else (colour, HOG, DNN): the object whose instance id (common/frame.h) is the most frequent
+//    among the pixels whose centre lies in the box (background and world ignored; ties: the lower
+//    index), when it covers at least kDetectionMatchMinShare of those pixels and its class is
+//    the detection's class_id; -1 otherwise, or when `ids` is empty.
+int detectedObject(const Detection& detection, const InstanceImage& ids,
+                   const std::vector<int>& object_class_ids, bool unmatched_are_false_positives);
 
 // A checkpoint's file, relative to the trial folder: its simulated time in milliseconds rounded
 // up, checkpoints/SSSSSS.map on a whole second (what integer periods always give) and

@@ -79,6 +79,7 @@ void TrialRecorder::checkpoint(double t_s, const mapping::SemanticMap& map, Tria
   r->checkpoint_times_s.push_back(t_s);
   r->checkpoint_files.push_back(rel);
   r->checkpoint_coverage.push_back(coverage_.measure(map));
+  r->checkpoint_path_length_m.push_back(r->path_length_m);
   int surface = 0, frontier = 0;
   for (const mapping::LabelledVoxel& v : map.labelledVoxels()) (v.frontier ? frontier : surface)++;
   r->checkpoint_labelled_surface.push_back(surface);

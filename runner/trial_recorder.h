@@ -49,7 +49,8 @@ class TrialRecorder {
   void plannerStep(double t_s, const planners::Viewpoint& current,
                    const planners::PlanResult& plan);
   // Saves the map to the checkpoint's file (checkpointName) and appends the checkpoint's time,
-  // file, coverage and labelled surface / frontier counts to *r. Throws OutputError when the file
+  // file, coverage, path flown so far (r->path_length_m) and labelled surface / frontier counts
+  // to *r. Throws OutputError when the file
   // cannot be written.
   void checkpoint(double t_s, const mapping::SemanticMap& map, TrialResult* r);
   // The map's coverage now.

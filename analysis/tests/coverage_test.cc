@@ -147,12 +147,12 @@ TEST(Coverage, SummaryCsvAppendsTrialColumns) {
   EXPECT_EQ(
       summaryCsv(*a),
       "scenario,variant,planner,seed,status,object_id,class,found,time_s,mission_s,coverage_final,"
-      "coverage_t50_s,coverage_t90_s,object_gain_share\n"
-      "tiny,,aeos,1,completed,person_0,person,true,150,300,,,,\n"
-      "tiny,,aeos,1,completed,person_1,person,false,,300,,,,\n"
-      "tiny,,aeos,2,failed,,,false,,,,,,\n"
-      "tiny,,ours,1,completed,person_0,person,true,30,300,0.8,60,,0.25\n"
-      "tiny,,ours,1,completed,person_1,person,true,60,300,0.8,60,,0.25\n");
+      "coverage_t50_s,coverage_t90_s,object_gain_share,first_detection_s,object_precision\n"
+      "tiny,,aeos,1,completed,person_0,person,true,150,300,,,,,,\n"
+      "tiny,,aeos,1,completed,person_1,person,false,,300,,,,,,\n"
+      "tiny,,aeos,2,failed,,,false,,,,,,,,\n"
+      "tiny,,ours,1,completed,person_0,person,true,30,300,0.8,60,,0.25,,\n"
+      "tiny,,ours,1,completed,person_1,person,true,60,300,0.8,60,,0.25,,\n");
 }
 
 // A hand-made record (no objects: the coverage statistics do not need them).
@@ -189,7 +189,11 @@ struct Computed {
 };
 std::unique_ptr<Computed> statsOf(const std::vector<TrialRecord>& trials) {
   auto c = std::make_unique<Computed>();
-  for (const auto& t : trials) c->outcomes.push_back({&t, {}});
+  for (const auto& t : trials) {
+    TrialOutcome o;
+    o.trial = &t;
+    c->outcomes.push_back(std::move(o));
+  }
   c->stats = computeStats(c->outcomes);
   return c;
 }

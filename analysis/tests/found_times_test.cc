@@ -142,12 +142,12 @@ TEST(Analyze, SummaryCsvOneRowPerTrialAndObjectFailedListed) {
   EXPECT_EQ(
       summaryCsv(*a),
       "scenario,variant,planner,seed,status,object_id,class,found,time_s,mission_s,coverage_final,"
-      "coverage_t50_s,coverage_t90_s,object_gain_share\n"
-      "tiny,,ours,1,completed,person_0,person,true,30,300,,,,\n"
-      "tiny,,ours,1,completed,person_1,person,true,90,300,,,,\n"
-      "tiny,,ours,2,collided,person_0,person,true,60,300,,,,\n"
-      "tiny,,ours,2,collided,person_1,person,false,,300,,,,\n"
-      "tiny,,ours,3,failed,,,false,,,,,,\n");
+      "coverage_t50_s,coverage_t90_s,object_gain_share,first_detection_s,object_precision\n"
+      "tiny,,ours,1,completed,person_0,person,true,30,300,,,,,,\n"
+      "tiny,,ours,1,completed,person_1,person,true,90,300,,,,,,\n"
+      "tiny,,ours,2,collided,person_0,person,true,60,300,,,,,,\n"
+      "tiny,,ours,2,collided,person_1,person,false,,300,,,,,,\n"
+      "tiny,,ours,3,failed,,,false,,,,,,,,\n");
   ASSERT_EQ(a->stats.size(), 1u);
   const auto& p = a->stats[0].planners.at(0);
   EXPECT_EQ(p.trials, 3);
@@ -177,11 +177,11 @@ TEST(Analyze, TimeToKCsvOneRowPerTrialAndK) {
   testing::writeTrial(dir.path(), testing::trialJson("ours", 3, "failed", {}));
   const auto a = analyzeDir(dir.str(), {.from_checkpoints = false});
   EXPECT_EQ(timeToKCsv(*a),
-            "scenario,variant,planner,seed,k,time_s,censored\n"
-            "tiny,,ours,1,1,30,false\n"
-            "tiny,,ours,1,2,90,false\n"
-            "tiny,,ours,2,1,60,false\n"
-            "tiny,,ours,2,2,300,true\n");
+            "scenario,variant,planner,seed,k,time_s,censored,path_length_m\n"
+            "tiny,,ours,1,1,30,false,\n"
+            "tiny,,ours,1,2,90,false,\n"
+            "tiny,,ours,2,1,60,false,\n"
+            "tiny,,ours,2,2,300,true,\n");
   writeAnalysis(*a, nlohmann::json{{"version", "test"}});
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "time_to_k.csv"));
 }

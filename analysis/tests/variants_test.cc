@@ -82,7 +82,7 @@ TEST(Variants, GroupsInSweepOrderAndComparisonsWithinAVariantOrAPlanner) {
   const std::string csv = summaryCsv(*a);
   EXPECT_NE(csv.find("\ntiny,b3000,ours,0,completed,person_0,person,true,30,900,"),
             std::string::npos);
-  EXPECT_NE(timeToKCsv(*a).find("\ntiny,b0,ours,7,2,460,false\n"), std::string::npos);
+  EXPECT_NE(timeToKCsv(*a).find("\ntiny,b0,ours,7,2,460,false,\n"), std::string::npos);
   const auto stats = statsToJson(a->stats, nlohmann::json::object());
   EXPECT_EQ(stats["scenarios"][0]["planners"][3]["variant"], "b0");
   EXPECT_EQ(stats["scenarios"][0]["comparisons"][0]["variant_a"], "b3000");

@@ -1,19 +1,32 @@
 // `ooe analyze DIR`: found times recomputed from the checkpoints (paper §IV-A), summary.csv and
 // stats.json in DIR.
+#include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "ooe/analysis/analyze.h"
 #include "ooe/analysis/io.h"
+#include "ooe/analysis/object_search.h"
+#include "ooe/common/status.h"
 #include "ooe/runner/cli/args.h"
 #include "ooe/runner/provenance.h"
 
 namespace {
 
+// A median with `decimals` decimals, "-" when no value.
+std::string medianText(const ooe::analysis::BoxStats& b, int decimals) {
+  if (b.n == 0) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", decimals, b.median);
+  return buf;
+}
+
 int runAnalyze(int argc, char** argv) {
   ooe::cli::Args args(argc, argv, {"help", "from-trial-json", "quiet"});
+  const double default_radius = ooe::analysis::kObjectPrecisionRadiusM;
   if (args.has("help")) {
     std::printf(
-        "usage: ooe analyze DIR [--from-trial-json] [--quiet]\n\n"
+        "usage: ooe analyze DIR [--from-trial-json] [--precision-radius M] [--quiet]\n\n"
         "Reads every trial.json under DIR (a sweep folder or an `ooe run --out` folder), "
         "recomputes\n"
         "each object's found time offline from the checkpoint maps (first checkpoint with >=\n"
@@ -23,15 +36,24 @@ int runAnalyze(int argc, char** argv) {
         "planner and k: median, quartiles (type 7), min, max of the time to find k objects "
         "censored\n"
         "at the mission length; runs that found all; Mann-Whitney U and Cliff's delta between\n"
-        "planners). Failed trials are counted and listed, not used for times.\n\n"
-        "  --from-trial-json  take found times from trial.json found_checkpoints instead of maps\n"
-        "  --quiet            no per-planner summary on stdout\n");
+        "planners). Failed trials are counted and listed, not used for times. Per object its\n"
+        "first detection and the detection-to-localization latency; per trial the object\n"
+        "precision (planning steps with g_obj > 0 whose goal lies within M of an object not\n"
+        "yet found); time_to_k.csv with the path flown to each find.\n\n"
+        "  --from-trial-json     take found times from trial.json found_checkpoints instead of\n"
+        "                        maps\n"
+        "  --precision-radius M  object precision radius [m] (default %.0f)\n"
+        "  --quiet               no per-planner summary on stdout\n",
+        default_radius);
     return 0;
   }
-  args.allowOnly({"help", "from-trial-json", "quiet"}, 1);
+  args.allowOnly({"help", "from-trial-json", "precision-radius", "quiet"}, 1);
   const std::string dir = args.positional(0, "DIR");
   ooe::analysis::AnalyzeOptions opt;
   opt.from_checkpoints = !args.has("from-trial-json");
+  opt.object_precision_radius_m = args.getDouble("precision-radius", default_radius);
+  if (!(opt.object_precision_radius_m >= 0) || !std::isfinite(opt.object_precision_radius_m))
+    throw ooe::InputError("--precision-radius: must be a finite number >= 0 [m]");
   const auto a = ooe::analysis::analyzeDir(dir, opt);
   ooe::analysis::printWarnings("ooe analyze", a->warnings);
   ooe::analysis::writeAnalysis(*a, nlohmann::json(ooe::runner::provenanceJson()));
@@ -49,6 +71,15 @@ int runAnalyze(int argc, char** argv) {
             s.num_objects, p.found_all, p.trials - p.failed);
         for (const auto& b : p.box) std::printf(" %.1f%s", b.median, b.censored ? "*" : "");
         std::printf("\n");
+        const auto& os = p.object_search;
+        if (os.runs > 0 || os.object_precision.n > 0) {
+          std::printf(
+              "  %-12s detected %d/%d  median first detection %s s  median latency %s s  "
+              "median object precision %s (%d runs, pooled %d/%d)\n",
+              "", os.detected, os.objects, medianText(os.first_detection, 1).c_str(),
+              medianText(os.latency, 1).c_str(), medianText(os.object_precision, 3).c_str(),
+              os.object_precision.n, os.precision_toward, os.precision_steps);
+        }
       }
       // One line per pair, every k on it (stats.json has U, z and the method).
       for (size_t i = 0; i < s.comparisons.size(); ++i) {
