@@ -23,6 +23,7 @@ bool HypothesisConfig::isValid(std::string* why) const {
     return invalid(why, "localized_box_z_m", "must be in (0, 100] m");
   if (unconfirmed_after_detections < 0)
     return invalid(why, "unconfirmed_after_detections", "must be >= 0 (0: never)");
+  if (confirmed_min_detections < 1) return invalid(why, "confirmed_min_detections", "must be >= 1");
   return true;
 }
 
@@ -128,6 +129,57 @@ bool indexLess(const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
   return a.x() < b.x();
 }
 
+// The detection ray of a label: from x(t_det) = c - direction through c; false without one.
+bool detectionRay(const LabelledVoxel& v, Eigen::Vector3d* origin, Eigen::Vector3d* dir) {
+  const double len = v.direction_W.norm();
+  if (!(len > 1e-9)) return false;
+  *dir = v.direction_W / len;
+  *origin = v.center_W - v.direction_W;
+  return true;
+}
+
+// Index of the hypothesis in `candidates` nearest along the ray (origin o, unit d, from t >= t_min)
+// whose centroid lies within radius of it; -1 for none.
+int alongRay(const std::vector<ObjectHypothesis>& hyps, const std::vector<int>& candidates,
+             const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_min, double radius) {
+  int best = -1;
+  double best_t = 0;
+  for (int h : candidates) {
+    const Eigen::Vector3d v = hyps[h].centroid_W - o;
+    const double t = v.dot(d);
+    if (t < t_min) continue;
+    if ((v - t * d).squaredNorm() > radius * radius) continue;
+    if (best < 0 || t < best_t) {
+      best = h;
+      best_t = t;
+    }
+  }
+  return best;
+}
+
+// Groups voxels[members] into new hypotheses of one class (surface or frontier-only) appended to
+// *hyps, recording them in *of_voxel.
+void addGroups(const std::vector<LabelledVoxel>& voxels, const std::vector<int>& members,
+               int class_id, bool frontier, double distance, std::vector<ObjectHypothesis>* hyps,
+               std::vector<int>* of_voxel) {
+  const size_t first = hyps->size();
+  const std::vector<int> group = linkage(voxels, members, distance);
+  std::vector<int> hyp_of_group(members.size(), -1);
+  for (size_t k = 0; k < members.size(); ++k) {
+    int& h = hyp_of_group[group[k]];
+    if (h < 0) {
+      h = static_cast<int>(hyps->size());
+      hyps->emplace_back();
+      hyps->back().class_id = class_id;
+    }
+    ObjectHypothesis& hyp = (*hyps)[h];
+    addVoxel(voxels[members[k]], members[k], &hyp);
+    ++(frontier ? hyp.frontier_voxels : hyp.surface_voxels);
+    (*of_voxel)[members[k]] = h;
+  }
+  for (size_t h = first; h < hyps->size(); ++h) setShape(voxels, (*hyps)[h].voxels, &(*hyps)[h]);
+}
+
 }  // namespace
 
 ObjectHypotheses buildHypotheses(const std::vector<LabelledVoxel>& voxels,
@@ -144,89 +196,87 @@ ObjectHypotheses buildHypotheses(const std::vector<LabelledVoxel>& voxels,
   for (const LabelledVoxel& v : voxels) classes.push_back(v.class_id);
   std::sort(classes.begin(), classes.end());
   classes.erase(std::unique(classes.begin(), classes.end()), classes.end());
+  const double r = config.attribution_radius_m;
+  const auto localizedNow = [&](const ObjectHypothesis& h) {
+    return h.surface_voxels >= config.localized_min_voxels &&
+           densestBox(voxels, h, config.localized_box_xy_m, config.localized_box_z_m) >=
+               config.localized_min_voxels;
+  };
 
   for (int class_id : classes) {
-    // 1. Surface hypotheses.
     std::vector<int> surface, frontier;
     for (int i : order) {
       if (voxels[i].class_id != class_id) continue;
       (voxels[i].frontier ? frontier : surface).push_back(i);
     }
-    const size_t first_surface = out.hypotheses.size();
-    {
-      const std::vector<int> group = linkage(voxels, surface, config.cluster_distance_m);
-      std::vector<int> hyp_of_group(surface.size(), -1);
-      for (size_t k = 0; k < surface.size(); ++k) {
-        int& h = hyp_of_group[group[k]];
-        if (h < 0) {
-          h = static_cast<int>(out.hypotheses.size());
-          out.hypotheses.emplace_back();
-          out.hypotheses.back().class_id = class_id;
-        }
-        ObjectHypothesis& hyp = out.hypotheses[h];
-        addVoxel(voxels[surface[k]], surface[k], &hyp);
-        ++hyp.surface_voxels;
-        out.of_voxel[surface[k]] = h;
+    // 1. Surface clusters; the localized ones stay as they are.
+    std::vector<ObjectHypothesis> clusters;
+    std::vector<int> cluster_of(voxels.size(), -1);
+    addGroups(voxels, surface, class_id, false, config.cluster_distance_m, &clusters, &cluster_of);
+    std::vector<int> localized;  // Indices into out.hypotheses.
+    std::vector<int> rest;       // Surface voxels of clusters not localized.
+    for (ObjectHypothesis& c : clusters) {
+      if (!localizedNow(c)) {
+        rest.insert(rest.end(), c.voxels.begin(), c.voxels.end());
+        continue;
       }
-      for (size_t h = first_surface; h < out.hypotheses.size(); ++h)
-        setShape(voxels, out.hypotheses[h].voxels, &out.hypotheses[h]);
+      c.localized = true;
+      localized.push_back(static_cast<int>(out.hypotheses.size()));
+      for (int i : c.voxels) out.of_voxel[i] = static_cast<int>(out.hypotheses.size());
+      out.hypotheses.push_back(std::move(c));
     }
-    const size_t end_surface = out.hypotheses.size();
-
-    // 2. Frontier voxels to the surface hypothesis their ray points at (nearest along the ray).
+    // 2. Labels whose detection ray passes through a localized object are that object's: its
+    //    shadow on the wall behind, or frontier labels pointing at or past it.
+    const auto attributeToLocalized = [&](int i, bool is_frontier) {
+      Eigen::Vector3d o, d;
+      if (localized.empty() || !detectionRay(voxels[i], &o, &d)) return false;
+      const int h = alongRay(out.hypotheses, localized, o, d, 0.0, r);
+      if (h < 0) return false;
+      addVoxel(voxels[i], i, &out.hypotheses[h]);
+      ++(is_frontier ? out.hypotheses[h].frontier_voxels : out.hypotheses[h].shadow_voxels);
+      out.of_voxel[i] = h;
+      return true;
+    };
+    std::sort(rest.begin(), rest.end(),
+              [&](int a, int b) { return indexLess(voxels[a].index, voxels[b].index); });
+    std::vector<int> own_surface;
+    for (int i : rest)
+      if (!attributeToLocalized(i, false)) own_surface.push_back(i);
+    // 3. The other surface labels, grouped again.
+    const size_t first_open = out.hypotheses.size();
+    addGroups(voxels, own_surface, class_id, false, config.cluster_distance_m, &out.hypotheses,
+              &out.of_voxel);
+    std::vector<int> open_surface;
+    for (size_t h = first_open; h < out.hypotheses.size(); ++h) {
+      out.hypotheses[h].localized = localizedNow(out.hypotheses[h]);
+      open_surface.push_back(static_cast<int>(h));
+    }
+    // 4. Frontier labels: to a localized object as in 2., else to the nearest other surface
+    //    hypothesis ahead of them along their ray, else grouped into frontier-only hypotheses.
     std::vector<int> unattributed;
-    const double r2 = config.attribution_radius_m * config.attribution_radius_m;
     for (int i : frontier) {
-      const LabelledVoxel& f = voxels[i];
-      const double len = f.direction_W.norm();
-      int best = -1;
-      double best_t = 0;
-      if (len > 1e-9) {
-        const Eigen::Vector3d d = f.direction_W / len;
-        for (size_t h = first_surface; h < end_surface; ++h) {
-          const Eigen::Vector3d v = out.hypotheses[h].centroid_W - f.center_W;
-          const double t = v.dot(d);
-          if (t < -config.attribution_radius_m) continue;  // Behind the voxel.
-          if ((v - t * d).squaredNorm() > r2) continue;
-          if (best < 0 || t < best_t) {
-            best = static_cast<int>(h);
-            best_t = t;
-          }
-        }
-      }
-      if (best < 0) {
+      if (attributeToLocalized(i, true)) continue;
+      Eigen::Vector3d o, d;
+      const int h = detectionRay(voxels[i], &o, &d)
+                        ? alongRay(out.hypotheses, open_surface, voxels[i].center_W, d, -r, r)
+                        : -1;
+      if (h < 0) {
         unattributed.push_back(i);
         continue;
       }
-      addVoxel(f, i, &out.hypotheses[best]);
-      ++out.hypotheses[best].frontier_voxels;
-      out.of_voxel[i] = best;
-    }
-
-    // 3. Frontier-only hypotheses.
-    const std::vector<int> group = linkage(voxels, unattributed, config.cluster_distance_m);
-    std::vector<int> hyp_of_group(unattributed.size(), -1);
-    for (size_t k = 0; k < unattributed.size(); ++k) {
-      int& h = hyp_of_group[group[k]];
-      if (h < 0) {
-        h = static_cast<int>(out.hypotheses.size());
-        out.hypotheses.emplace_back();
-        out.hypotheses.back().class_id = class_id;
-      }
-      addVoxel(voxels[unattributed[k]], unattributed[k], &out.hypotheses[h]);
+      addVoxel(voxels[i], i, &out.hypotheses[h]);
       ++out.hypotheses[h].frontier_voxels;
-      out.of_voxel[unattributed[k]] = h;
+      out.of_voxel[i] = h;
     }
-    for (size_t h = end_surface; h < out.hypotheses.size(); ++h)
-      setShape(voxels, out.hypotheses[h].voxels, &out.hypotheses[h]);
+    addGroups(voxels, unattributed, class_id, true, config.cluster_distance_m, &out.hypotheses,
+              &out.of_voxel);
   }
 
   for (ObjectHypothesis& h : out.hypotheses) {
-    h.localized = h.surface_voxels >= config.localized_min_voxels &&
-                  densestBox(voxels, h, config.localized_box_xy_m, config.localized_box_z_m) >=
-                      config.localized_min_voxels;
-    h.unconfirmed = !h.localized && config.unconfirmed_after_detections > 0 &&
+    if (h.localized) continue;
+    h.unconfirmed = config.unconfirmed_after_detections > 0 &&
                     h.detections >= config.unconfirmed_after_detections;
+    h.tentative = h.detections < config.confirmed_min_detections;
   }
   return out;
 }

@@ -4,21 +4,25 @@
 // partly seen (docs/mapping.md, "Object hypotheses").
 //
 //   1. Labelled surface voxels of one class whose centres lie within cluster_distance_m of each
-//      other (single linkage) form one hypothesis.
-//   2. A labelled map-frontier voxel points at its object: the object lies along the ray from its
-//      centre in its stored direction c_m - x(t_det) (paper Fig. 2; the re-projection keeps the
-//      ray). It is attributed to the nearest surface hypothesis of its class, along the ray, whose
-//      centroid lies within attribution_radius_m of the ray ahead of it.
-//   3. The frontier voxels attributed to none are grouped like surface voxels (step 1) into
-//      frontier-only hypotheses: objects seen beyond the mapped space.
-// A hypothesis is localized when a box of the paper's enlarged person size (localized_box_m,
-// §IV-A) centred on one of its surface voxels holds localized_min_voxels of them (n_vox): the
-// paper's found test, from the map instead of the ground truth (labels spread over the wall behind
-// a person do not make it localized). It is unconfirmed when it is not
-// localized although its voxels took unconfirmed_after_detections detections (0: never): a false
-// label on a wall that detections keep hitting without ever growing into an object.
-// The result depends only on the voxels given (in any order): the same map gives the same
-// hypotheses, numbered by their smallest voxel index.
+//      other (single linkage) form a cluster. A cluster is localized when a box of the paper's
+//      enlarged person size (localized_box_m, §IV-A) centred on one of its voxels holds
+//      localized_min_voxels of them (n_vox): the paper's found test, from the map instead of the
+//      ground truth.
+//   2. Every label carries its detection ray, from x(t_det) = c_m - direction through c_m (paper
+//      Fig. 2; the re-projection keeps the ray). A label of another cluster, or a labelled
+//      map-frontier voxel, whose ray passes within attribution_radius_m of a localized object's
+//      centroid belongs to that object: the detection was of it (labels on the wall behind a
+//      person whose centre ray missed, frontier labels pointing at or past it).
+//   3. The other surface labels are clustered again into hypotheses not localized.
+//   4. The other frontier labels go to the nearest hypothesis of step 3 ahead of them along their
+//      ray within attribution_radius_m, and the rest are grouped as in step 1 into frontier-only
+//      hypotheses: objects seen beyond the mapped space.
+// A hypothesis not localized is unconfirmed when its voxels took unconfirmed_after_detections
+// detections (0: never), a false label that detections keep hitting without it ever growing into
+// an object, and tentative while they took fewer than confirmed_min_detections (a single ghost
+// detection). open() = neither localized, unconfirmed nor tentative.
+// The result depends only on the voxels given (in any order): per class, the localized
+// hypotheses, then the others, then the frontier-only ones, each by its smallest voxel index.
 
 #include <Eigen/Core>
 #include <string>
@@ -38,6 +42,7 @@ struct HypothesisConfig {
   double localized_box_z_m = 2.0;     // ... and this tall, centred on one of them [m].
   int unconfirmed_after_detections = 0;  // Detections after which a hypothesis not localized is
                                          // unconfirmed (0: never).
+  int confirmed_min_detections = 1;      // Fewer detections: tentative (1: every label counts).
 
   bool isValid(std::string* why) const;
   template <class V>
@@ -51,6 +56,8 @@ struct HypothesisConfig {
     v("localized_box_z_m", localized_box_z_m, "... and this tall [m]");
     v("unconfirmed_after_detections", unconfirmed_after_detections,
       "detections after which an object not localized is unconfirmed (0: never)");
+    v("confirmed_min_detections", confirmed_min_detections,
+      "fewer detections leave an object tentative (1: every label counts)");
   }
 };
 
@@ -58,17 +65,19 @@ struct ObjectHypothesis {
   int class_id = 0;
   int surface_voxels = 0;   // Labelled surface voxels.
   int frontier_voxels = 0;  // Labelled map-frontier voxels attributed to it (or its own).
-  AlignedBox extent_W;      // Of its surface voxels' centres (of its frontier voxels' if none).
+  int shadow_voxels = 0;    // Labelled surface voxels of other clusters whose ray passes it.
+  AlignedBox extent_W;      // Of its own surface voxels' centres (frontier voxels' if none).
   Eigen::Vector3d centroid_W = Eigen::Vector3d::Zero();  // Likewise.
   int detections = 0;                                    // Most detections any of its voxels took.
   double first_detection_s = -1;  // Earliest / latest labelling time of its voxels; -1: unknown
   double last_detection_s = -1;   // (a map from a version 1-2 checkpoint).
   bool localized = false;
   bool unconfirmed = false;
+  bool tentative = false;
   std::vector<int> voxels;  // Indices into the voxels given, surface and frontier.
 
-  // Neither localized nor unconfirmed: what an object-oriented gain should still go for.
-  bool open() const { return !localized && !unconfirmed; }
+  // Neither localized, unconfirmed nor tentative: what an object-oriented gain should go for.
+  bool open() const { return !localized && !unconfirmed && !tentative; }
 };
 
 struct ObjectHypotheses {

@@ -63,9 +63,28 @@ std::vector<ExportVoxel> collect(const SemanticMap& map, const PlyOptions& optio
       out.push_back({v, grey, grey, grey});
     }
   }
-  for (const LabelledVoxel& lv : labelled)
-    out.push_back({lv.index, static_cast<uint8_t>(lv.frontier ? 0 : 255), 0,
-                   static_cast<uint8_t>(lv.frontier ? 255 : 0)});
+  if (!options.hypotheses) {
+    for (const LabelledVoxel& lv : labelled)
+      out.push_back({lv.index, static_cast<uint8_t>(lv.frontier ? 0 : 255), 0,
+                     static_cast<uint8_t>(lv.frontier ? 255 : 0)});
+    return out;
+  }
+  // Open hypotheses cycle through colours far from the greys, the green and the violet.
+  static constexpr uint8_t kOpen[6][3] = {{230, 25, 75},  {255, 140, 0},  {0, 130, 200},
+                                          {240, 50, 230}, {255, 225, 25}, {70, 240, 240}};
+  const ObjectHypotheses h = buildHypotheses(labelled, options.hypothesis_config);
+  for (size_t i = 0; i < labelled.size(); ++i) {
+    const ObjectHypothesis& hyp = h.hypotheses[h.of_voxel[i]];
+    const uint8_t* c = kOpen[h.of_voxel[i] % 6];
+    if (hyp.localized) {
+      static constexpr uint8_t kGreen[3] = {60, 180, 75};
+      c = kGreen;
+    } else if (hyp.unconfirmed) {
+      static constexpr uint8_t kViolet[3] = {150, 120, 170};
+      c = kViolet;
+    }
+    out.push_back({labelled[i].index, c[0], c[1], c[2]});
+  }
   return out;
 }
 

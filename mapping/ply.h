@@ -1,6 +1,7 @@
 #pragma once
 // PLY export of a SemanticMap: occupied voxels coloured by height (grey scale, as the paper's
-// Fig. 4), labelled surface voxels red, labelled map-frontier voxels blue.
+// Fig. 4), labelled surface voxels red, labelled map-frontier voxels blue (or labelled voxels by
+// object hypothesis).
 //
 // Default geometry: every exported voxel is a cube of the voxel size; only the faces that do not
 // touch another exported voxel are written (the inside of a wall is not), each face as a quad with
@@ -16,6 +17,7 @@
 #include <string>
 
 #include "ooe/common/status.h"
+#include "ooe/mapping/object_hypotheses.h"
 #include "ooe/mapping/semantic_map.h"
 
 namespace ooe::mapping {
@@ -25,6 +27,11 @@ struct PlyOptions {
   bool labelled = true;  // Export labelled voxels (surface red, frontier blue).
   bool ascii = false;    // ASCII instead of binary little-endian.
   bool points = false;   // One vertex per voxel centre, no faces (a point cloud) instead of cubes.
+  // Colour labelled voxels by object hypothesis (object_hypotheses.h) instead of surface /
+  // frontier: localized ones green, unconfirmed ones grey-violet, each open one a colour of its
+  // own.
+  bool hypotheses = false;
+  HypothesisConfig hypothesis_config;  // How hypotheses are built with `hypotheses`.
 };
 
 // What exportPly wrote.

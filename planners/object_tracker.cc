@@ -1,5 +1,6 @@
 #include "ooe/planners/object_tracker.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ooe/common/config.h"
@@ -37,6 +38,9 @@ Params objectTrackerParams() {
       .addInt("unconfirmed_after_detections", d.hypotheses.unconfirmed_after_detections,
               "detections after which an object not localized stops counting (0: never)", 0,
               1000000)
+      .addInt("confirmed_min_detections", d.hypotheses.confirmed_min_detections,
+              "an object whose labels took fewer detections does not count yet (a ghost)", 1,
+              1000000)
       .addInt("dismiss_after_views", d.dismiss_after_views,
               "good views without a new label before an object stops counting (0: never)", 0,
               1000000)
@@ -53,6 +57,7 @@ ObjectTrackerConfig objectTrackerConfig(const Params& p) {
   c.hypotheses.localized_box_xy_m = p.getDouble("localized_box_xy_m");
   c.hypotheses.localized_box_z_m = p.getDouble("localized_box_z_m");
   c.hypotheses.unconfirmed_after_detections = p.getInt("unconfirmed_after_detections");
+  c.hypotheses.confirmed_min_detections = p.getInt("confirmed_min_detections");
   c.dismiss_after_views = p.getInt("dismiss_after_views");
   c.view_distance_m = p.getDouble("view_distance_m");
   return c;
@@ -69,10 +74,15 @@ int ObjectTracker::OpenLabelView::label(const VoxelIndex& i) const {
   return base->label(i);
 }
 
-ObjectTracker::ObjectTracker(const ObjectTrackerConfig& config, const PlannerConfig& planner)
+ObjectTracker::ObjectTracker(const ObjectTrackerConfig& config, const PlannerConfig& planner,
+                             const Region& region_W)
     : config_(config),
       cos_half_h_fov_(std::cos(0.5 * planner.camera_h_fov_deg * kPi / 180.0)),
-      tan_half_v_fov_(std::tan(0.5 * planner.camera_v_fov_deg * kPi / 180.0)) {}
+      tan_half_v_fov_(std::tan(0.5 * planner.camera_v_fov_deg * kPi / 180.0)),
+      region_(region_W) {
+  region_.box.max.z() =
+      std::min(region_.box.max.z(), planner.ceiling_m + planner.camera_range_m * tan_half_v_fov_);
+}
 
 bool ObjectTracker::goodView(const MapView& map, const Viewpoint& from,
                              const Eigen::Vector3d& p_W) const {
@@ -95,11 +105,17 @@ bool ObjectTracker::goodView(const MapView& map, const Viewpoint& from,
 }
 
 void ObjectTracker::update(const MapView& map, const Viewpoint& current) {
-  const std::vector<mapping::LabelledVoxel> voxels = map.labelledVoxels();
+  stats_ = ObjectTrackerStats{};
+  std::vector<mapping::LabelledVoxel> voxels = map.labelledVoxels();
+  const size_t all = voxels.size();
+  voxels.erase(std::remove_if(
+                   voxels.begin(), voxels.end(),
+                   [&](const mapping::LabelledVoxel& v) { return !region_.contains(v.center_W); }),
+               voxels.end());
+  stats_.outside_voxels = static_cast<int>(all - voxels.size());
   hypotheses_ = mapping::buildHypotheses(voxels, config_.hypotheses);
   view_.base = &map;
   view_.open.clear();
-  stats_ = ObjectTrackerStats{};
   stats_.hypotheses = static_cast<int>(hypotheses_.hypotheses.size());
   const double match2 =
       config_.hypotheses.cluster_distance_m * config_.hypotheses.cluster_distance_m;
@@ -110,6 +126,10 @@ void ObjectTracker::update(const MapView& map, const Viewpoint& current) {
     }
     if (h.unconfirmed) {
       ++stats_.unconfirmed;
+      continue;
+    }
+    if (h.tentative) {
+      ++stats_.tentative;
       continue;
     }
     const int n = static_cast<int>(h.voxels.size());

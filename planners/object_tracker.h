@@ -4,7 +4,9 @@
 // people already localized (their frontier labels outlive the find) and never to a person seen
 // only in part (its labelled surface voxels do not count). Once per planning step the tracker
 // groups the map's labels into object hypotheses (mapping/object_hypotheses.h) and keeps those
-// still open: not localized, not unconfirmed, not dismissed. Its view() shows the labels of open
+// still open: not localized, unconfirmed, tentative or dismissed. Labels outside the planner's
+// region (the bounds, from the floor up to what the camera sees from the flight ceiling) are left
+// out first: no gain ray reaches them. Its view() shows the labels of open
 // hypotheses only, surface and frontier, and the gain counts them all (ObjectTerm::kLabelled):
 // "objects of interest partially seen and not yet accurately identified" (paper, abstract).
 //
@@ -29,7 +31,9 @@
 namespace ooe::planners {
 
 struct ObjectTrackerConfig {
-  mapping::HypothesisConfig hypotheses;
+  // The hypotheses' defaults, except that an object whose labels took a single detection (a ghost
+  // of the detector) does not count yet.
+  mapping::HypothesisConfig hypotheses{.confirmed_min_detections = 2};
   int dismiss_after_views = 3;   // Good views without growth before a hypothesis is dismissed
                                  // (0: never).
   double view_distance_m = 3.5;  // A good view is this close to the centroid [m].
@@ -43,13 +47,16 @@ ObjectTrackerConfig objectTrackerConfig(const Params& params);
 
 // What the last update saw.
 struct ObjectTrackerStats {
-  int hypotheses = 0, open = 0, localized = 0, unconfirmed = 0, dismissed = 0;
-  int open_voxels = 0;  // Labelled voxels the view shows.
+  int hypotheses = 0, open = 0, localized = 0, unconfirmed = 0, tentative = 0, dismissed = 0;
+  int outside_voxels = 0;  // Labels left out: outside the region.
+  int open_voxels = 0;     // Labelled voxels the view shows.
 };
 
 class ObjectTracker {
  public:
-  ObjectTracker(const ObjectTrackerConfig& config, const PlannerConfig& planner);
+  // region_W: the planner's bounds (PlannerContext::region()).
+  ObjectTracker(const ObjectTrackerConfig& config, const PlannerConfig& planner,
+                const Region& region_W);
 
   // Regroups the labels of `map` and updates dismissals for the vehicle at `current`. view() is
   // valid until the next update and reads `map`, which must outlive it.
@@ -94,6 +101,7 @@ class ObjectTracker {
 
   ObjectTrackerConfig config_;
   double cos_half_h_fov_, tan_half_v_fov_;
+  Region region_;
   std::vector<Record> records_;
   mapping::ObjectHypotheses hypotheses_;
   OpenLabelView view_;

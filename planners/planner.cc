@@ -42,7 +42,7 @@ ComponentRegistry<PlannerEntry>& registry() {
               if (!tc.isValid(&why))
                 throw InputError("planner 'ours_tracked': planner.ours_tracked." + why);
               return std::make_unique<RrtStarPlanner>(
-                  "ours_tracked", c, std::make_unique<ObjectTracker>(tc, c.config));
+                  "ours_tracked", c, std::make_unique<ObjectTracker>(tc, c.config, c.region()));
             },
             {}},
            objectTrackerParams());

@@ -133,6 +133,37 @@ TEST(ObjectHypotheses, FrontierLabelsGoToTheObjectTheirRayPointsAt) {
   EXPECT_EQ(buildHypotheses(v, HypothesisConfig{}).hypotheses[0].frontier_voxels, 2);
 }
 
+// A person localized at x = 4.2 seen from x = 0: the labels its detections left on the wall behind
+// it (x = 6) lie 1.8 m away, a cluster of their own, but their rays pass through the person.
+TEST(ObjectHypotheses, LabelsBehindALocalizedObjectAreItsShadow) {
+  std::vector<LabelledVoxel> v;
+  brick(&v, 20, 0, 0, 2, 2, 6);  // The person, centroid (4.2, 0.2, 0.6).
+  const Eigen::Vector3d camera(0.0, 0.2, 0.6);
+  for (int j = -1; j <= 2; ++j) {
+    LabelledVoxel w = voxel(30, j, 3);
+    w.direction_W = w.center_W - camera;
+    v.push_back(w);
+  }
+  // A patch beside, seen from elsewhere: its own hypothesis.
+  for (int j = 8; j <= 9; ++j) {
+    LabelledVoxel w = voxel(30, j, 3);
+    w.direction_W = Eigen::Vector3d(1, 0, 0);
+    v.push_back(w);
+  }
+  const ObjectHypotheses h = buildHypotheses(v, HypothesisConfig{});
+  ASSERT_EQ(h.hypotheses.size(), 2u);
+  EXPECT_TRUE(h.hypotheses[0].localized);
+  EXPECT_EQ(h.hypotheses[0].surface_voxels, 24);
+  EXPECT_EQ(h.hypotheses[0].shadow_voxels, 4);
+  EXPECT_EQ(h.hypotheses[1].surface_voxels, 2);
+  EXPECT_FALSE(h.hypotheses[1].localized);
+  for (int i = 24; i < 28; ++i) EXPECT_EQ(h.of_voxel[i], 0);
+  // Without the person the wall labels are one hypothesis with the patch beside (1.2 m apart:
+  // two).
+  std::vector<LabelledVoxel> wall(v.begin() + 24, v.end());
+  EXPECT_EQ(buildHypotheses(wall, HypothesisConfig{}).hypotheses.size(), 2u);
+}
+
 TEST(ObjectHypotheses, NearestObjectAlongTheRayWins) {
   std::vector<LabelledVoxel> v;
   brick(&v, 30, 0, 0, 1, 1, 3);  // Far, on the ray.
@@ -168,6 +199,13 @@ TEST(ObjectHypotheses, TimesDetectionsAndUnconfirmed) {
   config.unconfirmed_after_detections = 7;
   EXPECT_TRUE(buildHypotheses(v, config).hypotheses[0].unconfirmed);
   EXPECT_FALSE(buildHypotheses(v, config).hypotheses[0].open());
+  // Tentative below confirmed_min_detections.
+  HypothesisConfig confirm;
+  confirm.confirmed_min_detections = 8;
+  EXPECT_TRUE(buildHypotheses(v, confirm).hypotheses[0].tentative);
+  EXPECT_FALSE(buildHypotheses(v, confirm).hypotheses[0].open());
+  confirm.confirmed_min_detections = 7;
+  EXPECT_TRUE(buildHypotheses(v, confirm).hypotheses[0].open());
   // A localized hypothesis is never unconfirmed.
   config.localized_min_voxels = 4;
   EXPECT_FALSE(buildHypotheses(v, config).hypotheses[0].unconfirmed);

@@ -24,6 +24,12 @@ struct Room {
   DenseGridMap map{Eigen::Vector3d(0, 0, 0), Eigen::Vector3i(50, 30, 15), 0.2};
   AlignedBox bounds{Eigen::Vector3d(0.2, 0.2, 0.2), Eigen::Vector3d(9.8, 5.8, 2.8)};
   VoxelIndex a0, b0, f1, f2;
+  // The grid's labels took one detection each: every object counts at once.
+  static ObjectTrackerConfig config() {
+    ObjectTrackerConfig c;
+    c.hypotheses.confirmed_min_detections = 1;
+    return c;
+  }
   explicit Room(bool with_a = true, bool with_frontier = true) {
     map.fillBox({Eigen::Vector3d(0.2, 0.2, 0.2), Eigen::Vector3d(8.0, 5.8, 2.8)},
                 VoxelClass::kFree);
@@ -58,7 +64,7 @@ struct Room {
 
 TEST(ObjectTracker, ShowsOnlyTheLabelsOfObjectsNotYetLocalized) {
   Room room;
-  ObjectTracker tracker(ObjectTrackerConfig{}, PlannerConfig{});
+  ObjectTracker tracker(Room::config(), PlannerConfig{}, room.bounds);
   tracker.update(room.map, Viewpoint{Eigen::Vector3d(1, 1, 1.2), 0.0});
   EXPECT_EQ(tracker.stats().hypotheses, 3);  // A with F1, B, F2.
   EXPECT_EQ(tracker.stats().localized, 1);
@@ -77,9 +83,9 @@ TEST(ObjectTracker, ShowsOnlyTheLabelsOfObjectsNotYetLocalized) {
 
 TEST(ObjectTracker, GoodViewsWithoutGrowthDismissAnObjectAndAnewLabelReopensIt) {
   Room room;
-  ObjectTrackerConfig config;
+  ObjectTrackerConfig config = Room::config();
   config.dismiss_after_views = 3;
-  ObjectTracker tracker(config, PlannerConfig{});
+  ObjectTracker tracker(config, PlannerConfig{}, room.bounds);
   const Viewpoint facing{Eigen::Vector3d(2.1, 2.0, 1.1), 0.5 * kPi};  // B 2.1 m ahead.
   const Viewpoint away{Eigen::Vector3d(2.1, 2.0, 1.1), -0.5 * kPi};
   for (int k = 0; k < 10; ++k) tracker.update(room.map, away);
@@ -94,7 +100,7 @@ TEST(ObjectTracker, GoodViewsWithoutGrowthDismissAnObjectAndAnewLabelReopensIt) 
   Room walled;
   walled.map.fillBox({Eigen::Vector3d(1.0, 3.0, 0.2), Eigen::Vector3d(3.2, 3.2, 2.8)},
                      VoxelClass::kOccupied);
-  ObjectTracker blind(config, PlannerConfig{});
+  ObjectTracker blind(config, PlannerConfig{}, room.bounds);
   for (int k = 0; k < 5; ++k) blind.update(walled.map, facing);
   EXPECT_EQ(blind.view().label(walled.b0), 1);
   // B grows by one voxel: open again, and three more good views dismiss it again.
@@ -109,20 +115,41 @@ TEST(ObjectTracker, GoodViewsWithoutGrowthDismissAnObjectAndAnewLabelReopensIt) 
   EXPECT_EQ(tracker.view().label(room.b0), 0);
   // 0: never dismissed.
   config.dismiss_after_views = 0;
-  ObjectTracker never(config, PlannerConfig{});
+  ObjectTracker never(config, PlannerConfig{}, room.bounds);
   for (int k = 0; k < 10; ++k) never.update(room.map, facing);
   EXPECT_EQ(never.view().label(room.b0), 1);
 }
 
 TEST(ObjectTracker, UnconfirmedAfterDetections) {
   Room room;
-  ObjectTrackerConfig config;
+  ObjectTrackerConfig config = Room::config();
   config.hypotheses.unconfirmed_after_detections = 1;  // Every voxel here took one detection.
-  ObjectTracker tracker(config, PlannerConfig{});
+  ObjectTracker tracker(config, PlannerConfig{}, room.bounds);
   tracker.update(room.map, Viewpoint{Eigen::Vector3d(1, 1, 1.2), 0.0});
   EXPECT_EQ(tracker.stats().unconfirmed, 2);
   EXPECT_EQ(tracker.stats().open, 0);
   EXPECT_EQ(tracker.view().label(room.b0), 0);
+  // The default: one detection is a ghost, not yet an object.
+  ObjectTracker ghosts(ObjectTrackerConfig{}, PlannerConfig{}, room.bounds);
+  ghosts.update(room.map, Viewpoint{Eigen::Vector3d(1, 1, 1.2), 0.0});
+  EXPECT_EQ(ghosts.stats().tentative, 2);
+  EXPECT_EQ(ghosts.stats().open, 0);
+}
+
+TEST(ObjectTracker, LabelsOutsideTheRegionAreLeftOut) {
+  Room room(/*with_a=*/false, /*with_frontier=*/false);
+  // The camera's reach over the ceiling ends below B (z from 0.8 to 1.4).
+  PlannerConfig planner;
+  planner.ceiling_m = 0.1;
+  planner.camera_range_m = 1.0;  // Reach 0.1 + tan(25 deg) = 0.57 m: below B.
+  ObjectTracker tracker(Room::config(), planner, room.bounds);
+  tracker.update(room.map, Viewpoint{Eigen::Vector3d(1, 1, 1.2), 0.0});
+  EXPECT_EQ(tracker.stats().outside_voxels, 3);
+  EXPECT_EQ(tracker.stats().open, 0);
+  ObjectTracker high(Room::config(), PlannerConfig{}, room.bounds);
+  high.update(room.map, Viewpoint{Eigen::Vector3d(1, 1, 1.2), 0.0});
+  EXPECT_EQ(high.stats().outside_voxels, 0);
+  EXPECT_EQ(high.stats().open, 1);
 }
 
 // The tree's g_obj: eq. (4) counts labelled map-frontier voxels only, so a partly seen object with
@@ -134,6 +161,7 @@ TEST(ObjectTracker, OursTrackedCountsPartlySeenObjectsWhereEq4CountsNothing) {
   c.start_W = Eigen::Vector3d(2.1, 2.0, 1.1);
   c.seed = 5;
   c.config.esdf_margin_m = 0.1;
+  c.config.params.at("ours_tracked").set("confirmed_min_detections", 1);
   PlannerInput in;
   in.view = &room.map;
   in.current = Viewpoint{c.start_W, 0.0};
