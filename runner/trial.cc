@@ -214,7 +214,7 @@ class ClosedLoop {
     }
     {
       StageTimer timer(&r_.stages.label);
-      map_.label(dets, frame_.camera, frame_.T_W_C, pos_);
+      map_.label(dets, frame_.camera, frame_.T_W_C, pos_, t_s);
       checkFound(t_s, &r_.found_s, &r_.found_path_length_m);
     }
     if (sc_.stop_when_all_found && allFound()) {
@@ -496,6 +496,16 @@ TrialResult Trial::run(const std::string& out_dir) {
   const sim::CollisionWorld collision(everything, sc.vehicle.collision_radius_m);
   std::unique_ptr<detection::Detector> detector = detection::makeDetector(sc.detector, dctx);
   mapping::SemanticMap map(sc.mapper);
+  {
+    // Where labels may go with mapper.label_in_region: the bounds, from their floor up to what
+    // the camera sees from the flight ceiling (the planners' gain rays reach nothing else).
+    Region label_region = sc.region();
+    const double reach_m = sc.planner.ceiling_m + sc.planner.camera_range_m *
+                                                      std::tan(0.5 * sc.planner.camera_v_fov_deg *
+                                                               3.14159265358979323846 / 180.0);
+    label_region.box.max.z() = std::min(label_region.box.max.z(), reach_m);
+    map.setLabelRegion(label_region);
+  }
   planners::PlannerContext pctx;
   pctx.config = sc.planner;
   pctx.bounds_W = sc.bounds();
