@@ -5,8 +5,11 @@ add_library(ooe_scenarios
   placement.cc
   scenario.cc
   sweep.cc
+  walled_floor.cc
+  warehouse.cc
   world_files.cc
-  yaml_io.cc)
+  yaml_io.cc
+  yard.cc)
 add_library(ooe::scenarios ALIAS ooe_scenarios)
 target_link_libraries(ooe_scenarios PUBLIC ooe::sim ooe::detection ooe::mapping ooe::planners
                       ooe::common yaml-cpp)
@@ -20,7 +23,9 @@ ooe_add_tests(scenarios ooe::scenarios
   tests/ranges_test.cc
   tests/scenario_test.cc
   tests/sweep_test.cc
-  tests/world_files_test.cc)
+  tests/warehouse_test.cc
+  tests/world_files_test.cc
+  tests/yard_test.cc)
 
 # Registering components changes every scenario in the process: their own binary.
 ooe_add_tests(scenarios_registry ooe::scenarios tests/registry_test.cc)

@@ -77,6 +77,13 @@ std::vector<ObjectSpec> placePeople(const Scenario& scenario, const PlacementCon
       continue;
     const AlignedBox extent = standMesh(figure, height_m, foot, yaw_deg * M_PI / 180.0).bounds();
     if (space.intersectsWorld(extent)) continue;
+    // The inside of a solid thicker than a person (a warehouse rack, a container) is enclosed by
+    // its faces' voxels, not solid: a generated world's boxes say where it is (the validator's
+    // own "in a wall" test).
+    const Eigen::Vector3d middle = foot + Eigen::Vector3d(0, 0, 0.5 * height_m);
+    bool enclosed = false;
+    for (const AlignedBox& w : world.wall_boxes_W) enclosed = enclosed || w.contains(middle);
+    if (enclosed) continue;
     std::vector<AlignedBox> boxes = extents;
     boxes.push_back(extent);
     const std::vector<uint8_t> reach = space.reachable(start, boxes);

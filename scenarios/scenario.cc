@@ -151,6 +151,27 @@ ComponentRegistry<WorldSource>& worldRegistry() {
       Building building = generateBuilding(w.building);
       return WorldGeometry{std::move(building.mesh_W), std::move(building.wall_boxes_W), {}};
     });
+    b->add("warehouse", [](const WorldSpec& w, const WorldSourceContext&) {
+      Warehouse warehouse = generateWarehouse(w.warehouse);
+      char note[160];
+      std::snprintf(note, sizeof(note),
+                    "warehouse: %d rack rows, %zu racks, %zu aisles %.2f m clear, %zu cross "
+                    "aisles, %zu pallets",
+                    warehouse.rows, warehouse.racks.size(), warehouse.aisles_W.size(),
+                    warehouse.aisle_clear_m, warehouse.cross_aisles_W.size(),
+                    warehouse.pallets.size());
+      return WorldGeometry{std::move(warehouse.mesh_W), std::move(warehouse.wall_boxes_W), {note}};
+    });
+    b->add("yard", [](const WorldSpec& w, const WorldSourceContext&) {
+      Yard yard = generateYard(w.yard);
+      char note[160];
+      std::snprintf(note, sizeof(note),
+                    "yard: %zu blocks covering %.1f %% of the floor (drawn %.1f %%), %zu low "
+                    "obstacles",
+                    yard.blocks_W.size(), 100.0 * yard.cover, 100.0 * yard.cover_target,
+                    yard.low_W.size());
+      return WorldGeometry{std::move(yard.mesh_W), std::move(yard.wall_boxes_W), {note}};
+    });
     b->add("mesh", [](const WorldSpec& w, const WorldSourceContext&) {
       return WorldGeometry{loadMeshFile(w.mesh, w.import), {}, {}};
     });
@@ -213,6 +234,8 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
   const std::pair<const char*, std::vector<std::pair<const char*, bool>>> type_keys[] = {
       {"maze", {{"maze", !isDefault(s.world.maze)}}},
       {"building", {{"building", !isDefault(s.world.building)}}},
+      {"warehouse", {{"warehouse", !isDefault(s.world.warehouse)}}},
+      {"yard", {{"yard", !isDefault(s.world.yard)}}},
       {"mesh", {{"mesh", !s.world.mesh.empty()}, {"import", !isDefault(s.world.import)}}},
       {"sdf", {{"file", !s.world.file.empty()}, {"model_path", !s.world.model_path.empty()}}},
       {"meshes", {{"parts", !s.world.parts.empty()}}}};
@@ -435,7 +458,8 @@ void registerWorldSource(const std::string& type, WorldSource build, Params para
   WorldSpec built_in;
   built_in.params.clear();
   checkComponentName("world source", type, configKeys(built_in));
-  if (type == "maze" || type == "building" || type == "mesh" || type == "sdf" || type == "meshes")
+  if (type == "maze" || type == "building" || type == "warehouse" || type == "yard" ||
+      type == "mesh" || type == "sdf" || type == "meshes")
     throw std::invalid_argument("world source '" + type + "' is built in");
   worldRegistry().add(type, std::move(build), std::move(params));
 }

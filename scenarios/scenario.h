@@ -17,7 +17,9 @@
 #include "ooe/mapping/config.h"
 #include "ooe/planners/config.h"
 #include "ooe/scenarios/building.h"
+#include "ooe/scenarios/warehouse.h"
 #include "ooe/scenarios/world_files.h"
+#include "ooe/scenarios/yard.h"
 #include "ooe/sim/config.h"
 #include "ooe/sim/flight_space.h"
 #include "ooe/sim/mesh.h"
@@ -57,8 +59,8 @@ ParamSections registeredWorldParams();
 std::vector<std::string> worldTypes();
 
 struct WorldSpec {
-  // "maze" or "building" (generated), "mesh" (one file, assimp), "sdf" (a Gazebo world),
-  // "meshes" (a list of posed mesh files) or a registered source.
+  // "maze", "building", "warehouse" or "yard" (generated), "mesh" (one file, assimp), "sdf" (a
+  // Gazebo world), "meshes" (a list of posed mesh files) or a registered source.
   std::string type = "maze";
   std::string mesh;               // Mesh path for type mesh (relative to the scenario file).
   sim::MeshImportOptions import;  // Up axis and scale of that mesh.
@@ -69,12 +71,16 @@ struct WorldSpec {
   std::vector<MeshPart> parts;  // The meshes of type meshes, each with its pose.
   MazeConfig maze;              // Generator parameters for type maze.
   BuildingConfig building;      // Generator parameters for type building.
+  WarehouseConfig warehouse;    // Generator parameters for type warehouse.
+  YardConfig yard;              // Generator parameters for type yard.
   std::vector<double> color_rgb = {0.75, 0.75, 0.72};  // World colour, linear RGB in [0, 1].
   ParamSections params = registeredWorldParams();      // Registered sources' own sections.
 
   template <class V>
   void visit(V& v) {
-    v("type", type, "world source: maze | building | mesh | sdf | meshes | a registered source");
+    v("type", type,
+      "world source: maze | building | warehouse | yard | mesh | sdf | meshes | a registered "
+      "source");
     v("mesh", mesh, "mesh file for type mesh");
     v.section("import", import);
     v("file", file, "SDF world file for type sdf");
@@ -82,6 +88,8 @@ struct WorldSpec {
     v.list("parts", parts);
     v.section("maze", maze);
     v.section("building", building);
+    v.section("warehouse", warehouse);
+    v.section("yard", yard);
     v("color_rgb", color_rgb, "world colour, RGB in [0, 1]");
     visitSections(v, params);
   }
@@ -212,7 +220,7 @@ struct LoadedWorld {
   sim::TriangleMesh world_mesh_W;  // Maze or user mesh, world frame.
   Rgb8 world_color;
   std::vector<LoadedObject> objects;
-  std::vector<AlignedBox> wall_boxes_W;  // For generated mazes: each wall as a box (else empty).
+  std::vector<AlignedBox> wall_boxes_W;  // For generated worlds: each solid as a box (else empty).
   std::vector<std::string> notes;        // The world source's (WorldGeometry::notes).
 };
 

@@ -142,7 +142,7 @@ TEST(Registry, BadValuesNameFileLineAndKey) {
   EXPECT_HAS(errorOf("world:\n  type: slab\n  slab: {wall_x_m: 1}\nstart_m: [1.1, 1, 1]\n"),
              "start_m: (1.1, 1, 1) is inside a wall");
   EXPECT_HAS(errorOf("world: {type: cloud}\n"),
-             "world.type: must be one of building, maze, mesh, meshes, sdf, slab");
+             "world.type: must be one of building, maze, mesh, meshes, sdf, slab, warehouse, yard");
   EXPECT_HAS(errorOf("detector: {type: sharp}\n"), "blind, color, dnn, ground_truth, hog");
 }
 

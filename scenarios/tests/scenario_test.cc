@@ -115,7 +115,8 @@ TEST(Scenario, OutOfRangeValuesNameTheField) {
   EXPECT_HAS(errorOf("bounds_min_m: [0, 0, 3]\n"), "bounds_max_m: must exceed bounds_min_m");
   EXPECT_HAS(errorOf("world: {color_rgb: [2, 0, 0]}\n"), "world.color_rgb: must be 3 numbers");
   EXPECT_HAS(errorOf("world: {type: cloud}\n"),
-             "world.type: must be one of building, maze, mesh, meshes, sdf, got 'cloud'");
+             "world.type: must be one of building, maze, mesh, meshes, sdf, warehouse, yard, "
+             "got 'cloud'");
   EXPECT_HAS(errorOf("objects:\n  - {id: a, class: car}\n"), ":2: objects[0].class: 'car'");
   EXPECT_HAS(errorOf("objects:\n  - {id: a, position_m: [6, 6, 0]}\n  - {id: a, position_m: "
                      "[3, 6, 0]}\n"),

@@ -1,0 +1,58 @@
+# A larger generated warehouse (docs/worlds.md "Warehouses and yards"): 36 x 24 x 2.5 m without a
+# roof, 6 rows of shelf racks along x, 7 aisles 2.51 m clear and 35.6 m long, two cross aisles, 10
+# pallets tried.
+# People from `ooe place scenarios/long_sight/warehouse_c.yaml --people 4 --seed 1 --out FILE` (on
+# the floor, reachable, none closing a passage, all 8 m or more from the start); camera, vehicle,
+# mapper and planner as scenarios/paper_maze.yaml (the paper's Tables I-III, 2.25 m ceiling, 15
+# min).
+name: warehouse_c
+classes: [person]
+world:
+  type: warehouse
+  warehouse: {seed: 3, width_m: 36.0, depth_m: 24.0, cross_aisles: 2, pallets: 10}
+objects:
+  - {id: person_1, class: person, position_m: [18.625, 12.125, 0.0], yaw_deg: 279.1}
+  - {id: person_2, class: person, position_m: [33.875, 1.875, 0.0], yaw_deg: 205.4}
+  - {id: person_3, class: person, position_m: [25.125, 5.875, 0.0], yaw_deg: 123.6}
+  - {id: person_4, class: person, position_m: [4.625, 21.875, 0.0], yaw_deg: 191.1}
+bounds_min_m: [0.0, 0.0, 0.0]
+bounds_max_m: [36.0, 24.0, 2.5]
+start_m: [1.7, 12.0, 1.2]
+start_yaw_deg: 0.0
+mission_s: 900.0             # 15 min
+checkpoint_period_s: 30.0
+stop_when_all_found: false   # the paper flies the full 15 min
+found_min_voxels: 20         # n_vox
+camera:                      # Table I
+  h_fov_deg: 80.0
+  v_fov_deg: 50.0
+  range_m: 4.0
+vehicle:                     # Table I
+  v_max_m_s: 1.0
+  a_max_m_s2: 1.0
+  yaw_rate_max_rad_s: 1.6
+  collision_radius_m: 0.4
+detector:                    # as the paper maze: ground truth, people detectable up to 10 m
+  type: ground_truth
+  ground_truth: {max_distance_m: 10.0}
+mapper:
+  voxel_size_m: 0.2          # Table I
+  gradient_threshold: 0.4    # g_TH, Table II
+  confidence_alpha: 0.4      # alpha, Table II
+planner:
+  v_max_m_s: 1.0
+  a_max_m_s2: 1.0
+  yaw_rate_max_rad_s: 1.6
+  collision_radius_m: 0.4
+  ceiling_m: 2.25            # §IV-A: must not see over the 2.5 m walls
+  camera_range_m: 4.0        # d_max^planner, Table I
+  edge_length_m: 1.5         # l_max, Table I
+  local_sampling_count: 10   # n_local, Table III
+  local_sampling_radius_m: 1.5  # r_local, Table III
+  updating_radius_m: 3.0     # r_update, Table III
+  ray_subsampling: 3.0       # f_sub, Table III
+  aeos_lambda: 0.5           # Table III (AEOS)
+  aeos_gamma: 0.3
+  aeos_tau: 1.0e5
+  discount_lambda: 3.0       # Table III (ours)
+  object_gain_factor: 3000.0 # beta, Table III
