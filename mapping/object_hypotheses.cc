@@ -104,20 +104,32 @@ void setShape(const std::vector<LabelledVoxel>& voxels, const std::vector<int>& 
   h->centroid_W = sum / static_cast<double>(which.size());
 }
 
-// Most surface voxels of h within a box of the given size centred on one of them.
-int densestBox(const std::vector<LabelledVoxel>& voxels, const ObjectHypothesis& h, double xy,
-               double z) {
-  int best = 0;
+// Most labels within a box of the given size centred on one of h's surface voxels: h's surface
+// voxels and the frontier labels of its class (`frontier`), as the paper's found test counts every
+// labelled voxel in the box.
+int densestBox(const std::vector<LabelledVoxel>& voxels, const ObjectHypothesis& h,
+               const std::vector<int>& frontier, double xy, double z) {
   const double hx = 0.5 * xy + 1e-9, hz = 0.5 * z + 1e-9;
+  // The frontier labels near h at all.
+  std::vector<int> near;
+  const Eigen::Vector3d margin(hx, hx, hz);
+  for (int j : frontier) {
+    const Eigen::Vector3d& c = voxels[j].center_W;
+    if ((c.array() >= (h.extent_W.min - margin).array()).all() &&
+        (c.array() <= (h.extent_W.max + margin).array()).all())
+      near.push_back(j);
+  }
+  int best = 0;
   for (int i : h.voxels) {
     if (voxels[i].frontier) continue;
     const Eigen::Vector3d& c = voxels[i].center_W;
-    int n = 0;
-    for (int j : h.voxels) {
-      if (voxels[j].frontier) continue;
+    const auto inside = [&](int j) {
       const Eigen::Vector3d d = (voxels[j].center_W - c).cwiseAbs();
-      n += d.x() <= hx && d.y() <= hx && d.z() <= hz;
-    }
+      return d.x() <= hx && d.y() <= hx && d.z() <= hz;
+    };
+    int n = 0;
+    for (int j : h.voxels) n += !voxels[j].frontier && inside(j);
+    for (int j : near) n += inside(j);
     best = std::max(best, n);
   }
   return best;
@@ -197,14 +209,16 @@ ObjectHypotheses buildHypotheses(const std::vector<LabelledVoxel>& voxels,
   std::sort(classes.begin(), classes.end());
   classes.erase(std::unique(classes.begin(), classes.end()), classes.end());
   const double r = config.attribution_radius_m;
+  std::vector<int> frontier;  // Of the class at hand.
   const auto localizedNow = [&](const ObjectHypothesis& h) {
-    return h.surface_voxels >= config.localized_min_voxels &&
-           densestBox(voxels, h, config.localized_box_xy_m, config.localized_box_z_m) >=
+    return h.surface_voxels + static_cast<int>(frontier.size()) >= config.localized_min_voxels &&
+           densestBox(voxels, h, frontier, config.localized_box_xy_m, config.localized_box_z_m) >=
                config.localized_min_voxels;
   };
 
   for (int class_id : classes) {
-    std::vector<int> surface, frontier;
+    std::vector<int> surface;
+    frontier.clear();
     for (int i : order) {
       if (voxels[i].class_id != class_id) continue;
       (voxels[i].frontier ? frontier : surface).push_back(i);

@@ -6,7 +6,8 @@
 //   1. Labelled surface voxels of one class whose centres lie within cluster_distance_m of each
 //      other (single linkage) form a cluster. A cluster is localized when a box of the paper's
 //      enlarged person size (localized_box_m, §IV-A) centred on one of its voxels holds
-//      localized_min_voxels of them (n_vox): the paper's found test, from the map instead of the
+//      localized_min_voxels (n_vox) labels: its own and labelled frontier voxels of its class, as
+//      the paper's found test counts every labelled voxel in the box, from the map instead of the
 //      ground truth.
 //   2. Every label carries its detection ray, from x(t_det) = c_m - direction through c_m (paper
 //      Fig. 2; the re-projection keeps the ray). A label of another cluster, or a labelled

@@ -12,7 +12,9 @@
 #include <optional>
 
 #include "ooe/detection/detector.h"
+#include "ooe/mapping/object_hypotheses.h"
 #include "ooe/mapping/semantic_map.h"
+#include "ooe/planners/object_tracker.h"
 #include "ooe/planners/planner.h"
 #include "ooe/planners/rrt_star_planner.h"
 #include "ooe/planners/semantic_map_view.h"
@@ -73,13 +75,14 @@ struct Pipeline {
         sim::makeScene(world.world_mesh_W, world.world_color, objects), sc.camera, sc.renderer);
     detector = detection::makeDetector(sc.detector, ctx);
   }
-  // One frame from body pose (x_W, yaw): render, detect, integrate, label. Returns the detections.
-  Detections frame(const Eigen::Vector3d& x_W, double yaw) {
+  // One frame from body pose (x_W, yaw) at t_s: render, detect, integrate, label. Returns the
+  // detections.
+  Detections frame(const Eigen::Vector3d& x_W, double yaw, double t_s = -1.0) {
     const Transformation T_W_C = poseFromXyzYaw(x_W, yaw) * sc.camera.T_B_C();
     const Frame f = renderer->render(T_W_C);
     const Detections d = detector->detect(f);
     map.integrate(f);
-    map.label(d, f.camera, f.T_W_C, x_W);
+    map.label(d, f.camera, f.T_W_C, x_W, t_s);
     return d;
   }
   int labelled(bool frontier) const {
@@ -235,6 +238,52 @@ TEST(ObjectTerm, LabelsMoveForwardWithTheMapAndLandOnThePerson) {
   ASSERT_TRUE(found_at_x.has_value());
   EXPECT_GT(gt.min.x() - *found_at_x, 1.0);
   EXPECT_LT(gt.min.x() - *found_at_x, p.sc.camera.range_m + 0.5);
+}
+
+// ours_tracked's object hypotheses on the same flight: the person seen beyond the depth range is
+// an open frontier-only hypothesis whose labels the tracker shows; once its surface holds n_vox
+// labels in a person-sized box it is localized from the map alone (within a second of the ground
+// truth's found), and none of its labels, frontier ones included, counts any more.
+TEST(ObjectTerm, TrackedHypothesesFollowThePersonFromFirstSightToLocalized) {
+  Pipeline p(farPersonCorridor());
+  const AlignedBox gt = p.world.objects[0].gt_box_W;
+  const std::unique_ptr<planners::MapView> view = planners::makeSemanticMapView(p.map);
+  planners::ObjectTracker tracker(planners::ObjectTrackerConfig{}, p.sc.planner, p.sc.region());
+  std::optional<double> found_at_t, localized_at_t;
+  double t = 0.0;
+  for (double x = 1.25; x <= 5.0; x += 0.1, t += 0.1) {
+    p.frame(Eigen::Vector3d(x, 1.25, 1.2), 0.0, t);
+    p.map.updateEsdf();
+    if (!found_at_t && p.map.countLabelled(gt, 0) >= p.sc.found_min_voxels) found_at_t = t;
+    const mapping::ObjectHypotheses h =
+        mapping::buildHypotheses(p.map.labelledVoxels(), mapping::HypothesisConfig{});
+    bool localized = false;
+    for (const auto& x_h : h.hypotheses) localized |= x_h.localized;
+    if (localized && !localized_at_t) localized_at_t = t;
+    tracker.update(*view, planners::Viewpoint{Eigen::Vector3d(x, 1.25, 1.2), 0.0});
+    if (t < 0.05) {
+      // First sight: labels on the frontier only, one hypothesis, open (one detection: tentative
+      // for ours_tracked until a second frame confirms it).
+      ASSERT_EQ(h.hypotheses.size(), 1u);
+      EXPECT_EQ(h.hypotheses[0].surface_voxels, 0);
+      EXPECT_GT(h.hypotheses[0].frontier_voxels, 2);
+      EXPECT_TRUE(h.hypotheses[0].open());
+      EXPECT_DOUBLE_EQ(h.hypotheses[0].first_detection_s, 0.0);
+      EXPECT_EQ(tracker.stats().tentative, 1);
+    } else if (t > 0.15 && t < 0.25) {
+      EXPECT_GT(tracker.stats().open_voxels, 2) << "confirmed by a second frame: it counts";
+    }
+  }
+  ASSERT_TRUE(found_at_t.has_value());
+  ASSERT_TRUE(localized_at_t.has_value());
+  // The ground truth counts the frontier labels that happen to lie in the person's box before its
+  // surface holds them; the map needs its surface: half a metre of flight later here.
+  EXPECT_GE(*localized_at_t, *found_at_t - 0.05);
+  EXPECT_LE(*localized_at_t, *found_at_t + 1.0);
+  // Localized: its labels no longer count, though labelled frontier voxels remain in the map.
+  EXPECT_EQ(tracker.stats().localized, 1);
+  for (const mapping::LabelledVoxel& v : p.map.labelledVoxels())
+    if ((v.center_W - p.person_W).norm() < 3.0) EXPECT_EQ(tracker.view().label(v.index), 0);
 }
 
 // A planner wrapper that checks every segment `ours` returns against the labelled surface voxels of
