@@ -25,6 +25,7 @@
 #include "ooe/bench/harness.h"
 #include "ooe/common/camera.h"
 #include "ooe/common/frame.h"
+#include "ooe/mapping/object_hypotheses.h"
 #include "ooe/mapping/semantic_map.h"
 #include "ooe/scenarios/maze.h"
 
@@ -256,6 +257,41 @@ int main(int argc, char** argv) {
   std::snprintf(buf, sizeof(buf), "%.1f KiB", ckpt_bytes / 1024.0);
   suite.note("checkpoint_size", buf);
   suite.note("pixel_stride", std::to_string(map.pixelStride(cam)));
+
+  // 2b. Object hypotheses (ours_tracked's step), on the labels of a late paper-maze map: 8 people
+  // of 40 surface labels each, 600 frontier labels in 30 patches pointing past them or nowhere, 60
+  // single ghost labels on walls; the explored map's occupied voxels stand in for the surfaces.
+  {
+    const std::vector<Eigen::Vector3d> occ = map.occupiedVoxelCenters();
+    std::vector<ooe::mapping::LabelledVoxel> labels;
+    const auto add = [&](const Eigen::Vector3d& c, bool frontier, const Eigen::Vector3d& dir) {
+      ooe::mapping::LabelledVoxel v;
+      v.index = map.indexOf(c);
+      v.center_W = map.centerOf(v.index);
+      v.frontier = frontier;
+      v.direction_W = dir;
+      v.detections = frontier ? 3 : 12;
+      labels.push_back(v);
+    };
+    for (size_t p = 0; p < 8 && !occ.empty(); ++p) {
+      const Eigen::Vector3d& c = occ[(p * 7919) % occ.size()];
+      for (int k = 0; k < 40; ++k)
+        add(c + Eigen::Vector3d(0.2 * (k % 2), 0.2 * ((k / 2) % 2), 0.2 * (k / 4)), false,
+            Eigen::Vector3d(3, 0, 0));
+    }
+    for (int p = 0; p < 30; ++p)
+      for (int k = 0; k < 20; ++k)
+        add(Eigen::Vector3d(1.0 + 0.6 * p, 2.0 + 0.2 * (k % 5), 0.4 + 0.2 * (k / 5)), true,
+            Eigen::Vector3d(p % 3 == 0 ? 0.0 : 4.0, p % 3 == 0 ? 4.0 : 0.0, 0.0));
+    for (int g = 0; g < 60 && !occ.empty(); ++g)
+      add(occ[(static_cast<size_t>(g) * 104729) % occ.size()], false, Eigen::Vector3d(0, 0, 1));
+    const ooe::mapping::HypothesisConfig hc;
+    suite.run(
+        "object_hypotheses",
+        [&] { ooe::bench::doNotOptimize(ooe::mapping::buildHypotheses(labels, hc).of_voxel); },
+        {.warmup = 2, .repetitions = 50, .unit = "update"});
+    suite.note("object_hypotheses_labels", std::to_string(labels.size()));
+  }
 
   // 3. The same recorded frames, ours vs OctoMap, fresh maps each repetition.
   const double n = static_cast<double>(octo_set.size());

@@ -45,7 +45,12 @@ Params objectTrackerParams() {
               "good views without a new label before an object stops counting (0: never)", 0,
               1000000)
       .addDouble("view_distance_m", d.view_distance_m,
-                 "a good view starts this close to the object's centroid [m]", 0.1, 100.0);
+                 "a good view starts this close to the object's centroid [m]", 0.1, 100.0)
+      .addBool("label_in_region", true,
+               "its map labels only inside the bounds, up to the camera's reach (mapper key)")
+      .addInt("wavefront_seed_pixels", 5,
+              "its map tries this many box pixels for v_center, nearest hit (mapper key)", 1,
+              mapping::kMaxWavefrontSeedPixels);
   return p;
 }
 

@@ -14,11 +14,12 @@ namespace ooe::planners {
 
 namespace {
 
-// What a name stands for: how to build the planner, and its preset (empty: the scenario's config
-// as it is).
+// What a name stands for: how to build the planner, its preset (empty: the scenario's config as
+// it is) and its map preset (empty: the scenario's map config as it is).
 struct PlannerEntry {
   PlannerFactory factory;
   PlannerPreset preset;
+  MapPreset map_preset;
 };
 
 ComponentRegistry<PlannerEntry>& registry() {
@@ -26,12 +27,14 @@ ComponentRegistry<PlannerEntry>& registry() {
     b->add("ours", {[](const PlannerContext& c) -> std::unique_ptr<Planner> {
                       return std::make_unique<RrtStarPlanner>("ours", c);
                     },
+                    {},
                     {}});
     // beta = 0: pure exploration (Schmid et al.), the same planner otherwise.
     b->add("volumetric", {[](const PlannerContext& c) -> std::unique_ptr<Planner> {
                             return std::make_unique<RrtStarPlanner>("volumetric", c);
                           },
-                          [](PlannerConfig* c) { c->object_gain_factor = 0.0; }});
+                          [](PlannerConfig* c) { c->object_gain_factor = 0.0; },
+                          {}});
     // ours with the object term on objects not yet found (object_tracker.h): its own section
     // planner.ours_tracked.
     b->add("ours_tracked",
@@ -44,11 +47,18 @@ ComponentRegistry<PlannerEntry>& registry() {
               return std::make_unique<RrtStarPlanner>(
                   "ours_tracked", c, std::make_unique<ObjectTracker>(tc, c.config, c.region()));
             },
-            {}},
+            {},
+            // Its map's label hygiene, from its own section (docs/mapping.md).
+            [](const PlannerConfig& c, mapping::MapConfig* m) {
+              const Params& p = c.params.at("ours_tracked");
+              m->label_in_region = p.getBool("label_in_region");
+              m->wavefront_seed_pixels = p.getInt("wavefront_seed_pixels");
+            }},
            objectTrackerParams());
     b->add("aeos", {[](const PlannerContext& c) -> std::unique_ptr<Planner> {
                       return std::make_unique<AeosPlanner>(c);
                     },
+                    {},
                     {}});
     // Yamauchi's nearest-frontier explorer: no object term, so beta is 0 in what it records. Its
     // goals lie at the frontier, beside what is only partly mapped (a person's thin arm, labels
@@ -61,7 +71,8 @@ ComponentRegistry<PlannerEntry>& registry() {
                           c->object_gain_factor = 0.0;
                           c->object_clearance_min_confidence = 0.0;
                           c->esdf_margin_m = std::max(c->esdf_margin_m, 0.3);
-                        }});
+                        },
+                        {}});
   });
   return r;
 }
@@ -85,14 +96,15 @@ PlannerEntry findEntry(const std::string& name) {
 }  // namespace
 
 void registerPlanner(const std::string& name, PlannerFactory factory, PlannerPreset preset,
-                     Params params) {
+                     Params params, MapPreset map_preset) {
   if (!params.empty()) {
     // The shared keys, without the sections of planners registered before.
     PlannerConfig shared;
     shared.params.clear();
     checkComponentName("planner", name, configKeys(shared));
   }
-  registry().add(name, {std::move(factory), std::move(preset)}, std::move(params));
+  registry().add(name, {std::move(factory), std::move(preset), std::move(map_preset)},
+                 std::move(params));
 }
 
 ParamSections registeredPlannerParams() { return registry().paramSections(); }
@@ -104,6 +116,14 @@ PlannerConfig plannerConfigFor(const std::string& name, const PlannerConfig& con
   PlannerConfig c = config;
   if (e.preset) e.preset(&c);
   return c;
+}
+
+mapping::MapConfig mapConfigFor(const std::string& name, const PlannerConfig& config,
+                                const mapping::MapConfig& map) {
+  const PlannerEntry e = findEntry(name);
+  mapping::MapConfig m = map;
+  if (e.map_preset) e.map_preset(config, &m);
+  return m;
 }
 
 std::unique_ptr<Planner> makePlanner(const std::string& name, const PlannerContext& context) {

@@ -12,6 +12,7 @@
 
 #include "ooe/common/geometry.h"
 #include "ooe/common/rng.h"
+#include "ooe/mapping/config.h"
 #include "ooe/planners/config.h"
 
 namespace ooe::mapping {
@@ -104,6 +105,10 @@ class Planner {
 using PlannerFactory = std::function<std::unique_ptr<Planner>(const PlannerContext&)>;
 // What a preset changes in the scenario's planner config before its factory sees it.
 using PlannerPreset = std::function<void(PlannerConfig*)>;
+// What a planner asks of the map its trial builds (e.g. ours_tracked's label hygiene), from the
+// planner config it runs with (preset applied); the runner builds the map with the result and
+// records it in trial.json's config.mapper.
+using MapPreset = std::function<void(const PlannerConfig&, mapping::MapConfig*)>;
 // `preset` (may be empty) is configuration, not a hidden override: plannerConfigFor() returns the
 // config the planner runs with, and the runner records that one (e.g. volumetric = ours, β = 0).
 // `params` (may be empty) declares the planner's own parameters: the scenario's `planner.<name>:`
@@ -112,11 +117,16 @@ using PlannerPreset = std::function<void(PlannerConfig*)>;
 // (lower case, digits, _) and not a shared key; registering a name again replaces it. Throws
 // std::invalid_argument for a bad name.
 void registerPlanner(const std::string& name, PlannerFactory factory, PlannerPreset preset = {},
-                     Params params = {});
+                     Params params = {}, MapPreset map_preset = {});
 std::vector<std::string> plannerNames();
 // The config planner `name` runs with when the scenario gives `config`: its preset applied.
 // Throws InputError for an unknown name.
 PlannerConfig plannerConfigFor(const std::string& name, const PlannerConfig& config);
+// The map config a trial of planner `name` builds its map with when the scenario gives `map` and
+// `config`: the planner's map preset applied (none: `map` as it is). Throws InputError for an
+// unknown name.
+mapping::MapConfig mapConfigFor(const std::string& name, const PlannerConfig& config,
+                                const mapping::MapConfig& map);
 // Throws InputError for an unknown name (listing the known ones) or for a config (after the preset)
 // that is not valid.
 std::unique_ptr<Planner> makePlanner(const std::string& name, const PlannerContext& context);

@@ -471,6 +471,9 @@ Trial::Trial(const scenarios::Scenario& scenario, const std::string& planner, ui
     for (const auto& n : planners::plannerNames()) names += (names.empty() ? "" : ", ") + n;
     throw InputError("--planner: unknown planner '" + planner + "' (known: " + names + ")");
   }
+  // The map the planner asks for (its map preset), recorded as config.mapper.
+  scenario_.mapper = planners::mapConfigFor(
+      planner, planners::plannerConfigFor(planner, scenario_.planner), scenario_.mapper);
 }
 
 TrialResult Trial::run(const std::string& out_dir) {
@@ -500,9 +503,9 @@ TrialResult Trial::run(const std::string& out_dir) {
     // Where labels may go with mapper.label_in_region: the bounds, from their floor up to what
     // the camera sees from the flight ceiling (the planners' gain rays reach nothing else).
     Region label_region = sc.region();
-    const double reach_m = sc.planner.ceiling_m + sc.planner.camera_range_m *
-                                                      std::tan(0.5 * sc.planner.camera_v_fov_deg *
-                                                               3.14159265358979323846 / 180.0);
+    const double reach_m = sc.planner.ceiling_m +
+                           sc.planner.camera_range_m * std::tan(0.5 * sc.planner.camera_v_fov_deg *
+                                                                3.14159265358979323846 / 180.0);
     label_region.box.max.z() = std::min(label_region.box.max.z(), reach_m);
     map.setLabelRegion(label_region);
   }

@@ -197,5 +197,23 @@ TEST(ObjectTracker, RegisteredWithItsOwnSection) {
   EXPECT_TRUE(PlannerConfig{}.isValid(&why));
 }
 
+// ours_tracked's map preset turns the label hygiene on from its own section; ours keeps the paper's
+// Algorithm 1.
+TEST(ObjectTracker, ItsMapPresetSetsTheLabelHygiene) {
+  PlannerConfig config;
+  const mapping::MapConfig paper;
+  const mapping::MapConfig ours = mapConfigFor("ours", config, paper);
+  EXPECT_FALSE(ours.label_in_region);
+  EXPECT_EQ(ours.wavefront_seed_pixels, 1);
+  const mapping::MapConfig tracked = mapConfigFor("ours_tracked", config, paper);
+  EXPECT_TRUE(tracked.label_in_region);
+  EXPECT_EQ(tracked.wavefront_seed_pixels, 5);
+  config.params.at("ours_tracked").set("label_in_region", false);
+  config.params.at("ours_tracked").set("wavefront_seed_pixels", 1);
+  EXPECT_FALSE(mapConfigFor("ours_tracked", config, paper).label_in_region);
+  EXPECT_EQ(mapConfigFor("ours_tracked", config, paper).wavefront_seed_pixels, 1);
+  EXPECT_THROW(mapConfigFor("no_such_planner", config, paper), InputError);
+}
+
 }  // namespace object_tracker_test
 }  // namespace ooe::planners

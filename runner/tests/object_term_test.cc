@@ -283,7 +283,9 @@ TEST(ObjectTerm, TrackedHypothesesFollowThePersonFromFirstSightToLocalized) {
   // Localized: its labels no longer count, though labelled frontier voxels remain in the map.
   EXPECT_EQ(tracker.stats().localized, 1);
   for (const mapping::LabelledVoxel& v : p.map.labelledVoxels())
-    if ((v.center_W - p.person_W).norm() < 3.0) EXPECT_EQ(tracker.view().label(v.index), 0);
+    if ((v.center_W - p.person_W).norm() < 3.0) {
+      EXPECT_EQ(tracker.view().label(v.index), 0);
+    }
 }
 
 // A planner wrapper that checks every segment `ours` returns against the labelled surface voxels of
