@@ -154,21 +154,37 @@ bool FrontierSearch::search(const MapView& map, VisibilityCaster* caster,
       }
     }
   }
-  forEachUnknownInBounds([&](int i) {
-    if (!small_cluster.empty() && small_cluster[i]) return;
-    bool frontier = false;
-    for (const int o : offsets) {
-      const int j = i + o;
-      if (cls[j] == kFree) {
-        frontier = true;
-        if (steps[j] == 255) {
+  if (mode.targets != nullptr) {
+    for (const VoxelIndex& t : *mode.targets) {
+      const VoxelIndex q = t - lo;
+      if ((q.array() < 1).any() || (q.array() + 1 >= d.array()).any()) continue;
+      const int i = lin(q.x(), q.y(), q.z());
+      ++stats->frontier_voxels;
+      for (const int o : offsets) {
+        const int j = i + o;
+        if (cls[j] == kFree && steps[j] == 255) {
           steps[j] = 1;
           wave.push_back(j);
         }
       }
     }
-    stats->frontier_voxels += frontier;
-  });
+  }
+  if (mode.targets == nullptr)
+    forEachUnknownInBounds([&](int i) {
+      if (!small_cluster.empty() && small_cluster[i]) return;
+      bool frontier = false;
+      for (const int o : offsets) {
+        const int j = i + o;
+        if (cls[j] == kFree) {
+          frontier = true;
+          if (steps[j] == 255) {
+            steps[j] = 1;
+            wave.push_back(j);
+          }
+        }
+      }
+      stats->frontier_voxels += frontier;
+    });
   for (int step = 2; step <= max_steps && !wave.empty(); ++step) {
     next_wave.clear();
     for (const int i : wave) {

@@ -57,6 +57,9 @@ struct FrontierSearchMode {
   // A goal lies this close to a frontier voxel through free space [m]; 0: the config's
   // frontier_view_distance_m.
   double view_distance_m = 0.0;
+  // When set: goals lie near these voxels instead of near the frontier (through free space from
+  // their free 26-neighbours): ours_tracked's way to objects seen but out of the tree's reach.
+  const std::vector<VoxelIndex>* targets = nullptr;
 };
 
 // reached and candidates stop counting once a goal is chosen (the evaluation budget spent); a

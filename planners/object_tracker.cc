@@ -121,6 +121,7 @@ void ObjectTracker::update(const MapView& map, const Viewpoint& current) {
   hypotheses_ = mapping::buildHypotheses(voxels, config_.hypotheses);
   view_.base = &map;
   view_.open.clear();
+  open_voxels_.clear();
   stats_.hypotheses = static_cast<int>(hypotheses_.hypotheses.size());
   const double match2 =
       config_.hypotheses.cluster_distance_m * config_.hypotheses.cluster_distance_m;
@@ -161,9 +162,21 @@ void ObjectTracker::update(const MapView& map, const Viewpoint& current) {
       continue;
     }
     ++stats_.open;
-    for (int i : h.voxels) view_.open.insert(OpenLabelView::key(voxels[i].index));
+    for (int i : h.voxels) {
+      view_.open.insert(OpenLabelView::key(voxels[i].index));
+      open_voxels_.push_back(voxels[i].index);
+    }
   }
   stats_.open_voxels = static_cast<int>(view_.open.size());
+  std::sort(open_voxels_.begin(), open_voxels_.end(), [](const VoxelIndex& a, const VoxelIndex& b) {
+    return OpenLabelView::key(a) < OpenLabelView::key(b);
+  });
+  // FNV-1a over the sorted keys.
+  open_digest_ = 1469598103934665603ull;
+  for (const VoxelIndex& v : open_voxels_) {
+    open_digest_ ^= OpenLabelView::key(v);
+    open_digest_ *= 1099511628211ull;
+  }
 }
 
 }  // namespace ooe::planners

@@ -62,6 +62,9 @@ class ObjectTracker {
   // valid until the next update and reads `map`, which must outlive it.
   void update(const MapView& map, const Viewpoint& current);
   const MapView& view() const { return view_; }
+  // The labels view() shows, in index order, and a digest of them (changes when the set does).
+  const std::vector<VoxelIndex>& openVoxels() const { return open_voxels_; }
+  uint64_t openDigest() const { return open_digest_; }
   const ObjectTrackerStats& stats() const { return stats_; }
   const mapping::ObjectHypotheses& hypotheses() const { return hypotheses_; }
 
@@ -105,6 +108,8 @@ class ObjectTracker {
   std::vector<Record> records_;
   mapping::ObjectHypotheses hypotheses_;
   OpenLabelView view_;
+  std::vector<VoxelIndex> open_voxels_;
+  uint64_t open_digest_ = 0;
   ObjectTrackerStats stats_;
 };
 

@@ -355,6 +355,47 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
     if (nodes_[c].value > 0 && (best < 0 || nodes_[c].value > nodes_[best].value)) best = c;
   stats.collision_checks = trav_.checks() - checks0;
 
+  if (tracker_ && beta_ > 0 && !tracker_->openVoxels().empty() &&
+      (best < 0 || nodes_[best].gain_obj <= 0) &&
+      tracker_->openDigest() != object_search_failed_digest_) {
+    // 3b. Open objects out of the tree's view: a goal near their labels through seen free space.
+    FrontierGoal g;
+    FrontierSearchMode mode;
+    mode.targets = &tracker_->openVoxels();
+    FrontierSearchStats fs;
+    bool found;
+    {
+      ScopedTimer t(&stats.gain_ms);
+      found = frontier_.search(*map_, caster_.get(), trav_, cur, beta_, &g, &fs, &stats, mode);
+    }
+    stats.collision_checks = trav_.checks() - checks0;
+    // The same goal again once reached: what it promised is not to be seen from there.
+    if (found && object_goal_active_ &&
+        (g.waypoints.back().position - object_goal_).norm() <=
+            config_.frontier_blacklist_radius_m &&
+        (cur.position - object_goal_).norm() <= config_.frontier_blacklist_radius_m) {
+      frontier_.bar(object_goal_);
+      found = false;
+    }
+    if (found && g.gain_obj > 0) {
+      stats.action = "object";
+      stats.best_value = g.gain;
+      stats.best_gain_expl = g.gain_expl;
+      stats.best_gain_obj = g.gain_obj;
+      result.segment.waypoints = g.waypoints;
+      result.segment.cost_s = g.travel_s;
+      history_.push_back(cur);
+      rotations_ = 0;
+      object_goal_active_ = true;
+      object_goal_ = g.waypoints.back().position;
+      result.status = PlanStatus::kOk;
+      result.message = "open objects out of the tree's view: flying toward their labels";
+      return result;
+    }
+    object_search_failed_digest_ = tracker_->openDigest();
+  }
+  object_goal_active_ = false;
+
   if (best >= 0) {
     const Node& b = nodes_[best];
     stats.best_value = b.value;

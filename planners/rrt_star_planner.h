@@ -12,6 +12,9 @@
 //   3. value V(s) = max over m in subtree(s) of the path value of root->m (relative: sum gain / sum
 //      cost; exponential: sum gain * exp(-lambda sum cost)); fly to the root's child with the best
 //      V, make it the root, re-attach the other children under it where traversable;
+//   3b. ours_tracked only: when open objects exist (object_tracker.h) and the best child sees none
+//      of them (they were seen from afar and left out of the tree's reach), fly to the best goal
+//      near their labels through seen free space (FrontierSearch with targets; action "object");
 //   4. nothing of value: rotate in place, then (dead_end = frontier, the default) fly to the best
 //      reachable frontier through seen free space (planners/frontier_search.h) and end exhausted
 //      only when none is reachable; dead_end = backtrack back-tracks along the executed path
@@ -120,6 +123,11 @@ class RrtStarPlanner : public Planner {
   bool frontier_goal_active_ = false;  // A frontier flight ended and no tree step followed yet.
   int frontier_failures_ = 0;          // Searches in a row that found no goal.
   Eigen::Vector3d frontier_goal_ = Eigen::Vector3d::Zero();
+  // ours_tracked: the open labels' digest of the last object search that found no goal (searched
+  // again only when they change), and the goal of the last object flight.
+  uint64_t object_search_failed_digest_ = 0;
+  bool object_goal_active_ = false;
+  Eigen::Vector3d object_goal_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace ooe::planners

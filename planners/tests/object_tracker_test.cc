@@ -181,6 +181,34 @@ TEST(ObjectTracker, OursTrackedCountsPartlySeenObjectsWhereEq4CountsNothing) {
   EXPECT_LE(max_obj[1], 3.0);  // B's three voxels at most.
 }
 
+// An open object 6 m behind the vehicle, beyond what the tree's views reach: ours_tracked flies
+// toward its labels through the free space seen (action "object"); with beta = 0 it does not.
+TEST(ObjectTracker, OursTrackedFliesToAnOpenObjectOutOfTheTreesView) {
+  Room room(/*with_a=*/false, /*with_frontier=*/false);
+  PlannerContext c;
+  c.bounds_W = room.bounds;
+  c.start_W = Eigen::Vector3d(7.5, 1.0, 1.1);
+  c.seed = 3;
+  c.config.esdf_margin_m = 0.1;
+  c.config.samples_per_step = 5;  // A small tree: its views stay near the vehicle.
+  c.config.params.at("ours_tracked").set("confirmed_min_detections", 1);
+  PlannerInput in;
+  in.view = &room.map;
+  in.current = Viewpoint{c.start_W, 0.0};
+  std::unique_ptr<Planner> p = makePlanner("ours_tracked", c);
+  const PlanResult r = p->plan(in);
+  ASSERT_EQ(r.status, PlanStatus::kOk) << r.message;
+  EXPECT_EQ(r.stats.action, "object") << r.message;
+  EXPECT_GT(r.stats.best_gain_obj, 0.0);
+  ASSERT_GE(r.segment.waypoints.size(), 2u);
+  const Eigen::Vector3d b(2.1, 4.1, 1.1);
+  EXPECT_LT((r.segment.waypoints.back().position - b).norm(),
+            (c.start_W - b).norm() - 2.0);  // Much closer to B.
+  c.config.object_gain_factor = 0.0;
+  std::unique_ptr<Planner> v = makePlanner("ours_tracked", c);
+  EXPECT_NE(v->plan(in).stats.action, "object");
+}
+
 TEST(ObjectTracker, RegisteredWithItsOwnSection) {
   const std::vector<std::string> names = plannerNames();
   EXPECT_NE(std::find(names.begin(), names.end(), "ours_tracked"), names.end());
