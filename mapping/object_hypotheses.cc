@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <numeric>
 #include <unordered_map>
+#include <utility>
 
 #include "ooe/common/config.h"
 
@@ -16,6 +17,8 @@ bool HypothesisConfig::isValid(std::string* why) const {
     return invalid(why, "cluster_distance_m", "must be in (0, 10] m");
   if (!(attribution_radius_m >= 0 && attribution_radius_m <= 10))
     return invalid(why, "attribution_radius_m", "must be in [0, 10] m");
+  if (!(proximity_radius_m >= 0 && proximity_radius_m <= 10))
+    return invalid(why, "proximity_radius_m", "must be in [0, 10] m");
   if (localized_min_voxels < 1) return invalid(why, "localized_min_voxels", "must be >= 1");
   if (!(localized_box_xy_m > 0 && localized_box_xy_m <= 100))
     return invalid(why, "localized_box_xy_m", "must be in (0, 100] m");
@@ -241,10 +244,41 @@ ObjectHypotheses buildHypotheses(const std::vector<LabelledVoxel>& voxels,
     }
     // 2. Labels whose detection ray passes through a localized object are that object's: its
     //    shadow on the wall behind, or frontier labels pointing at or past it.
+    //    So are labels within proximity_radius_m of its own surface labels (on the floor at its
+    //    feet, a shelf it leans on: seen in the same boxes).
+    std::unordered_map<uint64_t, std::vector<std::pair<int, int>>> near_cells;  // (voxel, hyp)
+    const double pr = config.proximity_radius_m;
+    if (pr > 0)
+      for (int h : localized)
+        for (int i : out.hypotheses[h].voxels)
+          near_cells[cellKey(voxels[i].center_W, 1.0 / pr)].emplace_back(i, h);
+    const auto nearLocalized = [&](int i) {
+      if (near_cells.empty()) return -1;
+      const Eigen::Vector3d& p = voxels[i].center_W;
+      int best = -1;
+      double best_d2 = pr * pr;
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const auto it =
+                near_cells.find(cellKey(p + Eigen::Vector3d(dx, dy, dz) * pr, 1.0 / pr));
+            if (it == near_cells.end()) continue;
+            for (const auto& [j, h] : it->second) {
+              const double d2 = (voxels[j].center_W - p).squaredNorm();
+              if (d2 <= best_d2 && (best < 0 || d2 < best_d2 || h < best)) {
+                best = h;
+                best_d2 = d2;
+              }
+            }
+          }
+      return best;
+    };
     const auto attributeToLocalized = [&](int i, bool is_frontier) {
+      if (localized.empty()) return false;
       Eigen::Vector3d o, d;
-      if (localized.empty() || !detectionRay(voxels[i], &o, &d)) return false;
-      const int h = alongRay(out.hypotheses, localized, o, d, 0.0, r);
+      int h = nearLocalized(i);
+      if (h < 0 && detectionRay(voxels[i], &o, &d))
+        h = alongRay(out.hypotheses, localized, o, d, 0.0, r);
       if (h < 0) return false;
       addVoxel(voxels[i], i, &out.hypotheses[h]);
       ++(is_frontier ? out.hypotheses[h].frontier_voxels : out.hypotheses[h].shadow_voxels);

@@ -13,7 +13,8 @@
 //      Fig. 2; the re-projection keeps the ray). A label of another cluster, or a labelled
 //      map-frontier voxel, whose ray passes within attribution_radius_m of a localized object's
 //      centroid belongs to that object: the detection was of it (labels on the wall behind a
-//      person whose centre ray missed, frontier labels pointing at or past it).
+//      person whose centre ray missed, frontier labels pointing at or past it), and so does a label
+//      within proximity_radius_m of its own surface labels (the floor at its feet).
 //   3. The other surface labels are clustered again into hypotheses not localized.
 //   4. The other frontier labels go to the nearest hypothesis of step 3 ahead of them along their
 //      ray within attribution_radius_m, and the rest are grouped as in step 1 into frontier-only
@@ -38,6 +39,8 @@ struct HypothesisConfig {
   double cluster_distance_m = 1.0;    // Labelled voxels this close (centre to centre) join up [m].
   double attribution_radius_m = 1.0;  // A frontier label's ray passing this close to a surface
                                       // hypothesis's centroid points at it [m].
+  double proximity_radius_m = 1.0;    // Labels this close to a localized object's own surface
+                                      // labels are its own too [m]; 0: off.
   int localized_min_voxels = 20;      // Labelled surface voxels of a localized object (n_vox).
   double localized_box_xy_m = 1.0;    // ... within a box this wide and deep [m]
   double localized_box_z_m = 2.0;     // ... and this tall, centred on one of them [m].
@@ -51,6 +54,8 @@ struct HypothesisConfig {
     v("cluster_distance_m", cluster_distance_m, "labelled voxels this close join one object [m]");
     v("attribution_radius_m", attribution_radius_m,
       "a frontier label's ray this close to an object's centroid points at it [m]");
+    v("proximity_radius_m", proximity_radius_m,
+      "labels this close to a localized object's surface labels are its own [m]; 0: off");
     v("localized_min_voxels", localized_min_voxels,
       "labelled surface voxels of a localized object (n_vox)");
     v("localized_box_xy_m", localized_box_xy_m, "... within a box this wide and deep [m]");

@@ -29,6 +29,9 @@ Params objectTrackerParams() {
       .addDouble("attribution_radius_m", d.hypotheses.attribution_radius_m,
                  "a frontier label's ray this close to an object's centroid points at it [m]", 0.0,
                  10.0)
+      .addDouble("proximity_radius_m", d.hypotheses.proximity_radius_m,
+                 "labels this close to a localized object's surface labels are its own [m]", 0.0,
+                 10.0)
       .addInt("localized_min_voxels", d.hypotheses.localized_min_voxels,
               "labelled surface voxels of a localized object, from the map (n_vox)", 1, 1000000)
       .addDouble("localized_box_xy_m", d.hypotheses.localized_box_xy_m,
@@ -58,6 +61,7 @@ ObjectTrackerConfig objectTrackerConfig(const Params& p) {
   ObjectTrackerConfig c;
   c.hypotheses.cluster_distance_m = p.getDouble("cluster_distance_m");
   c.hypotheses.attribution_radius_m = p.getDouble("attribution_radius_m");
+  c.hypotheses.proximity_radius_m = p.getDouble("proximity_radius_m");
   c.hypotheses.localized_min_voxels = p.getInt("localized_min_voxels");
   c.hypotheses.localized_box_xy_m = p.getDouble("localized_box_xy_m");
   c.hypotheses.localized_box_z_m = p.getDouble("localized_box_z_m");

@@ -164,6 +164,29 @@ TEST(ObjectHypotheses, LabelsBehindALocalizedObjectAreItsShadow) {
   EXPECT_EQ(buildHypotheses(wall, HypothesisConfig{}).hypotheses.size(), 2u);
 }
 
+// Frontier labels just beside a localized person (surface labels that close would be in its
+// cluster already), their rays passing beside its centroid: its own by proximity
+// (proximity_radius_m), a frontier-only hypothesis without it.
+TEST(ObjectHypotheses, LabelsBesideALocalizedObjectAreItsOwn) {
+  std::vector<LabelledVoxel> v;
+  brick(&v, 20, 0, 1, 2, 2, 6);  // The person, z from 0.2 m.
+  for (int i = 23; i <= 25; ++i) {
+    LabelledVoxel w = voxel(i, 3, 0, /*frontier=*/true);  // 0.6-1.0 m beside it.
+    w.direction_W = Eigen::Vector3d(0, 0, -1);
+    v.push_back(w);
+  }
+  HypothesisConfig config;
+  config.attribution_radius_m = 0.3;  // Their rays pass 0.7-1 m from its centroid: not by ray.
+  const ObjectHypotheses h = buildHypotheses(v, config);
+  ASSERT_EQ(h.hypotheses.size(), 1u);
+  EXPECT_EQ(h.hypotheses[0].frontier_voxels, 3);
+  config.proximity_radius_m = 0;
+  const ObjectHypotheses off = buildHypotheses(v, config);
+  ASSERT_EQ(off.hypotheses.size(), 2u);
+  EXPECT_EQ(off.hypotheses[1].frontier_voxels, 3);
+  EXPECT_TRUE(off.hypotheses[1].open());
+}
+
 TEST(ObjectHypotheses, NearestObjectAlongTheRayWins) {
   std::vector<LabelledVoxel> v;
   brick(&v, 30, 0, 0, 1, 1, 3);  // Far, on the ray.
