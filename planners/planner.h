@@ -53,7 +53,8 @@ struct PlanStats {
   // Work counts and what the step did.
   int gain_evaluations = 0;  // Vis(xi) casts this step.
   int collision_checks = 0;  // Traversability point checks this step.
-  // "tree" (tree segment), "rotate", "backtrack" (RotateReverse), "frontier" (frontier_search.h).
+  // "tree" (tree segment), "rotate", "backtrack" (RotateReverse), "frontier" (frontier_search.h),
+  // "object" (ours_tracked: toward open objects out of the tree's view, object_tracker.h).
   std::string action;
 };
 
