@@ -18,6 +18,9 @@ bool ObjectTrackerConfig::isValid(std::string* why) const {
     return invalid(why, "dismiss_after_views", "must be >= 0 (0: never)");
   if (!(view_distance_m > 0 && view_distance_m <= 100))
     return invalid(why, "view_distance_m", "must be in (0, 100] m");
+  if (object_search != "off" && object_search != "frontier" && object_search != "all")
+    return invalid(why, "object_search",
+                   "must be off, frontier or all, got '" + object_search + "'");
   return true;
 }
 
@@ -49,11 +52,20 @@ Params objectTrackerParams() {
               1000000)
       .addDouble("view_distance_m", d.view_distance_m,
                  "a good view starts this close to the object's centroid [m]", 0.1, 100.0)
+      .addString("object_search", d.object_search,
+                 "open objects out of the tree's view flown to: frontier (seen beyond the map) | "
+                 "all | off")
       .addBool("label_in_region", true,
                "its map labels only inside the bounds, up to the camera's reach (mapper key)")
       .addInt("wavefront_seed_pixels", 5,
               "its map tries this many box pixels for v_center, nearest hit (mapper key)", 1,
-              mapping::kMaxWavefrontSeedPixels);
+              mapping::kMaxWavefrontSeedPixels)
+      .addCheck([](const Params& q, std::string* why) {
+        const std::string& v = q.getString("object_search");
+        if (v == "off" || v == "frontier" || v == "all") return true;
+        if (why) *why = "object_search: must be off, frontier or all, got '" + v + "'";
+        return false;
+      });
   return p;
 }
 
@@ -69,6 +81,7 @@ ObjectTrackerConfig objectTrackerConfig(const Params& p) {
   c.hypotheses.confirmed_min_detections = p.getInt("confirmed_min_detections");
   c.dismiss_after_views = p.getInt("dismiss_after_views");
   c.view_distance_m = p.getDouble("view_distance_m");
+  c.object_search = p.getString("object_search");
   return c;
 }
 
@@ -125,7 +138,7 @@ void ObjectTracker::update(const MapView& map, const Viewpoint& current) {
   hypotheses_ = mapping::buildHypotheses(voxels, config_.hypotheses);
   view_.base = &map;
   view_.open.clear();
-  open_voxels_.clear();
+  search_voxels_.clear();
   stats_.hypotheses = static_cast<int>(hypotheses_.hypotheses.size());
   const double match2 =
       config_.hypotheses.cluster_distance_m * config_.hypotheses.cluster_distance_m;
@@ -166,20 +179,23 @@ void ObjectTracker::update(const MapView& map, const Viewpoint& current) {
       continue;
     }
     ++stats_.open;
+    const bool search = config_.object_search == "all" ||
+                        (config_.object_search == "frontier" && h.surface_voxels == 0);
     for (int i : h.voxels) {
       view_.open.insert(OpenLabelView::key(voxels[i].index));
-      open_voxels_.push_back(voxels[i].index);
+      if (search) search_voxels_.push_back(voxels[i].index);
     }
   }
   stats_.open_voxels = static_cast<int>(view_.open.size());
-  std::sort(open_voxels_.begin(), open_voxels_.end(), [](const VoxelIndex& a, const VoxelIndex& b) {
-    return OpenLabelView::key(a) < OpenLabelView::key(b);
-  });
+  std::sort(search_voxels_.begin(), search_voxels_.end(),
+            [](const VoxelIndex& a, const VoxelIndex& b) {
+              return OpenLabelView::key(a) < OpenLabelView::key(b);
+            });
   // FNV-1a over the sorted keys.
-  open_digest_ = 1469598103934665603ull;
-  for (const VoxelIndex& v : open_voxels_) {
-    open_digest_ ^= OpenLabelView::key(v);
-    open_digest_ *= 1099511628211ull;
+  search_digest_ = 1469598103934665603ull;
+  for (const VoxelIndex& v : search_voxels_) {
+    search_digest_ ^= OpenLabelView::key(v);
+    search_digest_ *= 1099511628211ull;
   }
 }
 

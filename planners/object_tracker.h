@@ -37,6 +37,9 @@ struct ObjectTrackerConfig {
   int dismiss_after_views = 3;   // Good views without growth before a hypothesis is dismissed
                                  // (0: never).
   double view_distance_m = 3.5;  // A good view is this close to the centroid [m].
+  // Which open objects out of the tree's view the planner flies to (RrtStarPlanner step 3b):
+  // "frontier" (those seen only beyond the mapped space), "all", or "off".
+  std::string object_search = "frontier";
 
   bool isValid(std::string* why) const;
 };
@@ -62,9 +65,10 @@ class ObjectTracker {
   // valid until the next update and reads `map`, which must outlive it.
   void update(const MapView& map, const Viewpoint& current);
   const MapView& view() const { return view_; }
-  // The labels view() shows, in index order, and a digest of them (changes when the set does).
-  const std::vector<VoxelIndex>& openVoxels() const { return open_voxels_; }
-  uint64_t openDigest() const { return open_digest_; }
+  // The labels of the open objects the object search goes for (object_search), in index order,
+  // and a digest of them (changes when the set does).
+  const std::vector<VoxelIndex>& searchVoxels() const { return search_voxels_; }
+  uint64_t searchDigest() const { return search_digest_; }
   const ObjectTrackerStats& stats() const { return stats_; }
   const mapping::ObjectHypotheses& hypotheses() const { return hypotheses_; }
 
@@ -108,8 +112,8 @@ class ObjectTracker {
   std::vector<Record> records_;
   mapping::ObjectHypotheses hypotheses_;
   OpenLabelView view_;
-  std::vector<VoxelIndex> open_voxels_;
-  uint64_t open_digest_ = 0;
+  std::vector<VoxelIndex> search_voxels_;
+  uint64_t search_digest_ = 0;
   ObjectTrackerStats stats_;
 };
 

@@ -355,13 +355,13 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
     if (nodes_[c].value > 0 && (best < 0 || nodes_[c].value > nodes_[best].value)) best = c;
   stats.collision_checks = trav_.checks() - checks0;
 
-  if (tracker_ && beta_ > 0 && !tracker_->openVoxels().empty() &&
+  if (tracker_ && beta_ > 0 && !tracker_->searchVoxels().empty() &&
       (best < 0 || nodes_[best].gain_obj <= 0) &&
-      tracker_->openDigest() != object_search_failed_digest_) {
+      tracker_->searchDigest() != object_search_failed_digest_) {
     // 3b. Open objects out of the tree's view: a goal near their labels through seen free space.
     FrontierGoal g;
     FrontierSearchMode mode;
-    mode.targets = &tracker_->openVoxels();
+    mode.targets = &tracker_->searchVoxels();
     FrontierSearchStats fs;
     bool found;
     {
@@ -392,7 +392,7 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
       result.message = "open objects out of the tree's view: flying toward their labels";
       return result;
     }
-    object_search_failed_digest_ = tracker_->openDigest();
+    object_search_failed_digest_ = tracker_->searchDigest();
   }
   object_goal_active_ = false;
 

@@ -192,6 +192,12 @@ TEST(ObjectTracker, OursTrackedFliesToAnOpenObjectOutOfTheTreesView) {
   c.config.esdf_margin_m = 0.1;
   c.config.samples_per_step = 5;  // A small tree: its views stay near the vehicle.
   c.config.params.at("ours_tracked").set("confirmed_min_detections", 1);
+  // B has surface labels: the default ("frontier") flies only to objects seen beyond the map.
+  EXPECT_NE(makePlanner("ours_tracked", c)
+                ->plan(PlannerInput{nullptr, &room.map, Viewpoint{c.start_W, 0.0}, 0.0})
+                .stats.action,
+            "object");
+  c.config.params.at("ours_tracked").set("object_search", std::string("all"));
   PlannerInput in;
   in.view = &room.map;
   in.current = Viewpoint{c.start_W, 0.0};
