@@ -34,11 +34,47 @@ def median(xs):
     return None if n == 0 else (xs[n // 2] if n % 2 else 0.5 * (xs[n // 2 - 1] + xs[n // 2]))
 
 
+def compact(stats):
+    print("| world | planner | all found (β 0 / 3000) | collided (β 0 / 3000) | median time to all "
+          "[s], β 0 → 3000 | paired p, last k | object precision, β 3000 | detection → found, "
+          "β 3000 [s] |")
+    print("|---|---|---|---|---|---|---|---|")
+    for sc in stats["scenarios"]:
+        rows = {}
+        for g in sc["planners"]:
+            beta = g.get("variant", "").split("=")[-1]
+            rows[(g["planner"], beta)] = g
+        kmax = max((c["k"] for c in sc.get("comparisons", [])), default=0)
+        for planner in ("ours", "ours_tracked"):
+            g0, g3 = rows.get((planner, "0")), rows.get((planner, "3000"))
+            if not g0 or not g3:
+                continue
+            p = next((c["paired"]["p"] for c in sc["comparisons"]
+                      if c["k"] == kmax and c["planner_a"] == planner and
+                      c["planner_b"] == planner and c.get("paired")), None)
+            d = next((c["cliffs_delta"] for c in sc["comparisons"]
+                      if c["k"] == kmax and c["planner_a"] == planner and
+                      c["planner_b"] == planner), 0.0)
+            last = lambda g: "%.0f%s" % (g["k"][-1]["median_s"],
+                                         "*" if g["k"][-1].get("median_censored") else "")
+            os3 = g3.get("object_search", {})
+            pr = os3.get("object_precision", {}).get("median")
+            lat = os3.get("latency_s", {}).get("median")
+            sign = "faster" if d > 0 else "slower" if d < 0 else "same"
+            print("| %s | %s | %s / %s | %s / %s | %s → %s | %s (%s) | %s | %s |" % (
+                sc["scenario"], planner, g0["found_all"], g3["found_all"], g0["collided"],
+                g3["collided"], last(g0), last(g3), "-" if p is None else "%.3g" % p, sign,
+                "-" if pr is None else "%.2f" % pr, "-" if lat is None else "%.0f" % lat))
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("dir", nargs="?")
     ap.add_argument("--join", nargs="+")
     ap.add_argument("--ooe", default="build/ooe")
+    ap.add_argument("--compact", action="store_true",
+                    help="one row per scenario: beta 0 -> 3000 per planner at the last k")
     a = ap.parse_args()
     out = a.dir
     if a.join:
@@ -46,6 +82,8 @@ def main():
         join(out, a.join[1:])
     subprocess.run([a.ooe, "analyze", out], check=True, stdout=subprocess.DEVNULL)
     stats = json.load(open(os.path.join(out, "stats.json")))
+    if a.compact:
+        return compact(stats)
     for sc in stats["scenarios"]:
         name = sc["scenario"]
         print(f"\n#### {name}\n")
