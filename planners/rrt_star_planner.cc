@@ -378,13 +378,7 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
       found = false;
     }
     if (found && g.gain_obj > 0) {
-      stats.action = "object";
-      stats.best_value = g.gain;
-      stats.best_gain_expl = g.gain_expl;
-      stats.best_gain_obj = g.gain_obj;
-      result.segment.waypoints = g.waypoints;
-      result.segment.cost_s = g.travel_s;
-      history_.push_back(cur);
+      takeGoal(g, "object", cur, &result);
       rotations_ = 0;
       object_goal_active_ = true;
       object_goal_ = g.waypoints.back().position;
@@ -472,13 +466,7 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
       }
     }
     frontier_failures_ = 0;
-    stats.action = "frontier";
-    stats.best_value = g.gain;
-    stats.best_gain_expl = g.gain_expl;
-    stats.best_gain_obj = g.gain_obj;
-    result.segment.waypoints = g.waypoints;
-    result.segment.cost_s = g.travel_s;
-    history_.push_back(cur);
+    takeGoal(g, "frontier", cur, &result);
     frontier_goal_active_ = true;
     frontier_goal_ = g.waypoints.back().position;
     rotations_ = kMaxRotations - 1;  // One look around at the goal before searching again.
@@ -503,6 +491,18 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
   result.status = PlanStatus::kExhausted;
   result.message = "no node with positive value and nothing left to back-track";
   return result;
+}
+
+void RrtStarPlanner::takeGoal(const FrontierGoal& g, const char* action, const Viewpoint& current,
+                              PlanResult* result) {
+  PlanStats& stats = result->stats;
+  stats.action = action;
+  stats.best_value = g.gain;
+  stats.best_gain_expl = g.gain_expl;
+  stats.best_gain_obj = g.gain_obj;
+  result->segment.waypoints = g.waypoints;
+  result->segment.cost_s = g.travel_s;
+  history_.push_back(current);
 }
 
 FrontierSearch* RrtStarPlanner::fineFrontier() {

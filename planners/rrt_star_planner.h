@@ -73,6 +73,9 @@ class RrtStarPlanner : public Planner {
     bool alive = false;
   };
 
+  // The segment of a goal found by a frontier search, recorded as `action`.
+  void takeGoal(const FrontierGoal& g, const char* action, const Viewpoint& current,
+                PlanResult* result);
   // fine_frontier_, built on first use; nullptr where the lattice is already at the voxel pitch.
   FrontierSearch* fineFrontier();
   int newNode(const Eigen::Vector3d& p, double yaw);
