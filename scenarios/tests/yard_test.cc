@@ -24,8 +24,8 @@
 namespace ooe::scenarios::yard_test {
 namespace {
 
+using testutil::expectFacesExposedAndOutward;
 using testutil::overlapVolume;
-using testutil::strictlyInside;
 
 YardConfig config(uint64_t seed) {
   YardConfig c;
@@ -193,28 +193,7 @@ TEST(Yard, EveryFaceIsExposedAndWoundOutward) {
     ASSERT_GT(y.low_W.size(), 3u);
     std::vector<AlignedBox> solids = y.wall_boxes_W;
     if (floor) solids.push_back(y.floor_box_W);
-    const auto& m = y.mesh_W;
-    for (size_t t = 0; t < m.triangles.size(); ++t) {
-      const Eigen::Vector3d p0 = m.vertices[m.triangles[t][0]].cast<double>();
-      const Eigen::Vector3d p1 = m.vertices[m.triangles[t][1]].cast<double>();
-      const Eigen::Vector3d p2 = m.vertices[m.triangles[t][2]].cast<double>();
-      const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0).normalized();
-      const bool floor_top = floor && n.z() > 0.5 && std::fabs(p0.z()) < 1e-6;
-      const Eigen::Vector3d mid = (p0 + p1 + p2) / 3.0;
-      for (const Eigen::Vector3d& q :
-           {mid, (0.9 * p0 + 0.05 * p1 + 0.05 * p2).eval(),
-            (0.05 * p0 + 0.9 * p1 + 0.05 * p2).eval(), (0.05 * p0 + 0.05 * p1 + 0.9 * p2).eval()}) {
-        bool out = false, in = false;
-        for (const AlignedBox& s : solids) {
-          out = out || strictlyInside(s, q + 1e-3 * n);
-          in = in || strictlyInside(s, q - 1e-3 * n);
-        }
-        if (!floor_top) {
-          ASSERT_FALSE(out) << "triangle " << t << " faces into a solid";
-        }
-        ASSERT_TRUE(in) << "triangle " << t << " has no solid behind it (floor " << floor << ")";
-      }
-    }
+    expectFacesExposedAndOutward(y.mesh_W, solids, floor);
   }
 }
 
