@@ -1,4 +1,4 @@
-# The sweep behind the README's result: the paper maze, ours vs aeos, 10 seeds, 15-minute missions.
+# An earlier sweep of docs/results.md: the paper maze, ours vs aeos, 10 seeds, 15-minute missions.
 # (scenarios/paper_sweep.yaml is the full experiment: 30 seeds per planner.)
 scenarios: [paper_maze.yaml]
 planners: [ours, aeos]

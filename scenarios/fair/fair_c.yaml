@@ -1,4 +1,4 @@
-# A fair maze for results beyond the paper maze (README "Beyond the paper maze"): made by
+# A fair maze for results beyond the paper maze (docs/results.md, "Beyond the paper maze"): made by
 # `ooe maze --seed 23 --rows 8 --cols 8 --extra-openings 0.1 --placement against_walls --people 4 --scenario-out FILE`
 # (people placed by ooe place's rules: none closes a passage), written here with its keys only.
 name: fair_c

@@ -1,4 +1,4 @@
-# A fair maze for results beyond the paper maze (README "Beyond the paper maze"): made by
+# A fair maze for results beyond the paper maze (docs/results.md, "Beyond the paper maze"): made by
 # `ooe maze --seed 24 --rows 8 --cols 6 --extra-openings 0.2 --people 4 --scenario-out FILE`
 # (people placed by ooe place's rules: none closes a passage), written here with its keys only.
 name: fair_d
