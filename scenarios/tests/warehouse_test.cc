@@ -16,6 +16,7 @@
 #include "ooe/scenarios/scenario.h"
 #include "ooe/scenarios/scenario_io.h"
 #include "ooe/scenarios/tests/box_util.h"
+#include "ooe/scenarios/tests/placement_check.h"
 #include "ooe/scenarios/walled_floor.h"
 #include "ooe/sim/flight_space.h"
 #include "ooe/sim/mesh.h"
@@ -24,6 +25,7 @@ namespace ooe::scenarios::warehouse_test {
 namespace {
 
 using testutil::expectFacesExposedAndOutward;
+using testutil::expectPeoplePlacedOutside;
 using testutil::overlapVolume;
 
 WarehouseConfig config(uint64_t seed, int cross = 1) {
@@ -375,21 +377,7 @@ TEST(Warehouse, PeopleArePlacedFairlyNeverInsideARack) {
   // placement must keep people out of it by the world's boxes.
   const Scenario s = scene("{seed: 1}");
   const Warehouse w = generateWarehouse(s.world.warehouse);
-  for (uint64_t seed = 1; seed <= 6; ++seed) {
-    Scenario placed = s;
-    PlacementConfig pc;
-    pc.people = 4;
-    pc.seed = seed;
-    pc.candidate_pitch_m = 0.5;  // Coarser than the default: the test stays quick.
-    placed.objects = placePeople(placed, pc);
-    ASSERT_EQ(placed.objects.size(), 4u);
-    for (const ObjectSpec& o : placed.objects) {
-      const Eigen::Vector3d middle(o.position_m[0], o.position_m[1], 0.5 * o.height_m);
-      for (const AlignedBox& b : w.wall_boxes_W) EXPECT_FALSE(b.contains(middle)) << o.id;
-    }
-    const WorldSummary summary = describeWorld(placed, loadWorld(placed));
-    for (const std::string& warning : summary.warnings) ADD_FAILURE() << warning;
-  }
+  expectPeoplePlacedOutside(s, w.wall_boxes_W);
 }
 
 // Clear distance from p along the unit direction d to the nearest box (slab test) [m].

@@ -17,6 +17,7 @@
 #include "ooe/scenarios/scenario.h"
 #include "ooe/scenarios/scenario_io.h"
 #include "ooe/scenarios/tests/box_util.h"
+#include "ooe/scenarios/tests/placement_check.h"
 #include "ooe/scenarios/walled_floor.h"
 #include "ooe/sim/flight_space.h"
 #include "ooe/sim/mesh.h"
@@ -25,6 +26,7 @@ namespace ooe::scenarios::yard_test {
 namespace {
 
 using testutil::expectFacesExposedAndOutward;
+using testutil::expectPeoplePlacedOutside;
 using testutil::overlapVolume;
 
 YardConfig config(uint64_t seed) {
@@ -267,21 +269,7 @@ TEST(Yard, PeopleArePlacedFairlyNeverInsideABlock) {
   // A container is thicker than a person: placement keeps people out of it by the world's boxes.
   const Scenario s = scene("{seed: 1}");
   const Yard y = generateYard(s.world.yard);
-  for (uint64_t seed = 1; seed <= 6; ++seed) {
-    Scenario placed = s;
-    PlacementConfig pc;
-    pc.people = 4;
-    pc.seed = seed;
-    pc.candidate_pitch_m = 0.5;  // Coarser than the default: the test stays quick.
-    placed.objects = placePeople(placed, pc);
-    ASSERT_EQ(placed.objects.size(), 4u);
-    for (const ObjectSpec& o : placed.objects) {
-      const Eigen::Vector3d middle(o.position_m[0], o.position_m[1], 0.5 * o.height_m);
-      for (const AlignedBox& b : y.wall_boxes_W) EXPECT_FALSE(b.contains(middle)) << o.id;
-    }
-    const WorldSummary summary = describeWorld(placed, loadWorld(placed));
-    for (const std::string& warning : summary.warnings) ADD_FAILURE() << warning;
-  }
+  expectPeoplePlacedOutside(s, y.wall_boxes_W);
 }
 
 TEST(Yard, TheShippedScenariosValidateWithoutWarnings) {
