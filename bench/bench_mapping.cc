@@ -1,6 +1,7 @@
 // Mapping benchmark (paper §III-C): TSDF + ESDF update per 320x200 frame at 0.2 m on the paper
-// maze, the same frames through OctoMap (insertPointCloud, 0.2 m, same max range), the memory of a
-// fully explored map and the size of its checkpoint.
+// maze, the same frames through each TSDF integrator side by side and through OctoMap
+// (insertPointCloud, 0.2 m, same max range), the memory of a fully explored map and the size of its
+// checkpoint.
 //
 // Frames are synthesised analytically: depth by exact ray-box intersection against the generated
 // paper maze's wall boxes and floor (scenarios::generateMaze, the default paper maze), along a tour
@@ -176,7 +177,7 @@ int main(int argc, char** argv) {
 
   // 1. Full tour: TSDF + ESDF per frame into one map (fully explored at the end).
   const double rss_before = ooe::bench::peakRssMiB();
-  ooe::mapping::MapConfig config;      // 0.2 m, fast integrator.
+  ooe::mapping::MapConfig config;      // 0.2 m, the default integrator.
   config.esdf_update = "every_frame";  // Per-frame ESDF figures; on_demand is timed in 1b.
   ooe::mapping::SemanticMap map(config);
   std::vector<double> total_ms, cpu_ms, tsdf_ms, esdf_ms;
@@ -256,7 +257,6 @@ int main(int argc, char** argv) {
   suite.note("occupied_voxels", std::to_string(map.occupiedVoxelCenters().size()));
   std::snprintf(buf, sizeof(buf), "%.1f KiB", ckpt_bytes / 1024.0);
   suite.note("checkpoint_size", buf);
-  suite.note("pixel_stride", std::to_string(map.pixelStride(cam)));
 
   // 2b. Object hypotheses (ours_tracked's step), on the labels of a late paper-maze map: 8 people
   // of 40 surface labels each, 600 frontier labels in 30 patches pointing past them or nowhere, 60
@@ -293,55 +293,56 @@ int main(int argc, char** argv) {
     suite.note("object_hypotheses_labels", std::to_string(labels.size()));
   }
 
-  // 3. The same recorded frames, ours vs OctoMap, fresh maps each repetition.
+  // 3. The same recorded frames through each integrator and through OctoMap, fresh maps each
+  // repetition, CPU time per frame. "map update": integrate() with the ESDF left queued (TSDF and
+  // labels: what OctoMap's insertion does); "with ESDF": the ESDF brought up to date every frame.
   const double n = static_cast<double>(octo_set.size());
-  suite.run("ours_fast",
-            [&] {
-              ooe::mapping::SemanticMap m(config);
-              for (const Frame& f : octo_set) m.integrate(f);
-            },
-            {.warmup = 1, .repetitions = 5, .items_per_call = n, .unit = "frame"});
-  ooe::mapping::MapConfig merged = config;
-  merged.integrator = "merged";
-  suite.run("ours_merged",
-            [&] {
-              ooe::mapping::SemanticMap m(merged);
-              for (const Frame& f : octo_set) m.integrate(f);
-            },
-            {.warmup = 1, .repetitions = 5, .items_per_call = n, .unit = "frame"});
-  const int stride = map.pixelStride(cam);
+  const int stride = [&] {
+    ooe::mapping::MapConfig fast = config;
+    fast.integrator = "fast";
+    return ooe::mapping::SemanticMap(fast).pixelStride(cam);
+  }();
+  for (const char* integrator : {"projective", "fast", "merged"}) {
+    ooe::mapping::MapConfig update = config;
+    update.integrator = integrator;
+    update.esdf_update = "on_demand";
+    ooe::mapping::MapConfig with_esdf = update;
+    with_esdf.esdf_update = "every_frame";
+    double projected = 0, updated = 0;
+    suite.addSamples(std::string(integrator) + "_map_update_cpu",
+                     cpuSamples(5, n,
+                                [&] {
+                                  ooe::mapping::SemanticMap m(update);
+                                  projected = updated = 0;
+                                  for (const Frame& f : octo_set) {
+                                    m.integrate(f);
+                                    projected += m.lastIntegrateStats().voxels_projected;
+                                    updated += m.lastIntegrateStats().voxels_updated;
+                                  }
+                                }),
+                     {.unit = "frame"});
+    suite.addSamples(std::string(integrator) + "_with_esdf_cpu",
+                     cpuSamples(5, n,
+                                [&] {
+                                  ooe::mapping::SemanticMap m(with_esdf);
+                                  for (const Frame& f : octo_set) m.integrate(f);
+                                }),
+                     {.unit = "frame"});
+    std::snprintf(buf_note, sizeof(buf_note), "%.0f updated, %.0f projected", updated / n,
+                  projected / n);
+    suite.note(std::string(integrator) + "_voxels_per_frame", buf_note);
+  }
   double points = 0;
-  suite.run("octomap_all_pixels",
-            [&] {
-              octomap::OcTree tree(0.2);
-              points = 0;
-              for (const Frame& f : octo_set) points += octomapInsert(&tree, f, 1);
-            },
-            {.warmup = 0, .repetitions = 3, .items_per_call = n, .unit = "frame"});
-  suite.note("octomap_points_per_frame", std::to_string(static_cast<int>(points / n)));
-  suite.compare("ours_vs_octomap_wall", "ours_fast", "octomap_all_pixels");
-  // CPU time, the same frames: ours (fast, merged) and OctoMap (all pixels, and our pixel stride).
-  suite.addSamples("ours_fast_cpu",
-                   cpuSamples(5, n,
-                              [&] {
-                                ooe::mapping::SemanticMap m(config);
-                                for (const Frame& f : octo_set) m.integrate(f);
-                              }),
-                   {.unit = "frame"});
-  suite.addSamples("ours_merged_cpu",
-                   cpuSamples(5, n,
-                              [&] {
-                                ooe::mapping::SemanticMap m(merged);
-                                for (const Frame& f : octo_set) m.integrate(f);
-                              }),
-                   {.unit = "frame"});
   suite.addSamples("octomap_all_pixels_cpu",
                    cpuSamples(3, n,
                               [&] {
                                 octomap::OcTree tree(0.2);
-                                for (const Frame& f : octo_set) octomapInsert(&tree, f, 1);
+                                points = 0;
+                                for (const Frame& f : octo_set)
+                                  points += octomapInsert(&tree, f, 1);
                               }),
                    {.unit = "frame"});
+  suite.note("octomap_points_per_frame", std::to_string(static_cast<int>(points / n)));
   suite.addSamples("octomap_same_stride_cpu",
                    cpuSamples(3, n,
                               [&] {
@@ -349,26 +350,15 @@ int main(int argc, char** argv) {
                                 for (const Frame& f : octo_set) octomapInsert(&tree, f, stride);
                               }),
                    {.unit = "frame"});
-  // Like for like with Voxblox's comparison (TSDF integration vs OctoMap insertion): the TSDF
-  // stage of the same integrate() calls, without the ESDF and label updates OctoMap does not do.
-  {
-    std::vector<double> tsdf_only;
-    for (int r = 0; r < 5; ++r) {
-      ooe::mapping::SemanticMap m(config);
-      double sum = 0;
-      for (const Frame& f : octo_set) {
-        m.integrate(f);
-        sum += m.lastIntegrateStats().tsdf_ms;
-      }
-      tsdf_only.push_back(sum / n);
-    }
-    suite.addSamples("ours_fast_tsdf_stage_wall", tsdf_only, {.unit = "frame"});
-  }
-  suite.compare("ours_vs_octomap_cpu", "ours_fast_cpu", "octomap_all_pixels_cpu");
-  suite.compare("ours_tsdf_stage_vs_octomap", "ours_fast_tsdf_stage_wall",
+  suite.note("octomap_same_stride", std::to_string(stride) + " (the fast integrator's)");
+  suite.compare("projective_vs_fast", "projective_map_update_cpu", "fast_map_update_cpu");
+  suite.compare("projective_vs_octomap_same_stride", "projective_map_update_cpu",
+                "octomap_same_stride_cpu");
+  suite.compare("fast_vs_octomap_same_stride", "fast_map_update_cpu", "octomap_same_stride_cpu");
+  suite.compare("projective_vs_octomap_all_pixels", "projective_map_update_cpu",
                 "octomap_all_pixels_cpu");
-  suite.compare("ours_vs_octomap_same_stride_cpu", "ours_fast_cpu", "octomap_same_stride_cpu");
-  suite.compare("merged_vs_octomap_cpu", "ours_merged_cpu", "octomap_all_pixels_cpu");
+  suite.compare("projective_with_esdf_vs_octomap_same_stride", "projective_with_esdf_cpu",
+                "octomap_same_stride_cpu");
   suite.print();
   suite.writeJson(json);
   return 0;

@@ -4,6 +4,7 @@ add_library(ooe_mapping
   esdf.cc
   object_hypotheses.cc
   ply.cc
+  projective.cc
   semantic_map.cc
   wavefront.cc)
 add_library(ooe::mapping ALIAS ooe_mapping)

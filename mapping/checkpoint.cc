@@ -297,14 +297,85 @@ std::vector<uint8_t> inflatePayload(const std::string& path, const std::vector<u
 
 }  // namespace
 
+namespace {
+
+// Deflates a payload handed over in pieces straight into the file, with the CRC and sizes the
+// header needs: memory stays at one block's payload and one output buffer, whatever the map's size
+// (whole-payload buffers were about 13 MiB of a 40 x 40 m maze's peak). Level 1 with run-length
+// matching only (Z_RLE): the byte planes of distances and weights are runs, not repeated strings
+// (an explored 25 m maze's 2.7 MB payload took 24 ms / 1.65 MB against 42 ms / 1.57 MB with the
+// default matcher). zlib's output does not depend on how its input is split, so the file is the
+// same as one deflate call over the whole payload; any zlib inflate reads it.
+class PayloadSink {
+ public:
+  explicit PayloadSink(std::ofstream* out) : out_(out), buf_(256 * 1024) {
+    ok_ = deflateInit2(&zs_, 1, Z_DEFLATED, 15, 8, Z_RLE) == Z_OK;
+  }
+  ~PayloadSink() { deflateEnd(&zs_); }
+  bool ok() const { return ok_ && out_->good(); }
+  // Deflates `piece` and clears it.
+  void add(std::vector<uint8_t>* piece) {
+    if (!ok_ || piece->empty()) return;
+    crc_ = crc32(crc_, piece->data(), static_cast<uInt>(piece->size()));
+    raw_size_ += piece->size();
+    zs_.next_in = piece->data();
+    zs_.avail_in = static_cast<uInt>(piece->size());
+    run(Z_NO_FLUSH);
+    piece->clear();
+  }
+  void finish() {
+    zs_.next_in = nullptr;
+    zs_.avail_in = 0;
+    run(Z_FINISH);
+  }
+  uint64_t rawSize() const { return raw_size_; }
+  uint64_t compressedSize() const { return zs_.total_out; }
+  uint32_t crc() const { return static_cast<uint32_t>(crc_); }
+
+ private:
+  void run(int flush) {
+    for (;;) {
+      zs_.next_out = buf_.data();
+      zs_.avail_out = static_cast<uInt>(buf_.size());
+      const int rc = deflate(&zs_, flush);
+      if (rc == Z_STREAM_ERROR) {
+        ok_ = false;
+        return;
+      }
+      const size_t produced = buf_.size() - zs_.avail_out;
+      out_->write(reinterpret_cast<const char*>(buf_.data()),
+                  static_cast<std::streamsize>(produced));
+      if (flush == Z_FINISH ? rc == Z_STREAM_END : (zs_.avail_in == 0 && zs_.avail_out != 0))
+        return;
+    }
+  }
+  std::ofstream* out_;
+  z_stream zs_{};
+  std::vector<uint8_t> buf_;
+  uLong crc_ = crc32(0L, Z_NULL, 0);
+  uint64_t raw_size_ = 0;
+  bool ok_ = false;
+};
+
+}  // namespace
+
 Status SemanticMap::save(const std::string& path) const {
   const Impl& m = *impl_;
-  // Payload and compressed buffers are kept between saves: fresh multi-MB buffers were page
-  // faulted and zeroed on every checkpoint (a quarter of a save's time).
   std::lock_guard<std::mutex> lock(m.save_mutex);
+  const std::string tmp_path = path + ".tmp." + std::to_string(::getpid());
+  std::ofstream out(tmp_path, std::ios::binary | std::ios::trunc);
+  if (!out) return Status::Invalid(path + ": cannot open " + tmp_path + " for writing");
+  const auto fail = [&](const std::string& what) {
+    out.close();
+    std::remove(tmp_path.c_str());
+    return Status::Invalid(path + ": " + what);
+  };
+  // The header's sizes and CRC are known at the end: a placeholder now, rewritten then.
+  const std::vector<char> placeholder(kHeaderBytes, 0);
+  out.write(placeholder.data(), static_cast<std::streamsize>(placeholder.size()));
+  PayloadSink sink(&out);
+  if (!sink.ok()) return fail("zlib deflateInit2 failed");
   Writer w;
-  w.buf.swap(m.save_payload);
-  w.buf.clear();
   {
     // Count first (the visitor needs a mutable config).
     MapConfig c = m.config;
@@ -314,24 +385,21 @@ Status SemanticMap::save(const std::string& path) const {
     w.put<uint32_t>(cw.count);
     w.buf.insert(w.buf.end(), fields.buf.begin(), fields.buf.end());
   }
-  // Blocks with observed voxels (weight > 0), and how many voxels that is (to reserve the payload).
+  // Blocks with observed voxels (weight > 0).
   std::vector<const Block*> sorted;
-  size_t observed = 0;
   for (const auto& [key, b] : m.blocks) {
-    size_t in_block = 0;
-    for (const TsdfVoxel& t : b->tsdf) in_block += t.weight > 0.f;
-    if (in_block > 0) sorted.push_back(b.get());
-    observed += in_block;
+    for (const TsdfVoxel& t : b->tsdf)
+      if (t.weight > 0.f) {
+        sorted.push_back(b.get());
+        break;
+      }
   }
   std::sort(sorted.begin(), sorted.end(), [](const Block* a, const Block* b) {
     return packIndex(a->index) < packIndex(b->index);
   });
   w.put<uint32_t>(static_cast<uint32_t>(sorted.size()));
-  std::vector<LabelledVoxel> labelled = labelledVoxels();
-  // Reserve the payload once (growing a multi-MB buffer copied and zeroed it repeatedly).
   const size_t mask_bytes = static_cast<size_t>(m.n3 + 7) / 8;
-  w.buf.reserve(w.buf.size() + 4 + sorted.size() * (16 + mask_bytes) + observed * 8 + 4 +
-                labelled.size() * kLabelledVoxelBytes);
+  w.buf.reserve(16 + mask_bytes + static_cast<size_t>(m.n3) * 8);
   std::vector<float> dist, weight;
   dist.reserve(m.n3);
   weight.reserve(m.n3);
@@ -354,7 +422,9 @@ Status SemanticMap::save(const std::string& path) const {
     w.buf.insert(w.buf.end(), mask.begin(), mask.end());
     w.putPlanar(dist.data(), dist.size());
     w.putPlanar(weight.data(), weight.size());
+    sink.add(&w.buf);
   }
+  const std::vector<LabelledVoxel> labelled = labelledVoxels();
   w.put<uint32_t>(static_cast<uint32_t>(labelled.size()));
   for (const LabelledVoxel& lv : labelled) {
     const SemanticVoxel* s = m.semanticAt(lv.index);
@@ -368,53 +438,27 @@ Status SemanticMap::save(const std::string& path) const {
     w.put<uint16_t>(s->detections);
     w.put<float>(s->first_s);
     w.put<float>(s->last_s);
+    if (w.buf.size() >= 64 * 1024) sink.add(&w.buf);
   }
-
-  // Level 1 with run-length matching only (Z_RLE): the byte planes of distances and weights are
-  // runs, not repeated strings; an explored 25 m maze's 2.7 MB payload takes 24 ms / 1.65 MB
-  // against 42 ms / 1.57 MB with the default matcher (54 ms / 942 kB at level 6 for the paper
-  // maze). Any zlib inflate reads it.
-  z_stream zs{};
-  if (deflateInit2(&zs, 1, Z_DEFLATED, 15, 8, Z_RLE) != Z_OK)
-    return Status::Internal(path + ": zlib deflateInit2 failed");
-  const uLong bound = std::max(deflateBound(&zs, static_cast<uLong>(w.buf.size())),
-                               compressBound(static_cast<uLong>(w.buf.size())));
-  std::vector<uint8_t>& comp = m.save_compressed;
-  if (comp.size() < bound) comp.resize(bound);
-  zs.next_in = w.buf.data();
-  zs.avail_in = static_cast<uInt>(w.buf.size());
-  zs.next_out = comp.data();
-  zs.avail_out = static_cast<uInt>(bound);
-  const int rc = deflate(&zs, Z_FINISH);
-  const uLongf comp_size = zs.total_out;
-  deflateEnd(&zs);
-  if (rc != Z_STREAM_END) return Status::Internal(path + ": zlib compression failed");
-  const uint32_t crc =
-      static_cast<uint32_t>(crc32(0L, w.buf.data(), static_cast<uInt>(w.buf.size())));
-  const uint64_t raw_size = w.buf.size();
-  m.save_payload.swap(w.buf);
+  sink.add(&w.buf);
+  sink.finish();
+  if (!sink.ok()) return fail("zlib compression or write failed");
 
   Writer head;
   for (char c : kMagic) head.put(c);
   head.put<uint32_t>(kVersion);
   head.put<double>(m.r);
   head.put<uint32_t>(static_cast<uint32_t>(m.n));
-  head.put<uint64_t>(raw_size);
-  head.put<uint64_t>(comp_size);
-  head.put<uint32_t>(crc);
-
-  const std::string tmp_path = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp_path, std::ios::binary | std::ios::trunc);
-    if (!out) return Status::Invalid(path + ": cannot open " + tmp_path + " for writing");
-    out.write(reinterpret_cast<const char*>(head.buf.data()),
-              static_cast<std::streamsize>(head.buf.size()));
-    out.write(reinterpret_cast<const char*>(comp.data()), static_cast<std::streamsize>(comp_size));
-    out.close();
-    if (!out) {
-      std::remove(tmp_path.c_str());
-      return Status::Invalid(path + ": write failed");
-    }
+  head.put<uint64_t>(sink.rawSize());
+  head.put<uint64_t>(sink.compressedSize());
+  head.put<uint32_t>(sink.crc());
+  out.seekp(0);
+  out.write(reinterpret_cast<const char*>(head.buf.data()),
+            static_cast<std::streamsize>(head.buf.size()));
+  out.close();
+  if (!out) {
+    std::remove(tmp_path.c_str());
+    return Status::Invalid(path + ": write failed");
   }
   if (std::rename(tmp_path.c_str(), path.c_str()) != 0) {
     std::remove(tmp_path.c_str());

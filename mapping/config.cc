@@ -15,8 +15,9 @@ bool MapConfig::isValid(std::string* why) const {
   if (!(truncation_voxels >= 1 && truncation_voxels <= 20))
     return invalid(why, "truncation_voxels", "must be in [1, 20]");
   if (!(max_weight > 0)) return invalid(why, "max_weight", "must be > 0");
-  if (integrator != "fast" && integrator != "merged")
-    return invalid(why, "integrator", "must be fast or merged, got '" + integrator + "'");
+  if (integrator != "projective" && integrator != "fast" && integrator != "merged")
+    return invalid(why, "integrator",
+                   "must be projective, fast or merged, got '" + integrator + "'");
   if (!(esdf_max_distance_m > 0 && esdf_max_distance_m <= 20))
     return invalid(why, "esdf_max_distance_m", "must be in (0, 20] m");
   if (!(gradient_threshold >= -1 && gradient_threshold <= 1))

@@ -14,7 +14,7 @@ struct MapConfig {
   int voxels_per_side = 16;         // Block edge in voxels (power of two; Voxblox uses 16).
   double truncation_voxels = 3.0;   // TSDF truncation distance, in voxels.
   double max_weight = 10000.0;      // TSDF weight cap.
-  std::string integrator = "fast";  // "fast" or "merged" TSDF integrator.
+  std::string integrator = "fast";  // TSDF integrator: "projective", "fast" or "merged".
   // Pixels with no return clear space up to max range (voxblox allow_clear): on by default, since
   // in the simulator (and a stereo camera in the open) no return means nothing within range;
   // without it corridors longer than the camera range are never carved and the planner sees no free
@@ -57,7 +57,7 @@ struct MapConfig {
     v("voxels_per_side", voxels_per_side, "block edge length in voxels (power of two)");
     v("truncation_voxels", truncation_voxels, "TSDF truncation distance [voxels]");
     v("max_weight", max_weight, "TSDF weight cap");
-    v("integrator", integrator, "TSDF integrator: fast | merged");
+    v("integrator", integrator, "TSDF integrator: projective | fast | merged");
     v("carve_no_return", carve_no_return, "no-return pixels clear space up to range");
     v("esdf_max_distance_m", esdf_max_distance_m, "ESDF propagation limit [m]");
     v("gradient_threshold", gradient_threshold, "g_TH, eq. (2)");

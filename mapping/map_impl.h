@@ -197,6 +197,11 @@ struct SemanticMap::Impl {
   uint64_t scan = 0;  // Integrations so far (Block::tsdf_scan).
   int stamp_half = 0, stamp_side = 0;
   Eigen::Vector3i stamp_origin = Eigen::Vector3i::Zero();
+  // Projective integrator: the deepest point each 8 x 8 pixel tile can update, and coarser levels
+  // of 2 x 2 maxima (projective.cc), with their sizes in cells.
+  std::vector<std::vector<float>> reach_levels;
+  std::vector<Eigen::Vector2i> reach_dims;
+  std::vector<float __attribute__((vector_size(16)))> reach_acc;  // Per four pixels of a tile row.
 
   // ESDF: voxels whose TSDF changed since the last update (each once: EsdfVoxel::pending), and
   // whether that list is non-empty (read by const queries, which bring the ESDF up to date first).
@@ -206,9 +211,7 @@ struct SemanticMap::Impl {
   std::mutex esdf_mutex;
   EsdfUpdateStats esdf_stats;
   int esdf_changed = 0;  // ESDF voxels lowered or raised by the running update.
-  // Checkpoint buffers reused between saves (save() is const; the mutex serialises saves).
-  mutable std::mutex save_mutex;
-  mutable std::vector<uint8_t> save_payload, save_compressed;
+  mutable std::mutex save_mutex;  // Serialises saves (save() is const).
   // ESDF queues.
   std::vector<std::vector<Eigen::Vector3i>> buckets;
   std::vector<Eigen::Vector3i> raise;
@@ -314,7 +317,10 @@ struct SemanticMap::Impl {
   // Returns true if v was not yet stamped this scan (and stamps it).
   bool stampVoxel(const Eigen::Vector3i& v, bool* inside);
   void updateTsdf(const Eigen::Vector3i& v, float sdf, float w);
+  // updateTsdf() on voxel v at linear index lin of its (existing) block b.
+  void updateTsdfIn(Block* b, int lin, const Eigen::Vector3i& v, float sdf, float w);
   void integrateFast(const Frame& frame);
+  void integrateProjective(const Frame& frame);  // mapping/projective.cc.
   void integrateMerged(const Frame& frame);
   float dropoffWeight(float sdf, float w) const;
 

@@ -183,20 +183,30 @@ void SemanticMap::Impl::updateTsdf(const Eigen::Vector3i& v, float sdf, float w)
   const BlockIndex bi = blockOf(v);
   Block* b = findW(bi);
   if (b == nullptr) b = allocate(bi);
+  updateTsdfIn(b, linearOf(v), v, sdf, w);
+}
+
+void SemanticMap::Impl::updateTsdfIn(Block* b, int lin, const Eigen::Vector3i& v, float sdf,
+                                     float w) {
   b->tsdf_scan = scan;
-  const int lin = linearOf(v);
-  // Queue the voxel for the ESDF (once until the next ESDF update).
-  EsdfVoxel& e = b->esdf[lin];
-  if (!e.pending) {
-    e.pending = 1;
-    esdf_pending.push_back(v);
-  }
   TsdfVoxel& t = b->tsdf[lin];
+  const float old_d = t.distance;
+  const bool was_observed = t.weight > kWeightEpsilon;
   const float clamped = std::clamp(sdf, -trunc, trunc);
   const float new_w = t.weight + w;
   t.distance = std::clamp((t.distance * t.weight + clamped * w) / new_w, -trunc, trunc);
   t.weight = std::min(new_w, static_cast<float>(config.max_weight));
   ++stats.voxels_updated;
+  // Queue the voxel for the ESDF (once until the next ESDF update), unless the ESDF cannot see the
+  // change: an observed voxel outside the fixed band that stays outside it on the same side
+  // (updateEsdf() does nothing for it; most updates are free space carved again).
+  EsdfVoxel& e = b->esdf[lin];
+  if (e.pending) return;
+  if (was_observed && std::fabs(old_d) > band && std::fabs(t.distance) > band &&
+      (old_d >= 0.f) == (t.distance >= 0.f))
+    return;
+  e.pending = 1;
+  esdf_pending.push_back(v);
 }
 
 namespace {
@@ -359,7 +369,9 @@ void SemanticMap::integrate(const Frame& frame) {
     return std::chrono::duration<double, std::milli>(b - a).count();
   };
   const auto t0 = Clock::now();
-  if (m.config.integrator == "merged") {
+  if (m.config.integrator == "projective") {
+    m.integrateProjective(frame);
+  } else if (m.config.integrator == "merged") {
     m.integrateMerged(frame);
   } else {
     m.integrateFast(frame);
@@ -547,6 +559,7 @@ size_t SemanticMap::memoryBytes() const {
   }
   bytes += m.blocks.bucket_count() * sizeof(void*) + m.block_table.capacity() * 16;
   bytes += m.stamp.capacity();
+  for (const auto& l : m.reach_levels) bytes += l.capacity() * sizeof(float);
   for (const auto& q : m.buckets) bytes += q.capacity() * sizeof(Eigen::Vector3i);
   bytes += m.raise.capacity() * sizeof(Eigen::Vector3i);
   bytes += m.esdf_pending.capacity() * sizeof(Eigen::Vector3i);

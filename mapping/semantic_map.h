@@ -105,6 +105,7 @@ struct IntegrateStats {
   int pixel_stride = 1;         // Pixel sub-sampling used.
   int rays_cast = 0;            // Rays actually traversed.
   int voxels_updated = 0;       // TSDF voxel updates this frame.
+  int voxels_projected = 0;     // Projective integrator: voxels projected into the image.
   int esdf_voxels_changed = 0;  // ESDF voxels lowered or raised in this call (every_frame only).
   int labels_moved = 0;         // Fig. 2 frontier labels projected.
   int labels_reset = 0;         // Labelled voxels reset.

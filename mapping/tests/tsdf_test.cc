@@ -1,8 +1,11 @@
-// TSDF integration against analytic signed distances (plane, sphere).
+// TSDF integration against analytic signed distances (plane, corner, thin board, grazing floor,
+// sphere), for each integrator.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <limits>
 
 #include "ooe/mapping/semantic_map.h"
 #include "ooe/mapping/tests/test_scenes.h"
@@ -23,13 +26,14 @@ struct BandCheck {
   double worst = 0;
 };
 
-BandCheck checkBand(const SemanticMap& map, const Scene& scene,
+BandCheck checkBand(const SemanticMap& map,
+                    const std::function<double(const Eigen::Vector3d&)>& sdf,
                     const std::vector<Eigen::Vector3d>& cams, double max_angle_deg) {
   BandCheck c;
   const double trunc = map.config().truncation_voxels * map.voxelSize();
   for (const VoxelIndex& v : map.observedVoxels()) {
     const Eigen::Vector3d p = map.centerOf(v);
-    const double truth = scene.signedDistance(p);
+    const double truth = sdf(p);
     if (std::abs(truth) > trunc) continue;
     // Numerical normal of the true field.
     const double h = 1e-4;
@@ -37,7 +41,7 @@ BandCheck checkBand(const SemanticMap& map, const Scene& scene,
     for (int i = 0; i < 3; ++i) {
       Eigen::Vector3d e = Eigen::Vector3d::Zero();
       e[i] = h;
-      g[i] = (scene.signedDistance(p + e) - scene.signedDistance(p - e)) / (2 * h);
+      g[i] = (sdf(p + e) - sdf(p - e)) / (2 * h);
     }
     bool grazing = false;
     for (const Eigen::Vector3d& cam : cams) {
@@ -57,6 +61,11 @@ BandCheck checkBand(const SemanticMap& map, const Scene& scene,
   }
   return c;
 }
+BandCheck checkBand(const SemanticMap& map, const Scene& scene,
+                    const std::vector<Eigen::Vector3d>& cams, double max_angle_deg) {
+  return checkBand(
+      map, [&](const Eigen::Vector3d& p) { return scene.signedDistance(p); }, cams, max_angle_deg);
+}
 
 class TsdfTest : public ::testing::TestWithParam<std::string> {};
 
@@ -68,8 +77,15 @@ TEST_P(TsdfTest, PlaneWithinOneVoxelFreeBeforeUnknownBehind) {
   scene.planes.push_back({Eigen::Vector3d(-1, 0, 0), -3.05});  // Wall x = 3.05, facing -x.
   const Eigen::Vector3d cam(0.03, 0.01, 1.0);
   map.integrate(render(scene, paperCamera(), lookAt(cam, cam + Eigen::Vector3d::UnitX())));
-  EXPECT_GT(map.lastIntegrateStats().rays_cast, 0);
-  EXPECT_LT(map.lastIntegrateStats().rays_cast, 320 * 200 / 4);  // Pixels are sub-sampled.
+  if (GetParam() == "projective") {
+    // Voxel-centric: no rays, every voxel of the frustum read from the pixel it projects to.
+    EXPECT_EQ(map.lastIntegrateStats().rays_cast, 0);
+    EXPECT_EQ(map.lastIntegrateStats().pixel_stride, 1);
+  } else {
+    EXPECT_GT(map.lastIntegrateStats().rays_cast, 0);
+    EXPECT_LT(map.lastIntegrateStats().rays_cast, 320 * 200 / 4);  // Pixels are sub-sampled.
+  }
+  EXPECT_GT(map.lastIntegrateStats().voxels_updated, 1000);
   // Projective distances overestimate |d| by 1/cos(angle) at oblique view: check within 30 deg.
   const BandCheck c = checkBand(map, scene, {cam}, 30.0);
   EXPECT_GT(c.checked, 500);
@@ -128,29 +144,143 @@ TEST_P(TsdfTest, SphereFromSeveralViewsWithinOneVoxel) {
   EXPECT_EQ(map.voxelClass(Eigen::Vector3d(1.0, 0.0, 1.1)), VoxelClass::kFree);
 }
 
-INSTANTIATE_TEST_SUITE_P(Integrators, TsdfTest, ::testing::Values("fast", "merged"));
+TEST_P(TsdfTest, RoomCornerWithinOneVoxelOnBothWalls) {
+  MapConfig config;
+  config.integrator = GetParam();
+  SemanticMap map(config);
+  Scene scene;  // The inside corner of a room: walls x = 3.05 and y = 1.45.
+  scene.planes.push_back({Eigen::Vector3d(-1, 0, 0), -3.05});
+  scene.planes.push_back({Eigen::Vector3d(0, -1, 0), -1.45});
+  const Eigen::Vector3d cam(0.5, -0.9, 1.0);
+  const Eigen::Vector3d corner(3.05, 1.45, 1.0);
+  map.integrate(render(scene, paperCamera(), lookAt(cam, corner)));
+  // The true field of the free quadrant x < 3.05, y < 1.45 (behind the corner: the distance to its
+  // edge, which the nearest-plane field of Scene gets wrong).
+  const auto truth = [](const Eigen::Vector3d& p) {
+    const double dx = p.x() - 3.05, dy = p.y() - 1.45;
+    if (dx < 0 && dy < 0) return std::min(-dx, -dy);
+    return -std::hypot(std::max(dx, 0.0), std::max(dy, 0.0));
+  };
+  const BandCheck c = checkBand(map, truth, {cam}, 30.0);
+  EXPECT_GT(c.checked, 300);
+  EXPECT_EQ(c.failed, 0) << "worst " << c.worst;
+  // Both walls near the corner are surfaces; the space in front of the corner is free.
+  EXPECT_TRUE(map.isSurface(map.indexOf(Eigen::Vector3d(3.1, 1.0, 1.0))));
+  EXPECT_TRUE(map.isSurface(map.indexOf(Eigen::Vector3d(2.6, 1.5, 1.0))));
+  EXPECT_EQ(map.voxelClass(Eigen::Vector3d(2.3, 0.7, 1.0)), VoxelClass::kFree);
+  // Behind the corner (beyond both bands): unknown.
+  EXPECT_EQ(map.voxelClass(Eigen::Vector3d(4.1, 2.5, 1.0)), VoxelClass::kUnknown);
+}
+
+TEST_P(TsdfTest, ThinWallNearTheRangeIsOccupiedAndHidesWhatIsBehind) {
+  MapConfig config;
+  config.integrator = GetParam();
+  SemanticMap map(config);
+  Scene scene;  // A 0.1 m board 3.85 m ahead, inside the 4 m depth range.
+  scene.boxes.push_back(AlignedBox{Eigen::Vector3d(3.85, -2, 0), Eigen::Vector3d(3.95, 2, 2)});
+  const Eigen::Vector3d cam(0.03, 0.01, 1.0);
+  map.integrate(render(scene, paperCamera(), lookAt(cam, cam + Eigen::Vector3d::UnitX())));
+  // The board is seen: an occupied surface at its front face on the optical axis and off it.
+  for (const double y : {-0.8, 0.0, 0.8}) {
+    EXPECT_EQ(map.voxelClass(Eigen::Vector3d(3.9, y, 1.0)), VoxelClass::kOccupied) << y;
+    EXPECT_EQ(map.voxelClass(Eigen::Vector3d(3.3, y, 1.0)), VoxelClass::kFree) << y;
+    EXPECT_EQ(map.voxelClass(Eigen::Vector3d(4.9, y, 1.0)), VoxelClass::kUnknown) << y;
+  }
+  // The band in front of the board, checked against the distance to its front face (behind
+  // it the true distance is to the back face, which the camera never saw).
+  int front = 0;
+  for (const VoxelIndex& v : map.observedVoxels()) {
+    const Eigen::Vector3d p = map.centerOf(v);
+    if (p.x() > 3.85 || p.x() < 3.35 || std::abs(p.y()) > 1.0 || p.z() < 0.4 || p.z() > 1.6)
+      continue;
+    double d = 0;
+    ASSERT_TRUE(map.tsdf(v, &d, nullptr));
+    EXPECT_NEAR(d, 3.85 - p.x(), map.voxelSize()) << p.transpose();
+    ++front;
+  }
+  EXPECT_GT(front, 50);
+}
+
+TEST_P(TsdfTest, FloorAtGrazingAnglesLeavesNoObstacleInFreeSpace) {
+  MapConfig config;
+  config.integrator = GetParam();
+  SemanticMap map(config);
+  Scene scene;
+  scene.planes.push_back({Eigen::Vector3d(0, 0, 1), 0.0});  // Floor z = 0.
+  // Camera 0.6 m above the floor looking 10 deg down: the floor is seen at 70-90 deg from its
+  // normal, where projective distances overestimate |d| by 1/cos.
+  const Eigen::Vector3d cam(0.03, 0.01, 0.6);
+  const Eigen::Vector3d ahead(4.0, 0.01, 0.6 - 4.0 * std::tan(10.0 * M_PI / 180));
+  map.integrate(render(scene, paperCamera(), lookAt(cam, ahead)));
+  int occupied = 0, free_above = 0;
+  for (const VoxelIndex& v : map.observedVoxels()) {
+    const Eigen::Vector3d p = map.centerOf(v);
+    const VoxelClass cls = map.voxelClass(v);
+    if (cls == VoxelClass::kOccupied) {
+      ++occupied;
+      // Nothing occupied in free space: an occupied voxel reaches down to the floor's voxel row.
+      EXPECT_LT(p.z(), 0.2) << p.transpose();
+    } else if (cls == VoxelClass::kFree && p.z() > 0.2) {
+      ++free_above;
+    }
+  }
+  EXPECT_GT(occupied, 20);
+  EXPECT_GT(free_above, 1000);
+  // The floor itself (the voxel row under z = 0) is mapped from 1.5 m to 3.5 m ahead.
+  for (double x = 1.5; x <= 3.5; x += 0.5)
+    EXPECT_EQ(map.voxelClass(Eigen::Vector3d(x, 0.01, -0.1)), VoxelClass::kOccupied) << x;
+}
+
+TEST_P(TsdfTest, NonFiniteAndTooNearPixelsSayNothing) {
+  MapConfig config;
+  config.integrator = GetParam();
+  Scene scene;
+  scene.planes.push_back({Eigen::Vector3d(-1, 0, 0), -3.05});
+  const Eigen::Vector3d cam(0.03, 0.01, 1.0);
+  Frame frame = render(scene, paperCamera(), lookAt(cam, cam + Eigen::Vector3d::UnitX()));
+  // The left half of the image is NaN, infinite or nearer than the near plane.
+  for (int row = 0; row < frame.depth_m.height(); ++row)
+    for (int col = 0; col < frame.depth_m.width() / 2; ++col)
+      frame.depth_m.at(col, row) = row % 3 == 0   ? std::numeric_limits<float>::quiet_NaN()
+                                   : row % 3 == 1 ? std::numeric_limits<float>::infinity()
+                                                  : 0.05f;
+  SemanticMap map(config);
+  map.integrate(frame);
+  // The left of the image is +y in the camera looking along +x (image x points to -y).
+  EXPECT_EQ(map.voxelClass(Eigen::Vector3d(2.0, 1.0, 1.0)), VoxelClass::kUnknown);
+  EXPECT_EQ(map.voxelClass(Eigen::Vector3d(3.1, 1.5, 1.0)), VoxelClass::kUnknown);
+  EXPECT_EQ(map.voxelClass(Eigen::Vector3d(2.0, -1.0, 1.0)), VoxelClass::kFree);
+  EXPECT_EQ(map.voxelClass(Eigen::Vector3d(3.1, -1.5, 1.0)), VoxelClass::kOccupied);
+}
+
+INSTANTIATE_TEST_SUITE_P(Integrators, TsdfTest, ::testing::Values("projective", "fast", "merged"));
 
 TEST(Tsdf, NoReturnPixelsCarveOnlyWhenConfigured) {
-  Scene empty;  // Nothing within range: every pixel is a no-return.
-  const Eigen::Vector3d cam(0, 0, 1);
-  const auto frame = render(empty, paperCamera(), lookAt(cam, cam + Eigen::Vector3d::UnitX()));
-  EXPECT_TRUE(MapConfig{}.carve_no_return);  // The default (see mapping/config.h).
-  {
-    MapConfig config;
-    config.carve_no_return = false;
-    SemanticMap map(config);
-    map.integrate(frame);
-    EXPECT_EQ(map.voxelClass(Eigen::Vector3d(2, 0, 1)), VoxelClass::kUnknown);
-    EXPECT_EQ(map.numBlocks(), 0u);
-  }
-  {
-    MapConfig config;
-    config.carve_no_return = true;
-    SemanticMap map(config);
-    map.integrate(frame);
-    EXPECT_EQ(map.voxelClass(Eigen::Vector3d(2, 0, 1)), VoxelClass::kFree);
-    EXPECT_EQ(map.voxelClass(Eigen::Vector3d(3.7, 0, 1)), VoxelClass::kFree);
-    EXPECT_EQ(map.voxelClass(Eigen::Vector3d(4.5, 0, 1)), VoxelClass::kUnknown);
+  for (const char* integrator : {"projective", "fast", "merged"}) {
+    SCOPED_TRACE(integrator);
+    Scene empty;  // Nothing within range: every pixel is a no-return.
+    const Eigen::Vector3d cam(0, 0, 1);
+    const auto frame = render(empty, paperCamera(), lookAt(cam, cam + Eigen::Vector3d::UnitX()));
+    EXPECT_TRUE(MapConfig{}.carve_no_return);  // The default (see mapping/config.h).
+    {
+      MapConfig config;
+      config.integrator = integrator;
+      config.carve_no_return = false;
+      SemanticMap map(config);
+      map.integrate(frame);
+      EXPECT_EQ(map.voxelClass(Eigen::Vector3d(2, 0, 1)), VoxelClass::kUnknown);
+      EXPECT_EQ(map.numBlocks(), 0u);
+    }
+    {
+      MapConfig config;
+      config.integrator = integrator;
+      config.carve_no_return = true;
+      SemanticMap map(config);
+      map.integrate(frame);
+      EXPECT_EQ(map.voxelClass(Eigen::Vector3d(2, 0, 1)), VoxelClass::kFree);
+      EXPECT_EQ(map.voxelClass(Eigen::Vector3d(3.7, 0, 1)), VoxelClass::kFree);
+      EXPECT_EQ(map.voxelClass(Eigen::Vector3d(4.5, 0, 1)), VoxelClass::kUnknown);
+    }
   }
 }
 

@@ -1,0 +1,279 @@
+// Projective (voxel-centric) TSDF integration, as KinectFusion and nvblox integrate: every voxel of
+// the camera's frustum is projected once into the depth image and updated from the one pixel its
+// centre falls on. A ray caster instead walks every sampled pixel's ray through up to 4 m of voxels
+// and visits most voxels many times; here each voxel costs one projection and one depth read, and
+// free space and the truncation band come out of the same loop.
+//
+// The voxels are visited in chunks of up to 4^3 that lie in one block. A chunk is skipped when its
+// bounding sphere projects outside the image, or when its nearest point lies deeper than every
+// pixel of its footprint reaches (the depth plus the truncation distance, or the range for a pixel
+// with no return): behind a wall at 1 m the rest of the 4 m frustum costs nothing.
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "ooe/mapping/map_impl.h"
+
+namespace ooe::mapping {
+
+namespace {
+
+constexpr int kTile = 8;  // Pixels per side of a tile of the reach image.
+
+}  // namespace
+
+void SemanticMap::Impl::integrateProjective(const Frame& frame) {
+  const PinholeCamera& cam = frame.camera;
+  const Transformation& T = frame.T_W_C;
+  const Eigen::Vector3d o = T.translation();
+  const Eigen::Matrix3d R_C_W = T.linear().transpose();
+  const int w_px = std::min(cam.width(), frame.depth_m.width());
+  const int h_px = std::min(cam.height(), frame.depth_m.height());
+  const int stride_px = frame.depth_m.width();
+  const float* depth = frame.depth_m.data();
+  const double fx = cam.fx(), fy = cam.fy(), cx = cam.cx(), cy = cam.cy();
+  const double range = cam.rangeM(), near = cam.nearM();
+  const bool carve = config.carve_no_return;
+  const bool constant = config.weighting == "constant";
+  const float w_clear = constant ? 1.f : static_cast<float>(1.0 / (range * range));
+  stats.pixel_stride = 1;
+  ++scan;
+
+  // Reach of each tile along the optical axis: no voxel deeper than this can be updated from any
+  // of its pixels (a return at z updates up to z + trunc along its ray, so at most that in z; a
+  // pixel without a return clears up to the range). -inf: nothing in the tile says anything (NaN
+  // or infinite depths are sensor faults, returns nearer than near_m say nothing). Branch-free, so
+  // that the compiler vectorizes it: it reads every pixel.
+  constexpr float kNone = -std::numeric_limits<float>::infinity();
+  const float range_f = static_cast<float>(range), near_f = static_cast<float>(near);
+  const float clear_reach = carve ? range_f : kNone;
+  const float inf = std::numeric_limits<float>::infinity();
+  const int tiles_x = (w_px + kTile - 1) / kTile, tiles_y = (h_px + kTile - 1) / kTile;
+  reach_levels.resize(1);
+  reach_dims.assign(1, Eigen::Vector2i(tiles_x, tiles_y));
+  std::vector<float>& tiles = reach_levels[0];
+  tiles.assign(static_cast<size_t>(tiles_x) * tiles_y, kNone);
+  // Four pixels at a time (GCC/Clang vector extension; SSE2 on x86-64), accumulated down the
+  // eight rows of a tile row and reduced once per tile.
+  using Float4 = float __attribute__((vector_size(16)));
+  const Float4 v_near = near_f - Float4{}, v_range = range_f - Float4{}, v_inf = inf - Float4{},
+               v_trunc = trunc - Float4{}, v_clear = clear_reach - Float4{},
+               v_none = kNone - Float4{}, v_zero = Float4{};
+  const int groups = w_px / 4;  // Whole groups of four; the rest of a row goes pixel by pixel.
+  std::vector<Float4>& acc = reach_acc;
+  for (int ty = 0; ty < tiles_y; ++ty) {
+    acc.assign(static_cast<size_t>(groups), v_none);
+    float* t_row = tiles.data() + static_cast<size_t>(ty) * tiles_x;
+    for (int row = ty * kTile; row < std::min((ty + 1) * kTile, h_px); ++row) {
+      const float* d = depth + static_cast<size_t>(row) * stride_px;
+      for (int g = 0; g < groups; ++g) {
+        Float4 z;
+        std::memcpy(&z, d + 4 * g, sizeof(z));
+        const Float4 ret = (z >= v_near) & (z <= v_range) ? z + v_trunc : v_none;
+        const Float4 val = (z <= v_zero) | ((z > v_range) & (z < v_inf)) ? v_clear : ret;
+        acc[g] = val > acc[g] ? val : acc[g];
+      }
+      for (int col = 4 * groups; col < w_px; ++col) {
+        const float z = d[col];
+        const bool ret = z >= near_f && z <= range_f;
+        const bool none = z <= 0.f || (z > range_f && z < inf);
+        float& t = t_row[col / kTile];
+        t = std::max(t, ret ? z + trunc : (none ? clear_reach : kNone));
+      }
+    }
+    for (int g = 0; g < groups; ++g) {
+      float& t = t_row[4 * g / kTile];
+      for (int k = 0; k < 4; ++k) t = std::max(t, acc[g][k]);
+    }
+  }
+  // Coarser levels (2 x 2 maxima) for chunks that cover much of the image.
+  while (reach_dims.back().x() > 2 || reach_dims.back().y() > 2) {
+    const Eigen::Vector2i dl = reach_dims.back();
+    const Eigen::Vector2i dn((dl.x() + 1) / 2, (dl.y() + 1) / 2);
+    std::vector<float> next(static_cast<size_t>(dn.x()) * dn.y(), kNone);
+    const std::vector<float>& cur = reach_levels.back();
+    for (int y = 0; y < dl.y(); ++y)
+      for (int x = 0; x < dl.x(); ++x) {
+        float& t = next[static_cast<size_t>(y / 2) * dn.x() + x / 2];
+        t = std::max(t, cur[static_cast<size_t>(y) * dl.x() + x]);
+      }
+    reach_levels.push_back(std::move(next));
+    reach_dims.push_back(dn);
+  }
+  float reach_all = kNone;
+  for (float t : reach_levels.back()) reach_all = std::max(reach_all, t);
+  // The reach over pixels [px0, px1] x [py0, py1] (inclusive, inside the image), from the finest
+  // level where the rectangle spans at most 4 x 4 cells: an upper bound of the exact maximum.
+  const auto reachOver = [&](int px0, int px1, int py0, int py1) {
+    const int levels = static_cast<int>(reach_levels.size());
+    for (int l = 0;; ++l) {
+      const int cell = kTile << l;
+      const int x0 = px0 / cell, x1 = px1 / cell, y0 = py0 / cell, y1 = py1 / cell;
+      if ((x1 - x0 + 1) * (y1 - y0 + 1) > 16 && l + 1 < levels) continue;
+      const std::vector<float>& t = reach_levels[l];
+      const int w = reach_dims[l].x();
+      float m = kNone;
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) m = std::max(m, t[static_cast<size_t>(y) * w + x]);
+      return m;
+    }
+  };
+  if (!(reach_all > 0.f)) return;
+
+  // The frustum's bounding box in voxels: the camera and the image corners at the deepest reach.
+  Eigen::Vector3d lo = o, hi = o;
+  for (const double u : {0.0, static_cast<double>(w_px)})
+    for (const double v : {0.0, static_cast<double>(h_px)}) {
+      const Eigen::Vector3d p_C((u - cx) / fx * reach_all, (v - cy) / fy * reach_all, reach_all);
+      const Eigen::Vector3d p_W = T * p_C;
+      lo = lo.cwiseMin(p_W);
+      hi = hi.cwiseMax(p_W);
+    }
+  const Eigen::Vector3i v_lo = indexOf(lo - Eigen::Vector3d::Constant(r)),
+                        v_hi = indexOf(hi + Eigen::Vector3d::Constant(r));
+  const int cs = std::min(4, n);  // Chunk edge in voxels (divides the block edge).
+  // A voxel whose cube reaches into the frustum is updated even when its centre lies outside, as a
+  // ray caster updates every voxel a ray crosses: near the camera half a voxel is a wide angle
+  // (at 0.3 m, 18 deg), and without it the space beside and around the vehicle stays unknown.
+  // Bounding-sphere radius of a chunk grown by a voxel's (for its footprint in the image).
+  const double rho = 0.5 * std::sqrt(3.0) * (cs + 1) * r;
+  const double x_l = -cx / fx, x_r = (w_px - cx) / fx, y_t = -cy / fy, y_b = (h_px - cy) / fy;
+  const Eigen::Vector3d n_l = Eigen::Vector3d(1, 0, -x_l).normalized();
+  const Eigen::Vector3d n_r = Eigen::Vector3d(-1, 0, x_r).normalized();
+  const Eigen::Vector3d n_t = Eigen::Vector3d(0, 1, -y_t).normalized();
+  const Eigen::Vector3d n_b = Eigen::Vector3d(0, -1, y_b).normalized();
+  Eigen::Matrix<double, 4, 3> N;  // Rows: the inward normals of the side planes.
+  N.row(0) = n_l;
+  N.row(1) = n_r;
+  N.row(2) = n_t;
+  N.row(3) = n_b;
+  const auto floorDiv = [](int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); };
+  const Eigen::Vector3i c_lo(floorDiv(v_lo.x(), cs), floorDiv(v_lo.y(), cs),
+                             floorDiv(v_lo.z(), cs));
+  const Eigen::Vector3i c_hi(floorDiv(v_hi.x(), cs), floorDiv(v_hi.y(), cs),
+                             floorDiv(v_hi.z(), cs));
+  // One voxel step along each world axis, in the camera frame, and the change it makes to the
+  // signed distances to the four side planes (inside >= 0).
+  const Eigen::Vector3d step_x = R_C_W.col(0) * r, step_y = R_C_W.col(1) * r,
+                        step_z = R_C_W.col(2) * r;
+  const Eigen::Vector4d plane_x = N * step_x, plane_y = N * step_y, plane_z = N * step_z;
+  // Half a voxel's extent along each plane normal and along the optical axis (the support of an
+  // axis-aligned cube): a box of voxels whose centres span e voxels reaches (e + 1) times this
+  // beyond its centre.
+  const Eigen::Vector4d sup_v =
+      0.5 * (plane_x.cwiseAbs() + plane_y.cwiseAbs() + plane_z.cwiseAbs());
+  const double sup_v_z =
+      0.5 * (std::fabs(step_x.z()) + std::fabs(step_y.z()) + std::fabs(step_z.z()));
+  const int ss = std::max(1, cs / 2);  // Sub-chunk edge in voxels.
+  const double w_d = w_px, h_d = h_px;
+
+  for (int chz = c_lo.z(); chz <= c_hi.z(); ++chz)
+    for (int chy = c_lo.y(); chy <= c_hi.y(); ++chy)
+      for (int chx = c_lo.x(); chx <= c_hi.x(); ++chx) {
+        const Eigen::Vector3i v0(chx * cs, chy * cs, chz * cs);
+        const Eigen::Vector3d centre_C =
+            R_C_W * ((v0.cast<double>() + Eigen::Vector3d::Constant(0.5 * cs)) * r - o);
+        // Cull: off the side planes, behind the camera, beyond the deepest reach, off the image,
+        // behind the surfaces.
+        const Eigen::Vector4d d_c = N * centre_C;
+        if (((d_c + cs * sup_v).array() < 0.0).any()) continue;
+        const double z_near = centre_C.z() - cs * sup_v_z;
+        if (centre_C.z() + cs * sup_v_z <= 0.0 || z_near > reach_all) continue;
+        float chunk_reach = reach_all;
+        if (z_near > 1e-3) {
+          const double z_far = centre_C.z() + rho;
+          const double z_n = centre_C.z() - rho;
+          if (z_n > 1e-3) {
+            const double x_a = centre_C.x() - rho, x_b = centre_C.x() + rho;
+            const double y_a = centre_C.y() - rho, y_b = centre_C.y() + rho;
+            const double u0 = cx + fx * std::min(x_a / z_n, x_a / z_far);
+            const double u1 = cx + fx * std::max(x_b / z_n, x_b / z_far);
+            const double vv0 = cy + fy * std::min(y_a / z_n, y_a / z_far);
+            const double vv1 = cy + fy * std::max(y_b / z_n, y_b / z_far);
+            if (u1 < 0.0 || u0 >= w_d || vv1 < 0.0 || vv0 >= h_d) continue;
+            chunk_reach = reachOver(
+                static_cast<int>(std::max(u0, 0.0)), static_cast<int>(std::min(u1, w_d - 1)),
+                static_cast<int>(std::max(vv0, 0.0)), static_cast<int>(std::min(vv1, h_d - 1)));
+            if (z_near > chunk_reach) continue;
+          }
+        }
+        Block* b = nullptr;  // Allocated at the chunk's first update.
+        // Updates voxel vi at p_C from pixel (col, row); `centred`: its centre projects there.
+        const auto update = [&](const Eigen::Vector3d& p_C, const Eigen::Vector3i& vi, int col,
+                                int row, bool centred) {
+          const float z = depth[static_cast<size_t>(row) * stride_px + col];
+          const double z_v = p_C.z();
+          float sdf, w;
+          if (z >= near_f && z <= range_f) {
+            // Beyond the band: the distance along the ray exceeds the one along the axis.
+            if (z_v - z > trunc) return;
+            if (centred) {
+              // Projective distance along the voxel's own ray: the surface lies at z / z_v of it.
+              sdf = static_cast<float>(p_C.norm() * (z / z_v - 1.0));
+            } else {
+              // Along the pixel's ray, as a ray caster measures a voxel it crosses off-centre.
+              const double xn = (col + 0.5 - cx) / fx, yn = (row + 0.5 - cy) / fy;
+              const double norm = std::sqrt(xn * xn + yn * yn + 1.0);
+              sdf = static_cast<float>(z * norm - (p_C.x() * xn + p_C.y() * yn + z_v) / norm);
+            }
+            if (sdf < -trunc) return;
+            w = dropoffWeight(sdf, constant ? 1.f : 1.f / (z * z));
+            if (w <= 0.f) return;
+          } else if (z <= 0.f || (z > range_f && z < inf)) {
+            // No return: nothing within range along this ray (carve_no_return).
+            if (!carve || p_C.squaredNorm() > range * range) return;
+            sdf = trunc;
+            w = w_clear;
+          } else {
+            return;  // NaN, infinite, or nearer than near_m: says nothing.
+          }
+          if (b == nullptr) b = allocate(blockOf(vi));
+          updateTsdfIn(b, linearOf(vi), vi, sdf, w);
+        };
+        // Sub-chunks of ss^3 voxels, culled against the side planes and the chunk's reach.
+        for (int sz = 0; sz < cs; sz += ss)
+          for (int sy = 0; sy < cs; sy += ss)
+            for (int sx = 0; sx < cs; sx += ss) {
+              const Eigen::Vector3i s0 = v0 + Eigen::Vector3i(sx, sy, sz);
+              const Eigen::Vector3d sc_C =
+                  R_C_W * ((s0.cast<double>() + Eigen::Vector3d::Constant(0.5 * ss)) * r - o);
+              if (((N * sc_C + ss * sup_v).array() < 0.0).any()) continue;
+              if (sc_C.z() - ss * sup_v_z > chunk_reach || sc_C.z() + ss * sup_v_z <= 0.0) continue;
+              const Eigen::Vector3d p0_C =
+                  R_C_W * ((s0.cast<double>() + Eigen::Vector3d::Constant(0.5)) * r - o);
+              const Eigen::Vector4d d0 = N * p0_C;
+              for (int k = 0; k < ss; ++k)
+                for (int j = 0; j < ss; ++j) {
+                  Eigen::Vector3d p_C = p0_C + step_y * j + step_z * k;
+                  Eigen::Vector4d d = d0 + plane_y * j + plane_z * k;
+                  for (int i = 0; i < ss; ++i, p_C += step_x, d += plane_x) {
+                    // The voxel's cube misses the frustum.
+                    if (((d + sup_v).array() < 0.0).any() || p_C.z() <= -sup_v_z) continue;
+                    ++stats.voxels_projected;
+                    const Eigen::Vector3i vi = s0 + Eigen::Vector3i(i, j, k);
+                    const double z_v = p_C.z();
+                    if (z_v > 0.0) {
+                      const double inv_z = 1.0 / z_v;
+                      const double u = fx * p_C.x() * inv_z + cx, v = fy * p_C.y() * inv_z + cy;
+                      if (u >= 0.0 && u < w_d && v >= 0.0 && v < h_d) {
+                        update(p_C, vi, static_cast<int>(u), static_cast<int>(v), true);
+                      } else {
+                        // The voxel reaches into the frustum but its centre does not: the
+                        // border pixel nearest its projection.
+                        update(p_C, vi, std::clamp(static_cast<int>(std::floor(u)), 0, w_px - 1),
+                               std::clamp(static_cast<int>(std::floor(v)), 0, h_px - 1), false);
+                      }
+                    } else {
+                      // Around the camera itself: the principal point's pixel.
+                      update(p_C, vi, std::clamp(static_cast<int>(cx), 0, w_px - 1),
+                             std::clamp(static_cast<int>(cy), 0, h_px - 1), false);
+                    }
+                  }
+                }
+            }
+      }
+}
+
+}  // namespace ooe::mapping
