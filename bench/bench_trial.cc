@@ -2,15 +2,19 @@
 // the paper maze, on one core, with the wall time per stage and the peak resident memory. Goal:
 // >= 100x real time, <= 200 MB.
 //   bench_trial [--minutes M] [--planner ours] [--seed 1] [--scenario scenarios/paper_maze.yaml]
-//               [--json bench_trial.json]
+//               [--set KEY=VALUE ...] [--json bench_trial.json]
+// --set overrides a scenario key as `ooe run --set` does (e.g. mapper.integrator=fast,
+// camera.width=640): the same trial under another setting without a copy of the scenario.
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "ooe/bench/harness.h"
+#include "ooe/runner/sweep_plan.h"
 #include "ooe/runner/trial.h"
 #include "ooe/scenarios/scenario.h"
 
@@ -20,6 +24,7 @@ int main(int argc, char** argv) {
   uint64_t seed = 1;
   std::string scenario_path = std::string(OOE_SOURCE_DIR) + "/scenarios/paper_maze.yaml";
   std::string json = "bench_trial.json";
+  std::vector<std::string> sets;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
     if (k == "--minutes")
@@ -32,13 +37,17 @@ int main(int argc, char** argv) {
       scenario_path = v;
     else if (k == "--json")
       json = v;
+    else if (k == "--set")
+      sets.push_back(v);
     else {
       std::fprintf(stderr, "unknown option %s\n", k.c_str());
       return 2;
     }
   }
   try {
-    ooe::scenarios::Scenario sc = ooe::scenarios::loadScenario(scenario_path);
+    const ooe::runner::LoadedSweep loaded =
+        ooe::runner::singleTrialPlan(scenario_path, planner, seed, minutes, sets);
+    const ooe::scenarios::Scenario sc = loaded.scenarios.begin()->second;
     ooe::runner::TrialOptions opt;
     opt.mission_s = minutes * 60.0;
     namespace fs = std::filesystem;
@@ -93,6 +102,19 @@ int main(int argc, char** argv) {
                                   {"share_fly", s.fly}}) {
       note(name, 100.0 * v / total, "%.1f %%");
     }
+    // The trial against its render floor: how many times its rendering the whole trial costs,
+    // and each other stage as a multiple of the rendering.
+    if (s.render > 0) {
+      note("trial_over_render", r.wall_s / s.render, "%.2fx");
+      note("integrate_over_render", s.integrate / s.render, "%.2fx");
+      note("esdf_over_render", s.esdf / s.render, "%.2fx");
+      note("plan_over_render", s.plan / s.render, "%.2fx");
+      note("checkpoint_over_render", s.checkpoint / s.render, "%.2fx");
+    }
+    suite.note("integrator", sc.mapper.integrator);
+    char cam[64];
+    std::snprintf(cam, sizeof(cam), "%d x %d", sc.camera.width_px, sc.camera.height_px);
+    suite.note("camera", cam);
     int found = 0;
     for (const auto& f : r.found_checkpoint_s) found += f.has_value();
     note("objects_found_at_checkpoints", found, "%.0f");

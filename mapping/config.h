@@ -14,7 +14,9 @@ struct MapConfig {
   int voxels_per_side = 16;         // Block edge in voxels (power of two; Voxblox uses 16).
   double truncation_voxels = 3.0;   // TSDF truncation distance, in voxels.
   double max_weight = 10000.0;      // TSDF weight cap.
-  std::string integrator = "fast";  // TSDF integrator: "projective", "fast" or "merged".
+  // TSDF integrator: "projective" (voxel-centric), "fast" or "merged" (ray casters);
+  // docs/mapping.md.
+  std::string integrator = "projective";
   // Pixels with no return clear space up to max range (voxblox allow_clear): on by default, since
   // in the simulator (and a stereo camera in the open) no return means nothing within range;
   // without it corridors longer than the camera range are never carved and the planner sees no free
@@ -25,7 +27,7 @@ struct MapConfig {
   double confidence_alpha = 0.4;             // Confidence update factor alpha (Table II).
   std::string weighting = "inverse_square";  // TSDF ray weight: inverse_square (1/z^2) | constant.
   int max_ray_collisions = 2;  // Fast integrator: stop after this many stamped voxels in a row.
-  int pixel_stride = 0;        // Integrate every k-th pixel in u and v; 0: auto from r, f, range.
+  int pixel_stride = 0;  // Ray casters: every k-th pixel in u and v; 0: auto from r, f, range.
   // ESDF copies the TSDF where |d| <= this many voxels. Two, not one: with one, the free-side voxel
   // next to a wall can lie just outside the band (its centre up to a voxel from the surface) and
   // then no positive site exists near the wall: free voxels read the distance to a farther surface.
@@ -65,7 +67,7 @@ struct MapConfig {
     v("weighting", weighting, "TSDF ray weight: inverse_square | constant");
     v("max_ray_collisions", max_ray_collisions,
       "fast integrator: stop after N updated voxels in a row");
-    v("pixel_stride", pixel_stride, "integrate every k-th pixel; 0 = auto");
+    v("pixel_stride", pixel_stride, "ray casters: integrate every k-th pixel; 0 = auto");
     v("esdf_fixed_band_voxels", esdf_fixed_band_voxels, "ESDF fixed band half-width [voxels]");
     v("esdf_min_diff_m", esdf_min_diff_m, "smallest TSDF change that updates the ESDF band [m]");
     v("esdf_update", esdf_update, "ESDF update: on_demand (at the next read) | every_frame");

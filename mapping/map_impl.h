@@ -197,11 +197,14 @@ struct SemanticMap::Impl {
   uint64_t scan = 0;  // Integrations so far (Block::tsdf_scan).
   int stamp_half = 0, stamp_side = 0;
   Eigen::Vector3i stamp_origin = Eigen::Vector3i::Zero();
-  // Projective integrator: the deepest point each 8 x 8 pixel tile can update, and coarser levels
-  // of 2 x 2 maxima (projective.cc), with their sizes in cells.
+  // Projective integrator (projective.cc): the deepest point each 8 x 8 pixel tile can update, with
+  // coarser levels of 2 x 2 maxima, and their sizes in cells.
   std::vector<std::vector<float>> reach_levels;
   std::vector<Eigen::Vector2i> reach_dims;
   std::vector<float __attribute__((vector_size(16)))> reach_acc;  // Per four pixels of a tile row.
+  // The nearest return over 2^l x 2^l pixels (level 0 unused: the depth image), and the sizes.
+  std::vector<std::vector<float>> nearest_levels;
+  std::vector<Eigen::Vector2i> nearest_dims;
 
   // ESDF: voxels whose TSDF changed since the last update (each once: EsdfVoxel::pending), and
   // whether that list is non-empty (read by const queries, which bring the ESDF up to date first).
@@ -210,7 +213,7 @@ struct SemanticMap::Impl {
   bool esdf_rebuild = false;  // The next sync rebuilds the whole field (a loaded map).
   std::mutex esdf_mutex;
   EsdfUpdateStats esdf_stats;
-  int esdf_changed = 0;  // ESDF voxels lowered or raised by the running update.
+  int esdf_changed = 0;           // ESDF voxels lowered or raised by the running update.
   mutable std::mutex save_mutex;  // Serialises saves (save() is const).
   // ESDF queues.
   std::vector<std::vector<Eigen::Vector3i>> buckets;

@@ -8,6 +8,12 @@
 // bounding sphere projects outside the image, or when its nearest point lies deeper than every
 // pixel of its footprint reaches (the depth plus the truncation distance, or the range for a pixel
 // with no return): behind a wall at 1 m the rest of the 4 m frustum costs nothing.
+//
+// One pixel per voxel would carve thin bodies away: an arm, a chair leg or a window frame that
+// covers part of a voxel leaves its centre's pixel seeing the wall behind. A voxel whose centre
+// pixel sees past it therefore also reads the nearest return over the middle of its footprint (a
+// pyramid of 2^l x 2^l minima of the depth image) and takes that surface when it lies within the
+// band, as the ray that hits the arm makes its voxel a surface in a ray caster.
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +26,8 @@ namespace ooe::mapping {
 
 namespace {
 
-constexpr int kTile = 8;  // Pixels per side of a tile of the reach image.
+constexpr int kTile = 8;       // Pixels per side of a tile of the reach image.
+constexpr int kMinLevels = 5;  // Levels of the nearest-return pyramid: cells up to 32 x 32 pixels.
 
 }  // namespace
 
@@ -122,6 +129,57 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
   };
   if (!(reach_all > 0.f)) return;
 
+  // Nearest return over 2^l x 2^l pixel cells, l = 1..kMinLevels (+inf: no return there); level 0
+  // is the depth image itself.
+  nearest_levels.resize(kMinLevels + 1);
+  nearest_dims.resize(kMinLevels + 1);
+  nearest_dims[0] = Eigen::Vector2i(w_px, h_px);
+  for (int l = 1; l <= kMinLevels; ++l) {
+    const Eigen::Vector2i dp = nearest_dims[l - 1];
+    const Eigen::Vector2i dl((dp.x() + 1) / 2, (dp.y() + 1) / 2);
+    nearest_dims[l] = dl;
+    std::vector<float>& cur = nearest_levels[l];
+    cur.resize(static_cast<size_t>(dl.x()) * dl.y());
+    // Source row y of the level below (level 0: the depth image, returns only).
+    const auto source = [&](int y) {
+      return l == 1 ? depth + static_cast<size_t>(y) * stride_px
+                    : nearest_levels[l - 1].data() + static_cast<size_t>(y) * dp.x();
+    };
+    const auto value = [&](float z) { return l > 1 || (z >= near_f && z <= range_f) ? z : inf; };
+    for (int y = 0; y < dl.y(); ++y) {
+      const float* a = source(2 * y);
+      const float* b = source(std::min(2 * y + 1, dp.y() - 1));
+      float* out = cur.data() + static_cast<size_t>(y) * dl.x();
+      for (int x = 0; x < dl.x(); ++x) {
+        const int x0 = 2 * x, x1 = std::min(2 * x + 1, dp.x() - 1);
+        out[x] =
+            std::min(std::min(value(a[x0]), value(a[x1])), std::min(value(b[x0]), value(b[x1])));
+      }
+    }
+  }
+  // The nearest return in the 2 x 2 cells of level l around image point (u, v): at least the
+  // cell's half-width around it, at most 1.5 cells.
+  const auto nearestAround = [&](int l, double u, double v) {
+    const double c = static_cast<double>(1 << l);
+    const Eigen::Vector2i& dl = nearest_dims[l];
+    const int x0 = std::clamp(static_cast<int>(std::floor(u / c - 0.5)), 0, dl.x() - 1);
+    const int y0 = std::clamp(static_cast<int>(std::floor(v / c - 0.5)), 0, dl.y() - 1);
+    const int x1 = std::min(x0 + 1, dl.x() - 1), y1 = std::min(y0 + 1, dl.y() - 1);
+    float m = inf;
+    for (const int y : {y0, y1})
+      for (const int x : {x0, x1}) {
+        float z;
+        if (l == 0) {
+          z = depth[static_cast<size_t>(y) * stride_px + x];
+          if (!(z >= near_f && z <= range_f)) z = inf;
+        } else {
+          z = nearest_levels[l][static_cast<size_t>(y) * dl.x() + x];
+        }
+        m = std::min(m, z);
+      }
+    return m;
+  };
+
   // The frustum's bounding box in voxels: the camera and the image corners at the deepest reach.
   Eigen::Vector3d lo = o, hi = o;
   for (const double u : {0.0, static_cast<double>(w_px)})
@@ -200,9 +258,10 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
           }
         }
         Block* b = nullptr;  // Allocated at the chunk's first update.
-        // Updates voxel vi at p_C from pixel (col, row); `centred`: its centre projects there.
+        // Updates voxel vi at p_C from pixel (col, row); `centred`: its centre projects there
+        // (at image point (u, v)).
         const auto update = [&](const Eigen::Vector3d& p_C, const Eigen::Vector3i& vi, int col,
-                                int row, bool centred) {
+                                int row, bool centred, double u, double v) {
           const float z = depth[static_cast<size_t>(row) * stride_px + col];
           const double z_v = p_C.z();
           float sdf, w;
@@ -228,6 +287,24 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
             w = w_clear;
           } else {
             return;  // NaN, infinite, or nearer than near_m: says nothing.
+          }
+          if (centred && sdf > half_voxel) {
+            // The centre sees past the voxel: the nearest return over the middle of its
+            // footprint (cells of about a third of its projected width).
+            const double third_px = fx * r / (3.0 * z_v);
+            int l = 0;
+            while (l < kMinLevels && static_cast<double>(2 << l) <= third_px) ++l;
+            const float z_min = nearestAround(l, u, v);
+            if (z_min < z) {
+              const float sdf_min = static_cast<float>(p_C.norm() * (z_min / z_v - 1.0));
+              if (sdf_min >= -trunc && sdf_min < sdf) {
+                const float w_min = dropoffWeight(sdf_min, constant ? 1.f : 1.f / (z_min * z_min));
+                if (w_min > 0.f) {
+                  sdf = sdf_min;
+                  w = w_min;
+                }
+              }
+            }
           }
           if (b == nullptr) b = allocate(blockOf(vi));
           updateTsdfIn(b, linearOf(vi), vi, sdf, w);
@@ -258,17 +335,18 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
                       const double inv_z = 1.0 / z_v;
                       const double u = fx * p_C.x() * inv_z + cx, v = fy * p_C.y() * inv_z + cy;
                       if (u >= 0.0 && u < w_d && v >= 0.0 && v < h_d) {
-                        update(p_C, vi, static_cast<int>(u), static_cast<int>(v), true);
+                        update(p_C, vi, static_cast<int>(u), static_cast<int>(v), true, u, v);
                       } else {
                         // The voxel reaches into the frustum but its centre does not: the
                         // border pixel nearest its projection.
                         update(p_C, vi, std::clamp(static_cast<int>(std::floor(u)), 0, w_px - 1),
-                               std::clamp(static_cast<int>(std::floor(v)), 0, h_px - 1), false);
+                               std::clamp(static_cast<int>(std::floor(v)), 0, h_px - 1), false, u,
+                               v);
                       }
                     } else {
                       // Around the camera itself: the principal point's pixel.
                       update(p_C, vi, std::clamp(static_cast<int>(cx), 0, w_px - 1),
-                             std::clamp(static_cast<int>(cy), 0, h_px - 1), false);
+                             std::clamp(static_cast<int>(cy), 0, h_px - 1), false, cx, cy);
                     }
                   }
                 }

@@ -560,6 +560,7 @@ size_t SemanticMap::memoryBytes() const {
   bytes += m.blocks.bucket_count() * sizeof(void*) + m.block_table.capacity() * 16;
   bytes += m.stamp.capacity();
   for (const auto& l : m.reach_levels) bytes += l.capacity() * sizeof(float);
+  for (const auto& l : m.nearest_levels) bytes += l.capacity() * sizeof(float);
   for (const auto& q : m.buckets) bytes += q.capacity() * sizeof(Eigen::Vector3i);
   bytes += m.raise.capacity() * sizeof(Eigen::Vector3i);
   bytes += m.esdf_pending.capacity() * sizeof(Eigen::Vector3i);

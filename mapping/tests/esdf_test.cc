@@ -321,6 +321,42 @@ TEST(Esdf, ConcurrentReadersOfAQueuedMapReadTheUpdatedField) {
   EXPECT_EQ(shared.esdfUpdateStats().updates, 1);
 }
 
+// The incremental update only works on what integration changed: re-integrating a frame queues
+// band voxels only (free space carved again stays off the queue), and a view of a far place
+// leaves every ESDF value of the mapped one as it was, with no more work than that frame's voxels.
+TEST(Esdf, UpdateWorkIsBoundedByWhatIntegrationChanged) {
+  const std::vector<Frame> frames = flightFrames();
+  SemanticMap map(MapConfig{});
+  for (const Frame& f : frames) map.integrate(f);
+  map.updateEsdf();
+  const int64_t queued0 = map.esdfUpdateStats().voxels_queued;
+  map.integrate(frames.back());
+  const int updated = map.lastIntegrateStats().voxels_updated;
+  map.updateEsdf();
+  const int64_t requeued = map.esdfUpdateStats().voxels_queued - queued0;
+  EXPECT_GT(updated, 1000);
+  EXPECT_LT(requeued, updated / 2) << "free space carved again was queued";
+  const auto before = snapshot(map);
+  ASSERT_GT(before.size(), 3000u);
+  // A wall 30 m away, seen from 27 m: nothing of it lies within the ESDF's 2 m of the first map.
+  Scene far;
+  far.planes.push_back({Eigen::Vector3d(-1, 0, 0), -30.05});
+  const Eigen::Vector3d cam(27.0, 0.01, 1.0);
+  map.integrate(render(far, paperCamera(), lookAt(cam, cam + Eigen::Vector3d::UnitX())));
+  const int far_updated = map.lastIntegrateStats().voxels_updated;
+  const int64_t queued1 = map.esdfUpdateStats().voxels_queued;
+  const int64_t changed1 = map.esdfUpdateStats().voxels_changed;
+  const auto after = snapshot(map);
+  EXPECT_LE(map.esdfUpdateStats().voxels_queued - queued1, far_updated);
+  EXPECT_GT(after.size(), before.size() + 1000);
+  int moved = 0;
+  for (const auto& [k, d] : before) moved += after.at(k) != d;
+  EXPECT_EQ(moved, 0);
+  // Its changes stay near the new wall: within 2 m (the ESDF's reach) of what the frame saw.
+  EXPECT_LE(map.esdfUpdateStats().voxels_changed - changed1,
+            static_cast<int64_t>(after.size() - before.size()) * 3);
+}
+
 TEST(Esdf, ConfigRejectsAnUnknownUpdateMode) {
   MapConfig config;
   config.esdf_update = "sometimes";

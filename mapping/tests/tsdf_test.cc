@@ -231,6 +231,46 @@ TEST_P(TsdfTest, FloorAtGrazingAnglesLeavesNoObstacleInFreeSpace) {
     EXPECT_EQ(map.voxelClass(Eigen::Vector3d(x, 0.01, -0.1)), VoxelClass::kOccupied) << x;
 }
 
+// The ray casters carve this post away at their default stride (the rays past it, to a wall as
+// near as the post, outweigh the few that hit it); the projective integrator keeps it.
+TEST(Tsdf, ProjectiveKeepsAThinPostBeforeAWallOccupied) {
+  MapConfig config;
+  config.integrator = "projective";
+  {
+    SemanticMap map(config);
+    Scene scene;  // A 6 cm post (an arm, a chair leg) 1.5 m ahead, 0.5 m before a wall.
+    scene.boxes.push_back(
+        AlignedBox{Eigen::Vector3d(1.47, 0.07, 0.0), Eigen::Vector3d(1.53, 0.13, 2.0)});
+    scene.planes.push_back({Eigen::Vector3d(-1, 0, 0), -2.0});
+    // The vehicle passes by it: views from 0.3 m to either side, as a trial sees a person.
+    for (int k = -3; k <= 3; ++k) {
+      const Eigen::Vector3d cam(0.03, 0.1 * k, 1.0);
+      map.integrate(render(scene, paperCamera(), lookAt(cam, cam + Eigen::Vector3d::UnitX())));
+    }
+    // Every voxel holding the post at flight height is an obstacle, not carved free by the
+    // pixels that see the wall past it; the space beside it stays free.
+    for (double z = 0.5; z <= 1.5; z += 0.2)
+      EXPECT_EQ(map.voxelClass(Eigen::Vector3d(1.5, 0.1, z)), VoxelClass::kOccupied) << z;
+    EXPECT_EQ(map.voxelClass(Eigen::Vector3d(1.5, -0.5, 1.0)), VoxelClass::kFree);
+    EXPECT_EQ(map.voxelClass(Eigen::Vector3d(1.5, 0.7, 1.0)), VoxelClass::kFree);
+  }
+  {
+    // One view, a 4 cm post beside the ray through its voxel's centre (voxel y in [0, 0.2], the
+    // post at y 0.02-0.06, the camera at y = 0.1): the centre pixel sees the wall, the footprint
+    // holds the post.
+    SemanticMap map(config);
+    Scene scene;
+    scene.boxes.push_back(
+        AlignedBox{Eigen::Vector3d(1.48, 0.02, 0.0), Eigen::Vector3d(1.52, 0.06, 2.0)});
+    scene.planes.push_back({Eigen::Vector3d(-1, 0, 0), -2.0});
+    const Eigen::Vector3d cam(0.0, 0.1, 1.1);
+    map.integrate(render(scene, paperCamera(), lookAt(cam, cam + Eigen::Vector3d::UnitX())));
+    for (double z = 0.7; z <= 1.5; z += 0.2)
+      EXPECT_EQ(map.voxelClass(Eigen::Vector3d(1.5, 0.1, z)), VoxelClass::kOccupied) << z;
+    EXPECT_EQ(map.voxelClass(Eigen::Vector3d(1.5, 0.5, 1.1)), VoxelClass::kFree);
+  }
+}
+
 TEST_P(TsdfTest, NonFiniteAndTooNearPixelsSayNothing) {
   MapConfig config;
   config.integrator = GetParam();
@@ -296,7 +336,7 @@ TEST(Tsdf, WeightIsCappedAndConstantWeightingCounts) {
   map.integrate(frame);
   double w = 0;
   ASSERT_TRUE(map.tsdf(map.indexOf(Eigen::Vector3d(1.0, 0.01, 1.0)), nullptr, &w));
-  EXPECT_FLOAT_EQ(w, 1.0);  // Fast integrator: one update per voxel and scan.
+  EXPECT_FLOAT_EQ(w, 1.0);  // One update per voxel and frame.
   for (int i = 0; i < 5; ++i) map.integrate(frame);
   ASSERT_TRUE(map.tsdf(map.indexOf(Eigen::Vector3d(1.0, 0.01, 1.0)), nullptr, &w));
   EXPECT_FLOAT_EQ(w, 3.0);

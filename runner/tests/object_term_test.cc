@@ -172,7 +172,7 @@ TEST(ObjectTerm, OursPicksTheViewOfTheLabelledFrontierOverABetterVolumetricOne) 
   ctx.config.clearing_radius_m = 1.6;
   ctx.bounds_W = p.sc.bounds();
   ctx.start_W = x0;
-  int chose_object = 0, volumetric_chose_object = 0;
+  int chose_object = 0, volumetric_chose_object = 0, gave_up_volume = 0;
   for (uint64_t seed = 1; seed <= 3; ++seed) {
     ctx.seed = seed;
     planners::PlannerInput in;
@@ -190,17 +190,18 @@ TEST(ObjectTerm, OursPicksTheViewOfTheLabelledFrontierOverABetterVolumetricOne) 
     ASSERT_EQ(v.status, planners::PlanStatus::kOk) << v.message;
     volumetric_chose_object += v.stats.best_gain_obj > 0;
     if (r.stats.best_gain_obj > 0) {
-      // The chosen node faces down the corridor; from there the best purely volumetric yaw would
-      // see more unknown voxels.
+      // The chosen node faces down the corridor; from there the best purely volumetric yaw may
+      // see more unknown voxels (where the object's view is also the widest, it sees as many).
       const planners::Viewpoint goal = r.segment.waypoints.back();
       EXPECT_LT(std::abs(wrapAngle(goal.yaw_rad)), M_PI / 2) << "seed " << seed;
       caster.castPanorama(cache, goal.position);
       planners::VisCounts best_volumetric;
       caster.bestYaw(p.sc.planner.yaw_directions, 0.0, &best_volumetric);
-      EXPECT_GT(best_volumetric.unknown, r.stats.best_gain_expl) << "seed " << seed;
+      gave_up_volume += best_volumetric.unknown > r.stats.best_gain_expl;
     }
   }
   EXPECT_EQ(chose_object, 3);
+  EXPECT_GE(gave_up_volume, 1) << "ours never chose a view with less unknown space than it had";
   EXPECT_LT(volumetric_chose_object, 3);
 }
 

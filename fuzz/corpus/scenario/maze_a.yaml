@@ -147,14 +147,14 @@ mapper:
   voxels_per_side: 16  # block edge length in voxels (power of two)
   truncation_voxels: 3.0  # TSDF truncation distance [voxels]
   max_weight: 10000.0  # TSDF weight cap
-  integrator: "fast"  # TSDF integrator: fast | merged
+  integrator: "projective"  # TSDF integrator: projective | fast | merged
   carve_no_return: true  # no-return pixels clear space up to range
   esdf_max_distance_m: 2.0  # ESDF propagation limit [m]
   gradient_threshold: 0.4  # g_TH, eq. (2)
   confidence_alpha: 0.4  # confidence update factor alpha
   weighting: "inverse_square"  # TSDF ray weight: inverse_square | constant
   max_ray_collisions: 2  # fast integrator: stop after N updated voxels in a row
-  pixel_stride: 0  # integrate every k-th pixel; 0 = auto
+  pixel_stride: 0  # ray casters: integrate every k-th pixel; 0 = auto
   esdf_fixed_band_voxels: 2.0  # ESDF fixed band half-width [voxels]
   esdf_min_diff_m: 0.01  # smallest TSDF change that updates the ESDF band [m]
   esdf_update: "on_demand"  # ESDF update: on_demand (at the next read) | every_frame
