@@ -21,6 +21,7 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "ooe/bench/harness.h"
@@ -47,6 +48,22 @@ double rayBox(const AlignedBox& b, const Eigen::Vector3d& o, const Eigen::Vector
     if (t0 > t1) return 1e30;
   }
   return t0 > 0 ? t0 : 1e30;
+}
+
+// Signed distance from p to the union of the boxes (negative inside one).
+double boxesDistance(const std::vector<AlignedBox>& boxes, const Eigen::Vector3d& p) {
+  double best = 1e30;
+  for (const AlignedBox& b : boxes) {
+    const Eigen::Vector3d q = (p - b.min).cwiseMin(b.max - p);  // > 0 inside, per axis.
+    double d;
+    if ((q.array() >= 0).all()) {
+      d = -q.minCoeff();
+    } else {
+      d = (p - p.cwiseMax(b.min).cwiseMin(b.max)).norm();
+    }
+    best = std::min(best, d);
+  }
+  return best;
 }
 
 // Depth frame of the boxes seen from T_W_C (boxes culled to the camera's range first).
@@ -202,6 +219,59 @@ int main(int argc, char** argv) {
   suite.addSamples("tour_tsdf_only_wall", tsdf_ms, {.unit = "frame"});
   suite.addSamples("tour_esdf_only_wall", esdf_ms, {.unit = "frame"});
   const double rss_after = ooe::bench::peakRssMiB();
+
+  // 1a. Where the integrators disagree: the tour through a projective and a fast map, every voxel
+  // either observed compared by class, the disagreements binned by their true distance to the
+  // maze (the boxes' signed distance) and judged against it (occupied iff within r/2 of a wall
+  // or inside one; free iff farther).
+  {
+    ooe::mapping::MapConfig pc = config, fc = config;
+    pc.integrator = "projective";
+    fc.integrator = "fast";
+    pc.esdf_update = fc.esdf_update = "on_demand";
+    ooe::mapping::SemanticMap proj(pc), fast(fc);
+    for (const Transformation& T : poses) {
+      const Frame f = renderBoxes(boxes, cam, T);
+      proj.integrate(f);
+      fast.integrate(f);
+    }
+    std::vector<ooe::mapping::VoxelIndex> all = proj.observedVoxels();
+    const std::vector<ooe::mapping::VoxelIndex> more = fast.observedVoxels();
+    all.insert(all.end(), more.begin(), more.end());
+    std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) {
+      return std::tie(a.z(), a.y(), a.x()) < std::tie(b.z(), b.y(), b.x());
+    });
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    const double r = config.voxel_size_m;
+    long differ = 0, occupancy_differ = 0, near_wall = 0, proj_right = 0, fast_right = 0;
+    long only_proj = 0, only_fast = 0;
+    for (const ooe::mapping::VoxelIndex& v : all) {
+      const ooe::mapping::VoxelClass a = proj.voxelClass(v), b = fast.voxelClass(v);
+      if (a == b) continue;
+      ++differ;
+      only_proj += b == ooe::mapping::VoxelClass::kUnknown;
+      only_fast += a == ooe::mapping::VoxelClass::kUnknown;
+      if (a == ooe::mapping::VoxelClass::kUnknown || b == ooe::mapping::VoxelClass::kUnknown)
+        continue;
+      ++occupancy_differ;
+      const double d = boxesDistance(boxes, proj.centerOf(v));
+      near_wall += std::abs(d) <= 1.5 * r;
+      const bool truly_occupied = d <= 0.5 * r;
+      proj_right += (a == ooe::mapping::VoxelClass::kOccupied) == truly_occupied;
+      fast_right += (b == ooe::mapping::VoxelClass::kOccupied) == truly_occupied;
+    }
+    std::snprintf(
+        buf_note, sizeof(buf_note),
+        "%zu observed by either; %ld differ: %ld seen by projective only, %ld by fast only",
+        all.size(), differ, only_proj, only_fast);
+    suite.note("integrators_disagree", buf_note);
+    std::snprintf(buf_note, sizeof(buf_note),
+                  "%ld (%.2f %%); %ld of them within 1.5 r of a wall; right by the boxes: "
+                  "projective %ld, fast %ld",
+                  occupancy_differ, 100.0 * occupancy_differ / std::max<size_t>(all.size(), 1),
+                  near_wall, proj_right, fast_right);
+    suite.note("integrators_occupied_vs_free", buf_note);
+  }
 
   // 1b. The same tour with the ESDF on demand (the default), brought up to date every 20 frames
   // (2 s at 10 Hz: about how often a trial plans). Per-frame cost = the updates' total / frames.

@@ -201,7 +201,8 @@ struct SemanticMap::Impl {
   // coarser levels of 2 x 2 maxima, and their sizes in cells.
   std::vector<std::vector<float>> reach_levels;
   std::vector<Eigen::Vector2i> reach_dims;
-  std::vector<float __attribute__((vector_size(16)))> reach_acc;  // Per four pixels of a tile row.
+  std::vector<float> reach_half, reach_quarter;  // Reach over 2 x 2 and 4 x 4 pixels.
+  std::vector<float> row_reach, row_near;        // Two rows' maximum reach and nearest return.
   // The nearest return over 2^l x 2^l pixels (level 0 unused: the depth image), and the sizes.
   std::vector<std::vector<float>> nearest_levels;
   std::vector<Eigen::Vector2i> nearest_dims;

@@ -48,53 +48,100 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
   stats.pixel_stride = 1;
   ++scan;
 
-  // Reach of each tile along the optical axis: no voxel deeper than this can be updated from any
-  // of its pixels (a return at z updates up to z + trunc along its ray, so at most that in z; a
-  // pixel without a return clears up to the range). -inf: nothing in the tile says anything (NaN
-  // or infinite depths are sensor faults, returns nearer than near_m say nothing). Branch-free, so
-  // that the compiler vectorizes it: it reads every pixel.
+  // Two pyramids of the depth image, from one pass over its pixels (four at a time: GCC/Clang
+  // vector extension, SSE2 on x86-64) into 2 x 2 cells, then 2 x 2 reductions:
+  // - reach: how deep along the optical axis a voxel can be and still be updated from a cell's
+  //   pixels (a return at z updates up to z + trunc along its ray, so at most that in z; a pixel
+  //   without a return clears up to the range); maxima, from 8 x 8-pixel tiles up;
+  // - nearest: the nearest return of a cell (+inf: none), cells of 2^l x 2^l, l = 1..kMinLevels.
+  // -inf reach / +inf nearest: nothing in the cell says anything (NaN or infinite depths are
+  // sensor faults, returns nearer than near_m say nothing).
   constexpr float kNone = -std::numeric_limits<float>::infinity();
   const float range_f = static_cast<float>(range), near_f = static_cast<float>(near);
   const float clear_reach = carve ? range_f : kNone;
   const float inf = std::numeric_limits<float>::infinity();
-  const int tiles_x = (w_px + kTile - 1) / kTile, tiles_y = (h_px + kTile - 1) / kTile;
-  reach_levels.resize(1);
-  reach_dims.assign(1, Eigen::Vector2i(tiles_x, tiles_y));
-  std::vector<float>& tiles = reach_levels[0];
-  tiles.assign(static_cast<size_t>(tiles_x) * tiles_y, kNone);
-  // Four pixels at a time (GCC/Clang vector extension; SSE2 on x86-64), accumulated down the
-  // eight rows of a tile row and reduced once per tile.
-  using Float4 = float __attribute__((vector_size(16)));
-  const Float4 v_near = near_f - Float4{}, v_range = range_f - Float4{}, v_inf = inf - Float4{},
-               v_trunc = trunc - Float4{}, v_clear = clear_reach - Float4{},
-               v_none = kNone - Float4{}, v_zero = Float4{};
-  const int groups = w_px / 4;  // Whole groups of four; the rest of a row goes pixel by pixel.
-  std::vector<Float4>& acc = reach_acc;
-  for (int ty = 0; ty < tiles_y; ++ty) {
-    acc.assign(static_cast<size_t>(groups), v_none);
-    float* t_row = tiles.data() + static_cast<size_t>(ty) * tiles_x;
-    for (int row = ty * kTile; row < std::min((ty + 1) * kTile, h_px); ++row) {
-      const float* d = depth + static_cast<size_t>(row) * stride_px;
+  const Eigen::Vector2i d1((w_px + 1) / 2, (h_px + 1) / 2);
+  nearest_levels.resize(kMinLevels + 1);
+  nearest_dims.resize(kMinLevels + 1);
+  nearest_dims[0] = Eigen::Vector2i(w_px, h_px);
+  nearest_dims[1] = d1;
+  std::vector<float>& near1 = nearest_levels[1];
+  std::vector<float>& reach1 = reach_half;
+  near1.resize(static_cast<size_t>(d1.x()) * d1.y());
+  reach1.resize(near1.size());
+  {
+    using Float4 = float __attribute__((vector_size(16)));
+    const Float4 v_near = near_f - Float4{}, v_range = range_f - Float4{}, v_inf = inf - Float4{},
+                 v_trunc = trunc - Float4{}, v_clear = clear_reach - Float4{},
+                 v_none = kNone - Float4{}, v_zero = Float4{};
+    const int groups = w_px / 4;  // Whole groups of four; the rest of a row goes pixel by pixel.
+    row_reach.resize(static_cast<size_t>(w_px));
+    row_near.resize(static_cast<size_t>(w_px));
+    for (int y = 0; y < d1.y(); ++y) {
+      const float* ra = depth + static_cast<size_t>(2 * y) * stride_px;
+      const float* rb = depth + static_cast<size_t>(std::min(2 * y + 1, h_px - 1)) * stride_px;
+      // The two rows' maximum reach and nearest return per column.
       for (int g = 0; g < groups; ++g) {
-        Float4 z;
-        std::memcpy(&z, d + 4 * g, sizeof(z));
-        const Float4 ret = (z >= v_near) & (z <= v_range) ? z + v_trunc : v_none;
-        const Float4 val = (z <= v_zero) | ((z > v_range) & (z < v_inf)) ? v_clear : ret;
-        acc[g] = val > acc[g] ? val : acc[g];
+        Float4 za, zb;
+        std::memcpy(&za, ra + 4 * g, sizeof(za));
+        std::memcpy(&zb, rb + 4 * g, sizeof(zb));
+        const auto ret_a = (za >= v_near) & (za <= v_range);
+        const auto ret_b = (zb >= v_near) & (zb <= v_range);
+        const Float4 reach_a = (za <= v_zero) | ((za > v_range) & (za < v_inf))
+                                   ? v_clear
+                                   : (ret_a ? za + v_trunc : v_none);
+        const Float4 reach_b = (zb <= v_zero) | ((zb > v_range) & (zb < v_inf))
+                                   ? v_clear
+                                   : (ret_b ? zb + v_trunc : v_none);
+        const Float4 near_a = ret_a ? za : v_inf, near_b = ret_b ? zb : v_inf;
+        const Float4 reach_ab = reach_a > reach_b ? reach_a : reach_b;
+        const Float4 near_ab = near_a < near_b ? near_a : near_b;
+        std::memcpy(row_reach.data() + 4 * g, &reach_ab, sizeof(reach_ab));
+        std::memcpy(row_near.data() + 4 * g, &near_ab, sizeof(near_ab));
       }
-      for (int col = 4 * groups; col < w_px; ++col) {
-        const float z = d[col];
-        const bool ret = z >= near_f && z <= range_f;
-        const bool none = z <= 0.f || (z > range_f && z < inf);
-        float& t = t_row[col / kTile];
-        t = std::max(t, ret ? z + trunc : (none ? clear_reach : kNone));
+      for (int x = 4 * groups; x < w_px; ++x) {
+        float rr = kNone, nn = inf;
+        for (const float z : {ra[x], rb[x]}) {
+          const bool ret = z >= near_f && z <= range_f;
+          const bool none = z <= 0.f || (z > range_f && z < inf);
+          rr = std::max(rr, none ? clear_reach : (ret ? z + trunc : kNone));
+          nn = std::min(nn, ret ? z : inf);
+        }
+        row_reach[x] = rr;
+        row_near[x] = nn;
       }
-    }
-    for (int g = 0; g < groups; ++g) {
-      float& t = t_row[4 * g / kTile];
-      for (int k = 0; k < 4; ++k) t = std::max(t, acc[g][k]);
+      float* out_r = reach1.data() + static_cast<size_t>(y) * d1.x();
+      float* out_n = near1.data() + static_cast<size_t>(y) * d1.x();
+      for (int x = 0; x < d1.x(); ++x) {
+        const int x0 = 2 * x, x1 = std::min(2 * x + 1, w_px - 1);
+        out_r[x] = std::max(row_reach[x0], row_reach[x1]);
+        out_n[x] = std::min(row_near[x0], row_near[x1]);
+      }
     }
   }
+  // 2 x 2 reductions of a level of size dp (max or min).
+  const auto reduce = [](const std::vector<float>& src, const Eigen::Vector2i& dp, bool take_max,
+                         std::vector<float>* dst) {
+    const Eigen::Vector2i dn((dp.x() + 1) / 2, (dp.y() + 1) / 2);
+    dst->resize(static_cast<size_t>(dn.x()) * dn.y());
+    for (int y = 0; y < dn.y(); ++y) {
+      const float* a = src.data() + static_cast<size_t>(2 * y) * dp.x();
+      const float* b = src.data() + static_cast<size_t>(std::min(2 * y + 1, dp.y() - 1)) * dp.x();
+      float* out = dst->data() + static_cast<size_t>(y) * dn.x();
+      for (int x = 0; x < dn.x(); ++x) {
+        const int x0 = 2 * x, x1 = std::min(2 * x + 1, dp.x() - 1);
+        out[x] = take_max ? std::max(std::max(a[x0], a[x1]), std::max(b[x0], b[x1]))
+                          : std::min(std::min(a[x0], a[x1]), std::min(b[x0], b[x1]));
+      }
+    }
+    return dn;
+  };
+  for (int l = 2; l <= kMinLevels; ++l)
+    nearest_dims[l] = reduce(nearest_levels[l - 1], nearest_dims[l - 1], false, &nearest_levels[l]);
+  // Reach: 4 x 4 then 8 x 8 pixels (the tiles, reach level 0).
+  const Eigen::Vector2i d2 = reduce(reach1, d1, true, &reach_quarter);
+  reach_levels.resize(1);
+  reach_dims.assign(1, reduce(reach_quarter, d2, true, &reach_levels[0]));
   // Coarser levels (2 x 2 maxima) for chunks that cover much of the image.
   while (reach_dims.back().x() > 2 || reach_dims.back().y() > 2) {
     const Eigen::Vector2i dl = reach_dims.back();
@@ -129,34 +176,6 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
   };
   if (!(reach_all > 0.f)) return;
 
-  // Nearest return over 2^l x 2^l pixel cells, l = 1..kMinLevels (+inf: no return there); level 0
-  // is the depth image itself.
-  nearest_levels.resize(kMinLevels + 1);
-  nearest_dims.resize(kMinLevels + 1);
-  nearest_dims[0] = Eigen::Vector2i(w_px, h_px);
-  for (int l = 1; l <= kMinLevels; ++l) {
-    const Eigen::Vector2i dp = nearest_dims[l - 1];
-    const Eigen::Vector2i dl((dp.x() + 1) / 2, (dp.y() + 1) / 2);
-    nearest_dims[l] = dl;
-    std::vector<float>& cur = nearest_levels[l];
-    cur.resize(static_cast<size_t>(dl.x()) * dl.y());
-    // Source row y of the level below (level 0: the depth image, returns only).
-    const auto source = [&](int y) {
-      return l == 1 ? depth + static_cast<size_t>(y) * stride_px
-                    : nearest_levels[l - 1].data() + static_cast<size_t>(y) * dp.x();
-    };
-    const auto value = [&](float z) { return l > 1 || (z >= near_f && z <= range_f) ? z : inf; };
-    for (int y = 0; y < dl.y(); ++y) {
-      const float* a = source(2 * y);
-      const float* b = source(std::min(2 * y + 1, dp.y() - 1));
-      float* out = cur.data() + static_cast<size_t>(y) * dl.x();
-      for (int x = 0; x < dl.x(); ++x) {
-        const int x0 = 2 * x, x1 = std::min(2 * x + 1, dp.x() - 1);
-        out[x] =
-            std::min(std::min(value(a[x0]), value(a[x1])), std::min(value(b[x0]), value(b[x1])));
-      }
-    }
-  }
   // The nearest return in the 2 x 2 cells of level l around image point (u, v): at least the
   // cell's half-width around it, at most 1.5 cells.
   const auto nearestAround = [&](int l, double u, double v) {
