@@ -10,10 +10,10 @@ namespace ooe::mapping {
 inline constexpr int kMaxWavefrontSeedPixels = 9;
 
 struct MapConfig {
-  double voxel_size_m = 0.2;        // Voxel size r (Table I), in [0.01, 5] m.
-  int voxels_per_side = 16;         // Block edge in voxels (power of two; Voxblox uses 16).
-  double truncation_voxels = 3.0;   // TSDF truncation distance, in voxels.
-  double max_weight = 10000.0;      // TSDF weight cap.
+  double voxel_size_m = 0.2;       // Voxel size r (Table I), in [0.01, 5] m.
+  int voxels_per_side = 16;        // Block edge in voxels (power of two; Voxblox uses 16).
+  double truncation_voxels = 3.0;  // TSDF truncation distance, in voxels.
+  double max_weight = 10000.0;     // TSDF weight cap.
   // TSDF integrator: "projective" (voxel-centric), "fast" or "merged" (ray casters);
   // docs/mapping.md.
   std::string integrator = "projective";

@@ -4,10 +4,11 @@
 // and visits most voxels many times; here each voxel costs one projection and one depth read, and
 // free space and the truncation band come out of the same loop.
 //
-// The voxels are visited in chunks of up to 4^3 that lie in one block. A chunk is skipped when its
-// bounding sphere projects outside the image, or when its nearest point lies deeper than every
-// pixel of its footprint reaches (the depth plus the truncation distance, or the range for a pixel
-// with no return): behind a wall at 1 m the rest of the 4 m frustum costs nothing.
+// The voxels are visited in chunks of up to 4^3 that lie in one block, and their 2^3 sub-chunks. A
+// chunk is skipped when it lies off the frustum's side planes, projects outside the image, or lies
+// deeper than every pixel of its footprint reaches (the depth plus the truncation distance, or the
+// range for a pixel with no return): behind a wall at 1 m the rest of the 4 m frustum costs
+// nothing.
 //
 // One pixel per voxel would carve thin bodies away: an arm, a chair leg or a window frame that
 // covers part of a voxel leaves its centre's pixel seeing the wall behind. A voxel whose centre
