@@ -271,6 +271,60 @@ TEST(Tsdf, ProjectiveKeepsAThinPostBeforeAWallOccupied) {
   }
 }
 
+// A window in a wall, its sill's top at 0.5 m, approached at flight height: the sill's top is seen
+// at grazing angles, and the rays that pass over it into the open carve a ray caster's voxel on the
+// sill's top free (the voxel row under it stays occupied: the obstacle reads half a voxel lower,
+// and a vehicle of 0.4 m radius passing at 0.9 m grazes it). The projective integrator keeps it.
+TEST(Tsdf, ProjectiveKeepsAWindowSillsTopSeenAtGrazingAngles) {
+  MapConfig config;
+  config.integrator = "projective";
+  SemanticMap map(config);
+  Scene scene;  // Wall x in [3.0, 3.2]; window y in [-1, 1], z in [0.5, 2.0]; nothing beyond.
+  scene.boxes.push_back(AlignedBox{Eigen::Vector3d(3.0, -1, 0), Eigen::Vector3d(3.2, 1, 0.5)});
+  scene.boxes.push_back(AlignedBox{Eigen::Vector3d(3.0, -1, 2.0), Eigen::Vector3d(3.2, 1, 2.5)});
+  scene.boxes.push_back(AlignedBox{Eigen::Vector3d(3.0, 1, 0), Eigen::Vector3d(3.2, 3, 2.5)});
+  scene.boxes.push_back(AlignedBox{Eigen::Vector3d(3.0, -3, 0), Eigen::Vector3d(3.2, -1, 2.5)});
+  scene.planes.push_back({Eigen::Vector3d(0, 0, 1), 0.0});  // The floor inside.
+  for (double x = 0.6; x <= 2.41; x += 0.3)
+    for (const double yaw : {-0.3, 0.0, 0.3}) {
+      const Eigen::Vector3d cam(x, 0.03, 1.1);
+      map.integrate(render(scene, paperCamera(),
+                           lookAt(cam, cam + Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0))));
+    }
+  for (double y = -0.7; y <= 0.71; y += 0.2) {
+    EXPECT_EQ(map.voxelClass(Eigen::Vector3d(3.1, y, 0.5)), VoxelClass::kOccupied) << y;
+    EXPECT_EQ(map.voxelClass(Eigen::Vector3d(3.1, y, 0.9)), VoxelClass::kFree) << y;
+  }
+}
+
+// A table (a 4 cm top at 0.73-0.77 m on 5 cm legs) approached and passed at flight height: its top,
+// seen edge-on and from slightly above, is an obstacle across its whole width.
+TEST(Tsdf, ProjectiveMapsATableTopSeenFromFlightHeight) {
+  MapConfig config;
+  config.integrator = "projective";
+  SemanticMap map(config);
+  Scene scene;
+  scene.boxes.push_back(
+      AlignedBox{Eigen::Vector3d(2.4, -0.4, 0.73), Eigen::Vector3d(3.6, 0.4, 0.77)});
+  for (const double lx : {2.45, 3.5})
+    for (const double ly : {-0.35, 0.3})
+      scene.boxes.push_back(
+          AlignedBox{Eigen::Vector3d(lx, ly, 0), Eigen::Vector3d(lx + 0.05, ly + 0.05, 0.73)});
+  scene.planes.push_back({Eigen::Vector3d(0, 0, 1), 0.0});
+  scene.planes.push_back({Eigen::Vector3d(-1, 0, 0), -5.0});  // A wall behind it.
+  for (double x = 0.4; x <= 1.61; x += 0.3)
+    for (const double yaw : {-0.3, 0.0, 0.3}) {
+      const Eigen::Vector3d cam(x, 0.03, 1.1);
+      map.integrate(render(scene, paperCamera(),
+                           lookAt(cam, cam + Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0))));
+    }
+  for (double x = 2.5; x <= 3.51; x += 0.2)
+    for (double y = -0.3; y <= 0.31; y += 0.2) {
+      EXPECT_EQ(map.voxelClass(Eigen::Vector3d(x, y, 0.7)), VoxelClass::kOccupied) << x << " " << y;
+      EXPECT_EQ(map.voxelClass(Eigen::Vector3d(x, y, 1.1)), VoxelClass::kFree) << x << " " << y;
+    }
+}
+
 TEST_P(TsdfTest, NonFiniteAndTooNearPixelsSayNothing) {
   MapConfig config;
   config.integrator = GetParam();
