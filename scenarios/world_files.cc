@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -429,22 +430,55 @@ class SdfReader {
   }
 
   // The local path a URI names ("" when not found): model:// along model_path, file://, or a
-  // path relative to the naming file's folder.
-  std::string resolve(const std::string& uri, const std::string& dir) const {
-    std::error_code ec;
+  // path relative to the naming file's folder. A relative file:// path not found there is looked
+  // up as Gazebo looks up its resource paths: under each model_path folder's parent (a package's
+  // root, where its models/ folder lies: the AWS RoboMaker worlds name meshes
+  // file://models/<model>/meshes/...), then under each model_path folder.
+  std::string resolve(const std::string& uri, const std::string& dir) {
     if (uri.rfind("model://", 0) == 0) {
       const std::string rest = uri.substr(8);
       for (const auto& d : model_path_) {
-        const fs::path p = fs::path(d) / rest;
-        if (fs::exists(p, ec)) return p.lexically_normal().string();
+        const std::string p = existing(fs::path(d) / rest);
+        if (!p.empty()) return p;
       }
       return {};
     }
     if (uri.find("://") != std::string::npos && uri.rfind("file://", 0) != 0) return {};
-    const std::string local = uri.rfind("file://", 0) == 0 ? uri.substr(7) : uri;
+    const bool file_uri = uri.rfind("file://", 0) == 0;
+    const std::string local = file_uri ? uri.substr(7) : uri;
     fs::path p(local);
-    if (p.is_relative()) p = fs::path(dir) / p;
-    return fs::exists(p, ec) ? p.lexically_normal().string() : std::string();
+    if (!p.is_relative()) return existing(p);
+    if (std::string q = existing(fs::path(dir) / p); !q.empty()) return q;
+    if (!file_uri) return {};
+    for (const bool parent : {true, false})
+      for (const auto& d : model_path_) {
+        const fs::path root = parent ? fs::path(d).lexically_normal().parent_path() : fs::path(d);
+        if (std::string q = existing(root / p); !q.empty()) return q;
+      }
+    return {};
+  }
+
+  // p when it exists; else the one file in p's folder whose name equals p's but for case (a world
+  // made on a case-insensitive file system names aws_Spotlight_01.DAE what it ships as
+  // aws_spotlight_01.DAE), with a note; else "".
+  std::string existing(const fs::path& path) {
+    std::error_code ec;
+    const fs::path p = path.lexically_normal();
+    if (fs::exists(p, ec)) return p.string();
+    const fs::path folder = p.parent_path();
+    if (!fs::is_directory(folder, ec)) return {};
+    const auto lower = [](std::string t) {
+      for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      return t;
+    };
+    const std::string want = lower(p.filename().string());
+    std::vector<fs::path> matches;
+    for (const auto& e : fs::directory_iterator(folder, ec))
+      if (lower(e.path().filename().string()) == want) matches.push_back(e.path());
+    if (matches.size() != 1) return {};
+    note(p.string() + ": read " + matches[0].filename().string() +
+         " (the name differs in case only)");
+    return matches[0].string();
   }
 
   std::string lookedIn(const std::string& uri) const {
@@ -457,6 +491,9 @@ class SdfReader {
       return " (only model://, file:// and relative paths are read; download the model and add "
              "its folder to world.model_path)";
     }
+    if (uri.rfind("file://", 0) == 0 && fs::path(uri.substr(7)).is_relative())
+      return " (relative to the file naming it, to each world.model_path folder's parent, and to "
+             "each world.model_path folder)";
     return "";
   }
 

@@ -238,6 +238,41 @@ TEST_F(SdfWorld, ErrorsNameTheFileLineAndWhat) {
   EXPECT_NE(e.find("no <model> or <include>"), std::string::npos) << e;
 }
 
+// The AWS RoboMaker worlds name their meshes file://models/<model>/meshes/..., relative to the
+// package root on Gazebo's resource path (the parent of their models/ folder).
+TEST_F(SdfWorld, RelativeFileUrisResolveUnderTheModelPathsParent) {
+  writeFile(dir_ / "models/shelf/model.config",
+            "<?xml version=\"1.0\"?>\n<model><name>shelf</name><sdf version=\"1.6\">model.sdf</sdf>"
+            "</model>\n");
+  writeFile(dir_ / "models/shelf/model.sdf", R"(<?xml version="1.0"?>
+<sdf version="1.6"><model name="shelf"><link name="l"><visual name="v"><geometry>
+<mesh><uri>file://models/shelf/meshes/shelf.obj</uri></mesh></geometry></visual></link></model></sdf>
+)");
+  writeFile(dir_ / "models/shelf/meshes/shelf.obj", kCubeObj);
+  const sim::TriangleMesh m = loadSdfWorld(
+      world("<include><uri>model://shelf</uri><pose>4 0 0 0 0 0</pose></include>\n"), modelPath());
+  expectBox(m.bounds(), {4, 0, 0}, {5, 1, 1});
+  // A name that differs from the file's in case only is read, with a note.
+  writeFile(dir_ / "models/shelf/model.sdf", R"(<?xml version="1.0"?>
+<sdf version="1.6"><model name="shelf"><link name="l"><visual name="v"><geometry>
+<mesh><uri>file://models/shelf/meshes/Shelf.OBJ</uri></mesh></geometry></visual></link></model></sdf>
+)");
+  SdfWorldInfo info;
+  const sim::TriangleMesh c =
+      loadSdfWorld(world("<include><uri>model://shelf</uri></include>\n"), modelPath(), &info);
+  expectBox(c.bounds(), {0, 0, 0}, {1, 1, 1});
+  bool noted = false;
+  for (const std::string& n : info.notes) noted = noted || n.find("differs in case") != n.npos;
+  EXPECT_TRUE(noted);
+  // Not found anywhere: the error says where it looked.
+  writeFile(dir_ / "models/shelf/model.sdf", R"(<?xml version="1.0"?>
+<sdf version="1.6"><model name="shelf"><link name="l"><visual name="v"><geometry>
+<mesh><uri>file://models/shelf/meshes/none.obj</uri></mesh></geometry></visual></link></model></sdf>
+)");
+  const std::string e = errorOf("<include><uri>model://shelf</uri></include>\n");
+  EXPECT_NE(e.find("world.model_path folder's parent"), std::string::npos) << e;
+}
+
 TEST_F(SdfWorld, MeshPartsArePosedAndScaled) {
   const std::string cube = (dir_ / "models/crate/meshes/crate.obj").string();
   MeshPart a;
