@@ -550,6 +550,7 @@ std::string autoUpAxis(const std::string& path) {
 sim::TriangleMesh loadMeshFile(const std::string& path, const sim::MeshImportOptions& import) {
   std::error_code ec;
   const auto size = fs::file_size(path, ec);
+  const bool size_known = !ec;  // A missing file: loadMesh says so; no progress line for it.
   const auto mtime = fs::last_write_time(path, ec).time_since_epoch().count();
   char opts[64];
   std::snprintf(opts, sizeof(opts), "|%s|%.17g|%llu|%lld", import.up_axis.c_str(), import.scale,
@@ -564,7 +565,7 @@ sim::TriangleMesh loadMeshFile(const std::string& path, const sim::MeshImportOpt
     if (it != cache.end()) return it->second;
   }
   // Progress for big files (assimp reads ~20 MB/s of OBJ): nothing else moves meanwhile.
-  const bool big = size > 10'000'000;
+  const bool big = size_known && size > 10'000'000;
   const auto t0 = std::chrono::steady_clock::now();
   if (big) std::fprintf(stderr, "ooe: reading mesh %s (%.0f MB)...\n", path.c_str(), size / 1e6);
   sim::TriangleMesh mesh = sim::loadMesh(path, import);
