@@ -569,8 +569,34 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
     return out;
   }
   out.extent_W = w.world_mesh_W.bounds();
-  const Eigen::Vector3d e = out.extent_W.size();
+  // The axis and scale checks read the extent of all but the outermost 0.1 % of the vertices on
+  // each side: a world as shipped may hold a stray model far away (the AWS bookstore has a book
+  // 343 km up), which is no wrong axis or unit. Such geometry gets a note.
+  AlignedBox bulk = out.extent_W;
+  const auto& vs = w.world_mesh_W.vertices;
+  if (vs.size() >= 1000) {
+    std::vector<double> c(vs.size());
+    const size_t lo = vs.size() / 1000, hi = vs.size() - 1 - vs.size() / 1000;
+    for (int a = 0; a < 3; ++a) {
+      for (size_t i = 0; i < vs.size(); ++i) c[i] = vs[i][a];
+      std::nth_element(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(lo), c.end());
+      bulk.min[a] = c[lo];
+      std::nth_element(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(hi), c.end());
+      bulk.max[a] = c[hi];
+    }
+  }
+  const Eigen::Vector3d e = bulk.size();
   char buf[512];
+  if ((out.extent_W.size() - e).maxCoeff() > std::max(100.0, 2.0 * e.maxCoeff())) {
+    std::snprintf(buf, sizeof(buf),
+                  "world: a few of its %zu vertices lie far from the rest (all of them span "
+                  "(%.4g, %.4g, %.4g) - (%.4g, %.4g, %.4g) m, 99.8 %% (%.2f, %.2f, %.2f) - "
+                  "(%.2f, %.2f, %.2f) m): a stray model, drawn but never near the vehicle",
+                  vs.size(), out.extent_W.min.x(), out.extent_W.min.y(), out.extent_W.min.z(),
+                  out.extent_W.max.x(), out.extent_W.max.y(), out.extent_W.max.z(), bulk.min.x(),
+                  bulk.min.y(), bulk.min.z(), bulk.max.x(), bulk.max.y(), bulk.max.z());
+    out.notes.push_back(buf);
+  }
   // Buildings and mazes are wider than tall: the other way round is a wrong up axis.
   if (e.z() > std::max(e.x(), e.y())) {
     std::snprintf(buf, sizeof(buf),

@@ -132,6 +132,33 @@ TEST(Ranges, WorldsThatLookWrongAreWarnedAbout) {
       "0.01}}\nbounds_min_m: [-5, -5, 0]\nbounds_max_m: [5, 5, 6]\nstart_m: [3, 3, 1]\n",
       "c.yaml", dir.string());
   EXPECT_TRUE(hasWarning(describeWorld(cm, loadWorld(cm)), "a wrong scale?"));
+
+  // A 20 x 20 m room (a floor of 80 x 80 quads and a wall) with one stray triangle 100 km up, as
+  // a public world may ship one: no axis or scale warning, a note.
+  {
+    std::ofstream obj(dir / "stray.obj");
+    for (int j = 0; j <= 80; ++j)
+      for (int i = 0; i <= 80; ++i) obj << "v " << 0.25 * i << " " << 0.25 * j << " 0\n";
+    for (int j = 0; j < 80; ++j)
+      for (int i = 0; i < 80; ++i) {
+        const int a = j * 81 + i + 1;
+        obj << "f " << a << " " << a + 1 << " " << a + 82 << "\nf " << a << " " << a + 82 << " "
+            << a + 81 << "\n";
+      }
+    obj << "v 0 20 0\nv 20 20 0\nv 20 20 2.5\nv 0 20 2.5\nf 6562 6563 6564\nf 6562 6564 6565\n";
+    obj << "v 5 5 100000\nv 5.2 5 100000\nv 5 5.2 100000\nf 6566 6567 6568\n";
+  }
+  const Scenario stray = parseScenario(
+      "name: t\nclasses: [person]\nworld: {type: mesh, mesh: stray.obj}\n"
+      "bounds_min_m: [0, 0, 0]\nbounds_max_m: [20, 20, 2.5]\nstart_m: [3, 3, 1]\n",
+      "s.yaml", dir.string());
+  const WorldSummary ws = describeWorld(stray, loadWorld(stray));
+  EXPECT_FALSE(hasWarning(ws, "a wrong scale?"));
+  EXPECT_FALSE(hasWarning(ws, "a wrong up axis?"));
+  bool noted = false;
+  for (const std::string& n : ws.notes) noted = noted || n.find("a stray model") != n.npos;
+  EXPECT_TRUE(noted);
+  EXPECT_GT(ws.extent_W.max.z(), 99999.0);  // The extent reported is all of it.
   fs::remove_all(dir);
 }
 
