@@ -280,8 +280,10 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
         Block* b = nullptr;  // Allocated at the chunk's first update.
         // Updates voxel vi at p_C from pixel (col, row); `centred`: its centre projects there
         // (at image point (u, v)).
+        // Inlined: called once per voxel, an out-of-line call was a third of the integrator.
         const auto update = [&](const Eigen::Vector3d& p_C, const Eigen::Vector3i& vi, int col,
-                                int row, bool centred, double u, double v) {
+                                int row, bool centred, double u, double v)
+            __attribute__((always_inline)) {
           const float z = depth[static_cast<size_t>(row) * stride_px + col];
           const double z_v = p_C.z();
           float sdf, w;
