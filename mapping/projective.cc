@@ -139,24 +139,17 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
   };
   for (int l = 2; l <= kMinLevels; ++l)
     nearest_dims[l] = reduce(nearest_levels[l - 1], nearest_dims[l - 1], false, &nearest_levels[l]);
-  // Reach: 4 x 4 then 8 x 8 pixels (the tiles, reach level 0).
+  // Reach: 4 x 4 then 8 x 8 pixels (the tiles, reach level 0), then coarser levels of 2 x 2
+  // maxima for chunks that cover much of the image (the buffers are kept from frame to frame).
   const Eigen::Vector2i d2 = reduce(reach1, d1, true, &reach_quarter);
-  reach_levels.resize(1);
+  if (reach_levels.empty()) reach_levels.emplace_back();
   reach_dims.assign(1, reduce(reach_quarter, d2, true, &reach_levels[0]));
-  // Coarser levels (2 x 2 maxima) for chunks that cover much of the image.
   while (reach_dims.back().x() > 2 || reach_dims.back().y() > 2) {
-    const Eigen::Vector2i dl = reach_dims.back();
-    const Eigen::Vector2i dn((dl.x() + 1) / 2, (dl.y() + 1) / 2);
-    std::vector<float> next(static_cast<size_t>(dn.x()) * dn.y(), kNone);
-    const std::vector<float>& cur = reach_levels.back();
-    for (int y = 0; y < dl.y(); ++y)
-      for (int x = 0; x < dl.x(); ++x) {
-        float& t = next[static_cast<size_t>(y / 2) * dn.x() + x / 2];
-        t = std::max(t, cur[static_cast<size_t>(y) * dl.x() + x]);
-      }
-    reach_levels.push_back(std::move(next));
-    reach_dims.push_back(dn);
+    const size_t l = reach_dims.size();
+    if (reach_levels.size() <= l) reach_levels.emplace_back();
+    reach_dims.push_back(reduce(reach_levels[l - 1], reach_dims.back(), true, &reach_levels[l]));
   }
+  reach_levels.resize(reach_dims.size());
   float reach_all = kNone;
   for (float t : reach_levels.back()) reach_all = std::max(reach_all, t);
   // The reach over pixels [px0, px1] x [py0, py1] (inclusive, inside the image), from the finest
