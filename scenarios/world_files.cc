@@ -26,11 +26,14 @@ constexpr int kCircleSegments = 24;    // Cylinders and spheres: 15 degree facet
 constexpr double kPlaneSlabM = 0.1;    // A <plane> becomes a slab this thick under it.
 constexpr double kGroundPlaneM = 100;  // Gazebo's own ground_plane model: 100 x 100 m.
 
-std::string lowerExtension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
+  return s;
+}
+
+std::string lowerExtension(const std::string& path) {
+  return lower(fs::path(path).extension().string());
 }
 
 // Scales vertex coordinates per axis (s > 0); normals follow the inverse scale.
@@ -467,10 +470,6 @@ class SdfReader {
     if (fs::exists(p, ec)) return p.string();
     const fs::path folder = p.parent_path();
     if (!fs::is_directory(folder, ec)) return {};
-    const auto lower = [](std::string t) {
-      for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      return t;
-    };
     const std::string want = lower(p.filename().string());
     std::vector<fs::path> matches;
     for (const auto& e : fs::directory_iterator(folder, ec))
