@@ -52,6 +52,7 @@ ooe_add_tests(runner ooe::runner
   tests/object_term_test.cc
   tests/config_extremes_test.cc
   tests/hog_test.cc
+  tests/person_mesh_test.cc
   tests/top_view_test.cc
   tests/prism_bounds_test.cc
   tests/dead_end_test.cc

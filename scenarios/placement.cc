@@ -25,6 +25,8 @@ bool PlacementConfig::isValid(std::string* why) const {
     return invalid(why, "wall_distance_max_m", "must be in (0, 5] m");
   if (!(candidate_pitch_m >= 0.05 && candidate_pitch_m <= 5))
     return invalid(why, "candidate_pitch_m", "must be in [0.05, 5] m");
+  std::string import_why;
+  if (!import.isValid(&import_why)) return invalid(why, "import", import_why);
   return true;
 }
 
@@ -42,7 +44,8 @@ std::vector<ObjectSpec> placePeople(const Scenario& scenario, const PlacementCon
   const Region region = scenario.region();
   const sim::FlightSpace space(world.world_mesh_W, region, flightSpaceConfig(scenario));
   const Eigen::Vector3d start(scenario.start_m[0], scenario.start_m[1], scenario.start_m[2]);
-  const sim::TriangleMesh figure = defaultPersonMesh();
+  const sim::TriangleMesh figure =
+      config.mesh.empty() ? defaultPersonMesh() : sim::loadMesh(config.mesh, config.import);
   const double height_m = ObjectSpec{}.height_m;
 
   // Foot points on the floor's grid over the world's solid (a floor to stand on), in seeded order.
@@ -95,6 +98,8 @@ std::vector<ObjectSpec> placePeople(const Scenario& scenario, const PlacementCon
     o.class_name = "person";
     o.position_m = {foot.x(), foot.y(), foot.z()};
     o.yaw_deg = yaw_deg;
+    o.mesh = config.mesh;
+    if (!config.mesh.empty()) o.import = config.import;
     placed.push_back(o);
     extents.push_back(extent);
   }

@@ -21,14 +21,17 @@ struct PlacementConfig {
   double reach_within_m = 1.5;        // The vehicle can come this close to each person.
   double wall_distance_max_m = 0.55;  // against_walls: world within this of the body axis.
   double candidate_pitch_m = 0.25;    // Foot points tried on this grid of the floor.
+  std::string mesh;                   // The people's mesh file (resolved); empty: default figure.
+  sim::MeshImportOptions import;      // Up axis and scale of that mesh.
 
   bool isValid(std::string* why) const;
 };
 
-// The scenario's objects replaced by config.people people (class `person`, the default figure
-// 1.75 m tall, ids person_1 ...), deterministic in (scenario, config). People stand on the floor of
-// describeWorld (the bounds' floor, or z = 0 within them), over the world's solid; foot points on
-// a grid, tried in a seeded order. Throws InputError when fewer fit, saying how many did.
+// The scenario's objects replaced by config.people people (class `person`, 1.75 m tall, the
+// default figure or config.mesh, ids person_1 ...), deterministic in (scenario, config). People
+// stand on the floor of describeWorld (the bounds' floor, or z = 0 within them), over the world's
+// solid; foot points on a grid, tried in a seeded order. Throws InputError when fewer fit, saying
+// how many did.
 std::vector<ObjectSpec> placePeople(const Scenario& scenario, const PlacementConfig& config);
 
 }  // namespace ooe::scenarios

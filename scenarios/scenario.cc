@@ -632,6 +632,20 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
     extents.push_back(o.mesh_W.triangles.empty() ? o.gt_box_W : o.mesh_W.bounds());
   const double floor_z = floorHeight(s, out.extent_W);
   for (size_t k = 0; k < w.objects.size(); ++k) {
+    // A mesh object is scaled to its height: one read with the wrong up axis lies on its side,
+    // wider than tall and far wider than its ground-truth box.
+    const Eigen::Vector3d size = extents[k].size();
+    const double across = std::max(size.x(), size.y());
+    const double box_across =
+        std::max(s.objects[k].gt_box_size_m[0], s.objects[k].gt_box_size_m[1]);
+    if (!s.objects[k].mesh.empty() && (across > size.z() || across > 1.5 * box_across)) {
+      std::snprintf(buf, sizeof(buf),
+                    "object %s: its mesh is %.2f x %.2f m across and %.2f m tall, wider than its "
+                    "ground-truth box (%.2f m): read with the wrong up axis? "
+                    "(objects[%zu].import.up_axis: y for Collada, glTF and most OBJ exports)",
+                    w.objects[k].id.c_str(), size.x(), size.y(), size.z(), box_across, k);
+      out.warnings.push_back(buf);
+    }
     const double foot = extents[k].min.z();
     if (foot > floor_z + 0.1 || foot < floor_z - 0.1) {
       std::snprintf(buf, sizeof(buf), "object %s: its feet are %.2f m %s the floor (z = %.2f)",

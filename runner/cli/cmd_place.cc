@@ -1,5 +1,6 @@
 // `ooe place SCENARIO.yaml --people K --out FILE.yaml`: people placed fairly in any world.
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "ooe/common/status.h"
@@ -12,6 +13,7 @@ namespace {
 constexpr const char* kHelp =
     "usage: ooe place SCENARIO.yaml --people K --out FILE.yaml [--seed S]\n"
     "                 [--mode anywhere|against_walls] [--min-separation-m M]\n"
+    "                 [--mesh FILE [--mesh-up-axis y|z] [--mesh-scale F]]\n"
     "\n"
     "Writes the scenario (resolved, every default filled in) with its objects replaced by K\n"
     "people placed so that the scene stays fair, in any world (maze, mesh or a plugin's): each\n"
@@ -23,6 +25,11 @@ constexpr const char* kHelp =
     "  --mode against_walls  backs to a wall or in a corner (within 0.55 m of the world at\n"
     "                        1 m height), as rescue scenes have them; anywhere (default)\n"
     "  --seed S              placement seed (default 1): candidate order and headings\n"
+    "  --mesh FILE           the people's figure (any mesh assimp reads, e.g. a public person\n"
+    "                        model), checked with its own extent and written as objects[].mesh;\n"
+    "                        default: the built-in figure\n"
+    "  --mesh-up-axis A      that file's up axis, y or z (default z; Collada, glTF and most\n"
+    "                        OBJ exports: y); --mesh-scale F: its unit in metres (default 1)\n"
     "Same arguments give byte-identical files. Exit 2 when fewer than K fit (says how many).\n";
 
 int runPlace(int argc, char** argv) {
@@ -31,7 +38,9 @@ int runPlace(int argc, char** argv) {
     std::printf("%s", kHelp);
     return 0;
   }
-  args.allowOnly({"people", "out", "seed", "mode", "min-separation-m"}, 1);
+  args.allowOnly(
+      {"people", "out", "seed", "mode", "min-separation-m", "mesh", "mesh-up-axis", "mesh-scale"},
+      1);
   const std::string path = args.positional(0, "SCENARIO.yaml");
   const std::string out = args.require("out");
   ooe::scenarios::PlacementConfig pc;
@@ -44,8 +53,21 @@ int runPlace(int argc, char** argv) {
   pc.seed = static_cast<uint64_t>(seed);
   pc.mode = args.getOr("mode", pc.mode);
   pc.min_separation_m = args.getDouble("min-separation-m", pc.min_separation_m);
+  if (args.has("mesh")) {
+    pc.mesh = std::filesystem::absolute(args.require("mesh")).lexically_normal().string();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(pc.mesh, ec))
+      throw ooe::InputError("--mesh: mesh file not found: " + pc.mesh);
+  } else if (args.has("mesh-up-axis") || args.has("mesh-scale")) {
+    throw ooe::InputError("--mesh-up-axis / --mesh-scale: only with --mesh");
+  }
+  pc.import.up_axis = args.getOr("mesh-up-axis", pc.import.up_axis);
+  pc.import.scale = args.getDouble("mesh-scale", pc.import.scale);
   std::string why;
-  if (!pc.isValid(&why)) throw ooe::InputError("--" + why);
+  if (!pc.isValid(&why)) {
+    throw ooe::InputError(why.rfind("import", 0) == 0 ? "--mesh-up-axis / --mesh-scale: " + why
+                                                      : "--" + why);
+  }
 
   ooe::scenarios::Scenario s = ooe::scenarios::loadScenario(path);
   s.objects = ooe::scenarios::placePeople(s, pc);

@@ -40,6 +40,18 @@ test -z "$("$OOE" validate --quiet "$TMP/p1.yaml" 2>&1)"
 grep -c 'id: "person_' "$TMP/p1.yaml" | grep -qx 3
 "$OOE" place "$SRC/scenarios/small_maze.yaml" --people 2 --mode against_walls --out "$TMP/p3.yaml" > /dev/null
 test -z "$("$OOE" validate --quiet "$TMP/p3.yaml" 2>&1)"
+# People of a mesh file: written as objects[].mesh relative to the written file, and fair.
+"$OOE" place "$SRC/scenarios/small_maze.yaml" --people 2 --seed 3 --out "$TMP/pm.yaml" \
+  --mesh "$SRC/scenarios/public/people/smpl_male.obj" --mesh-up-axis y > /dev/null
+test -z "$("$OOE" validate --quiet "$TMP/pm.yaml" 2>&1)"
+grep -c 'mesh: ".*smpl_male.obj"' "$TMP/pm.yaml" | grep -qx 2
+set +e
+"$OOE" place "$SRC/scenarios/small_maze.yaml" --people 2 --out "$TMP/pn.yaml" --mesh-up-axis y \
+  2> "$TMP/err.txt"
+rc=$?
+set -e
+test "$rc" -eq 2
+grep -q "only with --mesh" "$TMP/err.txt"
 "$OOE" maze --seed 11 --rows 5 --cols 5 --scenario-out "$TMP/m5.yaml" --people 4 > /dev/null
 test -z "$("$OOE" validate --quiet "$TMP/m5.yaml" 2>&1)"
 set +e

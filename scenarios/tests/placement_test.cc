@@ -104,5 +104,29 @@ TEST(Placement, TooManyPeopleIsAnError) {
   EXPECT_THROW(placePeople(s, c), InputError);
 }
 
+TEST(Placement, PeopleOfAMeshFileAreCheckedWithItsExtentAndWrittenWithIt) {
+  const Scenario s = scene("{maze: {seed: 5, rows: 5, cols: 5}}", "[12.5, 12.5, 2.5]");
+  PlacementConfig c;
+  c.people = 3;
+  c.mesh = std::string(OOE_SOURCE_DIR) + "/scenarios/public/people/smpl_male.obj";
+  c.import.up_axis = "y";
+  const std::vector<ObjectSpec> p = placePeople(s, c);
+  ASSERT_EQ(p.size(), 3u);
+  for (const ObjectSpec& o : p) {
+    EXPECT_EQ(o.mesh, c.mesh);
+    EXPECT_EQ(o.import.up_axis, "y");
+  }
+  expectFair(s, p);
+  // Read Z up, the file's figure lies on its back, 1.75 m long: a different placement.
+  c.import.up_axis = "z";
+  const std::vector<ObjectSpec> lying = placePeople(s, c);
+  ASSERT_EQ(lying.size(), 3u);
+  EXPECT_NE(lying[0].position_m, p[0].position_m);
+  c.import.up_axis = "x";
+  std::string why;
+  EXPECT_FALSE(c.isValid(&why));
+  EXPECT_NE(why.find("import"), std::string::npos) << why;
+}
+
 }  // namespace
 }  // namespace ooe::scenarios
