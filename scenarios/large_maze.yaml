@@ -121,22 +121,11 @@ objects:
       up_axis: "z"  # source up axis: z | y
       scale: 1.0  # coordinate scale to metres
     height_m: 1.75  # scaled height [m]
-    position_m: [39.375, 33.875, 0.0]  # foot point x, y, z [m]
-    yaw_deg: 123.8  # heading [deg]
-    color_rgb: [1.0, 0.45, 0.0]  # colour, RGB in [0, 1]
-    gt_box_size_m: [1.0, 1.0, 2.0]  # ground-truth box size x, y, z [m]
-  - id: "person_5"  # unique object name
-    class: "person"  # object class (one of classes)
-    mesh: ""  # mesh file; empty for the default human figure
-    import:
-      up_axis: "z"  # source up axis: z | y
-      scale: 1.0  # coordinate scale to metres
-    height_m: 1.75  # scaled height [m]
     position_m: [15.125, 4.625, 0.0]  # foot point x, y, z [m]
     yaw_deg: 115.7  # heading [deg]
     color_rgb: [1.0, 0.45, 0.0]  # colour, RGB in [0, 1]
     gt_box_size_m: [1.0, 1.0, 2.0]  # ground-truth box size x, y, z [m]
-  - id: "person_6"  # unique object name
+  - id: "person_5"  # unique object name
     class: "person"  # object class (one of classes)
     mesh: ""  # mesh file; empty for the default human figure
     import:
@@ -147,7 +136,7 @@ objects:
     yaw_deg: 226.0  # heading [deg]
     color_rgb: [1.0, 0.45, 0.0]  # colour, RGB in [0, 1]
     gt_box_size_m: [1.0, 1.0, 2.0]  # ground-truth box size x, y, z [m]
-  - id: "person_7"  # unique object name
+  - id: "person_6"  # unique object name
     class: "person"  # object class (one of classes)
     mesh: ""  # mesh file; empty for the default human figure
     import:
@@ -158,7 +147,7 @@ objects:
     yaw_deg: 19.3  # heading [deg]
     color_rgb: [1.0, 0.45, 0.0]  # colour, RGB in [0, 1]
     gt_box_size_m: [1.0, 1.0, 2.0]  # ground-truth box size x, y, z [m]
-  - id: "person_8"  # unique object name
+  - id: "person_7"  # unique object name
     class: "person"  # object class (one of classes)
     mesh: ""  # mesh file; empty for the default human figure
     import:
@@ -167,6 +156,17 @@ objects:
     height_m: 1.75  # scaled height [m]
     position_m: [28.875, 25.125, 0.0]  # foot point x, y, z [m]
     yaw_deg: 31.4  # heading [deg]
+    color_rgb: [1.0, 0.45, 0.0]  # colour, RGB in [0, 1]
+    gt_box_size_m: [1.0, 1.0, 2.0]  # ground-truth box size x, y, z [m]
+  - id: "person_8"  # unique object name
+    class: "person"  # object class (one of classes)
+    mesh: ""  # mesh file; empty for the default human figure
+    import:
+      up_axis: "z"  # source up axis: z | y
+      scale: 1.0  # coordinate scale to metres
+    height_m: 1.75  # scaled height [m]
+    position_m: [4.375, 36.375, 0.0]  # foot point x, y, z [m]
+    yaw_deg: 114.3  # heading [deg]
     color_rgb: [1.0, 0.45, 0.0]  # colour, RGB in [0, 1]
     gt_box_size_m: [1.0, 1.0, 2.0]  # ground-truth box size x, y, z [m]
 bounds_min_m: [0.0, 0.0, 0.0]  # exploration bounds min corner [m]

@@ -553,8 +553,14 @@ double floorHeight(const Scenario& scenario, const AlignedBox& world_extent_W) {
 
 sim::FlightSpaceConfig flightSpaceConfig(const Scenario& scenario) {
   sim::FlightSpaceConfig fc;
-  fc.world_clearance_m = scenario.planner.collision_radius_m + scenario.planner.esdf_margin_m;
-  fc.object_clearance_m = std::max(fc.world_clearance_m, scenario.planner.object_clearance_m);
+  // The planners measure both clearances on the map, from voxel centres that lie up to half a
+  // voxel off the true surface: a passage with less slack than that is not one they can count on
+  // (generated mazes whose people left under 0.1 m of slack stopped every planner short).
+  const double resolution_m = 0.5 * scenario.mapper.voxel_size_m;
+  fc.world_clearance_m =
+      scenario.planner.collision_radius_m + scenario.planner.esdf_margin_m + resolution_m;
+  fc.object_clearance_m =
+      std::max(fc.world_clearance_m, scenario.planner.object_clearance_m + resolution_m);
   fc.floor_m = scenario.planner.floor_m;
   fc.ceiling_m = scenario.planner.ceiling_m;
   return fc;
@@ -679,8 +685,9 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
     std::snprintf(buf, sizeof(buf),
                   "object %s closes a passage: %.1f m^3 of flight space are reachable only past it "
                   "(clearance %.2f m from walls: planner.collision_radius_m + "
-                  "planner.esdf_margin_m; %.2f m from people: planner.object_clearance_m; "
-                  "objects[%zu].position_m, or place people with ooe place)",
+                  "planner.esdf_margin_m; %.2f m from people: planner.object_clearance_m; each "
+                  "+ half of mapper.voxel_size_m; objects[%zu].position_m, or place people with "
+                  "ooe place)",
                   w.objects[k].id.c_str(), cut[k], fc.world_clearance_m, fc.object_clearance_m, k);
     out.warnings.push_back(buf);
   }

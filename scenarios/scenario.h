@@ -243,7 +243,8 @@ WorldSummary describeWorld(const Scenario& scenario, const LoadedWorld& world);
 double floorHeight(const Scenario& scenario, const AlignedBox& world_extent_W);
 // The flight space of the fairness checks (describeWorld, placement.h): 0.1 m voxels, the
 // planner's collision radius and ESDF margin from the world, its keep-out from people
-// (planner.object_clearance_m, at least that much), its floor and ceiling. The keep-out counts:
+// (planner.object_clearance_m, at least that much), each plus half the map's voxel (what the
+// planners resolve of a surface), its floor and ceiling. The keep-out counts:
 // once a person is mapped, planners do not fly past them closer than that (in generated mazes
 // where a person narrowed a corridor below it, every planner ended exhausted short of the rest).
 sim::FlightSpaceConfig flightSpaceConfig(const Scenario& scenario);

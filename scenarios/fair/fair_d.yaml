@@ -10,7 +10,7 @@ objects:
   - {id: person_1, class: person, position_m: [0.875, 9.625, 0.0], yaw_deg: 210.8}
   - {id: person_2, class: person, position_m: [4.875, 18.625, 0.0], yaw_deg: 242.8}
   - {id: person_3, class: person, position_m: [13.125, 2.125, 0.0], yaw_deg: 123.0}
-  - {id: person_4, class: person, position_m: [10.625, 3.625, 0.0], yaw_deg: 65.6}
+  - {id: person_4, class: person, position_m: [7.875, 12.625, 0.0], yaw_deg: 338.0}
 bounds_min_m: [0.0, 0.0, 0.0]
 bounds_max_m: [15.0, 20.0, 2.5]
 start_m: [1.25, 1.25, 1.2]

@@ -180,7 +180,8 @@ TEST(Ranges, WorldMeshIsReadAgainWhenTheFileChanges) {
 }
 
 // A person mid-corridor closes the way on (the 0.96 m between them and either wall of the 2.1 m
-// corridor is less than the 0.6 m kept from walls plus the 0.8 m kept from people), one with its
+// corridor is less than the 0.7 m kept from walls plus the 0.9 m kept from people: the planner's
+// 0.6 and 0.8 m, each plus half the map's 0.2 m voxel), one with its
 // back to a wall does not; in 3-D, a low crate in the corridor can be flown over. A person half in
 // a wall is named too. (Any world: the flight space is computed from the mesh.)
 TEST(Ranges, PeopleWhoClosePassagesAreNamed) {
@@ -199,7 +200,7 @@ TEST(Ranges, PeopleWhoClosePassagesAreNamed) {
   const WorldSummary middle = summary(corridor, person(1.25));
   EXPECT_TRUE(hasWarning(middle, "object p closes a passage"));
   EXPECT_TRUE(hasWarning(middle, "planner.collision_radius_m + planner.esdf_margin_m"));
-  EXPECT_TRUE(hasWarning(middle, "0.80 m from people: planner.object_clearance_m"));
+  EXPECT_TRUE(hasWarning(middle, "0.90 m from people: planner.object_clearance_m"));
   const WorldSummary side = summary(corridor, person(0.45));
   EXPECT_FALSE(hasWarning(side, "closes a passage")) << side.warnings.front();
   EXPECT_FALSE(hasWarning(side, "intersects the world")) << side.warnings.front();

@@ -245,7 +245,8 @@ TEST(Warehouse, EveryAisleIsFlownEndToEndOnTheFlightSpace) {
     for (size_t a = 0; a < w.aisles_W.size(); ++a) {
       const AlignedBox& aisle = w.aisles_W[a];
       int blocked = 0;
-      for (double x = aisle.min.x() + 0.65; x < aisle.max.x() - 0.65; x += 0.1) {
+      const double end_m = flightSpaceConfig(s).world_clearance_m + 0.05;  // From the end walls.
+      for (double x = aisle.min.x() + end_m; x < aisle.max.x() - end_m; x += 0.1) {
         bool any = false;
         for (double y = aisle.min.y() + 0.05; y < aisle.max.y() && !any; y += 0.1)
           for (double z = 0.55; z < 2.25 && !any; z += 0.1) any = reached({x, y, z});
