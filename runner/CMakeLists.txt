@@ -53,6 +53,7 @@ ooe_add_tests(runner ooe::runner
   tests/config_extremes_test.cc
   tests/hog_test.cc
   tests/person_mesh_test.cc
+  tests/generated_worlds_test.cc
   tests/top_view_test.cc
   tests/prism_bounds_test.cc
   tests/dead_end_test.cc

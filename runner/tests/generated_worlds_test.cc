@@ -1,0 +1,59 @@
+// Fairness and the planners' reachability agree on generated worlds: a maze made as `ooe maze
+// --scenario-out` makes it (default placement) validates without a warning, and `ours` does not
+// end `exhausted` with a person unfound in it. The two seeds are mazes where it did, before the
+// fairness checks counted half a map voxel on both clearances (a person left a passage with under
+// 0.1 m of slack: validate passed it, the planner's map could not). The full check, 50 mazes and
+// 10 building floors with ours, volumetric and frontier, is in docs/worlds.md.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "ooe/runner/tests/temp_dir.h"
+#include "ooe/runner/trial.h"
+#include "ooe/scenarios/maze.h"
+#include "ooe/scenarios/placement.h"
+#include "ooe/scenarios/scenario.h"
+
+namespace ooe::runner::generated_worlds_test {
+namespace {
+
+// What `ooe maze --seed S --people K --scenario-out F` writes: the paper's 8 x 8 maze, the start
+// in cell (0, 0), people placed by ooe place's rules with the maze's seed.
+scenarios::Scenario generatedMaze(uint64_t seed, int people) {
+  scenarios::Scenario s;
+  s.name = "maze_" + std::to_string(seed);
+  s.source_path = "/virtual/" + s.name + ".yaml";
+  s.world.type = "maze";
+  s.world.maze.seed = seed;
+  const scenarios::MazeConfig& m = s.world.maze;
+  s.bounds_min_m = {0.0, 0.0, 0.0};
+  s.bounds_max_m = {m.cols * m.cell_m, m.rows * m.cell_m, m.height_m};
+  s.start_m = {0.5 * m.cell_m, 0.5 * m.cell_m, 1.2};
+  scenarios::PlacementConfig pc;
+  pc.people = people;
+  pc.seed = seed;
+  s.objects = scenarios::placePeople(s, pc);
+  return s;
+}
+
+TEST(GeneratedWorlds, OursReachesEveryPersonValidationCallsReachable) {
+  for (const auto& [seed, people] : {std::pair<uint64_t, int>{100, 5}, {129, 4}}) {
+    const scenarios::Scenario s = generatedMaze(seed, people);
+    const scenarios::WorldSummary summary = scenarios::describeWorld(s, scenarios::loadWorld(s));
+    for (const std::string& w : summary.warnings) ADD_FAILURE() << s.name << ": " << w;
+    testutil::TempDir dir("ooe_generated_worlds_test");
+    Trial trial(s, "ours", 1);
+    const TrialResult r = trial.run(dir.str());
+    int found = 0;
+    for (const auto& t : r.found_s) found += t.has_value();
+    std::printf("%s: %s at %.0f s, %d of %d found\n", s.name.c_str(),
+                r.status == TrialStatus::kExhausted ? "exhausted" : "ended", r.sim_time_s, found,
+                people);
+    EXPECT_FALSE(r.collided) << s.name;
+    if (r.status == TrialStatus::kExhausted)
+      EXPECT_EQ(found, people) << s.name << ": exhausted with a person unfound: " << r.message;
+  }
+}
+
+}  // namespace
+}  // namespace ooe::runner::generated_worlds_test
