@@ -14,6 +14,7 @@
 #include "ooe/planners/planner.h"
 #include "ooe/runner/io.h"
 #include "ooe/runner/tests/temp_dir.h"
+#include "ooe/runner/tests/test_scenes.h"
 #include "ooe/runner/trial.h"
 
 namespace ooe::runner::first_detection_test {
@@ -54,21 +55,12 @@ void registerPlanners() {
                             [](const auto&) { return std::make_unique<ShuttlePlanner>(); });
 }
 
-// A straight 10 m x 2.5 m corridor (a 1 x 4 maze), the person 3.75 m ahead of the start.
+// The corridor of test_scenes.h, the person 3.75 m ahead of the start.
 scenarios::Scenario corridor() {
-  scenarios::Scenario s;
-  s.name = "corridor";
-  s.source_path = "/virtual/corridor.yaml";
-  s.world.maze.rows = 1;
-  s.world.maze.cols = 4;
-  s.bounds_max_m = {10, 2.5, 2.5};
-  s.start_m = {1.25, 1.25, 1.2};
+  scenarios::Scenario s = testutil::corridorScenario();
   s.mission_s = 12;
   s.checkpoint_period_s = 3;
-  scenarios::ObjectSpec o;
-  o.id = "person_0";
-  o.position_m = {5.0, 1.25, 0.0};
-  s.objects.push_back(o);
+  s.objects.push_back(testutil::corridorPerson("person_0"));
   return s;
 }
 

@@ -11,37 +11,15 @@
 #include "ooe/detection/detector.h"
 #include "ooe/detection/ground_truth_detector.h"
 #include "ooe/detection/hog_detector.h"
+#include "ooe/runner/tests/test_scenes.h"
 #include "ooe/scenarios/scenario.h"
-#include "ooe/sim/renderer.h"
 
 namespace ooe {
 namespace {
 
-struct MazeView {
-  scenarios::Scenario sc =
-      scenarios::loadScenario(std::string(OOE_SOURCE_DIR) + "/scenarios/small_maze.yaml");
-  scenarios::LoadedWorld world = scenarios::loadWorld(sc);
-  detection::DetectorContext ctx;
-  std::unique_ptr<sim::Renderer> renderer;
-  MazeView() {
-    ctx.classes = sc.classes;
-    std::vector<std::pair<sim::TriangleMesh, Rgb8>> objects;
-    for (const auto& o : world.objects) {
-      objects.emplace_back(o.mesh_W, o.color);
-      ctx.object_class_ids.push_back(o.class_id);
-      ctx.object_bounds_W.push_back(o.mesh_W.bounds());
-    }
-    sim::RendererConfig rc = sc.renderer;
-    renderer = std::make_unique<sim::Renderer>(
-        sim::makeScene(world.world_mesh_W, world.world_color, objects), sc.camera, rc);
-  }
-  Frame render(double x, double y, double z, double yaw_deg) {
-    return renderer->render(poseFromXyzYaw(x, y, z, yaw_deg * M_PI / 180.0) * sc.camera.T_B_C());
-  }
-};
-
 TEST(Hog, FindsPersonOneInTheSmallMazeOverlappingItsGroundTruthBox) {
-  MazeView v;
+  runner::testutil::SceneView v(
+      scenarios::loadScenario(std::string(OOE_SOURCE_DIR) + "/scenarios/small_maze.yaml"));
   detection::HogDetector hog(detection::HogConfig{}, v.ctx);
   detection::GroundTruthConfig exact;
   exact.noise = false;

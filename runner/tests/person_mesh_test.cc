@@ -16,31 +16,23 @@
 #include "ooe/detection/hog_detector.h"
 #include "ooe/planners/planner.h"
 #include "ooe/runner/tests/temp_dir.h"
+#include "ooe/runner/tests/test_scenes.h"
 #include "ooe/runner/trial.h"
 #include "ooe/scenarios/scenario.h"
-#include "ooe/sim/renderer.h"
 
 namespace ooe::runner::person_mesh_test {
 namespace {
 
 const std::string kMesh = std::string(OOE_SOURCE_DIR) + "/scenarios/public/people/smpl_male.obj";
 
-// A straight 10 m x 2.5 m corridor (a 1 x 4 maze), one person of the mesh at x = 5.
+// The corridor of test_scenes.h, its person of the mesh.
 scenarios::Scenario corridor(double yaw_deg) {
-  scenarios::Scenario s;
-  s.name = "corridor";
-  s.source_path = "/virtual/corridor.yaml";
-  s.world.maze.rows = 1;
-  s.world.maze.cols = 4;
-  s.bounds_max_m = {10, 2.5, 2.5};
-  s.start_m = {1.25, 1.25, 1.2};
+  scenarios::Scenario s = testutil::corridorScenario();
   s.mission_s = 20;
   s.checkpoint_period_s = 5;
-  scenarios::ObjectSpec o;
-  o.id = "person_1";
+  scenarios::ObjectSpec o = testutil::corridorPerson("person_1");
   o.mesh = kMesh;
   o.import.up_axis = "y";
-  o.position_m = {5.0, 1.25, 0.0};
   o.yaw_deg = yaw_deg;
   s.objects.push_back(o);
   return s;
@@ -79,25 +71,9 @@ TEST(PersonMesh, ReadWithTheWrongUpAxisIsNamedByValidation) {
   EXPECT_TRUE(names_up_axis(s));
 }
 
-struct CorridorView {
-  scenarios::Scenario sc;
-  scenarios::LoadedWorld world;
-  detection::DetectorContext ctx;
-  std::unique_ptr<sim::Renderer> renderer;
-  explicit CorridorView(double yaw_deg) : sc(corridor(yaw_deg)), world(scenarios::loadWorld(sc)) {
-    ctx.classes = sc.classes;
-    std::vector<std::pair<sim::TriangleMesh, Rgb8>> objects;
-    for (const auto& o : world.objects) {
-      objects.emplace_back(o.mesh_W, o.color);
-      ctx.object_class_ids.push_back(o.class_id);
-      ctx.object_bounds_W.push_back(o.mesh_W.bounds());
-    }
-    renderer = std::make_unique<sim::Renderer>(
-        sim::makeScene(world.world_mesh_W, world.world_color, objects), sc.camera, sc.renderer);
-  }
-  Frame render(double x) {
-    return renderer->render(poseFromXyzYaw(x, 1.25, 1.0, 0.0) * sc.camera.T_B_C());
-  }
+struct CorridorView : testutil::SceneView {
+  explicit CorridorView(double yaw_deg) : SceneView(corridor(yaw_deg)) {}
+  Frame render(double x) { return SceneView::render(x, 1.25, 1.0, 0.0); }
   // The image box of the mesh's vertices (pinhole projection, pixel edges), clipped to the image.
   Detection projectedBox(const Frame& f) const {
     double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;

@@ -16,6 +16,7 @@
 #include "ooe/mapping/semantic_map.h"
 #include "ooe/planners/planner.h"
 #include "ooe/runner/tests/temp_dir.h"
+#include "ooe/runner/tests/test_scenes.h"
 #include "ooe/sim/collision.h"
 
 namespace ooe::runner::trial_test {
@@ -113,22 +114,10 @@ void registerTestPlanners() {
   });
 }
 
-// A 1 x 4 cell maze: a straight 10 m x 2.5 m corridor (outer walls 0.2 m inside the footprint).
+// The corridor of test_scenes.h, with or without its person (person_0).
 scenarios::Scenario corridor(bool with_person) {
-  scenarios::Scenario s;
-  s.name = "corridor";
-  s.source_path = "/virtual/corridor.yaml";
-  s.world.maze.rows = 1;
-  s.world.maze.cols = 4;
-  s.bounds_max_m = {10, 2.5, 2.5};
-  s.start_m = {1.25, 1.25, 1.2};
-  s.mission_s = 30;
-  if (with_person) {
-    scenarios::ObjectSpec o;
-    o.id = "person_0";
-    o.position_m = {5.0, 1.25, 0.0};
-    s.objects.push_back(o);
-  }
+  scenarios::Scenario s = testutil::corridorScenario();
+  if (with_person) s.objects.push_back(testutil::corridorPerson("person_0"));
   return s;
 }
 
