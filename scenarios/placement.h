@@ -13,16 +13,16 @@
 namespace ooe::scenarios {
 
 struct PlacementConfig {
-  int people = 4;                     // How many to place.
-  uint64_t seed = 1;                  // Placement seed (candidate order and headings).
-  std::string mode = "anywhere";      // anywhere | against_walls (backs to a wall or a corner).
-  double min_separation_m = 2.0;      // Between two people's foot points.
-  double min_start_distance_m = 3.0;  // From the start position (x-y).
-  double reach_within_m = 1.5;        // The vehicle can come this close to each person.
-  double wall_distance_max_m = 0.55;  // against_walls: world within this of the body axis.
-  double candidate_pitch_m = 0.25;    // Foot points tried on this grid of the floor.
-  std::string mesh;                   // The people's mesh file (resolved); empty: default figure.
-  sim::MeshImportOptions import;      // Up axis and scale of that mesh.
+  int people = 4;                         // How many to place.
+  uint64_t seed = 1;                      // Placement seed (candidate order and headings).
+  std::string mode = "anywhere";          // anywhere | against_walls (backs to a wall or a corner).
+  double min_separation_m = 2.0;          // Between two people's foot points.
+  double min_start_distance_m = 3.0;      // From the start position (x-y).
+  double reach_within_m = kReachWithinM;  // The vehicle can come this close to each person.
+  double wall_distance_max_m = 0.55;      // against_walls: world within this of the body axis.
+  double candidate_pitch_m = 0.25;        // Foot points tried on this grid of the floor.
+  std::string mesh;               // The people's mesh file (resolved); empty: default figure.
+  sim::MeshImportOptions import;  // Up axis and scale of that mesh.
 
   bool isValid(std::string* why) const;
 };

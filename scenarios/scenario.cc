@@ -679,7 +679,38 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
     }
   }
   const Eigen::Vector3d start(s.start_m[0], s.start_m[1], s.start_m[2]);
-  const std::vector<double> cut = space.cutOffVolumes(start, extents);
+  const std::vector<uint8_t> reach = space.reachable(start, extents);
+  for (size_t k = 0; k < w.objects.size(); ++k) {
+    if (space.reachesNear(reach, extents[k], kReachWithinM)) continue;
+    // Why not: other people's keep-out, or else the widest way there at any clearance.
+    if (space.reachesNear(space.reachable(start, {extents[k]}), extents[k], kReachWithinM)) {
+      std::snprintf(buf, sizeof(buf),
+                    "object %s cannot be reached past the other people: their keep-out of %.2f m "
+                    "closes the way (planner.object_clearance_m + half of mapper.voxel_size_m; "
+                    "objects[%zu].position_m, or place people with ooe place)",
+                    w.objects[k].id.c_str(), fc.object_clearance_m, k);
+      out.warnings.push_back(buf);
+      continue;
+    }
+    const sim::FlightSpace::WidestWay way =
+        space.widestWay(start, {extents[k]}, extents[k], kReachWithinM);
+    if (way.found) {
+      std::snprintf(buf, sizeof(buf),
+                    "object %s cannot be reached: the vehicle comes no closer than %.1f m; the "
+                    "widest way there narrows to %.2f m from the world at (%.2f, %.2f, %.2f), "
+                    "where it needs %.2f m (planner.collision_radius_m + planner.esdf_margin_m + "
+                    "half of mapper.voxel_size_m; objects[%zu].position_m)",
+                    w.objects[k].id.c_str(), kReachWithinM, way.clearance_m, way.narrowest_W.x(),
+                    way.narrowest_W.y(), way.narrowest_W.z(), fc.world_clearance_m, k);
+    } else {
+      std::snprintf(buf, sizeof(buf),
+                    "object %s cannot be reached: no way from the start comes within %.1f m of it "
+                    "at any clearance from the world (walled off; objects[%zu].position_m)",
+                    w.objects[k].id.c_str(), kReachWithinM, k);
+    }
+    out.warnings.push_back(buf);
+  }
+  const std::vector<double> cut = space.cutOffVolumes(start, extents, reach);
   for (size_t k = 0; k < w.objects.size(); ++k) {
     if (cut[k] < kClosesPassageM3) continue;
     std::snprintf(buf, sizeof(buf),

@@ -227,10 +227,13 @@ struct LoadedWorld {
 // Flight space cut off by one object beyond which it closes a passage (describeWorld) [m^3]: a
 // 1 x 1 m patch of the paper's 1.75 m flight band is 1.75 m^3.
 inline constexpr double kClosesPassageM3 = 1.0;
+// How close the vehicle must be able to come to a person for the scene to be fair (describeWorld,
+// placement.h) [m]: within the camera's depth range of the person's box.
+inline constexpr double kReachWithinM = 1.5;
 
 // What a world loaded as: its size, and what looks wrong though it is valid (a wrong up axis or
-// scale, bounds beside the world, a person floating, sunk, inside a wall or closing a passage for
-// the vehicle), for `ooe validate` to say.
+// scale, bounds beside the world, a person floating, sunk, inside a wall, closing a passage for
+// the vehicle or out of its reach), for `ooe validate` to say.
 struct WorldSummary {
   size_t triangles = 0;
   AlignedBox extent_W;                // The world mesh's bounding box [m].

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <queue>
 #include <stdexcept>
 
 #include "ooe/common/config.h"
@@ -63,6 +64,8 @@ bool FlightSpaceConfig::isValid(std::string* why) const {
     return invalid(why, "object_clearance_m", "must be in [0, 10] m");
   if (!(std::isfinite(floor_m) && std::isfinite(ceiling_m) && floor_m <= ceiling_m))
     return invalid(why, "ceiling_m", "must be finite and >= floor_m");
+  if (!(start_join_m >= 0 && start_join_m <= 10))
+    return invalid(why, "start_join_m", "must be in [0, 10] m");
   return true;
 }
 
@@ -132,6 +135,21 @@ Eigen::Vector3i FlightSpace::localIndex(const Eigen::Vector3d& p_W) const {
   return (p_W / config_.voxel_size_m).array().floor().cast<int>().matrix() - grid_.lo;
 }
 
+std::optional<Eigen::Vector3i> FlightSpace::entry(const Eigen::Vector3d& start_W,
+                                                  const std::vector<uint8_t>& may) const {
+  const Eigen::Vector3i s = localIndex(start_W);
+  if (grid_.inside(s) && may[grid_.linear(s)]) return s;
+  std::optional<Eigen::Vector3i> best;
+  double best_d = config_.start_join_m;
+  const AlignedBox zone{start_W.array() - config_.start_join_m,
+                        start_W.array() + config_.start_join_m};
+  forEachVoxelIn(zone, [&](const Eigen::Vector3i& l) {
+    const double d = (grid_.center(l) - start_W).norm();
+    if (may[grid_.linear(l)] && d <= best_d) best = l, best_d = d;
+  });
+  return best;
+}
+
 bool FlightSpace::flyable(const Eigen::Vector3d& p_W) const {
   const Eigen::Vector3i l = localIndex(p_W);
   return grid_.inside(l) && flyable_[grid_.linear(l)];
@@ -170,8 +188,9 @@ std::vector<uint8_t> FlightSpace::reachable(const Eigen::Vector3d& start_W,
     });
   }
   std::vector<uint8_t> seen(blocked.size(), 0);
-  const Eigen::Vector3i s = localIndex(start_W);
-  if (!grid_.inside(s) || !blocked[grid_.linear(s)]) return seen;
+  const std::optional<Eigen::Vector3i> e = entry(start_W, blocked);
+  if (!e) return seen;
+  const Eigen::Vector3i s = *e;
   std::vector<Eigen::Vector3i> stack = {s};
   seen[grid_.linear(s)] = 1;
   while (!stack.empty()) {
@@ -188,6 +207,72 @@ std::vector<uint8_t> FlightSpace::reachable(const Eigen::Vector3d& start_W,
     }
   }
   return seen;
+}
+
+FlightSpace::WidestWay FlightSpace::widestWay(const Eigen::Vector3d& start_W,
+                                              const std::vector<AlignedBox>& objects_W,
+                                              const AlignedBox& target_W, double within_m) const {
+  // Voxels the way may use: in the bounds and height band (flyable_ without the world's
+  // clearance), clear of the objects' keep-out, not solid.
+  const size_t total = flyable_.size();
+  std::vector<uint8_t> open(total, 0);
+  for (size_t i = 0; i < total; ++i) {
+    const Eigen::Vector3d c = grid_.center(grid_.delinear(i));
+    open[i] = !grid_.solid[i] && bounds_W_.contains(c) && c.z() >= config_.floor_m &&
+              c.z() <= config_.ceiling_m;
+  }
+  const double oc = config_.object_clearance_m;
+  for (const AlignedBox& o : objects_W) {
+    AlignedBox zone = o;
+    zone.min.array() -= oc + config_.voxel_size_m;
+    zone.max.array() += oc + config_.voxel_size_m;
+    forEachVoxelIn(zone, [&](const Eigen::Vector3i& l) {
+      if (boxDistance(o, grid_.center(l)) < oc) open[grid_.linear(l)] = 0;
+    });
+  }
+  WidestWay out;
+  // Entered where reachable() enters (a start near a wall joins the flight space nearby).
+  std::vector<uint8_t> flyable_open(total);
+  for (size_t i = 0; i < total; ++i) flyable_open[i] = open[i] && flyable_[i];
+  std::optional<Eigen::Vector3i> e = entry(start_W, flyable_open);
+  if (!e) e = entry(start_W, open);
+  if (!e) return out;
+  const Eigen::Vector3i s = *e;
+  // Maximin search (a Dijkstra on the path's least distance): each voxel's best bottleneck and
+  // the voxel where that bottleneck lies.
+  std::vector<float> best(total, -1.0f);
+  std::vector<int64_t> at(total, -1);
+  using Item = std::pair<float, int64_t>;
+  std::priority_queue<Item> queue;
+  const int64_t si = static_cast<int64_t>(grid_.linear(s));
+  best[si] = world_dist_m_[si];
+  at[si] = si;
+  queue.push({best[si], si});
+  while (!queue.empty()) {
+    const auto [b, i] = queue.top();
+    queue.pop();
+    if (b < best[i]) continue;
+    const Eigen::Vector3i l = grid_.delinear(static_cast<size_t>(i));
+    if (boxDistance(target_W, grid_.center(l)) <= within_m) {
+      out.found = true;
+      out.clearance_m = b;
+      out.narrowest_W = grid_.center(grid_.delinear(static_cast<size_t>(at[i])));
+      return out;
+    }
+    for (int k = 0; k < 6; ++k) {
+      Eigen::Vector3i q = l;
+      q[k / 2] += (k % 2) ? 1 : -1;
+      if (!grid_.inside(q)) continue;
+      const int64_t j = static_cast<int64_t>(grid_.linear(q));
+      if (!open[j]) continue;
+      const float bj = std::min(b, world_dist_m_[j]);
+      if (bj <= best[j]) continue;
+      best[j] = bj;
+      at[j] = world_dist_m_[j] < b ? j : at[i];
+      queue.push({bj, j});
+    }
+  }
+  return out;
 }
 
 bool FlightSpace::reachesNear(const std::vector<uint8_t>& reach, const AlignedBox& box_W,

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@ struct FlightSpaceConfig {
   double object_clearance_m = 0.8;  // Vehicle centre to an object's box (the planner's keep-out).
   double floor_m = 0.5;             // Lowest flight height.
   double ceiling_m = 2.25;          // Highest flight height.
+  double start_join_m = 1.0;        // A start closer to the world than its clearance enters the
+                                    // flight space at the flyable voxel nearest it, this close
+                                    // (planners join their lattice from farther).
 
   bool isValid(std::string* why) const;
 };
@@ -38,7 +42,8 @@ class FlightSpace {
   FlightSpace(const TriangleMesh& world_W, const Region& bounds_W, const FlightSpaceConfig& config);
 
   // Voxels (local indices, SolidGrid order) the vehicle reaches from start_W with the given object
-  // boxes in the world: 1 reached. All 0 when the start's voxel is not flyable.
+  // boxes in the world: 1 reached. From the start's voxel, or where it joins (start_join_m); all 0
+  // when neither is flyable.
   std::vector<uint8_t> reachable(const Eigen::Vector3d& start_W,
                                  const std::vector<AlignedBox>& objects_W) const;
   // Per object: the volume reachable with every other object but not with it, outside its own
@@ -53,6 +58,18 @@ class FlightSpace {
   // can come that close to it.
   bool reachesNear(const std::vector<uint8_t>& reach, const AlignedBox& box_W,
                    double within_m) const;
+  // The widest way from start_W to within within_m of target_W, for saying why a person cannot
+  // be reached: over the voxels in the bounds and height band that keep object_clearance_m from
+  // every box of objects_W, the path whose least distance to the world is largest (a maximin
+  // search). found: some path exists at any clearance; clearance_m: its least distance to the
+  // world [m] (flyable when >= world_clearance_m); narrowest_W: where it is least.
+  struct WidestWay {
+    bool found = false;
+    double clearance_m = 0;
+    Eigen::Vector3d narrowest_W = Eigen::Vector3d::Zero();
+  };
+  WidestWay widestWay(const Eigen::Vector3d& start_W, const std::vector<AlignedBox>& objects_W,
+                      const AlignedBox& target_W, double within_m) const;
   // Whether the vehicle's centre may be at p_W with no object present (in the bounds and height
   // band, clear of the world).
   bool flyable(const Eigen::Vector3d& p_W) const;
@@ -66,6 +83,10 @@ class FlightSpace {
 
  private:
   Eigen::Vector3i localIndex(const Eigen::Vector3d& p_W) const;
+  // Where the vehicle enters the flight space from start_W: its voxel when flyable in `may`,
+  // else the nearest such voxel within start_join_m; nullopt when there is none.
+  std::optional<Eigen::Vector3i> entry(const Eigen::Vector3d& start_W,
+                                       const std::vector<uint8_t>& may) const;
   // Calls f(local index) for every voxel of the grid whose index range meets the box.
   template <class F>
   void forEachVoxelIn(const AlignedBox& box_W, F f) const {

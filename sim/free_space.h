@@ -34,6 +34,12 @@ struct SolidGrid {
   size_t linear(const Eigen::Vector3i& l) const {
     return (static_cast<size_t>(l.z()) * dims.y() + l.y()) * dims.x() + l.x();
   }
+  // The local index of linear index i (the inverse of linear()).
+  Eigen::Vector3i delinear(size_t i) const {
+    const size_t xy = static_cast<size_t>(dims.x()) * dims.y();
+    return Eigen::Vector3i(static_cast<int>(i % dims.x()), static_cast<int>((i % xy) / dims.x()),
+                           static_cast<int>(i / xy));
+  }
   bool inside(const Eigen::Vector3i& l) const {
     return (l.array() >= 0).all() && (l.array() < dims.array()).all();
   }

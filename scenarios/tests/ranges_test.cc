@@ -214,5 +214,33 @@ TEST(Ranges, PeopleWhoClosePassagesAreNamed) {
   EXPECT_TRUE(hasWarning(wall, "object p intersects the world")) << wall.warnings.size();
 }
 
+// A person the vehicle cannot come within 1.5 m of is named with the reason: behind another
+// person's keep-out, or the narrowest point of the widest way there and the clearance it needs.
+TEST(Ranges, PeopleOutOfReachAreNamedWithWhy) {
+  const auto summary = [](const std::string& extra, const std::string& objects) {
+    const Scenario s = parseScenario(
+        "name: t\nclasses: [person]\nworld: {maze: {rows: 1, cols: 3}}"
+        "\nbounds_max_m: [7.5, 2.5, 2.5]\nstart_m: [1.25, 1.25, 1.2]"
+        "\nobjects:\n" +
+            objects + extra,
+        "c.yaml", "/nowhere");
+    return describeWorld(s, loadWorld(s));
+  };
+  const std::string far = "  - {id: far, class: person, position_m: [6.9, 0.45, 0], yaw_deg: 90}\n";
+  const std::string mid =
+      "  - {id: mid, class: person, position_m: [3.75, 1.25, 0], yaw_deg: 90}\n";
+  EXPECT_FALSE(hasWarning(summary("", far), "cannot be reached"));
+  EXPECT_TRUE(
+      hasWarning(summary("", mid + far), "object far cannot be reached past the other people"));
+  EXPECT_FALSE(hasWarning(summary("", mid + far), "object mid cannot be reached"));
+  // A 0.8 m vehicle needs 0.8 + 0.2 + 0.1 = 1.1 m from the walls of the 2.1 m corridor: nowhere.
+  const WorldSummary wide =
+      summary("planner: {collision_radius_m: 0.8}\nvehicle: {collision_radius_m: 0.8}\n", far);
+  EXPECT_TRUE(
+      hasWarning(wide, "object far cannot be reached: the vehicle comes no closer than 1.5 m"))
+      << (wide.warnings.empty() ? "" : wide.warnings.front());
+  EXPECT_TRUE(hasWarning(wide, "where it needs 1.10 m"));
+}
+
 }  // namespace
 }  // namespace ooe::scenarios::ranges_test

@@ -72,6 +72,47 @@ TEST(FlightSpace, APersonMidCorridorClosesIt) {
   EXPECT_GT(both[1], 0.6 * 3.35 * 1.8 * 1.75);
 }
 
+// A 6 x 3 m room split at x = 3 by a wall with a door over y in [door_lo, door_hi] (none when
+// door_lo >= door_hi).
+TriangleMesh twoRooms(double door_lo, double door_hi) {
+  TriangleMesh world;
+  appendMesh(&world, makeBox({-0.2, -0.2, -0.2}, {6.2, 3.2, 0}));
+  appendMesh(&world, makeBox({-0.2, -0.2, 0}, {0, 3.2, 2.5}));
+  appendMesh(&world, makeBox({6, -0.2, 0}, {6.2, 3.2, 2.5}));
+  appendMesh(&world, makeBox({-0.2, -0.2, 0}, {6.2, 0, 2.5}));
+  appendMesh(&world, makeBox({-0.2, 3, 0}, {6.2, 3.2, 2.5}));
+  if (door_lo >= door_hi) {
+    appendMesh(&world, makeBox({2.9, 0, 0}, {3.1, 3.0, 2.5}));
+  } else {
+    appendMesh(&world, makeBox({2.9, 0, 0}, {3.1, door_lo, 2.5}));
+    appendMesh(&world, makeBox({2.9, door_hi, 0}, {3.1, 3.0, 2.5}));
+  }
+  return world;
+}
+
+TEST(FlightSpace, TheWidestWayToARoomBehindANarrowDoorNamesTheDoor) {
+  const AlignedBox bounds{{0, 0, 0}, {6, 3, 2.5}};
+  const AlignedBox person{{4.75, 1.25, 0}, {5.25, 1.75, 1.75}};
+  const Eigen::Vector3d start(1.05, 1.55, 1.25);
+  // A 1.0 m door: the way through it keeps at most 0.5 m from the jambs, less than the 0.6 m
+  // the vehicle needs, and that is where the way is narrowest.
+  const FlightSpace narrow(twoRooms(1.0, 2.0), bounds, FlightSpaceConfig{});
+  EXPECT_FALSE(narrow.reachesNear(narrow.reachable(start, {person}), person, 1.5));
+  const FlightSpace::WidestWay w = narrow.widestWay(start, {person}, person, 1.5);
+  ASSERT_TRUE(w.found);
+  EXPECT_NEAR(w.clearance_m, 0.5, 0.1);
+  EXPECT_NEAR(w.narrowest_W.x(), 3.0, 0.15);
+  EXPECT_NEAR(w.narrowest_W.y(), 1.5, 0.15);
+  // A 1.6 m door leaves 0.8 m: flyable, and the widest way's clearance says so.
+  const FlightSpace wide(twoRooms(0.7, 2.3), bounds, FlightSpaceConfig{});
+  EXPECT_TRUE(wide.reachesNear(wide.reachable(start, {person}), person, 1.5));
+  EXPECT_GE(wide.widestWay(start, {person}, person, 1.5).clearance_m,
+            FlightSpaceConfig{}.world_clearance_m);
+  // Walled off: no way at any clearance.
+  const FlightSpace sealed(twoRooms(0, 0), bounds, FlightSpaceConfig{});
+  EXPECT_FALSE(sealed.widestWay(start, {person}, person, 1.5).found);
+}
+
 TEST(FlightSpace, BoxesIntersectingTheWorld) {
   const FlightSpace fs(corridor(2.0), AlignedBox{{0, 0, 0}, {10, 2, 2.5}}, FlightSpaceConfig{});
   EXPECT_FALSE(fs.intersectsWorld({{4.75, 0.75, 0}, {5.25, 1.25, 1.75}}));    // On the floor.
