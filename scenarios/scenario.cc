@@ -665,8 +665,29 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
   // without them (a person is too tall to fly over under the paper's ceiling).
   const sim::FlightSpaceConfig fc = flightSpaceConfig(s);
   std::string why;
-  if (!fc.isValid(&why) || w.objects.empty()) return out;
+  if (!fc.isValid(&why)) return out;
   const sim::FlightSpace space(w.world_mesh_W, s.region(), fc);
+  const Eigen::Vector3d start(s.start_m[0], s.start_m[1], s.start_m[2]);
+  // Flight space past passages of the world (people aside: they have warnings of their own)
+  // narrower than the vehicle needs but wide enough for its body: doorways, gaps in furniture.
+  const std::vector<sim::FlightSpace::NarrowRegion> past =
+      space.regionsPastNarrowPassages(start, {}, s.vehicle.collision_radius_m);
+  double past_m3 = 0;
+  for (const auto& r : past) past_m3 += r.volume_m3;
+  if (past_m3 >= kClosesPassageM3 && past.front().way.found) {
+    const sim::FlightSpace::WidestWay& way = past.front().way;
+    std::snprintf(buf, sizeof(buf),
+                  "%.1f m^3 of flight space (%zu region%s) lie only past passages narrower than "
+                  "the vehicle needs: the widest way into the largest (%.1f m^3) narrows to %.2f m "
+                  "from the world at (%.2f, %.2f, %.2f), a gap of about %.2f m where the planners "
+                  "need %.2f m (2 x (planner.collision_radius_m + planner.esdf_margin_m + half of "
+                  "mapper.voxel_size_m)); the vehicle's %.2f m radius would fit",
+                  past_m3, past.size(), past.size() == 1 ? "" : "s", past.front().volume_m3,
+                  way.clearance_m, way.narrowest_W.x(), way.narrowest_W.y(), way.narrowest_W.z(),
+                  2 * way.clearance_m, 2 * fc.world_clearance_m, s.vehicle.collision_radius_m);
+    out.warnings.push_back(buf);
+  }
+  if (w.objects.empty()) return out;
   for (size_t k = 0; k < w.objects.size(); ++k) {
     if (space.intersectsWorld(extents[k])) {
       std::snprintf(buf, sizeof(buf),
@@ -678,7 +699,6 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
       out.warnings.push_back(buf);
     }
   }
-  const Eigen::Vector3d start(s.start_m[0], s.start_m[1], s.start_m[2]);
   const std::vector<uint8_t> reach = space.reachable(start, extents);
   for (size_t k = 0; k < w.objects.size(); ++k) {
     if (space.reachesNear(reach, extents[k], kReachWithinM)) continue;

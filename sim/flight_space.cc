@@ -121,9 +121,7 @@ FlightSpace::FlightSpace(const TriangleMesh& world_W, const Region& bounds_W,
                             : d2[i] >= kFar ? std::numeric_limits<double>::max()
                                             : std::sqrt(d2[i]) * r;
         world_dist_m_[i] = static_cast<float>(dist);
-        const Eigen::Vector3d c = grid_.center(l);
-        flyable_[i] = bounds_W.contains(c) && c.z() >= config.floor_m &&
-                      c.z() <= config.ceiling_m && dist >= config.world_clearance_m;
+        flyable_[i] = inBand(grid_.center(l)) && dist >= config.world_clearance_m;
       }
     }
   }
@@ -148,6 +146,10 @@ std::optional<Eigen::Vector3i> FlightSpace::entry(const Eigen::Vector3d& start_W
     if (may[grid_.linear(l)] && d <= best_d) best = l, best_d = d;
   });
   return best;
+}
+
+bool FlightSpace::inBand(const Eigen::Vector3d& p_W) const {
+  return bounds_W_.contains(p_W) && p_W.z() >= config_.floor_m && p_W.z() <= config_.ceiling_m;
 }
 
 bool FlightSpace::flyable(const Eigen::Vector3d& p_W) const {
@@ -177,7 +179,64 @@ bool FlightSpace::intersectsWorld(const AlignedBox& box_W) const {
 
 std::vector<uint8_t> FlightSpace::reachable(const Eigen::Vector3d& start_W,
                                             const std::vector<AlignedBox>& objects_W) const {
-  std::vector<uint8_t> blocked = flyable_;  // 1: may enter.
+  return reachableFrom(start_W, objects_W, flyable_);
+}
+
+std::vector<uint8_t> FlightSpace::reachable(const Eigen::Vector3d& start_W,
+                                            const std::vector<AlignedBox>& objects_W,
+                                            double world_clearance_m) const {
+  std::vector<uint8_t> flyable(flyable_.size());
+  for (size_t i = 0; i < flyable.size(); ++i)
+    flyable[i] = inBand(grid_.center(grid_.delinear(i))) && world_dist_m_[i] >= world_clearance_m;
+  return reachableFrom(start_W, objects_W, flyable);
+}
+
+std::vector<FlightSpace::NarrowRegion> FlightSpace::regionsPastNarrowPassages(
+    const Eigen::Vector3d& start_W, const std::vector<AlignedBox>& objects_W,
+    double bare_clearance_m) const {
+  const std::vector<uint8_t> need = reachable(start_W, objects_W);
+  std::vector<uint8_t> only = reachable(start_W, objects_W, bare_clearance_m);
+  // Flyable at the config's clearance, yet reached only with the bare one.
+  for (size_t i = 0; i < only.size(); ++i) only[i] = only[i] && flyable_[i] && !need[i];
+  std::vector<NarrowRegion> out;
+  // Connected components; the widest way to a component's most open voxel shows the gap.
+  std::vector<uint8_t> done(only.size(), 0);
+  for (size_t i0 = 0; i0 < only.size(); ++i0) {
+    if (!only[i0] || done[i0]) continue;
+    size_t count = 0, deepest = i0;
+    std::vector<size_t> stack = {i0};
+    done[i0] = 1;
+    while (!stack.empty()) {
+      const size_t i = stack.back();
+      stack.pop_back();
+      ++count;
+      if (world_dist_m_[i] > world_dist_m_[deepest]) deepest = i;
+      const Eigen::Vector3i l = grid_.delinear(i);
+      for (int k = 0; k < 6; ++k) {
+        Eigen::Vector3i q = l;
+        q[k / 2] += (k % 2) ? 1 : -1;
+        if (!grid_.inside(q)) continue;
+        const size_t j = grid_.linear(q);
+        if (only[j] && !done[j]) done[j] = 1, stack.push_back(j);
+      }
+    }
+    NarrowRegion r;
+    r.volume_m3 = static_cast<double>(count) * voxelVolume();
+    // The widest way into the region's most open voxel (a room's middle, not its doorway).
+    const Eigen::Vector3d c = grid_.center(grid_.delinear(deepest));
+    const double h = 0.5 * config_.voxel_size_m;
+    r.way = widestWay(start_W, objects_W, AlignedBox{c.array() - h, c.array() + h}, 0.0);
+    out.push_back(r);
+  }
+  std::sort(out.begin(), out.end(),
+            [](const NarrowRegion& a, const NarrowRegion& b) { return a.volume_m3 > b.volume_m3; });
+  return out;
+}
+
+std::vector<uint8_t> FlightSpace::reachableFrom(const Eigen::Vector3d& start_W,
+                                                const std::vector<AlignedBox>& objects_W,
+                                                const std::vector<uint8_t>& flyable) const {
+  std::vector<uint8_t> blocked = flyable;  // 1: may enter.
   const double c = config_.object_clearance_m;
   for (const AlignedBox& o : objects_W) {
     AlignedBox zone = o;
@@ -217,9 +276,7 @@ FlightSpace::WidestWay FlightSpace::widestWay(const Eigen::Vector3d& start_W,
   const size_t total = flyable_.size();
   std::vector<uint8_t> open(total, 0);
   for (size_t i = 0; i < total; ++i) {
-    const Eigen::Vector3d c = grid_.center(grid_.delinear(i));
-    open[i] = !grid_.solid[i] && bounds_W_.contains(c) && c.z() >= config_.floor_m &&
-              c.z() <= config_.ceiling_m;
+    open[i] = !grid_.solid[i] && inBand(grid_.center(grid_.delinear(i)));
   }
   const double oc = config_.object_clearance_m;
   for (const AlignedBox& o : objects_W) {

@@ -41,11 +41,33 @@ class FlightSpace {
   // Throws std::invalid_argument for an invalid config.
   FlightSpace(const TriangleMesh& world_W, const Region& bounds_W, const FlightSpaceConfig& config);
 
+  // The widest way to a target (widestWay, below).
+  struct WidestWay {
+    bool found = false;
+    double clearance_m = 0;
+    Eigen::Vector3d narrowest_W = Eigen::Vector3d::Zero();
+  };
   // Voxels (local indices, SolidGrid order) the vehicle reaches from start_W with the given object
   // boxes in the world: 1 reached. From the start's voxel, or where it joins (start_join_m); all 0
   // when neither is flyable.
   std::vector<uint8_t> reachable(const Eigen::Vector3d& start_W,
                                  const std::vector<AlignedBox>& objects_W) const;
+  // The same with another clearance from the world (e.g. the bare collision radius: where the
+  // vehicle fits at all).
+  std::vector<uint8_t> reachable(const Eigen::Vector3d& start_W,
+                                 const std::vector<AlignedBox>& objects_W,
+                                 double world_clearance_m) const;
+  // Flight space (flyable at the config's clearance) the vehicle reaches only when it may pass
+  // bare_clearance_m from the world: what lies past passages (doorways, gaps between furniture)
+  // narrower than the vehicle needs. One region per 6-connected component, largest first, each with the widest
+  // way into it (see widestWay).
+  struct NarrowRegion {
+    double volume_m3 = 0;
+    WidestWay way;
+  };
+  std::vector<NarrowRegion> regionsPastNarrowPassages(const Eigen::Vector3d& start_W,
+                                                      const std::vector<AlignedBox>& objects_W,
+                                                      double bare_clearance_m) const;
   // Per object: the volume reachable with every other object but not with it, outside its own
   // clearance zone [m^3] (0: it closes no passage).
   std::vector<double> cutOffVolumes(const Eigen::Vector3d& start_W,
@@ -63,11 +85,6 @@ class FlightSpace {
   // every box of objects_W, the path whose least distance to the world is largest (a maximin
   // search). found: some path exists at any clearance; clearance_m: its least distance to the
   // world [m] (flyable when >= world_clearance_m); narrowest_W: where it is least.
-  struct WidestWay {
-    bool found = false;
-    double clearance_m = 0;
-    Eigen::Vector3d narrowest_W = Eigen::Vector3d::Zero();
-  };
   WidestWay widestWay(const Eigen::Vector3d& start_W, const std::vector<AlignedBox>& objects_W,
                       const AlignedBox& target_W, double within_m) const;
   // Whether the vehicle's centre may be at p_W with no object present (in the bounds and height
@@ -83,6 +100,12 @@ class FlightSpace {
 
  private:
   Eigen::Vector3i localIndex(const Eigen::Vector3d& p_W) const;
+  // In the bounds and the height band.
+  bool inBand(const Eigen::Vector3d& p_W) const;
+  // reachable() over the voxels `flyable` marks.
+  std::vector<uint8_t> reachableFrom(const Eigen::Vector3d& start_W,
+                                     const std::vector<AlignedBox>& objects_W,
+                                     const std::vector<uint8_t>& flyable) const;
   // Where the vehicle enters the flight space from start_W: its voxel when flyable in `may`,
   // else the nearest such voxel within start_join_m; nullopt when there is none.
   std::optional<Eigen::Vector3i> entry(const Eigen::Vector3d& start_W,

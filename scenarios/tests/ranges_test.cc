@@ -214,6 +214,27 @@ TEST(Ranges, PeopleWhoClosePassagesAreNamed) {
   EXPECT_TRUE(hasWarning(wall, "object p intersects the world")) << wall.warnings.size();
 }
 
+// Doors a small drone's body fits through but its planner's clearances do not: 0.9 m office
+// doors, a 0.2 m drone. With a 0.2 m ESDF margin it needs 2 x (0.2 + 0.2 + 0.1) = 1.0 m and the
+// rooms behind the doors are named; with 0.1 m (0.8 m needed) nothing is.
+TEST(Ranges, FlightSpacePastDoorsNarrowerThanTheVehicleNeedsIsNamed) {
+  const auto summary = [](double margin_m) {
+    const Scenario s = parseScenario(
+        "name: t\nclasses: [person]\nworld: {type: building, building: {seed: 1, door_width_m: "
+        "0.9, clearance_m: 0.3, door_clear_m: 0.6}}\nbounds_max_m: [20, 15, 2.5]\nstart_m: [1.5, "
+        "7.5, 1.2]\nvehicle: {collision_radius_m: 0.2}\nplanner: {collision_radius_m: 0.2, "
+        "esdf_margin_m: " +
+            std::to_string(margin_m) + "}\n",
+        "d.yaml", "/nowhere");
+    return describeWorld(s, loadWorld(s));
+  };
+  const WorldSummary tight = summary(0.2);
+  EXPECT_TRUE(hasWarning(tight, "lie only past passages narrower than the vehicle needs"))
+      << tight.warnings.size();
+  EXPECT_TRUE(hasWarning(tight, "where the planners need 1.00 m"));
+  EXPECT_FALSE(hasWarning(summary(0.1), "narrower than the vehicle needs"));
+}
+
 // A person the vehicle cannot come within 1.5 m of is named with the reason: behind another
 // person's keep-out, or the narrowest point of the widest way there and the clearance it needs.
 TEST(Ranges, PeopleOutOfReachAreNamedWithWhy) {

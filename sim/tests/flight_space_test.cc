@@ -108,6 +108,17 @@ TEST(FlightSpace, TheWidestWayToARoomBehindANarrowDoorNamesTheDoor) {
   EXPECT_TRUE(wide.reachesNear(wide.reachable(start, {person}), person, 1.5));
   EXPECT_GE(wide.widestWay(start, {person}, person, 1.5).clearance_m,
             FlightSpaceConfig{}.world_clearance_m);
+  // Flight space the bare 0.4 m radius reaches and the 0.6 m clearance does not: the far room's,
+  // (6 - 3.1 - 2 x 0.6) x (3 - 2 x 0.6) x 1.75 = 5.4 m^3, within a voxel per side (6.2 m^3).
+  const std::vector<FlightSpace::NarrowRegion> past =
+      narrow.regionsPastNarrowPassages(start, {}, 0.4);
+  ASSERT_FALSE(past.empty());
+  EXPECT_GT(past[0].volume_m3, 0.7 * 5.4);
+  EXPECT_LT(past[0].volume_m3, 6.2);
+  ASSERT_TRUE(past[0].way.found);
+  EXPECT_NEAR(past[0].way.clearance_m, 0.5, 0.1);
+  EXPECT_NEAR(past[0].way.narrowest_W.x(), 3.0, 0.15);
+  EXPECT_TRUE(wide.regionsPastNarrowPassages(start, {}, 0.4).empty());
   // Walled off: no way at any clearance.
   const FlightSpace sealed(twoRooms(0, 0), bounds, FlightSpaceConfig{});
   EXPECT_FALSE(sealed.widestWay(start, {person}, person, 1.5).found);
