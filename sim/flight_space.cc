@@ -199,8 +199,9 @@ std::vector<FlightSpace::NarrowRegion> FlightSpace::regionsPastNarrowPassages(
   // Flyable at the config's clearance, yet reached only with the bare one.
   for (size_t i = 0; i < only.size(); ++i) only[i] = only[i] && flyable_[i] && !need[i];
   std::vector<NarrowRegion> out;
-  // Connected components; the widest way to a component's most open voxel shows the gap.
+  // Connected components; the widest way to the most open voxel of one shows its gap.
   std::vector<uint8_t> done(only.size(), 0);
+  std::vector<size_t> deepest_of;  // Per region: its most open voxel.
   for (size_t i0 = 0; i0 < only.size(); ++i0) {
     if (!only[i0] || done[i0]) continue;
     size_t count = 0, deepest = i0;
@@ -222,15 +223,22 @@ std::vector<FlightSpace::NarrowRegion> FlightSpace::regionsPastNarrowPassages(
     }
     NarrowRegion r;
     r.volume_m3 = static_cast<double>(count) * voxelVolume();
-    // The widest way into the region's most open voxel (a room's middle, not its doorway).
-    const Eigen::Vector3d c = grid_.center(grid_.delinear(deepest));
-    const double h = 0.5 * config_.voxel_size_m;
-    r.way = widestWay(start_W, objects_W, AlignedBox{c.array() - h, c.array() + h}, 0.0);
+    deepest_of.push_back(deepest);
     out.push_back(r);
   }
-  std::sort(out.begin(), out.end(),
-            [](const NarrowRegion& a, const NarrowRegion& b) { return a.volume_m3 > b.volume_m3; });
-  return out;
+  std::vector<size_t> order(out.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return out[a].volume_m3 > out[b].volume_m3; });
+  std::vector<NarrowRegion> sorted;
+  for (size_t k : order) sorted.push_back(out[k]);
+  if (!sorted.empty()) {
+    // The widest way into the largest region's most open voxel (a room's middle, not its door).
+    const Eigen::Vector3d c = grid_.center(grid_.delinear(deepest_of[order.front()]));
+    const double h = 0.5 * config_.voxel_size_m;
+    sorted.front().way = widestWay(start_W, objects_W, AlignedBox{c.array() - h, c.array() + h}, 0);
+  }
+  return sorted;
 }
 
 std::vector<uint8_t> FlightSpace::reachableFrom(const Eigen::Vector3d& start_W,

@@ -59,8 +59,8 @@ class FlightSpace {
                                  double world_clearance_m) const;
   // Flight space (flyable at the config's clearance) the vehicle reaches only when it may pass
   // bare_clearance_m from the world: what lies past passages (doorways, gaps between furniture)
-  // narrower than the vehicle needs. One region per 6-connected component, largest first, each with the widest
-  // way into it (see widestWay).
+  // narrower than the vehicle needs. One region per 6-connected component, largest first; the
+  // largest with the widest way into it (see widestWay; the others' way is left unfound).
   struct NarrowRegion {
     double volume_m3 = 0;
     WidestWay way;
