@@ -213,13 +213,10 @@ std::vector<FlightSpace::NarrowRegion> FlightSpace::regionsPastNarrowPassages(
       ++count;
       if (world_dist_m_[i] > world_dist_m_[deepest]) deepest = i;
       const Eigen::Vector3i l = grid_.delinear(i);
-      for (int k = 0; k < 6; ++k) {
-        Eigen::Vector3i q = l;
-        q[k / 2] += (k % 2) ? 1 : -1;
-        if (!grid_.inside(q)) continue;
+      forEachNeighbour(l, [&](const Eigen::Vector3i& q) {
         const size_t j = grid_.linear(q);
         if (only[j] && !done[j]) done[j] = 1, stack.push_back(j);
-      }
+      });
     }
     NarrowRegion r;
     r.volume_m3 = static_cast<double>(count) * voxelVolume();
@@ -263,15 +260,12 @@ std::vector<uint8_t> FlightSpace::reachableFrom(const Eigen::Vector3d& start_W,
   while (!stack.empty()) {
     const Eigen::Vector3i l = stack.back();
     stack.pop_back();
-    for (int k = 0; k < 6; ++k) {
-      Eigen::Vector3i q = l;
-      q[k / 2] += (k % 2) ? 1 : -1;
-      if (!grid_.inside(q)) continue;
+    forEachNeighbour(l, [&](const Eigen::Vector3i& q) {
       const size_t i = grid_.linear(q);
-      if (!blocked[i] || seen[i]) continue;
+      if (!blocked[i] || seen[i]) return;
       seen[i] = 1;
       stack.push_back(q);
-    }
+    });
   }
   return seen;
 }
@@ -324,18 +318,15 @@ FlightSpace::WidestWay FlightSpace::widestWay(const Eigen::Vector3d& start_W,
       out.narrowest_W = grid_.center(grid_.delinear(static_cast<size_t>(at[i])));
       return out;
     }
-    for (int k = 0; k < 6; ++k) {
-      Eigen::Vector3i q = l;
-      q[k / 2] += (k % 2) ? 1 : -1;
-      if (!grid_.inside(q)) continue;
+    forEachNeighbour(l, [&](const Eigen::Vector3i& q) {
       const int64_t j = static_cast<int64_t>(grid_.linear(q));
-      if (!open[j]) continue;
+      if (!open[j]) return;
       const float bj = std::min(b, world_dist_m_[j]);
-      if (bj <= best[j]) continue;
+      if (bj <= best[j]) return;
       best[j] = bj;
       at[j] = world_dist_m_[j] < b ? j : at[i];
       queue.push({bj, j});
-    }
+    });
   }
   return out;
 }

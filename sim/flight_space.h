@@ -120,6 +120,16 @@ class FlightSpace {
         for (int x = lo.x(); x <= hi.x(); ++x) f(Eigen::Vector3i(x, y, z));
   }
 
+  // Calls f(q) for each of the 6 face neighbours q of local index l inside the grid.
+  template <class F>
+  void forEachNeighbour(const Eigen::Vector3i& l, F f) const {
+    for (int k = 0; k < 6; ++k) {
+      Eigen::Vector3i q = l;
+      q[k / 2] += (k % 2) ? 1 : -1;
+      if (grid_.inside(q)) f(q);
+    }
+  }
+
   FlightSpaceConfig config_;
   Region bounds_W_;
   SolidGrid grid_;                   // Covers the bounds and a clearance margin around them.

@@ -50,8 +50,9 @@ TEST(GeneratedWorlds, OursReachesEveryPersonValidationCallsReachable) {
                 r.status == TrialStatus::kExhausted ? "exhausted" : "ended", r.sim_time_s, found,
                 people);
     EXPECT_FALSE(r.collided) << s.name;
-    if (r.status == TrialStatus::kExhausted)
+    if (r.status == TrialStatus::kExhausted) {
       EXPECT_EQ(found, people) << s.name << ": exhausted with a person unfound: " << r.message;
+    }
   }
 }
 
