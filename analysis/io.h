@@ -1,18 +1,17 @@
 #pragma once
-// Small file helpers for analysis outputs: atomic writes (temp file + rename), CSV and number
-// formatting.
+// Small file helpers for analysis outputs: atomic writes and reads (common/files.h), CSV and
+// number formatting.
 
 #include <string>
 #include <vector>
 
+#include "ooe/common/files.h"
+
 namespace ooe::analysis {
 
-// Writes content to path via path + ".tmp.<pid>" and rename(); creates parent folders. Throws
-// std::runtime_error on failure (an I/O failure, not bad input).
-void writeFileAtomic(const std::string& path, const std::string& content);
-
-// Reads a whole file; throws InputError naming the file if it cannot be read.
-std::string readFile(const std::string& path);
+// writeFileAtomic (temp file, fsync, rename) and readFile (common/files.h).
+using ::ooe::readFile;
+using ::ooe::writeFileAtomic;
 
 // Shortest decimal text that reads back to exactly the same double ("0.1", "900", "123.4").
 std::string formatDouble(double v);

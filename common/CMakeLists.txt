@@ -1,6 +1,7 @@
 add_library(ooe_common
   camera.cc
   detection_types.cc
+  files.cc
   geometry.cc
   numbers.cc
   params.cc

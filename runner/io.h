@@ -6,16 +6,17 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "ooe/common/files.h"
+
 namespace ooe::runner {
 
 using Json = nlohmann::ordered_json;
 
-// Writes `content` to `path` atomically. Creates the parent folder. Throws std::runtime_error.
-void writeFileAtomic(const std::string& path, const std::string& content);
+// writeFileAtomic and readFile (common/files.h).
+using ::ooe::readFile;
+using ::ooe::writeFileAtomic;
 // Json::dump(2) plus a trailing newline, written atomically.
 void writeJsonAtomic(const std::string& path, const Json& json);
-// Throws InputError naming the file when it cannot be read.
-std::string readFile(const std::string& path);
 // Parses a JSON file; throws InputError naming the file for a missing or malformed file.
 Json readJson(const std::string& path);
 
