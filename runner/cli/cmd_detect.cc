@@ -9,6 +9,7 @@
 
 #include "ooe/common/rng.h"
 #include "ooe/common/status.h"
+#include "ooe/detection/config.h"
 #include "ooe/detection/detector.h"
 #include "ooe/detection/ground_truth_detector.h"
 #include "ooe/detection/opencv_image.h"
@@ -40,16 +41,21 @@ int runDetect(int argc, char** argv) {
   const std::vector<std::string> known = {"help", "pose", "out", "seed", "detector"};
   ooe::cli::Args args(argc, argv, {"help"});
   if (args.has("help")) {
+    // The types from the registry: the built-ins and those of loaded plugins.
+    std::string types;
+    for (const std::string& t : ooe::detection::detectorTypes())
+      types += (types.empty() ? "" : "|") + t;
     std::printf(
         "usage: ooe detect SCENARIO.yaml --pose X,Y,Z,YAW_DEG --out DIR [--seed N]\n"
-        "                  [--detector ground_truth|color|dnn]\n\n"
+        "                  [--detector %s]\n\n"
         "Renders the view from the vehicle pose (x, y, z [m], yaw [deg]; the camera sits on the\n"
         "vehicle as the scenario's camera section says), runs the scenario's detector (or the one\n"
         "named by --detector, with the scenario's settings for it) and writes\n"
         "  DIR/detections.json  {\"detections\": [{x, y, w, h, class, confidence}], \"detector\",\n"
         "                        \"camera\", \"ground_truth\" (visible objects), \"provenance\"}\n"
         "  DIR/overlay.png      the RGB frame with the boxes drawn.\n"
-        "The detector seed is derived from --seed (default 1) as in a trial.\n");
+        "The detector seed is derived from --seed (default 1) as in a trial.\n",
+        types.c_str());
     return 0;
   }
   args.allowOnly(known, 1);

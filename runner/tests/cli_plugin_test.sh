@@ -25,6 +25,11 @@ expect_error() {
   grep -qF -- "$text" "$TMP/err.txt" || fail "no '$text' from $*: $(cat "$TMP/err.txt")"
 }
 
+# ooe detect --help lists the detector types from the registry: the built-ins, and a plugin's.
+"$OOE" detect --help | grep -q -- "--detector color|dnn|ground_truth|hog]" || fail "detect --help"
+"$OOE" detect --help --plugin "$PLUGIN" 2> /dev/null | grep -q "|hog|id_boxes]" ||
+  fail "detect --help does not list the plugin's detector"
+
 cat > "$TMP/hall.yaml" <<YAML
 name: hall
 world: {type: pillars, pillars: {rows: 3, cols: 4, spacing_m: 3}}
