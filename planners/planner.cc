@@ -95,6 +95,13 @@ PlannerEntry findEntry(const std::string& name) {
 
 }  // namespace
 
+void checkPlannerName(const std::string& name, const std::string& what) {
+  if (!registry().find(name)) {
+    throw InputError(what + ": unknown planner '" + name + "' (known: " + registry().joinedNames() +
+                     ")");
+  }
+}
+
 void registerPlanner(const std::string& name, PlannerFactory factory, PlannerPreset preset,
                      Params params, MapPreset map_preset) {
   if (!params.empty()) {

@@ -120,6 +120,8 @@ using MapPreset = std::function<void(const PlannerConfig&, mapping::MapConfig*)>
 void registerPlanner(const std::string& name, PlannerFactory factory, PlannerPreset preset = {},
                      Params params = {}, MapPreset map_preset = {});
 std::vector<std::string> plannerNames();
+// Throws InputError "<what>: unknown planner '<name>' (known: ...)" unless `name` is registered.
+void checkPlannerName(const std::string& name, const std::string& what);
 // The config planner `name` runs with when the scenario gives `config`: its preset applied.
 // Throws InputError for an unknown name.
 PlannerConfig plannerConfigFor(const std::string& name, const PlannerConfig& config);

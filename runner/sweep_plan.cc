@@ -10,16 +10,6 @@
 namespace ooe::runner {
 namespace fs = std::filesystem;
 
-void checkPlannerName(const std::string& name, const std::string& what) {
-  const auto names = planners::plannerNames();
-  std::string list;
-  for (const auto& n : names) {
-    if (n == name) return;
-    list += (list.empty() ? "" : ", ") + n;
-  }
-  throw InputError(what + ": unknown planner '" + name + "' (known: " + list + ")");
-}
-
 namespace {
 
 // `key`: the trials' TrialSpec::scenarioKey().
@@ -43,7 +33,7 @@ LoadedSweep loadSweepPlan(const std::string& sweep_path, const std::vector<std::
   for (const std::string& plugin : scenarios::sweepPlugins(sweep_path)) loadPlugin(plugin);
   scenarios::SweepSpec spec = scenarios::loadSweep(sweep_path);
   scenarios::addSetOverrides(sets, "--set", &spec);
-  for (const auto& p : spec.planners) checkPlannerName(p, sweep_path + ": planners");
+  for (const auto& p : spec.planners) planners::checkPlannerName(p, sweep_path + ": planners");
   LoadedSweep out;
   for (const auto& path : spec.scenario_paths) {
     std::vector<const scenarios::Variant*> variants;
@@ -80,7 +70,7 @@ LoadedSweep loadSweepPlan(const std::string& sweep_path, const std::vector<std::
 LoadedSweep singleTrialPlan(const std::string& scenario_path, const std::string& planner,
                             uint64_t seed, std::optional<double> mission_minutes,
                             const std::vector<std::string>& sets) {
-  checkPlannerName(planner, "--planner");
+  planners::checkPlannerName(planner, "--planner");
   if (mission_minutes && !(*mission_minutes > 0)) throw InputError("--minutes: must be > 0");
   scenarios::SweepSpec overrides;
   overrides.source_path = "--set";

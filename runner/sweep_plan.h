@@ -31,7 +31,5 @@ LoadedSweep singleTrialPlan(const std::string& scenario_path, const std::string&
                             const std::vector<std::string>& sets = {});
 // Runs Trial(scenarios.at(spec.scenarioKey()), spec.planner, spec.seed) into the trial folder.
 TrialFunction scenarioTrialFunction(const std::map<std::string, scenarios::Scenario>& scenarios);
-// Throws InputError listing the known planners when `name` is not one.
-void checkPlannerName(const std::string& name, const std::string& what);
 
 }  // namespace ooe::runner

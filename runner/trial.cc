@@ -464,13 +464,7 @@ Trial::Trial(const scenarios::Scenario& scenario, const std::string& planner, ui
              TrialOptions options)
     : scenario_(scenario), planner_(planner), seed_(seed), options_(options) {
   if (options_.mission_s) scenario_.mission_s = *options_.mission_s;
-  bool known = false;
-  for (const auto& n : planners::plannerNames()) known = known || n == planner;
-  if (!known) {
-    std::string names;
-    for (const auto& n : planners::plannerNames()) names += (names.empty() ? "" : ", ") + n;
-    throw InputError("--planner: unknown planner '" + planner + "' (known: " + names + ")");
-  }
+  planners::checkPlannerName(planner, "--planner");
   // The map the planner asks for (its map preset), recorded as config.mapper.
   scenario_.mapper = planners::mapConfigFor(
       planner, planners::plannerConfigFor(planner, scenario_.planner), scenario_.mapper);
