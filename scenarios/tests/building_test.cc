@@ -17,6 +17,7 @@
 #include "ooe/scenarios/scenario.h"
 #include "ooe/scenarios/scenario_io.h"
 #include "ooe/scenarios/tests/box_util.h"
+#include "ooe/scenarios/tests/temp_files.h"
 #include "ooe/sim/flight_space.h"
 #include "ooe/sim/mesh.h"
 
@@ -59,8 +60,7 @@ Scenario scene(const std::string& building, double width_m = 20, double depth_m 
 }
 
 TEST(Building, SameSeedGivesByteIdenticalMeshFiles) {
-  const fs::path dir = fs::path(testing::TempDir()) / "ooe_building_test";
-  fs::create_directories(dir);
+  const fs::path dir = testutil::processTempDir();
   const std::string a = (dir / "a.obj").string(), b = (dir / "b.obj").string();
   sim::saveMesh(generateBuilding(config(7)).mesh_W, a);
   sim::saveMesh(generateBuilding(config(7)).mesh_W, b);

@@ -13,6 +13,7 @@
 
 #include "ooe/common/status.h"
 #include "ooe/scenarios/tests/box_util.h"
+#include "ooe/scenarios/tests/temp_files.h"
 #include "ooe/sim/mesh.h"
 
 namespace ooe::scenarios::maze_test {
@@ -21,9 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string tempPath(const std::string& name) {
-  const fs::path dir = fs::path(testing::TempDir()) / "ooe_maze_test";
-  fs::create_directories(dir);
-  return (dir / name).string();
+  return (testutil::processTempDir() / name).string();
 }
 
 std::string readBytes(const std::string& path) {

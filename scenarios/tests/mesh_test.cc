@@ -9,6 +9,7 @@
 
 #include "ooe/common/status.h"
 #include "ooe/scenarios/objects.h"
+#include "ooe/scenarios/tests/temp_files.h"
 
 namespace ooe::scenarios::mesh_test {
 namespace {
@@ -17,9 +18,7 @@ namespace fs = std::filesystem;
 const std::string kModels = "/usr/share/assimp/models";
 
 std::string tempPath(const std::string& name) {
-  const fs::path dir = fs::path(testing::TempDir()) / "ooe_mesh_test";
-  fs::create_directories(dir);
-  return (dir / name).string();
+  return (testutil::processTempDir() / name).string();
 }
 
 void writeText(const std::string& path, const std::string& text) {

@@ -13,6 +13,7 @@
 #include "ooe/detection/detector.h"
 #include "ooe/planners/planner.h"
 #include "ooe/scenarios/scenario.h"
+#include "ooe/scenarios/tests/temp_files.h"
 #include "ooe/sim/mesh.h"
 
 namespace ooe::scenarios {
@@ -21,12 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string writeFile(const std::string& name, const std::string& text) {
-  const fs::path dir =
-      fs::path(testing::TempDir()) / ("ooe_registry_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string path = (dir / name).string();
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
+  return testutil::writeTempFile(name, text);
 }
 
 std::string errorOf(const std::string& text) {

@@ -11,6 +11,7 @@
 #include "ooe/common/status.h"
 #include "ooe/scenarios/maze.h"
 #include "ooe/scenarios/scenario_io.h"
+#include "ooe/scenarios/tests/temp_files.h"
 
 namespace ooe::scenarios::scenario_test {
 namespace {
@@ -18,20 +19,10 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kScenarios = std::string(OOE_SOURCE_DIR) + "/scenarios";
 
-std::string tempDir() {
-  // One folder per test process: ctest runs tests in parallel processes, which must not share
-  // files.
-  const fs::path dir =
-      fs::path(testing::TempDir()) / ("ooe_scenario_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir.string();
-}
+std::string tempDir() { return testutil::processTempDir().string(); }
 
 std::string writeFile(const std::string& name, const std::string& text) {
-  const std::string path = tempDir() + "/" + name;
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  return path;
+  return testutil::writeTempFile(name, text);
 }
 
 // The error message of loading `text` as a scenario file; fails the test when it loads.

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "ooe/common/status.h"
+#include "ooe/scenarios/tests/temp_files.h"
 
 namespace ooe::scenarios::sweep_test {
 namespace {
@@ -15,18 +16,10 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kScenarios = std::string(OOE_SOURCE_DIR) + "/scenarios";
 
-// One folder per test process: ctest runs tests in parallel processes, which must not share files.
-fs::path testDir() {
-  return fs::path(testing::TempDir()) / ("ooe_sweep_test_" + std::to_string(::getpid()));
-}
+fs::path testDir() { return testutil::processTempDir(); }
 
 std::string writeFile(const std::string& name, const std::string& text) {
-  const fs::path dir = testDir();
-  fs::create_directories(dir);
-  const std::string path = (dir / name).string();
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  return path;
+  return testutil::writeTempFile(name, text);
 }
 
 std::string errorOf(const std::string& text, const std::string& name = "bad_sweep.yaml") {
