@@ -238,19 +238,24 @@ std::vector<FlightSpace::NarrowRegion> FlightSpace::regionsPastNarrowPassages(
   return sorted;
 }
 
-std::vector<uint8_t> FlightSpace::reachableFrom(const Eigen::Vector3d& start_W,
-                                                const std::vector<AlignedBox>& objects_W,
-                                                const std::vector<uint8_t>& flyable) const {
-  std::vector<uint8_t> blocked = flyable;  // 1: may enter.
+void FlightSpace::clearKeepOut(const std::vector<AlignedBox>& objects_W,
+                               std::vector<uint8_t>* may) const {
   const double c = config_.object_clearance_m;
   for (const AlignedBox& o : objects_W) {
     AlignedBox zone = o;
     zone.min.array() -= c + config_.voxel_size_m;
     zone.max.array() += c + config_.voxel_size_m;
     forEachVoxelIn(zone, [&](const Eigen::Vector3i& l) {
-      if (boxDistance(o, grid_.center(l)) < c) blocked[grid_.linear(l)] = 0;
+      if (boxDistance(o, grid_.center(l)) < c) (*may)[grid_.linear(l)] = 0;
     });
   }
+}
+
+std::vector<uint8_t> FlightSpace::reachableFrom(const Eigen::Vector3d& start_W,
+                                                const std::vector<AlignedBox>& objects_W,
+                                                const std::vector<uint8_t>& flyable) const {
+  std::vector<uint8_t> blocked = flyable;  // 1: may enter.
+  clearKeepOut(objects_W, &blocked);
   std::vector<uint8_t> seen(blocked.size(), 0);
   const std::optional<Eigen::Vector3i> e = entry(start_W, blocked);
   if (!e) return seen;
@@ -280,15 +285,7 @@ FlightSpace::WidestWay FlightSpace::widestWay(const Eigen::Vector3d& start_W,
   for (size_t i = 0; i < total; ++i) {
     open[i] = !grid_.solid[i] && inBand(grid_.center(grid_.delinear(i)));
   }
-  const double oc = config_.object_clearance_m;
-  for (const AlignedBox& o : objects_W) {
-    AlignedBox zone = o;
-    zone.min.array() -= oc + config_.voxel_size_m;
-    zone.max.array() += oc + config_.voxel_size_m;
-    forEachVoxelIn(zone, [&](const Eigen::Vector3i& l) {
-      if (boxDistance(o, grid_.center(l)) < oc) open[grid_.linear(l)] = 0;
-    });
-  }
+  clearKeepOut(objects_W, &open);
   WidestWay out;
   // Entered where reachable() enters (a start near a wall joins the flight space nearby).
   std::vector<uint8_t> flyable_open(total);

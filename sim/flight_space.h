@@ -102,6 +102,8 @@ class FlightSpace {
   Eigen::Vector3i localIndex(const Eigen::Vector3d& p_W) const;
   // In the bounds and the height band.
   bool inBand(const Eigen::Vector3d& p_W) const;
+  // Zeroes the voxels of *may closer than object_clearance_m to a box of objects_W.
+  void clearKeepOut(const std::vector<AlignedBox>& objects_W, std::vector<uint8_t>* may) const;
   // reachable() over the voxels `flyable` marks.
   std::vector<uint8_t> reachableFrom(const Eigen::Vector3d& start_W,
                                      const std::vector<AlignedBox>& objects_W,
