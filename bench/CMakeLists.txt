@@ -3,6 +3,7 @@
 # bench_<name>.json.
 add_library(ooe_bench_harness harness.cc)
 target_include_directories(ooe_bench_harness PUBLIC ${PROJECT_BINARY_DIR}/include)
+target_link_libraries(ooe_bench_harness PUBLIC ooe::common)
 
 add_executable(bench_harness_selftest harness_selftest.cc)
 target_link_libraries(bench_harness_selftest PRIVATE ooe_bench_harness)

@@ -112,13 +112,4 @@ void Suite::writeJson(const std::string& path) const {
   out << "}\n}\n";
 }
 
-double peakRssMiB() {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line)) {
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  }
-  return 0;
-}
-
 }  // namespace ooe::bench

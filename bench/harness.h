@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "ooe/common/files.h"
+
 namespace ooe::bench {
 
 struct Options {
@@ -57,8 +59,8 @@ class Suite {
   std::vector<std::pair<std::string, std::string>> notes_;
 };
 
-// Peak resident set size of this process so far, in MiB (from /proc/self/status VmHWM).
-double peakRssMiB();
+// Peak resident set size of this process so far, in MiB (common/files.h).
+using ::ooe::peakRssMiB;
 
 // Keeps the optimiser from deleting a computation whose result is unused.
 template <class T>

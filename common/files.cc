@@ -52,4 +52,13 @@ std::string readFile(const std::string& path) {
   return ss.str();
 }
 
+double peakRssMiB() {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  }
+  return 0.0;
+}
+
 }  // namespace ooe

@@ -4,10 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <ostream>
 
+#include "ooe/common/files.h"
 #include "ooe/common/frame.h"
 #include "ooe/common/rng.h"
 #include "ooe/common/status.h"
@@ -31,15 +31,6 @@ using Clock = std::chrono::steady_clock;
 
 // Adds the wall time of a scope to one stage [s].
 using StageTimer = ScopedTimer<std::ratio<1>>;
-
-double peakRssMiB() {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  }
-  return 0.0;
-}
 
 Json vec3(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
