@@ -14,6 +14,10 @@ cv::Mat renderTopView(const scenarios::Scenario& s, const scenarios::LoadedWorld
                       double m_per_px, TopView* view) {
   const AlignedBox b = s.bounds();
   AlignedBox region = world.world_mesh_W.triangles.empty() ? b : world.world_mesh_W.bounds();
+  // The world as far as kTopViewReachM beyond the bounds: a ground plane of 100 x 100 m (Gazebo's
+  // stand-in) or far stray geometry would shrink the scene to a speck.
+  region.min = region.min.cwiseMax((b.min.array() - kTopViewReachM).matrix());
+  region.max = region.max.cwiseMin((b.max.array() + kTopViewReachM).matrix());
   region.min = region.min.cwiseMin(b.min).array() - 0.5;
   region.max = region.max.cwiseMax(b.max).array() + 0.5;
   const int W = static_cast<int>(std::ceil((region.max.x() - region.min.x()) / m_per_px));

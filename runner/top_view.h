@@ -21,8 +21,12 @@ struct TopView {
   }
 };
 
-// The plan (BGR) of the world and the bounds with 0.5 m around, at m_per_px metres per pixel (one
-// voxel a pixel); *view receives the mapping. Throws InputError for a plan over 8192 pixels a side.
+// How far beyond the bounds the plan shows the world [m].
+inline constexpr double kTopViewReachM = 2.0;
+
+// The plan (BGR) of the world (up to kTopViewReachM beyond the bounds) and the bounds, with 0.5 m
+// around, at m_per_px metres per pixel (one voxel a pixel); *view receives the mapping. Throws
+// InputError for a plan over 8192 pixels a side.
 cv::Mat renderTopView(const scenarios::Scenario& scenario, const scenarios::LoadedWorld& world,
                       double m_per_px, TopView* view);
 

@@ -51,5 +51,27 @@ TEST(TopView, ShowsWallsFloorPeopleStartAndBoundsWhereTheyAre) {
   EXPECT_THROW(renderTopView(s, w, 0.0005, &v), InputError);
 }
 
+// A world far larger than the bounds (a 100 x 100 m ground plane under a 10 x 8 m room) is drawn
+// up to 2 m beyond them: the plan is the bounds, 2 m and 0.5 m around, not the plane.
+TEST(TopView, AGroundPlaneFarBeyondTheBoundsIsCutTwoMetresOut) {
+  scenarios::Scenario s;
+  s.name = "plane";
+  s.source_path = "/virtual/plane.yaml";
+  s.world.maze.rows = 1;
+  s.world.maze.cols = 4;
+  s.bounds_max_m = {10, 2.5, 2.5};
+  s.start_m = {1.25, 1.25, 1.2};
+  scenarios::LoadedWorld w = scenarios::loadWorld(s);
+  sim::TriangleMesh plane;
+  plane.vertices = {{-50, -50, -0.05f}, {50, -50, -0.05f}, {50, 50, -0.05f}, {-50, 50, -0.05f}};
+  plane.triangles = {Eigen::Vector3i(0, 1, 2), Eigen::Vector3i(0, 2, 3)};
+  w.world_mesh_W.append(plane);
+  TopView v;
+  const cv::Mat img = renderTopView(s, w, 0.05, &v);
+  EXPECT_NEAR(img.cols * 0.05, 10 + 2 * (kTopViewReachM + 0.5), 0.051);
+  EXPECT_NEAR(img.rows * 0.05, 2.5 + 2 * (kTopViewReachM + 0.5), 0.051);
+  EXPECT_NEAR(v.x0, -kTopViewReachM - 0.5, 1e-9);
+}
+
 }  // namespace
 }  // namespace ooe::runner::top_view_test
