@@ -127,6 +127,7 @@ class SdfReader {
     for (const auto* world = sdf->FirstChildElement("world"); world;
          world = world->NextSiblingElement("world")) {
       placed += readChildren(world, Transformation::Identity(), path, dir, 0, out);
+      noteSkipped(world, path);
     }
     // A model file given directly.
     placed += readChildren(sdf, Transformation::Identity(), path, dir, 0, out);
@@ -149,6 +150,22 @@ class SdfReader {
     const tinyxml2::XMLElement* sdf = doc->FirstChildElement("sdf");
     if (!sdf) throw InputError(path + ": not an SDF file (no <sdf> root element)");
     return sdf;
+  }
+
+  // World elements ooe does not read that put something in the scene: said by file and line.
+  void noteSkipped(const tinyxml2::XMLElement* world, const std::string& file) {
+    const std::pair<const char*, const char*> kinds[] = {
+        {"actor", "animated actors are not read (people to find go in objects:)"},
+        {"population", "model populations are not expanded"},
+        {"road", "roads are not read"},
+        {"state", "a saved state is not applied (models stay at their own poses)"}};
+    for (const auto& [kind, why] : kinds) {
+      for (const auto* e = world->FirstChildElement(kind); e; e = e->NextSiblingElement(kind)) {
+        const char* name = e->Attribute("name");
+        note(file + ":" + std::to_string(e->GetLineNum()) + ": <" + kind +
+             (name ? std::string(" name=\"") + name + "\"" : std::string()) + "> skipped: " + why);
+      }
+    }
   }
 
   // <model> and <include> children of `parent` (a world or a model); returns how many.
@@ -319,6 +336,15 @@ class SdfReader {
       return m;
     }
     if (g->FirstChildElement("empty")) return {};
+    // Geometry SDF has and ooe does not read: skipped, and said where (the world stays usable).
+    for (const char* kind : {"heightmap", "polyline", "capsule", "ellipsoid"}) {
+      if (const auto* e = g->FirstChildElement(kind)) {
+        note(file + ":" + std::to_string(e->GetLineNum()) + ": geometry <" + kind +
+             "> skipped (not read: box, cylinder, sphere, plane and mesh are); its surface is "
+             "missing from the world");
+        return {};
+      }
+    }
     const auto* e = g->FirstChildElement();
     fail(file, g,
          std::string("geometry <") + (e ? e->Name() : "") +

@@ -189,6 +189,30 @@ TEST_F(SdfWorld, GazebosOwnGroundPlaneAndSunStandInWhenNotOnTheModelPath) {
   EXPECT_NE(info.notes[1].find("ground plane"), std::string::npos);
 }
 
+// What SDF has and ooe does not read is said by file and line, and the rest of the world loads:
+// a heightmap visual, an actor, a population, a saved state.
+TEST_F(SdfWorld, WhatIsNotReadIsSaidByFileAndLine) {
+  SdfWorldInfo info;
+  const sim::TriangleMesh m = loadSdfWorld(world(std::string(kWallModel) + R"(
+<model name="terrain"><static>true</static><link name="l"><visual name="v"><geometry>
+<heightmap><uri>file://t.png</uri></heightmap></geometry></visual></link></model>
+<actor name="walker"><skin><filename>walk.dae</filename></skin></actor>
+<population name="crowd"><model_count>3</model_count></population>
+<state world_name="w"></state>
+)"),
+                                           modelPath(), &info);
+  expectBox(m.bounds(), {2.9, -2, 0}, {3.1, 2, 2.5});  // The wall alone.
+  const auto said = [&](const std::string& text) {
+    for (const std::string& n : info.notes)
+      if (n.find(text) != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(said("test.world:16: geometry <heightmap> skipped")) << info.notes.size();
+  EXPECT_TRUE(said("test.world:17: <actor name=\"walker\"> skipped: animated actors"));
+  EXPECT_TRUE(said("test.world:18: <population name=\"crowd\"> skipped"));
+  EXPECT_TRUE(said("test.world:19: <state> skipped"));
+}
+
 TEST_F(SdfWorld, PlanesSpheresNestedModelsAndDegrees) {
   const sim::TriangleMesh m = loadSdfWorld(world(R"(
 <model name="outer"><pose>10 0 0 0 0 0</pose>
@@ -222,8 +246,8 @@ TEST_F(SdfWorld, ErrorsNameTheFileLineAndWhat) {
   e = errorOf(R"(<model name="m"><pose>1 2 x 0 0 0</pose></model>)");
   EXPECT_NE(e.find("<pose>: 'x' is not a number"), std::string::npos) << e;
   e = errorOf(R"(<model name="m"><link name="l"><visual name="v"><geometry>
-<heightmap/></geometry></visual></link></model>)");
-  EXPECT_NE(e.find("geometry <heightmap> is not supported"), std::string::npos) << e;
+<boxx/></geometry></visual></link></model>)");
+  EXPECT_NE(e.find("geometry <boxx> is not supported"), std::string::npos) << e;
   e = errorOf(R"(<model name="m"><pose relative_to="other">0 0 0 0 0 0</pose></model>)");
   EXPECT_NE(e.find("relative_to=\"other\"> is not supported"), std::string::npos) << e;
   e = errorOf(R"(<model name="m"><link name="l"><visual name="v"><geometry>
