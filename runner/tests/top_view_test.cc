@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "ooe/common/status.h"
+#include "ooe/runner/tests/test_scenes.h"
 
 namespace ooe::runner::top_view_test {
 namespace {
@@ -51,16 +52,10 @@ TEST(TopView, ShowsWallsFloorPeopleStartAndBoundsWhereTheyAre) {
   EXPECT_THROW(renderTopView(s, w, 0.0005, &v), InputError);
 }
 
-// A world far larger than the bounds (a 100 x 100 m ground plane under a 10 x 8 m room) is drawn
+// A world far larger than the bounds (a 100 x 100 m ground plane under a 10 m corridor) is drawn
 // up to 2 m beyond them: the plan is the bounds, 2 m and 0.5 m around, not the plane.
 TEST(TopView, AGroundPlaneFarBeyondTheBoundsIsCutTwoMetresOut) {
-  scenarios::Scenario s;
-  s.name = "plane";
-  s.source_path = "/virtual/plane.yaml";
-  s.world.maze.rows = 1;
-  s.world.maze.cols = 4;
-  s.bounds_max_m = {10, 2.5, 2.5};
-  s.start_m = {1.25, 1.25, 1.2};
+  const scenarios::Scenario s = testutil::corridorScenario();
   scenarios::LoadedWorld w = scenarios::loadWorld(s);
   sim::TriangleMesh plane;
   plane.vertices = {{-50, -50, -0.05f}, {50, -50, -0.05f}, {50, 50, -0.05f}, {-50, 50, -0.05f}};
