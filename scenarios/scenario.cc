@@ -566,6 +566,28 @@ sim::FlightSpaceConfig flightSpaceConfig(const Scenario& scenario) {
   return fc;
 }
 
+namespace {
+
+// The extent of all but the outermost 0.1 % of a mesh's vertices on each side (all of them for
+// under 1000 vertices).
+AlignedBox bulkExtent(const sim::TriangleMesh& mesh) {
+  AlignedBox bulk = mesh.bounds();
+  const auto& vs = mesh.vertices;
+  if (vs.size() < 1000) return bulk;
+  std::vector<double> c(vs.size());
+  const size_t lo = vs.size() / 1000, hi = vs.size() - 1 - vs.size() / 1000;
+  for (int a = 0; a < 3; ++a) {
+    for (size_t i = 0; i < vs.size(); ++i) c[i] = vs[i][a];
+    std::nth_element(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(lo), c.end());
+    bulk.min[a] = c[lo];
+    std::nth_element(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(hi), c.end());
+    bulk.max[a] = c[hi];
+  }
+  return bulk;
+}
+
+}  // namespace
+
 WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
   WorldSummary out;
   out.triangles = w.world_mesh_W.triangles.size();
@@ -578,19 +600,7 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
   // The axis and scale checks read the extent of all but the outermost 0.1 % of the vertices on
   // each side: a world as shipped may hold a stray model far away (the AWS bookstore has a book
   // 343 km up), which is no wrong axis or unit. Such geometry gets a note.
-  AlignedBox bulk = out.extent_W;
-  const auto& vs = w.world_mesh_W.vertices;
-  if (vs.size() >= 1000) {
-    std::vector<double> c(vs.size());
-    const size_t lo = vs.size() / 1000, hi = vs.size() - 1 - vs.size() / 1000;
-    for (int a = 0; a < 3; ++a) {
-      for (size_t i = 0; i < vs.size(); ++i) c[i] = vs[i][a];
-      std::nth_element(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(lo), c.end());
-      bulk.min[a] = c[lo];
-      std::nth_element(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(hi), c.end());
-      bulk.max[a] = c[hi];
-    }
-  }
+  const AlignedBox bulk = bulkExtent(w.world_mesh_W);
   const Eigen::Vector3d e = bulk.size();
   char buf[512];
   if ((out.extent_W.size() - e).maxCoeff() > std::max(100.0, 2.0 * e.maxCoeff())) {
@@ -598,9 +608,10 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
                   "world: a few of its %zu vertices lie far from the rest (all of them span "
                   "(%.4g, %.4g, %.4g) - (%.4g, %.4g, %.4g) m, 99.8 %% (%.2f, %.2f, %.2f) - "
                   "(%.2f, %.2f, %.2f) m): a stray model, drawn but never near the vehicle",
-                  vs.size(), out.extent_W.min.x(), out.extent_W.min.y(), out.extent_W.min.z(),
-                  out.extent_W.max.x(), out.extent_W.max.y(), out.extent_W.max.z(), bulk.min.x(),
-                  bulk.min.y(), bulk.min.z(), bulk.max.x(), bulk.max.y(), bulk.max.z());
+                  w.world_mesh_W.vertices.size(), out.extent_W.min.x(), out.extent_W.min.y(),
+                  out.extent_W.min.z(), out.extent_W.max.x(), out.extent_W.max.y(),
+                  out.extent_W.max.z(), bulk.min.x(), bulk.min.y(), bulk.min.z(), bulk.max.x(),
+                  bulk.max.y(), bulk.max.z());
     out.notes.push_back(buf);
   }
   // Buildings and mazes are wider than tall: the other way round is a wrong up axis.
@@ -651,6 +662,18 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
                     "(objects[%zu].import.up_axis: y for Collada, glTF and most OBJ exports)",
                     w.objects[k].id.c_str(), size.x(), size.y(), size.z(), box_across, k);
       out.warnings.push_back(buf);
+    }
+    // Stood on its lowest vertex: a mesh with a stray point under its feet floats above it.
+    if (!s.objects[k].mesh.empty()) {
+      const double lift = bulkExtent(w.objects[k].mesh_W).min.z() - extents[k].min.z();
+      if (lift > 0.1) {
+        std::snprintf(buf, sizeof(buf),
+                      "object %s: its mesh stands on stray geometry: 99.8 %% of its vertices lie "
+                      "%.2f m or more above its lowest one, so the figure floats "
+                      "(objects[%zu].mesh: remove what lies under its feet)",
+                      w.objects[k].id.c_str(), lift, k);
+        out.warnings.push_back(buf);
+      }
     }
     const double foot = extents[k].min.z();
     if (foot > floor_z + 0.1 || foot < floor_z - 0.1) {

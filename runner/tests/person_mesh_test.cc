@@ -7,7 +7,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <memory>
+#include <sstream>
 
 #include "ooe/common/frame.h"
 #include "ooe/detection/color_detector.h"
@@ -69,6 +71,33 @@ TEST(PersonMesh, ReadWithTheWrongUpAxisIsNamedByValidation) {
   EXPECT_FALSE(names_up_axis(s));
   s.objects[0].import.up_axis = "z";  // The file is Y up: the figure lies on its back.
   EXPECT_TRUE(names_up_axis(s));
+}
+
+TEST(PersonMesh, AStrayVertexUnderItsFeetIsNamedByValidation) {
+  // The same body with a speck of a triangle 0.5 m under its feet (the file is Y up): stood on
+  // that, the figure floats.
+  std::ifstream in(kMesh);
+  std::stringstream text;
+  text << in.rdbuf();
+  size_t vertices = 0;
+  for (std::string line; std::getline(text, line);) vertices += line.rfind("v ", 0) == 0;
+  testutil::TempDir dir("ooe_person_mesh_test");
+  const std::string stray = dir / "stray.obj";
+  {
+    std::ofstream out(stray);
+    out << text.str() << "v 0 -0.5 0\nv 0.01 -0.5 0\nv 0 -0.5 0.01\nf " << vertices + 1 << " "
+        << vertices + 2 << " " << vertices + 3 << "\n";
+  }
+  auto names_stray = [](const scenarios::Scenario& sc) {
+    bool named = false;
+    for (const std::string& w : scenarios::describeWorld(sc, scenarios::loadWorld(sc)).warnings)
+      named = named || w.find("objects[0].mesh: remove what lies under its feet") != w.npos;
+    return named;
+  };
+  scenarios::Scenario s = corridor(180.0);
+  EXPECT_FALSE(names_stray(s));
+  s.objects[0].mesh = stray;
+  EXPECT_TRUE(names_stray(s));
 }
 
 struct CorridorView : testutil::SceneView {
