@@ -111,6 +111,7 @@ FlightSpace::FlightSpace(const TriangleMesh& world_W, const Region& bounds_W,
   }
   const double r = config.voxel_size_m;
   world_dist_m_.resize(total);  // float: max() below becomes inf, still 'far'.
+  in_band_.assign(total, 0);
   flyable_.assign(total, 0);
   for (int zi = 0; zi < n.z(); ++zi) {
     for (int yi = 0; yi < n.y(); ++yi) {
@@ -121,7 +122,8 @@ FlightSpace::FlightSpace(const TriangleMesh& world_W, const Region& bounds_W,
                             : d2[i] >= kFar ? std::numeric_limits<double>::max()
                                             : std::sqrt(d2[i]) * r;
         world_dist_m_[i] = static_cast<float>(dist);
-        flyable_[i] = inBand(grid_.center(l)) && dist >= config.world_clearance_m;
+        in_band_[i] = inBand(grid_.center(l));
+        flyable_[i] = in_band_[i] && dist >= config.world_clearance_m;
       }
     }
   }
@@ -187,7 +189,7 @@ std::vector<uint8_t> FlightSpace::reachable(const Eigen::Vector3d& start_W,
                                             double world_clearance_m) const {
   std::vector<uint8_t> flyable(flyable_.size());
   for (size_t i = 0; i < flyable.size(); ++i)
-    flyable[i] = inBand(grid_.center(grid_.delinear(i))) && world_dist_m_[i] >= world_clearance_m;
+    flyable[i] = in_band_[i] && world_dist_m_[i] >= world_clearance_m;
   return reachableFrom(start_W, objects_W, flyable);
 }
 
@@ -199,9 +201,9 @@ std::vector<FlightSpace::NarrowRegion> FlightSpace::regionsPastNarrowPassages(
   // Flyable at the config's clearance, yet reached only with the bare one.
   for (size_t i = 0; i < only.size(); ++i) only[i] = only[i] && flyable_[i] && !need[i];
   std::vector<NarrowRegion> out;
-  // Connected components; the widest way to the most open voxel of one shows its gap.
+  // Connected components; the widest way to the most open voxel of the largest shows its gap.
   std::vector<uint8_t> done(only.size(), 0);
-  std::vector<size_t> deepest_of;  // Per region: its most open voxel.
+  size_t largest = 0, largest_deepest = 0;  // Index in out, and its most open voxel.
   for (size_t i0 = 0; i0 < only.size(); ++i0) {
     if (!only[i0] || done[i0]) continue;
     size_t count = 0, deepest = i0;
@@ -212,30 +214,27 @@ std::vector<FlightSpace::NarrowRegion> FlightSpace::regionsPastNarrowPassages(
       stack.pop_back();
       ++count;
       if (world_dist_m_[i] > world_dist_m_[deepest]) deepest = i;
-      const Eigen::Vector3i l = grid_.delinear(i);
-      forEachNeighbour(l, [&](const Eigen::Vector3i& q) {
+      forEachNeighbour(grid_.delinear(i), [&](const Eigen::Vector3i& q) {
         const size_t j = grid_.linear(q);
         if (only[j] && !done[j]) done[j] = 1, stack.push_back(j);
       });
     }
     NarrowRegion r;
     r.volume_m3 = static_cast<double>(count) * voxelVolume();
-    deepest_of.push_back(deepest);
+    if (out.empty() || r.volume_m3 > out[largest].volume_m3)
+      largest = out.size(), largest_deepest = deepest;
     out.push_back(r);
   }
-  std::vector<size_t> order(out.size());
-  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](size_t a, size_t b) { return out[a].volume_m3 > out[b].volume_m3; });
-  std::vector<NarrowRegion> sorted;
-  for (size_t k : order) sorted.push_back(out[k]);
-  if (!sorted.empty()) {
-    // The widest way into the largest region's most open voxel (a room's middle, not its door).
-    const Eigen::Vector3d c = grid_.center(grid_.delinear(deepest_of[order.front()]));
-    const double h = 0.5 * config_.voxel_size_m;
-    sorted.front().way = widestWay(start_W, objects_W, AlignedBox{c.array() - h, c.array() + h}, 0);
-  }
-  return sorted;
+  if (out.empty()) return out;
+  // The widest way into the largest region's most open voxel (a room's middle, not its door).
+  const Eigen::Vector3d c = grid_.center(grid_.delinear(largest_deepest));
+  const double h = 0.5 * config_.voxel_size_m;
+  out[largest].way = widestWay(start_W, objects_W, AlignedBox{c.array() - h, c.array() + h}, 0);
+  // Largest first; the first of equals stays first, so the one with the way leads.
+  std::stable_sort(out.begin(), out.end(), [](const NarrowRegion& a, const NarrowRegion& b) {
+    return a.volume_m3 > b.volume_m3;
+  });
+  return out;
 }
 
 void FlightSpace::clearKeepOut(const std::vector<AlignedBox>& objects_W,
@@ -282,9 +281,7 @@ FlightSpace::WidestWay FlightSpace::widestWay(const Eigen::Vector3d& start_W,
   // clearance), clear of the objects' keep-out, not solid.
   const size_t total = flyable_.size();
   std::vector<uint8_t> open(total, 0);
-  for (size_t i = 0; i < total; ++i) {
-    open[i] = !grid_.solid[i] && inBand(grid_.center(grid_.delinear(i)));
-  }
+  for (size_t i = 0; i < total; ++i) open[i] = !grid_.solid[i] && in_band_[i];
   clearKeepOut(objects_W, &open);
   WidestWay out;
   // Entered where reachable() enters (a start near a wall joins the flight space nearby).

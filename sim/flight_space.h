@@ -136,6 +136,7 @@ class FlightSpace {
   Region bounds_W_;
   SolidGrid grid_;                   // Covers the bounds and a clearance margin around them.
   std::vector<float> world_dist_m_;  // Per voxel: distance to the nearest solid.
+  std::vector<uint8_t> in_band_;     // Per voxel: its centre in the bounds and height band.
   std::vector<uint8_t> flyable_;     // Per voxel, with no object present.
 };
 
