@@ -224,4 +224,16 @@ std::vector<PersonPlacement> placePeople(const Maze& maze, int count, int start_
   return out;
 }
 
+Scenario mazeScenario(const MazeConfig& config, const std::string& name) {
+  Scenario s;
+  s.name = name;
+  s.world.type = "maze";
+  s.world.maze = config;
+  s.bounds_min_m = {0.0, 0.0, 0.0};
+  s.bounds_max_m = {config.cols * config.cell_m, config.rows * config.cell_m, config.height_m};
+  // Cell (0, 0)'s centre, as Maze::cellCenter places it.
+  s.start_m = {0.5 * config.cell_m, 0.5 * config.cell_m, std::min(1.2, 0.5 * config.height_m)};
+  return s;
+}
+
 }  // namespace ooe::scenarios

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "ooe/common/geometry.h"
@@ -50,6 +51,11 @@ struct Maze {
 
 // Deterministic in config (same config, byte-identical mesh). config must be valid.
 Maze generateMaze(const MazeConfig& config);
+
+// The scenario `ooe maze --scenario-out` writes before people are placed: world this maze
+// (generated in memory), bounds its footprint and height, the start in cell (0, 0) at 1.2 m (at
+// most half the wall height). config must be valid.
+Scenario mazeScenario(const MazeConfig& config, const std::string& name);
 
 struct PersonPlacement {
   int row = 0, col = 0;

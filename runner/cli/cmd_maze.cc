@@ -100,16 +100,8 @@ int runMaze(int argc, char** argv) {
   }
   if (const auto out = args.get("scenario-out")) {
     const int people = static_cast<int>(args.getInt("people", 4));
-    ooe::scenarios::Scenario s;
-    s.name = args.getOr("name", fs::path(*out).stem().string());
-    s.world.type = "maze";
-    s.world.maze = maze_config;
-    const double W = maze_config.cols * maze_config.cell_m;
-    const double H = maze_config.rows * maze_config.cell_m;
-    s.bounds_min_m = {0.0, 0.0, 0.0};
-    s.bounds_max_m = {W, H, maze_config.height_m};
-    const Eigen::Vector2d c0 = maze.cellCenter(0, 0);
-    s.start_m = {c0.x(), c0.y(), std::min(1.2, 0.5 * maze_config.height_m)};
+    ooe::scenarios::Scenario s = ooe::scenarios::mazeScenario(
+        maze_config, args.getOr("name", fs::path(*out).stem().string()));
     const std::string placement = args.getOr("placement", "anywhere");
     if (placement == "cells") {
       for (const auto& p : ooe::scenarios::placePeople(maze, people, 0, 0)) {

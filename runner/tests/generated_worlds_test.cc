@@ -20,15 +20,10 @@ namespace {
 // What `ooe maze --seed S --people K --scenario-out F` writes: the paper's 8 x 8 maze, the start
 // in cell (0, 0), people placed by ooe place's rules with the maze's seed.
 scenarios::Scenario generatedMaze(uint64_t seed, int people) {
-  scenarios::Scenario s;
-  s.name = "maze_" + std::to_string(seed);
+  scenarios::MazeConfig m;
+  m.seed = seed;
+  scenarios::Scenario s = scenarios::mazeScenario(m, "maze_" + std::to_string(seed));
   s.source_path = "/virtual/" + s.name + ".yaml";
-  s.world.type = "maze";
-  s.world.maze.seed = seed;
-  const scenarios::MazeConfig& m = s.world.maze;
-  s.bounds_min_m = {0.0, 0.0, 0.0};
-  s.bounds_max_m = {m.cols * m.cell_m, m.rows * m.cell_m, m.height_m};
-  s.start_m = {0.5 * m.cell_m, 0.5 * m.cell_m, 1.2};
   scenarios::PlacementConfig pc;
   pc.people = people;
   pc.seed = seed;
