@@ -147,7 +147,8 @@ int main(int argc, char** argv) {
       sim::Renderer cut_renderer(scene, cut, rc);
       const std::vector<std::pair<std::string, const std::vector<Transformation>*>> named = {
           {"maze_tour", &poses}, {"person_views", &person_views}};
-      for (const auto& [name, Ts] : named) {
+      for (const auto& [name, poses_ptr] : named) {
+        const std::vector<Transformation>* Ts = poses_ptr;  // clang 14: no binding captures
         size_t next = 0;
         suite.run(
             "depth_ids_" + tag + "_depth_range_only_" + name,

@@ -302,7 +302,9 @@ FlightSpace::WidestWay FlightSpace::widestWay(const Eigen::Vector3d& start_W,
   at[si] = si;
   queue.push({best[si], si});
   while (!queue.empty()) {
-    const auto [b, i] = queue.top();
+    // Plain copies: clang 14 cannot capture structured bindings in the lambda below.
+    const float b = queue.top().first;
+    const int64_t i = queue.top().second;
     queue.pop();
     if (b < best[i]) continue;
     const Eigen::Vector3i l = grid_.delinear(static_cast<size_t>(i));
