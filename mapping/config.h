@@ -51,6 +51,12 @@ struct MapConfig {
   // of a fixed pattern along the box's centre lines, and the hit nearest the camera wins (a centre
   // ray that passes a thin body or a gap between legs would label the wall behind).
   int wavefront_seed_pixels = 1;
+  // With the frame's depth given to label(): a seed ray skips the voxels its own pixel saw past
+  // (nearer than that pixel's depth less the truncation distance; all within range for a pixel
+  // with no return). The map's voxels inflate geometry by up to a voxel, so the ray from a person
+  // beyond the depth range grazes a block's corner that the pixel saw past, and the paper's ray
+  // labels that corner instead of the frontier toward the person.
+  bool wavefront_depth_gate = false;
 
   bool isValid(std::string* why) const;
   template <class V>
@@ -79,6 +85,8 @@ struct MapConfig {
       "label only inside the bounds, floor to the camera's reach over the ceiling (false: paper)");
     v("wavefront_seed_pixels", wavefront_seed_pixels,
       "box pixels tried for v_center, nearest hit wins (1: the centre, the paper)");
+    v("wavefront_depth_gate", wavefront_depth_gate,
+      "seed rays skip voxels their pixel's depth saw past (false: the paper)");
   }
 };
 

@@ -144,9 +144,11 @@ class SemanticMap {
   void integrate(const Frame& frame);
   // Wavefront Raycast (Algorithm 1) for each detection seen from camera pose T_W_C while the
   // vehicle was at x_W (the direction vector stored is c_m - x_W) at simulated time t_s (stored
-  // as each voxel's first / last labelling time; < 0: not recorded).
+  // as each voxel's first / last labelling time; < 0: not recorded). depth_m: the frame's depth
+  // image, read by MapConfig::wavefront_depth_gate (nullptr: the gate is off).
   LabelStats label(const Detections& detections, const PinholeCamera& camera,
-                   const Transformation& T_W_C, const Eigen::Vector3d& x_W, double t_s = -1.0);
+                   const Transformation& T_W_C, const Eigen::Vector3d& x_W, double t_s = -1.0,
+                   const DepthImage* depth_m = nullptr);
   // Where labels may go when MapConfig::label_in_region is set (the runner passes the exploration
   // bounds, from the floor to the camera's reach above the flight ceiling). Not saved in
   // checkpoints: it limits labelling, not what a map holds.

@@ -52,7 +52,8 @@ constexpr double kSeedPattern[kMaxWavefrontSeedPixels][2] = {{0.5, 0.5}, {0.5, 0
 }  // namespace
 
 LabelStats SemanticMap::label(const Detections& detections, const PinholeCamera& camera,
-                              const Transformation& T_W_C, const Eigen::Vector3d& x_W, double t_s) {
+                              const Transformation& T_W_C, const Eigen::Vector3d& x_W, double t_s,
+                              const DepthImage* depth_m) {
   Impl& m = *impl_;
   LabelStats stats;
   if (!detections.empty()) m.syncEsdf();  // Eq. (2) reads ESDF gradients.
@@ -63,6 +64,8 @@ LabelStats SemanticMap::label(const Detections& detections, const PinholeCamera&
   const double g_th = m.config.gradient_threshold;
   const float alpha = static_cast<float>(m.config.confidence_alpha);
   const float time_s = t_s >= 0 ? static_cast<float>(t_s) : kNoTime;
+  const bool gate = m.config.wavefront_depth_gate && depth_m != nullptr &&
+                    depth_m->width() == camera.width() && depth_m->height() == camera.height();
   for (const Detection& det : detections) {
     // 1. One ray through the bbox centre, walked from the camera: v_center is the first surface or
     //    map-frontier voxel within range (outside the label region, with label_in_region, the
@@ -75,9 +78,19 @@ LabelStats SemanticMap::label(const Detections& detections, const PinholeCamera&
     for (int k = 0; k < m.config.wavefront_seed_pixels; ++k) {
       const Eigen::Vector2d uv(det.x + kSeedPattern[k][0] * det.w,
                                det.y + kSeedPattern[k][1] * det.h);
-      const Eigen::Vector3d d_W = T_W_C.linear() * camera.rayDirection(uv);
+      const Eigen::Vector3d d_C = camera.rayDirection(uv);
+      const Eigen::Vector3d d_W = T_W_C.linear() * d_C;
       const Eigen::Vector3d end = o + d_W * (camera.rangeM() + m.trunc);
+      // The depth gate: how far along this ray its pixel saw free space.
+      double seen_free_t = 0;
+      if (gate && camera.inImage(uv) && d_C.z() > 0) {
+        const float z = depth_m->at(static_cast<int>(uv.x()), static_cast<int>(uv.y()));
+        // 0 = no return: free up to the range. A NaN (a broken pixel) leaves the gate open.
+        if (std::isfinite(z) && z >= 0)
+          seen_free_t = (z > 0 ? z : camera.rangeM()) / d_C.z() - m.trunc;
+      }
       traverseVoxels(o, end, m.inv_r, [&](const Eigen::Vector3i& v) {
+        if (seen_free_t > 0 && (m.centerOf(v) - o).dot(d_W) < seen_free_t) return true;
         const VoxelClass c = m.classOf(v);
         if (c == VoxelClass::kFree) return true;
         if (!m.hasFreeNeighbour(v)) return true;

@@ -60,6 +60,8 @@ Params objectTrackerParams() {
       .addInt("wavefront_seed_pixels", 5,
               "its map tries this many box pixels for v_center, nearest hit (mapper key)", 1,
               mapping::kMaxWavefrontSeedPixels)
+      .addBool("wavefront_depth_gate", true,
+               "its map's seed rays skip voxels their pixel saw past (mapper key)")
       .addCheck([](const Params& q, std::string* why) {
         const std::string& v = q.getString("object_search");
         if (v == "off" || v == "frontier" || v == "all") return true;

@@ -53,6 +53,7 @@ ComponentRegistry<PlannerEntry>& registry() {
               const Params& p = c.params.at("ours_tracked");
               m->label_in_region = p.getBool("label_in_region");
               m->wavefront_seed_pixels = p.getInt("wavefront_seed_pixels");
+              m->wavefront_depth_gate = p.getBool("wavefront_depth_gate");
             }},
            objectTrackerParams());
     b->add("aeos", {[](const PlannerContext& c) -> std::unique_ptr<Planner> {

@@ -205,7 +205,7 @@ class ClosedLoop {
     }
     {
       StageTimer timer(&r_.stages.label);
-      map_.label(dets, frame_.camera, frame_.T_W_C, pos_, t_s);
+      map_.label(dets, frame_.camera, frame_.T_W_C, pos_, t_s, &frame_.depth_m);
       checkFound(t_s, &r_.found_s, &r_.found_path_length_m);
     }
     if (sc_.stop_when_all_found && allFound()) {

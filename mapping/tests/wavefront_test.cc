@@ -266,5 +266,76 @@ TEST(Wavefront, NothingToHitDropsTheDetection) {
   EXPECT_TRUE(map.labelledVoxels().empty());
 }
 
+// A person beyond the depth range, seen past a post: the centre ray passes 6 cm from the post's
+// face, whose voxel (0.2 m) the ray crosses. Mapped from the side, that voxel is occupied; the
+// paper's ray labels it, the depth-gated ray skips it (its pixel had no return: it saw past) and
+// labels the frontier toward the person.
+struct PersonPastAPost {
+  Scene scene;
+  AlignedBox person{Eigen::Vector3d(7.0, -0.2, 0.0), Eigen::Vector3d(7.6, 0.4, 1.8)};
+  AlignedBox post{Eigen::Vector3d(2.0, 0.16, 0.0), Eigen::Vector3d(2.3, 0.5, 2.0)};
+  Eigen::Vector3d cam{0.0, 0.1, 0.9};
+  PersonPastAPost() {
+    scene.planes.push_back({Eigen::Vector3d::UnitZ(), 0.0});
+    scene.boxes = {person, post};
+  }
+  Transformation pose() const { return lookAt(cam, Eigen::Vector3d(7.3, 0.1, 0.9)); }
+  // Side views of the post's face, then the frame the detection comes from (integrated first,
+  // as the runner does). Returns that frame.
+  Frame build(SemanticMap* map) const {
+    for (int k = -2; k <= 2; ++k)
+      map->integrate(render(scene, paperCamera(),
+                            lookAt(Eigen::Vector3d(2.15 + 0.1 * k, -1.5, 0.9),
+                                   Eigen::Vector3d(2.15, 0.3, 0.9))));
+    const Frame f = render(scene, paperCamera(), pose());
+    map->integrate(f);
+    return f;
+  }
+};
+
+TEST(Wavefront, DepthGateSkipsAVoxelItsPixelSawPast) {
+  const PersonPastAPost s;
+  const PinholeCamera cam = paperCamera();
+  const Detection det = bboxOf(s.person, cam, s.pose(), 0.0);
+  const Eigen::Vector2d centre(det.x + 0.5 * det.w, det.y + 0.5 * det.h);
+  for (const bool gate : {false, true}) {
+    SCOPED_TRACE(gate ? "gated" : "paper");
+    MapConfig config;
+    config.wavefront_depth_gate = gate;
+    SemanticMap map(config);
+    const Frame f = s.build(&map);
+    // Preconditions: the centre pixel saw past the post (no return), and the ray crosses an
+    // occupied voxel at the post.
+    ASSERT_EQ(f.depth_m.at(static_cast<int>(centre.x()), static_cast<int>(centre.y())), 0.f);
+    const Eigen::Vector3d d_W = s.pose().linear() * cam.rayDirection(centre);
+    bool crosses_post = false;
+    for (double t = 1.8; t < 2.6; t += 0.02) {
+      const VoxelIndex v = map.indexOf(Eigen::Vector3d(s.cam + t * d_W));
+      crosses_post |= map.voxelClass(v) == VoxelClass::kOccupied &&
+                      grown(s.post, 0.1).contains(map.centerOf(v));
+    }
+    ASSERT_TRUE(crosses_post);
+    map.label({det}, cam, s.pose(), s.cam, 1.0, &f.depth_m);
+    const auto labelled = map.labelledVoxels();
+    ASSERT_FALSE(labelled.empty());
+    int on_post = 0, toward_person = 0;
+    for (const LabelledVoxel& lv : labelled) {
+      on_post += grown(s.post, 0.2).contains(lv.center_W);
+      const Eigen::Vector3d to_person = s.person.center() - s.cam;
+      const double cos_angle = lv.direction_W.normalized().dot(to_person.normalized());
+      toward_person += lv.frontier && cos_angle > std::cos(10.0 * M_PI / 180) &&
+                       (lv.center_W - s.cam).norm() > 3.5;
+    }
+    if (gate) {
+      EXPECT_EQ(on_post, 0);
+      EXPECT_EQ(toward_person, static_cast<int>(labelled.size()))
+          << "frontier labels at the range, pointing at the person";
+    } else {
+      EXPECT_EQ(on_post, static_cast<int>(labelled.size())) << "the paper labels the post";
+      EXPECT_EQ(toward_person, 0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ooe::mapping
