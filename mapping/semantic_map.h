@@ -145,7 +145,7 @@ class SemanticMap {
   // Wavefront Raycast (Algorithm 1) for each detection seen from camera pose T_W_C while the
   // vehicle was at x_W (the direction vector stored is c_m - x_W) at simulated time t_s (stored
   // as each voxel's first / last labelling time; < 0: not recorded). depth_m: the frame's depth
-  // image, read by MapConfig::wavefront_depth_gate (nullptr: the gate is off).
+  // image (the camera's size), read by MapConfig::wavefront_depth_gate (nullptr: the gate is off).
   LabelStats label(const Detections& detections, const PinholeCamera& camera,
                    const Transformation& T_W_C, const Eigen::Vector3d& x_W, double t_s = -1.0,
                    const DepthImage* depth_m = nullptr);

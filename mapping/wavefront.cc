@@ -85,7 +85,7 @@ LabelStats SemanticMap::label(const Detections& detections, const PinholeCamera&
       double seen_free_t = 0;
       if (gate && camera.inImage(uv) && d_C.z() > 0) {
         const float z = depth_m->at(static_cast<int>(uv.x()), static_cast<int>(uv.y()));
-        // 0 = no return: free up to the range. A NaN (a broken pixel) leaves the gate open.
+        // 0 = no return: free up to the range. A NaN (a broken pixel) leaves the ray ungated.
         if (std::isfinite(z) && z >= 0)
           seen_free_t = (z > 0 ? z : camera.rangeM()) / d_C.z() - m.trunc;
       }

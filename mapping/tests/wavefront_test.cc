@@ -284,9 +284,9 @@ struct PersonPastAPost {
   // as the runner does). Returns that frame.
   Frame build(SemanticMap* map) const {
     for (int k = -2; k <= 2; ++k)
-      map->integrate(render(scene, paperCamera(),
-                            lookAt(Eigen::Vector3d(2.15 + 0.1 * k, -1.5, 0.9),
-                                   Eigen::Vector3d(2.15, 0.3, 0.9))));
+      map->integrate(render(
+          scene, paperCamera(),
+          lookAt(Eigen::Vector3d(2.15 + 0.1 * k, -1.5, 0.9), Eigen::Vector3d(2.15, 0.3, 0.9))));
     const Frame f = render(scene, paperCamera(), pose());
     map->integrate(f);
     return f;
