@@ -239,13 +239,17 @@ TEST(ObjectTracker, ItsMapPresetSetsTheLabelHygiene) {
   const mapping::MapConfig ours = mapConfigFor("ours", config, paper);
   EXPECT_FALSE(ours.label_in_region);
   EXPECT_EQ(ours.wavefront_seed_pixels, 1);
+  EXPECT_FALSE(ours.wavefront_depth_gate);
   const mapping::MapConfig tracked = mapConfigFor("ours_tracked", config, paper);
   EXPECT_TRUE(tracked.label_in_region);
   EXPECT_EQ(tracked.wavefront_seed_pixels, 5);
+  EXPECT_TRUE(tracked.wavefront_depth_gate);
   config.params.at("ours_tracked").set("label_in_region", false);
   config.params.at("ours_tracked").set("wavefront_seed_pixels", 1);
+  config.params.at("ours_tracked").set("wavefront_depth_gate", false);
   EXPECT_FALSE(mapConfigFor("ours_tracked", config, paper).label_in_region);
   EXPECT_EQ(mapConfigFor("ours_tracked", config, paper).wavefront_seed_pixels, 1);
+  EXPECT_FALSE(mapConfigFor("ours_tracked", config, paper).wavefront_depth_gate);
   EXPECT_THROW(mapConfigFor("no_such_planner", config, paper), InputError);
 }
 
