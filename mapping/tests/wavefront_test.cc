@@ -335,6 +335,16 @@ TEST(Wavefront, DepthGateSkipsAVoxelItsPixelSawPast) {
       EXPECT_EQ(toward_person, 0);
     }
   }
+  // A NaN at the centre pixel (a broken depth reading) leaves that ray ungated: the paper's label.
+  MapConfig config;
+  config.wavefront_depth_gate = true;
+  SemanticMap map(config);
+  Frame f = s.build(&map);
+  f.depth_m.at(static_cast<int>(centre.x()), static_cast<int>(centre.y())) = std::nanf("");
+  map.label({det}, cam, s.pose(), s.cam, 1.0, &f.depth_m);
+  ASSERT_FALSE(map.labelledVoxels().empty());
+  for (const LabelledVoxel& lv : map.labelledVoxels())
+    EXPECT_TRUE(grown(s.post, 0.2).contains(lv.center_W)) << lv.center_W.transpose();
 }
 
 }  // namespace
