@@ -49,6 +49,7 @@ ooe_add_tests(runner ooe::runner
   tests/sweep_test.cc
   tests/trial_test.cc
   tests/first_detection_test.cc
+  tests/brake_test.cc
   tests/object_term_test.cc
   tests/config_extremes_test.cc
   tests/hog_test.cc

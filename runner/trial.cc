@@ -153,11 +153,15 @@ std::vector<sim::Waypoint> flightPath(const planners::Segment& segment, const Ei
 // the result so far. A step that returns false ends the trial (r's status and message say why).
 class ClosedLoop {
  public:
+  // keep_out: the planner's keep-out from people (its config, preset applied), which the brake
+  // check applies to the rest of a segment as the planner did when it planned it.
   ClosedLoop(const scenarios::Scenario& sc, const scenarios::LoadedWorld& world,
              SensorSource* sensor, detection::Detector* detector, mapping::SemanticMap* map,
              planners::Planner* planner, const sim::CollisionWorld& collision,
-             TrialRecorder* recorder, TrialResult* r)
+             TrialRecorder* recorder, TrialResult* r, const planners::PlannerConfig& keep_out)
       : sc_(sc),
+        object_clearance_m_(keep_out.object_clearance_m),
+        object_clearance_min_confidence_(keep_out.object_clearance_min_confidence),
         world_(world),
         sensor_(*sensor),
         detector_(*detector),
@@ -207,6 +211,10 @@ class ClosedLoop {
       StageTimer timer(&r_.stages.label);
       map_.label(dets, frame_.camera, frame_.T_W_C, pos_, t_s, &frame_.depth_m);
       checkFound(t_s, &r_.found_s, &r_.found_path_length_m);
+    }
+    if (sc_.vehicle.brake_on_blocked_path) {
+      StageTimer timer(&r_.stages.fly);
+      brakeIfBlocked(t_s);
     }
     if (sc_.stop_when_all_found && allFound()) {
       r_.message = "all objects found";
@@ -265,6 +273,7 @@ class ClosedLoop {
     consecutive_failures_ = 0;
     int fallbacks = 0;
     traj_ = sim::makeTrajectory(sc_.vehicle, flightPath(plan.segment, pos_, yaw_), &fallbacks);
+    braking_ = false;
     r_.trajectory_fallbacks += fallbacks;
     traj_t0_ = t_s;
     ++r_.segments;
@@ -303,6 +312,60 @@ class ClosedLoop {
   }
 
  private:
+  // The vehicle's safety layer (vehicle.brake_on_blocked_path). A planner checks a segment
+  // against the map when it plans it; a surface mapped or labelled during the flight (a person's
+  // arm, the far side of a post) is not in that check. After each map update the rest of the
+  // segment is sampled every 0.1 s of flight; where it now passes closer to a mapped surface than
+  // the collision radius, or closer to a labelled person than the planner's object_clearance_m,
+  // while the vehicle itself is clear of both, the vehicle brakes to rest along its velocity and
+  // the planner plans again from there.
+  void brakeIfBlocked(double t_s) {
+    if (!traj_ || braking_) return;
+    const double tau = t_s - traj_t0_;
+    const double end_s = traj_->duration_s();
+    if (tau >= end_s) return;
+    const double r = sc_.vehicle.collision_radius_m;
+    double d = 0;
+    if (!map_.distance(pos_, &d) || d < r) return;  // The map disagrees with the flight so far.
+    constexpr double kStepS = 0.1;
+    std::vector<Eigen::Vector3d> ahead;
+    AlignedBox span{pos_, pos_};
+    for (double t = tau + kStepS;; t += kStepS) {
+      const double t_k = std::min(t, end_s);
+      ahead.push_back(traj_->sample(t_k).position);
+      span.min = span.min.cwiseMin(ahead.back());
+      span.max = span.max.cwiseMax(ahead.back());
+      if (t_k >= end_s) break;
+    }
+    // The labelled surface voxels the planners keep clear of (Traversability::setKeepOut), those
+    // near the path.
+    std::vector<Eigen::Vector3d> people;
+    if (object_clearance_m_ > 0) {
+      const Eigen::Vector3d grow = Eigen::Vector3d::Constant(object_clearance_m_);
+      const AlignedBox near{span.min - grow, span.max + grow};
+      for (const mapping::LabelledVoxel& v : map_.labelledVoxels())
+        if (!v.frontier && v.confidence >= object_clearance_min_confidence_ &&
+            near.contains(v.center_W))
+          people.push_back(v.center_W);
+    }
+    const double c2 = object_clearance_m_ * object_clearance_m_;
+    const auto nearPerson = [&](const Eigen::Vector3d& p) {
+      for (const Eigen::Vector3d& q : people)
+        if ((p - q).squaredNorm() < c2) return true;
+      return false;
+    };
+    if (nearPerson(pos_)) return;  // Inside the keep-out already: the planner's escape is flown.
+    for (const Eigen::Vector3d& p : ahead) {
+      if ((map_.distance(p, &d) && d < r) || nearPerson(p)) {
+        traj_ = sim::makeBrakingTrajectory(sc_.vehicle, traj_->sample(tau));
+        traj_t0_ = t_s;
+        braking_ = true;
+        ++r_.brakes;
+        return;
+      }
+    }
+  }
+
   // Found objects get t_s in *found and, when given, the path flown so far in *path_length_m.
   void checkFound(double t_s, std::vector<std::optional<double>>* found,
                   std::vector<std::optional<double>>* path_length_m = nullptr) const {
@@ -334,6 +397,7 @@ class ClosedLoop {
   }
 
   const scenarios::Scenario& sc_;
+  const double object_clearance_m_, object_clearance_min_confidence_;  // For brakeIfBlocked().
   const scenarios::LoadedWorld& world_;
   SensorSource& sensor_;
   detection::Detector& detector_;
@@ -349,6 +413,7 @@ class ClosedLoop {
   std::vector<int> object_class_ids_;         // Class id of object k.
   std::unique_ptr<sim::Trajectory> traj_;     // The segment being flown; none: hover.
   double traj_t0_ = 0;
+  bool braking_ = false;     // traj_ is a stop (brakeIfBlocked), not a planned segment.
   double hover_until_ = -1;  // After a failed planning step.
   int consecutive_failures_ = 0;
   double sum_samples_ = 0, sum_nodes_ = 0;
@@ -415,6 +480,7 @@ Json trialJson(const scenarios::Scenario& sc, const scenarios::LoadedWorld& worl
   ps["steps"] = r.planner_steps;
   ps["failed_steps"] = r.planner_failed_steps;
   ps["segments"] = r.segments;
+  ps["brakes"] = r.brakes;
   ps["mean_samples"] = r.mean_samples;
   ps["mean_nodes"] = r.mean_nodes;
   ps["exhausted"] = r.status == TrialStatus::kExhausted;
@@ -510,8 +576,8 @@ TrialResult Trial::run(const std::string& out_dir) {
                                               sc.planner.ceiling_m, sc.mapper.voxel_size_m,
                                               T_W_start.translation())));
   r.explorable_voxels = recorder.explorableVoxels();
-  ClosedLoop loop(sc, world, &sensor, detector.get(), &map, planner.get(), collision, &recorder,
-                  &r);
+  ClosedLoop loop(sc, world, &sensor, detector.get(), &map, planner.get(), collision, &recorder, &r,
+                  planners::plannerConfigFor(planner_, sc.planner));
 
   // --- The loop. Integer step counters keep simulated times exact and identical between runs.
   const double dt = 1.0 / sc.vehicle.controller_rate_hz;

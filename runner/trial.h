@@ -90,6 +90,7 @@ struct TrialResult {
   int steps_with_object_gain = 0;      // Planning steps whose chosen node had g_obj > 0 (eq. 4).
   std::map<std::string, int> actions;  // Planning steps by PlanStats::action.
   int planner_steps = 0, planner_failed_steps = 0, segments = 0, trajectory_fallbacks = 0;
+  int brakes = 0;  // Segments cut short by vehicle.brake_on_blocked_path.
   double mean_samples = 0, mean_nodes = 0;
   int frames = 0;
   double wall_s = 0, real_time_factor = 0, peak_rss_mib = 0;

@@ -64,6 +64,9 @@ struct VehicleConfig {
   double controller_rate_hz = 100.0;  // Rate at which the flown trajectory is sampled.
   std::string trajectory =
       "trapezoidal";  // "trapezoidal" or "min_snap" (Ceres-optimised duration).
+  // Brake to rest and plan again when the rest of the segment comes closer to a surface mapped
+  // during the flight than collision_radius_m (the runner's check after each map update).
+  bool brake_on_blocked_path = true;
 
   bool isValid(std::string* why) const;
   template <class V>
@@ -74,6 +77,8 @@ struct VehicleConfig {
     v("collision_radius_m", collision_radius_m, "vehicle collision sphere radius [m]");
     v("controller_rate_hz", controller_rate_hz, "trajectory sampling rate [Hz]");
     v("trajectory", trajectory, "trajectory generator: trapezoidal | min_snap");
+    v("brake_on_blocked_path", brake_on_blocked_path,
+      "brake and replan when the segment ahead meets newly mapped geometry");
   }
 };
 

@@ -374,7 +374,46 @@ class TimeAllocationCost : public ceres::FirstOrderFunction {
   double theta_mean0_;
 };
 
+// Straight-line deceleration at a_max along the velocity at the start, yaw held.
+class BrakingTrajectory : public Trajectory {
+ public:
+  BrakingTrajectory(const VehicleState& from, double a_max)
+      : p0_(from.position), yaw_(from.yaw_rad) {
+    const double v = from.velocity.norm();
+    if (v > 1e-12) {
+      u_ = from.velocity / v;
+      v0_ = v;
+      a_ = a_max;
+      duration_ = v / a_max;
+    }
+  }
+  double duration_s() const override { return duration_; }
+  VehicleState sample(double t_s) const override {
+    const double t = std::clamp(t_s, 0.0, duration_);
+    VehicleState st;
+    st.time_s = t;
+    st.position = p0_ + (v0_ * t - 0.5 * a_ * t * t) * u_;
+    st.velocity = (t < duration_ ? v0_ - a_ * t : 0.0) * u_;
+    st.acceleration = (t < duration_ ? -a_ : 0.0) * u_;
+    st.yaw_rad = wrapAngle(yaw_);
+    return st;
+  }
+
+ private:
+  Eigen::Vector3d p0_, u_ = Eigen::Vector3d::Zero();
+  double yaw_, v0_ = 0, a_ = 0, duration_ = 0;
+};
+
 }  // namespace
+
+std::unique_ptr<Trajectory> makeBrakingTrajectory(const VehicleConfig& config,
+                                                  const VehicleState& from) {
+  std::string why;
+  if (!config.isValid(&why)) throw InputError("trajectory: vehicle." + why);
+  if (!from.position.allFinite() || !from.velocity.allFinite() || !std::isfinite(from.yaw_rad))
+    throw InputError("braking trajectory: non-finite start state");
+  return std::make_unique<BrakingTrajectory>(from, config.a_max_m_s2);
+}
 
 std::unique_ptr<Trajectory> makeTrapezoidalTrajectory(const VehicleConfig& config,
                                                       const std::vector<Waypoint>& path) {

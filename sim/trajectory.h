@@ -62,6 +62,12 @@ std::unique_ptr<Trajectory> makeTrapezoidalTrajectory(const VehicleConfig& confi
 std::unique_ptr<Trajectory> makeMinSnapTrajectory(const VehicleConfig& config,
                                                   const std::vector<Waypoint>& path);
 
+// Stops the vehicle from state `from` (position, velocity, yaw): a straight line along the
+// velocity, decelerating at a_max to rest in |v| / a_max, the yaw held. Throws ooe::InputError for
+// an invalid config or a non-finite state.
+std::unique_ptr<Trajectory> makeBrakingTrajectory(const VehicleConfig& config,
+                                                  const VehicleState& from);
+
 // True when, sampled every dt_s and at the end, |v| <= v_max, |a| <= a_max and
 // |yaw rate| <= yaw_rate_max (each times 1 + tolerance), all values finite, and the final state is
 // path_end at rest (within 1e-6). Writes the first violation to *why.

@@ -83,6 +83,31 @@ TEST(Trajectory, MinSnapLimitsHoldOnRandomPathsWithoutFallback) {
   EXPECT_EQ(fallbacks, 0);
 }
 
+// Braking from full speed mid-segment: v^2 / (2 a) = 0.5 m along the velocity in v / a = 1 s, at
+// rest at the end, within the limits; at rest already: zero length.
+TEST(Trajectory, BrakingStopsAlongTheVelocityInTheStoppingDistance) {
+  VehicleConfig config;  // v_max 1 m/s, a_max 1 m/s^2.
+  const auto segment = makeTrapezoidalTrajectory(
+      config, {{Eigen::Vector3d(0, 0, 1), 0.3}, {Eigen::Vector3d(6, 8, 1), 0.3}});
+  const VehicleState cruise = segment->sample(5.0);  // At v_max along (0.6, 0.8, 0).
+  ASSERT_NEAR(cruise.velocity.norm(), 1.0, 1e-9);
+  const auto brake = makeBrakingTrajectory(config, cruise);
+  EXPECT_NEAR(brake->duration_s(), 1.0, 1e-12);
+  const VehicleState end = brake->sample(brake->duration_s());
+  EXPECT_NEAR((end.position - cruise.position).norm(), 0.5, 1e-12);
+  EXPECT_NEAR((end.position - cruise.position).normalized().dot(cruise.velocity), 1.0, 1e-12);
+  EXPECT_NEAR(brake->sample(0.5).position.z(), 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(end.yaw_rad, cruise.yaw_rad);
+  std::string why;
+  EXPECT_TRUE(checkTrajectory(*brake, config, {end.position, cruise.yaw_rad}, 0.001, 1e-9, &why))
+      << why;
+  VehicleState rest;
+  rest.position = Eigen::Vector3d(1, 2, 3);
+  EXPECT_EQ(makeBrakingTrajectory(config, rest)->duration_s(), 0.0);
+  rest.velocity.x() = std::nan("");
+  EXPECT_THROW(makeBrakingTrajectory(config, rest), InputError);
+}
+
 TEST(Trajectory, TrapezoidalDurationsAreExact) {
   const VehicleConfig c = config("trapezoidal");
   // 4 m straight: 1 s up to 1 m/s (0.5 m), 3 m cruise, 1 s down: 5 s.
