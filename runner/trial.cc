@@ -151,6 +151,9 @@ std::vector<sim::Waypoint> flightPath(const planners::Segment& segment, const Ei
 
 // The loop's steps and what they share: the trial's parts (set up by Trial::run), the vehicle and
 // the result so far. A step that returns false ends the trial (r's status and message say why).
+// How often the vehicle's safety layer checks the rest of the segment (ClosedLoop::brakeIfBlocked).
+constexpr double kBrakeCheckPeriodS = 0.5;
+
 class ClosedLoop {
  public:
   // keep_out: the planner's keep-out from people (its config, preset applied), which the brake
@@ -318,25 +321,34 @@ class ClosedLoop {
   // segment is sampled every 0.1 s of flight; where it now passes closer to a mapped surface than
   // the collision radius, or closer to a labelled person than the planner's object_clearance_m,
   // while the vehicle itself is clear of both, the vehicle brakes to rest along its velocity and
-  // the planner plans again from there.
+  // the planner plans again from there. The check runs every kBrakeCheckPeriodS and reads only
+  // the path within reach of what the map can have learnt since the last one: surfaces are
+  // mapped within the depth range of the camera, which moved at most v_max * period since.
   void brakeIfBlocked(double t_s) {
-    if (!traj_ || braking_) return;
+    if (!traj_ || braking_ || t_s + 1e-9 < next_brake_check_s_) return;
+    next_brake_check_s_ = t_s + kBrakeCheckPeriodS;
     const double tau = t_s - traj_t0_;
     const double end_s = traj_->duration_s();
     if (tau >= end_s) return;
     const double r = sc_.vehicle.collision_radius_m;
-    double d = 0;
-    if (!map_.distance(pos_, &d) || d < r) return;  // The map disagrees with the flight so far.
+    const double reach_m = sc_.camera.range_m + std::max(r, object_clearance_m_) +
+                           sc_.vehicle.v_max_m_s * kBrakeCheckPeriodS;
     constexpr double kStepS = 0.1;
     std::vector<Eigen::Vector3d> ahead;
     AlignedBox span{pos_, pos_};
     for (double t = tau + kStepS;; t += kStepS) {
       const double t_k = std::min(t, end_s);
-      ahead.push_back(traj_->sample(t_k).position);
-      span.min = span.min.cwiseMin(ahead.back());
-      span.max = span.max.cwiseMax(ahead.back());
+      const Eigen::Vector3d p = traj_->sample(t_k).position;
+      if ((p - pos_).squaredNorm() <= reach_m * reach_m) {
+        ahead.push_back(p);
+        span.min = span.min.cwiseMin(p);
+        span.max = span.max.cwiseMax(p);
+      }
       if (t_k >= end_s) break;
     }
+    if (ahead.empty()) return;
+    double d = 0;
+    if (!map_.distance(pos_, &d) || d < r) return;  // The map disagrees with the flight so far.
     // The labelled surface voxels the planners keep clear of (Traversability::setKeepOut), those
     // near the path.
     std::vector<Eigen::Vector3d> people;
@@ -413,7 +425,8 @@ class ClosedLoop {
   std::vector<int> object_class_ids_;         // Class id of object k.
   std::unique_ptr<sim::Trajectory> traj_;     // The segment being flown; none: hover.
   double traj_t0_ = 0;
-  bool braking_ = false;     // traj_ is a stop (brakeIfBlocked), not a planned segment.
+  bool braking_ = false;  // traj_ is a stop (brakeIfBlocked), not a planned segment.
+  double next_brake_check_s_ = 0;
   double hover_until_ = -1;  // After a failed planning step.
   int consecutive_failures_ = 0;
   double sum_samples_ = 0, sum_nodes_ = 0;
