@@ -349,15 +349,17 @@ class ClosedLoop {
     if (ahead.empty()) return;
     double d = 0;
     if (!map_.distance(pos_, &d) || d < r) return;  // The map disagrees with the flight so far.
-    // The labelled surface voxels the planners keep clear of (Traversability::setKeepOut), those
-    // near the path.
+    // The labelled surface voxels the planners keep clear of (Traversability::setKeepOut) that
+    // were labelled after the segment was planned, near the path. Older labels were in the
+    // planner's check, or left out of it on purpose (a dead end's last search releases the
+    // keep-out).
     std::vector<Eigen::Vector3d> people;
     if (object_clearance_m_ > 0) {
       const Eigen::Vector3d grow = Eigen::Vector3d::Constant(object_clearance_m_);
       const AlignedBox near{span.min - grow, span.max + grow};
       for (const mapping::LabelledVoxel& v : map_.labelledVoxels())
-        if (!v.frontier && v.confidence >= object_clearance_min_confidence_ &&
-            near.contains(v.center_W))
+        if (!v.frontier && v.first_s > traj_t0_ + 1e-6 &&
+            v.confidence >= object_clearance_min_confidence_ && near.contains(v.center_W))
           people.push_back(v.center_W);
     }
     const double c2 = object_clearance_m_ * object_clearance_m_;
