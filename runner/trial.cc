@@ -333,17 +333,19 @@ class ClosedLoop {
     const double r = sc_.vehicle.collision_radius_m;
     const double reach_m = sc_.camera.range_m + std::max(r, object_clearance_m_) +
                            sc_.vehicle.v_max_m_s * kBrakeCheckPeriodS;
+    // Up to the first sample out of reach (a path that comes back is checked when the vehicle
+    // is nearer), at most kMaxSamples (the next 20 s of a slow flight).
     constexpr double kStepS = 0.1;
+    constexpr int kMaxSamples = 200;
     std::vector<Eigen::Vector3d> ahead;
     AlignedBox span{pos_, pos_};
-    for (double t = tau + kStepS;; t += kStepS) {
-      const double t_k = std::min(t, end_s);
+    for (int k = 1; k <= kMaxSamples; ++k) {
+      const double t_k = std::min(tau + k * kStepS, end_s);
       const Eigen::Vector3d p = traj_->sample(t_k).position;
-      if ((p - pos_).squaredNorm() <= reach_m * reach_m) {
-        ahead.push_back(p);
-        span.min = span.min.cwiseMin(p);
-        span.max = span.max.cwiseMax(p);
-      }
+      if ((p - pos_).squaredNorm() > reach_m * reach_m) break;
+      ahead.push_back(p);
+      span.min = span.min.cwiseMin(p);
+      span.max = span.max.cwiseMax(p);
       if (t_k >= end_s) break;
     }
     if (ahead.empty()) return;

@@ -38,6 +38,7 @@ vehicle:                     # Table I
   a_max_m_s2: 1.0
   yaw_rate_max_rad_s: 1.6
   collision_radius_m: 0.4
+  brake_on_blocked_path: false  # the paper's vehicle flies each planned segment to its end
 mapper:
   voxel_size_m: 0.2          # Table I
   gradient_threshold: 0.4    # g_TH, Table II

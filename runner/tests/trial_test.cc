@@ -124,7 +124,8 @@ scenarios::Scenario corridor(bool with_person) {
 TEST(Trial, CollisionEndsTheTrialWhereAndWhenTheSphereHitsTheWall) {
   registerTestPlanners();
   TempDir tmp("ooe_trial_test");
-  const scenarios::Scenario sc = corridor(false);
+  scenarios::Scenario sc = corridor(false);
+  sc.vehicle.brake_on_blocked_path = false;  // Flown to the wall (brake_test.cc: the brake).
   const TrialResult r = Trial(sc, "test_straight", 1).run(tmp / "t");
   ASSERT_EQ(r.status, TrialStatus::kCollided) << r.message;
   // End wall face at x = 10 - 0.2; sphere radius 0.4: contact centre at x = 9.4.
