@@ -91,6 +91,11 @@ std::vector<ObjectSpec> placePeople(const Scenario& scenario, const PlacementCon
     boxes.push_back(extent);
     const std::vector<uint8_t> reach = space.reachable(start, boxes);
     if (!space.reachesNear(reach, extent, config.reach_within_m)) continue;
+    // Nor may it shut in one placed before (validate's "cannot be reached past the other people").
+    bool shuts_in = false;
+    for (const AlignedBox& e : extents)
+      shuts_in = shuts_in || !space.reachesNear(reach, e, config.reach_within_m);
+    if (shuts_in) continue;
     const std::vector<double> cut = space.cutOffVolumes(start, boxes, reach);
     if (*std::max_element(cut.begin(), cut.end()) >= kClosesPassageM3) continue;
     ObjectSpec o;

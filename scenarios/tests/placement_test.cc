@@ -7,6 +7,7 @@
 #include <string>
 
 #include "ooe/common/status.h"
+#include "ooe/scenarios/maze.h"
 #include "ooe/scenarios/scenario_io.h"
 #include "ooe/sim/flight_space.h"
 
@@ -32,6 +33,22 @@ void expectFair(Scenario s, const std::vector<ObjectSpec>& people) {
   EXPECT_FALSE(hasWarning(summary, "closes a passage")) << summary.warnings.front();
   EXPECT_FALSE(hasWarning(summary, "intersects the world")) << summary.warnings.front();
   EXPECT_FALSE(hasWarning(summary, "the floor")) << summary.warnings.front();
+  EXPECT_FALSE(hasWarning(summary, "cannot be reached")) << summary.warnings.front();
+}
+
+// A person placed later may not shut in one placed before: in the maze of `ooe maze --seed 121`
+// (5 people), person_5's keep-out closed the only way to within reach of person_2, and validate
+// named it.
+TEST(Placement, NoPersonShutsInOnePlacedBefore) {
+  MazeConfig m;
+  m.seed = 121;
+  const Scenario s = mazeScenario(m, "maze_121");
+  PlacementConfig c;
+  c.people = 5;
+  c.seed = 121;
+  const std::vector<ObjectSpec> p = placePeople(s, c);
+  ASSERT_EQ(p.size(), 5u);
+  expectFair(s, p);
 }
 
 TEST(Placement, APersonInACorridorLeavesTheWayOpen) {
