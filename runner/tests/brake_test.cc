@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "ooe/planners/planner.h"
 #include "ooe/runner/tests/temp_dir.h"
@@ -15,11 +18,12 @@ namespace {
 
 using testutil::TempDir;
 
-// First step: one straight segment from the start to x = 12 m, through the corridor's end wall
-// (x = 9.8 m; 8.5 m ahead, beyond the 4 m depth range, so unknown when planned). Then exhausted.
-class ThroughTheEndWallPlanner : public planners::Planner {
+// First step: the current viewpoint and then `waypoints`, one segment; then exhausted.
+class OneSegmentPlanner : public planners::Planner {
  public:
-  std::string name() const override { return "brake_test_through_wall"; }
+  OneSegmentPlanner(std::string name, std::vector<planners::Viewpoint> waypoints)
+      : name_(std::move(name)), waypoints_(std::move(waypoints)) {}
+  std::string name() const override { return name_; }
   planners::PlanResult plan(const planners::PlannerInput& in) override {
     planners::PlanResult r;
     if (steps_++ > 0) {
@@ -28,18 +32,27 @@ class ThroughTheEndWallPlanner : public planners::Planner {
       return r;
     }
     r.status = planners::PlanStatus::kOk;
-    r.segment.waypoints = {in.current, {Eigen::Vector3d(12.0, 1.25, 1.2), 0.0}};
+    r.segment.waypoints = {in.current};
+    r.segment.waypoints.insert(r.segment.waypoints.end(), waypoints_.begin(), waypoints_.end());
     return r;
   }
 
  private:
+  std::string name_;
+  std::vector<planners::Viewpoint> waypoints_;
   int steps_ = 0;
 };
 
-TEST(Brake, ASegmentIntoAWallMappedDuringTheFlightStopsShortOfIt) {
-  planners::registerPlanner("brake_test_through_wall", [](const auto&) {
-    return std::make_unique<ThroughTheEndWallPlanner>();
+void registerOneSegment(const std::string& name, std::vector<planners::Viewpoint> waypoints) {
+  planners::registerPlanner(name, [name, waypoints](const auto&) {
+    return std::make_unique<OneSegmentPlanner>(name, waypoints);
   });
+}
+
+TEST(Brake, ASegmentIntoAWallMappedDuringTheFlightStopsShortOfIt) {
+  // Straight from the start to x = 12 m, through the corridor's end wall (x = 9.8 m; 8.5 m
+  // ahead, beyond the 4 m depth range, so unknown when planned).
+  registerOneSegment("brake_test_through_wall", {{Eigen::Vector3d(12.0, 1.25, 1.2), 0.0}});
   TempDir tmp("ooe_brake");
   for (const bool brake : {true, false}) {
     SCOPED_TRACE(brake ? "brake on" : "brake off");
@@ -64,32 +77,11 @@ TEST(Brake, ASegmentIntoAWallMappedDuringTheFlightStopsShortOfIt) {
   }
 }
 
-// First step: along the corridor 0.75 m beside a person's axis (its arms reach 0.55 m), planned
-// when the person was 5.75 m ahead, beyond the depth range and unlabelled. Then exhausted.
-class PastThePersonPlanner : public planners::Planner {
- public:
-  std::string name() const override { return "brake_test_past_person"; }
-  planners::PlanResult plan(const planners::PlannerInput& in) override {
-    planners::PlanResult r;
-    if (steps_++ > 0) {
-      r.status = planners::PlanStatus::kExhausted;
-      r.message = "done";
-      return r;
-    }
-    r.status = planners::PlanStatus::kOk;
-    r.segment.waypoints = {in.current,
-                           {Eigen::Vector3d(1.25, 1.65, 1.2), 0.0},
-                           {Eigen::Vector3d(9.0, 1.65, 1.2), 0.0}};
-    return r;
-  }
-
- private:
-  int steps_ = 0;
-};
-
 TEST(Brake, ASegmentPastAPersonLabelledDuringTheFlightStopsOutsideTheKeepOut) {
-  planners::registerPlanner("brake_test_past_person",
-                            [](const auto&) { return std::make_unique<PastThePersonPlanner>(); });
+  // Along the corridor 0.75 m beside a person's axis (its arms reach 0.55 m), planned when the
+  // person was 5.75 m ahead, beyond the depth range and unlabelled.
+  registerOneSegment("brake_test_past_person", {{Eigen::Vector3d(1.25, 1.65, 1.2), 0.0},
+                                                {Eigen::Vector3d(9.0, 1.65, 1.2), 0.0}});
   TempDir tmp("ooe_brake");
   for (const bool brake : {true, false}) {
     SCOPED_TRACE(brake ? "brake on" : "brake off");
