@@ -149,11 +149,11 @@ std::vector<sim::Waypoint> flightPath(const planners::Segment& segment, const Ei
   return path;
 }
 
-// The loop's steps and what they share: the trial's parts (set up by Trial::run), the vehicle and
-// the result so far. A step that returns false ends the trial (r's status and message say why).
 // How often the vehicle's safety layer checks the rest of the segment (ClosedLoop::brakeIfBlocked).
 constexpr double kBrakeCheckPeriodS = 0.5;
 
+// The loop's steps and what they share: the trial's parts (set up by Trial::run), the vehicle and
+// the result so far. A step that returns false ends the trial (r's status and message say why).
 class ClosedLoop {
  public:
   // keep_out: the planner's keep-out from people (its config, preset applied), which the brake
