@@ -4,35 +4,10 @@
 
 namespace ooe::planners {
 
-bool PlannerConfig::isValid(std::string* why) const {
-  if (!(v_max_m_s > 0)) return invalid(why, "v_max_m_s", "must be > 0");
-  if (!(a_max_m_s2 > 0)) return invalid(why, "a_max_m_s2", "must be > 0");
-  if (!(yaw_rate_max_rad_s > 0)) return invalid(why, "yaw_rate_max_rad_s", "must be > 0");
-  if (!(collision_radius_m > 0)) return invalid(why, "collision_radius_m", "must be > 0");
-  if (!(esdf_margin_m >= 0)) return invalid(why, "esdf_margin_m", "must be >= 0");
-  if (!(ceiling_m > floor_m)) return invalid(why, "ceiling_m", "must be above floor_m");
-  if (!(clearing_radius_m >= 0 && clearing_radius_m <= 100))
-    return invalid(why, "clearing_radius_m", "must be in [0, 100] m");
-  if (!(camera_range_m > 0 && camera_range_m <= 100))
-    return invalid(why, "camera_range_m", "must be in (0, 100] m");
-  if (!(edge_length_m > 0 && edge_length_m <= 100))
-    return invalid(why, "edge_length_m", "must be in (0, 100] m");
-  if (!(ray_subsampling >= 1)) return invalid(why, "ray_subsampling", "must be >= 1");
+bool RrtStarConfig::isValid(std::string* why) const {
   if (samples_per_step < 1 || samples_per_step > 100000)
     return invalid(why, "samples_per_step", "must be in [1, 100000]");
-  if (!(camera_h_fov_deg > 0 && camera_h_fov_deg <= 360))
-    return invalid(why, "camera_h_fov_deg", "must be in (0, 360]");
-  if (!(camera_v_fov_deg > 0 && camera_v_fov_deg < 180))
-    return invalid(why, "camera_v_fov_deg", "must be in (0, 180)");
-  if (camera_width_px < 1) return invalid(why, "camera_width_px", "must be >= 1");
-  if (camera_height_px < 1) return invalid(why, "camera_height_px", "must be >= 1");
-  if (!(check_step_m >= 0.001 && check_step_m <= 10))
-    return invalid(why, "check_step_m", "must be in [0.001, 10] m");
-  if (yaw_directions < 1 || yaw_directions > 360)
-    return invalid(why, "yaw_directions", "must be in [1, 360]");
   if (!(min_edge_length_m >= 0)) return invalid(why, "min_edge_length_m", "must be >= 0");
-  if (!(min_edge_length_m < edge_length_m))
-    return invalid(why, "min_edge_length_m", "must be below edge_length_m");
   if (!(crop_margin_m >= 0 && crop_margin_m <= 100))
     return invalid(why, "crop_margin_m", "must be in [0, 100] m");
   if (!(min_node_distance_m >= 0 && min_node_distance_m <= 100))
@@ -51,12 +26,56 @@ bool PlannerConfig::isValid(std::string* why) const {
   if (value != "relative" && value != "exponential")
     return invalid(why, "value", "must be relative or exponential, got '" + value + "'");
   if (!(discount_lambda >= 0)) return invalid(why, "discount_lambda", "must be >= 0");
+  if (dead_end != "frontier" && dead_end != "backtrack")
+    return invalid(why, "dead_end", "must be frontier or backtrack, got '" + dead_end + "'");
+  return true;
+}
+
+bool AeosConfig::isValid(std::string* why) const {
+  if (!(aeos_lambda >= 0)) return invalid(why, "aeos_lambda", "must be >= 0");
+  if (!(aeos_gamma >= 0)) return invalid(why, "aeos_gamma", "must be >= 0");
+  if (!(aeos_tau >= 0)) return invalid(why, "aeos_tau", "must be >= 0");
+  if (aeos_n_init < 1) return invalid(why, "aeos_n_init", "must be >= 1");
+  if (aeos_n_max < aeos_n_init) return invalid(why, "aeos_n_max", "must be >= aeos_n_init");
+  if (aeos_max_samples < aeos_n_max)
+    return invalid(why, "aeos_max_samples", "must be >= aeos_n_max");
+  return true;
+}
+
+bool FrontierExplorerConfig::isValid(std::string* why) const {
+  if (frontier_min_cluster_voxels < 1 || frontier_min_cluster_voxels > 1000000)
+    return invalid(why, "frontier_min_cluster_voxels", "must be in [1, 1000000]");
+  return true;
+}
+
+bool PlannerConfig::isValid(std::string* why) const {
+  if (!(v_max_m_s > 0)) return invalid(why, "v_max_m_s", "must be > 0");
+  if (!(a_max_m_s2 > 0)) return invalid(why, "a_max_m_s2", "must be > 0");
+  if (!(yaw_rate_max_rad_s > 0)) return invalid(why, "yaw_rate_max_rad_s", "must be > 0");
+  if (!(collision_radius_m > 0)) return invalid(why, "collision_radius_m", "must be > 0");
+  if (!(esdf_margin_m >= 0)) return invalid(why, "esdf_margin_m", "must be >= 0");
+  if (!(ceiling_m > floor_m)) return invalid(why, "ceiling_m", "must be above floor_m");
+  if (!(clearing_radius_m >= 0 && clearing_radius_m <= 100))
+    return invalid(why, "clearing_radius_m", "must be in [0, 100] m");
+  if (!(camera_range_m > 0 && camera_range_m <= 100))
+    return invalid(why, "camera_range_m", "must be in (0, 100] m");
+  if (!(edge_length_m > 0 && edge_length_m <= 100))
+    return invalid(why, "edge_length_m", "must be in (0, 100] m");
+  if (!(ray_subsampling >= 1)) return invalid(why, "ray_subsampling", "must be >= 1");
+  if (!(camera_h_fov_deg > 0 && camera_h_fov_deg <= 360))
+    return invalid(why, "camera_h_fov_deg", "must be in (0, 360]");
+  if (!(camera_v_fov_deg > 0 && camera_v_fov_deg < 180))
+    return invalid(why, "camera_v_fov_deg", "must be in (0, 180)");
+  if (camera_width_px < 1) return invalid(why, "camera_width_px", "must be >= 1");
+  if (camera_height_px < 1) return invalid(why, "camera_height_px", "must be >= 1");
+  if (!(check_step_m >= 0.001 && check_step_m <= 10))
+    return invalid(why, "check_step_m", "must be in [0.001, 10] m");
+  if (yaw_directions < 1 || yaw_directions > 360)
+    return invalid(why, "yaw_directions", "must be in [1, 360]");
   if (!(object_clearance_m >= 0 && object_clearance_m < 100))
     return invalid(why, "object_clearance_m", "must be in [0, 100)");
   if (!(object_clearance_min_confidence >= 0 && object_clearance_min_confidence <= 1))
     return invalid(why, "object_clearance_min_confidence", "must be in [0, 1]");
-  if (dead_end != "frontier" && dead_end != "backtrack")
-    return invalid(why, "dead_end", "must be frontier or backtrack, got '" + dead_end + "'");
   if (!(frontier_lattice_m >= 0.05 && frontier_lattice_m <= 5))
     return invalid(why, "frontier_lattice_m", "must be in [0.05, 5]");
   if (!(frontier_view_distance_m > 0 && frontier_view_distance_m <= 100))
@@ -65,15 +84,12 @@ bool PlannerConfig::isValid(std::string* why) const {
   if (!(frontier_min_gain > 0)) return invalid(why, "frontier_min_gain", "must be > 0");
   if (!(frontier_blacklist_radius_m >= 0 && frontier_blacklist_radius_m <= 100))
     return invalid(why, "frontier_blacklist_radius_m", "must be in [0, 100]");
-  if (frontier_min_cluster_voxels < 1 || frontier_min_cluster_voxels > 1000000)
-    return invalid(why, "frontier_min_cluster_voxels", "must be in [1, 1000000]");
-  if (!(aeos_lambda >= 0)) return invalid(why, "aeos_lambda", "must be >= 0");
-  if (!(aeos_gamma >= 0)) return invalid(why, "aeos_gamma", "must be >= 0");
-  if (!(aeos_tau >= 0)) return invalid(why, "aeos_tau", "must be >= 0");
-  if (aeos_n_init < 1) return invalid(why, "aeos_n_init", "must be >= 1");
-  if (aeos_n_max < aeos_n_init) return invalid(why, "aeos_n_max", "must be >= aeos_n_init");
-  if (aeos_max_samples < aeos_n_max)
-    return invalid(why, "aeos_max_samples", "must be >= aeos_n_max");
+  if (!(ours.min_edge_length_m < edge_length_m))
+    return invalid(why, "ours.min_edge_length_m", "must be below edge_length_m");
+  std::string inner;
+  if (!ours.isValid(&inner)) return invalidNested(why, "ours", inner);
+  if (!aeos.isValid(&inner)) return invalidNested(why, "aeos", inner);
+  if (!frontier.isValid(&inner)) return invalidNested(why, "frontier", inner);
   return sectionsValid(params, why);
 }
 

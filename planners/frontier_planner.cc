@@ -39,7 +39,7 @@ PlanResult FrontierPlanner::plan(const PlannerInput& input) {
 
   // 1-2. The nearest reachable frontier cluster.
   const FrontierSearchMode mode{.nearest = true,
-                                .min_cluster_voxels = config_.frontier_min_cluster_voxels,
+                                .min_cluster_voxels = config_.frontier.frontier_min_cluster_voxels,
                                 .view_distance_m = kGoalToFrontierM};
   FrontierGoal g;
   bool found = false;
@@ -87,7 +87,7 @@ PlanResult FrontierPlanner::plan(const PlannerInput& input) {
                   "bounds under the ceiling, %d of %d lattice points reached, %d goal candidates "
                   "(%d evaluated, %d regions barred)",
                   search_stats_.frontier_voxels, search_stats_.frontier_clusters,
-                  config_.frontier_min_cluster_voxels, search_stats_.reached,
+                  config_.frontier.frontier_min_cluster_voxels, search_stats_.reached,
                   search_stats_.lattice_points, search_stats_.candidates, search_stats_.evaluated,
                   search_stats_.barred);
     result.status = PlanStatus::kExhausted;

@@ -33,7 +33,7 @@ ComponentRegistry<PlannerEntry>& registry() {
     b->add("volumetric", {[](const PlannerContext& c) -> std::unique_ptr<Planner> {
                             return std::make_unique<RrtStarPlanner>("volumetric", c);
                           },
-                          [](PlannerConfig* c) { c->object_gain_factor = 0.0; },
+                          [](PlannerConfig* c) { c->ours.object_gain_factor = 0.0; },
                           {}});
     // ours with the object term on objects not yet found (object_tracker.h): its own section
     // planner.ours_tracked.
@@ -69,7 +69,7 @@ ComponentRegistry<PlannerEntry>& registry() {
                           return std::make_unique<FrontierPlanner>(c);
                         },
                         [](PlannerConfig* c) {
-                          c->object_gain_factor = 0.0;
+                          c->ours.object_gain_factor = 0.0;
                           c->object_clearance_min_confidence = 0.0;
                           c->esdf_margin_m = std::max(c->esdf_margin_m, 0.3);
                         },

@@ -195,13 +195,13 @@ struct TrialReplay::Impl {
     scenario = scenarios::loadScenario(path);
     if (trial.contains("mission_s"))
       scenario.mission_s = number(trial["mission_s"], trial_file, "mission_s");
-    planners::PlannerConfig planner_config = scenario.planner;
+    planners::PlannerConfig planner_config = scenario.plannerConfig();
     const std::string planner = trial.contains("planner") && trial["planner"].is_string()
                                     ? trial["planner"].get<std::string>()
                                     : std::string();
     bool planner_known = true;
     try {
-      planner_config = planners::plannerConfigFor(planner, scenario.planner);
+      planner_config = planners::plannerConfigFor(planner, scenario.plannerConfig());
     } catch (const InputError&) {
       planner_known = false;  // A plugin's planner, not loaded here.
     }

@@ -677,7 +677,13 @@ std::vector<std::string> filesUnder(const fs::path& dir) {
 
 }  // namespace
 
-DiffReport diffResults(const std::string& dir_a, const std::string& dir_b) {
+DiffReport diffResults(const std::string& dir_a, const std::string& dir_b, bool results_only) {
+  const auto comparable = [results_only](const Json& trial) {
+    Json j = comparableTrialJson(trial);
+    if (results_only)
+      for (const char* k : {"config", "provenance", "scenario_path"}) j.erase(k);
+    return j;
+  };
   const std::vector<std::string> a = completeTrialKeys(dir_a), b = completeTrialKeys(dir_b);
   DiffReport r;
   std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(r.only_a));
@@ -696,8 +702,7 @@ DiffReport diffResults(const std::string& dir_a, const std::string& dir_b) {
       if (!in_a || !in_b) {
         r.different.push_back(key + ": " + f + " only in " + (in_a ? dir_a : dir_b));
       } else if (f == "trial.json") {
-        if (comparableTrialJson(readJson((ta / f).string())) !=
-            comparableTrialJson(readJson((tb / f).string())))
+        if (comparable(readJson((ta / f).string())) != comparable(readJson((tb / f).string())))
           r.different.push_back(key + ": trial.json");
       } else if (withoutWallClock(f, readFile((ta / f).string())) !=
                  withoutWallClock(f, readFile((tb / f).string()))) {

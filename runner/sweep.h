@@ -135,7 +135,9 @@ struct DiffReport {
 // Compares every complete trial: trial.json as comparableTrialJson() (timing and provenance date,
 // host, cpu aside) and every other file of its folder (trajectory, planner steps, checkpoints)
 // byte for byte, CSV columns named time_ms (wall-clock step times) aside. Throws InputError when a
-// folder has no trials/.
-DiffReport diffResults(const std::string& dir_a, const std::string& dir_b);
+// folder has no trials/. `results_only`: trial.json without its config and provenance too (two
+// builds, or a scenario file in another layout, that should give the same results).
+DiffReport diffResults(const std::string& dir_a, const std::string& dir_b,
+                       bool results_only = false);
 
 }  // namespace ooe::runner

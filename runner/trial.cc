@@ -512,7 +512,7 @@ Json trialJson(const scenarios::Scenario& sc, const scenarios::LoadedWorld& worl
   j["frames"] = r.frames;
   j["config"] = skeleton["config"];
   // What the planner ran with (its preset applied), not only what the scenario gave.
-  j["config"]["planner"] = configToJson(planners::plannerConfigFor(planner, sc.planner));
+  j["config"]["planner"] = configToJson(planners::plannerConfigFor(planner, sc.plannerConfig()));
   j["provenance"] = provenanceJson();
   Json timing = Json::object();
   timing["wall_s"] = r.wall_s;
@@ -541,7 +541,7 @@ Trial::Trial(const scenarios::Scenario& scenario, const std::string& planner, ui
   planners::checkPlannerName(planner, "--planner");
   // The map the planner asks for (its map preset), recorded as config.mapper.
   scenario_.mapper = planners::mapConfigFor(
-      planner, planners::plannerConfigFor(planner, scenario_.planner), scenario_.mapper);
+      planner, planners::plannerConfigFor(planner, scenario_.plannerConfig()), scenario_.mapper);
 }
 
 TrialResult Trial::run(const std::string& out_dir) {
@@ -572,13 +572,13 @@ TrialResult Trial::run(const std::string& out_dir) {
     // the camera sees from the flight ceiling (the planners' gain rays reach nothing else).
     Region label_region = sc.region();
     const double reach_m = sc.planner.ceiling_m +
-                           sc.planner.camera_range_m * std::tan(0.5 * sc.planner.camera_v_fov_deg *
-                                                                3.14159265358979323846 / 180.0);
+                           sc.planner.camera_range_m *
+                               std::tan(0.5 * sc.camera.v_fov_deg * 3.14159265358979323846 / 180.0);
     label_region.box.max.z() = std::min(label_region.box.max.z(), reach_m);
     map.setLabelRegion(label_region);
   }
   planners::PlannerContext pctx;
-  pctx.config = sc.planner;
+  pctx.config = sc.plannerConfig();
   pctx.bounds_W = sc.bounds();
   pctx.bounds_polygon_W = sc.region().polygon_W;
   const Transformation T_W_start = sc.startPose();
@@ -594,7 +594,7 @@ TrialResult Trial::run(const std::string& out_dir) {
                                               T_W_start.translation())));
   r.explorable_voxels = recorder.explorableVoxels();
   ClosedLoop loop(sc, world, &sensor, detector.get(), &map, planner.get(), collision, &recorder, &r,
-                  planners::plannerConfigFor(planner_, sc.planner));
+                  planners::plannerConfigFor(planner_, sc.plannerConfig()));
 
   // --- The loop. Integer step counters keep simulated times exact and identical between runs.
   const double dt = 1.0 / sc.vehicle.controller_rate_hz;

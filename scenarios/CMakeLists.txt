@@ -1,6 +1,7 @@
 add_library(ooe_scenarios
   building.cc
   maze.cc
+  migrate.cc
   objects.cc
   placement.cc
   scenario.cc
@@ -19,6 +20,7 @@ ooe_add_tests(scenarios ooe::scenarios
   tests/building_test.cc
   tests/maze_test.cc
   tests/mesh_test.cc
+  tests/migrate_test.cc
   tests/placement_test.cc
   tests/ranges_test.cc
   tests/scenario_test.cc

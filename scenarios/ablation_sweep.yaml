@@ -8,5 +8,5 @@ planners: [ours]
 seeds: {from: 1, count: 30}
 mission_minutes: 15
 grid:
-  planner.object_gain_factor: [0, 3000]
+  planner.ours.object_gain_factor: [0, 3000]
   detector.ground_truth.max_distance_m: [4, 6, 10]

@@ -7,4 +7,4 @@ planners: [ours_tracked]
 seeds: {from: 1, count: 20}
 mission_minutes: 15
 grid:
-  planner.object_gain_factor: [0, 3000]
+  planner.ours.object_gain_factor: [0, 3000]

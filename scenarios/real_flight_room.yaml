@@ -17,4 +17,3 @@ start_yaw_deg: 0.0
 mission_s: 300.0
 checkpoint_period_s: 30.0
 vehicle: {collision_radius_m: 0.3}
-planner: {collision_radius_m: 0.3}

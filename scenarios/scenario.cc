@@ -16,6 +16,7 @@
 #include "ooe/common/registry.h"
 #include "ooe/common/status.h"
 #include "ooe/scenarios/maze.h"
+#include "ooe/scenarios/migrate.h"
 #include "ooe/scenarios/objects.h"
 #include "ooe/scenarios/scenario_io.h"
 #include "ooe/scenarios/yaml_io.h"
@@ -65,6 +66,19 @@ Region Scenario::region() const {
 
 Transformation Scenario::startPose() const {
   return poseFromXyzYaw(start_m[0], start_m[1], start_m[2], start_yaw_deg * M_PI / 180.0);
+}
+
+planners::PlannerConfig Scenario::plannerConfig() const {
+  planners::PlannerConfig c = planner;
+  c.v_max_m_s = vehicle.v_max_m_s;
+  c.a_max_m_s2 = vehicle.a_max_m_s2;
+  c.yaw_rate_max_rad_s = vehicle.yaw_rate_max_rad_s;
+  c.collision_radius_m = vehicle.collision_radius_m;
+  c.camera_h_fov_deg = camera.h_fov_deg;
+  c.camera_v_fov_deg = camera.v_fov_deg;
+  c.camera_width_px = camera.width_px;
+  c.camera_height_px = camera.height_px;
+  return c;
 }
 
 namespace {
@@ -489,18 +503,22 @@ void forEachPath(Scenario* s, const std::function<void(std::string*)>& f) {
   f(&s->detector.dnn.config_path);
 }
 
-Scenario readScenarioNode(const YAML::Node& root, const std::string& file,
-                          const std::string& base_dir) {
+Scenario readScenarioNode(YAML::Node root, const std::string& file, const std::string& base_dir) {
   ErrorSink sink{file, {}};
   if (!root.IsDefined() || root.IsNull()) throw InputError(file + ": scenario file is empty");
   if (!root.IsMap()) throw InputError(file + ":1: expected a mapping of scenario keys");
-  Scenario s;
-  yamlio::readConfig(root, "", &s, &sink);
+  // Old keys move to their new places (migrate.h), in place: a clone would lose the lines.
+  YAML::Node now = root;
+  warnOnce(migrateScenarioTree(now, &sink));
   if (!sink.errors.empty()) throw InputError(sink.joined());
+  Scenario s;
+  yamlio::readConfig(now, "", &s, &sink);
+  if (!sink.errors.empty()) throw InputError(sink.joined());
+  s.planner = s.plannerConfig();
   s.source_path = file;
   s.base_dir = base_dir;
   forEachPath(&s, [&](std::string* p) { *p = resolvePath(*p, base_dir); });
-  validateScenario(s, root, &sink);
+  validateScenario(s, now, &sink);
   if (!sink.errors.empty()) throw InputError(sink.joined());
   return s;
 }
@@ -558,7 +576,7 @@ sim::FlightSpaceConfig flightSpaceConfig(const Scenario& scenario) {
   // (generated mazes whose people left under 0.1 m of slack stopped every planner short).
   const double resolution_m = 0.5 * scenario.mapper.voxel_size_m;
   fc.world_clearance_m =
-      scenario.planner.collision_radius_m + scenario.planner.esdf_margin_m + resolution_m;
+      scenario.vehicle.collision_radius_m + scenario.planner.esdf_margin_m + resolution_m;
   fc.object_clearance_m =
       std::max(fc.world_clearance_m, scenario.planner.object_clearance_m + resolution_m);
   fc.floor_m = scenario.planner.floor_m;
@@ -703,7 +721,7 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
                   "%.1f m^3 of flight space (%zu region%s) lie only past passages narrower than "
                   "the vehicle needs: the widest way into the largest (%.1f m^3) narrows to %.2f m "
                   "from the world at (%.2f, %.2f, %.2f), a gap of about %.2f m where the planners "
-                  "need %.2f m (2 x (planner.collision_radius_m + planner.esdf_margin_m + half of "
+                  "need %.2f m (2 x (vehicle.collision_radius_m + planner.esdf_margin_m + half of "
                   "mapper.voxel_size_m)); the vehicle's %.2f m radius would fit",
                   past_m3, past.size(), past.size() == 1 ? "" : "s", past.front().volume_m3,
                   way.clearance_m, way.narrowest_W.x(), way.narrowest_W.y(), way.narrowest_W.z(),
@@ -741,7 +759,7 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
       std::snprintf(buf, sizeof(buf),
                     "object %s cannot be reached: the vehicle comes no closer than %.1f m; the "
                     "widest way there narrows to %.2f m from the world at (%.2f, %.2f, %.2f), "
-                    "where it needs %.2f m (planner.collision_radius_m + planner.esdf_margin_m + "
+                    "where it needs %.2f m (vehicle.collision_radius_m + planner.esdf_margin_m + "
                     "half of mapper.voxel_size_m; objects[%zu].position_m)",
                     w.objects[k].id.c_str(), kReachWithinM, way.clearance_m, way.narrowest_W.x(),
                     way.narrowest_W.y(), way.narrowest_W.z(), fc.world_clearance_m, k);
@@ -758,7 +776,7 @@ WorldSummary describeWorld(const Scenario& s, const LoadedWorld& w) {
     if (cut[k] < kClosesPassageM3) continue;
     std::snprintf(buf, sizeof(buf),
                   "object %s closes a passage: %.1f m^3 of flight space are reachable only past it "
-                  "(clearance %.2f m from walls: planner.collision_radius_m + "
+                  "(clearance %.2f m from walls: vehicle.collision_radius_m + "
                   "planner.esdf_margin_m; %.2f m from people: planner.object_clearance_m; each "
                   "+ half of mapper.voxel_size_m; objects[%zu].position_m, or place people with "
                   "ooe place)",

@@ -179,6 +179,9 @@ struct Scenario {
   AlignedBox bounds() const;  // The box (around the polygon, if one is given).
   Region region() const;      // The bounds: the box, or the prism of the polygon.
   Transformation startPose() const;
+  // The planner config trials run with: `planner:`, with the vehicle limits and the collision
+  // radius from `vehicle:` and the camera model from `camera:` (each given once).
+  planners::PlannerConfig plannerConfig() const;
 
   template <class V>
   void visit(V& v) {

@@ -12,6 +12,7 @@
 
 #include "ooe/common/status.h"
 #include "ooe/common/trial_key.h"
+#include "ooe/scenarios/migrate.h"
 #include "ooe/scenarios/scenario_io.h"
 #include "ooe/scenarios/yaml_io.h"
 
@@ -122,6 +123,11 @@ std::vector<Variant> readGrid(const YAML::Node& grid, int grid_line, ErrorSink* 
     Dim d;
     d.key = it->first.Scalar();
     const int line = it->first.Mark().line;
+    if (const auto to = movedKey(d.key)) {
+      warnOnce({sink->file + ":" + std::to_string(line + 1) + ": grid key " + d.key + " is now " +
+                *to + " (ooe migrate FILE rewrites the file)"});
+      d.key = *to;
+    }
     const std::string what = "grid." + d.key;
     d.names = splitKey(d.key);
     if (d.names.size() == 1 && d.names[0] == "name") {
@@ -130,7 +136,7 @@ std::vector<Variant> readGrid(const YAML::Node& grid, int grid_line, ErrorSink* 
       continue;
     }
     if (std::any_of(d.names.begin(), d.names.end(), [](const auto& n) { return n.empty(); })) {
-      sink->add(line, what, "empty key part (write dotted scenario keys: planner.v_max_m_s)");
+      sink->add(line, what, "empty key part (write dotted scenario keys: planner.ceiling_m)");
       ok = false;
       continue;
     }
@@ -239,9 +245,11 @@ std::vector<Variant> readVariants(const YAML::Node& variants, int line, ErrorSin
       sink->add(kline, what + ".name", kNameFixed);
       continue;
     } else {
+      const YAML::Node now = o;  // Moved in place (a clone would lose the lines).
+      warnOnce(migrateScenarioTree(now, sink));
       Scenario probe;
-      yamlio::readConfig(o, what, &probe, sink);
-      v.overrides_yaml = flowYaml(o);
+      yamlio::readConfig(now, what, &probe, sink);
+      v.overrides_yaml = flowYaml(now);
     }
     out.push_back(v);
   }
@@ -422,10 +430,12 @@ SweepSpec loadSweep(const std::string& path) {
     if (!overrides.IsMap()) {
       sink.add(lineOf("overrides"), "overrides", "expected a mapping of scenario keys");
     } else {
+      const YAML::Node now = overrides;  // Moved in place (a clone would lose the lines).
+      warnOnce(migrateScenarioTree(now, &sink));
       Scenario probe;
-      yamlio::readConfig(overrides, "overrides", &probe, &sink);
+      yamlio::readConfig(now, "overrides", &probe, &sink);
       YAML::Emitter e;
-      e << overrides;
+      e << now;
       sweep.overrides_yaml = e.c_str();
     }
   }
@@ -461,9 +471,14 @@ void addSetOverrides(const std::vector<std::string>& sets, const std::string& wh
   for (const std::string& set : sets) {
     const size_t eq = set.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == set.size())
-      throw InputError(what + ": expected key=value (e.g. planner.object_gain_factor=0), got '" +
+      throw InputError(what +
+                       ": expected key=value (e.g. planner.ours.object_gain_factor=0), got '" +
                        set + "'");
-    const std::string key = set.substr(0, eq);
+    std::string key = set.substr(0, eq);
+    if (const auto to = movedKey(key)) {
+      warnOnce({what + " " + key + " is now " + *to});
+      key = *to;
+    }
     YAML::Node value;
     try {
       value = YAML::Load(set.substr(eq + 1));
@@ -508,6 +523,12 @@ Scenario loadScenarioForSweep(const std::string& scenario_path, const SweepSpec&
                      ": invalid YAML: " + e.msg);
   }
   if (!root.IsMap()) throw InputError(scenario_path + ": expected a mapping of scenario keys");
+  {
+    // The file's old keys move before the sweep's keys go over them.
+    ErrorSink sink{scenario_path, {}};
+    warnOnce(migrateScenarioTree(root, &sink));
+    if (!sink.errors.empty()) throw InputError(sink.joined());
+  }
   if (!sweep.overrides_yaml.empty()) root = mergeYaml(root, YAML::Load(sweep.overrides_yaml));
   if (variant != nullptr) root = mergeYaml(root, YAML::Load(variant->overrides_yaml));
   if (sweep.mission_minutes) root["mission_s"] = *sweep.mission_minutes * 60.0;

@@ -7,7 +7,7 @@
 //   mission_minutes: 15                 # optional, overrides every scenario's mission_s
 //   overrides: {planner: {samples_per_step: 40}}   # optional, same keys as a scenario file
 //   grid:                               # optional: every combination of the listed values
-//     planner.object_gain_factor: [0, 3000]
+//     planner.ours.object_gain_factor: [0, 3000]
 //     detector.ground_truth.max_distance_m: [4, 10]
 //   variants:                           # optional: named override sets
 //     slow: {planner: {v_max_m_s: 0.5}}

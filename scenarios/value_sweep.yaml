@@ -4,4 +4,4 @@ scenarios: [paper_maze.yaml]
 planners: [ours]
 seeds: {from: 1, count: 10}
 mission_minutes: 15
-overrides: {planner: {value: exponential}}
+overrides: {planner: {ours: {value: exponential}}}

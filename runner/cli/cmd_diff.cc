@@ -17,7 +17,10 @@ constexpr const char* kUsage =
     "Checks that a sweep is reproducible (the same seeds and config give the same results), or\n"
     "that a sharded and merged sweep equals the unsharded one.\n"
     "\n"
-    "  --quiet  print nothing, only set the exit status\n"
+    "  --quiet         print nothing, only set the exit status\n"
+    "  --results-only  trial.json without its config and provenance too: two builds, or a\n"
+    "                  scenario in another layout (ooe migrate), that should give the same\n"
+    "                  results\n"
     "\n"
     "Exit status: 0 identical; 1 they differ (the differences are listed, 20 of each kind);\n"
     "2 bad input.\n";
@@ -29,15 +32,15 @@ void list(const char* what, const std::vector<std::string>& items) {
 }
 
 int runDiff(int argc, char** argv) {
-  ooe::cli::Args args(argc, argv, {"help", "quiet"});
+  ooe::cli::Args args(argc, argv, {"help", "quiet", "results-only"});
   if (args.has("help")) {
     std::printf("%s", kUsage);
     return 0;
   }
-  args.allowOnly({"quiet"}, 2);
+  args.allowOnly({"quiet", "results-only"}, 2);
   const std::string a = args.positional(0, "DIR_A");
   const std::string b = args.positional(1, "DIR_B");
-  const ooe::runner::DiffReport r = ooe::runner::diffResults(a, b);
+  const ooe::runner::DiffReport r = ooe::runner::diffResults(a, b, args.has("results-only"));
   if (!args.has("quiet")) {
     list("only in A:", r.only_a);
     list("only in B:", r.only_b);

@@ -26,7 +26,7 @@ constexpr const char* kUsage =
     "  --out DIR       results folder (default results/run)\n"
     "  --minutes M     mission length in simulated minutes (default: the scenario's mission_s)\n"
     "  --set KEY=VALUE override one scenario key (repeatable), e.g. --set "
-    "planner.object_gain_factor=0\n"
+    "planner.ours.object_gain_factor=0\n"
     "                  or --set detector.ground_truth.max_distance_m=6 (value in YAML)\n"
     "\n"
     "Exit status: 0 when the trial ran (any status but failed), 1 when it failed, 2 bad input\n"

@@ -36,15 +36,16 @@ TEST(Args, BadNumbersAreInputErrors) {
 }
 
 TEST(Args, StrayPositionalsAndMisspeltOptionsAreErrorsWhereverTheyStand) {
-  const char* extra[] = {"sweep", "s.yaml", "--out", "d", "planner.object_gain_factor=0,3000"};
+  const char* extra[] = {"sweep", "s.yaml", "--out", "d", "planner.ours.object_gain_factor=0,3000"};
   Args a(5, const_cast<char**>(extra));
   EXPECT_NO_THROW(a.allowOnly({"out"}));  // No limit given: the command takes any number.
   try {
     a.allowOnly({"out"}, 1);
     FAIL() << "a second positional passed";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("unexpected argument 'planner.object_gain_factor=0,3000'"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("unexpected argument 'planner.ours.object_gain_factor=0,3000'"),
+        std::string::npos)
         << e.what();
   }
   // A misspelt flag at the end is an unknown option, not "needs a value".

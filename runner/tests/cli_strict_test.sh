@@ -26,8 +26,8 @@ fails() {  # fails "expected message" ooe-args...
     exit 1
   fi
 }
-fails "unexpected argument 'planner.object_gain_factor=0,3000'" \
-  sweep "$SRC/scenarios/ci_sweep.yaml" --out "$TMP/s" planner.object_gain_factor=0,3000
+fails "unexpected argument 'planner.ours.object_gain_factor=0,3000'" \
+  sweep "$SRC/scenarios/ci_sweep.yaml" --out "$TMP/s" planner.ours.object_gain_factor=0,3000
 fails "unexpected argument 'extra'" run "$SC" --planner ours --out "$TMP/r" extra
 fails "unexpected argument 'extra'" validate "$SC" extra
 fails "unexpected argument 'extra'" render "$SC" --out "$TMP/v" extra
@@ -45,7 +45,7 @@ fails "option --seed needs a value" run "$SC" --planner ours --seed
 fails "planner.object_gain_factr: unknown key" run "$SC" --planner ours --out "$TMP/r" \
   --set planner.object_gain_factr=0
 fails "--set: expected key=value" sweep "$SRC/scenarios/ci_sweep.yaml" --out "$TMP/s" \
-  --set planner.object_gain_factor
+  --set planner.ours.object_gain_factor
 fails "unknown command 'nosuch'" help nosuch
 fails "option --minutes: 'inf' is not finite" run "$SC" --planner ours --minutes inf --out "$TMP/r"
 fails "--minutes: must be in (0," run "$SC" --planner ours --minutes 1e308 --out "$TMP/r"
@@ -60,7 +60,7 @@ test ! -e "$TMP/s" && test ! -e "$TMP/r" && test ! -e "$TMP/m.obj" && test ! -e 
 test -s "$TMP/top/top.png"
 grep -q '"m_per_px": 0.05' "$TMP/top/top.json"
 # --set reaches the trial: its config records the value.
-"$OOE" run "$SC" --planner ours --minutes 0.05 --out "$TMP/set" --set planner.object_gain_factor=7 \
+"$OOE" run "$SC" --planner ours --minutes 0.05 --out "$TMP/set" --set planner.ours.object_gain_factor=7 \
   --set camera.range_m=3.5 > /dev/null 2>&1
 grep -q '"object_gain_factor": 7.0' "$TMP/set/trials/small_maze/ours/1/trial.json"
 grep -q '"range_m": 3.5' "$TMP/set/trials/small_maze/ours/1/trial.json"

@@ -13,7 +13,7 @@ planners: [ours]
 seeds: [1, 2]
 mission_minutes: 0.5
 grid:
-  planner.object_gain_factor: [0, 3000]
+  planner.ours.object_gain_factor: [0, 3000]
   detector.ground_truth.max_distance_m: [4, 10]
 YAML
 fail() { echo "cli_variants_test: $*" >&2; exit 1; }

@@ -128,6 +128,29 @@ TEST(Sweep, ShardFromSlurmArraysOfAnyBase) {
   EXPECT_THROW(shardFromSlurm(env), InputError);
 }
 
+// ooe diff: a config in another layout differs as a file, not as a result (--results-only);
+// a changed result differs either way.
+TEST(Sweep, DiffResultsOnlyIgnoresConfigAndProvenance) {
+  TempDir tmp("ooe_sweep_test");
+  const auto trial = [&](const std::string& dir, const std::string& config_key, int found) {
+    writeFileAtomic(tmp / (dir + "/trials/s/ours/1/trial.json"),
+                    "{\"format\": \"ooe.trial/1\", \"status\": \"completed\", \"found\": " +
+                        std::to_string(found) + ", \"config\": {\"planner\": {\"" + config_key +
+                        "\": 1}}, \"provenance\": {\"git\": \"" + dir + "\"}}\n");
+    writeFileAtomic(tmp / (dir + "/trials/s/ours/1/trajectory.csv"), "t,x\n0,1\n");
+  };
+  trial("a", "object_gain_factor", 4);
+  trial("b", "ours", 4);
+  trial("c", "ours", 3);
+  const std::string a = tmp / "a", b = tmp / "b", c = tmp / "c";
+  EXPECT_FALSE(diffResults(a, b).identical());
+  EXPECT_TRUE(diffResults(a, b, true).identical());
+  EXPECT_EQ(diffResults(a, b, true).same, 1);
+  const DiffReport r = diffResults(a, c, true);
+  ASSERT_EQ(r.different.size(), 1u);
+  EXPECT_EQ(r.different[0], "s/ours/1: trial.json");
+}
+
 TEST(Sweep, AtomicWriteLeavesOnlyTheFile) {
   TempDir tmp("ooe_sweep_test");
   writeFileAtomic(tmp / "sub/x.txt", "hello");

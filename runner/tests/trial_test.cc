@@ -238,14 +238,16 @@ TEST(Trial, ConfigRecordsThePlannersPresetApplied) {
   TempDir tmp("ooe_trial_test");
   scenarios::Scenario sc = corridor(false);
   sc.mission_s = 2;
-  sc.planner.object_gain_factor = 1234;
+  sc.planner.ours.object_gain_factor = 1234;
   for (const std::string planner : {"ours", "volumetric"}) {
     Trial(sc, planner, 1).run(tmp / planner);
     const Json j = readJson(tmp / (planner + "/trial.json"));
-    EXPECT_DOUBLE_EQ(j["config"]["planner"]["object_gain_factor"].get<double>(),
+    EXPECT_DOUBLE_EQ(j["config"]["planner"]["ours"]["object_gain_factor"].get<double>(),
                      planner == "ours" ? 1234.0 : 0.0)
         << planner;
-    EXPECT_DOUBLE_EQ(j["config"]["planner"]["v_max_m_s"].get<double>(), sc.planner.v_max_m_s);
+    // The vehicle limits are recorded once, as the vehicle's.
+    EXPECT_FALSE(j["config"]["planner"].contains("v_max_m_s"));
+    EXPECT_DOUBLE_EQ(j["config"]["vehicle"]["v_max_m_s"].get<double>(), sc.vehicle.v_max_m_s);
   }
 }
 

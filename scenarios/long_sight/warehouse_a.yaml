@@ -41,19 +41,17 @@ mapper:
   gradient_threshold: 0.4    # g_TH, Table II
   confidence_alpha: 0.4      # alpha, Table II
 planner:
-  v_max_m_s: 1.0
-  a_max_m_s2: 1.0
-  yaw_rate_max_rad_s: 1.6
-  collision_radius_m: 0.4
   ceiling_m: 2.25            # §IV-A: must not see over the 2.5 m walls
   camera_range_m: 4.0        # d_max^planner, Table I
   edge_length_m: 1.5         # l_max, Table I
-  local_sampling_count: 10   # n_local, Table III
-  local_sampling_radius_m: 1.5  # r_local, Table III
-  updating_radius_m: 3.0     # r_update, Table III
   ray_subsampling: 3.0       # f_sub, Table III
-  aeos_lambda: 0.5           # Table III (AEOS)
-  aeos_gamma: 0.3
-  aeos_tau: 1.0e5
-  discount_lambda: 3.0       # Table III (ours)
-  object_gain_factor: 3000.0 # beta, Table III
+  ours:
+    local_sampling_count: 10   # n_local, Table III
+    local_sampling_radius_m: 1.5  # r_local, Table III
+    updating_radius_m: 3.0     # r_update, Table III
+    discount_lambda: 3.0       # Table III (ours)
+    object_gain_factor: 3000.0 # beta, Table III
+  aeos:
+    aeos_lambda: 0.5           # Table III (AEOS)
+    aeos_gamma: 0.3
+    aeos_tau: 1.0e5

@@ -162,10 +162,6 @@ mapper:
   frontier_projection_max_m: 10.0  # max projection distance of frontier labels [m]
   wavefront_max_voxels: 20000  # cap on voxels labelled per detection
 planner:
-  v_max_m_s: 1.0  # max. velocity for segment cost [m/s]
-  a_max_m_s2: 1.0  # max. acceleration for segment cost [m/s^2]
-  yaw_rate_max_rad_s: 1.6  # max. yaw rate [rad/s]
-  collision_radius_m: 0.4  # traversability clearance [m]
   esdf_margin_m: 0.2  # extra ESDF clearance for discretisation [m]
   ceiling_m: 2.25  # flight ceiling [m]
   floor_m: 0.5  # lowest flight height [m]
@@ -173,35 +169,33 @@ planner:
   camera_range_m: 4.0  # planner camera range d_max [m]
   edge_length_m: 1.5  # max. tree edge length l_max [m]
   ray_subsampling: 3.0  # ray sub-sampling factor f_sub
-  samples_per_step: 30  # tree samples per planning step
-  camera_h_fov_deg: 80.0  # planner camera horizontal FoV [deg]
-  camera_v_fov_deg: 50.0  # planner camera vertical FoV [deg]
-  camera_width_px: 320  # image width for f_x [px]
-  camera_height_px: 200  # image height for f_y [px]
   check_step_m: 0.05  # traversability check spacing [m]
   yaw_directions: 12  # candidate yaws per viewpoint
-  min_edge_length_m: 0.5  # min. tree edge length [m]
-  crop_margin_m: 0.3  # crop blocked edges this far before the block [m]
-  min_node_distance_m: 1.0  # min. distance between tree nodes [m]
-  rewire_radius_m: 1.6  # RRT* neighbourhood radius [m]
-  rewire_max_neighbours: 20  # RRT* neighbourhood size cap
   object_clearance_m: 0.8  # distance kept from voxels labelled as objects [m]; 0 = off
   object_clearance_min_confidence: 0.5  # min. label confidence of the voxels kept clear of
-  local_sampling_count: 10  # n_local
-  local_sampling_radius_m: 1.5  # r_local [m]
-  updating_radius_m: 3.0  # r_update [m]
-  object_gain_factor: 3000.0  # beta, eq. (5)
-  value: "exponential"  # value computer: relative | exponential
-  discount_lambda: 3.0  # lambda for the exponential value
-  dead_end: "frontier"  # no node of value left: frontier | backtrack
   frontier_lattice_m: 0.4  # frontier search lattice spacing [m]
   frontier_view_distance_m: 3.0  # lattice points this close to a frontier (through free space) are goal candidates [m]
   frontier_max_candidates: 300  # candidate goals evaluated per search
   frontier_min_gain: 1.0  # min. gain of a frontier goal [voxels]
   frontier_blacklist_radius_m: 1.0  # goals without gain of their own are barred this far around [m]
-  aeos_lambda: 0.5  # AEOS distance discount lambda
-  aeos_gamma: 0.3  # AEOS object term weight gamma
-  aeos_tau: 1e+05  # AEOS resolution factor tau
-  aeos_n_init: 15  # AEOS min. nodes per step
-  aeos_n_max: 200  # AEOS max. nodes before no-gain
-  aeos_max_samples: 2000  # AEOS sample cap per step
+  ours:
+    samples_per_step: 30  # tree samples per planning step
+    min_edge_length_m: 0.5  # min. tree edge length [m]
+    crop_margin_m: 0.3  # crop blocked edges this far before the block [m]
+    min_node_distance_m: 1.0  # min. distance between tree nodes [m]
+    rewire_radius_m: 1.6  # RRT* neighbourhood radius [m]
+    rewire_max_neighbours: 20  # RRT* neighbourhood size cap
+    local_sampling_count: 10  # n_local
+    local_sampling_radius_m: 1.5  # r_local [m]
+    updating_radius_m: 3.0  # r_update [m]
+    object_gain_factor: 3000.0  # beta, eq. (5)
+    value: "exponential"  # value computer: relative | exponential
+    discount_lambda: 3.0  # lambda for the exponential value
+    dead_end: "frontier"  # no node of value left: frontier | backtrack
+  aeos:
+    aeos_lambda: 0.5  # AEOS distance discount lambda
+    aeos_gamma: 0.3  # AEOS object term weight gamma
+    aeos_tau: 1e+05  # AEOS resolution factor tau
+    aeos_n_init: 15  # AEOS min. nodes per step
+    aeos_n_max: 200  # AEOS max. nodes before no-gain
+    aeos_max_samples: 2000  # AEOS sample cap per step

@@ -199,7 +199,7 @@ TEST(Ranges, PeopleWhoClosePassagesAreNamed) {
   const std::string corridor = "{maze: {rows: 1, cols: 3}}";
   const WorldSummary middle = summary(corridor, person(1.25));
   EXPECT_TRUE(hasWarning(middle, "object p closes a passage"));
-  EXPECT_TRUE(hasWarning(middle, "planner.collision_radius_m + planner.esdf_margin_m"));
+  EXPECT_TRUE(hasWarning(middle, "vehicle.collision_radius_m + planner.esdf_margin_m"));
   EXPECT_TRUE(hasWarning(middle, "0.90 m from people: planner.object_clearance_m"));
   const WorldSummary side = summary(corridor, person(0.45));
   EXPECT_FALSE(hasWarning(side, "closes a passage")) << side.warnings.front();

@@ -149,7 +149,9 @@ TEST(Registry, NamesMustBeFreeKeys) {
   EXPECT_THROW(detection::registerDetector("Blind-2", {}, {}), std::invalid_argument);
   Params p;
   p.addInt("n", 1, "n");
-  EXPECT_THROW(planners::registerPlanner("v_max_m_s", {}, {}, p), std::invalid_argument);
+  EXPECT_THROW(planners::registerPlanner("ceiling_m", {}, {}, p), std::invalid_argument);
+  // A built-in planner's section is taken too.
+  EXPECT_THROW(planners::registerPlanner("aeos", {}, {}, p), std::invalid_argument);
 }
 
 }  // namespace

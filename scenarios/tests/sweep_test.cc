@@ -69,7 +69,7 @@ TEST(Sweep, SeedRangeRelativePathsMissionAndOverrides) {
   EXPECT_EQ(s.scenario_paths[0], kScenarios + "/small_maze.yaml");
   const Scenario sc = loadScenarioForSweep(s.scenario_paths[0], s);
   EXPECT_EQ(sc.mission_s, 90.0);
-  EXPECT_EQ(sc.planner.samples_per_step, 40);
+  EXPECT_EQ(sc.planner.ours.samples_per_step, 40);
   EXPECT_EQ(sc.camera.range_m, 5.0);
   EXPECT_EQ(sc.camera.h_fov_deg, 80.0);  // Untouched keys keep the scenario's values.
   EXPECT_EQ(sc.objects.size(), 2u);      // Lists in the scenario survive a mapping override.
@@ -87,20 +87,20 @@ TEST(Sweep, SetOverridesGoOverTheFilesOverrides) {
                       "]\nplanners: [ours]\nseeds: [1]\n"
                       "overrides:\n  planner: {samples_per_step: 40, object_gain_factor: 10}\n");
   SweepSpec s = loadSweep(path);
-  addSetOverrides({"planner.object_gain_factor=0", "detector.ground_truth.max_distance_m=6",
+  addSetOverrides({"planner.ours.object_gain_factor=0", "detector.ground_truth.max_distance_m=6",
                    "camera.range_m=5", "camera.range_m=6"},
                   "--set", &s);
   const Scenario sc = loadScenarioForSweep(s.scenario_paths[0], s);
-  EXPECT_EQ(sc.planner.object_gain_factor, 0.0);  // The --set over the file's 10.
-  EXPECT_EQ(sc.planner.samples_per_step, 40);     // The file's, untouched by --set.
+  EXPECT_EQ(sc.planner.ours.object_gain_factor, 0.0);  // The --set over the file's 10.
+  EXPECT_EQ(sc.planner.ours.samples_per_step, 40);     // The file's, untouched by --set.
   EXPECT_EQ(sc.detector.ground_truth.max_distance_m, 6.0);
   EXPECT_EQ(sc.camera.range_m, 6.0);  // The last --set of a key wins.
   for (const auto& [set, message] : std::vector<std::pair<std::string, std::string>>{
            {"planner.object_gain_factr=0", "planner.object_gain_factr: unknown key"},
-           {"planner.object_gain_factor", "expected key=value"},
+           {"planner.ours.object_gain_factor", "expected key=value"},
            {"=3", "expected key=value"},
            {"planner..x=1", "empty key part"},
-           {"planner.object_gain_factor=abc", "planner.object_gain_factor: expected a number"}}) {
+           {"planner.ours.object_gain_factor=abc", "planner.ours.object_gain_factor: expected a number"}}) {
     SweepSpec t = loadSweep(path);
     try {
       addSetOverrides({set}, "--set", &t);
@@ -120,7 +120,7 @@ TEST(Sweep, GridExpandsEveryCombinationNamedByItsValues) {
                                  "/small_maze.yaml]\nplanners: [ours, aeos]\nseeds: [1, 2]\n"
                                  "overrides: {planner: {samples_per_step: 40}}\n"
                                  "grid:\n"
-                                 "  planner.object_gain_factor: [0, 3000]\n"
+                                 "  planner.ours.object_gain_factor: [0, 3000]\n"
                                  "  detector.ground_truth.max_distance_m: [4, 6.5, 10]\n");
   const SweepSpec s = loadSweep(path);
   ASSERT_EQ(s.variants.size(), 6u);
@@ -129,11 +129,11 @@ TEST(Sweep, GridExpandsEveryCombinationNamedByItsValues) {
   EXPECT_EQ(s.variants[3].name, "object_gain_factor=3000+max_distance_m=4");
   EXPECT_EQ(s.variants[5].name, "object_gain_factor=3000+max_distance_m=10");
   const Scenario sc = loadScenarioForSweep(s.scenario_paths[0], s, &s.variants[4]);
-  EXPECT_EQ(sc.planner.object_gain_factor, 3000.0);
+  EXPECT_EQ(sc.planner.ours.object_gain_factor, 3000.0);
   EXPECT_EQ(sc.detector.ground_truth.max_distance_m, 6.5);
-  EXPECT_EQ(sc.planner.samples_per_step, 40);  // The file's overrides stay under the variant's.
+  EXPECT_EQ(sc.planner.ours.samples_per_step, 40);  // The file's overrides stay under the variant's.
   const Scenario plain = loadScenarioForSweep(s.scenario_paths[0], s);
-  EXPECT_EQ(plain.planner.samples_per_step, 40);
+  EXPECT_EQ(plain.planner.ours.samples_per_step, 40);
   const auto trials = expandTrials(s);
   ASSERT_EQ(trials.size(), 6u * 2u * 2u);  // variant-major, then planner, then seed.
   EXPECT_EQ(trials[0].key(), "small_maze/object_gain_factor=0+max_distance_m=4/ours/1");
@@ -158,7 +158,7 @@ TEST(Sweep, GridExpandsEveryCombinationNamedByItsValues) {
 TEST(Sweep, NamedVariantsAndTheirProductWithAGrid) {
   const std::string head = "scenarios: [" + kScenarios +
                            "/small_maze.yaml]\nplanners: [ours]\nseeds: [1]\n"
-                           "variants:\n  reference: {}\n  slow: {planner: {v_max_m_s: 0.5}}\n"
+                           "variants:\n  reference: {}\n  slow: {vehicle: {v_max_m_s: 0.5}}\n"
                            "  blind:\n";
   const SweepSpec s = loadSweep(writeFile("variants.yaml", head));
   ASSERT_EQ(s.variants.size(), 3u);
@@ -169,13 +169,13 @@ TEST(Sweep, NamedVariantsAndTheirProductWithAGrid) {
   EXPECT_EQ(loadScenarioForSweep(s.scenario_paths[0], s, &s.variants[0]).planner.v_max_m_s,
             v_default);
   const SweepSpec g = loadSweep(
-      writeFile("variants_grid.yaml", head + "grid: {planner.object_gain_factor: [0, 3000]}\n"));
+      writeFile("variants_grid.yaml", head + "grid: {planner.ours.object_gain_factor: [0, 3000]}\n"));
   ASSERT_EQ(g.variants.size(), 6u);
   EXPECT_EQ(g.variants[0].name, "reference+object_gain_factor=0");
   EXPECT_EQ(g.variants[3].name, "slow+object_gain_factor=3000");
   const Scenario sc = loadScenarioForSweep(g.scenario_paths[0], g, &g.variants[3]);
   EXPECT_EQ(sc.planner.v_max_m_s, 0.5);
-  EXPECT_EQ(sc.planner.object_gain_factor, 3000.0);
+  EXPECT_EQ(sc.planner.ours.object_gain_factor, 3000.0);
   EXPECT_EQ(expandTrials(g).size(), 6u);
 }
 
@@ -186,14 +186,14 @@ TEST(Sweep, BadGridsAndVariantsAreErrorsWithFileAndLine) {
   EXPECT_HAS(
       errorOf(head + "grid:\n  planner.object_gain_factr: [0, 1]\n", "g1.yaml"),
       "g1.yaml:5: grid.planner.object_gain_factr[0]: planner.object_gain_factr: unknown key");
-  EXPECT_HAS(errorOf(head + "grid:\n  planner.object_gain_factor: 3000\n"),
-             ":5: grid.planner.object_gain_factor: expected a non-empty list of values");
-  EXPECT_HAS(errorOf(head + "grid:\n  planner.object_gain_factor: []\n"),
+  EXPECT_HAS(errorOf(head + "grid:\n  planner.ours.object_gain_factor: 3000\n"),
+             ":5: grid.planner.ours.object_gain_factor: expected a non-empty list of values");
+  EXPECT_HAS(errorOf(head + "grid:\n  planner.ours.object_gain_factor: []\n"),
              "expected a non-empty list of values");
   EXPECT_HAS(errorOf(head + "grid:\n  camera.range_m: [3, -1]\n"),
              "grid.camera.range_m[1]: camera.range_m: must be");
-  EXPECT_HAS(errorOf(head + "grid:\n  planner.object_gain_factor: [1, 1]\n"),
-             "grid.planner.object_gain_factor[1]: duplicate value '1'");
+  EXPECT_HAS(errorOf(head + "grid:\n  planner.ours.object_gain_factor: [1, 1]\n"),
+             "grid.planner.ours.object_gain_factor[1]: duplicate value '1'");
   EXPECT_HAS(errorOf(head + "grid:\n  world.maze.seed: [[1, 2]]\n"), "grid values are scalars");
   EXPECT_HAS(errorOf(head + "grid:\n  world.mesh.file: [a/b.obj]\n"),
              "cannot name a results folder");
