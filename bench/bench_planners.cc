@@ -157,10 +157,10 @@ int main(int argc, char** argv) {
   buildWorld(&w);
   BlockHashView hashed(w.map, w.origin);
   ooe::bench::Suite suite("planners");
-  for (const char* name : {"ours", "ours_tracked", "volumetric", "aeos", "frontier"}) {
+  for (const std::string& name : plannerNames()) {  // Every registered planner.
     for (int backend = 0; backend < 2; ++backend) {
       const MapView& view = backend == 0 ? static_cast<const MapView&>(w.map) : hashed;
-      const std::string tag = std::string(name) + (backend == 0 ? "_grid" : "_hashed");
+      const std::string tag = name + (backend == 0 ? "_grid" : "_hashed");
       const Breakdown b = runPlanner(name, w, view, steps);
       ooe::bench::Options o;
       o.unit = "step";

@@ -1,7 +1,7 @@
 #pragma once
 // Parameters a component declares at run time: the configuration section of a planner, detector
-// or world source that is registered by name (a plugin's, or one in a user's own program), where a
-// built-in component has a Config struct. A Params follows the Config protocol of common/config.h
+// or world source that is registered by name (a built-in planner's, made from its Config struct
+// by paramsOf(); a plugin's; one in a user's own program). A Params follows the Config protocol of common/config.h
 // (visit() and isValid()), so the scenario reader, `ooe validate`'s printout and trial.json treat
 // it like any other section: every key with its default and comment, unknown keys are errors
 // naming file, line and key, a value out of its declared range is an error naming the field.
@@ -82,6 +82,51 @@ class Params {
   std::vector<Param> params_;
   std::vector<Check> checks_;
 };
+
+// A Config struct (common/config.h) as a Params and back: its fields with their names, defaults
+// and comments from its visit(), its isValid() as the check. A component with a Config struct
+// registers paramsOf(Config{}) as its section and reads configFrom<Config>(section): one
+// declaration, the struct's, typed in the code and a section like any other in the registry.
+template <class C>
+Params paramsOf(C defaults);
+template <class C>
+C configFrom(const Params& params);
+
+namespace params_detail {
+struct Declare {
+  Params* p;
+  void operator()(const char* n, double& f, const char* c) { p->addDouble(n, f, c); }
+  void operator()(const char* n, int& f, const char* c) { p->addInt(n, f, c); }
+  void operator()(const char* n, bool& f, const char* c) { p->addBool(n, f, c); }
+  void operator()(const char* n, std::string& f, const char* c) { p->addString(n, f, c); }
+  void operator()(const char* n, std::vector<double>& f, const char* c) { p->addDoubles(n, f, c); }
+};
+struct Read {
+  const Params* p;
+  void operator()(const char* n, double& f, const char*) { f = p->getDouble(n); }
+  void operator()(const char* n, int& f, const char*) { f = p->getInt(n); }
+  void operator()(const char* n, bool& f, const char*) { f = p->getBool(n); }
+  void operator()(const char* n, std::string& f, const char*) { f = p->getString(n); }
+  void operator()(const char* n, std::vector<double>& f, const char*) { f = p->getDoubles(n); }
+};
+}  // namespace params_detail
+
+template <class C>
+Params paramsOf(C defaults) {
+  Params p;
+  params_detail::Declare d{&p};
+  defaults.visit(d);
+  p.addCheck([](const Params& q, std::string* why) { return configFrom<C>(q).isValid(why); });
+  return p;
+}
+
+template <class C>
+C configFrom(const Params& params) {
+  C c;
+  params_detail::Read r{&params};
+  c.visit(r);
+  return c;
+}
 
 // The parameter sections of registered components of one kind, by component name.
 using ParamSections = std::map<std::string, Params>;

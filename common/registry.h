@@ -22,7 +22,9 @@ class ComponentRegistry {
  public:
   struct Entry {
     Value value;    // What builds the component (a factory; with a preset for planners).
-    Params params;  // Its own section; empty for the built-ins (they have Config structs).
+    Params params;  // Its own section (a built-in planner's: paramsOf() of its Config struct;
+                    // built-in detectors and world sources have theirs in DetectorConfig and
+                    // WorldSpec, and none here).
   };
 
   explicit ComponentRegistry(const std::function<void(ComponentRegistry*)>& builtins) {

@@ -14,12 +14,13 @@ constexpr double kPi = 3.14159265358979323846;
 AeosPlanner::AeosPlanner(const PlannerContext& context)
     : context_(context),
       config_(context_.config),
+      own_(configFrom<AeosConfig>(context_.config.params.at("aeos"))),
       rng_(makeRng(context.seed, "planner_aeos")),
       trav_(context_.config, context_.region(), context_.start_W),
       grid_(1.0) {
   const double fx = focalFromFov(config_.camera_h_fov_deg, config_.camera_width_px);
   const double fy = focalFromFov(config_.camera_v_fov_deg, config_.camera_height_px);
-  resolution_coeff_ = config_.aeos.aeos_tau / (fx * fy);
+  resolution_coeff_ = own_.aeos_tau / (fx * fy);
 }
 
 int AeosPlanner::addNode(const Eigen::Vector3d& p, double yaw, int parent, PlanStats* stats) {
@@ -34,9 +35,9 @@ int AeosPlanner::addNode(const Eigen::Vector3d& p, double yaw, int parent, PlanS
     ++stats->gain_evaluations;
     const double vs = map_->voxelSize();
     n.gain_vol = c.unknown * vs * vs * vs;
-    n.gain_obj = config_.aeos.aeos_gamma * c.labelled_resolution;
+    n.gain_obj = own_.aeos_gamma * c.labelled_resolution;
     n.value = nodes_[parent].value +
-              (n.gain_vol + n.gain_obj) * std::exp(-config_.aeos.aeos_lambda * n.path_length);
+              (n.gain_vol + n.gain_obj) * std::exp(-own_.aeos_lambda * n.path_length);
   }
   const int id = static_cast<int>(nodes_.size());
   nodes_.push_back(n);
@@ -86,11 +87,11 @@ PlanResult AeosPlanner::plan(const PlannerInput& input) {
     return best;
   };
   int best = bestIndex();
-  while (stats.samples_drawn < config_.aeos.aeos_max_samples) {
+  while (stats.samples_drawn < own_.aeos_max_samples) {
     const int added = static_cast<int>(nodes_.size()) - 1;
     const bool has_gain = best >= 0 && nodes_[best].value > 0;
-    if (added >= config_.aeos.aeos_n_init && has_gain) break;
-    if (added >= config_.aeos.aeos_n_max) break;
+    if (added >= own_.aeos_n_init && has_gain) break;
+    if (added >= own_.aeos_n_max) break;
     ++stats.samples_drawn;
     Eigen::Vector3d goal;
     int from;
@@ -165,6 +166,16 @@ PlanResult AeosPlanner::plan(const PlannerInput& input) {
       segmentTime(config_, (first.pos - cur.position).norm(), wrapAngle(first.yaw - cur.yaw_rad));
   result.status = PlanStatus::kOk;
   return result;
+}
+
+PlannerRegistration aeosPlanner() {
+  return {"aeos",
+          [](const PlannerContext& c) -> std::unique_ptr<Planner> {
+            return std::make_unique<AeosPlanner>(c);
+          },
+          {},
+          paramsOf(AeosConfig{}),
+          {}};
 }
 
 }  // namespace ooe::planners

@@ -54,6 +54,7 @@ class AeosPlanner : public Planner {
 
   PlannerContext context_;
   const PlannerConfig& config_;
+  const AeosConfig own_;  // Its section, planner.aeos.
   Rng rng_;
   Traversability trav_;
   std::unique_ptr<VisibilityCaster> caster_;
@@ -68,5 +69,8 @@ class AeosPlanner : public Planner {
   static constexpr int kLookAroundQuarterTurns = 4;  // Turns in place before `exhausted`.
   int look_around_left_ = kLookAroundQuarterTurns;
 };
+
+// The registration of "aeos" (section planner.aeos: AeosConfig).
+PlannerRegistration aeosPlanner();
 
 }  // namespace ooe::planners

@@ -84,13 +84,12 @@ bool PlannerConfig::isValid(std::string* why) const {
   if (!(frontier_min_gain > 0)) return invalid(why, "frontier_min_gain", "must be > 0");
   if (!(frontier_blacklist_radius_m >= 0 && frontier_blacklist_radius_m <= 100))
     return invalid(why, "frontier_blacklist_radius_m", "must be in [0, 100]");
-  if (!(ours.min_edge_length_m < edge_length_m))
+  if (!sectionsValid(params, why)) return false;
+  const auto ours = params.find("ours");
+  if (ours != params.end() && ours->second.has("min_edge_length_m") &&
+      !(ours->second.getDouble("min_edge_length_m") < edge_length_m))
     return invalid(why, "ours.min_edge_length_m", "must be below edge_length_m");
-  std::string inner;
-  if (!ours.isValid(&inner)) return invalidNested(why, "ours", inner);
-  if (!aeos.isValid(&inner)) return invalidNested(why, "aeos", inner);
-  if (!frontier.isValid(&inner)) return invalidNested(why, "frontier", inner);
-  return sectionsValid(params, why);
+  return true;
 }
 
 }  // namespace ooe::planners

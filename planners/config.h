@@ -13,6 +13,8 @@ namespace ooe::planners {
 // registerPlanner): one `planner.<name>:` section each, with its defaults.
 ParamSections registeredPlannerParams();
 
+// The built-in planners' sections, registered as paramsOf() of these structs (planner.h).
+
 // `planner.ours:`: the RRT* receding-horizon planner of Schmid et al. (2020) with the gain of
 // eq. (5), read by "ours" and the planners built on it ("volumetric", "ours_tracked").
 struct RrtStarConfig {
@@ -136,11 +138,9 @@ struct PlannerConfig {
   double frontier_blacklist_radius_m = 1.0;  // A goal reached without a gain of its own is barred
                                              // this far around for the rest of the mission [m].
 
-  // The built-in planners' sections.
-  RrtStarConfig ours;
-  AeosConfig aeos;
-  FrontierExplorerConfig frontier;
-  // Registered planners' own parameters (`planner.<name>:`), by planner name.
+  // The planners' own sections (`planner.<name>:`), by planner name, as registered: the
+  // built-ins' ("ours": RrtStarConfig, "aeos": AeosConfig, "frontier": FrontierExplorerConfig,
+  // "ours_tracked") and any a user registers.
   ParamSections params = registeredPlannerParams();
 
   bool isValid(std::string* why) const;
@@ -166,9 +166,6 @@ struct PlannerConfig {
     v("frontier_min_gain", frontier_min_gain, "min. gain of a frontier goal [voxels]");
     v("frontier_blacklist_radius_m", frontier_blacklist_radius_m,
       "goals without gain of their own are barred this far around [m]");
-    v.section("ours", ours);
-    v.section("aeos", aeos);
-    v.section("frontier", frontier);
     visitSections(v, params);
   }
 };

@@ -1,5 +1,6 @@
 #include "ooe/planners/frontier_planner.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "ooe/planners/planner_util.h"
@@ -13,6 +14,7 @@ constexpr double kPi = 3.14159265358979323846;
 FrontierPlanner::FrontierPlanner(const PlannerContext& context)
     : context_(context),
       config_(context_.config),
+      own_(configFrom<FrontierExplorerConfig>(context_.config.params.at("frontier"))),
       trav_(context_.config, context_.region(), context_.start_W),
       search_(context_.config, context_.region()) {}
 
@@ -39,7 +41,7 @@ PlanResult FrontierPlanner::plan(const PlannerInput& input) {
 
   // 1-2. The nearest reachable frontier cluster.
   const FrontierSearchMode mode{.nearest = true,
-                                .min_cluster_voxels = config_.frontier.frontier_min_cluster_voxels,
+                                .min_cluster_voxels = own_.frontier_min_cluster_voxels,
                                 .view_distance_m = kGoalToFrontierM};
   FrontierGoal g;
   bool found = false;
@@ -87,7 +89,7 @@ PlanResult FrontierPlanner::plan(const PlannerInput& input) {
                   "bounds under the ceiling, %d of %d lattice points reached, %d goal candidates "
                   "(%d evaluated, %d regions barred)",
                   search_stats_.frontier_voxels, search_stats_.frontier_clusters,
-                  config_.frontier.frontier_min_cluster_voxels, search_stats_.reached,
+                  own_.frontier_min_cluster_voxels, search_stats_.reached,
                   search_stats_.lattice_points, search_stats_.candidates, search_stats_.evaluated,
                   search_stats_.barred);
     result.status = PlanStatus::kExhausted;
@@ -107,6 +109,23 @@ PlanResult FrontierPlanner::plan(const PlannerInput& input) {
   result.status = PlanStatus::kOk;
   result.message = "flying to the nearest frontier";
   return result;
+}
+
+// Yamauchi's nearest-frontier explorer: no object term, so beta is 0 in what it records. Its
+// goals lie at the frontier, beside what is only partly mapped (a person's thin arm, labels still
+// unsure): it keeps clear of every labelled voxel and 0.1 m more of the ESDF (docs/planners.md).
+PlannerRegistration frontierPlanner() {
+  return {"frontier",
+          [](const PlannerContext& c) -> std::unique_ptr<Planner> {
+            return std::make_unique<FrontierPlanner>(c);
+          },
+          [](PlannerConfig* c) {
+            c->params.at("ours").set("object_gain_factor", 0.0);
+            c->object_clearance_min_confidence = 0.0;
+            c->esdf_margin_m = std::max(c->esdf_margin_m, 0.3);
+          },
+          paramsOf(FrontierExplorerConfig{}),
+          {}};
 }
 
 }  // namespace ooe::planners

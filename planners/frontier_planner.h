@@ -42,6 +42,7 @@ class FrontierPlanner : public Planner {
 
   PlannerContext context_;
   const PlannerConfig& config_;
+  const FrontierExplorerConfig own_;  // Its section, planner.frontier.
   Traversability trav_;
   std::unique_ptr<VisibilityCaster> caster_;
   CachedMapView cache_;
@@ -54,5 +55,8 @@ class FrontierPlanner : public Planner {
   bool goal_active_ = false;        // The last segment flew to a frontier goal.
   Eigen::Vector3d goal_W_ = Eigen::Vector3d::Zero();
 };
+
+// The registration of "frontier" (section planner.frontier: FrontierExplorerConfig).
+PlannerRegistration frontierPlanner();
 
 }  // namespace ooe::planners

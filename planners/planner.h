@@ -101,8 +101,8 @@ class Planner {
   virtual PlanResult plan(const PlannerInput& input) = 0;
 };
 
-// Factory by name: "ours", "volumetric", "aeos", "frontier", and whatever a user registers (in
-// their own program, or in a plugin loaded by `ooe --plugin`: runner/plugin.h).
+// Factory by name: "ours", "volumetric", "ours_tracked", "aeos", "frontier", and whatever a user
+// registers (in their own program, or in a plugin loaded by `ooe --plugin`: runner/plugin.h).
 using PlannerFactory = std::function<std::unique_ptr<Planner>(const PlannerContext&)>;
 // What a preset changes in the scenario's planner config before its factory sees it.
 using PlannerPreset = std::function<void(PlannerConfig*)>;
@@ -119,6 +119,16 @@ using MapPreset = std::function<void(const PlannerConfig&, mapping::MapConfig*)>
 // std::invalid_argument for a bad name.
 void registerPlanner(const std::string& name, PlannerFactory factory, PlannerPreset preset = {},
                      Params params = {}, MapPreset map_preset = {});
+// The same as one value: how the built-ins register too (each in its own file, as
+// rrtStarPlanners() in rrt_star_planner.h; planner.cc lists them, one line each).
+struct PlannerRegistration {
+  std::string name;
+  PlannerFactory factory;
+  PlannerPreset preset;  // May be empty.
+  Params params;         // Its `planner.<name>:` section; may be empty (paramsOf() of a Config).
+  MapPreset map_preset;  // May be empty.
+};
+void registerPlanner(PlannerRegistration registration);
 std::vector<std::string> plannerNames();
 // Throws InputError "<what>: unknown planner '<name>' (known: ...)" unless `name` is registered.
 void checkPlannerName(const std::string& name, const std::string& what);

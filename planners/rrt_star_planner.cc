@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "ooe/common/status.h"
 #include "ooe/planners/planner_util.h"
 
 namespace ooe::planners {
@@ -20,8 +21,9 @@ RrtStarPlanner::RrtStarPlanner(std::string name, const PlannerContext& context,
     : name_(std::move(name)),
       context_(context),
       config_(context_.config),
-      beta_(context_.config.ours.object_gain_factor),
-      relative_(context_.config.ours.value == "relative"),
+      own_(configFrom<RrtStarConfig>(context_.config.params.at("ours"))),
+      beta_(own_.object_gain_factor),
+      relative_(own_.value == "relative"),
       rng_(makeRng(context.seed, "planner_" + name_)),
       trav_(context_.config, context_.region(), context_.start_W),
       tracker_(std::move(tracker)),
@@ -98,7 +100,7 @@ void RrtStarPlanner::pathSums(int id, double* g, double* c) const {
 
 double RrtStarPlanner::pathValue(double g, double c) const {
   if (relative_) return c > 0 ? g / c : 0.0;  // Schmid's "global normalized gain".
-  return g * std::exp(-config_.ours.discount_lambda * c);
+  return g * std::exp(-own_.discount_lambda * c);
 }
 
 bool RrtStarPlanner::isAncestor(int a, int b) const {
@@ -140,7 +142,7 @@ void RrtStarPlanner::recheckTree(PlanStats* stats) {
 
 void RrtStarPlanner::reevaluateGains(const Eigen::Vector3d& p, PlanStats* stats) {
   const std::vector<int> near =
-      grid_.within(p, config_.ours.updating_radius_m, positions_, std::numeric_limits<int>::max());
+      grid_.within(p, own_.updating_radius_m, positions_, std::numeric_limits<int>::max());
   for (int id : near) {
     if (id == root_) continue;
     const double yaw = nodes_[id].yaw;
@@ -167,7 +169,7 @@ void RrtStarPlanner::expandOnce(PlanStats* stats) {
       const double u = 2.0 * uniform01(rng_) - 1.0;
       const double phi = 2.0 * kPi * uniform01(rng_);
       const double s = std::sqrt(std::max(0.0, 1.0 - u * u));
-      goal = nodes_[root_].pos + config_.ours.local_sampling_radius_m *
+      goal = nodes_[root_].pos + own_.local_sampling_radius_m *
                                      Eigen::Vector3d(s * std::cos(phi), s * std::sin(phi), u);
     } else {
       // In a prism, drawn again until inside (a box: the first draw is).
@@ -194,14 +196,14 @@ void RrtStarPlanner::expandOnce(PlanStats* stats) {
   if (len < 1e-9) return;
   d /= len;
   len = std::min(len, config_.edge_length_m);
-  if (len < config_.ours.min_edge_length_m) return;
+  if (len < own_.min_edge_length_m) return;
   goal = p + len * d;
   {
     ScopedTimer t(&stats->collision_ms);
     const double f = trav_.firstBlocked(*map_, p, goal);
     if (f < 1.0) {
-      len = f * len - config_.ours.crop_margin_m;
-      if (len < config_.ours.min_edge_length_m) return;
+      len = f * len - own_.crop_margin_m;
+      if (len < own_.min_edge_length_m) return;
       goal = p + len * d;
     }
   }
@@ -209,14 +211,14 @@ void RrtStarPlanner::expandOnce(PlanStats* stats) {
     ScopedTimer t(&stats->sampling_ms);
     double d2 = 0;
     grid_.nearest(goal, positions_, &d2);
-    if (d2 < config_.ours.min_node_distance_m * config_.ours.min_node_distance_m) return;
+    if (d2 < own_.min_node_distance_m * own_.min_node_distance_m) return;
   }
   const int id = newNode(goal, 0.0);
   evaluateGain(id, stats);
 
   // RRT* parent choice: the neighbour giving the new node the best path value.
   std::vector<int> neigh =
-      grid_.within(goal, config_.ours.rewire_radius_m, positions_, config_.ours.rewire_max_neighbours + 1);
+      grid_.within(goal, own_.rewire_radius_m, positions_, own_.rewire_max_neighbours + 1);
   neigh.erase(std::remove(neigh.begin(), neigh.end(), id), neigh.end());
   if (std::find(neigh.begin(), neigh.end(), from) == neigh.end()) neigh.push_back(from);
   int best_parent = -1;
@@ -293,7 +295,7 @@ void RrtStarPlanner::changeRoot(int id) {
   freeNode(old);
   root_ = id;
   nodes_[id].edge_cost = 0;
-  local_left_ = config_.ours.local_sampling_count;
+  local_left_ = own_.local_sampling_count;
 }
 
 PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
@@ -317,8 +319,8 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
   // 1. Keep the tree: root at the vehicle.
   if (root_ < 0) {
     root_ = newNode(cur.position, cur.yaw_rad);
-    local_left_ = config_.ours.local_sampling_count;
-  } else if ((nodes_[root_].pos - cur.position).norm() > config_.ours.min_edge_length_m) {
+    local_left_ = own_.local_sampling_count;
+  } else if ((nodes_[root_].pos - cur.position).norm() > own_.min_edge_length_m) {
     // The vehicle is not where the last segment ended (aborted segment): new root here.
     const int r = newNode(cur.position, cur.yaw_rad);
     const int old = root_;
@@ -333,7 +335,7 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
     }
     freeNode(old);
     root_ = r;
-    local_left_ = config_.ours.local_sampling_count;
+    local_left_ = own_.local_sampling_count;
   } else {
     grid_.remove(root_, positions_[root_]);
     nodes_[root_].pos = positions_[root_] = cur.position;
@@ -345,7 +347,7 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
   reevaluateGains(cur.position, &stats);
 
   // 2. Expand by a fixed sample budget.
-  for (int i = 0; i < config_.ours.samples_per_step; ++i) expandOnce(&stats);
+  for (int i = 0; i < own_.samples_per_step; ++i) expandOnce(&stats);
 
   // 3. Values; the root's best child.
   computeValues();
@@ -417,7 +419,7 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
     result.message = "no node with positive value: rotating in place";
     return result;
   }
-  if (config_.ours.dead_end == "frontier") {
+  if (own_.dead_end == "frontier") {
     // A goal reached that left the planner at a dead end again: its gain is not to be had.
     if (frontier_goal_active_ &&
         (frontier_goal_ - cur.position).norm() <= config_.frontier_blacklist_radius_m) {
@@ -531,6 +533,47 @@ std::vector<TreeNodeInfo> RrtStarPlanner::tree() const {
     for (int c : node.children) stack.push_back(c);
   }
   return out;
+}
+
+std::vector<PlannerRegistration> rrtStarPlanners() {
+  std::vector<PlannerRegistration> r;
+  r.push_back({"ours",
+               [](const PlannerContext& c) -> std::unique_ptr<Planner> {
+                 return std::make_unique<RrtStarPlanner>("ours", c);
+               },
+               {},
+               paramsOf(RrtStarConfig{}),
+               {}});
+  // beta = 0: pure exploration (Schmid et al.), the same planner and section otherwise.
+  r.push_back({"volumetric",
+               [](const PlannerContext& c) -> std::unique_ptr<Planner> {
+                 return std::make_unique<RrtStarPlanner>("volumetric", c);
+               },
+               [](PlannerConfig* c) { c->params.at("ours").set("object_gain_factor", 0.0); },
+               {},
+               {}});
+  // ours with the object term on objects not yet found (object_tracker.h): planner.ours and a
+  // section of its own, planner.ours_tracked.
+  r.push_back({"ours_tracked",
+               [](const PlannerContext& c) -> std::unique_ptr<Planner> {
+                 const ObjectTrackerConfig tc =
+                     objectTrackerConfig(c.config.params.at("ours_tracked"));
+                 std::string why;
+                 if (!tc.isValid(&why))
+                   throw InputError("planner 'ours_tracked': planner.ours_tracked." + why);
+                 return std::make_unique<RrtStarPlanner>(
+                     "ours_tracked", c, std::make_unique<ObjectTracker>(tc, c.config, c.region()));
+               },
+               {},
+               objectTrackerParams(),
+               // Its map's label hygiene, from its own section (docs/mapping.md).
+               [](const PlannerConfig& c, mapping::MapConfig* m) {
+                 const Params& p = c.params.at("ours_tracked");
+                 m->label_in_region = p.getBool("label_in_region");
+                 m->wavefront_seed_pixels = p.getInt("wavefront_seed_pixels");
+                 m->wavefront_depth_gate = p.getBool("wavefront_depth_gate");
+               }});
+  return r;
 }
 
 }  // namespace ooe::planners

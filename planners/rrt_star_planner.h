@@ -99,6 +99,7 @@ class RrtStarPlanner : public Planner {
   std::string name_;
   PlannerContext context_;
   const PlannerConfig& config_;
+  const RrtStarConfig own_;  // Its section, planner.ours.
   double beta_;
   bool relative_;
   Rng rng_;
@@ -132,5 +133,9 @@ class RrtStarPlanner : public Planner {
   bool object_goal_active_ = false;
   Eigen::Vector3d object_goal_ = Eigen::Vector3d::Zero();
 };
+
+// The registrations of "ours" (section planner.ours: RrtStarConfig), "volumetric" (ours with
+// beta = 0) and "ours_tracked" (ours with an ObjectTracker; planner.ours_tracked besides).
+std::vector<PlannerRegistration> rrtStarPlanners();
 
 }  // namespace ooe::planners

@@ -109,5 +109,53 @@ TEST(Params, MisuseIsAnErrorNamingTheParameter) {
   EXPECT_THROW(checkComponentName("planner", "Random-Hop", {}), std::invalid_argument);
 }
 
+// A Config struct as a section: the same keys, defaults and comments in the same order, its
+// isValid() the check, and back to the struct with the section's values.
+struct HopConfig {
+  double radius_m = 1.5;                     // Hop radius.
+  int samples = 200;                         // Points per step.
+  bool verbose = false;                      // Print steps.
+  std::string mode = "first";                // first | best.
+  std::vector<double> offset_m = {0, 0, 1};  // Offset.
+  bool isValid(std::string* why) const {
+    if (!(radius_m > 0)) return invalid(why, "radius_m", "must be > 0");
+    if (mode != "first" && mode != "best") return invalid(why, "mode", "must be first or best");
+    return true;
+  }
+  template <class V>
+  void visit(V& v) {
+    v("radius_m", radius_m, "hop radius [m]");
+    v("samples", samples, "points per step");
+    v("verbose", verbose, "print steps");
+    v("mode", mode, "first | best");
+    v("offset_m", offset_m, "offset x, y, z [m]");
+  }
+};
+
+TEST(Params, ConfigStructsAsSectionsAndBack) {
+  HopConfig d;
+  d.samples = 7;
+  Params p = paramsOf(d);
+  Recorder from_struct, from_params;
+  d.visit(from_struct);
+  p.visit(from_params);
+  EXPECT_EQ(from_params.lines, from_struct.lines);
+  EXPECT_EQ(p.getInt("samples"), 7);
+  std::string why;
+  EXPECT_TRUE(p.isValid(&why)) << why;
+  p.set("mode", std::string("worst"));
+  EXPECT_FALSE(p.isValid(&why));
+  EXPECT_EQ(why, "mode: must be first or best");
+  p.set("mode", std::string("best"));
+  p.set("radius_m", 2.5);
+  p.set("offset_m", std::vector<double>{1, 2, 3});
+  const HopConfig back = configFrom<HopConfig>(p);
+  EXPECT_EQ(back.radius_m, 2.5);
+  EXPECT_EQ(back.samples, 7);
+  EXPECT_EQ(back.mode, "best");
+  EXPECT_EQ(back.offset_m, (std::vector<double>{1, 2, 3}));
+  EXPECT_FALSE(back.verbose);
+}
+
 }  // namespace
 }  // namespace ooe

@@ -38,7 +38,7 @@ struct Corridor {
   }
   PlannerContext context(int min_cluster_voxels = 10) const {
     PlannerContext c;
-    c.config.frontier.frontier_min_cluster_voxels = min_cluster_voxels;
+    c.config.params.at("frontier").set("frontier_min_cluster_voxels", min_cluster_voxels);
     c.bounds_W = bounds;
     c.start_W = from.position;
     c.seed = 3;
@@ -122,8 +122,8 @@ TEST(FrontierPlanner, EndsExhaustedWhenNoFrontierIsReachable) {
 
 TEST(FrontierPlanner, IsRegisteredWithoutTheObjectTerm) {
   PlannerConfig c;
-  c.ours.object_gain_factor = 3000;
-  EXPECT_EQ(plannerConfigFor("frontier", c).ours.object_gain_factor, 0.0);
+  c.params.at("ours").set("object_gain_factor", 3000.0);
+  EXPECT_EQ(plannerConfigFor("frontier", c).params.at("ours").getDouble("object_gain_factor"), 0.0);
   EXPECT_EQ(plannerConfigFor("frontier", c).object_clearance_min_confidence, 0.0);
   EXPECT_EQ(plannerConfigFor("frontier", c).esdf_margin_m, 0.3);
   const auto names = plannerNames();

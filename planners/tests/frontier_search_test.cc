@@ -34,7 +34,7 @@ struct Ell {
   }
   PlannerContext context(double beta) const {
     PlannerContext c;
-    c.config.ours.object_gain_factor = beta;
+    c.config.params.at("ours").set("object_gain_factor", beta);
     c.bounds_W = bounds;
     c.start_W = start.position;
     c.seed = 5;
@@ -152,8 +152,8 @@ TEST(Ours, FliesToTheReachableFrontierAtADeadEnd) {
   for (const std::string mode : {"frontier", "backtrack"}) {
     Ell w;
     PlannerContext c = w.context(3000);
-    c.config.ours.dead_end = mode;
-    c.config.ours.samples_per_step = 4;
+    c.config.params.at("ours").set("dead_end", mode);
+    c.config.params.at("ours").set("samples_per_step", 4);
     RrtStarPlanner p("ours", c);
     Traversability trav(c.config, w.bounds, w.start.position);
     PlannerInput in;
@@ -196,7 +196,7 @@ TEST(Ours, BoxedInByKeepOutsItMovesOnTheEsdfClearance) {
     }
   PlannerContext c = w.context(3000);
   c.config.object_clearance_m = 1.2;  // The corridor centre lies 1.1 m from either wall voxel.
-  c.config.ours.samples_per_step = 4;
+  c.config.params.at("ours").set("samples_per_step", 4);
   RrtStarPlanner p("ours", c);
   PlannerInput in;
   in.view = &w.map;

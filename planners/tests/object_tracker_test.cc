@@ -190,7 +190,8 @@ TEST(ObjectTracker, OursTrackedFliesToAnOpenObjectOutOfTheTreesView) {
   c.start_W = Eigen::Vector3d(7.5, 1.0, 1.1);
   c.seed = 3;
   c.config.esdf_margin_m = 0.1;
-  c.config.ours.samples_per_step = 5;  // A small tree: its views stay near the vehicle.
+  c.config.params.at("ours").set("samples_per_step",
+                                 5);  // A small tree: its views stay near the vehicle.
   c.config.params.at("ours_tracked").set("confirmed_min_detections", 1);
   // B has surface labels: the default ("frontier") flies only to objects seen beyond the map.
   EXPECT_NE(makePlanner("ours_tracked", c)
@@ -210,7 +211,7 @@ TEST(ObjectTracker, OursTrackedFliesToAnOpenObjectOutOfTheTreesView) {
   const Eigen::Vector3d b(2.1, 4.1, 1.1);
   EXPECT_LT((r.segment.waypoints.back().position - b).norm(),
             (c.start_W - b).norm() - 2.0);  // Much closer to B.
-  c.config.ours.object_gain_factor = 0.0;
+  c.config.params.at("ours").set("object_gain_factor", 0.0);
   std::unique_ptr<Planner> v = makePlanner("ours_tracked", c);
   EXPECT_NE(v->plan(in).stats.action, "object");
 }

@@ -47,7 +47,7 @@ struct Corridor {
   }
   PlannerContext context(double beta) const {
     PlannerContext c;
-    c.config.ours.object_gain_factor = beta;
+    c.config.params.at("ours").set("object_gain_factor", beta);
     // The 2 m corridor was laid out for a 0.5 m clearance (0.4 m + 0.1 m margin); the default
     // 0.2 m margin, tuned on the maze, leaves too thin a traversable band here.
     c.config.esdf_margin_m = 0.1;
@@ -91,7 +91,7 @@ TEST(Factory, KnowsTheBuiltinsAndRejectsUnknownNames) {
     EXPECT_NE(std::string(e.what()).find("nope"), std::string::npos);
   }
   PlannerContext bad = w.context(3000);
-  bad.config.ours.value = "median";
+  bad.config.params.at("ours").set("value", std::string("median"));
   EXPECT_THROW(makePlanner("ours", bad), InputError);
 }
 
@@ -108,22 +108,25 @@ TEST(Factory, AUserPlannerIsOneRegistrationLine) {
 // A preset is configuration: the factory sees the changed config, and plannerConfigFor() says so.
 TEST(Factory, PresetsChangeTheConfigTheFactorySeesAndSayWhat) {
   PlannerConfig given;
-  given.ours.object_gain_factor = 3000;
-  EXPECT_DOUBLE_EQ(plannerConfigFor("volumetric", given).ours.object_gain_factor, 0.0);
-  EXPECT_DOUBLE_EQ(plannerConfigFor("ours", given).ours.object_gain_factor, 3000.0);
-  EXPECT_DOUBLE_EQ(plannerConfigFor("aeos", given).ours.object_gain_factor, 3000.0);
+  given.params.at("ours").set("object_gain_factor", 3000.0);
+  EXPECT_DOUBLE_EQ(
+      plannerConfigFor("volumetric", given).params.at("ours").getDouble("object_gain_factor"), 0.0);
+  EXPECT_DOUBLE_EQ(
+      plannerConfigFor("ours", given).params.at("ours").getDouble("object_gain_factor"), 3000.0);
+  EXPECT_DOUBLE_EQ(
+      plannerConfigFor("aeos", given).params.at("ours").getDouble("object_gain_factor"), 3000.0);
   EXPECT_THROW(plannerConfigFor("no_such_planner", given), InputError);
 
   double seen_beta = -1, seen_v = -1;
   registerPlanner(
       "slow_volumetric",
       [&](const PlannerContext& c) {
-        seen_beta = c.config.ours.object_gain_factor;
+        seen_beta = c.config.params.at("ours").getDouble("object_gain_factor");
         seen_v = c.config.v_max_m_s;
         return makePlanner("ours", c);
       },
       [](PlannerConfig* c) {
-        c->ours.object_gain_factor = 0;
+        c->params.at("ours").set("object_gain_factor", 0.0);
         c->v_max_m_s = 0.5;
       });
   Corridor w;
@@ -131,7 +134,7 @@ TEST(Factory, PresetsChangeTheConfigTheFactorySeesAndSayWhat) {
   EXPECT_DOUBLE_EQ(seen_beta, 0.0);
   EXPECT_DOUBLE_EQ(seen_v, 0.5);
   const PlannerConfig c = plannerConfigFor("slow_volumetric", w.context(3000).config);
-  EXPECT_DOUBLE_EQ(c.ours.object_gain_factor, 0.0);
+  EXPECT_DOUBLE_EQ(c.params.at("ours").getDouble("object_gain_factor"), 0.0);
   EXPECT_DOUBLE_EQ(c.v_max_m_s, 0.5);
   // A preset that breaks the config is caught like a bad scenario config.
   registerPlanner(
@@ -157,7 +160,7 @@ TEST(Ours, ObjectGainSteersTowardTheLabelledCluster) {
 TEST(Ours, ExponentialValueAlsoSteers) {
   Corridor w;
   PlannerContext c = w.context(3000);
-  c.config.ours.value = "exponential";
+  c.config.params.at("ours").set("value", std::string("exponential"));
   auto ours = makePlanner("ours", c);
   EXPECT_LT(firstStepDx(*ours, w.input()), 0.0);
 }
@@ -166,7 +169,7 @@ TEST(Ours, ReportsStepStatistics) {
   Corridor w;
   auto ours = makePlanner("ours", w.context(3000));
   const PlanResult r = ours->plan(w.input());
-  EXPECT_EQ(r.stats.samples_drawn, PlannerConfig{}.ours.samples_per_step);
+  EXPECT_EQ(r.stats.samples_drawn, RrtStarConfig{}.samples_per_step);
   EXPECT_GT(r.stats.nodes_in_tree, 1);
   EXPECT_GT(r.stats.best_value, 0.0);
   EXPECT_GT(r.stats.best_gain_obj, 0.0);
@@ -186,10 +189,10 @@ TEST(Aeos, ObjectTermSteersWhenWeighted) {
   for (int seed = 1; seed <= n; ++seed) {
     PlannerContext c = w.context(0);
     c.seed = seed;
-    c.config.aeos.aeos_gamma = 1e6;
+    c.config.params.at("aeos").set("aeos_gamma", 1e6);
     auto obj = makePlanner("aeos", c);
     toward_with += firstStepDx(*obj, w.input()) < 0.0;
-    c.config.aeos.aeos_gamma = 0.0;
+    c.config.params.at("aeos").set("aeos_gamma", 0.0);
     auto vol = makePlanner("aeos", c);
     toward_without += firstStepDx(*vol, w.input()) < 0.0;
   }
@@ -203,7 +206,7 @@ TEST(Aeos, StopsAtNMaxWithoutGainAndReinsertsTheBranch) {
   auto aeos = std::make_unique<AeosPlanner>(w.context(0));
   const PlanResult r = aeos->plan(w.input());
   ASSERT_EQ(r.status, PlanStatus::kOk);
-  EXPECT_GE(r.stats.nodes_in_tree, PlannerConfig{}.aeos.aeos_n_init + 1);
+  EXPECT_GE(r.stats.nodes_in_tree, AeosConfig{}.aeos_n_init + 1);
   // Fully observed world: no gain anywhere.
   Corridor known(false);
   known.map.fillBox(known.bounds, VoxelClass::kFree);
@@ -215,7 +218,7 @@ TEST(Aeos, StopsAtNMaxWithoutGainAndReinsertsTheBranch) {
   int rotations = 0;
   for (int i = 0; i < 10; ++i) {
     e = a2.plan(in);
-    EXPECT_EQ(e.stats.nodes_in_tree, PlannerConfig{}.aeos.aeos_n_max + 1);
+    EXPECT_EQ(e.stats.nodes_in_tree, AeosConfig{}.aeos_n_max + 1);
     if (e.status != PlanStatus::kOk) break;
     EXPECT_EQ(e.stats.action, "rotate");
     ASSERT_EQ(e.segment.waypoints.size(), 2u);

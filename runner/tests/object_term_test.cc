@@ -184,7 +184,7 @@ TEST(ObjectTerm, OursPicksTheViewOfTheLabelledFrontierOverABetterVolumetricOne) 
     ASSERT_EQ(r.stats.action, "tree");
     chose_object += r.stats.best_gain_obj > 0;
     planners::PlannerContext vctx = ctx;
-    vctx.config.ours.object_gain_factor = 0;
+    vctx.config.params.at("ours").set("object_gain_factor", 0.0);
     planners::RrtStarPlanner volumetric("volumetric", vctx);
     const planners::PlanResult v = volumetric.plan(in);
     ASSERT_EQ(v.status, planners::PlanStatus::kOk) << v.message;

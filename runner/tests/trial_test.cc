@@ -238,7 +238,7 @@ TEST(Trial, ConfigRecordsThePlannersPresetApplied) {
   TempDir tmp("ooe_trial_test");
   scenarios::Scenario sc = corridor(false);
   sc.mission_s = 2;
-  sc.planner.ours.object_gain_factor = 1234;
+  sc.planner.params.at("ours").set("object_gain_factor", 1234.0);
   for (const std::string planner : {"ours", "volumetric"}) {
     Trial(sc, planner, 1).run(tmp / planner);
     const Json j = readJson(tmp / (planner + "/trial.json"));

@@ -83,10 +83,10 @@ TEST(Migrate, AnOldFileLoadsAsItsNewLayout) {
       "  frontier: {frontier_min_cluster_voxels: 3}\n";
   const Scenario a = parse(old_text), b = parse(new_text);
   EXPECT_EQ(toYaml(a), toYaml(b));
-  EXPECT_EQ(a.planner.ours.object_gain_factor, 1000.0);
-  EXPECT_EQ(a.planner.ours.samples_per_step, 12);
-  EXPECT_EQ(a.planner.aeos.aeos_gamma, 0.7);
-  EXPECT_EQ(a.planner.frontier.frontier_min_cluster_voxels, 3);
+  EXPECT_EQ(a.planner.params.at("ours").getDouble("object_gain_factor"), 1000.0);
+  EXPECT_EQ(a.planner.params.at("ours").getInt("samples_per_step"), 12);
+  EXPECT_EQ(a.planner.params.at("aeos").getDouble("aeos_gamma"), 0.7);
+  EXPECT_EQ(a.planner.params.at("frontier").getInt("frontier_min_cluster_voxels"), 3);
   EXPECT_EQ(a.vehicle.v_max_m_s, 0.5);
   // The planner plans for the vehicle and the camera the scenario flies.
   EXPECT_EQ(a.plannerConfig().v_max_m_s, 0.5);
@@ -204,8 +204,8 @@ TEST(Migrate, SweepFilesGridKeysOverridesAndVariants) {
     ASSERT_EQ(s.variants.size(), 2u);
     EXPECT_EQ(s.variants[1].name, "slow+object_gain_factor=3000");
     const Scenario sc = loadScenarioForSweep(s.scenario_paths[0], s, &s.variants[0]);
-    EXPECT_EQ(sc.planner.ours.object_gain_factor, 0.0);
-    EXPECT_EQ(sc.planner.ours.value, "relative");
+    EXPECT_EQ(sc.planner.params.at("ours").getDouble("object_gain_factor"), 0.0);
+    EXPECT_EQ(sc.planner.params.at("ours").getString("value"), "relative");
     EXPECT_EQ(sc.vehicle.v_max_m_s, 0.5);
     EXPECT_EQ(sc.plannerConfig().v_max_m_s, 0.5);
   }
@@ -214,7 +214,10 @@ TEST(Migrate, SweepFilesGridKeysOverridesAndVariants) {
       "migrate_set.yaml",
       "scenarios: [" + kScenarios + "/paper_maze.yaml]\nplanners: [ours]\nseeds: [1]\n"));
   addSetOverrides({"planner.discount_lambda=1.5"}, "--set", &s);
-  EXPECT_EQ(loadScenarioForSweep(s.scenario_paths[0], s).planner.ours.discount_lambda, 1.5);
+  EXPECT_EQ(loadScenarioForSweep(s.scenario_paths[0], s)
+                .planner.params.at("ours")
+                .getDouble("discount_lambda"),
+            1.5);
 }
 
 TEST(Migrate, EveryFileInTheRepositoryIsMigrated) {

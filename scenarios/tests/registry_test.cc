@@ -150,8 +150,6 @@ TEST(Registry, NamesMustBeFreeKeys) {
   Params p;
   p.addInt("n", 1, "n");
   EXPECT_THROW(planners::registerPlanner("ceiling_m", {}, {}, p), std::invalid_argument);
-  // A built-in planner's section is taken too.
-  EXPECT_THROW(planners::registerPlanner("aeos", {}, {}, p), std::invalid_argument);
 }
 
 }  // namespace

@@ -180,7 +180,7 @@ TEST(Scenario, PaperMazeIsThePapersSetUp) {
   EXPECT_EQ(s.camera.h_fov_deg, 80.0);
   EXPECT_EQ(s.camera.v_fov_deg, 50.0);
   EXPECT_EQ(s.mapper.voxel_size_m, 0.2);
-  EXPECT_EQ(s.planner.ours.object_gain_factor, 3000.0);
+  EXPECT_EQ(s.planner.params.at("ours").getDouble("object_gain_factor"), 3000.0);
   EXPECT_EQ(s.bounds_max_m, (std::vector<double>{20, 20, 2.5}));
 
   const LoadedWorld w = loadWorld(s);
@@ -245,7 +245,7 @@ TEST(Scenario, ToYamlRoundTripsEveryField) {
   copy.source_path = s.source_path;
   EXPECT_EQ(toYaml(copy), y1);
   EXPECT_EQ(back.objects.size(), 4u);
-  EXPECT_EQ(back.planner.aeos.aeos_tau, 1e5);
+  EXPECT_EQ(back.planner.params.at("aeos").getDouble("aeos_tau"), 1e5);
 }
 
 TEST(Scenario, DnnNetworkFilesResolveAgainstTheScenarioFolderLikeMeshes) {

@@ -69,7 +69,7 @@ TEST(Sweep, SeedRangeRelativePathsMissionAndOverrides) {
   EXPECT_EQ(s.scenario_paths[0], kScenarios + "/small_maze.yaml");
   const Scenario sc = loadScenarioForSweep(s.scenario_paths[0], s);
   EXPECT_EQ(sc.mission_s, 90.0);
-  EXPECT_EQ(sc.planner.ours.samples_per_step, 40);
+  EXPECT_EQ(sc.planner.params.at("ours").getInt("samples_per_step"), 40);
   EXPECT_EQ(sc.camera.range_m, 5.0);
   EXPECT_EQ(sc.camera.h_fov_deg, 80.0);  // Untouched keys keep the scenario's values.
   EXPECT_EQ(sc.objects.size(), 2u);      // Lists in the scenario survive a mapping override.
@@ -91,8 +91,10 @@ TEST(Sweep, SetOverridesGoOverTheFilesOverrides) {
                    "camera.range_m=5", "camera.range_m=6"},
                   "--set", &s);
   const Scenario sc = loadScenarioForSweep(s.scenario_paths[0], s);
-  EXPECT_EQ(sc.planner.ours.object_gain_factor, 0.0);  // The --set over the file's 10.
-  EXPECT_EQ(sc.planner.ours.samples_per_step, 40);     // The file's, untouched by --set.
+  EXPECT_EQ(sc.planner.params.at("ours").getDouble("object_gain_factor"),
+            0.0);  // The --set over the file's 10.
+  EXPECT_EQ(sc.planner.params.at("ours").getInt("samples_per_step"),
+            40);  // The file's, untouched by --set.
   EXPECT_EQ(sc.detector.ground_truth.max_distance_m, 6.0);
   EXPECT_EQ(sc.camera.range_m, 6.0);  // The last --set of a key wins.
   for (const auto& [set, message] : std::vector<std::pair<std::string, std::string>>{
@@ -100,7 +102,8 @@ TEST(Sweep, SetOverridesGoOverTheFilesOverrides) {
            {"planner.ours.object_gain_factor", "expected key=value"},
            {"=3", "expected key=value"},
            {"planner..x=1", "empty key part"},
-           {"planner.ours.object_gain_factor=abc", "planner.ours.object_gain_factor: expected a number"}}) {
+           {"planner.ours.object_gain_factor=abc",
+            "planner.ours.object_gain_factor: expected a number"}}) {
     SweepSpec t = loadSweep(path);
     try {
       addSetOverrides({set}, "--set", &t);
@@ -129,11 +132,12 @@ TEST(Sweep, GridExpandsEveryCombinationNamedByItsValues) {
   EXPECT_EQ(s.variants[3].name, "object_gain_factor=3000+max_distance_m=4");
   EXPECT_EQ(s.variants[5].name, "object_gain_factor=3000+max_distance_m=10");
   const Scenario sc = loadScenarioForSweep(s.scenario_paths[0], s, &s.variants[4]);
-  EXPECT_EQ(sc.planner.ours.object_gain_factor, 3000.0);
+  EXPECT_EQ(sc.planner.params.at("ours").getDouble("object_gain_factor"), 3000.0);
   EXPECT_EQ(sc.detector.ground_truth.max_distance_m, 6.5);
-  EXPECT_EQ(sc.planner.ours.samples_per_step, 40);  // The file's overrides stay under the variant's.
+  EXPECT_EQ(sc.planner.params.at("ours").getInt("samples_per_step"),
+            40);  // The file's overrides stay under the variant's.
   const Scenario plain = loadScenarioForSweep(s.scenario_paths[0], s);
-  EXPECT_EQ(plain.planner.ours.samples_per_step, 40);
+  EXPECT_EQ(plain.planner.params.at("ours").getInt("samples_per_step"), 40);
   const auto trials = expandTrials(s);
   ASSERT_EQ(trials.size(), 6u * 2u * 2u);  // variant-major, then planner, then seed.
   EXPECT_EQ(trials[0].key(), "small_maze/object_gain_factor=0+max_distance_m=4/ours/1");
@@ -168,14 +172,14 @@ TEST(Sweep, NamedVariantsAndTheirProductWithAGrid) {
   const double v_default = loadScenarioForSweep(s.scenario_paths[0], s).planner.v_max_m_s;
   EXPECT_EQ(loadScenarioForSweep(s.scenario_paths[0], s, &s.variants[0]).planner.v_max_m_s,
             v_default);
-  const SweepSpec g = loadSweep(
-      writeFile("variants_grid.yaml", head + "grid: {planner.ours.object_gain_factor: [0, 3000]}\n"));
+  const SweepSpec g = loadSweep(writeFile(
+      "variants_grid.yaml", head + "grid: {planner.ours.object_gain_factor: [0, 3000]}\n"));
   ASSERT_EQ(g.variants.size(), 6u);
   EXPECT_EQ(g.variants[0].name, "reference+object_gain_factor=0");
   EXPECT_EQ(g.variants[3].name, "slow+object_gain_factor=3000");
   const Scenario sc = loadScenarioForSweep(g.scenario_paths[0], g, &g.variants[3]);
   EXPECT_EQ(sc.planner.v_max_m_s, 0.5);
-  EXPECT_EQ(sc.planner.ours.object_gain_factor, 3000.0);
+  EXPECT_EQ(sc.planner.params.at("ours").getDouble("object_gain_factor"), 3000.0);
   EXPECT_EQ(expandTrials(g).size(), 6u);
 }
 
