@@ -1,6 +1,6 @@
 #pragma once
 // A sweep file: scenarios x planners x seeds (grid expansion), e.g. the paper's 30 seeds per
-// planner (§IV-A, scenarios/paper_sweep.yaml):
+// planner (§IV-A, experiments/paper_sweep.yaml):
 //   scenarios: [paper_maze.yaml]        # relative to the sweep file, or absolute
 //   planners: [ours, aeos]
 //   seeds: [1, 2, 3]  or  seeds: {from: 1, count: 30}

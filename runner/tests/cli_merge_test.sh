@@ -6,7 +6,7 @@ OOE="$1"
 SRC="$2"
 TMP="$(mktemp -d)"
 trap 'rm -rf "$TMP"' EXIT
-SWEEP="$SRC/scenarios/ci_sweep.yaml"
+SWEEP="$SRC/experiments/ci_sweep.yaml"
 "$OOE" sweep "$SWEEP" --out "$TMP/s1" --shard 1/4 --jobs 2 --quiet > /dev/null
 "$OOE" sweep "$SWEEP" --out "$TMP/s2" --shard 2/4 --jobs 2 --quiet > /dev/null
 set +e

@@ -30,7 +30,7 @@ expect4() {
   }
 }
 expect4 run "$SC" --planner ours --minutes 0.1 --out "$BAD"
-expect4 sweep "$SRC/scenarios/ci_sweep.yaml" --out "$BAD" --quiet
+expect4 sweep "$SRC/experiments/ci_sweep.yaml" --out "$BAD" --quiet
 expect4 report "$TMP/r" --out "$BAD"
 expect4 export "$MAP" --ply "$BAD/map.ply"
 expect4 render "$SC" --pose 1.25,1.25,1.2,0 --out "$BAD"

@@ -27,7 +27,7 @@ fails() {  # fails "expected message" ooe-args...
   fi
 }
 fails "unexpected argument 'planner.ours.object_gain_factor=0,3000'" \
-  sweep "$SRC/scenarios/ci_sweep.yaml" --out "$TMP/s" planner.ours.object_gain_factor=0,3000
+  sweep "$SRC/experiments/ci_sweep.yaml" --out "$TMP/s" planner.ours.object_gain_factor=0,3000
 fails "unexpected argument 'extra'" run "$SC" --planner ours --out "$TMP/r" extra
 fails "unexpected argument 'extra'" validate "$SC" extra
 fails "unexpected argument 'extra'" render "$SC" --out "$TMP/v" extra
@@ -39,12 +39,12 @@ fails "unexpected argument 'extra'" export x.map --ply y.ply extra
 fails "unexpected argument 'extra'" maze --out "$TMP/m.obj" extra
 fails "unexpected argument 'extra'" version extra
 fails "unknown option --quiet" run "$SC" --planner ours --quiet
-fails "unknown option --resmue" sweep "$SRC/scenarios/ci_sweep.yaml" --out "$TMP/s" --resmue
-fails "unknown option --ot" sweep "$SRC/scenarios/ci_sweep.yaml" --ot "$TMP/s" --jobs 1
+fails "unknown option --resmue" sweep "$SRC/experiments/ci_sweep.yaml" --out "$TMP/s" --resmue
+fails "unknown option --ot" sweep "$SRC/experiments/ci_sweep.yaml" --ot "$TMP/s" --jobs 1
 fails "option --seed needs a value" run "$SC" --planner ours --seed
 fails "planner.object_gain_factr: unknown key" run "$SC" --planner ours --out "$TMP/r" \
   --set planner.object_gain_factr=0
-fails "--set: expected key=value" sweep "$SRC/scenarios/ci_sweep.yaml" --out "$TMP/s" \
+fails "--set: expected key=value" sweep "$SRC/experiments/ci_sweep.yaml" --out "$TMP/s" \
   --set planner.ours.object_gain_factor
 fails "unknown command 'nosuch'" help nosuch
 fails "option --minutes: 'inf' is not finite" run "$SC" --planner ours --minutes inf --out "$TMP/r"

@@ -14,7 +14,7 @@ test "$(grep -c warning "$TMP/v.txt" || true)" = 0
 # What was read: the hall, three crates, two tables, the pillars; 7 + 3 + 2 + 2 visuals; the sun.
 grep -q "sdf: 7 models, 14 visual geometries" "$TMP/v.txt"
 grep -q "sdf: model://sun: a light, nothing to draw" "$TMP/v.txt"
-"$OOE" sweep "$SRC/scenarios/gazebo_sweep.yaml" --out "$TMP/sweep" --quiet
+"$OOE" sweep "$SRC/experiments/gazebo_sweep.yaml" --out "$TMP/sweep" --quiet
 for p in ours aeos; do
   for s in 1 2; do
     t="$TMP/sweep/trials/gazebo_hall/$p/$s/trial.json"

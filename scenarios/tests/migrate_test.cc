@@ -221,9 +221,11 @@ TEST(Migrate, SweepFilesGridKeysOverridesAndVariants) {
 }
 
 TEST(Migrate, EveryFileInTheRepositoryIsMigrated) {
-  for (const char* f : {"paper_maze.yaml", "large_maze.yaml", "real_flight_room.yaml",
-                        "mazes/maze_a.yaml", "value_sweep.yaml", "object_term_sweep.yaml"}) {
-    const std::string text = ooe::readFile(kScenarios + "/" + f);
+  for (const char* f :
+       {"scenarios/paper_maze.yaml", "scenarios/large_maze.yaml", "scenarios/real_flight_room.yaml",
+        "scenarios/mazes/maze_a.yaml", "experiments/value_sweep.yaml",
+        "experiments/object_term_sweep.yaml"}) {
+    const std::string text = ooe::readFile(std::string(OOE_SOURCE_DIR) + "/" + f);
     std::vector<std::string> changes;
     EXPECT_EQ(migrateFileText(text, f, &changes), text) << f;
     EXPECT_TRUE(changes.empty()) << f << ": " << (changes.empty() ? "" : changes[0]);

@@ -15,6 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::string kScenarios = std::string(OOE_SOURCE_DIR) + "/scenarios";
+const std::string kExperiments = std::string(OOE_SOURCE_DIR) + "/experiments";
 
 fs::path testDir() { return testutil::processTempDir(); }
 
@@ -231,19 +232,20 @@ TEST(Sweep, BadGridsAndVariantsAreErrorsWithFileAndLine) {
   EXPECT_EQ(expandTrials(s).size(), 2u);
 }
 
-// Every sweep file shipped in scenarios/ loads and expands; the ablation is one file of variants.
+// Every sweep file shipped in experiments/ loads and expands; the ablation is one file of
+// variants.
 TEST(Sweep, ShippedSweepFilesLoad) {
   int files = 0;
-  for (const auto& e : fs::directory_iterator(kScenarios)) {
+  for (const auto& e : fs::directory_iterator(kExperiments)) {
     const std::string name = e.path().filename().string();
-    if (name.size() < 11 || name.substr(name.size() - 11) != "_sweep.yaml") continue;
+    if (name.size() < 5 || name.substr(name.size() - 5) != ".yaml") continue;
     ++files;
     SCOPED_TRACE(name);
     const SweepSpec s = loadSweep(e.path().string());
     EXPECT_FALSE(expandTrials(s).empty());
   }
-  EXPECT_GE(files, 5);
-  const SweepSpec ablation = loadSweep(kScenarios + "/ablation_sweep.yaml");
+  EXPECT_GE(files, 15);
+  const SweepSpec ablation = loadSweep(kExperiments + "/ablation_sweep.yaml");
   ASSERT_EQ(ablation.variants.size(), 6u);
   EXPECT_EQ(ablation.variants[0].name, "object_gain_factor=0+max_distance_m=4");
   EXPECT_EQ(expandTrials(ablation).size(), 180u);

@@ -2,7 +2,7 @@
 # sees beyond the depth range?): ours and volumetric on the paper maze, 30 seeds, 15 minutes, with
 # the ground-truth detector cut off at max_distance_m = 6 m (4 m: colour effectively ending where
 # depth ends). The 10 m case is the default, i.e. paper_sweep.yaml's ours and volumetric runs.
-scenarios: [paper_maze.yaml]
+scenarios: [../scenarios/paper_maze.yaml]
 planners: [ours, volumetric]
 seeds: {from: 1, count: 30}
 mission_minutes: 15

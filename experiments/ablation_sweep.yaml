@@ -3,7 +3,7 @@
 # sweep: trials/paper_maze/<variant>/ours/<seed>/, a `variant` column in summary.csv and
 # time_to_k.csv, Mann-Whitney comparisons between the variants in stats.json, figures per variant
 # in the report. 2 x 3 x 30 = 180 fifteen-minute trials (about 25 min on 16 cores).
-scenarios: [paper_maze.yaml]
+scenarios: [../scenarios/paper_maze.yaml]
 planners: [ours]
 seeds: {from: 1, count: 30}
 mission_minutes: 15

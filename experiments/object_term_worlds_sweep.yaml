@@ -3,10 +3,10 @@
 # (long_sight/: three warehouses of shelf aisles, two yards of scattered blocks; people 8 m or
 # more from the start). `ours` and `ours_tracked`, beta = 0 and 3000 (a variant each, paired by
 # seed). 11 x 2 x 2 x 10 = 440 fifteen-minute trials. Part 1: object_term_sweep.yaml.
-scenarios: [fair/fair_a.yaml, fair/fair_b.yaml, fair/fair_c.yaml, fair/fair_d.yaml,
-            fair/fair_e.yaml, building_floor.yaml, long_sight/warehouse_a.yaml,
-            long_sight/warehouse_b.yaml, long_sight/warehouse_c.yaml, long_sight/yard_a.yaml,
-            long_sight/yard_b.yaml]
+scenarios: [../scenarios/fair/fair_a.yaml, ../scenarios/fair/fair_b.yaml, ../scenarios/fair/fair_c.yaml, ../scenarios/fair/fair_d.yaml,
+            ../scenarios/fair/fair_e.yaml, ../scenarios/building_floor.yaml, ../scenarios/long_sight/warehouse_a.yaml,
+            ../scenarios/long_sight/warehouse_b.yaml, ../scenarios/long_sight/warehouse_c.yaml, ../scenarios/long_sight/yard_a.yaml,
+            ../scenarios/long_sight/yard_b.yaml]
 planners: [ours, ours_tracked]
 seeds: {from: 1, count: 10}
 mission_minutes: 15
