@@ -98,6 +98,7 @@ file(CREATE_LINK ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/include/ooe SYMBOLI
 
 add_subdirectory(common)
 add_subdirectory(sim)
+add_subdirectory(worlds)
 add_subdirectory(detection)
 add_subdirectory(mapping)
 add_subdirectory(planners)

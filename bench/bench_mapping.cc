@@ -4,7 +4,7 @@
 // checkpoint.
 //
 // Frames are synthesised analytically: depth by exact ray-box intersection against the generated
-// paper maze's wall boxes and floor (scenarios::generateMaze, the default paper maze), along a tour
+// paper maze's wall boxes and floor (worlds::generateMaze, the default paper maze), along a tour
 // that visits every cell (depth-first over the maze's passages, a 360 deg look-around in each new
 // cell), 1.2 m above the floor.
 //
@@ -29,7 +29,7 @@
 #include "ooe/common/frame.h"
 #include "ooe/mapping/object_hypotheses.h"
 #include "ooe/mapping/semantic_map.h"
-#include "ooe/scenarios/maze.h"
+#include "ooe/worlds/maze.h"
 
 namespace {
 
@@ -104,7 +104,7 @@ Transformation cameraPose(const Eigen::Vector3d& p, double yaw) {
 
 // Poses of a tour over every cell: depth-first over open passages, 0.25 m steps, facing the
 // direction of travel, with a 360 deg look-around (8 x 45 deg) on entering a cell.
-std::vector<Transformation> tour(const ooe::scenarios::Maze& maze, double height) {
+std::vector<Transformation> tour(const ooe::worlds::Maze& maze, double height) {
   const auto& L = maze.layout;
   std::vector<Transformation> poses;
   std::vector<bool> seen(L.rows * L.cols, false);
@@ -183,7 +183,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--json")) json = argv[i + 1];
   }
   ooe::bench::Suite suite("mapping");
-  const ooe::scenarios::Maze maze = ooe::scenarios::generateMaze(ooe::scenarios::MazeConfig{});
+  const ooe::worlds::Maze maze = ooe::worlds::generateMaze(ooe::worlds::MazeConfig{});
   std::vector<AlignedBox> boxes = maze.wall_boxes_W;
   if (maze.floor_box_W.size().norm() > 0) boxes.push_back(maze.floor_box_W);
   const PinholeCamera cam = PinholeCamera::fromConfig(ooe::CameraConfig{});

@@ -2,7 +2,7 @@
 // the breakdown into sampling, collision checks and gain ray casting (eq. 3-5). Goal: median
 // <= 10 ms per step for "ours" on one core.
 //
-// World: the paper maze (scenarios::generateMaze, seed 7, 8 x 8 cells of 2.5 m, 2.5 m walls) on a
+// World: the paper maze (worlds::generateMaze, seed 7, 8 x 8 cells of 2.5 m, 2.5 m walls) on a
 // 0.2 m grid. "Half-explored": the west half (x < 10 m) is observed (corridors free, walls
 // occupied), the east half unknown, and a labelled map-frontier cluster sits on the frontier (a
 // person seen but not yet mapped). Two map backends: the dense grid (planners/grid_map.h) and a
@@ -18,7 +18,7 @@
 #include "ooe/bench/harness.h"
 #include "ooe/planners/grid_map.h"
 #include "ooe/planners/planner.h"
-#include "ooe/scenarios/maze.h"
+#include "ooe/worlds/maze.h"
 
 namespace {
 
@@ -89,9 +89,9 @@ struct World {
 };
 
 void buildWorld(World* w) {
-  scenarios::MazeConfig mc;
+  worlds::MazeConfig mc;
   mc.seed = 7;
-  const scenarios::Maze maze = scenarios::generateMaze(mc);
+  const worlds::Maze maze = worlds::generateMaze(mc);
   const double half = 10.0;
   // Observed half: everything with x < 10 m is free, then walls and floor overwrite.
   w->map.fillBox({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(half, 20, 2.5)}, VoxelClass::kFree);

@@ -17,7 +17,7 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(OOE_MODULES common sim detection mapping planners scenarios runner analysis)
+set(OOE_MODULES common sim worlds detection mapping planners scenarios runner analysis)
 # Headers of a module that are private to it (not installed; no installed header includes them).
 set(OOE_PRIVATE_HEADERS mapping/map_impl.h)
 set(OOE_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/ooe)

@@ -25,7 +25,7 @@ add_executable(ooe cli/main.cc ${OOE_COMMAND_SOURCES})
 # Plugins (plugin.h) find ooe's symbols in this executable: every ooe library is linked whole (a
 # plugin may call what ooe itself never does) and the executable exports its symbols.
 set(_ooe_whole)
-foreach(_m common sim detection mapping planners scenarios runner analysis)
+foreach(_m common sim worlds detection mapping planners scenarios runner analysis)
   list(APPEND _ooe_whole ooe_${_m})
 endforeach()
 target_link_libraries(ooe PRIVATE -Wl,--whole-archive ${_ooe_whole} -Wl,--no-whole-archive

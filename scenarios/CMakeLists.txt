@@ -1,25 +1,15 @@
 add_library(ooe_scenarios
-  building.cc
-  maze.cc
   migrate.cc
-  objects.cc
   placement.cc
   scenario.cc
   sweep.cc
-  walled_floor.cc
-  warehouse.cc
-  world_files.cc
-  yaml_io.cc
-  yard.cc)
+  yaml_io.cc)
 add_library(ooe::scenarios ALIAS ooe_scenarios)
-target_link_libraries(ooe_scenarios PUBLIC ooe::sim ooe::detection ooe::mapping ooe::planners
-                      ooe::common yaml-cpp)
-target_link_libraries(ooe_scenarios PRIVATE tinyxml2::tinyxml2)
+target_link_libraries(ooe_scenarios PUBLIC ooe::worlds ooe::sim ooe::detection ooe::mapping
+                      ooe::planners ooe::common yaml-cpp)
 
 ooe_add_tests(scenarios ooe::scenarios
   tests/building_test.cc
-  tests/maze_test.cc
-  tests/mesh_test.cc
   tests/migrate_test.cc
   tests/placement_test.cc
   tests/ranges_test.cc

@@ -6,10 +6,13 @@
 #include "ooe/common/config.h"
 #include "ooe/common/rng.h"
 #include "ooe/common/status.h"
-#include "ooe/scenarios/objects.h"
 #include "ooe/sim/flight_space.h"
+#include "ooe/worlds/objects.h"
 
 namespace ooe::scenarios {
+
+using worlds::defaultPersonMesh;
+using worlds::standMesh;
 
 bool PlacementConfig::isValid(std::string* why) const {
   if (people < 0 || people > 1000) return invalid(why, "people", "must be in [0, 1000]");

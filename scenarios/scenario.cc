@@ -15,41 +15,36 @@
 #include "ooe/common/numbers.h"
 #include "ooe/common/registry.h"
 #include "ooe/common/status.h"
-#include "ooe/scenarios/maze.h"
 #include "ooe/scenarios/migrate.h"
-#include "ooe/scenarios/objects.h"
 #include "ooe/scenarios/scenario_io.h"
 #include "ooe/scenarios/yaml_io.h"
+#include "ooe/worlds/maze.h"
+#include "ooe/worlds/objects.h"
 
 namespace ooe::scenarios {
+
+using worlds::Building;
+using worlds::defaultPersonMesh;
+using worlds::distanceToMesh;
+using worlds::generateBuilding;
+using worlds::generateMaze;
+using worlds::generateWarehouse;
+using worlds::generateYard;
+using worlds::insideMesh;
+using worlds::isValidPart;
+using worlds::loadMeshFile;
+using worlds::loadMeshParts;
+using worlds::loadSdfWorld;
+using worlds::Maze;
+using worlds::MazeConfig;
+using worlds::SdfWorldInfo;
+using worlds::standMesh;
+using worlds::Warehouse;
+using worlds::Yard;
 
 namespace fs = std::filesystem;
 using yamlio::ErrorSink;
 using yamlio::lineOfKey;
-
-bool MazeConfig::isValid(std::string* why) const {
-  if (rows < 1 || rows > 500) return invalid(why, "rows", "must be in [1, 500]");
-  if (cols < 1 || cols > 500) return invalid(why, "cols", "must be in [1, 500]");
-  // rows x cols x cell_m stays within the +-1e4 m that bounds and poses may span.
-  if (!(cell_m > 0 && cell_m <= 20)) return invalid(why, "cell_m", "must be in (0, 20] m");
-  if (!(wall_m > 0 && wall_m < cell_m)) return invalid(why, "wall_m", "must be in (0, cell_m)");
-  if (!(height_m > 0 && height_m <= 100)) return invalid(why, "height_m", "must be in (0, 100] m");
-  if (!(extra_openings >= 0 && extra_openings <= 1)) {
-    return invalid(why, "extra_openings", "must be in [0, 1]");
-  }
-  // Corridors at least 2 m wide so a 0.4 m-radius vehicle can turn (the edge cells are narrowest:
-  // a full outer wall and half an interior wall).
-  const double corridor = cell_m - 1.5 * wall_m;
-  if (rows > 1 && cols > 1 && corridor < 2.0) {
-    return invalid(why, "cell_m",
-                   "corridors must be >= 2 m wide: cell_m - 1.5 * wall_m = " +
-                       std::to_string(corridor) + " m");
-  }
-  if (cell_m - 2 * wall_m < 2.0 && (rows == 1 || cols == 1)) {
-    return invalid(why, "cell_m", "corridors must be >= 2 m wide (cell_m - 2 * wall_m)");
-  }
-  return true;
-}
 
 AlignedBox Scenario::bounds() const {
   AlignedBox b;
@@ -66,6 +61,18 @@ Region Scenario::region() const {
 
 Transformation Scenario::startPose() const {
   return poseFromXyzYaw(start_m[0], start_m[1], start_m[2], start_yaw_deg * M_PI / 180.0);
+}
+
+Scenario mazeScenario(const worlds::MazeConfig& config, const std::string& name) {
+  Scenario s;
+  s.name = name;
+  s.world.type = "maze";
+  s.world.maze = config;
+  s.bounds_min_m = {0.0, 0.0, 0.0};
+  s.bounds_max_m = {config.cols * config.cell_m, config.rows * config.cell_m, config.height_m};
+  // Cell (0, 0)'s centre, as Maze::cellCenter places it.
+  s.start_m = {0.5 * config.cell_m, 0.5 * config.cell_m, std::min(1.2, 0.5 * config.height_m)};
+  return s;
 }
 
 planners::PlannerConfig Scenario::plannerConfig() const {

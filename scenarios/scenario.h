@@ -16,41 +16,16 @@
 #include "ooe/detection/config.h"
 #include "ooe/mapping/config.h"
 #include "ooe/planners/config.h"
-#include "ooe/scenarios/building.h"
-#include "ooe/scenarios/warehouse.h"
-#include "ooe/scenarios/world_files.h"
-#include "ooe/scenarios/yard.h"
 #include "ooe/sim/config.h"
 #include "ooe/sim/flight_space.h"
 #include "ooe/sim/mesh.h"
+#include "ooe/worlds/building.h"
+#include "ooe/worlds/maze.h"
+#include "ooe/worlds/warehouse.h"
+#include "ooe/worlds/world_files.h"
+#include "ooe/worlds/yard.h"
 
 namespace ooe::scenarios {
-
-// Parameters of the seeded perfect-maze generator (paper §IV-A: 20 x 20 x 2.5 m, no roof).
-struct MazeConfig {
-  uint64_t seed = 1;      // Generator seed (independent of the trial seed).
-  int rows = 8;           // Cells along y.
-  int cols = 8;           // Cells along x.
-  double cell_m = 2.5;    // Cell pitch (wall centre to wall centre).
-  double wall_m = 0.2;    // Wall thickness.
-  double height_m = 2.5;  // Wall height.
-  double extra_openings =
-      0.1;            // Fraction of interior walls removed after the perfect maze (loops).
-  bool floor = true;  // Add a floor slab at z = 0.
-
-  bool isValid(std::string* why) const;
-  template <class V>
-  void visit(V& v) {
-    v("seed", seed, "maze generator seed");
-    v("rows", rows, "cells along y");
-    v("cols", cols, "cells along x");
-    v("cell_m", cell_m, "cell pitch [m]");
-    v("wall_m", wall_m, "wall thickness [m]");
-    v("height_m", height_m, "wall height [m]");
-    v("extra_openings", extra_openings, "fraction of interior walls removed (loops)");
-    v("floor", floor, "add a floor");
-  }
-};
 
 // The parameter sections of world sources registered with parameters of their own
 // (registerWorldSource below): one `world.<type>:` section each, with its defaults.
@@ -68,11 +43,11 @@ struct WorldSpec {
   // Folders searched in turn for model://NAME (type sdf), as GAZEBO_MODEL_PATH; relative to the
   // scenario file. The SDF file's own folder is not searched unless listed.
   std::vector<std::string> model_path;
-  std::vector<MeshPart> parts;  // The meshes of type meshes, each with its pose.
-  MazeConfig maze;              // Generator parameters for type maze.
-  BuildingConfig building;      // Generator parameters for type building.
-  WarehouseConfig warehouse;    // Generator parameters for type warehouse.
-  YardConfig yard;              // Generator parameters for type yard.
+  std::vector<worlds::MeshPart> parts;  // The meshes of type meshes, each with its pose.
+  worlds::MazeConfig maze;              // Generator parameters for type maze.
+  worlds::BuildingConfig building;      // Generator parameters for type building.
+  worlds::WarehouseConfig warehouse;    // Generator parameters for type warehouse.
+  worlds::YardConfig yard;              // Generator parameters for type yard.
   std::vector<double> color_rgb = {0.75, 0.75, 0.72};  // World colour, linear RGB in [0, 1].
   ParamSections params = registeredWorldParams();      // Registered sources' own sections.
 
@@ -259,6 +234,11 @@ sim::FlightSpaceConfig flightSpaceConfig(const Scenario& scenario);
 // object meshes, the DNN detector's network files): the one list that reading resolves against
 // the scenario's folder and that writing makes relative again.
 void forEachPath(Scenario* scenario, const std::function<void(std::string*)>& f);
+
+// The scenario `ooe maze --scenario-out` writes before people are placed: world this maze
+// (generated in memory), bounds its footprint and height, the start in cell (0, 0) at 1.2 m (at
+// most half the wall height). config must be valid.
+Scenario mazeScenario(const worlds::MazeConfig& config, const std::string& name);
 
 // Reads and validates a scenario file. Throws InputError "FILE:LINE: KEY: message" for unknown
 // keys, wrong types, invalid values (Config::isValid), missing meshes, a start pose outside the

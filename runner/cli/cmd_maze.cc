@@ -7,10 +7,10 @@
 
 #include "ooe/common/status.h"
 #include "ooe/runner/cli/args.h"
-#include "ooe/scenarios/maze.h"
 #include "ooe/scenarios/placement.h"
 #include "ooe/scenarios/scenario.h"
 #include "ooe/sim/mesh.h"
+#include "ooe/worlds/maze.h"
 
 namespace {
 
@@ -75,7 +75,7 @@ int runMaze(int argc, char** argv) {
   }
   const std::string seed_text = args.require("seed");
   if (seed_text.empty() || seed_text[0] == '-') throw InputError("--seed: must be >= 0");
-  ooe::scenarios::MazeConfig maze_config;
+  ooe::worlds::MazeConfig maze_config;
   maze_config.seed = static_cast<uint64_t>(args.getInt("seed", 1));
   maze_config.rows = static_cast<int>(args.getInt("rows", maze_config.rows));
   maze_config.cols = static_cast<int>(args.getInt("cols", maze_config.cols));
@@ -87,7 +87,7 @@ int runMaze(int argc, char** argv) {
   std::string why;
   if (!maze_config.isValid(&why)) throw InputError("maze: " + why);
 
-  const ooe::scenarios::Maze maze = ooe::scenarios::generateMaze(maze_config);
+  const ooe::worlds::Maze maze = ooe::worlds::generateMaze(maze_config);
   const ooe::AlignedBox b = maze.mesh_W.bounds();
   if (const auto out = args.get("out")) {
     writeAtomically(*out, [&](const std::string& tmp) { ooe::sim::saveMesh(maze.mesh_W, tmp); });
@@ -104,7 +104,7 @@ int runMaze(int argc, char** argv) {
         maze_config, args.getOr("name", fs::path(*out).stem().string()));
     const std::string placement = args.getOr("placement", "anywhere");
     if (placement == "cells") {
-      for (const auto& p : ooe::scenarios::placePeople(maze, people, 0, 0)) {
+      for (const auto& p : ooe::worlds::placePeople(maze, people, 0, 0)) {
         ooe::scenarios::ObjectSpec o;
         o.id = "person_" + std::to_string(s.objects.size() + 1);
         o.class_name = "person";

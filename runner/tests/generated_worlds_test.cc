@@ -10,9 +10,9 @@
 
 #include "ooe/runner/tests/temp_dir.h"
 #include "ooe/runner/trial.h"
-#include "ooe/scenarios/maze.h"
 #include "ooe/scenarios/placement.h"
 #include "ooe/scenarios/scenario.h"
+#include "ooe/worlds/maze.h"
 
 namespace ooe::runner::generated_worlds_test {
 namespace {
@@ -20,7 +20,7 @@ namespace {
 // What `ooe maze --seed S --people K --scenario-out F` writes: the paper's 8 x 8 maze, the start
 // in cell (0, 0), people placed by ooe place's rules with the maze's seed.
 scenarios::Scenario generatedMaze(uint64_t seed, int people) {
-  scenarios::MazeConfig m;
+  worlds::MazeConfig m;
   m.seed = seed;
   scenarios::Scenario s = scenarios::mazeScenario(m, "maze_" + std::to_string(seed));
   s.source_path = "/virtual/" + s.name + ".yaml";

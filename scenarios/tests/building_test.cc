@@ -1,7 +1,7 @@
 // Building-floor generator: determinism, doors, reachable rooms on the fairness checks' flight
 // space, furniture inside rooms and clear of doors, size, outward faces, config validation, the
 // scenario world type and fair people placement.
-#include "ooe/scenarios/building.h"
+#include "ooe/worlds/building.h"
 
 #include <gtest/gtest.h>
 
@@ -12,16 +12,27 @@
 #include <string>
 
 #include "ooe/common/status.h"
-#include "ooe/scenarios/maze.h"
 #include "ooe/scenarios/placement.h"
 #include "ooe/scenarios/scenario.h"
 #include "ooe/scenarios/scenario_io.h"
-#include "ooe/scenarios/tests/box_util.h"
-#include "ooe/scenarios/tests/temp_files.h"
 #include "ooe/sim/flight_space.h"
 #include "ooe/sim/mesh.h"
+#include "ooe/worlds/maze.h"
+#include "ooe/worlds/tests/box_util.h"
+#include "ooe/worlds/tests/temp_files.h"
 
-namespace ooe::scenarios {
+namespace ooe::worlds {
+
+using scenarios::describeWorld;
+using scenarios::flightSpaceConfig;
+using scenarios::LoadedWorld;
+using scenarios::loadScenario;
+using scenarios::loadWorld;
+using scenarios::parseScenario;
+using scenarios::PlacementConfig;
+using scenarios::placePeople;
+using scenarios::Scenario;
+using scenarios::WorldSummary;
 namespace {
 
 namespace fs = std::filesystem;
@@ -341,4 +352,4 @@ TEST(Building, TheShippedFloorValidatesWithoutWarnings) {
 }
 
 }  // namespace
-}  // namespace ooe::scenarios
+}  // namespace ooe::worlds

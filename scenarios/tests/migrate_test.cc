@@ -12,7 +12,7 @@
 #include "ooe/scenarios/scenario.h"
 #include "ooe/scenarios/scenario_io.h"
 #include "ooe/scenarios/sweep.h"
-#include "ooe/scenarios/tests/temp_files.h"
+#include "ooe/worlds/tests/temp_files.h"
 
 namespace ooe::scenarios::migrate_test {
 namespace {
@@ -197,7 +197,7 @@ TEST(Migrate, SweepFilesGridKeysOverridesAndVariants) {
             "  planner.ours.object_gain_factor: [0, 3000]  # beta\n");
   // The old sweep over a new scenario file runs the same trials as the new one.
   for (const std::string& t : {old_text, text}) {
-    const std::string path = testutil::writeTempFile(
+    const std::string path = worlds::testutil::writeTempFile(
         "migrate_sweep.yaml",
         "scenarios: [" + kScenarios + "/paper_maze.yaml]\n" + t.substr(t.find('\n') + 1));
     const SweepSpec s = loadSweep(path);
@@ -210,7 +210,7 @@ TEST(Migrate, SweepFilesGridKeysOverridesAndVariants) {
     EXPECT_EQ(sc.plannerConfig().v_max_m_s, 0.5);
   }
   // --set with an old key reaches the new one.
-  SweepSpec s = loadSweep(testutil::writeTempFile(
+  SweepSpec s = loadSweep(worlds::testutil::writeTempFile(
       "migrate_set.yaml",
       "scenarios: [" + kScenarios + "/paper_maze.yaml]\nplanners: [ours]\nseeds: [1]\n"));
   addSetOverrides({"planner.discount_lambda=1.5"}, "--set", &s);
@@ -221,10 +221,9 @@ TEST(Migrate, SweepFilesGridKeysOverridesAndVariants) {
 }
 
 TEST(Migrate, EveryFileInTheRepositoryIsMigrated) {
-  for (const char* f :
-       {"scenarios/paper_maze.yaml", "scenarios/large_maze.yaml", "scenarios/real_flight_room.yaml",
-        "scenarios/mazes/maze_a.yaml", "experiments/value_sweep.yaml",
-        "experiments/object_term_sweep.yaml"}) {
+  for (const char* f : {"scenarios/paper_maze.yaml", "scenarios/large_maze.yaml",
+                        "scenarios/real_flight_room.yaml", "scenarios/mazes/maze_a.yaml",
+                        "experiments/value_sweep.yaml", "experiments/object_term_sweep.yaml"}) {
     const std::string text = ooe::readFile(std::string(OOE_SOURCE_DIR) + "/" + f);
     std::vector<std::string> changes;
     EXPECT_EQ(migrateFileText(text, f, &changes), text) << f;

@@ -7,11 +7,13 @@
 #include <string>
 
 #include "ooe/common/status.h"
-#include "ooe/scenarios/maze.h"
 #include "ooe/scenarios/scenario_io.h"
 #include "ooe/sim/flight_space.h"
+#include "ooe/worlds/maze.h"
 
 namespace ooe::scenarios {
+
+using worlds::MazeConfig;
 namespace {
 
 Scenario scene(const std::string& world, const std::string& bounds) {

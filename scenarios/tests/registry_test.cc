@@ -13,8 +13,8 @@
 #include "ooe/detection/detector.h"
 #include "ooe/planners/planner.h"
 #include "ooe/scenarios/scenario.h"
-#include "ooe/scenarios/tests/temp_files.h"
 #include "ooe/sim/mesh.h"
+#include "ooe/worlds/tests/temp_files.h"
 
 namespace ooe::scenarios {
 namespace {
@@ -22,7 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string writeFile(const std::string& name, const std::string& text) {
-  return testutil::writeTempFile(name, text);
+  return worlds::testutil::writeTempFile(name, text);
 }
 
 std::string errorOf(const std::string& text) {

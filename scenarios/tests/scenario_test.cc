@@ -9,20 +9,24 @@
 #include <set>
 
 #include "ooe/common/status.h"
-#include "ooe/scenarios/maze.h"
 #include "ooe/scenarios/scenario_io.h"
-#include "ooe/scenarios/tests/temp_files.h"
+#include "ooe/worlds/maze.h"
+#include "ooe/worlds/tests/temp_files.h"
 
 namespace ooe::scenarios::scenario_test {
+
+using worlds::generateMaze;
+using worlds::Maze;
+using worlds::MazeConfig;
 namespace {
 
 namespace fs = std::filesystem;
 const std::string kScenarios = std::string(OOE_SOURCE_DIR) + "/scenarios";
 
-std::string tempDir() { return testutil::processTempDir().string(); }
+std::string tempDir() { return worlds::testutil::processTempDir().string(); }
 
 std::string writeFile(const std::string& name, const std::string& text) {
-  return testutil::writeTempFile(name, text);
+  return worlds::testutil::writeTempFile(name, text);
 }
 
 // The error message of loading `text` as a scenario file; fails the test when it loads.

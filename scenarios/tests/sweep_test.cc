@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "ooe/common/status.h"
-#include "ooe/scenarios/tests/temp_files.h"
+#include "ooe/worlds/tests/temp_files.h"
 
 namespace ooe::scenarios::sweep_test {
 namespace {
@@ -17,10 +17,10 @@ namespace fs = std::filesystem;
 const std::string kScenarios = std::string(OOE_SOURCE_DIR) + "/scenarios";
 const std::string kExperiments = std::string(OOE_SOURCE_DIR) + "/experiments";
 
-fs::path testDir() { return testutil::processTempDir(); }
+fs::path testDir() { return worlds::testutil::processTempDir(); }
 
 std::string writeFile(const std::string& name, const std::string& text) {
-  return testutil::writeTempFile(name, text);
+  return worlds::testutil::writeTempFile(name, text);
 }
 
 std::string errorOf(const std::string& text, const std::string& name = "bad_sweep.yaml") {

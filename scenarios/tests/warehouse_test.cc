@@ -1,7 +1,7 @@
 // Warehouse generator: determinism, extent, rack rows and aisles as configured, pallets that leave
 // every aisle passable, every aisle flown end to end on the fairness checks' flight space, the free
 // start band, outward faces, config validation, the scenario world type and the shipped scenarios.
-#include "ooe/scenarios/warehouse.h"
+#include "ooe/worlds/warehouse.h"
 
 #include <gtest/gtest.h>
 
@@ -10,22 +10,32 @@
 #include <string>
 
 #include "ooe/common/status.h"
-#include "ooe/scenarios/maze.h"
-#include "ooe/scenarios/objects.h"
 #include "ooe/scenarios/placement.h"
 #include "ooe/scenarios/scenario.h"
 #include "ooe/scenarios/scenario_io.h"
-#include "ooe/scenarios/tests/box_util.h"
 #include "ooe/scenarios/tests/placement_check.h"
-#include "ooe/scenarios/walled_floor.h"
 #include "ooe/sim/flight_space.h"
 #include "ooe/sim/mesh.h"
+#include "ooe/worlds/maze.h"
+#include "ooe/worlds/objects.h"
+#include "ooe/worlds/tests/box_util.h"
+#include "ooe/worlds/walled_floor.h"
 
-namespace ooe::scenarios::warehouse_test {
+namespace ooe::worlds::warehouse_test {
+
+using scenarios::describeWorld;
+using scenarios::flightSpaceConfig;
+using scenarios::LoadedWorld;
+using scenarios::loadScenario;
+using scenarios::loadWorld;
+using scenarios::ObjectSpec;
+using scenarios::parseScenario;
+using scenarios::Scenario;
+using scenarios::WorldSummary;
 namespace {
 
+using scenarios::testutil::expectPeoplePlacedOutside;
 using testutil::expectFacesExposedAndOutward;
-using testutil::expectPeoplePlacedOutside;
 using testutil::overlapVolume;
 
 WarehouseConfig config(uint64_t seed, int cross = 1) {
@@ -423,4 +433,4 @@ TEST(Warehouse, TheShippedScenariosValidateWithoutWarnings) {
 }
 
 }  // namespace
-}  // namespace ooe::scenarios::warehouse_test
+}  // namespace ooe::worlds::warehouse_test

@@ -1,4 +1,4 @@
-#include "ooe/scenarios/world_files.h"
+#include "ooe/worlds/world_files.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,12 @@
 #include "ooe/scenarios/scenario.h"
 #include "ooe/sim/renderer.h"
 
-namespace ooe::scenarios {
+namespace ooe::worlds {
+
+using scenarios::LoadedWorld;
+using scenarios::loadScenario;
+using scenarios::loadWorld;
+using scenarios::Scenario;
 namespace {
 namespace fs = std::filesystem;
 
@@ -384,4 +389,4 @@ TEST_F(SdfWorld, ScenarioResolvesPathsAndChecksKeys) {
 }
 
 }  // namespace
-}  // namespace ooe::scenarios
+}  // namespace ooe::worlds

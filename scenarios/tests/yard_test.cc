@@ -2,7 +2,7 @@
 // share of the floor they cover, connected free space on the fairness checks' flight space, the
 // free start area, outward faces, config validation, the scenario world type and the shipped
 // scenarios.
-#include "ooe/scenarios/yard.h"
+#include "ooe/worlds/yard.h"
 
 #include <gtest/gtest.h>
 
@@ -11,22 +11,31 @@
 #include <string>
 
 #include "ooe/common/status.h"
-#include "ooe/scenarios/maze.h"
-#include "ooe/scenarios/objects.h"
 #include "ooe/scenarios/placement.h"
 #include "ooe/scenarios/scenario.h"
 #include "ooe/scenarios/scenario_io.h"
-#include "ooe/scenarios/tests/box_util.h"
 #include "ooe/scenarios/tests/placement_check.h"
-#include "ooe/scenarios/walled_floor.h"
 #include "ooe/sim/flight_space.h"
 #include "ooe/sim/mesh.h"
+#include "ooe/worlds/maze.h"
+#include "ooe/worlds/objects.h"
+#include "ooe/worlds/tests/box_util.h"
+#include "ooe/worlds/walled_floor.h"
 
-namespace ooe::scenarios::yard_test {
+namespace ooe::worlds::yard_test {
+
+using scenarios::describeWorld;
+using scenarios::flightSpaceConfig;
+using scenarios::LoadedWorld;
+using scenarios::loadScenario;
+using scenarios::loadWorld;
+using scenarios::parseScenario;
+using scenarios::Scenario;
+using scenarios::WorldSummary;
 namespace {
 
+using scenarios::testutil::expectPeoplePlacedOutside;
 using testutil::expectFacesExposedAndOutward;
-using testutil::expectPeoplePlacedOutside;
 using testutil::overlapVolume;
 
 YardConfig config(uint64_t seed) {
@@ -284,4 +293,4 @@ TEST(Yard, TheShippedScenariosValidateWithoutWarnings) {
 }
 
 }  // namespace
-}  // namespace ooe::scenarios::yard_test
+}  // namespace ooe::worlds::yard_test

@@ -15,12 +15,37 @@
 #include <vector>
 
 #include "ooe/common/geometry.h"
-#include "ooe/scenarios/scenario.h"
 #include "ooe/sim/mesh.h"
 
-namespace ooe::scenarios {
+namespace ooe::worlds {
 
 inline constexpr double kFloorThicknessM = 0.1;  // The floor slab spans z in [-0.1, 0].
+
+// Parameters of the seeded perfect-maze generator (paper §IV-A: 20 x 20 x 2.5 m, no roof).
+struct MazeConfig {
+  uint64_t seed = 1;      // Generator seed (independent of the trial seed).
+  int rows = 8;           // Cells along y.
+  int cols = 8;           // Cells along x.
+  double cell_m = 2.5;    // Cell pitch (wall centre to wall centre).
+  double wall_m = 0.2;    // Wall thickness.
+  double height_m = 2.5;  // Wall height.
+  double extra_openings =
+      0.1;            // Fraction of interior walls removed after the perfect maze (loops).
+  bool floor = true;  // Add a floor slab at z = 0.
+
+  bool isValid(std::string* why) const;
+  template <class V>
+  void visit(V& v) {
+    v("seed", seed, "maze generator seed");
+    v("rows", rows, "cells along y");
+    v("cols", cols, "cells along x");
+    v("cell_m", cell_m, "cell pitch [m]");
+    v("wall_m", wall_m, "wall thickness [m]");
+    v("height_m", height_m, "wall height [m]");
+    v("extra_openings", extra_openings, "fraction of interior walls removed (loops)");
+    v("floor", floor, "add a floor");
+  }
+};
 
 struct MazeLayout {
   int rows = 0, cols = 0;
@@ -52,11 +77,6 @@ struct Maze {
 // Deterministic in config (same config, byte-identical mesh). config must be valid.
 Maze generateMaze(const MazeConfig& config);
 
-// The scenario `ooe maze --scenario-out` writes before people are placed: world this maze
-// (generated in memory), bounds its footprint and height, the start in cell (0, 0) at 1.2 m (at
-// most half the wall height). config must be valid.
-Scenario mazeScenario(const MazeConfig& config, const std::string& name);
-
 struct PersonPlacement {
   int row = 0, col = 0;
   Eigen::Vector3d foot_W = Eigen::Vector3d::Zero();
@@ -70,4 +90,4 @@ struct PersonPlacement {
 std::vector<PersonPlacement> placePeople(const Maze& maze, int count, int start_row, int start_col,
                                          double clearance_m = 0.6);
 
-}  // namespace ooe::scenarios
+}  // namespace ooe::worlds

@@ -23,7 +23,7 @@
 #include "ooe/common/geometry.h"
 #include "ooe/sim/mesh.h"
 
-namespace ooe::scenarios {
+namespace ooe::worlds {
 
 // Parameters of the yard generator. (Kept free of scenario.h, which includes this.)
 struct YardConfig {
@@ -90,4 +90,4 @@ struct Yard {
 // config (naming the field).
 Yard generateYard(const YardConfig& config);
 
-}  // namespace ooe::scenarios
+}  // namespace ooe::worlds

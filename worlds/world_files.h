@@ -9,7 +9,7 @@
 #include "ooe/common/geometry.h"
 #include "ooe/sim/mesh.h"
 
-namespace ooe::scenarios {
+namespace ooe::worlds {
 
 // One mesh of `world: {type: meshes, parts: [...]}`.
 struct MeshPart {
@@ -73,4 +73,4 @@ struct SdfWorldInfo {
 sim::TriangleMesh loadSdfWorld(const std::string& file, const std::vector<std::string>& model_path,
                                SdfWorldInfo* info = nullptr);
 
-}  // namespace ooe::scenarios
+}  // namespace ooe::worlds

@@ -10,7 +10,7 @@
 #include "ooe/common/geometry.h"
 #include "ooe/sim/mesh.h"
 
-namespace ooe::scenarios::testutil {
+namespace ooe::worlds::testutil {
 
 // Volume shared by two boxes (0 when they only touch).
 inline double overlapVolume(const AlignedBox& a, const AlignedBox& b) {
@@ -56,4 +56,4 @@ inline void expectFacesExposedAndOutward(const sim::TriangleMesh& mesh,
   }
 }
 
-}  // namespace ooe::scenarios::testutil
+}  // namespace ooe::worlds::testutil

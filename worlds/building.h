@@ -24,7 +24,7 @@
 #include "ooe/common/geometry.h"
 #include "ooe/sim/mesh.h"
 
-namespace ooe::scenarios {
+namespace ooe::worlds {
 
 // Parameters of the building-floor generator. (Kept free of scenario.h, which includes this.)
 struct BuildingConfig {
@@ -116,4 +116,4 @@ struct Building {
 // config (naming the field).
 Building generateBuilding(const BuildingConfig& config);
 
-}  // namespace ooe::scenarios
+}  // namespace ooe::worlds

@@ -1,12 +1,12 @@
-#include "ooe/scenarios/walled_floor.h"
+#include "ooe/worlds/walled_floor.h"
 
 #include <algorithm>
 #include <cmath>
 #include <deque>
 
-#include "ooe/scenarios/maze.h"
+#include "ooe/worlds/maze.h"
 
-namespace ooe::scenarios {
+namespace ooe::worlds {
 
 namespace {
 
@@ -127,4 +127,4 @@ bool FreeSpaceGrid::connected(const std::vector<uint8_t>& f) const {
   return reached == static_cast<size_t>(std::count(f.begin(), f.end(), 1));
 }
 
-}  // namespace ooe::scenarios
+}  // namespace ooe::worlds

@@ -1,4 +1,4 @@
-#include "ooe/scenarios/warehouse.h"
+#include "ooe/worlds/warehouse.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +7,9 @@
 #include "ooe/common/config.h"
 #include "ooe/common/rng.h"
 #include "ooe/common/status.h"
-#include "ooe/scenarios/walled_floor.h"
+#include "ooe/worlds/walled_floor.h"
 
-namespace ooe::scenarios {
+namespace ooe::worlds {
 
 namespace {
 
@@ -198,4 +198,4 @@ Warehouse generateWarehouse(const WarehouseConfig& c) {
   return w;
 }
 
-}  // namespace ooe::scenarios
+}  // namespace ooe::worlds

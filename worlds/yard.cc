@@ -1,4 +1,4 @@
-#include "ooe/scenarios/yard.h"
+#include "ooe/worlds/yard.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +7,9 @@
 #include "ooe/common/config.h"
 #include "ooe/common/rng.h"
 #include "ooe/common/status.h"
-#include "ooe/scenarios/walled_floor.h"
+#include "ooe/worlds/walled_floor.h"
 
-namespace ooe::scenarios {
+namespace ooe::worlds {
 
 namespace {
 
@@ -150,4 +150,4 @@ Yard generateYard(const YardConfig& c) {
   return y;
 }
 
-}  // namespace ooe::scenarios
+}  // namespace ooe::worlds

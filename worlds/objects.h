@@ -6,7 +6,7 @@
 
 #include "ooe/sim/mesh.h"
 
-namespace ooe::scenarios {
+namespace ooe::worlds {
 
 // The human figure shipped by Debian's assimp-testmodels (Collada, Y up as assimp reads it).
 inline constexpr const char* kDefaultPersonMeshPath = "/usr/share/assimp/models/Collada/human.zae";
@@ -37,4 +37,4 @@ bool insideMesh(const sim::TriangleMesh& mesh, const Eigen::Vector3d& p);
 double pointTriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                              const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 
-}  // namespace ooe::scenarios
+}  // namespace ooe::worlds

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-namespace ooe::scenarios::testutil {
+namespace ooe::worlds::testutil {
 
 inline const std::filesystem::path& processTempDir() {
   struct Dir {
@@ -33,4 +33,4 @@ inline std::string writeTempFile(const std::string& name, const std::string& tex
   return path.string();
 }
 
-}  // namespace ooe::scenarios::testutil
+}  // namespace ooe::worlds::testutil

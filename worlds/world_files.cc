@@ -1,4 +1,4 @@
-#include "ooe/scenarios/world_files.h"
+#include "ooe/worlds/world_files.h"
 
 #include <tinyxml2.h>
 
@@ -16,7 +16,7 @@
 #include "ooe/common/numbers.h"
 #include "ooe/common/status.h"
 
-namespace ooe::scenarios {
+namespace ooe::worlds {
 namespace fs = std::filesystem;
 
 namespace {
@@ -633,4 +633,4 @@ sim::TriangleMesh loadSdfWorld(const std::string& file, const std::vector<std::s
   return out;
 }
 
-}  // namespace ooe::scenarios
+}  // namespace ooe::worlds

@@ -9,7 +9,7 @@
 #include "ooe/common/geometry.h"
 #include "ooe/sim/mesh.h"
 
-namespace ooe::scenarios {
+namespace ooe::worlds {
 
 // Appends the outer walls of the footprint [0, width_m] x [0, depth_m]: wall_m thick inside it,
 // height_m high, the south (y = 0) and north walls full width, the west (x = 0) and east walls
@@ -56,4 +56,4 @@ class FreeSpaceGrid {
   std::vector<uint8_t> free_;
 };
 
-}  // namespace ooe::scenarios
+}  // namespace ooe::worlds

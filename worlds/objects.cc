@@ -1,4 +1,4 @@
-#include "ooe/scenarios/objects.h"
+#include "ooe/worlds/objects.h"
 
 #include <cmath>
 #include <cstdio>
@@ -9,7 +9,7 @@
 
 #include "ooe/common/status.h"
 
-namespace ooe::scenarios {
+namespace ooe::worlds {
 
 namespace {
 
@@ -161,4 +161,4 @@ double distanceToMesh(const sim::TriangleMesh& mesh, const Eigen::Vector3d& p) {
   return best;
 }
 
-}  // namespace ooe::scenarios
+}  // namespace ooe::worlds

@@ -1,6 +1,6 @@
 // Maze generator: determinism, reachability, size, non-overlapping walls, exposed outward faces,
 // people placement, and the assimp export/import round trip.
-#include "ooe/scenarios/maze.h"
+#include "ooe/worlds/maze.h"
 
 #include <gtest/gtest.h>
 
@@ -12,11 +12,11 @@
 #include <sstream>
 
 #include "ooe/common/status.h"
-#include "ooe/scenarios/tests/box_util.h"
-#include "ooe/scenarios/tests/temp_files.h"
 #include "ooe/sim/mesh.h"
+#include "ooe/worlds/tests/box_util.h"
+#include "ooe/worlds/tests/temp_files.h"
 
-namespace ooe::scenarios::maze_test {
+namespace ooe::worlds::maze_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -257,4 +257,4 @@ TEST(Maze, CorridorsMustBeTwoMetresWide) {
 }
 
 }  // namespace
-}  // namespace ooe::scenarios::maze_test
+}  // namespace ooe::worlds::maze_test

@@ -8,10 +8,10 @@
 #include <fstream>
 
 #include "ooe/common/status.h"
-#include "ooe/scenarios/objects.h"
-#include "ooe/scenarios/tests/temp_files.h"
+#include "ooe/worlds/objects.h"
+#include "ooe/worlds/tests/temp_files.h"
 
-namespace ooe::scenarios::mesh_test {
+namespace ooe::worlds::mesh_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -188,4 +188,4 @@ TEST(Mesh, PointTriangleDistance) {
 }
 
 }  // namespace
-}  // namespace ooe::scenarios::mesh_test
+}  // namespace ooe::worlds::mesh_test

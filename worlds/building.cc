@@ -1,4 +1,4 @@
-#include "ooe/scenarios/building.h"
+#include "ooe/worlds/building.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +8,9 @@
 #include "ooe/common/config.h"
 #include "ooe/common/rng.h"
 #include "ooe/common/status.h"
-#include "ooe/scenarios/maze.h"
+#include "ooe/worlds/maze.h"
 
-namespace ooe::scenarios {
+namespace ooe::worlds {
 
 namespace {
 
@@ -504,4 +504,4 @@ Building generateBuilding(const BuildingConfig& c) {
   return b;
 }
 
-}  // namespace ooe::scenarios
+}  // namespace ooe::worlds

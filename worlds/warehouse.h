@@ -28,7 +28,7 @@
 #include "ooe/common/geometry.h"
 #include "ooe/sim/mesh.h"
 
-namespace ooe::scenarios {
+namespace ooe::worlds {
 
 // Parameters of the warehouse generator. (Kept free of scenario.h, which includes this.)
 struct WarehouseConfig {
@@ -118,4 +118,4 @@ struct Warehouse {
 // config (naming the field).
 Warehouse generateWarehouse(const WarehouseConfig& config);
 
-}  // namespace ooe::scenarios
+}  // namespace ooe::worlds
