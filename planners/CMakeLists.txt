@@ -7,6 +7,7 @@ add_library(ooe_planners
   map_view.cc
   node_grid.cc
   object_tracker.cc
+  parts.cc
   planner.cc
   rrt_star_planner.cc
   traversability.cc

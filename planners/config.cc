@@ -1,8 +1,24 @@
 #include "ooe/planners/config.h"
 
+#include <algorithm>
+
 #include "ooe/common/config.h"
+#include "ooe/planners/parts.h"
 
 namespace ooe::planners {
+
+namespace {
+
+// A part's name (parts.h) must be registered.
+bool knownPart(const std::vector<std::string>& names, const std::string& name, const char* key,
+               std::string* why) {
+  if (std::find(names.begin(), names.end(), name) != names.end()) return true;
+  std::string known;
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+  return invalid(why, key, "must be one of " + known + ", got '" + name + "'");
+}
+
+}  // namespace
 
 bool RrtStarConfig::isValid(std::string* why) const {
   if (samples_per_step < 1 || samples_per_step > 100000)
@@ -23,11 +39,9 @@ bool RrtStarConfig::isValid(std::string* why) const {
   if (!(updating_radius_m >= 0 && updating_radius_m <= 100))
     return invalid(why, "updating_radius_m", "must be in [0, 100] m");
   if (!(object_gain_factor >= 0)) return invalid(why, "object_gain_factor", "must be >= 0");
-  if (value != "relative" && value != "exponential")
-    return invalid(why, "value", "must be relative or exponential, got '" + value + "'");
+  if (!knownPart(valueFunctionNames(), value, "value", why)) return false;
   if (!(discount_lambda >= 0)) return invalid(why, "discount_lambda", "must be >= 0");
-  if (dead_end != "frontier" && dead_end != "backtrack")
-    return invalid(why, "dead_end", "must be frontier or backtrack, got '" + dead_end + "'");
+  if (!knownPart(deadEndPolicyNames(), dead_end, "dead_end", why)) return false;
   return true;
 }
 

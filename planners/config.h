@@ -28,14 +28,15 @@ struct RrtStarConfig {
   double local_sampling_radius_m = 1.5;  // r_local (Table III).
   double updating_radius_m = 3.0;        // r_update (Table III).
   double object_gain_factor = 3000.0;    // beta of eq. (5) (Table III); 0 for "volumetric".
-  // Value computer: relative | exponential (docs/planners.md compares them).
+  // The value of a branch, a registered part (parts.h): relative | exponential | a user's
+  // (docs/planners.md compares the two).
   std::string value = "exponential";
   double discount_lambda = 3.0;  // lambda for "ours" (Table III), used by "exponential".
-  // Dead end (no node of positive value after turning in place): "frontier" flies to the best
-  // reachable frontier through space seen free (the global layer of GLocal, Schmid et al. 2021;
-  // FUEL's frontier fallback) and ends exhausted only when no frontier in the bounds and under the
-  // ceiling is reachable; "backtrack" back-tracks the executed path (RotateReverse), then ends
-  // exhausted.
+  // What to do at a dead end (no node of positive value after turning in place), a registered
+  // part (parts.h): "frontier" flies to the best reachable frontier through space seen free (the
+  // global layer of GLocal, Schmid et al. 2021; FUEL's frontier fallback) and ends exhausted only
+  // when no frontier in the bounds and under the ceiling is reachable; "backtrack" back-tracks
+  // the executed path (RotateReverse), then ends exhausted.
   std::string dead_end = "frontier";
 
   bool isValid(std::string* why) const;
@@ -51,9 +52,9 @@ struct RrtStarConfig {
     v("local_sampling_radius_m", local_sampling_radius_m, "r_local [m]");
     v("updating_radius_m", updating_radius_m, "r_update [m]");
     v("object_gain_factor", object_gain_factor, "beta, eq. (5)");
-    v("value", value, "value computer: relative | exponential");
+    v("value", value, "value of a branch (a part): relative | exponential");
     v("discount_lambda", discount_lambda, "lambda for the exponential value");
-    v("dead_end", dead_end, "no node of value left: frontier | backtrack");
+    v("dead_end", dead_end, "no node of value left (a part): frontier | backtrack");
   }
 };
 

@@ -7,13 +7,13 @@
 #include <limits>
 
 #include "ooe/common/status.h"
+#include "ooe/planners/parts.h"
 #include "ooe/planners/planner_util.h"
 
 namespace ooe::planners {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kMaxRotations = 4;  // Quarter turns in place before back-tracking (RotateReverse).
 }  // namespace
 
 RrtStarPlanner::RrtStarPlanner(std::string name, const PlannerContext& context,
@@ -23,7 +23,9 @@ RrtStarPlanner::RrtStarPlanner(std::string name, const PlannerContext& context,
       config_(context_.config),
       own_(configFrom<RrtStarConfig>(context_.config.params.at("ours"))),
       beta_(own_.object_gain_factor),
-      relative_(own_.value == "relative"),
+      value_(makeValueFunction(own_.value, context_.config, context_.config.params.at("ours"))),
+      dead_end_(
+          makeDeadEndPolicy(own_.dead_end, context_.config, context_.config.params.at("ours"))),
       rng_(makeRng(context.seed, "planner_" + name_)),
       trav_(context_.config, context_.region(), context_.start_W),
       tracker_(std::move(tracker)),
@@ -98,10 +100,7 @@ void RrtStarPlanner::pathSums(int id, double* g, double* c) const {
   }
 }
 
-double RrtStarPlanner::pathValue(double g, double c) const {
-  if (relative_) return c > 0 ? g / c : 0.0;  // Schmid's "global normalized gain".
-  return g * std::exp(-own_.discount_lambda * c);
-}
+double RrtStarPlanner::pathValue(double g, double c) const { return value_->value(g, c); }
 
 bool RrtStarPlanner::isAncestor(int a, int b) const {
   for (int n = b; n >= 0; n = nodes_[n].parent)
@@ -380,7 +379,7 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
       found = false;
     }
     if (found && g.gain_obj > 0) {
-      takeGoal(g, "object", cur, &result);
+      takeGoal(g, "object", cur, &history_, &result);
       rotations_ = 0;
       object_goal_active_ = true;
       object_goal_ = g.waypoints.back().position;
@@ -403,15 +402,14 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
         segmentTime(config_, (b.pos - cur.position).norm(), wrapAngle(b.yaw - cur.yaw_rad));
     history_.push_back(cur);
     rotations_ = 0;
-    frontier_failures_ = 0;
-    frontier_goal_active_ = false;
+    dead_end_->onProgress();
     changeRoot(best);
     result.status = PlanStatus::kOk;
     return result;
   }
 
   // 4. Nothing of value: RotateReverse (rotate in place, then back-track the executed path).
-  if (rotations_ < kMaxRotations) {
+  if (rotations_ < kTurnsBeforeDeadEnd) {
     ++rotations_;
     stats.action = "rotate";
     result.segment = rotateSegment(config_, cur, 0.5 * kPi);
@@ -419,92 +417,14 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
     result.message = "no node with positive value: rotating in place";
     return result;
   }
-  if (own_.dead_end == "frontier") {
-    // A goal reached that left the planner at a dead end again: its gain is not to be had.
-    if (frontier_goal_active_ &&
-        (frontier_goal_ - cur.position).norm() <= config_.frontier_blacklist_radius_m) {
-      frontier_.bar(frontier_goal_);
-      if (fine_frontier_) fine_frontier_->bar(frontier_goal_);
-    }
-    FrontierGoal g;
-    {
-      ScopedTimer t(&stats.gain_ms);
-      // In order: the lattice, then (on the second search in a row without a goal) the map's
-      // voxel pitch, both clear of labelled voxels; then both on the ESDF's clearance alone.
-      const bool last_try = frontier_failures_ >= 1;
-      FrontierSearch* fine = last_try ? fineFrontier() : nullptr;
-      const auto search = [&](FrontierSearch* f) {
-        return f != nullptr &&
-               f->search(*map_, caster_.get(), trav_, cur, beta_, &g, &frontier_stats_, &stats);
-      };
-      bool found = search(&frontier_) || search(fine);
-      if (!found && last_try && trav_.hasKeepOut()) {
-        const std::vector<Eigen::Vector3d> keep_out = trav_.keepOut();
-        trav_.setKeepOut({});
-        found = search(&frontier_) || search(fine);
-        trav_.setKeepOut(keep_out);
-      }
-      stats.collision_checks = trav_.checks() - checks0;
-      if (!found && ++frontier_failures_ < 2) {
-        // Once more after another look around: the map may still be catching up.
-        stats.action = "rotate";
-        result.segment = rotateSegment(config_, cur, 0.5 * kPi);
-        result.status = PlanStatus::kOk;
-        result.message = "no reachable frontier yet: rotating in place";
-        return result;
-      }
-      if (!found) {
-        char msg[320];
-        std::snprintf(msg, sizeof(msg),
-                      "no node with positive value and no reachable frontier: %d frontier voxels "
-                      "in the bounds under the ceiling, %d of %d lattice points reached, %d goal "
-                      "candidates (%d evaluated, %d regions barred)",
-                      frontier_stats_.frontier_voxels, frontier_stats_.reached,
-                      frontier_stats_.lattice_points, frontier_stats_.candidates,
-                      frontier_stats_.evaluated, frontier_stats_.barred);
-        result.status = PlanStatus::kExhausted;
-        result.message = msg;
-        return result;
-      }
-    }
-    frontier_failures_ = 0;
-    takeGoal(g, "frontier", cur, &result);
-    frontier_goal_active_ = true;
-    frontier_goal_ = g.waypoints.back().position;
-    rotations_ = kMaxRotations - 1;  // One look around at the goal before searching again.
-    result.status = PlanStatus::kOk;
-    result.message = "no node with positive value: flying to the best reachable frontier";
-    return result;
-  }
-  while (!history_.empty()) {
-    const Viewpoint back = history_.back();
-    history_.pop_back();
-    if ((back.position - cur.position).norm() < 1e-6) continue;
-    if (!trav_.isSegmentTraversable(*map_, cur.position, back.position)) continue;
-    stats.action = "backtrack";
-    result.segment.waypoints = {cur, back};
-    result.segment.cost_s = segmentTime(config_, (back.position - cur.position).norm(),
-                                        wrapAngle(back.yaw_rad - cur.yaw_rad));
-    rotations_ = kMaxRotations - 1;  // One look around at the back-tracked position.
-    result.status = PlanStatus::kOk;
-    result.message = "no node with positive value: back-tracking";
-    return result;
-  }
-  result.status = PlanStatus::kExhausted;
-  result.message = "no node with positive value and nothing left to back-track";
+  // 5. The dead-end policy (planner.ours.dead_end: parts.h).
+  DeadEndStep step{*map_,           cur,           config_,
+                   trav_,           caster_.get(), beta_,
+                   checks0,         frontier_,     [this] { return fineFrontier(); },
+                   frontier_stats_, history_,      rotations_,
+                   result};
+  dead_end_->plan(step);
   return result;
-}
-
-void RrtStarPlanner::takeGoal(const FrontierGoal& g, const char* action, const Viewpoint& current,
-                              PlanResult* result) {
-  PlanStats& stats = result->stats;
-  stats.action = action;
-  stats.best_value = g.gain;
-  stats.best_gain_expl = g.gain_expl;
-  stats.best_gain_obj = g.gain_obj;
-  result->segment.waypoints = g.waypoints;
-  result->segment.cost_s = g.travel_s;
-  history_.push_back(current);
 }
 
 FrontierSearch* RrtStarPlanner::fineFrontier() {

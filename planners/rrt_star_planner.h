@@ -30,6 +30,7 @@
 #include "ooe/planners/map_view.h"
 #include "ooe/planners/node_grid.h"
 #include "ooe/planners/object_tracker.h"
+#include "ooe/planners/parts.h"
 #include "ooe/planners/planner.h"
 #include "ooe/planners/traversability.h"
 #include "ooe/planners/visibility.h"
@@ -73,9 +74,6 @@ class RrtStarPlanner : public Planner {
     bool alive = false;
   };
 
-  // The segment of a goal found by a frontier search, recorded as `action`.
-  void takeGoal(const FrontierGoal& g, const char* action, const Viewpoint& current,
-                PlanResult* result);
   // fine_frontier_, built on first use; nullptr where the lattice is already at the voxel pitch.
   FrontierSearch* fineFrontier();
   int newNode(const Eigen::Vector3d& p, double yaw);
@@ -101,7 +99,8 @@ class RrtStarPlanner : public Planner {
   const PlannerConfig& config_;
   const RrtStarConfig own_;  // Its section, planner.ours.
   double beta_;
-  bool relative_;
+  std::unique_ptr<ValueFunction> value_;     // planner.ours.value (parts.h).
+  std::unique_ptr<DeadEndPolicy> dead_end_;  // planner.ours.dead_end (parts.h).
   Rng rng_;
   Traversability trav_;
   std::unique_ptr<VisibilityCaster> caster_;
@@ -124,9 +123,6 @@ class RrtStarPlanner : public Planner {
   // coarse point beyond it unreached (built on first use).
   std::unique_ptr<FrontierSearch> fine_frontier_;
   FrontierSearchStats frontier_stats_;
-  bool frontier_goal_active_ = false;  // A frontier flight ended and no tree step followed yet.
-  int frontier_failures_ = 0;          // Searches in a row that found no goal.
-  Eigen::Vector3d frontier_goal_ = Eigen::Vector3d::Zero();
   // ours_tracked: the open labels' digest of the last object search that found no goal (searched
   // again only when they change), and the goal of the last object flight.
   uint64_t object_search_failed_digest_ = 0;

@@ -8,6 +8,7 @@
 #include "ooe/common/status.h"
 #include "ooe/planners/aeos_planner.h"
 #include "ooe/planners/grid_map.h"
+#include "ooe/planners/parts.h"
 #include "ooe/planners/rrt_star_planner.h"
 #include "ooe/planners/traversability.h"
 
@@ -163,6 +164,58 @@ TEST(Ours, ExponentialValueAlsoSteers) {
   c.config.params.at("ours").set("value", std::string("exponential"));
   auto ours = makePlanner("ours", c);
   EXPECT_LT(firstStepDx(*ours, w.input()), 0.0);
+}
+
+// Parts of one's own (parts.h), registered by name and chosen in planner.ours: a value that no
+// branch passes makes the planner turn in place kTurnsBeforeDeadEnd times and then ask the
+// dead-end policy, here one that ends the mission.
+TEST(Ours, UsesRegisteredParts) {
+  struct NoValue : ValueFunction {
+    double value(double, double) const override { return 0.0; }
+  };
+  struct GiveUp : DeadEndPolicy {
+    int* asked;
+    explicit GiveUp(int* a) : asked(a) {}
+    void plan(DeadEndStep& step) override {
+      ++*asked;
+      step.result.status = PlanStatus::kExhausted;
+      step.result.message = "given up after " + std::to_string(step.turns) + " turns";
+    }
+  };
+  int asked = 0;
+  registerValueFunction("no_value", [](const PlannerConfig&, const Params&) {
+    return std::unique_ptr<ValueFunction>(new NoValue());
+  });
+  registerDeadEndPolicy("give_up", [&asked](const PlannerConfig&, const Params&) {
+    return std::unique_ptr<DeadEndPolicy>(new GiveUp(&asked));
+  });
+  Corridor w;
+  PlannerContext c = w.context(3000);
+  c.config.params.at("ours").set("value", std::string("no_value"));
+  c.config.params.at("ours").set("dead_end", std::string("give_up"));
+  auto ours = makePlanner("ours", c);
+  PlannerInput in = w.input();
+  for (int i = 0; i < kTurnsBeforeDeadEnd; ++i) {
+    const PlanResult r = ours->plan(in);
+    ASSERT_EQ(r.status, PlanStatus::kOk) << r.message;
+    EXPECT_EQ(r.stats.action, "rotate");
+    in.current = r.segment.waypoints.back();
+  }
+  EXPECT_EQ(asked, 0);
+  const PlanResult r = ours->plan(in);
+  EXPECT_EQ(asked, 1);
+  EXPECT_EQ(r.status, PlanStatus::kExhausted);
+  EXPECT_EQ(r.message, "given up after 4 turns");
+  // The built-in value on the same corridor flies a tree segment at once.
+  EXPECT_LT(firstStepDx(*makePlanner("ours", w.context(3000)), w.input()), 0.0);
+  // Parts by name: unknown ones are invalid, naming the known ones.
+  PlannerConfig bad;
+  bad.params.at("ours").set("dead_end", std::string("fly_home"));
+  std::string why;
+  EXPECT_FALSE(bad.isValid(&why));
+  EXPECT_NE(why.find("ours.dead_end: must be one of backtrack, frontier, give_up, got 'fly_home'"),
+            std::string::npos)
+      << why;
 }
 
 TEST(Ours, ReportsStepStatistics) {
