@@ -7,7 +7,10 @@
 //    this list to read YAML, and to print the resolved scenario.
 // Helpers for isValid():
 
+#include <iomanip>
+#include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace ooe {
@@ -46,6 +49,54 @@ std::vector<std::string> configKeys(C config) {
   ConfigKeyCollector k;
   config.visit(k);
   return k.keys;
+}
+
+// The values of a Config as text, every field at full precision (name=value, sections and lists
+// nested): two configs are the same when their texts are (sameConfig), e.g. a section left at its
+// defaults.
+class ConfigText {
+ public:
+  template <class T>
+  void operator()(const char* name, T& field, const char* /*comment*/) {
+    out_ << name << '=';
+    put(field);
+    out_ << ';';
+  }
+  template <class C>
+  void section(const char* name, C& sub) {
+    out_ << name << '{';
+    sub.visit(*this);
+    out_ << '}';
+  }
+  template <class C>
+  void list(const char* name, std::vector<C>& items) {
+    out_ << name << '[';
+    for (C& item : items) section("", item);
+    out_ << ']';
+  }
+  std::string str() const { return out_.str(); }
+
+ private:
+  template <class T>
+  void put(const T& x) {
+    if constexpr (std::is_floating_point_v<T>) {
+      out_ << std::setprecision(17) << x;
+    } else if constexpr (std::is_arithmetic_v<T> || std::is_same_v<T, std::string>) {
+      out_ << x;
+    } else {
+      out_ << '[';
+      for (const auto& e : x) put(e), out_ << ',';
+      out_ << ']';
+    }
+  }
+  std::ostringstream out_;
+};
+template <class C>
+bool sameConfig(C a, C b) {
+  ConfigText ta, tb;
+  a.visit(ta);
+  b.visit(tb);
+  return ta.str() == tb.str();
 }
 
 }  // namespace ooe

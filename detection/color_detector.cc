@@ -3,6 +3,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "ooe/common/config.h"
 #include "ooe/detection/opencv_image.h"
 
 namespace ooe::detection {
@@ -51,6 +52,21 @@ Detections ColorDetector::detect(const Frame& frame) {
     }
   }
   return out;
+}
+
+DetectorRegistration colorDetector() {
+  return {"color",
+          [](const DetectorConfig& c, const DetectorContext& x) {
+            return std::unique_ptr<Detector>(new ColorDetector(c.color, x));
+          },
+          {},
+          [](const DetectorConfig& c, std::string* why) {
+            std::string inner;
+            if (!c.color.isValid(&inner)) return invalidNested(why, "color", inner);
+            return true;
+          },
+          [](const DetectorConfig& c) { return !sameConfig(c.color, ColorConfig{}); },
+          {}};
 }
 
 }  // namespace ooe::detection

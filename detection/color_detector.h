@@ -37,4 +37,7 @@ class ColorDetector : public Detector {
   std::vector<cv::Mat> masks_;
 };
 
+// The registration of "color" (the colour-segmentation detector; section detector.color).
+DetectorRegistration colorDetector();
+
 }  // namespace ooe::detection

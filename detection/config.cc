@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "ooe/common/config.h"
+#include "ooe/detection/detector.h"
 
 namespace ooe::detection {
 
@@ -104,23 +105,17 @@ bool HogConfig::isValid(std::string* why) const {
 }
 
 bool DetectorConfig::isValid(std::string* why) const {
-  std::string inner;
-  if (type == "ground_truth") {
-    if (!ground_truth.isValid(&inner)) return invalidNested(why, "ground_truth", inner);
-  } else if (type == "color") {
-    if (!color.isValid(&inner)) return invalidNested(why, "color", inner);
-  } else if (type == "dnn") {
-    if (!dnn.isValid(&inner)) return invalidNested(why, "dnn", inner);
-    if (dnn.model_path.empty()) return invalid(why, "dnn.model_path", "is required for type dnn");
-  } else if (type == "hog") {
-    if (!hog.isValid(&inner)) return invalidNested(why, "hog", inner);
-  } else {
-    const std::vector<std::string> types = detectorTypes();
-    if (std::find(types.begin(), types.end(), type) == types.end()) {
-      std::string known;
-      for (const auto& t : types) known += (known.empty() ? "" : ", ") + t;
-      return invalid(why, "type", "must be one of " + known + ", got '" + type + "'");
-    }
+  // The chosen type's checks come with its registration (detector.h).
+  bool known = false;
+  for (const DetectorRegistration& r : detectorRegistrations()) {
+    if (r.type != type) continue;
+    known = true;
+    if (r.check && !r.check(*this, why)) return false;
+  }
+  if (!known) {
+    std::string names;
+    for (const auto& t : detectorTypes()) names += (names.empty() ? "" : ", ") + t;
+    return invalid(why, "type", "must be one of " + names + ", got '" + type + "'");
   }
   return sectionsValid(params, why);
 }

@@ -61,6 +61,26 @@ using DetectorFactory =
 // again replaces it. Throws std::invalid_argument for a bad type.
 void registerDetector(const std::string& type, DetectorFactory factory, Params params = {});
 
+// A detector type as the registry holds it. The built-ins register so too, each in its own file
+// (groundTruthDetector() in ground_truth_detector.h, ...; detector.cc lists them, one line each);
+// their sections are Config structs of DetectorConfig, which the three functions below are about
+// (a user's type, with `params`, leaves them empty: its section is checked like any Params).
+struct DetectorRegistration {
+  std::string type;
+  DetectorFactory factory;
+  Params params;  // Its `detector.<type>:` section, for a type without a Config struct.
+  // Checks its section when it is the chosen type: false with *why "<section>.<field>: ...".
+  std::function<bool(const DetectorConfig&, std::string* why)> check;
+  // Whether its section differs from the defaults (a section of a type not chosen is an error).
+  std::function<bool(const DetectorConfig&)> section_set;
+  // Calls `f` on each file path of its section, which the scenario reader resolves against the
+  // scenario's folder.
+  std::function<void(DetectorConfig*, const std::function<void(std::string*)>& f)> paths;
+};
+void registerDetector(DetectorRegistration registration);
+// Every registered type's registration, in type order.
+std::vector<DetectorRegistration> detectorRegistrations();
+
 // Index of `name` in context.classes; throws InputError "<key>: class '<name>' is not one of the
 // scenario's classes" when absent.
 int classIdOf(const DetectorContext& context, const std::string& name, const std::string& key);

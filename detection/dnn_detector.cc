@@ -7,6 +7,7 @@
 #include <map>
 #include <opencv2/imgproc.hpp>
 
+#include "ooe/common/config.h"
 #include "ooe/common/status.h"
 #include "ooe/detection/opencv_image.h"
 
@@ -248,6 +249,26 @@ Detections DnnDetector::detect(const Frame& frame) {
     out.push_back(d);
   }
   return out;
+}
+
+DetectorRegistration dnnDetector() {
+  return {"dnn",
+          [](const DetectorConfig& c, const DetectorContext& x) {
+            return std::unique_ptr<Detector>(new DnnDetector(c.dnn, x));
+          },
+          {},
+          [](const DetectorConfig& c, std::string* why) {
+            std::string inner;
+            if (!c.dnn.isValid(&inner)) return invalidNested(why, "dnn", inner);
+            if (c.dnn.model_path.empty())
+              return invalid(why, "dnn.model_path", "is required for type dnn");
+            return true;
+          },
+          [](const DetectorConfig& c) { return !sameConfig(c.dnn, DnnConfig{}); },
+          [](DetectorConfig* c, const std::function<void(std::string*)>& f) {
+            f(&c->dnn.model_path);
+            f(&c->dnn.config_path);
+          }};
 }
 
 }  // namespace ooe::detection

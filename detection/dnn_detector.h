@@ -84,4 +84,7 @@ class DnnDetector : public Detector {
   std::vector<cv::Mat> outputs_;
 };
 
+// The registration of "dnn" (the OpenCV DNN (YOLO) detector; section detector.dnn).
+DetectorRegistration dnnDetector();
+
 }  // namespace ooe::detection

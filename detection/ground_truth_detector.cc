@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "ooe/common/config.h"
 #include "ooe/common/status.h"
 
 namespace ooe::detection {
@@ -255,6 +256,21 @@ Detections GroundTruthDetector::detect(const Frame& frame) {
     }
   }
   return out;
+}
+
+DetectorRegistration groundTruthDetector() {
+  return {"ground_truth",
+          [](const DetectorConfig& c, const DetectorContext& x) {
+            return std::unique_ptr<Detector>(new GroundTruthDetector(c.ground_truth, x));
+          },
+          {},
+          [](const DetectorConfig& c, std::string* why) {
+            std::string inner;
+            if (!c.ground_truth.isValid(&inner)) return invalidNested(why, "ground_truth", inner);
+            return true;
+          },
+          [](const DetectorConfig& c) { return !sameConfig(c.ground_truth, GroundTruthConfig{}); },
+          {}};
 }
 
 }  // namespace ooe::detection

@@ -87,4 +87,8 @@ class GroundTruthDetector : public Detector {
   Rng rng_;
 };
 
+// The registration of "ground_truth" (the ground-truth detector with its noise model; section
+// detector.ground_truth).
+DetectorRegistration groundTruthDetector();
+
 }  // namespace ooe::detection

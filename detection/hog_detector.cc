@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "ooe/common/config.h"
 #include "ooe/common/status.h"
 #include "ooe/detection/opencv_image.h"
 
@@ -50,6 +51,21 @@ Detections HogDetector::detect(const Frame& frame) {
     out.push_back(d);
   }
   return out;
+}
+
+DetectorRegistration hogDetector() {
+  return {"hog",
+          [](const DetectorConfig& c, const DetectorContext& x) {
+            return std::unique_ptr<Detector>(new HogDetector(c.hog, x));
+          },
+          {},
+          [](const DetectorConfig& c, std::string* why) {
+            std::string inner;
+            if (!c.hog.isValid(&inner)) return invalidNested(why, "hog", inner);
+            return true;
+          },
+          [](const DetectorConfig& c) { return !sameConfig(c.hog, HogConfig{}); },
+          {}};
 }
 
 }  // namespace ooe::detection

@@ -27,4 +27,7 @@ class HogDetector : public Detector {
   cv::HOGDescriptor hog_;
 };
 
+// The registration of "hog" (the OpenCV HOG people detector; section detector.hog).
+DetectorRegistration hogDetector();
+
 }  // namespace ooe::detection

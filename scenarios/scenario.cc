@@ -15,6 +15,7 @@
 #include "ooe/common/numbers.h"
 #include "ooe/common/registry.h"
 #include "ooe/common/status.h"
+#include "ooe/detection/detector.h"
 #include "ooe/scenarios/migrate.h"
 #include "ooe/scenarios/scenario_io.h"
 #include "ooe/scenarios/yaml_io.h"
@@ -284,16 +285,12 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
   unchosenSections("world", s.world.type, s.world.params, registeredWorldParams());
   unchosenSections("detector", s.detector.type, s.detector.params,
                    detection::registeredDetectorParams());
-  // Likewise a detector section other than the chosen type's.
-  const std::pair<const char*, bool> detector_sections[] = {
-      {"ground_truth", isDefault(s.detector.ground_truth)},
-      {"color", isDefault(s.detector.color)},
-      {"dnn", isDefault(s.detector.dnn)},
-      {"hog", isDefault(s.detector.hog)}};
-  for (const auto& [name, is_default] : detector_sections) {
-    if (!is_default && s.detector.type != name) {
-      err(std::string("detector.") + name, "has no effect for detector type " + s.detector.type +
-                                               " (set detector.type: " + name + ")");
+  // Likewise a built-in detector's section other than the chosen type's (its registration says
+  // whether it is set).
+  for (const detection::DetectorRegistration& r : detection::detectorRegistrations()) {
+    if (r.type != s.detector.type && r.section_set && r.section_set(s.detector)) {
+      err("detector." + r.type, "has no effect for detector type " + s.detector.type +
+                                    " (set detector.type: " + r.type + ")");
     }
   }
   bool world_ok = known_world;
@@ -506,8 +503,8 @@ void forEachPath(Scenario* s, const std::function<void(std::string*)>& f) {
   for (auto& d : s->world.model_path) f(&d);
   for (auto& p : s->world.parts) f(&p.file);
   for (auto& o : s->objects) f(&o.mesh);
-  f(&s->detector.dnn.model_path);
-  f(&s->detector.dnn.config_path);
+  for (const detection::DetectorRegistration& r : detection::detectorRegistrations())
+    if (r.paths) r.paths(&s->detector, f);
 }
 
 Scenario readScenarioNode(YAML::Node root, const std::string& file, const std::string& base_dir) {

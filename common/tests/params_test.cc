@@ -157,5 +157,18 @@ TEST(Params, ConfigStructsAsSectionsAndBack) {
   EXPECT_FALSE(back.verbose);
 }
 
+TEST(Config, SameConfigComparesEveryFieldAtFullPrecision) {
+  HopConfig a, b;
+  EXPECT_TRUE(sameConfig(a, b));
+  b.radius_m = 1.5 + 1e-15;
+  EXPECT_FALSE(sameConfig(a, b));
+  b = a;
+  b.offset_m[2] = 2;
+  EXPECT_FALSE(sameConfig(a, b));
+  b = a;
+  b.mode = "best";
+  EXPECT_FALSE(sameConfig(a, b));
+}
+
 }  // namespace
 }  // namespace ooe

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <stdexcept>
 
 #include "ooe/common/config.h"
@@ -150,6 +151,29 @@ TEST(Registry, NamesMustBeFreeKeys) {
   Params p;
   p.addInt("n", 1, "n");
   EXPECT_THROW(planners::registerPlanner("ceiling_m", {}, {}, p), std::invalid_argument);
+}
+
+// The built-in detectors register as a user's do, each with its checks, whether its section is
+// set, and the files it reads.
+TEST(Registry, BuiltInDetectorsRegisterWithTheirChecksAndFiles) {
+  std::map<std::string, detection::DetectorRegistration> by_type;
+  for (auto& r : detection::detectorRegistrations()) by_type.emplace(r.type, r);
+  for (const char* t : {"ground_truth", "color", "dnn", "hog"}) {
+    ASSERT_TRUE(by_type.count(t)) << t;
+    EXPECT_TRUE(by_type.at(t).check && by_type.at(t).section_set) << t;
+  }
+  detection::DetectorConfig c;
+  c.color.min_area_px = 31;
+  EXPECT_TRUE(by_type.at("color").section_set(c));
+  EXPECT_FALSE(by_type.at("hog").section_set(c));
+  std::string why;
+  EXPECT_FALSE(by_type.at("dnn").check(c, &why));
+  EXPECT_EQ(why, "dnn.model_path: is required for type dnn");
+  c.dnn.model_path = "m.onnx";
+  std::vector<std::string> files;
+  by_type.at("dnn").paths(&c, [&](std::string* p) { files.push_back(*p); });
+  EXPECT_EQ(files, (std::vector<std::string>{"m.onnx", ""}));
+  EXPECT_FALSE(by_type.at("ground_truth").paths);
 }
 
 }  // namespace
