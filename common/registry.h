@@ -24,7 +24,7 @@ class ComponentRegistry {
     Value value;    // What builds the component (a factory; with a preset for planners).
     Params params;  // Its own section (a built-in planner's: paramsOf() of its Config struct;
                     // built-in detectors and world sources have theirs in DetectorConfig and
-                    // WorldSpec, and none here).
+                    // WorldSpec, and none here: their registrations check those).
   };
 
   explicit ComponentRegistry(const std::function<void(ComponentRegistry*)>& builtins) {

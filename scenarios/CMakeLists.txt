@@ -3,6 +3,7 @@ add_library(ooe_scenarios
   placement.cc
   scenario.cc
   sweep.cc
+  world_sources.cc
   yaml_io.cc)
 add_library(ooe::scenarios ALIAS ooe_scenarios)
 target_link_libraries(ooe_scenarios PUBLIC ooe::worlds ooe::sim ooe::detection ooe::mapping

@@ -18,30 +18,18 @@
 #include "ooe/detection/detector.h"
 #include "ooe/scenarios/migrate.h"
 #include "ooe/scenarios/scenario_io.h"
+#include "ooe/scenarios/world_sources.h"
 #include "ooe/scenarios/yaml_io.h"
 #include "ooe/worlds/maze.h"
 #include "ooe/worlds/objects.h"
 
 namespace ooe::scenarios {
 
-using worlds::Building;
 using worlds::defaultPersonMesh;
 using worlds::distanceToMesh;
-using worlds::generateBuilding;
-using worlds::generateMaze;
-using worlds::generateWarehouse;
-using worlds::generateYard;
 using worlds::insideMesh;
-using worlds::isValidPart;
-using worlds::loadMeshFile;
-using worlds::loadMeshParts;
-using worlds::loadSdfWorld;
 using worlds::Maze;
-using worlds::MazeConfig;
-using worlds::SdfWorldInfo;
 using worlds::standMesh;
-using worlds::Warehouse;
-using worlds::Yard;
 
 namespace fs = std::filesystem;
 using yamlio::ErrorSink;
@@ -163,51 +151,28 @@ bool validName(const std::string& s) {
   return s != "." && s != "..";
 }
 
-ComponentRegistry<WorldSource>& worldRegistry() {
-  static ComponentRegistry<WorldSource> r([](ComponentRegistry<WorldSource>* b) {
-    b->add("maze", [](const WorldSpec& w, const WorldSourceContext&) {
-      Maze maze = generateMaze(w.maze);
-      return WorldGeometry{std::move(maze.mesh_W), std::move(maze.wall_boxes_W), {}};
-    });
-    b->add("building", [](const WorldSpec& w, const WorldSourceContext&) {
-      Building building = generateBuilding(w.building);
-      return WorldGeometry{std::move(building.mesh_W), std::move(building.wall_boxes_W), {}};
-    });
-    b->add("warehouse", [](const WorldSpec& w, const WorldSourceContext&) {
-      Warehouse warehouse = generateWarehouse(w.warehouse);
-      char note[160];
-      std::snprintf(note, sizeof(note),
-                    "warehouse: %d rack rows, %zu racks, %zu aisles %.2f m clear, %zu cross "
-                    "aisles, %zu pallets",
-                    warehouse.rows, warehouse.racks.size(), warehouse.aisles_W.size(),
-                    warehouse.aisle_clear_m, warehouse.cross_aisles_W.size(),
-                    warehouse.pallets.size());
-      return WorldGeometry{std::move(warehouse.mesh_W), std::move(warehouse.wall_boxes_W), {note}};
-    });
-    b->add("yard", [](const WorldSpec& w, const WorldSourceContext&) {
-      Yard yard = generateYard(w.yard);
-      char note[160];
-      std::snprintf(note, sizeof(note),
-                    "yard: %zu blocks covering %.1f %% of the floor (drawn %.1f %%), %zu low "
-                    "obstacles",
-                    yard.blocks_W.size(), 100.0 * yard.cover, 100.0 * yard.cover_target,
-                    yard.low_W.size());
-      return WorldGeometry{std::move(yard.mesh_W), std::move(yard.wall_boxes_W), {note}};
-    });
-    b->add("mesh", [](const WorldSpec& w, const WorldSourceContext&) {
-      return WorldGeometry{loadMeshFile(w.mesh, w.import), {}, {}};
-    });
-    b->add("sdf", [](const WorldSpec& w, const WorldSourceContext&) {
-      SdfWorldInfo info;
-      WorldGeometry g{loadSdfWorld(w.file, w.model_path, &info), {}, {}};
-      g.notes.push_back("sdf: " + std::to_string(info.models) + " models, " +
-                        std::to_string(info.visuals) + " visual geometries");
-      for (const auto& n : info.notes) g.notes.push_back("sdf: " + n);
-      return g;
-    });
-    b->add("meshes", [](const WorldSpec& w, const WorldSourceContext&) {
-      return WorldGeometry{loadMeshParts(w.parts), {}, {}};
-    });
+// What the registry keeps of a registration (its params are the registry's own).
+struct WorldEntry {
+  WorldSourceRegistration registration;  // Without its params.
+  bool built_in = false;
+};
+
+void add(ComponentRegistry<WorldEntry>* r, WorldSourceRegistration w, bool built_in) {
+  const std::string type = w.type;
+  Params params = std::move(w.params);
+  r->add(type, WorldEntry{std::move(w), built_in}, std::move(params));
+}
+
+ComponentRegistry<WorldEntry>& worldRegistry() {
+  // The built-ins, one line each; their registrations are in world_sources.cc.
+  static ComponentRegistry<WorldEntry> r([](ComponentRegistry<WorldEntry>* b) {
+    add(b, mazeSource(), true);
+    add(b, buildingSource(), true);
+    add(b, warehouseSource(), true);
+    add(b, yardSource(), true);
+    add(b, meshSource(), true);
+    add(b, sdfSource(), true);
+    add(b, meshesSource(), true);
   });
   return r;
 }
@@ -217,7 +182,7 @@ void buildWorldMesh(const Scenario& s, sim::TriangleMesh* mesh, std::vector<Alig
                     std::vector<std::string>* notes = nullptr) {
   const auto entry = worldRegistry().find(s.world.type);
   if (!entry) throw InputError("world.type: unknown world source '" + s.world.type + "'");
-  WorldGeometry g = entry->value(s.world, WorldSourceContext{s.base_dir});
+  WorldGeometry g = entry->value.registration.build(s.world, WorldSourceContext{s.base_dir});
   if (g.mesh_W.triangles.empty() && s.world.type != "mesh") {
     throw InputError("world source '" + s.world.type + "' built no triangles");
   }
@@ -245,28 +210,16 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
   }
   // A key that has no effect for the world's type is an error, never ignored (a resolved file
   // from toYaml lists every key with its default: only values that differ count).
-  const auto isDefault = [](auto section) {
-    decltype(section) fresh;
-    return yamlio::writeConfig(section) == yamlio::writeConfig(fresh);
-  };
   const auto sameValues = [](Params a, Params b) {
     return yamlio::writeConfig(a) == yamlio::writeConfig(b);
   };
-  // Each built-in type's own keys, and whether they are set.
-  const std::pair<const char*, std::vector<std::pair<const char*, bool>>> type_keys[] = {
-      {"maze", {{"maze", !isDefault(s.world.maze)}}},
-      {"building", {{"building", !isDefault(s.world.building)}}},
-      {"warehouse", {{"warehouse", !isDefault(s.world.warehouse)}}},
-      {"yard", {{"yard", !isDefault(s.world.yard)}}},
-      {"mesh", {{"mesh", !s.world.mesh.empty()}, {"import", !isDefault(s.world.import)}}},
-      {"sdf", {{"file", !s.world.file.empty()}, {"model_path", !s.world.model_path.empty()}}},
-      {"meshes", {{"parts", !s.world.parts.empty()}}}};
-  for (const auto& [type, keys] : type_keys) {
-    if (s.world.type == type) continue;
-    for (const auto& [key, set] : keys) {
+  // Each source's own keys, and whether they are set (from its registration).
+  for (const WorldSourceRegistration& r : worldSourceRegistrations()) {
+    if (s.world.type == r.type || !r.keys) continue;
+    for (const auto& [key, set] : r.keys(s.world)) {
       if (set) {
-        err(std::string("world.") + key, std::string("has no effect for world type ") +
-                                             s.world.type + " (set type: " + type + ")");
+        err("world." + key,
+            "has no effect for world type " + s.world.type + " (set type: " + r.type + ")");
       }
     }
   }
@@ -294,44 +247,11 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
     }
   }
   bool world_ok = known_world;
-  const auto needFile = [&](const std::string& key, const std::string& path, const char* what) {
-    std::error_code ec;
-    if (path.empty()) {
-      err(key, "required for world type " + s.world.type);
-      world_ok = false;
-    } else if (!fs::is_regular_file(path, ec)) {
-      err(key, std::string(what) + " not found: " + path);
-      world_ok = false;
-    }
-  };
-  if (s.world.type == "mesh") needFile("world.mesh", s.world.mesh, "mesh file");
-  if (s.world.type == "sdf") {
-    needFile("world.file", s.world.file, "SDF file");
-    for (size_t i = 0; i < s.world.model_path.size(); ++i) {
-      std::error_code ec;
-      if (!fs::is_directory(s.world.model_path[i], ec)) {
-        err("world.model_path[" + std::to_string(i) + "]",
-            "folder not found: " + s.world.model_path[i]);
-        world_ok = false;
-      }
-    }
-  }
-  if (s.world.type == "meshes") {
-    if (s.world.parts.empty()) {
-      err("world.parts", "required for world type meshes (at least one {file, pose})");
-      world_ok = false;
-    }
-    for (size_t i = 0; i < s.world.parts.size(); ++i) {
-      const std::string k = "world.parts[" + std::to_string(i) + "]";
-      std::string why;
-      if (!isValidPart(s.world.parts[i], &why)) {
-        const auto colon = why.find(':');
-        err(k + "." + why.substr(0, colon), why.substr(colon + 2));
-        world_ok = false;
-      } else {
-        needFile(k + ".file", s.world.parts[i].file, "mesh file");
-      }
-    }
+  if (known_world) {
+    // The chosen source's checks, the files it reads included.
+    const auto entry = worldRegistry().find(s.world.type);
+    const WorldSourceRegistration& r = entry->value.registration;
+    if (r.check && !r.check(s.world, err)) world_ok = false;
   }
   if (!validRgb(s.world.color_rgb)) err("world.color_rgb", "must be 3 numbers in [0, 1]");
   // Objects.
@@ -431,11 +351,11 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
   try {
     buildWorldMesh(s, &mesh, &walls);
   } catch (const InputError& e) {
-    // A registered source's message is about its own section.
-    const std::string key = s.world.type == "mesh"     ? "world.mesh"
-                            : s.world.type == "sdf"    ? "world.file"
-                            : s.world.type == "meshes" ? "world.parts"
-                                                       : "world." + s.world.type;
+    // Where its registration says (a registered source's: its own section).
+    const auto entry = worldRegistry().find(s.world.type);
+    const std::string key = entry && !entry->value.registration.build_key.empty()
+                                ? entry->value.registration.build_key
+                                : "world." + s.world.type;
     err(key, e.what());
     return;
   }
@@ -476,10 +396,24 @@ void registerWorldSource(const std::string& type, WorldSource build, Params para
   WorldSpec built_in;
   built_in.params.clear();
   checkComponentName("world source", type, configKeys(built_in));
-  if (type == "maze" || type == "building" || type == "warehouse" || type == "yard" ||
-      type == "mesh" || type == "sdf" || type == "meshes")
+  if (const auto e = worldRegistry().find(type); e && e->value.built_in)
     throw std::invalid_argument("world source '" + type + "' is built in");
-  worldRegistry().add(type, std::move(build), std::move(params));
+  WorldSourceRegistration r;
+  r.type = type;
+  r.build = std::move(build);
+  r.params = std::move(params);
+  add(&worldRegistry(), std::move(r), false);
+}
+
+std::vector<WorldSourceRegistration> worldSourceRegistrations() {
+  std::vector<WorldSourceRegistration> out;
+  for (const std::string& type : worldRegistry().names()) {
+    const auto e = worldRegistry().find(type);
+    if (!e) continue;  // Replaced meanwhile by another thread: not listed.
+    out.push_back(e->value.registration);
+    out.back().params = e->params;
+  }
+  return out;
 }
 
 ParamSections registeredWorldParams() { return worldRegistry().paramSections(); }
@@ -498,10 +432,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& file,
 }
 
 void forEachPath(Scenario* s, const std::function<void(std::string*)>& f) {
-  f(&s->world.mesh);
-  f(&s->world.file);
-  for (auto& d : s->world.model_path) f(&d);
-  for (auto& p : s->world.parts) f(&p.file);
+  for (const WorldSourceRegistration& r : worldSourceRegistrations())
+    if (r.paths) r.paths(&s->world, f);
   for (auto& o : s->objects) f(&o.mesh);
   for (const detection::DetectorRegistration& r : detection::detectorRegistrations())
     if (r.paths) r.paths(&s->detector, f);

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ooe/common/camera.h"
@@ -91,6 +92,29 @@ using WorldSource = std::function<WorldGeometry(const WorldSpec&, const WorldSou
 // be a YAML key and not a key of the world section; registering it again replaces it. Throws
 // std::invalid_argument for a bad type.
 void registerWorldSource(const std::string& type, WorldSource build, Params params = {});
+
+// A world source as the registry holds it. The built-ins register so too, one function each
+// (scenarios/world_sources.h; scenario.cc lists them, one line each), with keys of WorldSpec
+// that the functions below are about; a user's source, with `params`, leaves them empty.
+struct WorldSourceRegistration {
+  std::string type;
+  WorldSource build;
+  Params params;  // Its `world.<type>:` section, for a source without keys of WorldSpec.
+  // The keys of `world:` it reads besides `type`, each with whether `spec` sets it (a key set
+  // for a type not chosen is an error).
+  std::function<std::vector<std::pair<std::string, bool>>(const WorldSpec& spec)> keys;
+  // Its checks when chosen, the files it reads included: err(key, message) for each problem
+  // (keys from "world."); false when the world cannot be built.
+  std::function<bool(const WorldSpec& spec,
+                     const std::function<void(const std::string&, const std::string&)>& err)>
+      check;
+  std::string build_key;  // Where an error of build() is reported; empty: world.<type>.
+  // Calls `f` on each file path of the spec, which the reader resolves against the scenario's
+  // folder.
+  std::function<void(WorldSpec* spec, const std::function<void(std::string*)>& f)> paths;
+};
+// Every registered source's registration, in type order.
+std::vector<WorldSourceRegistration> worldSourceRegistrations();
 
 struct ObjectSpec {
   std::string id = "person";          // Unique name, used in results.

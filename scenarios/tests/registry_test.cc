@@ -176,5 +176,34 @@ TEST(Registry, BuiltInDetectorsRegisterWithTheirChecksAndFiles) {
   EXPECT_FALSE(by_type.at("ground_truth").paths);
 }
 
+// The built-in world sources register as a user's do, each with its keys of world:, its checks,
+// the key its build errors are reported under and the files it reads.
+TEST(Registry, BuiltInWorldSourcesRegisterWithTheirKeysChecksAndFiles) {
+  std::map<std::string, WorldSourceRegistration> by_type;
+  for (auto& r : worldSourceRegistrations()) by_type.emplace(r.type, r);
+  for (const char* t : {"maze", "building", "warehouse", "yard", "mesh", "meshes", "sdf"}) {
+    ASSERT_TRUE(by_type.count(t)) << t;
+    EXPECT_TRUE(by_type.at(t).keys) << t;
+  }
+  WorldSpec w;
+  w.maze.rows = 5;
+  w.file = "hall.world";
+  EXPECT_EQ(by_type.at("maze").keys(w)[0], (std::pair<std::string, bool>{"maze", true}));
+  EXPECT_EQ(by_type.at("yard").keys(w)[0], (std::pair<std::string, bool>{"yard", false}));
+  EXPECT_EQ(by_type.at("sdf").build_key, "world.file");
+  std::vector<std::string> errors, files;
+  const auto err = [&](const std::string& k, const std::string& m) {
+    errors.push_back(k + ": " + m);
+  };
+  EXPECT_FALSE(by_type.at("sdf").check(w, err));
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], "world.file: SDF file not found: hall.world");
+  w.model_path = {"models"};
+  by_type.at("sdf").paths(&w, [&](std::string* p) { files.push_back(*p); });
+  EXPECT_EQ(files, (std::vector<std::string>{"hall.world", "models"}));
+  EXPECT_FALSE(by_type.at("maze").check);
+  EXPECT_THROW(registerWorldSource("yard", {}, {}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace ooe::scenarios
