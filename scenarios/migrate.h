@@ -2,7 +2,7 @@
 // Keys that moved in the scenario format. Old files keep loading: the reader moves each old key
 // into its new place and warns, naming both ("planner.object_gain_factor is now
 // planner.ours.object_gain_factor"); `ooe migrate FILE` rewrites a scenario or sweep file, its
-// comments and layout kept. What moved (docs/scenarios.md):
+// comments and layout kept. What moved (docs/planners.md, "Where the keys are"):
 //  - the keys of one planner from `planner:` into its own section: `planner.ours:` (the RRT*
 //    planner of ours, volumetric and ours_tracked), `planner.aeos:`, `planner.frontier:`;
 //  - the vehicle limits and the collision radius into `vehicle:`, the planner's camera model into

@@ -31,8 +31,8 @@ struct RendererConfig {
   // near pass within the depth range, the far pass within its rectangles). 0: one mesh.
   double world_chunk_m = 5.0;
   // Objects (not the world) are drawn from a vertex-clustered copy with this cell size [m]; 0
-  // draws the full mesh. A 28,800-triangle person costs ~2.7 ms per 320x200 frame in llvmpipe;
-  // 3 cm (28,800 -> 4,400 triangles; 6 px at 1 m, far below the 0.2 m map) keeps its shape.
+  // draws the full mesh. Software rasterising pays per triangle; 3 cm (the default person's
+  // 28,800 triangles become 4,400; 6 px at 1 m, far below the 0.2 m map) keeps its shape.
   // Collisions and the ground-truth boxes use the full mesh.
   double object_lod_cell_m = 0.03;
   // Before an object (drawn after the world) is drawn, an occlusion query on its bounding box

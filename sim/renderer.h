@@ -26,9 +26,8 @@
 // warning and share the first value). Default 0: rasterise on the calling thread (1 = one worker
 // thread). Either way a trial uses about one core, so parallel trials (one process or thread each)
 // do not oversubscribe the machine the way llvmpipe's default (one thread per CPU, per context)
-// would. bench_sim --threads N: 0 and 1 within noise on the render loop alone; in trials
-// (render interleaved with mapping and planning) 0 took 25-35 % less render time (2.2-2.4 s vs
-// 3.0-3.7 s for 5 simulated minutes, paper maze, ours seed 2).
+// would. 0 because a worker thread buys nothing once rendering is interleaved with mapping and
+// planning (bench_sim --threads N measures it; docs/results.md has the figures).
 
 #include <cstddef>  // common/image.h uses size_t without including it.
 #include <cstdint>
