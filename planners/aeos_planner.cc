@@ -16,7 +16,7 @@ AeosPlanner::AeosPlanner(const PlannerContext& context)
       config_(context_.config),
       own_(configFrom<AeosConfig>(context_.config.params.at("aeos"))),
       rng_(makeRng(context.seed, "planner_aeos")),
-      trav_(context_.config, context_.region(), context_.start_W),
+      tools_(context_.config, context_.region(), context_.start_W),
       grid_(1.0) {
   const double fx = focalFromFov(config_.camera_h_fov_deg, config_.camera_width_px);
   const double fy = focalFromFov(config_.camera_v_fov_deg, config_.camera_height_px);
@@ -31,7 +31,7 @@ int AeosPlanner::addNode(const Eigen::Vector3d& p, double yaw, int parent, PlanS
   if (parent >= 0) {
     n.path_length = nodes_[parent].path_length + (p - nodes_[parent].pos).norm();
     ScopedTimer t(&stats->gain_ms);
-    const VisCounts c = caster_->castFov(cache_, p, yaw, resolution_coeff_);
+    const VisCounts c = tools_.caster->castFov(tools_.cache, p, yaw, resolution_coeff_);
     ++stats->gain_evaluations;
     const double vs = map_->voxelSize();
     n.gain_vol = c.unknown * vs * vs * vs;
@@ -50,11 +50,10 @@ PlanResult AeosPlanner::plan(const PlannerInput& input) {
   PlanResult result;
   PlanStats& stats = result.stats;
   ScopedTimer total(&stats.time_ms);
-  std::unique_ptr<MapView> holder;
-  map_ =
-      beginPlanStep(input, config_, context_.region(), &holder, &caster_, &cache_, &trav_, &result);
-  if (map_ == nullptr) return result;
-  const int checks0 = trav_.checks();
+  StepTools::Step step;
+  if (!tools_.begin(input, &step, &result)) return result;
+  map_ = step.map;
+  const int checks0 = tools_.trav.checks();
   const Viewpoint& cur = input.current;
 
   // 1. New tree at the vehicle; re-insert the rest of the previous best branch.
@@ -68,7 +67,7 @@ PlanResult AeosPlanner::plan(const PlannerInput& input) {
       bool ok;
       {
         ScopedTimer t(&stats.collision_ms);
-        ok = trav_.isSegmentTraversable(*map_, nodes_[parent].pos, vp.position);
+        ok = tools_.trav.isSegmentTraversable(*map_, nodes_[parent].pos, vp.position);
       }
       if (!ok) break;
       parent = addNode(vp.position, vp.yaw_rad, parent, &stats);
@@ -116,13 +115,13 @@ PlanResult AeosPlanner::plan(const PlannerInput& input) {
     if (len > config_.edge_length_m) goal = p + d * (config_.edge_length_m / len);
     {
       ScopedTimer t(&stats.collision_ms);
-      if (!trav_.isSegmentTraversable(*map_, p, goal)) continue;
+      if (!tools_.trav.isSegmentTraversable(*map_, p, goal)) continue;
     }
     const int id = addNode(goal, yaw, from, &stats);
     if (best < 0 || nodes_[id].value > nodes_[best].value) best = id;
   }
   stats.nodes_in_tree = static_cast<int>(nodes_.size());
-  stats.collision_checks = trav_.checks() - checks0;
+  stats.collision_checks = tools_.trav.checks() - checks0;
 
   if (best < 0) {
     // No traversable extension at all: look around rather than spin on kFailed.

@@ -27,6 +27,7 @@
 #include "ooe/planners/map_view.h"
 #include "ooe/planners/node_grid.h"
 #include "ooe/planners/planner.h"
+#include "ooe/planners/planner_util.h"
 #include "ooe/planners/traversability.h"
 #include "ooe/planners/visibility.h"
 
@@ -56,9 +57,7 @@ class AeosPlanner : public Planner {
   const PlannerConfig& config_;
   const AeosConfig own_;  // Its section, planner.aeos.
   Rng rng_;
-  Traversability trav_;
-  std::unique_ptr<VisibilityCaster> caster_;
-  CachedMapView cache_;
+  StepTools tools_;              // The steps' traversability check and gain casts (planner_util.h).
   double resolution_coeff_ = 0;  // tau / (f_x f_y).
   const MapView* map_ = nullptr;
 

@@ -15,18 +15,17 @@ FrontierPlanner::FrontierPlanner(const PlannerContext& context)
     : context_(context),
       config_(context_.config),
       own_(configFrom<FrontierExplorerConfig>(context_.config.params.at("frontier"))),
-      trav_(context_.config, context_.region(), context_.start_W),
+      tools_(context_.config, context_.region(), context_.start_W),
       search_(context_.config, context_.region()) {}
 
 PlanResult FrontierPlanner::plan(const PlannerInput& input) {
   PlanResult result;
   PlanStats& stats = result.stats;
   ScopedTimer total(&stats.time_ms);
-  std::unique_ptr<MapView> holder;
-  const MapView* map =
-      beginPlanStep(input, config_, context_.region(), &holder, &caster_, &cache_, &trav_, &result);
-  if (map == nullptr) return result;
-  const int checks0 = trav_.checks();
+  StepTools::Step step;
+  if (!tools_.begin(input, &step, &result)) return result;
+  const MapView* map = step.map;
+  const int checks0 = tools_.trav.checks();
   const Viewpoint& cur = input.current;
 
   // 3. Look around (at the start and at each goal reached).
@@ -56,8 +55,8 @@ PlanResult FrontierPlanner::plan(const PlannerInput& input) {
     for (FrontierSearch* search : {&search_, fine}) {
       if (search == nullptr || found) continue;
       for (int attempt = 0; attempt <= kMaxResearches; ++attempt) {
-        found = search->searchReleasingKeepOut(*map, caster_.get(), &trav_, cur, 0.0, true, &g,
-                                               &search_stats_, &stats, mode);
+        found = search->searchReleasingKeepOut(*map, tools_.caster.get(), &tools_.trav, cur, 0.0,
+                                               true, &g, &search_stats_, &stats, mode);
         // The goal just reached, chosen again: its frontier cannot be seen from there.
         const bool again = found && goal_active_ &&
                            (g.waypoints.back().position - cur.position).norm() <=
@@ -71,7 +70,7 @@ PlanResult FrontierPlanner::plan(const PlannerInput& input) {
       }
     }
   }
-  stats.collision_checks = trav_.checks() - checks0;
+  stats.collision_checks = tools_.trav.checks() - checks0;
   if (!found) {
     goal_active_ = false;
     if (++failures_ < 2) {

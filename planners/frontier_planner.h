@@ -22,6 +22,7 @@
 #include "ooe/planners/frontier_search.h"
 #include "ooe/planners/map_view.h"
 #include "ooe/planners/planner.h"
+#include "ooe/planners/planner_util.h"
 #include "ooe/planners/traversability.h"
 #include "ooe/planners/visibility.h"
 
@@ -43,9 +44,7 @@ class FrontierPlanner : public Planner {
   PlannerContext context_;
   const PlannerConfig& config_;
   const FrontierExplorerConfig own_;  // Its section, planner.frontier.
-  Traversability trav_;
-  std::unique_ptr<VisibilityCaster> caster_;
-  CachedMapView cache_;
+  StepTools tools_;  // The steps' traversability check and gain casts (planner_util.h).
   FrontierSearch search_;
   // The same search on the map's voxel pitch, the last try before the mission ends exhausted.
   std::unique_ptr<FrontierSearch> fine_search_;

@@ -51,23 +51,46 @@ inline void setKeepOutFromMap(const PlannerConfig& config, const MapView& map,
   trav->setKeepOut(std::move(centres));
 }
 
-// The start of a planning step shared by the planners: the map view (owned by *holder when
-// adapted), the gain casts' per-step set-up and the step's keep-out. nullptr when the input has no
-// map: then *result is the failed step to return.
-inline const MapView* beginPlanStep(const PlannerInput& input, const PlannerConfig& config,
-                                    const Region& bounds_W, std::unique_ptr<MapView>* holder,
-                                    std::unique_ptr<VisibilityCaster>* caster, CachedMapView* cache,
-                                    Traversability* trav, PlanResult* result) {
-  const MapView* map = resolveView(input, holder);
-  if (map == nullptr) {
-    result->status = PlanStatus::kFailed;
-    result->message = "no map: PlannerInput has neither view nor a linked SemanticMap";
-    return nullptr;
+// What a planner keeps from step to step for the steps' checks and casts, and the start of a step
+// that every planner makes with it.
+struct StepTools {
+  StepTools(const PlannerConfig& config, const Region& bounds_W, const Eigen::Vector3d& start_W)
+      : trav(config, bounds_W, start_W), config_(config), bounds_W_(bounds_W) {}
+
+  Traversability trav;                       // The ESDF clearance check, keep-out included.
+  std::unique_ptr<VisibilityCaster> caster;  // The gain casts, built on the first step.
+  CachedMapView cache;                       // Their voxel cache.
+
+  // One planning step's state: the map it reads (input.view, or an adapter over input.map owned
+  // here), the viewpoint and the collision checks made before it.
+  struct Step {
+    std::unique_ptr<MapView> holder;
+    const MapView* map = nullptr;
+    Viewpoint current;
+    int checks_before = 0;
+    int checks(const Traversability& trav) const { return trav.checks() - checks_before; }
+  };
+
+  // The start of a step: the map, the casts' per-step set-up and the step's keep-out. False when
+  // the input has no map: then *result is the failed step to return.
+  bool begin(const PlannerInput& input, Step* step, PlanResult* result) {
+    step->map = resolveView(input, &step->holder);
+    if (step->map == nullptr) {
+      result->status = PlanStatus::kFailed;
+      result->message = "no map: PlannerInput has neither view nor a linked SemanticMap";
+      return false;
+    }
+    beginGainStep(config_, bounds_W_, step->map, &caster, &cache);
+    setKeepOutFromMap(config_, *step->map, &trav);
+    step->current = input.current;
+    step->checks_before = trav.checks();
+    return true;
   }
-  beginGainStep(config, bounds_W, map, caster, cache);
-  setKeepOutFromMap(config, *map, trav);
-  return map;
-}
+
+ private:
+  const PlannerConfig& config_;
+  Region bounds_W_;
+};
 
 // A rotate-in-place segment at the current viewpoint.
 inline Segment rotateSegment(const PlannerConfig& config, const Viewpoint& current, double dyaw) {

@@ -27,7 +27,7 @@ RrtStarPlanner::RrtStarPlanner(std::string name, const PlannerContext& context,
       dead_end_(
           makeDeadEndPolicy(own_.dead_end, context_.config, context_.config.params.at("ours"))),
       rng_(makeRng(context.seed, "planner_" + name_)),
-      trav_(context_.config, context_.region(), context_.start_W),
+      tools_(context_.config, context_.region(), context_.start_W),
       tracker_(std::move(tracker)),
       grid_(1.0),
       frontier_(context_.config, context_.region()) {}
@@ -111,12 +111,12 @@ bool RrtStarPlanner::isAncestor(int a, int b) const {
 void RrtStarPlanner::evaluateGain(int id, PlanStats* stats) {
   ScopedTimer t(&stats->gain_ms);
   Node& n = nodes_[id];
-  caster_->castPanorama(cache_, n.pos);
+  tools_.caster->castPanorama(tools_.cache, n.pos);
   VisCounts c;
-  n.yaw = caster_->bestYaw(config_.yaw_directions, beta_, &c);
-  n.gain_expl = c.unknown;                  // eq. (3)
-  n.gain_obj = caster_->objectCount(c);     // eq. (4) (ours_tracked: open objects' labels)
-  n.gain = c.unknown + beta_ * n.gain_obj;  // eq. (5)
+  n.yaw = tools_.caster->bestYaw(config_.yaw_directions, beta_, &c);
+  n.gain_expl = c.unknown;                     // eq. (3)
+  n.gain_obj = tools_.caster->objectCount(c);  // eq. (4) (ours_tracked: open objects' labels)
+  n.gain = c.unknown + beta_ * n.gain_obj;     // eq. (5)
   ++stats->gain_evaluations;
 }
 
@@ -128,7 +128,7 @@ void RrtStarPlanner::recheckTree(PlanStats* stats) {
     stack.pop_back();
     const std::vector<int> children = nodes_[p].children;
     for (int c : children) {
-      if (trav_.isSegmentTraversable(*map_, nodes_[p].pos, nodes_[c].pos)) {
+      if (tools_.trav.isSegmentTraversable(*map_, nodes_[p].pos, nodes_[c].pos)) {
         nodes_[c].edge_cost = edgeCost(p, c);
         stack.push_back(c);
       } else {
@@ -199,7 +199,7 @@ void RrtStarPlanner::expandOnce(PlanStats* stats) {
   goal = p + len * d;
   {
     ScopedTimer t(&stats->collision_ms);
-    const double f = trav_.firstBlocked(*map_, p, goal);
+    const double f = tools_.trav.firstBlocked(*map_, p, goal);
     if (f < 1.0) {
       len = f * len - own_.crop_margin_m;
       if (len < own_.min_edge_length_m) return;
@@ -231,7 +231,7 @@ void RrtStarPlanner::expandOnce(PlanStats* stats) {
     if (v <= best_value) continue;
     if (q != from) {
       ScopedTimer t(&stats->collision_ms);
-      if (!trav_.isSegmentTraversable(*map_, nodes_[q].pos, goal)) continue;
+      if (!tools_.trav.isSegmentTraversable(*map_, nodes_[q].pos, goal)) continue;
     }
     best_value = v;
     best_parent = q;
@@ -251,7 +251,7 @@ void RrtStarPlanner::expandOnce(PlanStats* stats) {
     if (pathValue(g_new + nodes_[q].gain, c_new + cost) <= pathValue(g, c) + 1e-12) continue;
     {
       ScopedTimer t(&stats->collision_ms);
-      if (!trav_.isSegmentTraversable(*map_, goal, nodes_[q].pos)) continue;
+      if (!tools_.trav.isSegmentTraversable(*map_, goal, nodes_[q].pos)) continue;
     }
     detach(q);
     attach(q, id);
@@ -285,7 +285,7 @@ void RrtStarPlanner::changeRoot(int id) {
   const std::vector<int> others = nodes_[old].children;
   for (int o : others) {
     detach(o);
-    if (trav_.isSegmentTraversable(*map_, nodes_[id].pos, nodes_[o].pos)) {
+    if (tools_.trav.isSegmentTraversable(*map_, nodes_[id].pos, nodes_[o].pos)) {
       attach(o, id);
     } else {
       killSubtree(o);
@@ -301,18 +301,17 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
   PlanResult result;
   PlanStats& stats = result.stats;
   ScopedTimer total(&stats.time_ms);
-  std::unique_ptr<MapView> holder;
-  map_ =
-      beginPlanStep(input, config_, context_.region(), &holder, &caster_, &cache_, &trav_, &result);
-  if (map_ == nullptr) return result;
+  StepTools::Step step;
+  if (!tools_.begin(input, &step, &result)) return result;
+  map_ = step.map;
   if (tracker_) {
     // The step reads the map through the tracker's view: labels of open objects only.
     tracker_->update(*map_, input.current);
     map_ = &tracker_->view();
-    cache_.beginStep(map_);
-    caster_->setObjectTerm(ObjectTerm::kLabelled);
+    tools_.cache.beginStep(map_);
+    tools_.caster->setObjectTerm(ObjectTerm::kLabelled);
   }
-  const int checks0 = trav_.checks();
+  const int checks0 = tools_.trav.checks();
   const Viewpoint& cur = input.current;
 
   // 1. Keep the tree: root at the vehicle.
@@ -326,7 +325,7 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
     const std::vector<int> others = nodes_[old].children;
     for (int o : others) {
       detach(o);
-      if (trav_.isSegmentTraversable(*map_, cur.position, nodes_[o].pos)) {
+      if (tools_.trav.isSegmentTraversable(*map_, cur.position, nodes_[o].pos)) {
         attach(o, r);
       } else {
         killSubtree(o);
@@ -354,7 +353,7 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
   int best = -1;
   for (int c : nodes_[root_].children)
     if (nodes_[c].value > 0 && (best < 0 || nodes_[c].value > nodes_[best].value)) best = c;
-  stats.collision_checks = trav_.checks() - checks0;
+  stats.collision_checks = tools_.trav.checks() - checks0;
 
   if (tracker_ && beta_ > 0 && !tracker_->searchVoxels().empty() &&
       (best < 0 || nodes_[best].gain_obj <= 0) &&
@@ -367,9 +366,10 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
     bool found;
     {
       ScopedTimer t(&stats.gain_ms);
-      found = frontier_.search(*map_, caster_.get(), trav_, cur, beta_, &g, &fs, &stats, mode);
+      found = frontier_.search(*map_, tools_.caster.get(), tools_.trav, cur, beta_, &g, &fs, &stats,
+                               mode);
     }
-    stats.collision_checks = trav_.checks() - checks0;
+    stats.collision_checks = tools_.trav.checks() - checks0;
     // The same goal again once reached: what it promised is not to be seen from there.
     if (found && object_goal_active_ &&
         (g.waypoints.back().position - object_goal_).norm() <=
@@ -418,12 +418,20 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
     return result;
   }
   // 5. The dead-end policy (planner.ours.dead_end: parts.h).
-  DeadEndStep step{*map_,           cur,           config_,
-                   trav_,           caster_.get(), beta_,
-                   checks0,         frontier_,     [this] { return fineFrontier(); },
-                   frontier_stats_, history_,      rotations_,
-                   result};
-  dead_end_->plan(step);
+  DeadEndStep dead_end{*map_,
+                       cur,
+                       config_,
+                       tools_.trav,
+                       tools_.caster.get(),
+                       beta_,
+                       checks0,
+                       frontier_,
+                       [this] { return fineFrontier(); },
+                       frontier_stats_,
+                       history_,
+                       rotations_,
+                       result};
+  dead_end_->plan(dead_end);
   return result;
 }
 

@@ -32,6 +32,7 @@
 #include "ooe/planners/object_tracker.h"
 #include "ooe/planners/parts.h"
 #include "ooe/planners/planner.h"
+#include "ooe/planners/planner_util.h"
 #include "ooe/planners/traversability.h"
 #include "ooe/planners/visibility.h"
 
@@ -102,10 +103,8 @@ class RrtStarPlanner : public Planner {
   std::unique_ptr<ValueFunction> value_;     // planner.ours.value (parts.h).
   std::unique_ptr<DeadEndPolicy> dead_end_;  // planner.ours.dead_end (parts.h).
   Rng rng_;
-  Traversability trav_;
-  std::unique_ptr<VisibilityCaster> caster_;
+  StepTools tools_;  // The steps' traversability check and gain casts (planner_util.h).
   std::unique_ptr<ObjectTracker> tracker_;
-  CachedMapView cache_;
   const MapView* map_ = nullptr;  // Valid during plan().
 
   std::vector<Node> nodes_;
