@@ -55,18 +55,7 @@ Detections ColorDetector::detect(const Frame& frame) {
 }
 
 DetectorRegistration colorDetector() {
-  return {"color",
-          [](const DetectorConfig& c, const DetectorContext& x) {
-            return std::unique_ptr<Detector>(new ColorDetector(c.color, x));
-          },
-          {},
-          [](const DetectorConfig& c, std::string* why) {
-            std::string inner;
-            if (!c.color.isValid(&inner)) return invalidNested(why, "color", inner);
-            return true;
-          },
-          [](const DetectorConfig& c) { return !sameConfig(c.color, ColorConfig{}); },
-          {}};
+  return builtInDetector<ColorDetector>("color", &DetectorConfig::color);
 }
 
 }  // namespace ooe::detection

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "ooe/common/config.h"
 #include "ooe/common/detection_types.h"
 #include "ooe/common/frame.h"
 #include "ooe/common/geometry.h"
@@ -78,6 +79,24 @@ struct DetectorRegistration {
   std::function<void(DetectorConfig*, const std::function<void(std::string*)>& f)> paths;
 };
 void registerDetector(DetectorRegistration registration);
+
+// The registration of a built-in detector class D (constructed from its section and the context)
+// whose section is `section` of DetectorConfig: checked by the section's isValid(), set when it
+// differs from its defaults; no files.
+template <class D, class C>
+DetectorRegistration builtInDetector(const std::string& type, C DetectorConfig::*section) {
+  DetectorRegistration r;
+  r.type = type;
+  r.factory = [section](const DetectorConfig& c, const DetectorContext& x) {
+    return std::unique_ptr<Detector>(new D(c.*section, x));
+  };
+  r.check = [type, section](const DetectorConfig& c, std::string* why) {
+    std::string inner;
+    return (c.*section).isValid(&inner) || invalidNested(why, type, inner);
+  };
+  r.section_set = [section](const DetectorConfig& c) { return !sameConfig(c.*section, C{}); };
+  return r;
+}
 // Every registered type's registration, in type order.
 std::vector<DetectorRegistration> detectorRegistrations();
 

@@ -252,23 +252,18 @@ Detections DnnDetector::detect(const Frame& frame) {
 }
 
 DetectorRegistration dnnDetector() {
-  return {"dnn",
-          [](const DetectorConfig& c, const DetectorContext& x) {
-            return std::unique_ptr<Detector>(new DnnDetector(c.dnn, x));
-          },
-          {},
-          [](const DetectorConfig& c, std::string* why) {
-            std::string inner;
-            if (!c.dnn.isValid(&inner)) return invalidNested(why, "dnn", inner);
-            if (c.dnn.model_path.empty())
-              return invalid(why, "dnn.model_path", "is required for type dnn");
-            return true;
-          },
-          [](const DetectorConfig& c) { return !sameConfig(c.dnn, DnnConfig{}); },
-          [](DetectorConfig* c, const std::function<void(std::string*)>& f) {
-            f(&c->dnn.model_path);
-            f(&c->dnn.config_path);
-          }};
+  DetectorRegistration r = builtInDetector<DnnDetector>("dnn", &DetectorConfig::dnn);
+  const auto section_ok = r.check;
+  r.check = [section_ok](const DetectorConfig& c, std::string* why) {
+    if (!section_ok(c, why)) return false;
+    if (c.dnn.model_path.empty()) return invalid(why, "dnn.model_path", "is required for type dnn");
+    return true;
+  };
+  r.paths = [](DetectorConfig* c, const std::function<void(std::string*)>& f) {
+    f(&c->dnn.model_path);
+    f(&c->dnn.config_path);
+  };
+  return r;
 }
 
 }  // namespace ooe::detection

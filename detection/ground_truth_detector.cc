@@ -259,18 +259,7 @@ Detections GroundTruthDetector::detect(const Frame& frame) {
 }
 
 DetectorRegistration groundTruthDetector() {
-  return {"ground_truth",
-          [](const DetectorConfig& c, const DetectorContext& x) {
-            return std::unique_ptr<Detector>(new GroundTruthDetector(c.ground_truth, x));
-          },
-          {},
-          [](const DetectorConfig& c, std::string* why) {
-            std::string inner;
-            if (!c.ground_truth.isValid(&inner)) return invalidNested(why, "ground_truth", inner);
-            return true;
-          },
-          [](const DetectorConfig& c) { return !sameConfig(c.ground_truth, GroundTruthConfig{}); },
-          {}};
+  return builtInDetector<GroundTruthDetector>("ground_truth", &DetectorConfig::ground_truth);
 }
 
 }  // namespace ooe::detection

@@ -54,18 +54,7 @@ Detections HogDetector::detect(const Frame& frame) {
 }
 
 DetectorRegistration hogDetector() {
-  return {"hog",
-          [](const DetectorConfig& c, const DetectorContext& x) {
-            return std::unique_ptr<Detector>(new HogDetector(c.hog, x));
-          },
-          {},
-          [](const DetectorConfig& c, std::string* why) {
-            std::string inner;
-            if (!c.hog.isValid(&inner)) return invalidNested(why, "hog", inner);
-            return true;
-          },
-          [](const DetectorConfig& c) { return !sameConfig(c.hog, HogConfig{}); },
-          {}};
+  return builtInDetector<HogDetector>("hog", &DetectorConfig::hog);
 }
 
 }  // namespace ooe::detection
