@@ -5,12 +5,12 @@
 //   planners: [ours, aeos]
 //   seeds: [1, 2, 3]  or  seeds: {from: 1, count: 30}
 //   mission_minutes: 15                 # optional, overrides every scenario's mission_s
-//   overrides: {planner: {samples_per_step: 40}}   # optional, same keys as a scenario file
+//   overrides: {planner: {ours: {samples_per_step: 40}}}   # optional, keys of a scenario file
 //   grid:                               # optional: every combination of the listed values
 //     planner.ours.object_gain_factor: [0, 3000]
 //     detector.ground_truth.max_distance_m: [4, 10]
 //   variants:                           # optional: named override sets
-//     slow: {planner: {v_max_m_s: 0.5}}
+//     slow: {vehicle: {v_max_m_s: 0.5}}
 //   plugins: [build/libmy_planner.so]   # optional: loaded before the rest is read
 // Each grid point and each variant is a variant of the sweep: a dimension of its results (a folder
 // level under trials/, a column of summary.csv). A grid point is named by its values
