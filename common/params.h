@@ -1,10 +1,11 @@
 #pragma once
 // Parameters a component declares at run time: the configuration section of a planner, detector
 // or world source that is registered by name (a built-in planner's, made from its Config struct
-// by paramsOf(); a plugin's; one in a user's own program). A Params follows the Config protocol of common/config.h
-// (visit() and isValid()), so the scenario reader, `ooe validate`'s printout and trial.json treat
-// it like any other section: every key with its default and comment, unknown keys are errors
-// naming file, line and key, a value out of its declared range is an error naming the field.
+// by paramsOf(); a plugin's; one in a user's own program). A Params follows the Config protocol of
+// common/config.h (visit() and isValid()), so the scenario reader, `ooe validate`'s printout and
+// trial.json treat it like any other section: every key with its default and comment, unknown keys
+// are errors naming file, line and key, a value out of its declared range is an error naming the
+// field.
 //
 //   ooe::Params p;
 //   p.addDouble("hop_radius_m", 1.5, "largest hop [m]", 0.1, 10.0)

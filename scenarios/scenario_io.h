@@ -15,8 +15,7 @@ namespace ooe::scenarios {
 Scenario parseScenario(const std::string& yaml_text, const std::string& file,
                        const std::string& base_dir);
 // The same from a parsed node (its old keys moved in place: scenarios/migrate.h).
-Scenario readScenarioNode(YAML::Node root, const std::string& file,
-                          const std::string& base_dir);
+Scenario readScenarioNode(YAML::Node root, const std::string& file, const std::string& base_dir);
 // Deep merge: mappings merge key by key (recursively), anything else in `top` replaces `base`.
 // Returns a new node; neither input is modified.
 YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& top);
