@@ -210,9 +210,6 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
   }
   // A key that has no effect for the world's type is an error, never ignored (a resolved file
   // from toYaml lists every key with its default: only values that differ count).
-  const auto sameValues = [](Params a, Params b) {
-    return yamlio::writeConfig(a) == yamlio::writeConfig(b);
-  };
   // Each source's own keys, and whether they are set (from its registration).
   for (const WorldSourceRegistration& r : worldSourceRegistrations()) {
     if (s.world.type == r.type || !r.keys) continue;
@@ -229,7 +226,7 @@ void validateScenario(const Scenario& s, const YAML::Node& root, ErrorSink* sink
                                     const ParamSections& given, const ParamSections& defaults) {
     for (const auto& [type, params] : given) {
       const auto it = defaults.find(type);
-      if (type != chosen && it != defaults.end() && !sameValues(params, it->second)) {
+      if (type != chosen && it != defaults.end() && !sameConfig(params, it->second)) {
         err(section + "." + type, "has no effect for " + section + " type " + chosen + " (set " +
                                       section + ".type: " + type + ")");
       }
