@@ -4,6 +4,7 @@
 #include <cmath>
 #include <deque>
 
+#include "ooe/common/config.h"
 #include "ooe/worlds/maze.h"
 
 namespace ooe::worlds {
@@ -51,6 +52,17 @@ void appendWalledFloor(double W, double D, double h, double t, bool floor,
   sim::appendBox(west, mesh_W, sides);
   sim::appendBox(east, mesh_W, sides);
   wall_boxes_W->insert(wall_boxes_W->end(), {south, north, west, east});
+}
+
+bool walledFootprintValid(double width_m, double depth_m, double height_m, double wall_m,
+                          double clearance_m, std::string* why) {
+  if (!(width_m > 0 && width_m <= 1000)) return invalid(why, "width_m", "must be in (0, 1000] m");
+  if (!(depth_m > 0 && depth_m <= 1000)) return invalid(why, "depth_m", "must be in (0, 1000] m");
+  if (!(height_m > 0 && height_m <= 100)) return invalid(why, "height_m", "must be in (0, 100] m");
+  if (!(wall_m > 0 && wall_m <= 1)) return invalid(why, "wall_m", "must be in (0, 1] m");
+  if (!(clearance_m >= 0 && clearance_m <= 5))
+    return invalid(why, "clearance_m", "must be in [0, 5] m");
+  return true;
 }
 
 void appendStandingBox(const AlignedBox& box_W, bool floor, sim::TriangleMesh* mesh_W) {

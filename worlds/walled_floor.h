@@ -4,6 +4,7 @@
 // keeps the vehicle's flight space one connected piece.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "ooe/common/geometry.h"
@@ -20,6 +21,12 @@ namespace ooe::worlds {
 void appendWalledFloor(double width_m, double depth_m, double height_m, double wall_m, bool floor,
                        sim::TriangleMesh* mesh_W, std::vector<AlignedBox>* wall_boxes_W,
                        AlignedBox* floor_box_W);
+
+// The footprint checks the walled generators share (building, warehouse, yard): width and depth up
+// to 1 km (within the +-1e4 m that bounds and poses may span), height, wall thickness, the
+// vehicle's clearance. False with *why "<field>: ..." for the first one out of range.
+bool walledFootprintValid(double width_m, double depth_m, double height_m, double wall_m,
+                          double clearance_m, std::string* why);
 
 // Appends a box standing on z = 0: every face but the bottom when there is a floor (it would lie on
 // the floor's top face).

@@ -33,13 +33,7 @@ bool passage(double width_m, double clearance_m) {
 }  // namespace
 
 bool WarehouseConfig::isValid(std::string* why) const {
-  // Footprints up to 1 km stay within the +-1e4 m that bounds and poses may span.
-  if (!(width_m > 0 && width_m <= 1000)) return invalid(why, "width_m", "must be in (0, 1000] m");
-  if (!(depth_m > 0 && depth_m <= 1000)) return invalid(why, "depth_m", "must be in (0, 1000] m");
-  if (!(height_m > 0 && height_m <= 100)) return invalid(why, "height_m", "must be in (0, 100] m");
-  if (!(wall_m > 0 && wall_m <= 1)) return invalid(why, "wall_m", "must be in (0, 1] m");
-  if (!(clearance_m >= 0 && clearance_m <= 5))
-    return invalid(why, "clearance_m", "must be in [0, 5] m");
+  if (!walledFootprintValid(width_m, depth_m, height_m, wall_m, clearance_m, why)) return false;
   const std::string turn = "must be in [max(2, 2 * clearance_m + 0.2), 50] m (the vehicle passes)";
   if (!passage(aisle_width_m, clearance_m))
     return invalid(why, "aisle_width_m", turn + ", got " + std::to_string(aisle_width_m));

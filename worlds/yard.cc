@@ -28,13 +28,7 @@ AlignedBox box(double x0, double y0, double z0, double x1, double y1, double z1)
 }  // namespace
 
 bool YardConfig::isValid(std::string* why) const {
-  // Footprints up to 1 km stay within the +-1e4 m that bounds and poses may span.
-  if (!(width_m > 0 && width_m <= 1000)) return invalid(why, "width_m", "must be in (0, 1000] m");
-  if (!(depth_m > 0 && depth_m <= 1000)) return invalid(why, "depth_m", "must be in (0, 1000] m");
-  if (!(height_m > 0 && height_m <= 100)) return invalid(why, "height_m", "must be in (0, 100] m");
-  if (!(wall_m > 0 && wall_m <= 1)) return invalid(why, "wall_m", "must be in (0, 1] m");
-  if (!(clearance_m >= 0 && clearance_m <= 5))
-    return invalid(why, "clearance_m", "must be in [0, 5] m");
+  if (!walledFootprintValid(width_m, depth_m, height_m, wall_m, clearance_m, why)) return false;
   if (!(cover_min >= 0 && cover_min <= 0.5))
     return invalid(why, "cover_min", "must be in [0, 0.5]");
   if (!(cover_max >= cover_min && cover_max <= 0.5))
