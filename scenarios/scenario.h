@@ -22,6 +22,7 @@
 #include "ooe/sim/mesh.h"
 #include "ooe/worlds/building.h"
 #include "ooe/worlds/maze.h"
+#include "ooe/worlds/placement.h"
 #include "ooe/worlds/warehouse.h"
 #include "ooe/worlds/world_files.h"
 #include "ooe/worlds/yard.h"
@@ -226,12 +227,9 @@ struct LoadedWorld {
   std::vector<std::string> notes;        // The world source's (WorldGeometry::notes).
 };
 
-// Flight space cut off by one object beyond which it closes a passage (describeWorld) [m^3]: a
-// 1 x 1 m patch of the paper's 1.75 m flight band is 1.75 m^3.
-inline constexpr double kClosesPassageM3 = 1.0;
-// How close the vehicle must be able to come to a person for the scene to be fair (describeWorld,
-// placement.h) [m]: within the camera's depth range of the person's box.
-inline constexpr double kReachWithinM = 1.5;
+// The fairness thresholds of describeWorld are placement's (worlds/placement.h).
+using worlds::kClosesPassageM3;
+using worlds::kReachWithinM;
 
 // What a world loaded as: its size, and what looks wrong though it is valid (a wrong up axis or
 // scale, bounds beside the world, a person floating, sunk, inside a wall, closing a passage for
