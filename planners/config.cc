@@ -21,6 +21,7 @@ bool knownPart(const std::vector<std::string>& names, const std::string& name, c
 }  // namespace
 
 bool RrtStarConfig::isValid(std::string* why) const {
+  if (!knownPart(treeExpansionNames(), expansion, "expansion", why)) return false;
   if (samples_per_step < 1 || samples_per_step > 100000)
     return invalid(why, "samples_per_step", "must be in [1, 100000]");
   if (!(min_edge_length_m >= 0)) return invalid(why, "min_edge_length_m", "must be >= 0");
@@ -38,6 +39,7 @@ bool RrtStarConfig::isValid(std::string* why) const {
     return invalid(why, "local_sampling_radius_m", "must be in (0, 100] m");
   if (!(updating_radius_m >= 0 && updating_radius_m <= 100))
     return invalid(why, "updating_radius_m", "must be in [0, 100] m");
+  if (!knownPart(gainFunctionNames(), gain, "gain", why)) return false;
   if (!(object_gain_factor >= 0)) return invalid(why, "object_gain_factor", "must be >= 0");
   if (!knownPart(valueFunctionNames(), value, "value", why)) return false;
   if (!(discount_lambda >= 0)) return invalid(why, "discount_lambda", "must be >= 0");

@@ -18,6 +18,9 @@ ParamSections registeredPlannerParams();
 // `planner.ours:`: the RRT* receding-horizon planner of Schmid et al. (2020) with the gain of
 // eq. (5), read by "ours" and the planners built on it ("volumetric", "ours_tracked").
 struct RrtStarConfig {
+  // How the tree grows, a registered part (parts.h): "rrt_star" (Schmid et al. 2020) or "none"
+  // (no tree: the dead-end policy plans every step, as in "frontier").
+  std::string expansion = "rrt_star";
   int samples_per_step = 30;         // Tree expansion budget per planning step (counts, not time).
   double min_edge_length_m = 0.5;    // Shorter tree extensions are rejected.
   double crop_margin_m = 0.3;        // Blocked extensions are cropped this far before the block.
@@ -27,7 +30,10 @@ struct RrtStarConfig {
   int local_sampling_count = 10;     // n_local (Table III).
   double local_sampling_radius_m = 1.5;  // r_local (Table III).
   double updating_radius_m = 3.0;        // r_update (Table III).
-  double object_gain_factor = 3000.0;    // beta of eq. (5) (Table III); 0 for "volumetric".
+  // The gain of a node, a registered part (parts.h): "paper" (eq. 5, with beta) or "volumetric"
+  // (eq. 3 alone, the gain of "volumetric").
+  std::string gain = "paper";
+  double object_gain_factor = 3000.0;  // beta of eq. (5) (Table III), used by the gain "paper".
   // The value of a branch, a registered part (parts.h): relative | exponential | a user's
   // (docs/planners.md compares the two).
   std::string value = "exponential";
@@ -36,12 +42,14 @@ struct RrtStarConfig {
   // part (parts.h): "frontier" flies to the best reachable frontier through space seen free (the
   // global layer of GLocal, Schmid et al. 2021; FUEL's frontier fallback) and ends exhausted only
   // when no frontier in the bounds and under the ceiling is reachable; "backtrack" back-tracks
-  // the executed path (RotateReverse), then ends exhausted.
+  // the executed path (RotateReverse), then ends exhausted; "nearest_frontier" is the frontier
+  // planner's (Yamauchi 1997, every step of a planner without a tree).
   std::string dead_end = "frontier";
 
   bool isValid(std::string* why) const;
   template <class V>
   void visit(V& v) {
+    v("expansion", expansion, "how the tree grows (a part): rrt_star | none");
     v("samples_per_step", samples_per_step, "tree samples per planning step");
     v("min_edge_length_m", min_edge_length_m, "min. tree edge length [m]");
     v("crop_margin_m", crop_margin_m, "crop blocked edges this far before the block [m]");
@@ -51,10 +59,12 @@ struct RrtStarConfig {
     v("local_sampling_count", local_sampling_count, "n_local");
     v("local_sampling_radius_m", local_sampling_radius_m, "r_local [m]");
     v("updating_radius_m", updating_radius_m, "r_update [m]");
+    v("gain", gain, "gain of a node (a part): paper | volumetric");
     v("object_gain_factor", object_gain_factor, "beta, eq. (5)");
     v("value", value, "value of a branch (a part): relative | exponential");
     v("discount_lambda", discount_lambda, "lambda for the exponential value");
-    v("dead_end", dead_end, "no node of value left (a part): frontier | backtrack");
+    v("dead_end", dead_end,
+      "no node of value left (a part): frontier | backtrack | nearest_frontier");
   }
 };
 

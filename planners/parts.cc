@@ -1,5 +1,6 @@
 #include "ooe/planners/parts.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <utility>
@@ -13,6 +14,127 @@ namespace ooe::planners {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+
+// RRT* growth after Schmid et al. 2020: after each new root, n_local samples on a shell of
+// r_local around it, then uniform in the bounds; connect from the nearest node, clip to l_max,
+// crop at the first blocked point minus crop_margin; reject short or crowded extensions.
+class RrtStarExpansion : public TreeExpansion {
+ public:
+  explicit RrtStarExpansion(const Params& section) : own_(configFrom<RrtStarConfig>(section)) {}
+
+  int samplesPerStep() const override { return own_.samples_per_step; }
+  void onNewRoot() override { local_left_ = own_.local_sampling_count; }
+
+  bool propose(ExpansionStep& s, int* from_out, Eigen::Vector3d* p_out) override {
+    Eigen::Vector3d goal;
+    const AlignedBox& b = s.context.bounds_W;
+    const double z_lo = std::max(b.min.z(), s.config.floor_m);
+    const double z_hi = std::min(b.max.z(), s.config.ceiling_m);
+    {
+      ScopedTimer t(&s.stats.sampling_ms);
+      if (local_left_ > 0) {
+        // Uniform direction on the shell of radius r_local around the root.
+        --local_left_;
+        const double u = 2.0 * uniform01(s.rng) - 1.0;
+        const double phi = 2.0 * kPi * uniform01(s.rng);
+        const double r = std::sqrt(std::max(0.0, 1.0 - u * u));
+        goal = s.root_W + own_.local_sampling_radius_m *
+                              Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), u);
+      } else {
+        // In a prism, drawn again until inside (a box: the first draw is).
+        for (int tries = 0; tries < kMaxRegionDraws; ++tries) {
+          // Drawn z, y, x: one statement per draw, as arguments of one call are unsequenced (GCC
+          // drew them right to left, and every result so far was made so).
+          const double z = uniform(s.rng, z_lo, z_hi);
+          const double y = uniform(s.rng, b.min.y(), b.max.y());
+          goal = Eigen::Vector3d(uniform(s.rng, b.min.x(), b.max.x()), y, z);
+          if (insidePolygon(s.context, goal)) break;
+        }
+      }
+    }
+    int from;
+    Eigen::Vector3d p;
+    {
+      ScopedTimer t(&s.stats.sampling_ms);
+      from = s.nearest(goal, nullptr);
+      if (from < 0) return false;
+      p = s.position(from);
+    }
+    Eigen::Vector3d d = goal - p;
+    double len = d.norm();
+    if (len < 1e-9) return false;
+    d /= len;
+    len = std::min(len, s.config.edge_length_m);
+    if (len < own_.min_edge_length_m) return false;
+    goal = p + len * d;
+    {
+      ScopedTimer t(&s.stats.collision_ms);
+      const double f = s.trav.firstBlocked(s.map, p, goal);
+      if (f < 1.0) {
+        len = f * len - own_.crop_margin_m;
+        if (len < own_.min_edge_length_m) return false;
+        goal = p + len * d;
+      }
+    }
+    {
+      ScopedTimer t(&s.stats.sampling_ms);
+      double d2 = 0;
+      s.nearest(goal, &d2);
+      if (d2 < own_.min_node_distance_m * own_.min_node_distance_m) return false;
+    }
+    *from_out = from;
+    *p_out = goal;
+    return true;
+  }
+
+ private:
+  const RrtStarConfig own_;
+  int local_left_ = 0;  // Shell samples left after the last new root.
+};
+
+// No tree: every planning step is the dead-end policy's (the frontier planner).
+class NoExpansion : public TreeExpansion {
+ public:
+  bool growsTree() const override { return false; }
+  int samplesPerStep() const override { return 0; }
+  bool propose(ExpansionStep&, int*, Eigen::Vector3d*) override { return false; }
+};
+
+// The paper's gain, eq. (5): g = g_expl + beta * g_obj at the yaw that maximises it.
+class PaperGain : public GainFunction {
+ public:
+  explicit PaperGain(double beta) : beta_(beta) {}
+  NodeGain evaluate(GainStep& s, const Eigen::Vector3d& p_W) override {
+    s.caster.castPanorama(s.cache, p_W);
+    VisCounts c;
+    NodeGain g;
+    g.yaw_rad = s.caster.bestYaw(s.config.yaw_directions, beta_, &c);
+    g.gain_expl = c.unknown;                  // eq. (3)
+    g.gain_obj = s.caster.objectCount(c);     // eq. (4) (ours_tracked: open objects' labels)
+    g.gain = c.unknown + beta_ * g.gain_obj;  // eq. (5)
+    return g;
+  }
+  double objectWeight() const override { return beta_; }
+
+ private:
+  double beta_;
+};
+
+// Volumetric exploration (Schmid et al. 2020): g = g_expl, eq. (3), whatever the labels.
+class VolumetricGain : public GainFunction {
+ public:
+  NodeGain evaluate(GainStep& s, const Eigen::Vector3d& p_W) override {
+    s.caster.castPanorama(s.cache, p_W);
+    VisCounts c;
+    NodeGain g;
+    g.yaw_rad = s.caster.bestYaw(s.config.yaw_directions, 0.0, &c);
+    g.gain_expl = c.unknown;
+    g.gain_obj = s.caster.objectCount(c);
+    g.gain = c.unknown;
+    return g;
+  }
+  double objectWeight() const override { return 0.0; }
+};
 
 // Schmid's "global normalized gain": gain per second of flight.
 class RelativeValue : public ValueFunction {
@@ -139,6 +261,146 @@ class BacktrackDeadEnd : public DeadEndPolicy {
   }
 };
 
+// Yamauchi's nearest-frontier explorer (Yamauchi 1997, in 3-D) as a policy that plans every step
+// of a planner without a tree (the planner "frontier", frontier_planner.h):
+//  1. frontier voxels clustered by 26-connectivity, clusters under frontier_min_cluster_voxels
+//     (planner.frontier) ignored; 2. the nearest goal reachable through space seen free at a kept
+//     cluster; 3. a full look around in quarter turns at the start and on each arrival.
+class NearestFrontierDeadEnd : public DeadEndPolicy {
+ public:
+  explicit NearestFrontierDeadEnd(const Params& frontier_section)
+      : own_(configFrom<FrontierExplorerConfig>(frontier_section)) {}
+
+  void plan(DeadEndStep& s) override {
+    PlanResult& result = s.result;
+    PlanStats& stats = result.stats;
+    const Viewpoint& cur = s.current;
+    // 3. Look around (at the start and at each goal reached).
+    if (turns_left_ > 0) {
+      --turns_left_;
+      stats.action = "rotate";
+      result.segment = rotateSegment(s.config, cur, 0.5 * kPi);
+      result.status = PlanStatus::kOk;
+      result.message = "looking around";
+      return;
+    }
+
+    // 1-2. The nearest reachable frontier cluster.
+    const FrontierSearchMode mode{.nearest = true,
+                                  .min_cluster_voxels = own_.frontier_min_cluster_voxels,
+                                  .view_distance_m = kGoalToFrontierM};
+    FrontierGoal g;
+    bool found = false;
+    {
+      ScopedTimer t(&stats.gain_ms);
+      // The lattice; on the last try before the mission ends, then the map's voxel pitch: a gap
+      // the vehicle fits through (past a person, between furniture) can be narrower than the
+      // lattice's pitch threads. Each keeps clear of labelled voxels first, then not.
+      FrontierSearch* fine = nullptr;
+      if (failures_ >= 1) {
+        fine = s.fine_frontier();
+        built_fine_ = true;
+      }
+      for (FrontierSearch* search : {&s.frontier, fine}) {
+        if (search == nullptr || found) continue;
+        for (int attempt = 0; attempt <= kMaxResearches; ++attempt) {
+          found = search->searchReleasingKeepOut(s.map, s.caster, &s.trav, cur, 0.0, true, &g,
+                                                 &s.frontier_stats, &stats, mode);
+          // The goal just reached, chosen again: its frontier cannot be seen from there.
+          const bool again =
+              found && goal_active_ &&
+              (g.waypoints.back().position - cur.position).norm() <=
+                  s.config.frontier_blacklist_radius_m &&
+              (goal_W_ - cur.position).norm() <= s.config.frontier_blacklist_radius_m;
+          if (!again) break;
+          s.frontier.bar(cur.position);
+          if (built_fine_)
+            if (FrontierSearch* f = s.fine_frontier(); f != nullptr) f->bar(cur.position);
+          goal_active_ = false;
+          found = false;
+        }
+      }
+    }
+    stats.collision_checks = s.trav.checks() - s.collision_checks_before;
+    if (!found) {
+      goal_active_ = false;
+      if (++failures_ < 2) {
+        // Once more after another look around: the map may still be catching up.
+        turns_left_ = kQuarterTurns - 1;
+        stats.action = "rotate";
+        result.segment = rotateSegment(s.config, cur, 0.5 * kPi);
+        result.status = PlanStatus::kOk;
+        result.message = "no reachable frontier yet: looking around";
+        return;
+      }
+      const FrontierSearchStats& f = s.frontier_stats;
+      char msg[320];
+      std::snprintf(msg, sizeof(msg),
+                    "no reachable frontier: %d frontier voxels in %d clusters of >= %d voxels in "
+                    "the bounds under the ceiling, %d of %d lattice points reached, %d goal "
+                    "candidates (%d evaluated, %d regions barred)",
+                    f.frontier_voxels, f.frontier_clusters, own_.frontier_min_cluster_voxels,
+                    f.reached, f.lattice_points, f.candidates, f.evaluated, f.barred);
+      result.status = PlanStatus::kExhausted;
+      result.message = msg;
+      return;
+    }
+    failures_ = 0;
+    stats.action = "frontier";
+    stats.best_value = g.gain;
+    stats.best_gain_expl = g.gain_expl;
+    stats.best_gain_obj = 0.0;
+    result.segment.waypoints = g.waypoints;
+    result.segment.cost_s = g.travel_s;
+    goal_active_ = true;
+    goal_W_ = g.waypoints.back().position;
+    turns_left_ = kQuarterTurns;
+    result.status = PlanStatus::kOk;
+    result.message = "flying to the nearest frontier";
+  }
+
+ private:
+  static constexpr int kQuarterTurns = 4;   // One full circle on arrival.
+  static constexpr int kMaxResearches = 4;  // Goals barred and searched again within one step.
+  // Goals lie at the frontier, as Yamauchi's robot drives to it: within this distance of a kept
+  // cluster through free space (the lattice is 0.4 m) [m].
+  static constexpr double kGoalToFrontierM = 1.0;
+
+  const FrontierExplorerConfig own_;  // planner.frontier.
+  int turns_left_ = kQuarterTurns;    // The start is looked around from first.
+  int failures_ = 0;                  // Searches in a row without a goal.
+  bool goal_active_ = false;          // The last segment flew to a frontier goal.
+  bool built_fine_ = false;           // The fine search was asked for (its bars follow).
+  Eigen::Vector3d goal_W_ = Eigen::Vector3d::Zero();
+};
+
+ComponentRegistry<PartFactory<TreeExpansion>>& expansions() {
+  static ComponentRegistry<PartFactory<TreeExpansion>> r(
+      [](ComponentRegistry<PartFactory<TreeExpansion>>* b) {
+        b->add("rrt_star", [](const PlannerConfig&, const Params& section) {
+          return std::unique_ptr<TreeExpansion>(new RrtStarExpansion(section));
+        });
+        b->add("none", [](const PlannerConfig&, const Params&) {
+          return std::unique_ptr<TreeExpansion>(new NoExpansion());
+        });
+      });
+  return r;
+}
+
+ComponentRegistry<PartFactory<GainFunction>>& gains() {
+  static ComponentRegistry<PartFactory<GainFunction>> r(
+      [](ComponentRegistry<PartFactory<GainFunction>>* b) {
+        b->add("paper", [](const PlannerConfig&, const Params& section) {
+          return std::unique_ptr<GainFunction>(
+              new PaperGain(section.getDouble("object_gain_factor")));
+        });
+        b->add("volumetric", [](const PlannerConfig&, const Params&) {
+          return std::unique_ptr<GainFunction>(new VolumetricGain());
+        });
+      });
+  return r;
+}
+
 ComponentRegistry<PartFactory<ValueFunction>>& values() {
   static ComponentRegistry<PartFactory<ValueFunction>> r(
       [](ComponentRegistry<PartFactory<ValueFunction>>* b) {
@@ -162,6 +424,10 @@ ComponentRegistry<PartFactory<DeadEndPolicy>>& deadEnds() {
         b->add("backtrack", [](const PlannerConfig&, const Params&) {
           return std::unique_ptr<DeadEndPolicy>(new BacktrackDeadEnd());
         });
+        b->add("nearest_frontier", [](const PlannerConfig& config, const Params&) {
+          return std::unique_ptr<DeadEndPolicy>(
+              new NearestFrontierDeadEnd(config.params.at("frontier")));
+        });
       });
   return r;
 }
@@ -182,6 +448,16 @@ std::unique_ptr<Part> make(ComponentRegistry<PartFactory<Part>>& registry, const
 
 }  // namespace
 
+void registerTreeExpansion(const std::string& name, PartFactory<TreeExpansion> factory) {
+  checkComponentName("tree expansion", name, {});
+  expansions().add(name, std::move(factory));
+}
+
+void registerGainFunction(const std::string& name, PartFactory<GainFunction> factory) {
+  checkComponentName("gain function", name, {});
+  gains().add(name, std::move(factory));
+}
+
 void registerValueFunction(const std::string& name, PartFactory<ValueFunction> factory) {
   checkComponentName("value function", name, {});
   values().add(name, std::move(factory));
@@ -192,8 +468,21 @@ void registerDeadEndPolicy(const std::string& name, PartFactory<DeadEndPolicy> f
   deadEnds().add(name, std::move(factory));
 }
 
+std::vector<std::string> treeExpansionNames() { return expansions().names(); }
+std::vector<std::string> gainFunctionNames() { return gains().names(); }
 std::vector<std::string> valueFunctionNames() { return values().names(); }
 std::vector<std::string> deadEndPolicyNames() { return deadEnds().names(); }
+
+std::unique_ptr<TreeExpansion> makeTreeExpansion(const std::string& name,
+                                                 const PlannerConfig& config,
+                                                 const Params& section) {
+  return make(expansions(), "expansion", name, config, section);
+}
+
+std::unique_ptr<GainFunction> makeGainFunction(const std::string& name, const PlannerConfig& config,
+                                               const Params& section) {
+  return make(gains(), "gain", name, config, section);
+}
 
 std::unique_ptr<ValueFunction> makeValueFunction(const std::string& name,
                                                  const PlannerConfig& config,

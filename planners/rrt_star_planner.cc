@@ -22,7 +22,10 @@ RrtStarPlanner::RrtStarPlanner(std::string name, const PlannerContext& context,
       context_(context),
       config_(context_.config),
       own_(configFrom<RrtStarConfig>(context_.config.params.at("ours"))),
-      beta_(own_.object_gain_factor),
+      expansion_(
+          makeTreeExpansion(own_.expansion, context_.config, context_.config.params.at("ours"))),
+      gain_(makeGainFunction(own_.gain, context_.config, context_.config.params.at("ours"))),
+      beta_(gain_->objectWeight()),
       value_(makeValueFunction(own_.value, context_.config, context_.config.params.at("ours"))),
       dead_end_(
           makeDeadEndPolicy(own_.dead_end, context_.config, context_.config.params.at("ours"))),
@@ -111,12 +114,12 @@ bool RrtStarPlanner::isAncestor(int a, int b) const {
 void RrtStarPlanner::evaluateGain(int id, PlanStats* stats) {
   ScopedTimer t(&stats->gain_ms);
   Node& n = nodes_[id];
-  tools_.caster->castPanorama(tools_.cache, n.pos);
-  VisCounts c;
-  n.yaw = tools_.caster->bestYaw(config_.yaw_directions, beta_, &c);
-  n.gain_expl = c.unknown;                     // eq. (3)
-  n.gain_obj = tools_.caster->objectCount(c);  // eq. (4) (ours_tracked: open objects' labels)
-  n.gain = c.unknown + beta_ * n.gain_obj;     // eq. (5)
+  GainStep step{*tools_.caster, tools_.cache, config_};
+  const NodeGain g = gain_->evaluate(step, n.pos);  // planner.ours.gain (parts.h)
+  n.yaw = g.yaw_rad;
+  n.gain_expl = g.gain_expl;
+  n.gain_obj = g.gain_obj;
+  n.gain = g.gain;
   ++stats->gain_evaluations;
 }
 
@@ -156,62 +159,19 @@ void RrtStarPlanner::reevaluateGains(const Eigen::Vector3d& p, PlanStats* stats)
 
 void RrtStarPlanner::expandOnce(PlanStats* stats) {
   ++stats->samples_drawn;
-  Eigen::Vector3d goal;
-  const AlignedBox& b = context_.bounds_W;
-  const double z_lo = std::max(b.min.z(), config_.floor_m);
-  const double z_hi = std::min(b.max.z(), config_.ceiling_m);
-  {
-    ScopedTimer t(&stats->sampling_ms);
-    if (local_left_ > 0) {
-      // Uniform direction on the shell of radius r_local around the root.
-      --local_left_;
-      const double u = 2.0 * uniform01(rng_) - 1.0;
-      const double phi = 2.0 * kPi * uniform01(rng_);
-      const double s = std::sqrt(std::max(0.0, 1.0 - u * u));
-      goal = nodes_[root_].pos + own_.local_sampling_radius_m *
-                                     Eigen::Vector3d(s * std::cos(phi), s * std::sin(phi), u);
-    } else {
-      // In a prism, drawn again until inside (a box: the first draw is).
-      for (int tries = 0; tries < kMaxRegionDraws; ++tries) {
-        // Drawn z, y, x: one statement per draw, as arguments of one call are unsequenced (GCC
-        // drew them right to left, and every result so far was made so).
-        const double z = uniform(rng_, z_lo, z_hi);
-        const double y = uniform(rng_, b.min.y(), b.max.y());
-        goal = Eigen::Vector3d(uniform(rng_, b.min.x(), b.max.x()), y, z);
-        if (insidePolygon(context_, goal)) break;
-      }
-    }
-  }
+  ExpansionStep step{
+      *map_,
+      context_,
+      config_,
+      tools_.trav,
+      rng_,
+      nodes_[root_].pos,
+      [this](const Eigen::Vector3d& p, double* d2) { return grid_.nearest(p, positions_, d2); },
+      [this](int node) -> const Eigen::Vector3d& { return positions_[node]; },
+      *stats};
   int from;
-  Eigen::Vector3d p;
-  {
-    ScopedTimer t(&stats->sampling_ms);
-    from = grid_.nearest(goal, positions_);
-    if (from < 0) return;
-    p = nodes_[from].pos;
-  }
-  Eigen::Vector3d d = goal - p;
-  double len = d.norm();
-  if (len < 1e-9) return;
-  d /= len;
-  len = std::min(len, config_.edge_length_m);
-  if (len < own_.min_edge_length_m) return;
-  goal = p + len * d;
-  {
-    ScopedTimer t(&stats->collision_ms);
-    const double f = tools_.trav.firstBlocked(*map_, p, goal);
-    if (f < 1.0) {
-      len = f * len - own_.crop_margin_m;
-      if (len < own_.min_edge_length_m) return;
-      goal = p + len * d;
-    }
-  }
-  {
-    ScopedTimer t(&stats->sampling_ms);
-    double d2 = 0;
-    grid_.nearest(goal, positions_, &d2);
-    if (d2 < own_.min_node_distance_m * own_.min_node_distance_m) return;
-  }
+  Eigen::Vector3d goal;
+  if (!expansion_->propose(step, &from, &goal)) return;  // planner.ours.expansion (parts.h)
   const int id = newNode(goal, 0.0);
   evaluateGain(id, stats);
 
@@ -294,7 +254,7 @@ void RrtStarPlanner::changeRoot(int id) {
   freeNode(old);
   root_ = id;
   nodes_[id].edge_cost = 0;
-  local_left_ = own_.local_sampling_count;
+  expansion_->onNewRoot();
 }
 
 PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
@@ -313,11 +273,15 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
   }
   const int checks0 = tools_.trav.checks();
   const Viewpoint& cur = input.current;
+  if (!expansion_->growsTree()) {
+    deadEnd(cur, checks0, &result);
+    return result;
+  }
 
   // 1. Keep the tree: root at the vehicle.
   if (root_ < 0) {
     root_ = newNode(cur.position, cur.yaw_rad);
-    local_left_ = own_.local_sampling_count;
+    expansion_->onNewRoot();
   } else if ((nodes_[root_].pos - cur.position).norm() > own_.min_edge_length_m) {
     // The vehicle is not where the last segment ended (aborted segment): new root here.
     const int r = newNode(cur.position, cur.yaw_rad);
@@ -333,7 +297,7 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
     }
     freeNode(old);
     root_ = r;
-    local_left_ = own_.local_sampling_count;
+    expansion_->onNewRoot();
   } else {
     grid_.remove(root_, positions_[root_]);
     nodes_[root_].pos = positions_[root_] = cur.position;
@@ -345,7 +309,7 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
   reevaluateGains(cur.position, &stats);
 
   // 2. Expand by a fixed sample budget.
-  for (int i = 0; i < own_.samples_per_step; ++i) expandOnce(&stats);
+  for (int i = 0; i < expansion_->samplesPerStep(); ++i) expandOnce(&stats);
 
   // 3. Values; the root's best child.
   computeValues();
@@ -418,21 +382,25 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
     return result;
   }
   // 5. The dead-end policy (planner.ours.dead_end: parts.h).
-  DeadEndStep dead_end{*map_,
-                       cur,
-                       config_,
-                       tools_.trav,
-                       tools_.caster.get(),
-                       beta_,
-                       checks0,
-                       frontier_,
-                       [this] { return fineFrontier(); },
-                       frontier_stats_,
-                       history_,
-                       rotations_,
-                       result};
-  dead_end_->plan(dead_end);
+  deadEnd(cur, checks0, &result);
   return result;
+}
+
+void RrtStarPlanner::deadEnd(const Viewpoint& cur, int checks0, PlanResult* result) {
+  DeadEndStep step{*map_,
+                   cur,
+                   config_,
+                   tools_.trav,
+                   tools_.caster.get(),
+                   beta_,
+                   checks0,
+                   frontier_,
+                   [this] { return fineFrontier(); },
+                   frontier_stats_,
+                   history_,
+                   rotations_,
+                   *result};
+  dead_end_->plan(step);
 }
 
 FrontierSearch* RrtStarPlanner::fineFrontier() {
@@ -472,12 +440,16 @@ std::vector<PlannerRegistration> rrtStarPlanners() {
                {},
                paramsOf(RrtStarConfig{}),
                {}});
-  // beta = 0: pure exploration (Schmid et al.), the same planner and section otherwise.
+  // Pure exploration (Schmid et al.): the gain "volumetric" (beta = 0 as recorded), the same
+  // planner and section otherwise.
   r.push_back({"volumetric",
                [](const PlannerContext& c) -> std::unique_ptr<Planner> {
                  return std::make_unique<RrtStarPlanner>("volumetric", c);
                },
-               [](PlannerConfig* c) { c->params.at("ours").set("object_gain_factor", 0.0); },
+               [](PlannerConfig* c) {
+                 c->params.at("ours").set("gain", std::string("volumetric"));
+                 c->params.at("ours").set("object_gain_factor", 0.0);
+               },
                {},
                {}});
   // ours with the object term on objects not yet found (object_tracker.h): planner.ours and a

@@ -1,14 +1,16 @@
 #pragma once
-// "ours" and "volumetric": the RRT*-based receding-horizon NBV planner after Schmid et al., RA-L
-// 2020 (ethz-asl/mav_active_3d_planning), with the paper's gain g = g_expl + beta * g_obj (eq. 3-5,
-// §III-D). beta = 3000 is "ours"; beta = 0 is the pure volumetric explorer of Schmid et al.
-// (docs/paper-map.md). The tree survives between planning steps:
+// "ours", "volumetric", "ours_tracked" and "frontier": the RRT*-based receding-horizon NBV planner
+// after Schmid et al., RA-L 2020 (ethz-asl/mav_active_3d_planning), with the paper's gain
+// g = g_expl + beta * g_obj (eq. 3-5, §III-D). beta = 3000 is "ours"; the gain "volumetric" (eq. 3
+// alone) is the pure volumetric explorer of Schmid et al. (docs/paper-map.md). Its parts
+// (parts.h): expansion (2), gain (the node's g), value (3) and dead end (4). The tree survives
+// between planning steps:
 //   1. keep: move the root to the vehicle, re-check every kept segment against the updated map
 //      (drop subtrees whose edge now collides), re-evaluate gains within r_update of the vehicle;
-//   2. expand: samples_per_step samples (n_local on a shell of r_local after a root change, then
-//      uniform in bounds); connect from the nearest node, clip to l_max, crop at the first blocked
-//      point minus crop_margin, reject short or crowded extensions; best yaw of 12; RRT* parent
-//      choice and rewiring by value;
+//   2. expand (expansion "rrt_star"): samples_per_step samples (n_local on a shell of r_local
+//      after a root change, then uniform in bounds); connect from the nearest node, clip to l_max,
+//      crop at the first blocked point minus crop_margin, reject short or crowded extensions; the
+//      gain at the best yaw of 12; RRT* parent choice and rewiring by value;
 //   3. value V(s) = max over m in subtree(s) of the path value of root->m (relative: sum gain / sum
 //      cost; exponential: sum gain * exp(-lambda sum cost)); fly to the root's child with the best
 //      V, make it the root, re-attach the other children under it where traversable;
@@ -19,6 +21,8 @@
 //      reachable frontier through seen free space (planners/frontier_search.h) and end exhausted
 //      only when none is reachable; dead_end = backtrack back-tracks along the executed path
 //      (RotateReverse) and ends exhausted when that is spent.
+// With expansion "none" there is no tree: the dead-end policy plans every step ("frontier": the
+// policy "nearest_frontier", frontier_planner.h).
 // Both keep object_clearance_m from voxels labelled as objects of interest (traversability.h).
 // Effort is bounded by counts, never by wall time.
 
@@ -93,13 +97,17 @@ class RrtStarPlanner : public Planner {
   void computeValues();
   // Makes `id` the root: re-attaches the old root's other children under it, drops the old root.
   void changeRoot(int id);
+  // The dead-end policy's step (planner.ours.dead_end); every step without a tree.
+  void deadEnd(const Viewpoint& current, int checks_before, PlanResult* result);
   int liveCount() const { return live_; }
 
   std::string name_;
   PlannerContext context_;
   const PlannerConfig& config_;
-  const RrtStarConfig own_;  // Its section, planner.ours.
-  double beta_;
+  const RrtStarConfig own_;                   // Its section, planner.ours.
+  std::unique_ptr<TreeExpansion> expansion_;  // planner.ours.expansion (parts.h).
+  std::unique_ptr<GainFunction> gain_;        // planner.ours.gain (parts.h).
+  double beta_;  // The gain's weight of labelled voxels, for goals outside the tree.
   std::unique_ptr<ValueFunction> value_;     // planner.ours.value (parts.h).
   std::unique_ptr<DeadEndPolicy> dead_end_;  // planner.ours.dead_end (parts.h).
   Rng rng_;
@@ -113,7 +121,6 @@ class RrtStarPlanner : public Planner {
   NodeGrid grid_;
   int root_ = -1;
   int live_ = 0;
-  int local_left_ = 0;
   std::vector<Viewpoint> history_;  // Executed path (segment starts), for back-tracking.
   int rotations_ = 0;               // Rotations in place since the last progress.
   FrontierSearch frontier_;

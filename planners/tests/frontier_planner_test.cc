@@ -126,6 +126,13 @@ TEST(FrontierPlanner, IsRegisteredWithoutTheObjectTerm) {
   EXPECT_EQ(plannerConfigFor("frontier", c).params.at("ours").getDouble("object_gain_factor"), 0.0);
   EXPECT_EQ(plannerConfigFor("frontier", c).object_clearance_min_confidence, 0.0);
   EXPECT_EQ(plannerConfigFor("frontier", c).esdf_margin_m, 0.3);
+  // A composition of the RRT* planner's parts: no tree, the nearest-frontier policy every step.
+  const PlannerConfig frontier = plannerConfigFor("frontier", c);
+  const Params& parts = frontier.params.at("ours");
+  EXPECT_EQ(parts.getString("expansion"), "none");
+  EXPECT_EQ(parts.getString("dead_end"), "nearest_frontier");
+  EXPECT_EQ(parts.getString("gain"), "volumetric");
+  EXPECT_EQ(plannerConfigFor("volumetric", c).params.at("ours").getString("gain"), "volumetric");
   const auto names = plannerNames();
   EXPECT_NE(std::find(names.begin(), names.end(), "frontier"), names.end());
 }

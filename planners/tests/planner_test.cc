@@ -213,7 +213,62 @@ TEST(Ours, UsesRegisteredParts) {
   bad.params.at("ours").set("dead_end", std::string("fly_home"));
   std::string why;
   EXPECT_FALSE(bad.isValid(&why));
-  EXPECT_NE(why.find("ours.dead_end: must be one of backtrack, frontier, give_up, got 'fly_home'"),
+  EXPECT_NE(why.find("ours.dead_end: must be one of backtrack, frontier, give_up, "
+                     "nearest_frontier, got 'fly_home'"),
+            std::string::npos)
+      << why;
+}
+
+TEST(Ours, GrowsItsTreeWithARegisteredExpansionAndGain) {
+  // One node per step 1.5 m along +x of the root (the built-in expansion flies -x here, toward
+  // the labels), and a gain of 1 at yaw 0.25 wherever a node stands.
+  struct AheadOnly : TreeExpansion {
+    int samplesPerStep() const override { return 3; }
+    bool propose(ExpansionStep& s, int* from, Eigen::Vector3d* p) override {
+      double d2 = 0;
+      *p = s.root_W + Eigen::Vector3d(1.5, 0, 0);
+      *from = s.nearest(s.root_W, nullptr);
+      s.nearest(*p, &d2);
+      return d2 > 0.25;  // Once: the second and third samples find the node there.
+    }
+  };
+  struct Constant : GainFunction {
+    int* calls;
+    explicit Constant(int* c) : calls(c) {}
+    NodeGain evaluate(GainStep&, const Eigen::Vector3d&) override {
+      ++*calls;
+      return {.yaw_rad = 0.25, .gain = 1.0, .gain_expl = 1.0, .gain_obj = 0.0};
+    }
+    double objectWeight() const override { return 0.0; }
+  };
+  int calls = 0;
+  registerTreeExpansion("ahead_only", [](const PlannerConfig&, const Params&) {
+    return std::unique_ptr<TreeExpansion>(new AheadOnly());
+  });
+  registerGainFunction("constant", [&calls](const PlannerConfig&, const Params&) {
+    return std::unique_ptr<GainFunction>(new Constant(&calls));
+  });
+  Corridor w;
+  PlannerContext c = w.context(3000);
+  c.config.params.at("ours").set("expansion", std::string("ahead_only"));
+  c.config.params.at("ours").set("gain", std::string("constant"));
+  auto ours = makePlanner("ours", c);
+  const PlanResult r = ours->plan(w.input());
+  ASSERT_EQ(r.status, PlanStatus::kOk) << r.message;
+  EXPECT_EQ(r.stats.action, "tree");
+  EXPECT_EQ(r.stats.samples_drawn, 3);
+  EXPECT_EQ(r.stats.nodes_in_tree, 2);
+  EXPECT_EQ(calls, 1);
+  ASSERT_EQ(r.segment.waypoints.size(), 2u);
+  EXPECT_TRUE(
+      r.segment.waypoints.back().position.isApprox(w.start.position + Eigen::Vector3d(1.5, 0, 0)));
+  EXPECT_DOUBLE_EQ(r.segment.waypoints.back().yaw_rad, 0.25);
+  EXPECT_DOUBLE_EQ(r.stats.best_gain_expl, 1.0);
+  PlannerConfig bad;
+  bad.params.at("ours").set("gain", std::string("oracle"));
+  std::string why;
+  EXPECT_FALSE(bad.isValid(&why));
+  EXPECT_NE(why.find("ours.gain: must be one of constant, paper, volumetric, got 'oracle'"),
             std::string::npos)
       << why;
 }
