@@ -15,6 +15,7 @@ option(OOE_BUILD_BENCH "Build the benchmarks" ON)
 option(OOE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OOE_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang; implies OOE_SANITIZE)" OFF)
 option(OOE_UNITY_TESTS "Compile each module's tests as one translation unit" ON)
+option(OOE_BUILD_PYTHON "Build the Python package ooe (python/: pybind11, numpy)" ON)
 
 add_compile_options(-Wall -Wextra)
 if(OOE_FUZZ)
@@ -62,6 +63,26 @@ find_package(nlohmann_json 3 REQUIRED)
 # SDF (Gazebo) world files: XML, read with tinyxml2 (scenarios/sdf_world.cc).
 find_package(tinyxml2 REQUIRED)
 
+# The Python package: Debian's pybind11 and numpy belong to Debian's python3, which a PATH with
+# pyenv or a venv first can hide, so /usr/bin/python3 is preferred unless Python_EXECUTABLE is
+# given. Off in sanitizer builds (an instrumented extension needs the runtime preloaded into the
+# interpreter). Its static libraries are linked into a shared module: position-independent code,
+# without semantic interposition (which would keep GCC from inlining across our own functions).
+if(OOE_BUILD_PYTHON AND OOE_SANITIZE)
+  message(STATUS "OOE_BUILD_PYTHON off: not with OOE_SANITIZE / OOE_FUZZ")
+  set(OOE_BUILD_PYTHON OFF)
+endif()
+if(OOE_BUILD_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG REQUIRED)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 if(OOE_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -105,6 +126,9 @@ add_subdirectory(planners)
 add_subdirectory(scenarios)
 add_subdirectory(analysis)
 add_subdirectory(runner)
+if(OOE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(OOE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -39,6 +39,17 @@ if grep -lF -e "$BIN" -e "$SRC" "$P/$LIBDIR/cmake/ooe/"*.cmake; then
   fail "exported files name the build or source tree"
 fi
 "$P/bin/ooe" --version | grep -q "0\.1\.0" || fail "installed ooe --version"
+# The Python package, where the build made it: importable from the prefix alone (the build tree
+# out of the way), its version the command's.
+if [ -d "$BIN/python/ooe" ]; then
+  PY_DIR=$(find "$P" -name __init__.py -path "*/ooe/__init__.py" | head -n 1)
+  [ -n "$PY_DIR" ] || fail "the Python package is not installed"
+  PY_DIR=$(dirname "$(dirname "$PY_DIR")")
+  PY_VERSION=$(cd "$TMP" && PYTHONPATH="$PY_DIR" /usr/bin/python3 -c \
+    "import ooe; assert ooe.__file__.startswith('$PY_DIR'), ooe.__file__; print(ooe.__version__)") ||
+    fail "import ooe from the install"
+  [ "$PY_VERSION ${PY_VERSION#0.1.0}" = "0.1.0 " ] || fail "installed ooe.__version__: $PY_VERSION"
+fi
 
 # configure NAME SOURCE_DIR: configures and builds SOURCE_DIR against the prefix in $TMP/NAME.
 configure() {
