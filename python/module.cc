@@ -6,7 +6,9 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <regex>
 #include <set>
@@ -21,6 +23,7 @@
 #include "ooe/runner/provenance.h"
 #include "ooe/runner/sweep.h"
 #include "ooe/runner/sweep_plan.h"
+#include "ooe/runner/trial.h"
 #include "ooe/scenarios/scenario.h"
 #include "ooe_version.h"
 
@@ -67,22 +70,32 @@ py::array_t<double, py::array::c_style | py::array::forcecast> points(py::handle
   return a;
 }
 
+// A map for queries: a checkpoint's (owned) or an episode's live map (kept alive by `owner`).
 class Map {
  public:
-  explicit Map(const std::string& path) : map_(ooe::mapping::SemanticMap::load(path)) {
-    map_.updateEsdf();
+  explicit Map(const std::string& path) {
+    auto loaded =
+        std::make_shared<ooe::mapping::SemanticMap>(ooe::mapping::SemanticMap::load(path));
+    loaded->updateEsdf();
+    map_ = loaded.get();
+    owner_ = std::move(loaded);
   }
+  // `sync` brings the ESDF up to date before a distance query (a live map's is updated lazily).
+  Map(const ooe::mapping::SemanticMap* map, std::shared_ptr<const void> owner,
+      std::function<void()> sync)
+      : owner_(std::move(owner)), map_(map), sync_(std::move(sync)) {}
 
-  double voxelSize() const { return map_.voxelSize(); }
+  double voxelSize() const { return map_->voxelSize(); }
 
   py::array_t<double> distance(py::handle p) const {
     const auto a = points(p);
+    if (sync_) sync_();
     py::array_t<double> out(a.shape(0));
     auto r = a.unchecked<2>();
     auto o = out.mutable_unchecked<1>();
     for (py::ssize_t i = 0; i < a.shape(0); ++i) {
       double d = 0;
-      o(i) = map_.distance(Eigen::Vector3d(r(i, 0), r(i, 1), r(i, 2)), &d) ? d : std::nan("");
+      o(i) = map_->distance(Eigen::Vector3d(r(i, 0), r(i, 1), r(i, 2)), &d) ? d : std::nan("");
     }
     return out;
   }
@@ -93,7 +106,7 @@ class Map {
     auto r = a.unchecked<2>();
     auto o = out.mutable_unchecked<1>();
     for (py::ssize_t i = 0; i < a.shape(0); ++i)
-      o(i) = static_cast<uint8_t>(map_.voxelClass(Eigen::Vector3d(r(i, 0), r(i, 1), r(i, 2))));
+      o(i) = static_cast<uint8_t>(map_->voxelClass(Eigen::Vector3d(r(i, 0), r(i, 1), r(i, 2))));
     return out;
   }
 
@@ -103,12 +116,12 @@ class Map {
     auto r = a.unchecked<2>();
     auto o = out.mutable_unchecked<1>();
     for (py::ssize_t i = 0; i < a.shape(0); ++i)
-      o(i) = map_.label(map_.indexOf(Eigen::Vector3d(r(i, 0), r(i, 1), r(i, 2))));
+      o(i) = map_->label(map_->indexOf(Eigen::Vector3d(r(i, 0), r(i, 1), r(i, 2))));
     return out;
   }
 
   py::dict labelledVoxels() const {
-    const std::vector<ooe::mapping::LabelledVoxel> v = map_.labelledVoxels();
+    const std::vector<ooe::mapping::LabelledVoxel> v = map_->labelledVoxels();
     const auto n = static_cast<py::ssize_t>(v.size());
     py::array_t<double> center({n, py::ssize_t{3}}), direction({n, py::ssize_t{3}});
     py::array_t<int32_t> class_id(n), detections(n);
@@ -146,20 +159,20 @@ class Map {
   py::array_t<double> frontierVoxels() const {
     std::set<std::array<int, 3>> seen;
     std::vector<Eigen::Vector3d> centres;
-    for (const ooe::mapping::VoxelIndex& v : map_.observedVoxels()) {
-      if (map_.voxelClass(v) != ooe::mapping::VoxelClass::kFree) continue;
+    for (const ooe::mapping::VoxelIndex& v : map_->observedVoxels()) {
+      if (map_->voxelClass(v) != ooe::mapping::VoxelClass::kFree) continue;
       for (int axis = 0; axis < 3; ++axis)
         for (int s : {-1, 1}) {
           ooe::mapping::VoxelIndex n = v;
           n[axis] += s;
           if (!seen.insert({n.x(), n.y(), n.z()}).second) continue;
-          if (map_.isMapFrontier(n)) centres.push_back(map_.centerOf(n));
+          if (map_->isMapFrontier(n)) centres.push_back(map_->centerOf(n));
         }
     }
     return rows(centres);
   }
 
-  py::array_t<double> occupiedVoxels() const { return rows(map_.occupiedVoxelCenters()); }
+  py::array_t<double> occupiedVoxels() const { return rows(map_->occupiedVoxelCenters()); }
 
  private:
   static py::array_t<double> rows(const std::vector<Eigen::Vector3d>& p) {
@@ -170,7 +183,226 @@ class Map {
     return out;
   }
 
-  ooe::mapping::SemanticMap map_;
+  std::shared_ptr<const void> owner_;
+  const ooe::mapping::SemanticMap* map_ = nullptr;
+  std::function<void()> sync_;
+};
+
+// The trial's own planner's step, to be given back to Env.step (the same flight as `ooe run`).
+struct PlannedStep {
+  ooe::planners::PlanResult plan;
+};
+
+// One episode of ooe.Env (python/ooe/env.py): a TrialEpisode that stops at each point where the
+// vehicle wants a segment. Images are views of the episode's own frame buffers (kept alive by
+// them, overwritten by the next frame); the map is the live map.
+class EnvCore {
+ public:
+  EnvCore(const std::string& path, const std::string& planner, uint64_t seed,
+          std::optional<double> minutes, const std::map<std::string, std::string>& set,
+          std::string out, bool rgb)
+      : planner_(planner), seed_(seed), out_(std::move(out)) {
+    options_.render_rgb = rgb;
+    const ooe::runner::LoadedSweep loaded =
+        ooe::runner::singleTrialPlan(path, planner, seed, minutes, overrides(set));
+    scenario_ = std::make_shared<ooe::scenarios::Scenario>(loaded.scenarios.begin()->second);
+    // The map the planner asks for, as a trial of it builds (Trial's constructor).
+    scenario_->mapper = ooe::planners::mapConfigFor(
+        planner, ooe::planners::plannerConfigFor(planner, scenario_->plannerConfig()),
+        scenario_->mapper);
+  }
+
+  void reset(std::optional<uint64_t> seed) {
+    if (seed) seed_ = *seed;
+    episode_.reset();
+    {
+      py::gil_scoped_release release;
+      auto e =
+          std::make_shared<ooe::runner::TrialEpisode>(*scenario_, planner_, seed_, options_, out_);
+      episode_ = std::shared_ptr<Holder>(new Holder{scenario_, std::move(e)});
+      episode_->e->advance();
+    }
+    found_ = countFound();
+    coverage_ = episode_->e->coverage();
+  }
+
+  // Flies the viewpoints (N, 4: x, y, z, yaw) from the current pose; returns (reward parts).
+  py::tuple stepWaypoints(py::handle action) {
+    ooe::runner::TrialEpisode& e = live();
+    auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(action);
+    if (!a || !((a.ndim() == 1 && a.shape(0) == 4) || (a.ndim() == 2 && a.shape(1) == 4)))
+      throw py::value_error("action: expected a viewpoint (x, y, z, yaw) or an array (N, 4)");
+    const py::ssize_t n = a.ndim() == 1 ? 1 : a.shape(0);
+    if (n < 1) throw py::value_error("action: no viewpoint");
+    const double* d = a.data();
+    const ooe::Region region = scenario_->region();
+    ooe::planners::PlanResult plan;
+    plan.status = ooe::planners::PlanStatus::kOk;
+    plan.stats.action = "env";
+    plan.segment.waypoints.push_back(e.current());
+    for (py::ssize_t i = 0; i < n; ++i) {
+      const Eigen::Vector3d p(d[4 * i], d[4 * i + 1], d[4 * i + 2]);
+      const double yaw = d[4 * i + 3];
+      if (!p.allFinite() || !std::isfinite(yaw))
+        throw py::value_error("action: viewpoint " + std::to_string(i) + " is not finite");
+      if (!region.contains(p))
+        throw py::value_error("action: viewpoint " + std::to_string(i) + " (" +
+                              std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " +
+                              std::to_string(p.z()) + ") is outside the scenario's bounds");
+      plan.segment.waypoints.push_back({p, yaw});
+    }
+    return take(plan);
+  }
+
+  py::tuple stepPlanned(const PlannedStep& step) {
+    live();
+    return take(step.plan);
+  }
+
+  PlannedStep plan() {
+    ooe::runner::TrialEpisode& e = live();
+    PlannedStep s;
+    py::gil_scoped_release release;
+    s.plan = e.plan();
+    return s;
+  }
+
+  py::dict observation() {
+    ooe::runner::TrialEpisode& e = started();
+    const ooe::Frame& f = e.frame();
+    const py::capsule keep(new std::shared_ptr<Holder>(episode_),
+                           [](void* p) { delete static_cast<std::shared_ptr<Holder>*>(p); });
+    const auto h = static_cast<py::ssize_t>(f.depth_m.height());
+    const auto w = static_cast<py::ssize_t>(f.depth_m.width());
+    py::dict o;
+    o["depth"] = py::array_t<float>({h, w}, f.depth_m.data(), keep);
+    o["rgb"] = py::array_t<uint8_t>({h, w, py::ssize_t{3}},
+                                    reinterpret_cast<const uint8_t*>(f.rgb.data()), keep);
+    o["instance_ids"] = py::array_t<uint16_t>({h, w}, f.instance_ids.data(), keep);
+    const ooe::planners::Viewpoint v = e.current();
+    o["pose"] = py::array_t<double>(
+        4, std::array<double, 4>{v.position.x(), v.position.y(), v.position.z(), v.yaw_rad}.data());
+    o["time_s"] = e.timeS();
+    py::list dets;
+    for (const ooe::Detection& d : e.lastDetections()) {
+      py::dict x;
+      x["x"] = d.x;
+      x["y"] = d.y;
+      x["w"] = d.w;
+      x["h"] = d.h;
+      x["class_id"] = d.class_id;
+      x["class_name"] = d.class_name;
+      x["confidence"] = d.confidence;
+      dets.append(x);
+    }
+    o["detections"] = dets;
+    std::shared_ptr<Holder> holder = episode_;
+    o["map"] = Map(&e.map(), holder, [holder] { holder->e->updateEsdf(); });
+    return o;
+  }
+
+  py::dict info() {
+    ooe::runner::TrialEpisode& e = started();
+    const ooe::runner::TrialResult& r = e.result();
+    py::list found;
+    for (size_t i = 0; i < e.world().objects.size(); ++i) {
+      py::dict x;
+      x["id"] = e.world().objects[i].id;
+      x["class"] = e.world().objects[i].class_name;
+      x["time_s"] = r.found_s[i] ? py::cast(*r.found_s[i]) : py::none();
+      x["first_detection_s"] =
+          r.first_detection_s[i] ? py::cast(*r.first_detection_s[i]) : py::none();
+      found.append(x);
+    }
+    py::dict d;
+    d["found"] = found;
+    d["coverage"] = coverage_;
+    d["collided"] = r.collided;
+    d["time_s"] = e.timeS();
+    d["path_length_m"] = r.path_length_m;
+    d["status"] = ooe::runner::toString(r.status);
+    d["message"] = r.message;
+    return d;
+  }
+
+  bool ended() { return started().ended(); }
+  // At the end: whether it ended before its time (collision, all found, exhausted, failed).
+  bool terminated() {
+    ooe::runner::TrialEpisode& e = started();
+    const ooe::runner::TrialResult& r = e.result();
+    if (!e.ended()) return false;
+    return r.collided || r.status != ooe::runner::TrialStatus::kCompleted ||
+           r.message == "all objects found";
+  }
+  // Writes the trial's files (with out) and returns trial.json as text.
+  std::string finish() { return started().finish().json.dump(); }
+
+  py::dict spaces() const {
+    const ooe::Region region = scenario_->region();
+    py::dict d;
+    d["width_px"] = scenario_->camera.width_px;
+    d["height_px"] = scenario_->camera.height_px;
+    d["depth_range_m"] = scenario_->camera.range_m;
+    d["low"] =
+        std::vector<double>{region.box.min.x(), region.box.min.y(), region.box.min.z(), -M_PI};
+    d["high"] =
+        std::vector<double>{region.box.max.x(), region.box.max.y(), region.box.max.z(), M_PI};
+    d["mission_s"] = scenario_->mission_s;
+    d["objects"] = static_cast<int>(scenario_->objects.size());
+    return d;
+  }
+
+  double explorableVolumeM3() {
+    const double v = scenario_->mapper.voxel_size_m;
+    return static_cast<double>(started().result().explorable_voxels) * v * v * v;
+  }
+
+ private:
+  struct Holder {
+    std::shared_ptr<ooe::scenarios::Scenario> scenario;  // The episode reads it.
+    std::shared_ptr<ooe::runner::TrialEpisode> e;
+  };
+
+  ooe::runner::TrialEpisode& started() {
+    if (!episode_) throw std::logic_error("Env: call reset() first");
+    return *episode_->e;
+  }
+  ooe::runner::TrialEpisode& live() {
+    ooe::runner::TrialEpisode& e = started();
+    if (e.ended()) throw std::logic_error("Env: the episode has ended; call reset()");
+    return e;
+  }
+
+  int countFound() {
+    int n = 0;
+    for (const auto& f : started().result().found_s) n += f.has_value();
+    return n;
+  }
+
+  // Submits the step and runs to the next plan point: (newly found, new coverage share).
+  py::tuple take(const ooe::planners::PlanResult& plan) {
+    ooe::runner::TrialEpisode& e = started();
+    {
+      py::gil_scoped_release release;
+      e.submit(plan);
+      e.advance();
+    }
+    const int found = countFound();
+    const double coverage = e.coverage();
+    const py::tuple out = py::make_tuple(found - found_, coverage - coverage_);
+    found_ = found;
+    coverage_ = coverage;
+    return out;
+  }
+
+  std::string planner_;
+  uint64_t seed_;
+  std::string out_;
+  ooe::runner::TrialOptions options_;
+  std::shared_ptr<ooe::scenarios::Scenario> scenario_;
+  std::shared_ptr<Holder> episode_;
+  int found_ = 0;
+  double coverage_ = 0;
 };
 
 }  // namespace
@@ -283,6 +515,41 @@ PYBIND11_MODULE(_ooe, m) {
         return a->warnings;
       },
       py::arg("dir"), py::arg("from_checkpoints"), py::arg("precision_radius_m"));
+
+  py::class_<PlannedStep>(m, "PlannedStep",
+                          "A step of the episode's own planner (Env.planner_step), to pass to "
+                          "Env.step.")
+      .def_property_readonly(
+          "waypoints",
+          [](const PlannedStep& s) {
+            py::list w;
+            for (const auto& v : s.plan.segment.waypoints)
+              w.append(py::make_tuple(v.position.x(), v.position.y(), v.position.z(), v.yaw_rad));
+            return w;
+          })
+      .def_property_readonly("action", [](const PlannedStep& s) { return s.plan.stats.action; })
+      .def_property_readonly("status", [](const PlannedStep& s) {
+        return std::string(s.plan.status == ooe::planners::PlanStatus::kOk          ? "ok"
+                           : s.plan.status == ooe::planners::PlanStatus::kExhausted ? "exhausted"
+                                                                                    : "failed");
+      });
+
+  py::class_<EnvCore>(m, "_EnvCore")
+      .def(py::init<const std::string&, const std::string&, uint64_t, std::optional<double>,
+                    const std::map<std::string, std::string>&, std::string, bool>(),
+           py::arg("path"), py::arg("planner"), py::arg("seed"), py::arg("minutes"), py::arg("set"),
+           py::arg("out"), py::arg("rgb"))
+      .def("reset", &EnvCore::reset, py::arg("seed"))
+      .def("step_waypoints", &EnvCore::stepWaypoints, py::arg("action"))
+      .def("step_planned", &EnvCore::stepPlanned, py::arg("step"))
+      .def("plan", &EnvCore::plan)
+      .def("observation", &EnvCore::observation)
+      .def("info", &EnvCore::info)
+      .def("ended", &EnvCore::ended)
+      .def("terminated", &EnvCore::terminated)
+      .def("finish", &EnvCore::finish)
+      .def("spaces", &EnvCore::spaces)
+      .def("explorable_volume_m3", &EnvCore::explorableVolumeM3);
 
   py::class_<Map>(m, "Map", "A checkpoint map (a trial's checkpoints/*.map), queried at points.")
       .def(py::init<const std::string&>(), py::arg("path"))

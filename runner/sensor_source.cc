@@ -12,9 +12,11 @@ sim::Scene sceneOf(const scenarios::LoadedWorld& world) {
   return sim::makeScene(world.world_mesh_W, world.world_color, objects);
 }
 
-// Colour is rendered only for a detector that reads it (the map uses depth only). The distant
-// world matters to a detector reading ids only where an object may be seen there.
-sim::RenderChannels channelsFor(const detection::Detector& detector) {
+// Colour is rendered only for a detector that reads it (the map uses depth only), or when asked
+// for (rgb: the whole view, as far as the eye sees). The distant world matters to a detector
+// reading ids only where an object may be seen there.
+sim::RenderChannels channelsFor(const detection::Detector& detector, bool rgb) {
+  if (rgb) return {.rgb = true, .instance_ids = true, .distant_world = true};
   return {.rgb = detector.usesRgb(),
           .instance_ids = true,
           .distant_world = detector.usesRgb(),
@@ -25,9 +27,9 @@ sim::RenderChannels channelsFor(const detection::Detector& detector) {
 
 SimulatedRgbdCamera::SimulatedRgbdCamera(const scenarios::LoadedWorld& world,
                                          const scenarios::Scenario& scenario, uint64_t seed,
-                                         const detection::Detector& detector)
+                                         const detection::Detector& detector, bool rgb)
     : renderer_(sceneOf(world), scenario.camera, scenario.renderer),
-      channels_(channelsFor(detector)),
+      channels_(channelsFor(detector, rgb)),
       T_B_C_(scenario.camera.T_B_C()),
       noise_(scenario.depth_noise),
       rng_(makeRng(seed, "depth_noise")) {}

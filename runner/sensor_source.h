@@ -26,10 +26,11 @@ class SensorSource {
 // mount) with the scenario's depth noise, drawn from the generator deriveSeed(seed, "depth_noise").
 class SimulatedRgbdCamera final : public SensorSource {
  public:
-  // Renders only the channels `detector` reads. Throws as sim::Renderer does (an invalid camera or
+  // Renders only the channels `detector` reads; with rgb, colour and ids of the whole view too
+  // (what a detector that reads colour gets). Throws as sim::Renderer does (an invalid camera or
   // renderer config, no OSMesa context).
   SimulatedRgbdCamera(const scenarios::LoadedWorld& world, const scenarios::Scenario& scenario,
-                      uint64_t seed, const detection::Detector& detector);
+                      uint64_t seed, const detection::Detector& detector, bool rgb = false);
 
   void capture(const Transformation& T_W_B, double t_s, Frame* frame) override;
 

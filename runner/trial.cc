@@ -1,6 +1,7 @@
 #include "ooe/runner/trial.h"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -215,6 +216,7 @@ class ClosedLoop {
       map_.label(dets, frame_.camera, frame_.T_W_C, pos_, t_s, &frame_.depth_m);
       checkFound(t_s, &r_.found_s, &r_.found_path_length_m);
     }
+    last_detections_ = std::move(dets);
     if (sc_.vehicle.brake_on_blocked_path) {
       StageTimer timer(&r_.stages.fly);
       brakeIfBlocked(t_s);
@@ -236,19 +238,31 @@ class ClosedLoop {
   // At a segment end, once a failed step's hover is over.
   bool wantsPlan(double t_s) const { return !traj_ && t_s + 1e-9 >= hover_until_; }
 
-  // One planning step; a segment becomes the trajectory flown from t_s. False: exhausted.
-  bool plan(double t_s) {
+  // The trial's own planner's step at t_s.
+  planners::PlanResult askPlanner(double t_s) {
     {
       StageTimer timer(&r_.stages.esdf);
       map_.updateEsdf();  // The planner checks its segments against the ESDF.
     }
     StageTimer timer(&r_.stages.plan);
+    return planner_.plan(plannerInput(t_s));
+  }
+
+  // What a planner is given at t_s.
+  planners::PlannerInput plannerInput(double t_s) const {
     planners::PlannerInput in;
     in.map = &map_;
     in.current.position = pos_;
     in.current.yaw_rad = yaw_;
     in.time_s = t_s;
-    const planners::PlanResult plan = planner_.plan(in);
+    return in;
+  }
+
+  // One planning step's result taken at t_s: a segment becomes the trajectory flown from t_s.
+  // False: exhausted.
+  bool takePlan(double t_s, const planners::PlanResult& plan) {
+    StageTimer timer(&r_.stages.plan);
+    const planners::PlannerInput in = plannerInput(t_s);
     ++r_.planner_steps;
     if (plan.stats.best_gain_obj > 0) ++r_.steps_with_object_gain;
     ++r_.actions[plan.stats.action.empty() ? "none" : plan.stats.action];
@@ -313,6 +327,11 @@ class ClosedLoop {
     if (t_next_s - traj_t0_ >= traj_->duration_s() - 1e-9) traj_.reset();
     return true;
   }
+
+  const Frame& frame() const { return frame_; }
+  const Detections& lastDetections() const { return last_detections_; }
+  planners::Viewpoint current() const { return {pos_, yaw_}; }
+  bool flying() const { return traj_ != nullptr; }
 
  private:
   // The vehicle's safety layer (vehicle.brake_on_blocked_path). A planner checks a segment
@@ -422,7 +441,8 @@ class ClosedLoop {
   const sim::CollisionWorld& collision_;
   TrialRecorder& recorder_;
   TrialResult& r_;
-  Frame frame_;  // Reused: capture() keeps its images when the size matches.
+  Frame frame_;                 // Reused: capture() keeps its images when the size matches.
+  Detections last_detections_;  // The last frame's.
   Eigen::Vector3d pos_;
   double yaw_;
   const bool unmatched_are_false_positives_;  // For detectedObject().
@@ -544,102 +564,198 @@ Trial::Trial(const scenarios::Scenario& scenario, const std::string& planner, ui
       planner, planners::plannerConfigFor(planner, scenario_.plannerConfig()), scenario_.mapper);
 }
 
-TrialResult Trial::run(const std::string& out_dir) {
-  const auto wall0 = Clock::now();
-  const scenarios::Scenario& sc = scenario_;
+// Everything a trial holds: its set-up (world, collisions, detector, map, planner, sensor,
+// recorder; seeds from one master seed), the closed loop and the loop's counters.
+struct TrialEpisode::State {
+  State(const scenarios::Scenario& scenario, const std::string& planner_name, uint64_t seed_in,
+        const TrialOptions& options_in, const std::string& out)
+      : sc(scenario),
+        planner_name(planner_name),
+        seed(seed_in),
+        options(options_in),
+        out_dir(out),
+        write(!out.empty()),
+        wall0(Clock::now()),
+        world(scenarios::loadWorld(sc)) {
+    r.mission_s = sc.mission_s;
+    if (write) {
+      createDirectories(out_dir);
+      if (options.write_checkpoints) createDirectories(out_dir + "/checkpoints");
+    }
+    sim::TriangleMesh everything = world.world_mesh_W;
+    detection::DetectorContext dctx;
+    dctx.classes = sc.classes;
+    dctx.seed = deriveSeed(seed, "detector");
+    for (const auto& o : world.objects) {
+      everything.append(o.mesh_W);
+      dctx.object_class_ids.push_back(o.class_id);
+      dctx.object_bounds_W.push_back(o.mesh_W.bounds());
+    }
+    collision = std::make_unique<sim::CollisionWorld>(everything, sc.vehicle.collision_radius_m);
+    detector = detection::makeDetector(sc.detector, dctx);
+    map = std::make_unique<mapping::SemanticMap>(sc.mapper);
+    {
+      // Where labels may go with mapper.label_in_region: the bounds, from their floor up to what
+      // the camera sees from the flight ceiling (the planners' gain rays reach nothing else).
+      Region label_region = sc.region();
+      const double reach_m = sc.planner.ceiling_m +
+                             sc.planner.camera_range_m * std::tan(0.5 * sc.camera.v_fov_deg *
+                                                                  3.14159265358979323846 / 180.0);
+      label_region.box.max.z() = std::min(label_region.box.max.z(), reach_m);
+      map->setLabelRegion(label_region);
+    }
+    planners::PlannerContext pctx;
+    pctx.config = sc.plannerConfig();
+    pctx.bounds_W = sc.bounds();
+    pctx.bounds_polygon_W = sc.region().polygon_W;
+    const Transformation T_W_start = sc.startPose();
+    pctx.start_W = T_W_start.translation();
+    pctx.seed = deriveSeed(seed, "planner");
+    planner = planners::makePlanner(planner_name, pctx);
+    sensor = std::make_unique<SimulatedRgbdCamera>(world, sc, seed, *detector, options.render_rgb);
+    // Coverage ground truth: free space in the bounds under the ceiling, reachable from the start.
+    recorder = std::make_unique<TrialRecorder>(
+        out_dir, write && options.write_checkpoints,
+        CoverageMeter(sim::explorableFreeVoxels(world.world_mesh_W, dctx.object_bounds_W,
+                                                sc.region(), sc.planner.ceiling_m,
+                                                sc.mapper.voxel_size_m, T_W_start.translation())));
+    r.explorable_voxels = recorder->explorableVoxels();
+    loop = std::make_unique<ClosedLoop>(
+        sc, world, sensor.get(), detector.get(), map.get(), planner.get(), *collision,
+        recorder.get(), &r, planners::plannerConfigFor(planner_name, sc.plannerConfig()));
+    dt = 1.0 / sc.vehicle.controller_rate_hz;
+    n_steps = std::lround(sc.mission_s * sc.vehicle.controller_rate_hz);
+    frame_period = 1.0 / sc.camera.rate_hz;
+    traj_decimation = std::max(1L, std::lround(sc.vehicle.controller_rate_hz / 10.0));
+  }
+
+  // An exception in the loop: the trial is failed, with what was reached.
+  void fail(const std::exception& e) {
+    r.status = TrialStatus::kFailed;
+    r.message = std::string("exception at t = ") + std::to_string(t) + " s: " + e.what();
+    ended = true;
+  }
+
+  const scenarios::Scenario& sc;
+  const std::string planner_name;
+  const uint64_t seed;
+  const TrialOptions options;
+  const std::string out_dir;
+  const bool write;  // Files go to out_dir.
+  const Clock::time_point wall0;
   TrialResult r;
-  r.mission_s = sc.mission_s;
-  createDirectories(out_dir);
-  if (options_.write_checkpoints) createDirectories(out_dir + "/checkpoints");
+  const scenarios::LoadedWorld world;
+  std::unique_ptr<sim::CollisionWorld> collision;
+  std::unique_ptr<detection::Detector> detector;
+  std::unique_ptr<mapping::SemanticMap> map;
+  std::unique_ptr<planners::Planner> planner;
+  std::unique_ptr<SimulatedRgbdCamera> sensor;
+  std::unique_ptr<TrialRecorder> recorder;
+  std::unique_ptr<ClosedLoop> loop;
 
-  // --- Set-up: world, collisions, detector, map, planner, sensor, recorder (seeds from one master
-  // seed).
-  const scenarios::LoadedWorld world = scenarios::loadWorld(sc);
-  sim::TriangleMesh everything = world.world_mesh_W;
-  detection::DetectorContext dctx;
-  dctx.classes = sc.classes;
-  dctx.seed = deriveSeed(seed_, "detector");
-  for (const auto& o : world.objects) {
-    everything.append(o.mesh_W);
-    dctx.object_class_ids.push_back(o.class_id);
-    dctx.object_bounds_W.push_back(o.mesh_W.bounds());
-  }
-  const sim::CollisionWorld collision(everything, sc.vehicle.collision_radius_m);
-  std::unique_ptr<detection::Detector> detector = detection::makeDetector(sc.detector, dctx);
-  mapping::SemanticMap map(sc.mapper);
-  {
-    // Where labels may go with mapper.label_in_region: the bounds, from their floor up to what
-    // the camera sees from the flight ceiling (the planners' gain rays reach nothing else).
-    Region label_region = sc.region();
-    const double reach_m = sc.planner.ceiling_m +
-                           sc.planner.camera_range_m *
-                               std::tan(0.5 * sc.camera.v_fov_deg * 3.14159265358979323846 / 180.0);
-    label_region.box.max.z() = std::min(label_region.box.max.z(), reach_m);
-    map.setLabelRegion(label_region);
-  }
-  planners::PlannerContext pctx;
-  pctx.config = sc.plannerConfig();
-  pctx.bounds_W = sc.bounds();
-  pctx.bounds_polygon_W = sc.region().polygon_W;
-  const Transformation T_W_start = sc.startPose();
-  pctx.start_W = T_W_start.translation();
-  pctx.seed = deriveSeed(seed_, "planner");
-  std::unique_ptr<planners::Planner> planner = planners::makePlanner(planner_, pctx);
-  SimulatedRgbdCamera sensor(world, sc, seed_, *detector);
-  // Coverage ground truth: free space in the bounds under the ceiling, reachable from the start.
-  TrialRecorder recorder(
-      out_dir, options_.write_checkpoints,
-      CoverageMeter(sim::explorableFreeVoxels(world.world_mesh_W, dctx.object_bounds_W, sc.region(),
-                                              sc.planner.ceiling_m, sc.mapper.voxel_size_m,
-                                              T_W_start.translation())));
-  r.explorable_voxels = recorder.explorableVoxels();
-  ClosedLoop loop(sc, world, &sensor, detector.get(), &map, planner.get(), collision, &recorder, &r,
-                  planners::plannerConfigFor(planner_, sc.plannerConfig()));
-
-  // --- The loop. Integer step counters keep simulated times exact and identical between runs.
-  const double dt = 1.0 / sc.vehicle.controller_rate_hz;
-  const long n_steps = std::lround(sc.mission_s * sc.vehicle.controller_rate_hz);
-  const double frame_period = 1.0 / sc.camera.rate_hz;
-  const long traj_decimation =
-      std::max(1L, std::lround(sc.vehicle.controller_rate_hz / 10.0));  // trajectory.csv at 10 Hz
+  // The loop. Integer step counters keep simulated times exact and identical between runs.
+  double dt = 0, frame_period = 0;
+  long n_steps = 0, traj_decimation = 1;
+  long k = 0;                // Controller step.
   long next_frame = 0;       // Frame index: next frame at next_frame * frame_period.
   long next_checkpoint = 1;  // Checkpoint index: at next_checkpoint * checkpoint_period_s.
   double t = 0;
+  enum class Phase { kStart, kAtPlan, kFly } phase = Phase::kStart;
+  bool ended = false, finished = false;
+};
+
+TrialEpisode::TrialEpisode(const scenarios::Scenario& scenario, const std::string& planner,
+                           uint64_t seed, TrialOptions options, const std::string& out_dir)
+    : s_(std::make_unique<State>(scenario, planner, seed, options, out_dir)) {}
+
+TrialEpisode::~TrialEpisode() = default;
+
+bool TrialEpisode::advance() {
+  State& s = *s_;
+  if (s.ended) return false;
   try {
-    for (long k = 0;; ++k) {
-      t = static_cast<double>(k) * dt;
-      if (k % traj_decimation == 0) loop.record(t);
-      bool stop = false;
-      if (static_cast<double>(next_frame) * frame_period <= t + 1e-9) {
-        ++next_frame;
-        stop = !loop.frame(t);
+    for (;;) {
+      if (s.phase == State::Phase::kAtPlan) return true;
+      if (s.phase == State::Phase::kStart) {
+        s.t = static_cast<double>(s.k) * s.dt;
+        if (s.k % s.traj_decimation == 0) s.loop->record(s.t);
+        bool stop = false;
+        if (static_cast<double>(s.next_frame) * s.frame_period <= s.t + 1e-9) {
+          ++s.next_frame;
+          stop = !s.loop->frame(s.t);
+        }
+        if (s.k > 0 &&
+            static_cast<double>(s.next_checkpoint) * s.sc.checkpoint_period_s <= s.t + 1e-9) {
+          ++s.next_checkpoint;
+          s.loop->checkpoint(s.t);
+        }
+        if (stop || s.k >= s.n_steps) {
+          s.ended = true;
+          return false;
+        }
+        if (s.loop->wantsPlan(s.t)) {
+          s.phase = State::Phase::kAtPlan;
+          return true;
+        }
+        s.phase = State::Phase::kFly;
       }
-      if (k > 0 && static_cast<double>(next_checkpoint) * sc.checkpoint_period_s <= t + 1e-9) {
-        ++next_checkpoint;
-        loop.checkpoint(t);
+      if (!s.loop->fly(s.t, static_cast<double>(s.k + 1) * s.dt)) {
+        s.ended = true;
+        return false;
       }
-      if (stop || k >= n_steps) break;
-      if (loop.wantsPlan(t) && !loop.plan(t)) break;
-      if (!loop.fly(t, static_cast<double>(k + 1) * dt)) break;
+      ++s.k;
+      s.phase = State::Phase::kStart;
     }
   } catch (const std::exception& e) {
-    r.status = TrialStatus::kFailed;
-    r.message = std::string("exception at t = ") + std::to_string(t) + " s: " + e.what();
+    s.fail(e);
+    return false;
   }
+}
 
-  // --- The end. Its state is always a checkpoint: an early end (or a mission off the checkpoint
+planners::PlanResult TrialEpisode::plan() {
+  State& s = *s_;
+  assert(s.phase == State::Phase::kAtPlan && !s.ended);
+  try {
+    return s.loop->askPlanner(s.t);
+  } catch (const std::exception& e) {
+    s.fail(e);
+    return {};
+  }
+}
+
+void TrialEpisode::submit(const planners::PlanResult& plan) {
+  State& s = *s_;
+  if (s.ended) return;  // plan() failed the trial.
+  assert(s.phase == State::Phase::kAtPlan);
+  try {
+    if (!s.loop->takePlan(s.t, plan)) {
+      s.ended = true;
+      return;
+    }
+    s.phase = State::Phase::kFly;
+  } catch (const std::exception& e) {
+    s.fail(e);
+  }
+}
+
+const TrialResult& TrialEpisode::finish() {
+  State& s = *s_;
+  TrialResult& r = s.r;
+  if (s.finished) return r;
+  s.finished = s.ended = true;
+  // The end. Its state is always a checkpoint: an early end (or a mission off the checkpoint
   // grid) writes one last checkpoint at its time.
-  r.sim_time_s = r.collided ? r.collision_time_s : t;
+  r.sim_time_s = r.collided ? r.collision_time_s : s.t;
   if (r.status != TrialStatus::kFailed &&
       (r.checkpoint_times_s.empty() || r.checkpoint_times_s.back() < r.sim_time_s - 1e-9)) {
     try {
-      loop.checkpoint(r.sim_time_s);
+      s.loop->checkpoint(r.sim_time_s);
     } catch (const std::exception& e) {
       r.status = TrialStatus::kFailed;
       r.message = e.what();
     }
   }
-  r.final_coverage = recorder.coverage(map);
+  r.final_coverage = s.recorder->coverage(*s.map);
   if (r.status == TrialStatus::kExhausted) {
     char buf[96];
     std::snprintf(buf, sizeof(buf), "; %.1f %% of the explorable free volume observed",
@@ -647,13 +763,32 @@ TrialResult Trial::run(const std::string& out_dir) {
     r.message += buf;
   }
   // Trajectory and planner steps first, trial.json last (its presence = complete).
-  recorder.writeCsv();
-  r.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+  if (s.write) s.recorder->writeCsv();
+  r.wall_s = std::chrono::duration<double>(Clock::now() - s.wall0).count();
   r.real_time_factor = r.wall_s > 0 ? r.sim_time_s / r.wall_s : 0;
   r.peak_rss_mib = peakRssMiB();
-  r.json = trialJson(sc, world, planner_, seed_, options_.variant, r);
-  writeJsonAtomic(out_dir + "/trial.json", r.json);
+  r.json = trialJson(s.sc, s.world, s.planner_name, s.seed, s.options.variant, r);
+  if (s.write) writeJsonAtomic(s.out_dir + "/trial.json", r.json);
   return r;
+}
+
+bool TrialEpisode::ended() const { return s_->ended; }
+double TrialEpisode::timeS() const { return s_->t; }
+const Frame& TrialEpisode::frame() const { return s_->loop->frame(); }
+const Detections& TrialEpisode::lastDetections() const { return s_->loop->lastDetections(); }
+planners::Viewpoint TrialEpisode::current() const { return s_->loop->current(); }
+const mapping::SemanticMap& TrialEpisode::map() const { return *s_->map; }
+const TrialResult& TrialEpisode::result() const { return s_->r; }
+const scenarios::Scenario& TrialEpisode::scenario() const { return s_->sc; }
+const scenarios::LoadedWorld& TrialEpisode::world() const { return s_->world; }
+double TrialEpisode::coverage() { return s_->recorder->coverage(*s_->map); }
+void TrialEpisode::updateEsdf() { s_->map->updateEsdf(); }
+
+TrialResult Trial::run(const std::string& out_dir) {
+  if (out_dir.empty()) throw InputError("trial: no output folder");
+  TrialEpisode episode(scenario_, planner_, seed_, options_, out_dir);
+  while (episode.advance()) episode.submit(episode.plan());
+  return episode.finish();
 }
 
 }  // namespace ooe::runner

@@ -32,12 +32,16 @@
 #include <cstdint>
 #include <iosfwd>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "ooe/common/detection_types.h"
+#include "ooe/common/frame.h"
 #include "ooe/common/image.h"
+#include "ooe/mapping/semantic_map.h"
+#include "ooe/planners/planner.h"
 #include "ooe/runner/io.h"
 #include "ooe/scenarios/scenario.h"
 
@@ -102,6 +106,9 @@ struct TrialOptions {
   std::optional<double> mission_s;  // Overrides the scenario's mission length.
   bool write_checkpoints = true;    // Off only in benchmarks that time the loop alone.
   std::string variant;              // The sweep variant run, recorded in trial.json ("": none).
+  // Render colour (and ids of the whole view) whatever the detector reads (ooe.Env's images).
+  // Ids then reach past the depth range for every detector, which may change what one reports.
+  bool render_rgb = false;
 };
 
 class Trial {
@@ -119,6 +126,51 @@ class Trial {
   std::string planner_;
   uint64_t seed_;
   TrialOptions options_;
+};
+
+// One trial as steps, for callers that fly segments of their own (ooe.Env in Python) or watch the
+// loop: set up as Trial::run does; advance() runs the loop to the next point where the vehicle
+// wants a segment, and submit() gives it one, the trial's own planner's (plan()) or another's.
+// Trial::run is `while (advance()) submit(plan()); finish();`. The scenario must outlive it.
+class TrialEpisode {
+ public:
+  // Setup errors throw, as for Trial::run. out_dir "": nothing is written and no checkpoints are
+  // taken (the found times online are kept).
+  TrialEpisode(const scenarios::Scenario& scenario, const std::string& planner, uint64_t seed,
+               TrialOptions options, const std::string& out_dir);
+  ~TrialEpisode();
+  TrialEpisode(const TrialEpisode&) = delete;
+  TrialEpisode& operator=(const TrialEpisode&) = delete;
+
+  // Runs the loop (frames, checkpoints, flight) to the next plan point: true there; false when
+  // the trial has ended (mission time, collision, all found, exhausted, an exception: failed).
+  bool advance();
+  // At a plan point: the trial's planner's step (an exception fails the trial).
+  planners::PlanResult plan();
+  // At a plan point: the step taken (recorded in planner_steps.csv; its segment is flown from
+  // now; kExhausted ends the trial, kFailed hovers kPlanRetryWaitS).
+  void submit(const planners::PlanResult& plan);
+  // Ends the trial: the last checkpoint, the files (with out_dir), trial.json's Json. Once;
+  // later calls return the same result.
+  const TrialResult& finish();
+
+  bool ended() const;
+  double timeS() const;                      // Simulated time of the current loop step.
+  const Frame& frame() const;                // The last frame (its images are reused by the next).
+  const Detections& lastDetections() const;  // The last frame's.
+  planners::Viewpoint current() const;       // The vehicle's pose.
+  const mapping::SemanticMap& map() const;
+  const TrialResult& result() const;  // So far.
+  const scenarios::Scenario& scenario() const;
+  const scenarios::LoadedWorld& world() const;
+  double coverage();  // Observed share of the explorable free volume now.
+  // Brings the map's ESDF up to date now (a planning step does it first; readers between steps
+  // may want it sooner).
+  void updateEsdf();
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
 };
 
 // Scenario-level trial.json keys (scenario, objects, found with null times, config ...), the

@@ -9,7 +9,8 @@ here return them as dicts. Bad input raises :class:`InputError` (a ``ValueError`
 import json as _json
 import os as _os
 
-from ._ooe import InputError, Map, OutputError, __version__, git_hash, planner_names  # noqa: F401
+from ._ooe import (InputError, Map, OutputError, PlannedStep, __version__, git_hash,  # noqa: F401
+                   planner_names)
 from . import _ooe
 
 __all__ = [
@@ -24,6 +25,9 @@ __all__ = [
     "sweep",
     "analyze",
     "load_map",
+    "Env",
+    "PlannedStep",
+    "register_gymnasium",
 ]
 
 
@@ -91,3 +95,6 @@ def load_map(path):
     """A checkpoint map (``checkpoints/*.map`` of a trial), its ESDF rebuilt, for queries at many
     points at once: distance, occupancy, labels; labelled, frontier and occupied voxels."""
     return Map(_os.fspath(path))
+
+
+from .env import Env, register_gymnasium  # noqa: E402,F401  (env.py imports _overrides from here)
