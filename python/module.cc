@@ -5,8 +5,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -20,6 +22,7 @@
 #include "ooe/mapping/semantic_map.h"
 #include "ooe/planners/planner.h"
 #include "ooe/runner/io.h"
+#include "ooe/runner/plugin.h"
 #include "ooe/runner/provenance.h"
 #include "ooe/runner/sweep.h"
 #include "ooe/runner/sweep_plan.h"
@@ -187,6 +190,158 @@ class Map {
   const ooe::mapping::SemanticMap* map_ = nullptr;
   std::function<void()> sync_;
 };
+
+// A Params section's values into a dict (its visit()).
+struct ParamsToDict {
+  py::dict* out;
+  template <class T>
+  void operator()(const char* name, T& value, const char*) {
+    (*out)[name] = value;
+  }
+};
+
+// The text of the Python exception being handled, traceback included.
+std::string pythonTraceback(py::error_already_set& e) {
+  try {
+    py::object tb = py::module_::import("traceback");
+    py::list lines = tb.attr("format_exception")(e.type(), e.value(), e.trace());
+    std::string out;
+    for (py::handle l : lines) out += py::str(l).cast<std::string>();
+    return out;
+  } catch (...) {
+    return e.what();
+  }
+}
+
+// A planner written in Python (ooe.register_planner): plan() calls the object's plan(step) with
+// the GIL held; a Python exception fails the trial with its traceback.
+class PythonPlanner : public ooe::planners::Planner {
+ public:
+  PythonPlanner(std::string name, py::object impl)
+      : name_(std::move(name)), impl_(impl.release().ptr()) {}
+  ~PythonPlanner() override {
+    if (Py_IsInitialized()) {
+      py::gil_scoped_acquire gil;
+      Py_XDECREF(impl_);
+    }
+  }
+  std::string name() const override { return name_; }
+
+  ooe::planners::PlanResult plan(const ooe::planners::PlannerInput& in) override {
+    ooe::planners::PlanResult r;
+    if (in.map == nullptr) {
+      r.status = ooe::planners::PlanStatus::kFailed;
+      r.message = "python planner '" + name_ + "': needs the trial's map (PlannerInput::map)";
+      return r;
+    }
+    py::gil_scoped_acquire gil;
+    try {
+      py::dict step;
+      step["pose"] = py::array_t<double>(
+          4, std::array<double, 4>{in.current.position.x(), in.current.position.y(),
+                                   in.current.position.z(), in.current.yaw_rad}
+                 .data());
+      step["time_s"] = in.time_s;
+      step["map"] = Map(in.map, nullptr,
+                        [m = in.map] { const_cast<ooe::mapping::SemanticMap*>(m)->updateEsdf(); });
+      py::object out = py::reinterpret_borrow<py::object>(impl_).attr("plan")(step);
+      std::string action = "python";
+      if (py::isinstance<py::dict>(out)) {
+        py::dict d = out.cast<py::dict>();
+        if (d.contains("action")) action = py::str(d["action"]).cast<std::string>();
+        out = d.contains("waypoints") ? py::object(d["waypoints"]) : py::object(py::none());
+      }
+      r.stats.action = action;
+      if (out.is_none()) {
+        r.status = ooe::planners::PlanStatus::kExhausted;
+        r.message = "python planner '" + name_ + "': nothing left to explore";
+        return r;
+      }
+      auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(out);
+      if (!a || !((a.ndim() == 1 && a.shape(0) == 4) || (a.ndim() == 2 && a.shape(1) == 4)) ||
+          a.size() == 0)
+        throw std::runtime_error("python planner '" + name_ +
+                                 "': plan() must return viewpoints (x, y, z, yaw) as (4,) or "
+                                 "(N, 4), a dict with 'waypoints', or None");
+      r.segment.waypoints.push_back(in.current);
+      const double* d = a.data();
+      for (py::ssize_t i = 0; i < a.size() / 4; ++i) {
+        const Eigen::Vector3d p(d[4 * i], d[4 * i + 1], d[4 * i + 2]);
+        if (!p.allFinite() || !std::isfinite(d[4 * i + 3]))
+          throw std::runtime_error("python planner '" + name_ + "': viewpoint " +
+                                   std::to_string(i) + " is not finite");
+        r.segment.waypoints.push_back({p, d[4 * i + 3]});
+      }
+      r.status = ooe::planners::PlanStatus::kOk;
+      return r;
+    } catch (py::error_already_set& e) {
+      throw std::runtime_error("python planner '" + name_ + "' raised:\n" + pythonTraceback(e));
+    }
+  }
+
+ private:
+  std::string name_;
+  PyObject* impl_;  // Owned (a reference), released with the GIL held.
+};
+
+// {"name": (default, comment[, min, max])} as a planner's parameter section.
+ooe::Params pythonParams(const py::dict& params) {
+  ooe::Params p;
+  for (auto [k, v] : params) {
+    const std::string name = py::str(k);
+    py::tuple t = py::tuple(py::reinterpret_borrow<py::object>(v));
+    if (t.size() < 2 || t.size() > 4)
+      throw ooe::InputError("params." + name + ": expected (default, comment[, min, max])");
+    const std::string comment = py::str(t[1]);
+    py::handle def = t[0];
+    try {
+      if (py::isinstance<py::bool_>(def)) {
+        p.addBool(name, def.cast<bool>(), comment);
+      } else if (py::isinstance<py::int_>(def)) {
+        p.addInt(name, def.cast<int>(), comment,
+                 t.size() > 2 ? t[2].cast<int>() : std::numeric_limits<int>::min(),
+                 t.size() > 3 ? t[3].cast<int>() : std::numeric_limits<int>::max());
+      } else if (py::isinstance<py::float_>(def)) {
+        p.addDouble(name, def.cast<double>(), comment,
+                    t.size() > 2 ? t[2].cast<double>() : -std::numeric_limits<double>::max(),
+                    t.size() > 3 ? t[3].cast<double>() : std::numeric_limits<double>::max());
+      } else if (py::isinstance<py::str>(def)) {
+        p.addString(name, def.cast<std::string>(), comment);
+      } else {
+        throw ooe::InputError("params." + name + ": the default must be a bool, int, float or str");
+      }
+    } catch (const std::invalid_argument& e) {
+      throw ooe::InputError("params." + name + ": " + e.what());
+    }
+  }
+  return p;
+}
+
+// What a Python planner's factory gets.
+py::dict plannerContext(const ooe::planners::PlannerContext& c, const std::string& name) {
+  py::dict d;
+  d["name"] = name;
+  d["seed"] = c.seed;
+  d["bounds_min"] = std::vector<double>{c.bounds_W.min.x(), c.bounds_W.min.y(), c.bounds_W.min.z()};
+  d["bounds_max"] = std::vector<double>{c.bounds_W.max.x(), c.bounds_W.max.y(), c.bounds_W.max.z()};
+  std::vector<std::vector<double>> polygon;
+  for (const auto& v : c.bounds_polygon_W) polygon.push_back({v.x(), v.y()});
+  d["bounds_polygon"] = polygon;
+  d["start"] = std::vector<double>{c.start_W.x(), c.start_W.y(), c.start_W.z()};
+  d["ceiling_m"] = c.config.ceiling_m;
+  d["floor_m"] = c.config.floor_m;
+  d["camera_range_m"] = c.config.camera_range_m;
+  d["collision_radius_m"] = c.config.collision_radius_m;
+  d["v_max_m_s"] = c.config.v_max_m_s;
+  py::dict params;
+  if (c.config.params.count(name) != 0) {
+    const ooe::Params& p = c.config.params.at(name);
+    ParamsToDict v{&params};
+    const_cast<ooe::Params&>(p).visit(v);
+  }
+  d["params"] = params;
+  return d;
+}
 
 // The trial's own planner's step, to be given back to Env.step (the same flight as `ooe run`).
 struct PlannedStep {
@@ -433,6 +588,40 @@ PYBIND11_MODULE(_ooe, m) {
   });
 
   m.def("planner_names", &ooe::planners::plannerNames, "The registered planners.");
+
+  m.def("_load_python", &ooe::runner::loadPythonFile, py::arg("path"));
+
+  // A sweep's `python:` files run in this interpreter (ooe._run_python).
+  ooe::runner::setPythonLoader([](const std::string& path) {
+    py::gil_scoped_acquire gil;
+    try {
+      py::module_::import("ooe").attr("_run_python")(path);
+    } catch (py::error_already_set& e) {
+      throw ooe::InputError("python: " + path + " raised:\n" + pythonTraceback(e));
+    }
+  });
+
+  m.def(
+      "_register_planner",
+      [](const std::string& name, py::object factory, const py::dict& params) {
+        // Kept for the process's life: the registry outlives the interpreter's objects.
+        PyObject* f = factory.release().ptr();
+        ooe::planners::registerPlanner(
+            name,
+            [name,
+             f](const ooe::planners::PlannerContext& c) -> std::unique_ptr<ooe::planners::Planner> {
+              py::gil_scoped_acquire gil;
+              try {
+                py::object impl = py::reinterpret_borrow<py::object>(f)(plannerContext(c, name));
+                return std::make_unique<PythonPlanner>(name, impl);
+              } catch (py::error_already_set& e) {
+                throw std::runtime_error("python planner '" + name + "': its factory raised:\n" +
+                                         pythonTraceback(e));
+              }
+            },
+            {}, pythonParams(params));
+      },
+      py::arg("name"), py::arg("factory"), py::arg("params"));
 
   m.def(
       "_scenario_yaml",

@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -95,6 +96,51 @@ int loadPluginArguments(int argc, char** argv, int first) {
   }
   argv[out] = nullptr;
   return out;
+}
+
+namespace {
+
+struct PythonFiles {
+  std::mutex mutex;
+  PythonLoader loader;
+  std::vector<std::string> loaded;
+};
+
+PythonFiles& pythonFiles() {
+  static PythonFiles p;
+  return p;
+}
+
+}  // namespace
+
+void setPythonLoader(PythonLoader loader) {
+  PythonFiles& p = pythonFiles();
+  std::lock_guard<std::mutex> lock(p.mutex);
+  p.loader = std::move(loader);
+}
+
+void loadPythonFile(const std::string& path) {
+  PythonFiles& p = pythonFiles();
+  PythonLoader loader;
+  {
+    std::lock_guard<std::mutex> lock(p.mutex);
+    if (std::find(p.loaded.begin(), p.loaded.end(), path) != p.loaded.end()) return;
+    loader = p.loader;
+  }
+  if (!loader) {
+    throw InputError("python: " + path +
+                     ": Python planners run in ooe's Python package: python3 -m ooe sweep ... "
+                     "(or ooe.sweep() from Python; docs/python.md)");
+  }
+  loader(path);
+  std::lock_guard<std::mutex> lock(p.mutex);
+  p.loaded.push_back(path);
+}
+
+std::vector<std::string> loadedPythonFiles() {
+  PythonFiles& p = pythonFiles();
+  std::lock_guard<std::mutex> lock(p.mutex);
+  return p.loaded;
 }
 
 }  // namespace ooe::runner

@@ -15,6 +15,7 @@
 // sweep file's `plugins: [lib.so]`, before any scenario is read; sweep workers are forked from
 // the loading process and have it too. docs/adding-a-planner.md walks through one.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -48,5 +49,15 @@ std::vector<LoadedPlugin> loadedPlugins();
 // in order and returns the new argc. Throws InputError as loadPlugin() does, or for a --plugin
 // without a path.
 int loadPluginArguments(int argc, char** argv, int first);
+
+// A sweep's `python:` files (Python that registers planners) are loaded by ooe's Python package,
+// which sets the loader (ooe.sweep, ooe.run_trial); without one, a sweep listing Python files is
+// an InputError saying how to run it. A file already loaded is not loaded again.
+using PythonLoader = std::function<void(const std::string& path)>;
+void setPythonLoader(PythonLoader loader);
+// Throws InputError without a loader; what the loader throws, as it is.
+void loadPythonFile(const std::string& path);
+// The Python files loaded so far (absolute paths), in loading order.
+std::vector<std::string> loadedPythonFiles();
 
 }  // namespace ooe::runner

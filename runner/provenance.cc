@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <ctime>
 #include <fstream>
 
@@ -9,6 +11,28 @@
 #include "ooe_version.h"
 
 namespace ooe::runner {
+
+namespace {
+
+// FNV-1a (64 bit) of a file's bytes, as 16 hex digits ("" when it cannot be read): which version of
+// a Python file ran, without a cryptographic hash's dependency.
+std::string fileHash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";
+  uint64_t h = 1469598103934665603ULL;
+  char buf[4096];
+  while (in.read(buf, sizeof(buf)) || in.gcount() > 0) {
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      h ^= static_cast<unsigned char>(buf[i]);
+      h *= 1099511628211ULL;
+    }
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+}  // namespace
 
 nlohmann::ordered_json provenanceJson(const Provenance& p) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
@@ -24,6 +48,13 @@ nlohmann::ordered_json provenanceJson(const Provenance& p) {
     for (const LoadedPlugin& l : loaded)
       arr.push_back({{"path", l.path}, {"version", l.version}, {"git_hash", l.git_hash}});
     j["plugins"] = arr;
+  }
+  // Python files that registered planners (a sweep's `python:`), with their contents' hash.
+  const std::vector<std::string> python = loadedPythonFiles();
+  if (!python.empty()) {
+    nlohmann::ordered_json arr = nlohmann::ordered_json::array();
+    for (const std::string& f : python) arr.push_back({{"path", f}, {"fnv1a64", fileHash(f)}});
+    j["python"] = arr;
   }
   return j;
 }

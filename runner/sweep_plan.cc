@@ -31,6 +31,7 @@ void addScenario(LoadedSweep* out, const scenarios::Scenario& sc, const std::str
 LoadedSweep loadSweepPlan(const std::string& sweep_path, const std::vector<std::string>& sets) {
   // Its plugins first: they add planner names and scenario sections that the rest may use.
   for (const std::string& plugin : scenarios::sweepPlugins(sweep_path)) loadPlugin(plugin);
+  for (const std::string& file : scenarios::sweepPython(sweep_path)) loadPythonFile(file);
   scenarios::SweepSpec spec = scenarios::loadSweep(sweep_path);
   scenarios::addSetOverrides(sets, "--set", &spec);
   for (const auto& p : spec.planners) planners::checkPlannerName(p, sweep_path + ": planners");

@@ -256,17 +256,18 @@ std::vector<Variant> readVariants(const YAML::Node& variants, int line, ErrorSin
   return out;
 }
 
-// `plugins:`, a list of shared libraries (relative to the sweep file), as absolute paths.
-std::vector<std::string> readPlugins(const YAML::Node& root, const std::string& base,
-                                     ErrorSink* sink) {
+// `key:` (`plugins:` shared libraries, `python:` Python files), a list of files relative to the
+// sweep file, as absolute paths.
+std::vector<std::string> readFiles(const YAML::Node& root, const char* key, const char* what,
+                                   const std::string& base, ErrorSink* sink) {
   std::vector<std::string> out;
   const YAML::Node& croot = root;
-  if (!croot["plugins"].IsDefined()) return out;
-  const int line = yamlio::lineOfKey(root, "plugins");
+  if (!croot[key].IsDefined()) return out;
+  const int line = yamlio::lineOfKey(root, key);
   std::vector<std::string> files;
   std::string err;
-  if (!yamlio::parseScalar(croot["plugins"], &files, &err)) {
-    sink->add(line, "plugins", err + " (a list of shared library files)");
+  if (!yamlio::parseScalar(croot[key], &files, &err)) {
+    sink->add(line, key, err + " (a list of " + what + " files)");
     return out;
   }
   std::error_code ec;
@@ -274,7 +275,8 @@ std::vector<std::string> readPlugins(const YAML::Node& root, const std::string& 
     fs::path p(f);
     if (p.is_relative()) p = fs::path(base) / p;
     const std::string abs = p.lexically_normal().string();
-    if (!fs::is_regular_file(abs, ec)) sink->add(line, "plugins", "plugin file not found: " + abs);
+    if (!fs::is_regular_file(abs, ec))
+      sink->add(line, key, std::string(what) + " file not found: " + abs);
     out.push_back(abs);
   }
   return out;
@@ -300,9 +302,19 @@ std::vector<std::string> sweepPlugins(const std::string& path) {
   ErrorSink sink{path, {}};
   std::error_code ec;
   const std::vector<std::string> plugins =
-      readPlugins(root, fs::absolute(path, ec).parent_path().string(), &sink);
+      readFiles(root, "plugins", "plugin", fs::absolute(path, ec).parent_path().string(), &sink);
   if (!sink.errors.empty()) throw InputError(sink.joined());
   return plugins;
+}
+
+std::vector<std::string> sweepPython(const std::string& path) {
+  const YAML::Node root = loadSweepYaml(path);
+  ErrorSink sink{path, {}};
+  std::error_code ec;
+  const std::vector<std::string> files =
+      readFiles(root, "python", "Python", fs::absolute(path, ec).parent_path().string(), &sink);
+  if (!sink.errors.empty()) throw InputError(sink.joined());
+  return files;
 }
 
 SweepSpec loadSweep(const std::string& path) {
@@ -313,16 +325,18 @@ SweepSpec loadSweep(const std::string& path) {
   SweepSpec sweep;
   sweep.source_path = path;
   const std::string base = fs::absolute(path, ec).parent_path().string();
-  const std::set<std::string> known = {"scenarios",       "planners",  "seeds",    "grid",
-                                       "mission_minutes", "overrides", "variants", "plugins"};
+  const std::set<std::string> known = {"scenarios", "planners",        "seeds",
+                                       "grid",      "mission_minutes", "overrides",
+                                       "variants",  "plugins",         "python"};
   for (auto it = root.begin(); it != root.end(); ++it) {
     if (!known.count(it->first.Scalar())) {
       sink.add(it->first.Mark().line, it->first.Scalar(),
                "unknown key (known: scenarios, planners, seeds, mission_minutes, overrides, grid, "
-               "variants, plugins)");
+               "variants, plugins, python)");
     }
   }
-  sweep.plugins = readPlugins(root, base, &sink);
+  sweep.plugins = readFiles(root, "plugins", "plugin", base, &sink);
+  sweep.python = readFiles(root, "python", "Python", base, &sink);
   const YAML::Node& croot = root;
   // scenarios
   std::vector<std::string> scenarios;

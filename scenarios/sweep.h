@@ -12,6 +12,7 @@
 //   variants:                           # optional: named override sets
 //     slow: {vehicle: {v_max_m_s: 0.5}}
 //   plugins: [build/libmy_planner.so]   # optional: loaded before the rest is read
+//   python: [my_planner.py]             # optional: Python files registering planners (ooe.sweep)
 // Each grid point and each variant is a variant of the sweep: a dimension of its results (a folder
 // level under trials/, a column of summary.csv). A grid point is named by its values
 // ("object_gain_factor=0+max_distance_m=4", a key's last part unless two keys share it); with both
@@ -42,6 +43,9 @@ struct SweepSpec {
   std::string overrides_yaml;        // The `overrides:` node as YAML text ("" if none).
   std::vector<Variant> variants;     // Grid points x named variants, in file order; empty: none.
   std::vector<std::string> plugins;  // `plugins:` as absolute paths (runner/plugin.h loads them).
+  // `python:` as absolute paths: Python files registering planners (ooe's Python package loads
+  // them; runner/plugin.h).
+  std::vector<std::string> python;
 };
 
 struct TrialSpec {
@@ -59,6 +63,8 @@ struct TrialSpec {
 // Throws InputError "FILE:LINE: KEY: message". Planner names and scenario sections are checked
 // against what is registered: load the sweep's plugins (sweepPlugins) first.
 SweepSpec loadSweep(const std::string& path);
+// The sweep file's `python:` alone, as absolute paths (each must exist). Throws InputError.
+std::vector<std::string> sweepPython(const std::string& path);
 // The sweep file's `plugins:` alone, as absolute paths (each must exist). Throws InputError.
 std::vector<std::string> sweepPlugins(const std::string& path);
 // Adds command-line overrides "key.path=value" (value in YAML: 0.5, [4, 6], mesh) to the sweep's

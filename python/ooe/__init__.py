@@ -98,3 +98,42 @@ def load_map(path):
 
 
 from .env import Env, register_gymnasium  # noqa: E402,F401  (env.py imports _overrides from here)
+
+
+def register_planner(name, factory, params=None):
+    """Registers a planner written in Python under ``name``, beside the built-ins: trials, sweeps
+    (their forked workers included) and ``Env(planner=name)`` can then run it.
+
+    ``factory(context)`` builds one planner per trial; ``context`` is a dict: name, seed (derived
+    from the trial's master seed: seed your generators with it), bounds_min, bounds_max,
+    bounds_polygon, start, ceiling_m, floor_m, camera_range_m, collision_radius_m, v_max_m_s and
+    params (this planner's section, ``planner.<name>:`` of the scenario). The planner's
+    ``plan(step)`` gets a dict (pose: x, y, z, yaw; time_s; map: an ``ooe.Map`` of the trial's
+    map) and returns viewpoints to fly, (4,) or (N, 4), or ``{"waypoints": ..., "action": "..."}``
+    (the action is recorded in planner_steps.csv), or None when nothing is left (the trial ends
+    exhausted). An exception fails the trial with its traceback in trial.json's message.
+
+    ``params``: {"key": (default, comment[, min, max])}; the default's type (bool, int, float,
+    str) is the key's. Scenario files, grids and ``--set`` reach them as ``planner.<name>.key``.
+    """
+    if not callable(factory):
+        raise TypeError("register_planner: factory must be callable (a class or a function)")
+    _ooe._register_planner(str(name), factory, dict(params or {}))
+
+
+def load_python(path):
+    """Runs a Python file that registers planners, once per process (as a sweep file's
+    ``python:`` entries are); trial.json's provenance lists it with its contents' hash."""
+    path = _os.path.abspath(_os.fspath(path))
+    if not _os.path.isfile(path):
+        raise InputError(f"{path}: no such Python file")
+    _ooe._load_python(path)
+
+
+def _run_python(path):
+    import runpy
+
+    runpy.run_path(path, run_name="__ooe_python__")
+
+
+__all__ += ["register_planner", "load_python"]
