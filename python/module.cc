@@ -656,7 +656,7 @@ PYBIND11_MODULE(_ooe, m) {
   m.def(
       "_sweep",
       [](const std::string& path, const std::string& out, int jobs, bool resume, bool retry_failed,
-         bool progress, const std::map<std::string, std::string>& set) {
+         bool progress, const std::map<std::string, std::string>& set, const std::string& shard) {
         ooe::runner::SweepOptions opt;
         opt.out_dir = out;
         opt.jobs = jobs > 0 ? jobs : ooe::runner::defaultJobs();
@@ -664,6 +664,12 @@ PYBIND11_MODULE(_ooe, m) {
         opt.retry_failed = retry_failed;
         if (retry_failed && !resume) throw ooe::InputError("retry_failed: needs resume");
         opt.progress = progress ? 1 : 0;
+        if (shard == "auto") {
+          opt.shard = ooe::runner::shardFromSlurm(
+              [](const char* name) { return static_cast<const char*>(std::getenv(name)); });
+        } else if (!shard.empty()) {
+          opt.shard = ooe::runner::parseShard(shard, "shard");
+        }
         if (resume) ooe::runner::loadManifestPlugins(out);
         const ooe::runner::LoadedSweep loaded = ooe::runner::loadSweepPlan(path, overrides(set));
         ooe::runner::SweepReport rep;
@@ -683,7 +689,7 @@ PYBIND11_MODULE(_ooe, m) {
         return d;
       },
       py::arg("path"), py::arg("out"), py::arg("jobs"), py::arg("resume"), py::arg("retry_failed"),
-      py::arg("progress"), py::arg("set"));
+      py::arg("progress"), py::arg("set"), py::arg("shard"));
 
   m.def(
       "_analyze",

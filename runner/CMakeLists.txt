@@ -22,6 +22,13 @@ add_dependencies(ooe_runner ooe_version_header)
 # The `ooe` command: one file per subcommand under cli/, each registering itself.
 file(GLOB OOE_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_*.cc)
 add_executable(ooe cli/main.cc ${OOE_COMMAND_SOURCES})
+# `ooe sweep` hands a sweep with Python planners to this interpreter (python3 -m ooe sweep).
+if(NOT Python_EXECUTABLE)
+  set(_ooe_python /usr/bin/python3)
+else()
+  set(_ooe_python ${Python_EXECUTABLE})
+endif()
+target_compile_definitions(ooe PRIVATE OOE_PYTHON_EXECUTABLE="${_ooe_python}")
 # Plugins (plugin.h) find ooe's symbols in this executable: every ooe library is linked whole (a
 # plugin may call what ooe itself never does) and the executable exports its symbols.
 set(_ooe_whole)

@@ -72,13 +72,15 @@ def run_trial(scenario, planner, seed=1, out="results/run", minutes=None, set=No
     return result
 
 
-def sweep(path, out, jobs=None, resume=False, retry_failed=False, progress=False, set=None):
+def sweep(path, out, jobs=None, resume=False, retry_failed=False, progress=False, set=None,
+          shard=None):
     """A sweep file's trials in parallel worker processes, as ``ooe sweep`` (same folders and
-    files). Returns counts: trials, ran, skipped, failed, by_status, wall_s, out."""
+    files; its ``python:`` files loaded first). ``shard``: "I/N" or "auto" (Slurm), as
+    ``--shard``. Returns counts: trials, ran, skipped, failed, by_status, wall_s, out."""
     if jobs is not None and int(jobs) < 1:
         raise InputError("jobs: must be >= 1")
     return _ooe._sweep(_os.fspath(path), _os.fspath(out), int(jobs or 0), bool(resume),
-                       bool(retry_failed), bool(progress), _overrides(set))
+                       bool(retry_failed), bool(progress), _overrides(set), shard or "")
 
 
 def analyze(results, from_checkpoints=True, precision_radius_m=None):

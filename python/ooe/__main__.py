@@ -1,6 +1,8 @@
-"""python3 -m ooe: the commands that can run Python planners (a sweep file's ``python:``).
+"""python3 -m ooe: the commands that can run Python planners (a sweep file's ``python:``;
+``ooe sweep`` hands such a sweep over to ``python3 -m ooe sweep`` with its options).
 
-    python3 -m ooe sweep SWEEP.yaml --out DIR [--jobs N] [--resume [--retry-failed]] [--set K=V]
+    python3 -m ooe sweep SWEEP.yaml --out DIR [--jobs N] [--resume [--retry-failed]]
+            [--shard I/N | auto] [--progress | --quiet] [--set K=V]
     python3 -m ooe run SCENARIO.yaml --planner NAME [--seed S] [--minutes M] [--out DIR]
             [--python FILE.py ...] [--set K=V]
     python3 -m ooe analyze DIR
@@ -34,6 +36,8 @@ def main(argv=None):
     s.add_argument("--jobs", type=int)
     s.add_argument("--resume", action="store_true")
     s.add_argument("--retry-failed", action="store_true")
+    s.add_argument("--shard")
+    s.add_argument("--progress", action="store_true")
     s.add_argument("--quiet", action="store_true")
     s.add_argument("--set", action="append", metavar="KEY=VALUE")
     r = sub.add_parser("run", help="run one trial")
@@ -50,10 +54,15 @@ def main(argv=None):
     args = p.parse_args(argv)
     try:
         if args.command == "sweep":
+            if args.progress and args.quiet:
+                raise ooe.InputError("--progress and --quiet: choose one")
             rep = ooe.sweep(args.sweep, args.out, jobs=args.jobs, resume=args.resume,
                             retry_failed=args.retry_failed, progress=not args.quiet,
-                            set=_sets(args.set))
+                            set=_sets(args.set), shard=args.shard)
             statuses = ", ".join(f"{n} {k}" for k, n in sorted(rep["by_status"].items()))
+            if rep["failed"]:
+                print(f"python3 -m ooe sweep: {rep['failed']} trial(s) failed; see their "
+                      "trial.json message", file=sys.stderr)
             print(f"sweep {args.sweep}: {rep['trials']} trials, ran {rep['ran']}"
                   f"{' (' + statuses + ')' if statuses else ''}, skipped {rep['skipped']} "
                   f"complete, {rep['wall_s']:.1f} s; results in {args.out}")

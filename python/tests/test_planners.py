@@ -93,10 +93,25 @@ def test_the_env_runs_a_python_planner():
     assert step.action == "rotate" and len(step.waypoints) == 2
 
 
-def test_the_ooe_command_says_where_python_planners_run(swept, tmp_path):
+def test_ooe_sweep_hands_python_planners_to_python(swept, tmp_path):
     sweep, _, _ = swept
-    r = subprocess.run([str(BUILD / "ooe"), "sweep", str(sweep), "--out", str(tmp_path / "c")],
-                       capture_output=True, text=True)
+    one = tmp_path / "one.yaml"
+    one.write_text(f"scenarios: [{SMALL_MAZE}]\nplanners: [py_frontier]\npython: [{FRONTIER}]\n"
+                   "seeds: {from: 1, count: 1}\nmission_minutes: 0.5\n")
+    r = subprocess.run([str(BUILD / "ooe"), "sweep", str(one), "--out", str(tmp_path / "c"),
+                        "--quiet"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "ran 1" in r.stdout
+    assert trial(tmp_path / "c", "py_frontier", 1)["provenance"]["python"][0]["path"] == \
+        str(FRONTIER)
+    # Without the package beside it (a copy of the binary elsewhere): refused, saying where.
+    lone = tmp_path / "bin" / "ooe"
+    lone.parent.mkdir()
+    lone.write_bytes((BUILD / "ooe").read_bytes())
+    lone.chmod(0o755)
+    env = {k: v for k, v in os.environ.items() if k not in ("OOE_PYTHONPATH",)}
+    r = subprocess.run([str(lone), "sweep", str(one), "--out", str(tmp_path / "d")],
+                       capture_output=True, text=True, env=env)
     assert r.returncode == 2
     assert "python3 -m ooe sweep" in r.stderr
 

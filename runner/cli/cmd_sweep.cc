@@ -1,16 +1,56 @@
 // `ooe sweep SWEEP.yaml --out DIR --jobs N [--resume] [--shard I/N]`: a grid of trials.
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "ooe/common/status.h"
 #include "ooe/runner/cli/args.h"
 #include "ooe/runner/sweep.h"
 #include "ooe/runner/sweep_plan.h"
+#include "ooe/scenarios/sweep.h"
 
 namespace {
+
+// A sweep with `python:` files runs in ooe's Python package (python3 -m ooe sweep, the same
+// options): the folder holding the package `ooe` beside this executable (the build tree's
+// python/, an install's lib/python3/dist-packages), or OOE_PYTHONPATH. Returns only when none is
+// found (then the sweep is refused) or exec fails.
+void handOverToPython(int argc, char** argv) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  std::vector<fs::path> candidates;
+  if (const char* env = std::getenv("OOE_PYTHONPATH"); env != nullptr && *env != '\0')
+    candidates.emplace_back(env);
+  if (!ec) {
+    candidates.push_back(exe.parent_path() / "python");
+    candidates.push_back(exe.parent_path().parent_path() / "lib" / "python3" / "dist-packages");
+  }
+  for (const fs::path& dir : candidates) {
+    if (!fs::is_regular_file(dir / "ooe" / "__main__.py", ec)) continue;
+    std::string path = dir.string();
+    if (const char* old = std::getenv("PYTHONPATH"); old != nullptr && *old != '\0')
+      path += std::string(":") + old;
+    setenv("PYTHONPATH", path.c_str(), 1);
+    std::vector<char*> args;
+    std::string python = OOE_PYTHON_EXECUTABLE, dash_m = "-m", ooe = "ooe";
+    args.push_back(python.data());
+    args.push_back(dash_m.data());
+    args.push_back(ooe.data());
+    for (int i = 0; i < argc; ++i) args.push_back(argv[i]);  // argv[0] is "sweep".
+    args.push_back(nullptr);
+    std::fflush(stdout);
+    execv(python.c_str(), args.data());
+    std::fprintf(stderr, "ooe sweep: could not run %s: %s\n", python.c_str(), std::strerror(errno));
+    return;
+  }
+}
 
 constexpr const char* kUsage =
     "usage: ooe sweep SWEEP.yaml --out DIR [--jobs N] [--resume [--retry-failed]] [--shard I/N]\n"
@@ -72,6 +112,7 @@ int runSweepCommand(int argc, char** argv) {
   }
   opt.progress = args.has("progress") ? 1 : args.has("quiet") ? 0 : -1;
 
+  if (!ooe::scenarios::sweepPython(sweep_path).empty()) handOverToPython(argc, argv);
   if (opt.resume) ooe::runner::loadManifestPlugins(opt.out_dir);
   const ooe::runner::LoadedSweep loaded =
       ooe::runner::loadSweepPlan(sweep_path, args.getAll("set"));
