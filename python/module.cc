@@ -91,36 +91,21 @@ class Map {
   double voxelSize() const { return map_->voxelSize(); }
 
   py::array_t<double> distance(py::handle p) const {
-    const auto a = points(p);
     if (sync_) sync_();
-    py::array_t<double> out(a.shape(0));
-    auto r = a.unchecked<2>();
-    auto o = out.mutable_unchecked<1>();
-    for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+    return atPoints<double>(p, [this](const Eigen::Vector3d& x) {
       double d = 0;
-      o(i) = map_->distance(Eigen::Vector3d(r(i, 0), r(i, 1), r(i, 2)), &d) ? d : std::nan("");
-    }
-    return out;
+      return map_->distance(x, &d) ? d : std::nan("");
+    });
   }
 
   py::array_t<uint8_t> occupancy(py::handle p) const {
-    const auto a = points(p);
-    py::array_t<uint8_t> out(a.shape(0));
-    auto r = a.unchecked<2>();
-    auto o = out.mutable_unchecked<1>();
-    for (py::ssize_t i = 0; i < a.shape(0); ++i)
-      o(i) = static_cast<uint8_t>(map_->voxelClass(Eigen::Vector3d(r(i, 0), r(i, 1), r(i, 2))));
-    return out;
+    return atPoints<uint8_t>(
+        p, [this](const Eigen::Vector3d& x) { return static_cast<uint8_t>(map_->voxelClass(x)); });
   }
 
   py::array_t<int32_t> labels(py::handle p) const {
-    const auto a = points(p);
-    py::array_t<int32_t> out(a.shape(0));
-    auto r = a.unchecked<2>();
-    auto o = out.mutable_unchecked<1>();
-    for (py::ssize_t i = 0; i < a.shape(0); ++i)
-      o(i) = map_->label(map_->indexOf(Eigen::Vector3d(r(i, 0), r(i, 1), r(i, 2))));
-    return out;
+    return atPoints<int32_t>(
+        p, [this](const Eigen::Vector3d& x) { return map_->label(map_->indexOf(x)); });
   }
 
   py::dict labelledVoxels() const {
@@ -178,6 +163,18 @@ class Map {
   py::array_t<double> occupiedVoxels() const { return rows(map_->occupiedVoxelCenters()); }
 
  private:
+  // f at each of (N, 3) points, as an (N,) array.
+  template <class T, class F>
+  static py::array_t<T> atPoints(py::handle p, F f) {
+    const auto a = points(p);
+    py::array_t<T> out(a.shape(0));
+    auto r = a.template unchecked<2>();
+    auto o = out.template mutable_unchecked<1>();
+    for (py::ssize_t i = 0; i < a.shape(0); ++i)
+      o(i) = f(Eigen::Vector3d(r(i, 0), r(i, 1), r(i, 2)));
+    return out;
+  }
+
   static py::array_t<double> rows(const std::vector<Eigen::Vector3d>& p) {
     py::array_t<double> out({static_cast<py::ssize_t>(p.size()), py::ssize_t{3}});
     auto o = out.mutable_unchecked<2>();

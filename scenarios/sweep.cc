@@ -297,24 +297,27 @@ YAML::Node loadSweepYaml(const std::string& path) {
 
 }  // namespace
 
-std::vector<std::string> sweepPlugins(const std::string& path) {
-  const YAML::Node root = loadSweepYaml(path);
-  ErrorSink sink{path, {}};
-  std::error_code ec;
-  const std::vector<std::string> plugins =
-      readFiles(root, "plugins", "plugin", fs::absolute(path, ec).parent_path().string(), &sink);
-  if (!sink.errors.empty()) throw InputError(sink.joined());
-  return plugins;
-}
+namespace {
 
-std::vector<std::string> sweepPython(const std::string& path) {
+// One list of files of a sweep file alone (readFiles), as absolute paths.
+std::vector<std::string> sweepFiles(const std::string& path, const char* key, const char* what) {
   const YAML::Node root = loadSweepYaml(path);
   ErrorSink sink{path, {}};
   std::error_code ec;
   const std::vector<std::string> files =
-      readFiles(root, "python", "Python", fs::absolute(path, ec).parent_path().string(), &sink);
+      readFiles(root, key, what, fs::absolute(path, ec).parent_path().string(), &sink);
   if (!sink.errors.empty()) throw InputError(sink.joined());
   return files;
+}
+
+}  // namespace
+
+std::vector<std::string> sweepPlugins(const std::string& path) {
+  return sweepFiles(path, "plugins", "plugin");
+}
+
+std::vector<std::string> sweepPython(const std::string& path) {
+  return sweepFiles(path, "python", "Python");
 }
 
 SweepSpec loadSweep(const std::string& path) {
