@@ -631,6 +631,22 @@ PYBIND11_MODULE(_ooe, m) {
       py::arg("path"), py::arg("set"));
 
   m.def(
+      "_scenario_json",
+      [](const std::string& path, const std::map<std::string, std::string>& set) {
+        const ooe::scenarios::Scenario sc =
+            set.empty()
+                ? ooe::scenarios::loadScenario(path)
+                : ooe::runner::singleTrialPlan(path, "ours", 1, std::nullopt, overrides(set))
+                      .scenarios.begin()
+                      ->second;
+        const ooe::scenarios::LoadedWorld world = ooe::scenarios::loadWorld(sc);
+        ooe::runner::Json j = ooe::runner::trialSkeleton(sc, &world);
+        for (const char* k : {"found", "found_checkpoints", "first_detections"}) j.erase(k);
+        return j.dump();
+      },
+      py::arg("path"), py::arg("set"));
+
+  m.def(
       "_run_trial",
       [](const std::string& path, const std::string& planner, uint64_t seed, const std::string& out,
          std::optional<double> minutes, const std::map<std::string, std::string>& set) {

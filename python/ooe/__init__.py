@@ -20,6 +20,7 @@ __all__ = [
     "__version__",
     "git_hash",
     "planner_names",
+    "load_scenario",
     "scenario_yaml",
     "run_trial",
     "sweep",
@@ -47,6 +48,14 @@ def _overrides(set):
             text = str(value)
         out[str(key)] = text
     return out
+
+
+def load_scenario(path, set=None):
+    """The scenario file at ``path`` read and validated, as trial.json describes a scenario: a
+    dict of scenario (its name), scenario_path, mission_s, found_min_voxels, objects (id, class,
+    class_id, ground-truth box), world (triangles, extent) and config (every section resolved,
+    defaults filled in). ``set`` overrides keys as ``--set`` does."""
+    return _json.loads(_ooe._scenario_json(_os.fspath(path), _overrides(set)))
 
 
 def scenario_yaml(path, set=None):

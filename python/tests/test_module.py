@@ -41,6 +41,19 @@ def test_a_bad_key_raises_input_error_naming_file_line_and_key(tmp_path):
         ooe.scenario_yaml(tmp_path / "missing.yaml")
 
 
+def test_load_scenario_gives_the_resolved_scenario_as_a_dict():
+    sc = ooe.load_scenario(SMALL_MAZE, set={"planner.ours.object_gain_factor": 5})
+    assert sc["scenario"] == "small_maze"
+    assert sc["config"]["planner"]["ours"]["object_gain_factor"] == 5
+    assert [o["class"] for o in sc["objects"]] == ["person", "person"]
+    # The paper's ground-truth box: 1.0 x 1.0 x 2.0 m.
+    box = np.array(sc["objects"][0]["gt_box_max"]) - np.array(sc["objects"][0]["gt_box_min"])
+    assert box == pytest.approx([1.0, 1.0, 2.0])
+    assert sc["world"]["triangles"] > 0
+    with pytest.raises(ooe.InputError):
+        ooe.load_scenario(SMALL_MAZE, set={"vehicle.v_max_m_s": -1})
+
+
 def test_overrides_reach_the_resolved_scenario():
     text = ooe.scenario_yaml(SMALL_MAZE, set={"planner.ours.object_gain_factor": 7,
                                               "vehicle.brake_on_blocked_path": True})
