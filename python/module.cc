@@ -98,6 +98,19 @@ class Map {
     });
   }
 
+  // TSDF distance [m] and weight at each point's voxel; NaN and 0 where unobserved.
+  py::tuple tsdf(py::handle p) const {
+    py::array_t<double> d = atPoints<double>(p, [this](const Eigen::Vector3d& x) {
+      double dist = 0, w = 0;
+      return map_->tsdf(map_->indexOf(x), &dist, &w) ? dist : std::nan("");
+    });
+    py::array_t<double> w = atPoints<double>(p, [this](const Eigen::Vector3d& x) {
+      double dist = 0, weight = 0;
+      return map_->tsdf(map_->indexOf(x), &dist, &weight) ? weight : 0.0;
+    });
+    return py::make_tuple(d, w);
+  }
+
   py::array_t<uint8_t> occupancy(py::handle p) const {
     return atPoints<uint8_t>(
         p, [this](const Eigen::Vector3d& x) { return static_cast<uint8_t>(map_->voxelClass(x)); });
@@ -764,6 +777,8 @@ PYBIND11_MODULE(_ooe, m) {
       .def_property_readonly("voxel_size", &Map::voxelSize, "Voxel edge [m].")
       .def("distance", &Map::distance, py::arg("points"),
            "ESDF distance [m] at each of (N, 3) points; NaN where unobserved.")
+      .def("tsdf", &Map::tsdf, py::arg("points"),
+           "(distance [m], weight) of the TSDF at each point's voxel; NaN and 0 unobserved.")
       .def("occupancy", &Map::occupancy, py::arg("points"),
            "Voxel class at each point: 0 unknown, 1 free, 2 occupied (uint8).")
       .def("labels", &Map::labels, py::arg("points"),

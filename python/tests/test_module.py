@@ -98,6 +98,9 @@ def test_a_checkpoint_map_answers_many_points_at_once(trial):
     # The ESDF is zero on occupied voxels' centres (within one voxel of the surface).
     d = m.distance(occupied[:200])
     assert np.all(np.isfinite(d)) and np.all(d <= m.voxel_size + 1e-9)
+    # The TSDF is within a truncation distance of zero at occupied voxels, observed there.
+    tsdf, weight = m.tsdf(occupied[:200])
+    assert np.all(weight > 0) and np.all(np.abs(tsdf) <= 3 * m.voxel_size + 1e-9)
     frontier = m.frontier_voxels()
     assert len(frontier) > 0 and np.all(m.occupancy(frontier) == 0)
     # The start (cell (0, 0) at 1.2 m) was seen free, away from the walls.
@@ -112,6 +115,7 @@ def test_a_checkpoint_map_answers_many_points_at_once(trial):
     # Out of the map: unknown, no distance; bad shapes are errors.
     far = np.array([[1e3, 1e3, 1e3]])
     assert m.occupancy(far)[0] == 0 and np.isnan(m.distance(far)[0])
+    assert np.isnan(m.tsdf(far)[0][0]) and m.tsdf(far)[1][0] == 0
     with pytest.raises(ValueError):
         m.distance(np.zeros((4, 2)))
     with pytest.raises(ooe.InputError):
