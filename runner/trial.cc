@@ -742,6 +742,12 @@ const TrialResult& TrialEpisode::finish() {
   State& s = *s_;
   TrialResult& r = s.r;
   if (s.finished) return r;
+  if (!s.ended && r.message.empty()) {
+    // Closed by its caller before its end (ooe.Env.close): say so, with the time reached.
+    char buf[96];
+    std::snprintf(buf, sizeof(buf), "ended by its caller at t = %.3f s", s.t);
+    r.message = buf;
+  }
   s.finished = s.ended = true;
   // The end. Its state is always a checkpoint: an early end (or a mission off the checkpoint
   // grid) writes one last checkpoint at its time.

@@ -151,7 +151,8 @@ class TrialEpisode {
   // now; kExhausted ends the trial, kFailed hovers kPlanRetryWaitS).
   void submit(const planners::PlanResult& plan);
   // Ends the trial: the last checkpoint, the files (with out_dir), trial.json's Json. Once;
-  // later calls return the same result.
+  // later calls return the same result. Before the loop's own end: status as reached, message
+  // "ended by its caller at t = ...".
   const TrialResult& finish();
 
   bool ended() const;

@@ -119,3 +119,23 @@ def test_register_gymnasium_needs_gymnasium():
             ooe.register_gymnasium()
     else:
         assert ooe.register_gymnasium() == "ooe/Env-v0"
+
+
+def test_bad_input_and_an_early_close(tmp_path):
+    with pytest.raises(ooe.InputError):
+        ooe.Env(tmp_path / "missing.yaml")
+    with pytest.raises(ooe.InputError):
+        ooe.Env(SMALL_MAZE, planner="no_such_planner")
+    with pytest.raises(ooe.InputError) as e:
+        ooe.Env(SMALL_MAZE, vehicle__v_max_m_s=-1.0)
+    assert e.value.key == "vehicle.v_max_m_s"
+    env = ooe.Env(SMALL_MAZE, seed=1, minutes=0.5, out=tmp_path / "early")
+    with pytest.raises(RuntimeError):
+        env.step([1.25, 1.25, 1.2, 0.0])  # before reset()
+    env.reset()
+    env.step([1.25, 1.25, 1.2, 1.0])
+    env.close()  # Ends the episode where it is: its folder as ooe run writes one.
+    trial = __import__("json").loads((tmp_path / "early" / "trial.json").read_text())
+    assert trial["status"] == "completed" and 0 < trial["sim_time_s"] < 30
+    assert trial["message"].startswith("ended by its caller at t = ")
+    assert (tmp_path / "early" / "trajectory.csv").exists()
