@@ -74,6 +74,24 @@ py::array_t<double, py::array::c_style | py::array::forcecast> points(py::handle
 }
 
 // A map for queries: a checkpoint's (owned) or an episode's live map (kept alive by `owner`).
+// Viewpoints (x, y, z, yaw) from a (4,) or (N, 4) array-like, N >= 1, each finite; otherwise
+// py::value_error "<what>: ...".
+std::vector<ooe::planners::Viewpoint> viewpoints(py::handle v, const std::string& what) {
+  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(v);
+  if (!a || !((a.ndim() == 1 && a.shape(0) == 4) || (a.ndim() == 2 && a.shape(1) == 4)) ||
+      a.size() == 0)
+    throw py::value_error(what + ": expected a viewpoint (x, y, z, yaw) or an array (N, 4)");
+  std::vector<ooe::planners::Viewpoint> out;
+  const double* d = a.data();
+  for (py::ssize_t i = 0; i < a.size() / 4; ++i) {
+    const Eigen::Vector3d p(d[4 * i], d[4 * i + 1], d[4 * i + 2]);
+    if (!p.allFinite() || !std::isfinite(d[4 * i + 3]))
+      throw py::value_error(what + ": viewpoint " + std::to_string(i) + " is not finite");
+    out.push_back({p, d[4 * i + 3]});
+  }
+  return out;
+}
+
 class Map {
  public:
   explicit Map(const std::string& path) {
@@ -267,21 +285,14 @@ class PythonPlanner : public ooe::planners::Planner {
         r.message = "python planner '" + name_ + "': nothing left to explore";
         return r;
       }
-      auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(out);
-      if (!a || !((a.ndim() == 1 && a.shape(0) == 4) || (a.ndim() == 2 && a.shape(1) == 4)) ||
-          a.size() == 0)
-        throw std::runtime_error("python planner '" + name_ +
-                                 "': plan() must return viewpoints (x, y, z, yaw) as (4,) or "
-                                 "(N, 4), a dict with 'waypoints', or None");
-      r.segment.waypoints.push_back(in.current);
-      const double* d = a.data();
-      for (py::ssize_t i = 0; i < a.size() / 4; ++i) {
-        const Eigen::Vector3d p(d[4 * i], d[4 * i + 1], d[4 * i + 2]);
-        if (!p.allFinite() || !std::isfinite(d[4 * i + 3]))
-          throw std::runtime_error("python planner '" + name_ + "': viewpoint " +
-                                   std::to_string(i) + " is not finite");
-        r.segment.waypoints.push_back({p, d[4 * i + 3]});
+      std::vector<ooe::planners::Viewpoint> v;
+      try {
+        v = viewpoints(out, "python planner '" + name_ + "': plan()");
+      } catch (const py::value_error& e) {
+        throw std::runtime_error(std::string(e.what()) + " (or a dict with 'waypoints', or None)");
       }
+      r.segment.waypoints.push_back(in.current);
+      r.segment.waypoints.insert(r.segment.waypoints.end(), v.begin(), v.end());
       r.status = ooe::planners::PlanStatus::kOk;
       return r;
     } catch (py::error_already_set& e) {
@@ -394,28 +405,20 @@ class EnvCore {
   // Flies the viewpoints (N, 4: x, y, z, yaw) from the current pose; returns (reward parts).
   py::tuple stepWaypoints(py::handle action) {
     ooe::runner::TrialEpisode& e = live();
-    auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(action);
-    if (!a || !((a.ndim() == 1 && a.shape(0) == 4) || (a.ndim() == 2 && a.shape(1) == 4)))
-      throw py::value_error("action: expected a viewpoint (x, y, z, yaw) or an array (N, 4)");
-    const py::ssize_t n = a.ndim() == 1 ? 1 : a.shape(0);
-    if (n < 1) throw py::value_error("action: no viewpoint");
-    const double* d = a.data();
+    const std::vector<ooe::planners::Viewpoint> v = viewpoints(action, "action");
     const ooe::Region region = scenario_->region();
-    ooe::planners::PlanResult plan;
-    plan.status = ooe::planners::PlanStatus::kOk;
-    plan.stats.action = "env";
-    plan.segment.waypoints.push_back(e.current());
-    for (py::ssize_t i = 0; i < n; ++i) {
-      const Eigen::Vector3d p(d[4 * i], d[4 * i + 1], d[4 * i + 2]);
-      const double yaw = d[4 * i + 3];
-      if (!p.allFinite() || !std::isfinite(yaw))
-        throw py::value_error("action: viewpoint " + std::to_string(i) + " is not finite");
+    for (size_t i = 0; i < v.size(); ++i) {
+      const Eigen::Vector3d& p = v[i].position;
       if (!region.contains(p))
         throw py::value_error("action: viewpoint " + std::to_string(i) + " (" +
                               std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " +
                               std::to_string(p.z()) + ") is outside the scenario's bounds");
-      plan.segment.waypoints.push_back({p, yaw});
     }
+    ooe::planners::PlanResult plan;
+    plan.status = ooe::planners::PlanStatus::kOk;
+    plan.stats.action = "env";
+    plan.segment.waypoints.push_back(e.current());
+    plan.segment.waypoints.insert(plan.segment.waypoints.end(), v.begin(), v.end());
     return take(plan);
   }
 

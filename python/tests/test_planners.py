@@ -128,3 +128,21 @@ def test_python_m_ooe_sweeps_a_file_with_python_planners(swept, tmp_path):
     assert r.returncode == 0, r.stderr
     assert "ran 1" in r.stdout
     assert trial(tmp_path / "o", "py_frontier", 1)["status"] in ("completed", "exhausted")
+
+
+def test_a_python_planner_returning_no_viewpoints_fails_its_trial_saying_so(tmp_path):
+    class BadShape:
+        def __init__(self, context):
+            pass
+
+        def plan(self, step):
+            return [1.0, 2.0, 3.0]
+
+    ooe.register_planner("py_bad_shape", BadShape)
+    t = ooe.run_trial(SMALL_MAZE, "py_bad_shape", seed=1, out=tmp_path, minutes=0.2)
+    assert t["status"] == "failed"
+    assert "python planner 'py_bad_shape': plan(): expected a viewpoint" in t["message"]
+    with pytest.raises(ValueError):
+        ooe.register_planner("Bad Name!", BadShape, params={"x": (1.0, "x")})
+    with pytest.raises(ooe.InputError):
+        ooe.register_planner("py_bad_params", BadShape, params={"x": ([1], "a list")})
