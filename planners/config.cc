@@ -61,6 +61,8 @@ bool AeosConfig::isValid(std::string* why) const {
 bool FrontierExplorerConfig::isValid(std::string* why) const {
   if (frontier_min_cluster_voxels < 1 || frontier_min_cluster_voxels > 1000000)
     return invalid(why, "frontier_min_cluster_voxels", "must be in [1, 1000000]");
+  if (!(last_try_esdf_margin_m >= 0 && last_try_esdf_margin_m <= 2))
+    return invalid(why, "last_try_esdf_margin_m", "must be in [0, 2] m");
   return true;
 }
 

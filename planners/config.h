@@ -94,12 +94,18 @@ struct FrontierExplorerConfig {
   // Frontier voxels in 26-connected clusters of fewer voxels are ignored (Yamauchi's minimum
   // region size: specks of noise are not worth a flight).
   int frontier_min_cluster_voxels = 10;
+  // The last search before the mission ends exhausted keeps this ESDF margin, the shared default,
+  // instead of the wider one of its preset: a gap beside a person that the fairness checks pass
+  // is narrower than the preset's margin lets its lattice thread [m].
+  double last_try_esdf_margin_m = 0.2;
 
   bool isValid(std::string* why) const;
   template <class V>
   void visit(V& v) {
     v("frontier_min_cluster_voxels", frontier_min_cluster_voxels,
       "smaller frontier clusters are ignored [voxels]");
+    v("last_try_esdf_margin_m", last_try_esdf_margin_m,
+      "ESDF margin of the last search before the mission ends [m]");
   }
 };
 

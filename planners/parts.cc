@@ -321,6 +321,22 @@ class NearestFrontierDeadEnd : public DeadEndPolicy {
         }
       }
     }
+    if (!found && failures_ >= 1 && own_.last_try_esdf_margin_m < s.config.esdf_margin_m) {
+      // The last try: the lattice again with the shared margin (a gap the fairness checks pass
+      // may be narrower than the preset's margin threads), clear of people first, then not.
+      ScopedTimer t(&stats.gain_ms);
+      if (!narrow_) {
+        PlannerConfig c = s.config;
+        c.esdf_margin_m = own_.last_try_esdf_margin_m;
+        narrow_ = std::make_unique<Traversability>(c, s.context.region(), s.context.start_W);
+      }
+      narrow_->setKeepOut(s.trav.keepOut());
+      for (FrontierSearch* search : {&s.frontier, s.fine_frontier()}) {
+        if (search == nullptr || found) continue;
+        found = search->searchReleasingKeepOut(s.map, s.caster, narrow_.get(), cur, 0.0, true, &g,
+                                               &s.frontier_stats, &stats, mode);
+      }
+    }
     stats.collision_checks = s.trav.checks() - s.collision_checks_before;
     if (!found) {
       goal_active_ = false;
@@ -372,6 +388,7 @@ class NearestFrontierDeadEnd : public DeadEndPolicy {
   bool goal_active_ = false;          // The last segment flew to a frontier goal.
   bool built_fine_ = false;           // The fine search was asked for (its bars follow).
   Eigen::Vector3d goal_W_ = Eigen::Vector3d::Zero();
+  std::unique_ptr<Traversability> narrow_;  // The last try's check (last_try_esdf_margin_m).
 };
 
 ComponentRegistry<PartFactory<TreeExpansion>>& expansions() {

@@ -107,6 +107,7 @@ struct DeadEndStep {
   std::vector<Viewpoint>& history;  // The executed path (segment starts), newest last.
   int& turns;                       // Turns in place since the last progress (< kTurnsBefore...).
   PlanResult& result;
+  const PlannerContext& context;  // The planner's (bounds, start), for checks of a policy's own.
 };
 
 // What the planner does when no node has positive value and it has turned in place

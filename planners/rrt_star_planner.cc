@@ -399,7 +399,8 @@ void RrtStarPlanner::deadEnd(const Viewpoint& cur, int checks0, PlanResult* resu
                    frontier_stats_,
                    history_,
                    rotations_,
-                   *result};
+                   *result,
+                   context_};
   dead_end_->plan(step);
 }
 

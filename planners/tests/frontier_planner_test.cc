@@ -120,6 +120,58 @@ TEST(FrontierPlanner, EndsExhaustedWhenNoFrontierIsReachable) {
   EXPECT_EQ(steps, 4 + 4);  // The first look around, one more, then the verdict.
 }
 
+// The corridor with its west end sealed and a wall across it at x = 7 with a gap of `gap_voxels`
+// voxels at its middle: the east frontier lies past the gap.
+struct GapCorridor : Corridor {
+  explicit GapCorridor(int gap_voxels) : Corridor(false) {
+    map.fillBox({Eigen::Vector3d(1.6, 0.4, 0.2), Eigen::Vector3d(2.0, 2.4, 2.5)},
+                VoxelClass::kOccupied);
+    const double half = 0.1 * gap_voxels;
+    for (const auto& [y0, y1] : {std::pair{0.4, 1.4 - half}, std::pair{1.4 + half, 2.4}})
+      map.fillBox({Eigen::Vector3d(7.0, y0, 0.2), Eigen::Vector3d(7.4, y1, 2.5)},
+                  VoxelClass::kOccupied);
+    map.updateEsdf();
+  }
+};
+
+// Steps until a flight or the end; the flight's goal in *goal.
+PlanResult untilFlight(Planner& p, const MapView& map, Viewpoint at, Eigen::Vector3d* goal) {
+  PlanResult r;
+  for (int i = 0; i < 20; ++i) {
+    r = step(p, map, at);
+    if (r.status != PlanStatus::kOk || r.stats.action == "frontier") break;
+    at = r.segment.waypoints.back();
+  }
+  if (!r.segment.waypoints.empty()) *goal = r.segment.waypoints.back().position;
+  return r;
+}
+
+TEST(FrontierPlanner, TheLastTryThreadsAGapWithTheSharedMargin) {
+  // A gap of 8 voxels: 0.8 m from its middle to the wall's voxels. The margin the planner flies
+  // with (0.5 here) needs 0.9 m; the last try's (0.2) needs 0.6 m.
+  GapCorridor w(8);
+  PlannerContext c = w.context();
+  c.config.esdf_margin_m = 0.5;
+  Eigen::Vector3d goal = Eigen::Vector3d::Zero();
+  {
+    PlannerContext same = c;
+    same.config.params.at("frontier").set("last_try_esdf_margin_m", 0.5);  // no narrower try
+    const auto planner = makePlanner("frontier", same);
+    EXPECT_EQ(untilFlight(*planner, w.map, w.from, &goal).status, PlanStatus::kExhausted);
+  }
+  const auto planner = makePlanner("frontier", c);
+  const PlanResult r = untilFlight(*planner, w.map, w.from, &goal);
+  ASSERT_EQ(r.status, PlanStatus::kOk) << r.message;
+  EXPECT_EQ(r.stats.action, "frontier");
+  EXPECT_GT(goal.x(), 7.4) << "past the gap: " << goal.transpose();
+  // Every waypoint keeps the shared clearance from the map.
+  for (const Viewpoint& v : r.segment.waypoints) {
+    double d = 0;
+    ASSERT_TRUE(w.map.distance(v.position, &d));
+    EXPECT_GE(d, 0.4 + 0.2 - 1e-9) << v.position.transpose();
+  }
+}
+
 TEST(FrontierPlanner, IsRegisteredWithoutTheObjectTerm) {
   PlannerConfig c;
   c.params.at("ours").set("object_gain_factor", 3000.0);
