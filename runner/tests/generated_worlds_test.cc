@@ -31,25 +31,34 @@ scenarios::Scenario generatedMaze(uint64_t seed, int people) {
   return s;
 }
 
-TEST(GeneratedWorlds, OursReachesEveryPersonValidationCallsReachable) {
-  for (const auto& [seed, people] : {std::pair<uint64_t, int>{100, 5}, {129, 4}}) {
-    const scenarios::Scenario s = generatedMaze(seed, people);
-    const scenarios::WorldSummary summary = scenarios::describeWorld(s, scenarios::loadWorld(s));
-    for (const std::string& w : summary.warnings) ADD_FAILURE() << s.name << ": " << w;
-    testutil::TempDir dir("ooe_generated_worlds_test");
-    Trial trial(s, "ours", 1);
-    const TrialResult r = trial.run(dir.str());
-    int found = 0;
-    for (const auto& t : r.found_s) found += t.has_value();
-    std::printf("%s: %s at %.0f s, %d of %d found\n", s.name.c_str(),
-                r.status == TrialStatus::kExhausted ? "exhausted" : "ended", r.sim_time_s, found,
-                people);
-    EXPECT_FALSE(r.collided) << s.name;
-    if (r.status == TrialStatus::kExhausted) {
-      EXPECT_EQ(found, people) << s.name << ": exhausted with a person unfound: " << r.message;
-    }
+// (maze seed, people): one test each, so that the two trials run in parallel.
+class GeneratedWorlds : public ::testing::TestWithParam<std::pair<uint64_t, int>> {};
+
+TEST_P(GeneratedWorlds, OursReachesEveryPersonValidationCallsReachable) {
+  const auto [seed, people] = GetParam();
+  const scenarios::Scenario s = generatedMaze(seed, people);
+  const scenarios::WorldSummary summary = scenarios::describeWorld(s, scenarios::loadWorld(s));
+  for (const std::string& w : summary.warnings) ADD_FAILURE() << s.name << ": " << w;
+  testutil::TempDir dir("ooe_generated_worlds_test");
+  Trial trial(s, "ours", 1);
+  const TrialResult r = trial.run(dir.str());
+  int found = 0;
+  for (const auto& t : r.found_s) found += t.has_value();
+  std::printf("%s: %s at %.0f s, %d of %d found\n", s.name.c_str(),
+              r.status == TrialStatus::kExhausted ? "exhausted" : "ended", r.sim_time_s, found,
+              people);
+  EXPECT_FALSE(r.collided) << s.name;
+  if (r.status == TrialStatus::kExhausted) {
+    EXPECT_EQ(found, people) << s.name << ": exhausted with a person unfound: " << r.message;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Mazes, GeneratedWorlds,
+                         ::testing::Values(std::pair<uint64_t, int>{100, 5},
+                                           std::pair<uint64_t, int>{129, 4}),
+                         [](const auto& info) {
+                           return "maze_" + std::to_string(info.param.first);
+                         });
 
 }  // namespace
 }  // namespace ooe::runner::generated_worlds_test

@@ -383,13 +383,19 @@ TEST(Warehouse, IsAWorldTypeOfScenarios) {
                InputError);
 }
 
-TEST(Warehouse, PeopleArePlacedFairlyNeverInsideARack) {
+// Placement seeds 1 .. kPlacementSeeds.
+class WarehousePlacement : public ::testing::TestWithParam<uint64_t> {};
+
+TEST_P(WarehousePlacement, PeopleArePlacedFairlyNeverInsideARack) {
   // A rack is thicker than a person: its inside is enclosed by its faces' voxels, not solid, and
   // placement must keep people out of it by the world's boxes.
   const Scenario s = scene("{seed: 1}");
   const Warehouse w = generateWarehouse(s.world.warehouse);
-  expectPeoplePlacedOutside(s, w.wall_boxes_W);
+  expectPeoplePlacedOutside(s, w.wall_boxes_W, GetParam());
 }
+
+INSTANTIATE_TEST_SUITE_P(Seeds, WarehousePlacement,
+                         ::testing::Range<uint64_t>(1, scenarios::testutil::kPlacementSeeds + 1));
 
 // Clear distance from p along the unit direction d to the nearest box (slab test) [m].
 double sightline(const std::vector<AlignedBox>& boxes, const Eigen::Vector3d& p,

@@ -274,12 +274,18 @@ TEST(Yard, IsAWorldTypeOfScenarios) {
                InputError);
 }
 
-TEST(Yard, PeopleArePlacedFairlyNeverInsideABlock) {
+// Placement seeds 1 .. kPlacementSeeds.
+class YardPlacement : public ::testing::TestWithParam<uint64_t> {};
+
+TEST_P(YardPlacement, PeopleArePlacedFairlyNeverInsideABlock) {
   // A container is thicker than a person: placement keeps people out of it by the world's boxes.
   const Scenario s = scene("{seed: 1}");
   const Yard y = generateYard(s.world.yard);
-  expectPeoplePlacedOutside(s, y.wall_boxes_W);
+  expectPeoplePlacedOutside(s, y.wall_boxes_W, GetParam());
 }
+
+INSTANTIATE_TEST_SUITE_P(Seeds, YardPlacement,
+                         ::testing::Range<uint64_t>(1, scenarios::testutil::kPlacementSeeds + 1));
 
 TEST(Yard, TheShippedScenariosValidateWithoutWarnings) {
   for (const char* name : {"yard_a", "yard_b"}) {
