@@ -257,6 +257,9 @@ bool FrontierSearch::search(const MapView& map, VisibilityCaster* caster,
 
   const double v = config_.v_max_m_s, a = config_.a_max_m_s2;
   auto travelTime = [&](double length) { return length / v + v / a; };
+  const int budget = mode.max_candidates == 0  ? config_.frontier_max_candidates
+                     : mode.max_candidates < 0 ? std::numeric_limits<int>::max()
+                                               : mode.max_candidates;
   int best = -1;
   double best_score = 0, best_yaw = 0;
   std::vector<Eigen::Vector3d> evaluated_at;
@@ -278,7 +281,7 @@ bool FrontierSearch::search(const MapView& map, VisibilityCaster* caster,
           thin = true;
           break;
         }
-      if (!thin && stats->evaluated < config_.frontier_max_candidates) {
+      if (!thin && stats->evaluated < budget) {
         evaluated_at.push_back(p);
         ++stats->evaluated;
         ++plan_stats->gain_evaluations;
@@ -297,7 +300,7 @@ bool FrontierSearch::search(const MapView& map, VisibilityCaster* caster,
       }
     }
     // Budget spent and a goal in hand: no farther point can be evaluated, the choice is made.
-    if (best >= 0 && stats->evaluated >= config_.frontier_max_candidates) break;
+    if (best >= 0 && stats->evaluated >= budget) break;
     const int x = i % dims_.x(), y = (i / dims_.x()) % dims_.y(), z = i / (dims_.x() * dims_.y());
     for (int k = 0; k < 27; ++k) {
       const int dx = k % 3 - 1, dy = (k / 3) % 3 - 1, dz = k / 9 - 1;

@@ -60,6 +60,9 @@ struct FrontierSearchMode {
   // When set: goals lie near these voxels instead of near the frontier (through free space from
   // their free 26-neighbours): ours_tracked's way to objects seen but out of the tree's reach.
   const std::vector<VoxelIndex>* targets = nullptr;
+  // Goal candidates evaluated at most; 0: the config's frontier_max_candidates, < 0: every one
+  // (thinned to one per metre).
+  int max_candidates = 0;
 };
 
 // reached and candidates stop counting once a goal is chosen (the evaluation budget spent); a

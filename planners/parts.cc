@@ -186,9 +186,10 @@ class FrontierDeadEnd : public DeadEndPolicy {
         fine = s.fine_frontier();
         built_fine_ = true;
       }
+      FrontierSearchMode mode;
       const auto search = [&](FrontierSearch* f) {
-        return f != nullptr &&
-               f->search(s.map, s.caster, s.trav, s.current, s.beta, &g, &s.frontier_stats, &stats);
+        return f != nullptr && f->search(s.map, s.caster, s.trav, s.current, s.beta, &g,
+                                         &s.frontier_stats, &stats, mode);
       };
       bool found = search(&s.frontier) || search(fine);
       if (!found && last_try && s.trav.hasKeepOut()) {
@@ -196,6 +197,12 @@ class FrontierDeadEnd : public DeadEndPolicy {
         s.trav.setKeepOut({});
         found = search(&s.frontier) || search(fine);
         s.trav.setKeepOut(keep_out);
+      }
+      if (!found && last_try && s.frontier_stats.candidates > s.frontier_stats.evaluated) {
+        // Candidates were left unevaluated (the budget spent on near ones that see too little):
+        // every one of them, thinned to one per metre, before the verdict.
+        mode.max_candidates = -1;
+        found = search(&s.frontier) || search(fine);
       }
       stats.collision_checks = s.trav.checks() - s.collision_checks_before;
       if (!found && ++failures_ < 2) {

@@ -232,3 +232,36 @@ TEST(Ours, ExhaustedOnlyWhenNoFrontierIsReachable) {
 
 }  // namespace
 }  // namespace ooe::planners
+
+namespace ooe::planners {
+namespace {
+
+// The evaluation budget: with one candidate evaluated, a gain the nearest goal does not reach
+// finds nothing and says candidates were left; every candidate evaluated finds a farther one.
+TEST(FrontierSearch, EveryCandidateEvaluatedFindsWhatTheBudgetLeftOut) {
+  Ell w;
+  PlannerConfig c = w.context(0).config;
+  c.frontier_max_candidates = 1;
+  FrontierGoal nearest;
+  FrontierSearchStats st;
+  {
+    Search s(c, w.bounds, w.map, w.start.position);
+    ASSERT_TRUE(s.run(w.map, w.start, 0.0, &nearest, &st));
+  }
+  c.frontier_min_gain = nearest.gain + 1.0;  // More than the nearest candidate sees.
+  Search s(c, w.bounds, w.map, w.start.position);
+  FrontierGoal g;
+  PlanStats ps;
+  ASSERT_FALSE(s.search.search(w.map, &s.caster, s.trav, w.start, 0.0, &g, &st, &ps));
+  EXPECT_EQ(st.evaluated, 1);
+  EXPECT_GT(st.candidates, st.evaluated);
+  FrontierSearchMode every;
+  every.max_candidates = -1;
+  ASSERT_TRUE(s.search.search(w.map, &s.caster, s.trav, w.start, 0.0, &g, &st, &ps, every));
+  EXPECT_GT(st.evaluated, 1);
+  EXPECT_GE(g.gain, c.frontier_min_gain);
+  expectTraversablePath(s.trav, w.map, g.waypoints);
+}
+
+}  // namespace
+}  // namespace ooe::planners
