@@ -118,14 +118,19 @@ class Map {
 
   // TSDF distance [m] and weight at each point's voxel; NaN and 0 where unobserved.
   py::tuple tsdf(py::handle p) const {
-    py::array_t<double> d = atPoints<double>(p, [this](const Eigen::Vector3d& x) {
-      double dist = 0, w = 0;
-      return map_->tsdf(map_->indexOf(x), &dist, &w) ? dist : std::nan("");
-    });
-    py::array_t<double> w = atPoints<double>(p, [this](const Eigen::Vector3d& x) {
+    // One lookup per point fills both arrays.
+    const auto a = points(p);
+    py::array_t<double> d(a.shape(0)), w(a.shape(0));
+    auto r = a.unchecked<2>();
+    auto od = d.mutable_unchecked<1>();
+    auto ow = w.mutable_unchecked<1>();
+    for (py::ssize_t i = 0; i < a.shape(0); ++i) {
       double dist = 0, weight = 0;
-      return map_->tsdf(map_->indexOf(x), &dist, &weight) ? weight : 0.0;
-    });
+      const bool seen =
+          map_->tsdf(map_->indexOf(Eigen::Vector3d(r(i, 0), r(i, 1), r(i, 2))), &dist, &weight);
+      od(i) = seen ? dist : std::nan("");
+      ow(i) = seen ? weight : 0.0;
+    }
     return py::make_tuple(d, w);
   }
 
