@@ -30,6 +30,14 @@ namespace {
 constexpr int kTile = 8;       // Pixels per side of a tile of the reach image.
 constexpr int kMinLevels = 5;  // Levels of the nearest-return pyramid: cells up to 32 x 32 pixels.
 
+// floor(c) clamped to [0, n - 1]. Clamped before the cast: a voxel beside the camera's plane
+// projects beyond int's range, where the cast is undefined; a NaN goes to 0.
+int clampedIndex(double c, int n) {
+  if (!(c >= 0.0)) return 0;
+  if (c >= n - 1.0) return n - 1;
+  return static_cast<int>(c);
+}
+
 }  // namespace
 
 void SemanticMap::Impl::integrateProjective(const Frame& frame) {
@@ -175,8 +183,8 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
   const auto nearestAround = [&](int l, double u, double v) {
     const double c = static_cast<double>(1 << l);
     const Eigen::Vector2i& dl = nearest_dims[l];
-    const int x0 = std::clamp(static_cast<int>(std::floor(u / c - 0.5)), 0, dl.x() - 1);
-    const int y0 = std::clamp(static_cast<int>(std::floor(v / c - 0.5)), 0, dl.y() - 1);
+    const int x0 = clampedIndex(u / c - 0.5, dl.x());
+    const int y0 = clampedIndex(v / c - 0.5, dl.y());
     const int x1 = std::min(x0 + 1, dl.x() - 1), y1 = std::min(y0 + 1, dl.y() - 1);
     float m = inf;
     for (const int y : {y0, y1})
@@ -354,14 +362,12 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
                       } else {
                         // The voxel reaches into the frustum but its centre does not: the
                         // border pixel nearest its projection.
-                        update(p_C, vi, std::clamp(static_cast<int>(std::floor(u)), 0, w_px - 1),
-                               std::clamp(static_cast<int>(std::floor(v)), 0, h_px - 1), false, u,
-                               v);
+                        update(p_C, vi, clampedIndex(u, w_px), clampedIndex(v, h_px), false, u, v);
                       }
                     } else {
                       // Around the camera itself: the principal point's pixel.
-                      update(p_C, vi, std::clamp(static_cast<int>(cx), 0, w_px - 1),
-                             std::clamp(static_cast<int>(cy), 0, h_px - 1), false, cx, cy);
+                      update(p_C, vi, clampedIndex(cx, w_px), clampedIndex(cy, h_px), false, cx,
+                             cy);
                     }
                   }
                 }

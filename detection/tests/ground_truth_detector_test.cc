@@ -262,6 +262,7 @@ TEST(GroundTruth, JitterHasTheConfiguredSigma) {
   }
   EXPECT_NEAR(su / n, 0.0, 4 * 3.0 / std::sqrt(n));
   EXPECT_NEAR(std::sqrt(suu / n), 3.0, 0.3);
+  EXPECT_NEAR(sw / n, 0.0, 4 * 0.1 / std::sqrt(n));
   EXPECT_NEAR(std::sqrt(sww / n), 0.1, 0.01);
 }
 
