@@ -262,9 +262,16 @@ bool BuildingConfig::isValid(std::string* why) const {
                    "must be in [2 * clearance_m + 0.1, corridor_width_m] m, got " +
                        std::to_string(door_width_m));
   }
-  if (!(min_room_m >= door_width_m + 2 * kJambM && min_room_m <= 100)) {
+  if (!(door_width_max_m == 0 ||
+        (door_width_max_m >= door_width_m && door_width_max_m <= corridor_width_m))) {
+    return invalid(why, "door_width_max_m",
+                   "must be 0 or in [door_width_m, corridor_width_m] m, got " +
+                       std::to_string(door_width_max_m));
+  }
+  const double widest_door_m = std::max(door_width_m, door_width_max_m);
+  if (!(min_room_m >= widest_door_m + 2 * kJambM && min_room_m <= 100)) {
     return invalid(why, "min_room_m",
-                   "must be in [door_width_m + 0.4, 100] m (a door and its jambs fit), got " +
+                   "must be in [widest door + 0.4, 100] m (a door and its jambs fit), got " +
                        std::to_string(min_room_m));
   }
   // A room too long for max_room_m splits into two of at least min_room_m.
@@ -292,6 +299,8 @@ bool BuildingConfig::isValid(std::string* why) const {
     return invalid(why, "connecting_doors", "must be in [0, 1]");
   if (furniture_per_room < 0 || furniture_per_room > 100)
     return invalid(why, "furniture_per_room", "must be in [0, 100]");
+  if (counters_per_room < 0 || counters_per_room > 100)
+    return invalid(why, "counters_per_room", "must be in [0, 100]");
   if (!(furniture_min_m > 0 && furniture_min_m <= 10))
     return invalid(why, "furniture_min_m", "must be in (0, 10] m");
   if (!(furniture_max_m >= furniture_min_m && furniture_max_m <= 10))
@@ -313,6 +322,8 @@ Building generateBuilding(const BuildingConfig& c) {
   Rng layout_rng = makeRng(c.seed, "building.layout");
   Rng door_rng = makeRng(c.seed, "building.doors");
   Rng furniture_rng = makeRng(c.seed, "building.furniture");
+  Rng door_width_rng = makeRng(c.seed, "building.door_widths");
+  Rng counter_rng = makeRng(c.seed, "building.counters");
 
   std::vector<Rect> walls = {{0, 0, W, t}, {0, D - t, W, D}, {0, 0, t, D}, {W - t, 0, W, D}};
   std::vector<Rect> openings;
@@ -358,9 +369,14 @@ Building generateBuilding(const BuildingConfig& c) {
     if (room >= 0) b.rooms[room].doors.push_back(static_cast<int>(b.doors.size()) - 1);
     if (other >= 0) b.rooms[other].doors.push_back(static_cast<int>(b.doors.size()) - 1);
   };
+  // A door's width: door_width_m, or drawn up to door_width_max_m from a stream of its own (the
+  // layout and door places stay those of the same seed with one width).
+  auto doorWidth = [&]() {
+    return c.door_width_max_m > dw ? uniform(door_width_rng, dw, c.door_width_max_m) : dw;
+  };
   // A door's start along a wall spanning [a0, a1] of room interior, jambs kept.
-  auto doorStart = [&](double a0, double a1) {
-    return uniform(door_rng, a0 + kJambM, a1 - kJambM - dw);
+  auto doorStart = [&](double a0, double a1, double w) {
+    return uniform(door_rng, a0 + kJambM, a1 - kJambM - w);
   };
   for (size_t s = 0; s < segments.size(); ++s) {
     for (const Strip& st : strips) {
@@ -375,24 +391,28 @@ Building generateBuilding(const BuildingConfig& c) {
       for (size_t r = 0; r < extents.size(); ++r) {
         const int id = first + static_cast<int>(r);
         const auto [x0, x1] = extents[r];
-        const double g = doorStart(x0, x1);
-        addDoor({g, st.wy0, g + dw, st.wy1}, id, -1);
+        const double w = doorWidth();
+        const double g = doorStart(x0, x1, w);
+        addDoor({g, st.wy0, g + w, st.wy1}, id, -1);
         if (r + 1 < extents.size()) {
           walls.push_back({x1, st.y0, extents[r + 1].first, st.y1});  // Partition.
           if (uniform01(door_rng) < c.connecting_doors) {
-            const double gy = doorStart(st.y0, st.y1);
-            addDoor({x1, gy, extents[r + 1].first, gy + dw}, id, id + 1);
+            const double w = doorWidth();
+            const double gy = doorStart(st.y0, st.y1, w);
+            addDoor({x1, gy, extents[r + 1].first, gy + w}, id, id + 1);
           }
         }
       }
       // The end rooms' walls onto cross corridors.
       if (s > 0 && uniform01(door_rng) < c.connecting_doors) {
-        const double gy = doorStart(st.y0, st.y1), x0 = extents.front().first;
-        addDoor({x0 - t, gy, x0, gy + dw}, first, -1);
+        const double w = doorWidth();
+        const double gy = doorStart(st.y0, st.y1, w), x0 = extents.front().first;
+        addDoor({x0 - t, gy, x0, gy + w}, first, -1);
       }
       if (s + 1 < segments.size() && uniform01(door_rng) < c.connecting_doors) {
-        const double gy = doorStart(st.y0, st.y1), x1 = extents.back().second;
-        addDoor({x1, gy, x1 + t, gy + dw}, static_cast<int>(b.rooms.size()) - 1, -1);
+        const double w = doorWidth();
+        const double gy = doorStart(st.y0, st.y1, w), x1 = extents.back().second;
+        addDoor({x1, gy, x1 + t, gy + w}, static_cast<int>(b.rooms.size()) - 1, -1);
       }
     }
   }
@@ -438,6 +458,20 @@ Building generateBuilding(const BuildingConfig& c) {
     b.furniture.push_back(piece);
   };
   const double g = kFurnitureGapM;
+  // A piece depth deep along one of the room's four walls, its back kFurnitureGapM from it.
+  auto alongAWall = [&](const Rect& in, double depth, Rng& rng) {
+    const int side = static_cast<int>(uniformIndex(rng, 4));
+    const bool along_x = side < 2;
+    const double span = along_x ? in.x1 - in.x0 : in.y1 - in.y0;
+    const double len = std::min(uniform(rng, c.furniture_min_m, c.furniture_max_m), span - 2 * g);
+    const double a = uniform(rng, 0.0, span - 2 * g - len) + g;
+    if (along_x) {
+      const double y0 = side == 0 ? in.y0 + g : in.y1 - g - depth;
+      return Rect{in.x0 + a, y0, in.x0 + a + len, y0 + depth};
+    }
+    const double x0 = side == 2 ? in.x0 + g : in.x1 - g - depth;
+    return Rect{x0, in.y0 + a, x0 + depth, in.y0 + a + len};
+  };
   for (int r = 0; r < static_cast<int>(b.rooms.size()); ++r) {
     if (!checks[r].connectedNow()) continue;  // Nothing to keep connected (a tiny room).
     const Rect in = rectOf(b.rooms[r].box_W);
@@ -445,20 +479,8 @@ Building generateBuilding(const BuildingConfig& c) {
       const bool shelf = uniform01(furniture_rng) < 0.4;
       for (int attempt = 0; attempt < kTries; ++attempt) {
         Rect p;
-        if (shelf) {  // Along one of the four walls, its back kFurnitureGapM from it.
-          const int side = static_cast<int>(uniformIndex(furniture_rng, 4));
-          const bool along_x = side < 2;
-          const double span = along_x ? in.x1 - in.x0 : in.y1 - in.y0;
-          const double len =
-              std::min(uniform(furniture_rng, c.furniture_min_m, c.furniture_max_m), span - 2 * g);
-          const double a = uniform(furniture_rng, 0.0, span - 2 * g - len) + g;
-          if (along_x) {
-            const double y0 = side == 0 ? in.y0 + g : in.y1 - g - kShelfDepthM;
-            p = {in.x0 + a, y0, in.x0 + a + len, y0 + kShelfDepthM};
-          } else {
-            const double x0 = side == 2 ? in.x0 + g : in.x1 - g - kShelfDepthM;
-            p = {x0, in.y0 + a, x0 + kShelfDepthM, in.y0 + a + len};
-          }
+        if (shelf) {
+          p = alongAWall(in, kShelfDepthM, furniture_rng);
         } else {
           const double sx = uniform(furniture_rng, c.furniture_min_m, c.furniture_max_m);
           const double sy = uniform(furniture_rng, c.furniture_min_m, c.furniture_max_m);
@@ -469,6 +491,21 @@ Building generateBuilding(const BuildingConfig& c) {
         if (fits(r, p)) {
           place(r, p, shelf ? FurnitureKind::kShelf : FurnitureKind::kTable,
                 shelf ? kShelfHeightM : kTableHeightM);
+          break;
+        }
+      }
+    }
+  }
+  // Counters after tables and shelves, from a stream of their own: a floor without them keeps
+  // the same furniture.
+  for (int r = 0; r < static_cast<int>(b.rooms.size()); ++r) {
+    if (!checks[r].connectedNow()) continue;
+    const Rect in = rectOf(b.rooms[r].box_W);
+    for (int n = 0; n < c.counters_per_room; ++n) {
+      for (int attempt = 0; attempt < kTries; ++attempt) {
+        const Rect p = alongAWall(in, kCounterDepthM, counter_rng);
+        if (fits(r, p)) {
+          place(r, p, FurnitureKind::kCounter, kCounterHeightM);
           break;
         }
       }

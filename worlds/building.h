@@ -9,8 +9,9 @@
 // x. The corridors cut the footprint into strips on either side of the main corridor; each strip is
 // split along x into rooms by a seeded recursive subdivision. Every room has a door to the main
 // corridor; some walls between neighbouring rooms, or between a room and a cross corridor, get a
-// door too (loops). Doors are full-height gaps.
-// Furniture (tables, shelves against walls) and rubble are axis-aligned boxes on the floor, inside
+// door too (loops). Doors are full-height gaps, door_width_m wide, or each of a seeded width up
+// to door_width_max_m (office doors: 0.8 - 1.0 m).
+// Furniture (tables, shelves and counters against walls) and rubble are axis-aligned boxes on the floor, inside
 // rooms, door_clear_m from every door, and kept so that the room's free space stays one connected
 // piece reaching every door for a vehicle centre clearance_m from every solid (checked on a 0.1 m
 // grid, every piece counted as full height: the vehicle may also fly over the low ones).
@@ -36,11 +37,13 @@ struct BuildingConfig {
   double corridor_width_m = 2.4;  // Clear width of every corridor.
   int cross_corridors = 1;        // Corridors along y across the main one.
   double door_width_m = 2.0;      // Clear width of a door (as the maze's narrowest corridors).
+  double door_width_max_m = 0.0;  // > door_width_m: each door draws its width up to this.
   double min_room_m = 3.0;        // Smallest room extent along its corridor.
   double max_room_m = 6.5;        // Largest room extent along its corridor (larger ones split).
   double connecting_doors = 0.3;  // Chance of a door in each wall between neighbouring rooms.
   bool entrance = true;           // A door in the outer wall at the main corridor's x = 0 end.
   int furniture_per_room = 3;     // Tables and shelves tried per room (those that fit stay).
+  int counters_per_room = 0;      // Counters (1.05 m high, 0.6 m deep, along a wall) per room.
   double furniture_min_m = 0.6;   // Smallest side of a table, shortest shelf.
   double furniture_max_m = 1.6;   // Largest side of a table, longest shelf.
   int rubble = 6;                 // Rubble boxes (0.3 - 0.6 m high) over the whole floor's rooms.
@@ -58,12 +61,14 @@ struct BuildingConfig {
     v("wall_m", wall_m, "wall thickness [m]");
     v("corridor_width_m", corridor_width_m, "clear corridor width [m]");
     v("cross_corridors", cross_corridors, "corridors along y across the main one");
-    v("door_width_m", door_width_m, "clear door width [m]");
+    v("door_width_m", door_width_m, "clear door width (the narrowest, with door_width_max_m) [m]");
+    v("door_width_max_m", door_width_max_m, "widest door; 0: every door door_width_m [m]");
     v("min_room_m", min_room_m, "smallest room extent along its corridor [m]");
     v("max_room_m", max_room_m, "largest room extent along its corridor [m]");
     v("connecting_doors", connecting_doors, "chance of a door between neighbouring rooms");
     v("entrance", entrance, "door in the outer wall at the main corridor's x = 0 end");
     v("furniture_per_room", furniture_per_room, "tables and shelves tried per room");
+    v("counters_per_room", counters_per_room, "counters tried per room, along its walls");
     v("furniture_min_m", furniture_min_m, "smallest furniture side [m]");
     v("furniture_max_m", furniture_max_m, "largest furniture side [m]");
     v("rubble", rubble, "rubble boxes over the floor's rooms");
@@ -76,6 +81,8 @@ struct BuildingConfig {
 inline constexpr double kTableHeightM = 0.75;
 inline constexpr double kShelfHeightM = 1.8;
 inline constexpr double kShelfDepthM = 0.4;
+inline constexpr double kCounterHeightM = 1.05;
+inline constexpr double kCounterDepthM = 0.6;
 inline constexpr double kRubbleMinHeightM = 0.3;
 inline constexpr double kRubbleMaxHeightM = 0.6;
 // Furniture stands this far from walls and from each other (touching faces would overlap).
@@ -93,7 +100,7 @@ struct BuildingDoor {
   bool entrance = false;  // In the outer wall.
 };
 
-enum class FurnitureKind { kTable, kShelf, kRubble };
+enum class FurnitureKind { kTable, kShelf, kRubble, kCounter };
 
 struct FurniturePiece {
   FurnitureKind kind = FurnitureKind::kTable;

@@ -199,6 +199,9 @@ TEST(Building, FurnitureStaysInItsRoomClearOfDoorsAndApart) {
           EXPECT_GE(p.box_W.max.z(), kRubbleMinHeightM);
           EXPECT_LE(p.box_W.max.z(), kRubbleMaxHeightM);
           break;
+        case FurnitureKind::kCounter:
+          ADD_FAILURE() << "a counter on a floor with counters_per_room 0";
+          break;
       }
     }
     // No solid overlaps another (walls touch, furniture stands apart).
@@ -213,6 +216,98 @@ TEST(Building, FurnitureStaysInItsRoomClearOfDoorsAndApart) {
   EXPECT_GT(tables, 20u);
   EXPECT_GT(shelves, 20u);
   EXPECT_GT(rubble, 40u);
+}
+
+// Office floors: doors of seeded widths in [door_width_m, door_width_max_m], counters along the
+// walls; the rooms and door places stay those of the floor with one width.
+TEST(Building, OfficeDoorsDrawTheirWidthsAndCountersStandAlongWalls) {
+  size_t counters = 0;
+  double narrowest = 1e9, widest = 0;
+  for (uint64_t seed = 1; seed <= 10; ++seed) {
+    BuildingConfig c = config(seed);
+    c.corridor_width_m = 1.8;
+    c.door_width_m = 0.8;
+    c.min_room_m = 2.5;
+    c.max_room_m = 5.2;
+    c.clearance_m = 0.35;
+    c.door_clear_m = 0.6;
+    const Building one_width = generateBuilding(c);
+    c.door_width_max_m = 1.0;
+    c.counters_per_room = 1;
+    const Building b = generateBuilding(c);
+    ASSERT_EQ(b.rooms.size(), one_width.rooms.size());
+    for (size_t r = 0; r < b.rooms.size(); ++r) {
+      EXPECT_EQ(b.rooms[r].box_W.min, one_width.rooms[r].box_W.min);
+      EXPECT_EQ(b.rooms[r].box_W.max, one_width.rooms[r].box_W.max);
+    }
+    ASSERT_EQ(b.doors.size(), one_width.doors.size());
+    for (const BuildingDoor& d : b.doors) {
+      const double width = std::max(d.opening_W.size().x(), d.opening_W.size().y());
+      if (d.entrance) {
+        EXPECT_NEAR(width, c.door_width_m, 1e-9);
+        continue;
+      }
+      EXPECT_GE(width, c.door_width_m - 1e-9);
+      EXPECT_LE(width, c.door_width_max_m + 1e-9);
+      narrowest = std::min(narrowest, width);
+      widest = std::max(widest, width);
+    }
+    for (const FurniturePiece& p : b.furniture) {
+      if (p.kind != FurnitureKind::kCounter) continue;
+      ++counters;
+      EXPECT_EQ(p.box_W.min.z(), 0.0);
+      EXPECT_EQ(p.box_W.max.z(), kCounterHeightM);
+      EXPECT_NEAR(std::min(p.box_W.size().x(), p.box_W.size().y()), kCounterDepthM, 1e-9);
+      // Its back kFurnitureGapM from one of its room's walls.
+      const AlignedBox& room = b.rooms[p.room].box_W;
+      const double gap = std::min({p.box_W.min.x() - room.min.x(), room.max.x() - p.box_W.max.x(),
+                                   p.box_W.min.y() - room.min.y(), room.max.y() - p.box_W.max.y()});
+      EXPECT_NEAR(gap, kFurnitureGapM, 1e-9);
+      for (const BuildingDoor& d : b.doors) {
+        EXPECT_GE(rectDistance(p.box_W, d.opening_W), c.door_clear_m - 1e-9);
+      }
+    }
+    for (size_t i = 0; i < b.wall_boxes_W.size(); ++i) {
+      for (size_t j = i + 1; j < b.wall_boxes_W.size(); ++j) {
+        ASSERT_LT(overlapVolume(b.wall_boxes_W[i], b.wall_boxes_W[j]), 1e-12) << i << " " << j;
+      }
+    }
+  }
+  EXPECT_LT(narrowest, 0.85);  // The range is drawn from, not one width.
+  EXPECT_GT(widest, 0.95);
+  EXPECT_GT(counters, 40u);  // Most rooms of ten floors fit theirs.
+}
+
+// A small drone (0.2 m, 0.1 m voxels, 0.05 m ESDF margin) reaches every room of an office floor
+// on the fairness checks' flight space, through doors of 0.8 - 1.0 m.
+TEST(Building, ASmallDroneReachesEveryOfficeRoom) {
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    Scenario s = scene("{seed: " + std::to_string(seed) +
+                       ", corridor_width_m: 1.8, door_width_m: 0.8, door_width_max_m: 1.0, "
+                       "counters_per_room: 1, min_room_m: 2.5, max_room_m: 5.2, clearance_m: "
+                       "0.35, door_clear_m: 0.6}");
+    s.vehicle.collision_radius_m = 0.2;
+    s.mapper.voxel_size_m = 0.1;
+    s.planner.esdf_margin_m = 0.05;
+    const Building b = generateBuilding(s.world.building);
+    const sim::FlightSpace space(b.mesh_W, s.bounds(), flightSpaceConfig(s));
+    const Eigen::Vector3d start(s.start_m[0], s.start_m[1], s.start_m[2]);
+    const std::vector<uint8_t> reach = space.reachable(start, {});
+    const sim::SolidGrid& g = space.grid();
+    for (size_t r = 0; r < b.rooms.size(); ++r) {
+      const AlignedBox& room = b.rooms[r].box_W;
+      int in_reach = 0;
+      for (double y = room.min.y() + 0.05; y < room.max.y(); y += 0.1) {
+        for (double x = room.min.x() + 0.05; x < room.max.x(); x += 0.1) {
+          const Eigen::Vector3i l =
+              (Eigen::Vector3d(x, y, 1.6) / g.voxel_size_m).array().floor().cast<int>().matrix() -
+              g.lo;
+          in_reach += g.inside(l) && reach[g.linear(l)] != 0;
+        }
+      }
+      EXPECT_GT(in_reach, 100) << "room " << r << " of floor " << seed;
+    }
+  }
 }
 
 TEST(Building, BoundingBoxEqualsTheFootprint) {
@@ -274,12 +369,16 @@ TEST(Building, InvalidConfigsNameTheField) {
       {"wall_m", [](BuildingConfig& c) { c.wall_m = -0.1; }},
       {"corridor_width_m", [](BuildingConfig& c) { c.corridor_width_m = 1.0; }},
       {"door_width_m", [](BuildingConfig& c) { c.door_width_m = 1.0; }},
+      {"door_width_max_m", [](BuildingConfig& c) { c.door_width_max_m = 1.5; }},
+      {"door_width_max_m", [](BuildingConfig& c) { c.door_width_max_m = 2.6; }},
+      {"min_room_m", [](BuildingConfig& c) { c.door_width_max_m = 2.4, c.min_room_m = 2.7; }},
       {"min_room_m", [](BuildingConfig& c) { c.min_room_m = 1.5; }},
       {"max_room_m", [](BuildingConfig& c) { c.max_room_m = 5.0; }},
       {"cross_corridors", [](BuildingConfig& c) { c.cross_corridors = -1; }},
       {"width_m", [](BuildingConfig& c) { c.cross_corridors = 4; }},
       {"connecting_doors", [](BuildingConfig& c) { c.connecting_doors = 1.5; }},
       {"furniture_per_room", [](BuildingConfig& c) { c.furniture_per_room = -1; }},
+      {"counters_per_room", [](BuildingConfig& c) { c.counters_per_room = 101; }},
       {"furniture_min_m", [](BuildingConfig& c) { c.furniture_min_m = 0; }},
       {"furniture_max_m", [](BuildingConfig& c) { c.furniture_max_m = 0.5; }},
       {"rubble", [](BuildingConfig& c) { c.rubble = -2; }},
