@@ -21,7 +21,8 @@ PlannerRegistration frontierPlanner() {
             ours.set("gain", std::string("volumetric"));
             ours.set("object_gain_factor", 0.0);
             c->object_clearance_min_confidence = 0.0;
-            c->esdf_margin_m = std::max(c->esdf_margin_m, 0.3);
+            // 0.1 m more, summed in tenths of a metre: 0.2 m gives the double 0.3, as before.
+            c->esdf_margin_m = (c->esdf_margin_m * 10.0 + 1.0) / 10.0;
           },
           paramsOf(FrontierExplorerConfig{}),
           {}};

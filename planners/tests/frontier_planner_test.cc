@@ -178,6 +178,10 @@ TEST(FrontierPlanner, IsRegisteredWithoutTheObjectTerm) {
   EXPECT_EQ(plannerConfigFor("frontier", c).params.at("ours").getDouble("object_gain_factor"), 0.0);
   EXPECT_EQ(plannerConfigFor("frontier", c).object_clearance_min_confidence, 0.0);
   EXPECT_EQ(plannerConfigFor("frontier", c).esdf_margin_m, 0.3);
+  // 0.1 m more than the scenario's margin, whatever it is (a small drone's 0.05 m: 0.15 m).
+  PlannerConfig small = c;
+  small.esdf_margin_m = 0.05;
+  EXPECT_DOUBLE_EQ(plannerConfigFor("frontier", small).esdf_margin_m, 0.15);
   // A composition of the RRT* planner's parts: no tree, the nearest-frontier policy every step.
   const PlannerConfig frontier = plannerConfigFor("frontier", c);
   const Params& parts = frontier.params.at("ours");
