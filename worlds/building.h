@@ -11,12 +11,13 @@
 // corridor; some walls between neighbouring rooms, or between a room and a cross corridor, get a
 // door too (loops). Doors are full-height gaps, door_width_m wide, or each of a seeded width up
 // to door_width_max_m (office doors: 0.8 - 1.0 m).
-// Furniture (tables, shelves and counters against walls) and rubble are axis-aligned boxes on the floor, inside
-// rooms, door_clear_m from every door, and kept so that the room's free space stays one connected
-// piece reaching every door for a vehicle centre clearance_m from every solid (checked on a 0.1 m
-// grid, every piece counted as full height: the vehicle may also fly over the low ones).
-// Solids touch (walls) or stay apart (furniture, 5 cm from walls): faces where solids touch are not
-// emitted, so no two faces overlap, and every face winds counter-clockwise seen from outside.
+// Furniture (tables, shelves and counters against walls) and rubble are axis-aligned boxes on the
+// floor, inside rooms, door_clear_m from every door, and kept so that the room's free space stays
+// one connected piece reaching every door for a vehicle centre clearance_m from every solid
+// (checked on a 0.1 m grid, every piece counted as full height: the vehicle may also fly over the
+// low ones). Solids touch (walls) or stay apart (furniture, 5 cm from walls): faces where solids
+// touch are not emitted, so no two faces overlap, and every face winds counter-clockwise seen from
+// outside.
 
 #include <cstdint>
 #include <string>
