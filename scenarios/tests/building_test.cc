@@ -442,12 +442,15 @@ TEST(Building, FourPeopleArePlacedFairly) {
   for (const std::string& w : summary.warnings) ADD_FAILURE() << w;
 }
 
-TEST(Building, TheShippedFloorValidatesWithoutWarnings) {
-  const Scenario s = loadScenario(std::string(OOE_SOURCE_DIR) + "/scenarios/building_floor.yaml");
-  EXPECT_EQ(s.world.type, "building");
-  ASSERT_EQ(s.objects.size(), 4u);
-  const WorldSummary summary = describeWorld(s, loadWorld(s));
-  for (const std::string& w : summary.warnings) ADD_FAILURE() << w;
+TEST(Building, TheShippedFloorsValidateWithoutWarnings) {
+  for (const char* file : {"building_floor.yaml", "office/office_a.yaml", "office/office_b.yaml",
+                           "office/office_c.yaml"}) {
+    const Scenario s = loadScenario(std::string(OOE_SOURCE_DIR) + "/scenarios/" + file);
+    EXPECT_EQ(s.world.type, "building");
+    ASSERT_EQ(s.objects.size(), 4u) << file;
+    const WorldSummary summary = describeWorld(s, loadWorld(s));
+    for (const std::string& w : summary.warnings) ADD_FAILURE() << file << ": " << w;
+  }
 }
 
 }  // namespace
