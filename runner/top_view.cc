@@ -20,6 +20,11 @@ cv::Mat renderTopView(const scenarios::Scenario& s, const scenarios::LoadedWorld
   region.max = region.max.cwiseMin((b.max.array() + kTopViewReachM).matrix());
   region.min = region.min.cwiseMin(b.min).array() - 0.5;
   region.max = region.max.cwiseMax(b.max).array() + 0.5;
+  // The plan's corner on the voxel grid: each voxel centre then lies in the middle of its pixel.
+  // Off the grid, centres can fall on pixel edges, where rounding maps two voxels to one pixel and
+  // leaves its neighbour blank (white lines across the plan at some scales).
+  region.min.x() = std::floor(region.min.x() / m_per_px) * m_per_px;
+  region.min.y() = std::floor(region.min.y() / m_per_px) * m_per_px;
   const int W = static_cast<int>(std::ceil((region.max.x() - region.min.x()) / m_per_px));
   const int H = static_cast<int>(std::ceil((region.max.y() - region.min.y()) / m_per_px));
   if (W > 8192 || H > 8192)

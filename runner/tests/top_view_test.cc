@@ -23,7 +23,10 @@ TEST(TopView, ShowsWallsFloorPeopleStartAndBoundsWhereTheyAre) {
   const AlignedBox e = w.world_mesh_W.bounds();
   EXPECT_NEAR(img.cols * 0.05, e.max.x() - e.min.x() + 1.0, 0.051);
   EXPECT_NEAR(img.rows * 0.05, e.max.y() - e.min.y() + 1.0, 0.051);
-  EXPECT_NEAR(v.x0, e.min.x() - 0.5, 1e-9);
+  // The corner on the voxel grid, at most a pixel out.
+  EXPECT_LE(v.x0, e.min.x() - 0.5 + 1e-9);
+  EXPECT_GT(v.x0, e.min.x() - 0.5 - 0.05);
+  EXPECT_NEAR(v.x0 / 0.05, std::round(v.x0 / 0.05), 1e-9);
   const auto at = [&](double x, double y) { return img.at<cv::Vec3b>(v.px(x, y)); };
   const auto gray = [](const cv::Vec3b& p) { return p[0] == p[1] && p[1] == p[2]; };
   // An interior wall's top (2.5 m): light; away from the bounds' outline.
@@ -66,6 +69,31 @@ TEST(TopView, AGroundPlaneFarBeyondTheBoundsIsCutTwoMetresOut) {
   EXPECT_NEAR(img.cols * 0.05, 10 + 2 * (kTopViewReachM + 0.5), 0.051);
   EXPECT_NEAR(img.rows * 0.05, 2.5 + 2 * (kTopViewReachM + 0.5), 0.051);
   EXPECT_NEAR(v.x0, -kTopViewReachM - 0.5, 1e-9);
+}
+
+// The plane is drawn at every pixel over the bounds at any scale: no blank line where voxel
+// centres would fall on pixel edges (at 0.04 m a pixel, a plan corner at -2.5 m off the voxel grid
+// drew one white line in about every 40 columns and rows).
+TEST(TopView, EveryPixelOverAGroundPlaneIsDrawn) {
+  const scenarios::Scenario s = testutil::corridorScenario();
+  scenarios::LoadedWorld w = scenarios::loadWorld(s);
+  sim::TriangleMesh plane;
+  plane.vertices = {{-50, -50, -0.05f}, {50, -50, -0.05f}, {50, 50, -0.05f}, {-50, 50, -0.05f}};
+  plane.triangles = {Eigen::Vector3i(0, 1, 2), Eigen::Vector3i(0, 2, 3)};
+  w.world_mesh_W.append(plane);
+  for (const double m_per_px : {0.04, 0.05, 0.03, 0.1}) {
+    TopView v;
+    const cv::Mat img = renderTopView(s, w, m_per_px, &v);
+    int blank = 0, pixels = 0;
+    for (double y = s.bounds_min_m[1] + 0.1; y < s.bounds_max_m[1] - 0.1; y += 0.5 * m_per_px) {
+      for (double x = s.bounds_min_m[0] + 0.1; x < s.bounds_max_m[0] - 0.1; x += 0.5 * m_per_px) {
+        ++pixels;
+        blank += img.at<cv::Vec3b>(v.px(x, y)) == cv::Vec3b(255, 255, 255);
+      }
+    }
+    EXPECT_GT(pixels, 1000);
+    EXPECT_EQ(blank, 0) << m_per_px << " m per pixel";
+  }
 }
 
 }  // namespace
