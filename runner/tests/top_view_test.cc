@@ -14,6 +14,15 @@ namespace {
 
 const std::string kScenario = std::string(OOE_SOURCE_DIR) + "/scenarios/small_maze.yaml";
 
+// The world with Gazebo's stand-in ground: a 100 x 100 m plane 5 cm under the floor.
+scenarios::LoadedWorld withGroundPlane(scenarios::LoadedWorld w) {
+  sim::TriangleMesh plane;
+  plane.vertices = {{-50, -50, -0.05f}, {50, -50, -0.05f}, {50, 50, -0.05f}, {-50, 50, -0.05f}};
+  plane.triangles = {Eigen::Vector3i(0, 1, 2), Eigen::Vector3i(0, 2, 3)};
+  w.world_mesh_W.append(plane);
+  return w;
+}
+
 TEST(TopView, ShowsWallsFloorPeopleStartAndBoundsWhereTheyAre) {
   const scenarios::Scenario s = scenarios::loadScenario(kScenario);
   const scenarios::LoadedWorld w = scenarios::loadWorld(s);
@@ -59,11 +68,7 @@ TEST(TopView, ShowsWallsFloorPeopleStartAndBoundsWhereTheyAre) {
 // up to 2 m beyond them: the plan is the bounds, 2 m and 0.5 m around, not the plane.
 TEST(TopView, AGroundPlaneFarBeyondTheBoundsIsCutTwoMetresOut) {
   const scenarios::Scenario s = testutil::corridorScenario();
-  scenarios::LoadedWorld w = scenarios::loadWorld(s);
-  sim::TriangleMesh plane;
-  plane.vertices = {{-50, -50, -0.05f}, {50, -50, -0.05f}, {50, 50, -0.05f}, {-50, 50, -0.05f}};
-  plane.triangles = {Eigen::Vector3i(0, 1, 2), Eigen::Vector3i(0, 2, 3)};
-  w.world_mesh_W.append(plane);
+  const scenarios::LoadedWorld w = withGroundPlane(scenarios::loadWorld(s));
   TopView v;
   const cv::Mat img = renderTopView(s, w, 0.05, &v);
   EXPECT_NEAR(img.cols * 0.05, 10 + 2 * (kTopViewReachM + 0.5), 0.051);
@@ -76,11 +81,7 @@ TEST(TopView, AGroundPlaneFarBeyondTheBoundsIsCutTwoMetresOut) {
 // drew one white line in about every 40 columns and rows).
 TEST(TopView, EveryPixelOverAGroundPlaneIsDrawn) {
   const scenarios::Scenario s = testutil::corridorScenario();
-  scenarios::LoadedWorld w = scenarios::loadWorld(s);
-  sim::TriangleMesh plane;
-  plane.vertices = {{-50, -50, -0.05f}, {50, -50, -0.05f}, {50, 50, -0.05f}, {-50, 50, -0.05f}};
-  plane.triangles = {Eigen::Vector3i(0, 1, 2), Eigen::Vector3i(0, 2, 3)};
-  w.world_mesh_W.append(plane);
+  const scenarios::LoadedWorld w = withGroundPlane(scenarios::loadWorld(s));
   for (const double m_per_px : {0.04, 0.05, 0.03, 0.1}) {
     TopView v;
     const cv::Mat img = renderTopView(s, w, m_per_px, &v);
