@@ -32,10 +32,12 @@ if(OOE_SANITIZE)
     # Out-of-range float-to-int conversions are UB that GCC's UBSan does not check.
     string(APPEND OOE_SANITIZERS ",float-cast-overflow")
   endif()
-  # -O1 -g1, as the sanitizers' documentation advises: fast enough to run, fast to build, and
-  # line tables for the reports (the sanitizer build is a stage of scripts/test and of CI).
+  # -g1: line tables for the reports (the sanitizer build is a stage of scripts/test and of CI).
+  # -O2: the same tests ran 1.45x faster than at -O1 under clang's sanitizers (placement and
+  # scenario checks, 17.5 -> 12.0 s and 13.9 -> 9.7 s), for a somewhat longer build.
+  set(OOE_SANITIZE_OPT "-O2" CACHE STRING "Optimisation level of the sanitizer build")
   add_compile_options(-fsanitize=${OOE_SANITIZERS} -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -O1 -g1)
+                      -fno-omit-frame-pointer ${OOE_SANITIZE_OPT} -g1)
   add_link_options(-fsanitize=${OOE_SANITIZERS})
 endif()
 if(OOE_WERROR)
@@ -103,7 +105,8 @@ function(ooe_add_tests module lib)
   set(target ooe_${module}_tests)
   add_executable(${target} ${ARGN})
   target_link_libraries(${target} PRIVATE ${lib} GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${target} PRIVATE OOE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(${target} PRIVATE OOE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               OOE_SANITIZED=$<BOOL:${OOE_SANITIZE}>)
   if(OOE_UNITY_TESTS)
     set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   endif()

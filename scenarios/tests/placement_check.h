@@ -15,7 +15,12 @@
 namespace ooe::scenarios::testutil {
 
 // Placement seeds the generators' tests place people with (one test each: they run in parallel).
+// Two under the sanitizers: the code is the same for every seed, and the tests stage runs all six.
+#if OOE_SANITIZED
+inline constexpr uint64_t kPlacementSeeds = 2;
+#else
 inline constexpr uint64_t kPlacementSeeds = 6;
+#endif
 
 // Places 4 people in `s` with placement seed `seed`: none has its mid-height point inside one of
 // `solids`, and describeWorld warns of nothing.
