@@ -55,7 +55,6 @@ double rectDistance(const AlignedBox& a, const AlignedBox& b) {
   return std::hypot(dx, dy);
 }
 
-using testutil::overlapVolume;
 using testutil::strictlyInside;
 
 // Whether two boxes touch or overlap in x-y (closed).
@@ -205,11 +204,7 @@ TEST(Building, FurnitureStaysInItsRoomClearOfDoorsAndApart) {
       }
     }
     // No solid overlaps another (walls touch, furniture stands apart).
-    for (size_t i = 0; i < b.wall_boxes_W.size(); ++i) {
-      for (size_t j = i + 1; j < b.wall_boxes_W.size(); ++j) {
-        ASSERT_LT(overlapVolume(b.wall_boxes_W[i], b.wall_boxes_W[j]), 1e-12) << i << " " << j;
-      }
-    }
+    testutil::expectNoOverlaps(b.wall_boxes_W);
     EXPECT_EQ(b.wall_boxes_W.size() - b.furniture.size() > 10, true);
   }
   // Ten floors of ~12 rooms: each kind appears, and most rubble fits.
@@ -267,11 +262,7 @@ TEST(Building, OfficeDoorsDrawTheirWidthsAndCountersStandAlongWalls) {
         EXPECT_GE(rectDistance(p.box_W, d.opening_W), c.door_clear_m - 1e-9);
       }
     }
-    for (size_t i = 0; i < b.wall_boxes_W.size(); ++i) {
-      for (size_t j = i + 1; j < b.wall_boxes_W.size(); ++j) {
-        ASSERT_LT(overlapVolume(b.wall_boxes_W[i], b.wall_boxes_W[j]), 1e-12) << i << " " << j;
-      }
-    }
+    testutil::expectNoOverlaps(b.wall_boxes_W);
   }
   EXPECT_LT(narrowest, 0.85);  // The range is drawn from, not one width.
   EXPECT_GT(widest, 0.95);

@@ -23,6 +23,15 @@ inline double overlapVolume(const AlignedBox& a, const AlignedBox& b) {
   return v;
 }
 
+// No two of the boxes share volume (they may touch).
+inline void expectNoOverlaps(const std::vector<AlignedBox>& boxes) {
+  for (size_t i = 0; i < boxes.size(); ++i) {
+    for (size_t j = i + 1; j < boxes.size(); ++j) {
+      ASSERT_LT(overlapVolume(boxes[i], boxes[j]), 1e-12) << i << " " << j;
+    }
+  }
+}
+
 // p inside the box, not on its boundary.
 inline bool strictlyInside(const AlignedBox& b, const Eigen::Vector3d& p) {
   return (p.array() > b.min.array()).all() && (p.array() < b.max.array()).all();
