@@ -23,7 +23,7 @@ grep -q "ceiling_m: 2.25" "$TMP/resolved.yaml"
 # And the warehouses and yards with long sightlines.
 for f in fair/fair_a fair/fair_b fair/fair_c fair/fair_d fair/fair_e building_floor \
     long_sight/warehouse_a long_sight/warehouse_b long_sight/warehouse_c long_sight/yard_a \
-    long_sight/yard_b; do
+    long_sight/yard_b long_sight/open_yard_a long_sight/open_yard_b long_sight/open_yard_c; do
   test -z "$("$OOE" validate --quiet "$SRC/scenarios/$f.yaml" 2>&1)"
 done
 for k in 1 2 3 4; do

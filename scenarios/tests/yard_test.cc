@@ -288,13 +288,72 @@ INSTANTIATE_TEST_SUITE_P(Seeds, YardPlacement,
                          ::testing::Range<uint64_t>(1, scenarios::testutil::kPlacementSeeds + 1));
 
 TEST(Yard, TheShippedScenariosValidateWithoutWarnings) {
-  for (const char* name : {"yard_a", "yard_b"}) {
+  for (const char* name : {"yard_a", "yard_b", "open_yard_a", "open_yard_b", "open_yard_c"}) {
     const Scenario s =
         loadScenario(std::string(OOE_SOURCE_DIR) + "/scenarios/long_sight/" + name + ".yaml");
     EXPECT_EQ(s.world.type, "yard");
     ASSERT_EQ(s.objects.size(), 4u) << name;
     const WorldSummary summary = describeWorld(s, loadWorld(s));
     for (const std::string& warning : summary.warnings) ADD_FAILURE() << name << ": " << warning;
+  }
+}
+
+// Whether the segment a -> b meets the box (slab test).
+bool segmentMeetsBox(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const AlignedBox& box) {
+  double t0 = 0.0, t1 = 1.0;
+  for (int i = 0; i < 3; ++i) {
+    const double d = b[i] - a[i];
+    if (std::fabs(d) < 1e-12) {
+      if (a[i] < box.min[i] || a[i] > box.max[i]) return false;
+      continue;
+    }
+    double lo = (box.min[i] - a[i]) / d, hi = (box.max[i] - a[i]) / d;
+    if (lo > hi) std::swap(lo, hi);
+    t0 = std::max(t0, lo);
+    t1 = std::min(t1, hi);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+// The share of the points of a 1 m grid at 1.2 m height, outside every solid and 4 - 10 m from a
+// person (beyond the depth range, within the detector's reach), from which the person's chest
+// (1.2 m up) is in plain view: no box on the line.
+double farViewShare(const Scenario& s, const Yard& y) {
+  int seen = 0, all = 0;
+  for (const auto& o : s.objects) {
+    const Eigen::Vector3d chest(o.position_m[0], o.position_m[1], 1.2);
+    for (double x = 0.5; x < y.config.width_m; x += 1.0)
+      for (double yy = 0.5; yy < y.config.depth_m; yy += 1.0) {
+        const Eigen::Vector3d p(x, yy, 1.2);
+        const double d = (p - chest).norm();
+        if (d < 4.0 || d > 10.0) continue;
+        bool inside = false, blocked = false;
+        for (const AlignedBox& b : y.wall_boxes_W) {
+          inside = inside || b.contains(p);
+          blocked = blocked || segmentMeetsBox(p, chest, b);
+        }
+        if (inside) continue;
+        ++all;
+        seen += !blocked;
+      }
+  }
+  return all > 0 ? static_cast<double>(seen) / all : 0.0;
+}
+
+TEST(Yard, InTheOpenYardsPeopleAreInViewFromAfar) {
+  // What makes them long-sightline worlds for the object term: a person is seen (colour reaches
+  // 10 m) from most of the yard beyond the 4 m depth range; the yards of blocks hide them more.
+  const auto share = [](const char* name) {
+    const Scenario s =
+        loadScenario(std::string(OOE_SOURCE_DIR) + "/scenarios/long_sight/" + name + ".yaml");
+    return farViewShare(s, generateYard(s.world.yard));
+  };
+  const double blocks = std::max(share("yard_a"), share("yard_b"));
+  for (const char* name : {"open_yard_a", "open_yard_b", "open_yard_c"}) {
+    const double open = share(name);
+    EXPECT_GE(open, 0.8) << name;
+    EXPECT_GT(open, blocks + 0.1) << name << " against the yards of blocks (" << blocks << ")";
   }
 }
 
