@@ -124,10 +124,14 @@ struct PlannerConfig {
   int camera_height_px = 200;      // Image height, for f_y.
 
   // Shared keys.
-  double esdf_margin_m = 0.2;      // Extra clearance over collision_radius_m for ESDF errors (the
-                                   // projective TSDF reads too far near thin posts and corners).
-  double ceiling_m = 2.25;         // Flight ceiling (paper §IV-A).
-  double floor_m = 0.5;            // Lowest allowed flight height.
+  double esdf_margin_m = 0.2;  // Extra clearance over collision_radius_m for ESDF errors (the
+                               // projective TSDF reads too far near thin posts and corners).
+  double ceiling_m = 2.25;     // Flight ceiling (paper §IV-A).
+  double floor_m = 0.5;        // Lowest allowed flight height.
+  // Also probe below the vehicle (straight down and 45 deg down, at the collision radius): a point
+  // over unknown space there is not traversable. Catches the unseen top of a box just under the
+  // flight height (docs/planners.md); off by default, it changes every trial's path.
+  bool probe_unknown_below = false;
   double clearing_radius_m = 0.5;  // Unobserved space counts as free this close to the start:
                                    // less than the start's distance to the nearest wall less the
                                    // collision radius and margin (docs/planners.md).
@@ -166,6 +170,8 @@ struct PlannerConfig {
     v("esdf_margin_m", esdf_margin_m, "extra ESDF clearance for discretisation [m]");
     v("ceiling_m", ceiling_m, "flight ceiling [m]");
     v("floor_m", floor_m, "lowest flight height [m]");
+    v("probe_unknown_below", probe_unknown_below,
+      "unknown space under the vehicle's sphere blocks a point (box tops)");
     v("clearing_radius_m", clearing_radius_m, "unobserved counts as free this close to start [m]");
     v("camera_range_m", camera_range_m, "planner camera range d_max [m]");
     v("edge_length_m", edge_length_m, "max. tree edge length l_max [m]");

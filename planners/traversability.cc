@@ -18,6 +18,7 @@ Traversability::Traversability(const PlannerConfig& config, const Region& bounds
       floor_(config.floor_m),
       clearing_(config.clearing_radius_m),
       step_(config.check_step_m),
+      probe_below_(config.probe_unknown_below),
       object_clearance_(config.object_clearance_m) {}
 
 void Traversability::setKeepOut(std::vector<Eigen::Vector3d> centres_W) {
@@ -63,8 +64,9 @@ double Traversability::keepOutDistance(const Eigen::Vector3d& p) const {
 namespace {
 
 // Unit directions to the 8 horizontal neighbours of a voxel: probes for unseen walls around a
-// point. Vertical probes are left out: the space straight above the vehicle is rarely in its 50 deg
-// vertical FoV, and with the flight ceiling below the wall tops walls are met sideways.
+// point, at the vehicle's height. Upward probes are left out: the space straight above the vehicle
+// is rarely in its 50 deg vertical FoV, and with the flight ceiling below the wall tops walls are
+// met sideways (downward ones: downDirections()).
 const std::array<Eigen::Vector3d, 8>& neighbourDirections() {
   static const std::array<Eigen::Vector3d, 8> dirs = [] {
     std::array<Eigen::Vector3d, 8> d;
@@ -72,6 +74,18 @@ const std::array<Eigen::Vector3d, 8>& neighbourDirections() {
     for (int x = -1; x <= 1; ++x)
       for (int y = -1; y <= 1; ++y)
         if (x || y) d[n++] = Eigen::Vector3d(x, y, 0).normalized();
+    return d;
+  }();
+  return dirs;
+}
+
+// Unit directions straight down and 45 deg down towards the 8 horizontal neighbours.
+const std::array<Eigen::Vector3d, 9>& downDirections() {
+  static const std::array<Eigen::Vector3d, 9> dirs = [] {
+    std::array<Eigen::Vector3d, 9> d;
+    d[0] = -Eigen::Vector3d::UnitZ();
+    for (int k = 0; k < 8; ++k)
+      d[k + 1] = (neighbourDirections()[k] - Eigen::Vector3d::UnitZ()).normalized();
     return d;
   }();
   return dirs;
@@ -141,6 +155,16 @@ bool Traversability::isTraversable(const MapView& map, const Eigen::Vector3d& p,
       // free voxels next to the wall read the distance to a farther surface).
       if (map.voxelClass(map.indexOf(probe)) != VoxelClass::kFree) return false;
     }
+  }
+  // Below (probe_unknown_below): the top of a box lower than the flight ceiling plus the radius
+  // (a container, a counter, a table) is seen only at grazing angles from beside it, so behind its
+  // front edge it stays unknown, out of the ESDF, while the vehicle flies over it. Unknown space
+  // straight below and 45 deg down within the bare collision radius makes the point
+  // non-traversable; observed space there is in the ESDF already (the floor under a vehicle at
+  // floor_m is observed).
+  if (!probe_below_) return true;
+  for (const Eigen::Vector3d& u : downDirections()) {
+    if (map.voxelClass(map.indexOf(p + bare_radius_ * u)) == VoxelClass::kUnknown) return false;
   }
   return true;
 }

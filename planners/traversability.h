@@ -55,6 +55,7 @@ class Traversability {
   Region bounds_;
   Eigen::Vector3d start_;
   double radius_, bare_radius_, ceiling_, floor_, clearing_, step_;
+  bool probe_below_;  // PlannerConfig::probe_unknown_below.
   mutable int checks_ = 0;
   // Keep-out centres, bucketed on a dense grid of object_clearance_m cells over the bounds: each
   // cell lists the centres within its 27-neighbourhood, so a query reads one cell.

@@ -66,7 +66,8 @@ ooe_add_tests(runner ooe::runner
   tests/prism_bounds_test.cc
   tests/dead_end_test.cc
   tests/replay_test.cc
-  tests/results_doc_test.cc)
+  tests/results_doc_test.cc
+  tests/unseen_geometry_test.cc)
 
 # Plugins loaded into `ooe` (examples/plugin; and libraries that are not plugins, or of another
 # version): ooe run/sweep/validate with --plugin and a sweep file's plugins:.
