@@ -42,13 +42,13 @@ TEST(UnseenGeometry, NoFlightOverABoxTopTheMapHasNotSeen) {
   planners::PlannerConfig c;  // 0.4 m collision radius, 0.2 m ESDF margin, 2.25 m ceiling.
   const AlignedBox bounds{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(13, 6, 2.5)};
   const Eigen::Vector3d start(1, 2.5, z);
-  // Without the probe below, the point over the top is taken for free space.
-  EXPECT_TRUE(planners::Traversability(c, bounds, start).isTraversable(*view, {6.0, 2.5, z}));
+  // Above the middle of the top: the sphere of 0.4 m reaches 0.23 m into the box.
+  const Eigen::Vector3d over(6.0, 2.5, z);
+  // Without the probe below, the point is taken for free space.
+  EXPECT_TRUE(planners::Traversability(c, bounds, start).isTraversable(*view, over));
   c.probe_unknown_below = true;
   const planners::Traversability t(c, bounds, start);
 
-  // Above the middle of the top: the sphere of 0.4 m reaches 0.23 m into the box.
-  const Eigen::Vector3d over(6.0, 2.5, z);
   ASSERT_LT(over.z() - c.collision_radius_m, container.max.z());
   // What made the point look clear: observed free (the rays passed over the top), farther than
   // the vehicle's clearance from every mapped surface, the top itself unknown below it.

@@ -37,6 +37,7 @@ namespace {
 using scenarios::testutil::expectPeoplePlacedOutside;
 using testutil::expectFacesExposedAndOutward;
 using testutil::overlapVolume;
+using testutil::sightline;
 
 WarehouseConfig config(uint64_t seed, int cross = 1) {
   WarehouseConfig c;
@@ -396,26 +397,6 @@ TEST_P(WarehousePlacement, PeopleArePlacedFairlyNeverInsideARack) {
 
 INSTANTIATE_TEST_SUITE_P(Seeds, WarehousePlacement,
                          ::testing::Range<uint64_t>(1, scenarios::testutil::kPlacementSeeds + 1));
-
-// Clear distance from p along the unit direction d to the nearest box (slab test) [m].
-double sightline(const std::vector<AlignedBox>& boxes, const Eigen::Vector3d& p,
-                 const Eigen::Vector3d& d) {
-  double best = 1e9;
-  for (const AlignedBox& b : boxes) {
-    double t0 = 0.0, t1 = 1e9;
-    for (int k = 0; k < 3; ++k) {
-      if (std::fabs(d[k]) < 1e-12) {
-        if (p[k] < b.min[k] || p[k] > b.max[k]) t0 = 1e9;
-        continue;
-      }
-      const double a = (b.min[k] - p[k]) / d[k], c = (b.max[k] - p[k]) / d[k];
-      t0 = std::max(t0, std::min(a, c));
-      t1 = std::min(t1, std::max(a, c));
-    }
-    if (t0 <= t1) best = std::min(best, t0);
-  }
-  return best;
-}
 
 TEST(Warehouse, TheShippedScenariosValidateWithoutWarnings) {
   for (const char* name : {"warehouse_a", "warehouse_b", "warehouse_c"}) {

@@ -37,6 +37,7 @@ namespace {
 using scenarios::testutil::expectPeoplePlacedOutside;
 using testutil::expectFacesExposedAndOutward;
 using testutil::overlapVolume;
+using testutil::sightline;
 
 YardConfig config(uint64_t seed) {
   YardConfig c;
@@ -298,24 +299,6 @@ TEST(Yard, TheShippedScenariosValidateWithoutWarnings) {
   }
 }
 
-// Whether the segment a -> b meets the box (slab test).
-bool segmentMeetsBox(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const AlignedBox& box) {
-  double t0 = 0.0, t1 = 1.0;
-  for (int i = 0; i < 3; ++i) {
-    const double d = b[i] - a[i];
-    if (std::fabs(d) < 1e-12) {
-      if (a[i] < box.min[i] || a[i] > box.max[i]) return false;
-      continue;
-    }
-    double lo = (box.min[i] - a[i]) / d, hi = (box.max[i] - a[i]) / d;
-    if (lo > hi) std::swap(lo, hi);
-    t0 = std::max(t0, lo);
-    t1 = std::min(t1, hi);
-    if (t0 > t1) return false;
-  }
-  return true;
-}
-
 // The share of the points of a 1 m grid at 1.2 m height, outside every solid and 4 - 10 m from a
 // person (beyond the depth range, within the detector's reach), from which the person's chest
 // (1.2 m up) is in plain view: no box on the line.
@@ -328,14 +311,11 @@ double farViewShare(const Scenario& s, const Yard& y) {
         const Eigen::Vector3d p(x, yy, 1.2);
         const double d = (p - chest).norm();
         if (d < 4.0 || d > 10.0) continue;
-        bool inside = false, blocked = false;
-        for (const AlignedBox& b : y.wall_boxes_W) {
-          inside = inside || b.contains(p);
-          blocked = blocked || segmentMeetsBox(p, chest, b);
-        }
+        bool inside = false;
+        for (const AlignedBox& b : y.wall_boxes_W) inside = inside || b.contains(p);
         if (inside) continue;
         ++all;
-        seen += !blocked;
+        seen += sightline(y.wall_boxes_W, p, (chest - p) / d) >= d;
       }
   }
   return all > 0 ? static_cast<double>(seen) / all : 0.0;

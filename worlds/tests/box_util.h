@@ -12,6 +12,26 @@
 
 namespace ooe::worlds::testutil {
 
+// Clear distance from p along the unit direction d to the nearest box (slab test) [m].
+inline double sightline(const std::vector<AlignedBox>& boxes, const Eigen::Vector3d& p,
+                        const Eigen::Vector3d& d) {
+  double best = 1e9;
+  for (const AlignedBox& b : boxes) {
+    double t0 = 0.0, t1 = 1e9;
+    for (int k = 0; k < 3; ++k) {
+      if (std::fabs(d[k]) < 1e-12) {
+        if (p[k] < b.min[k] || p[k] > b.max[k]) t0 = 1e9;
+        continue;
+      }
+      const double a = (b.min[k] - p[k]) / d[k], c = (b.max[k] - p[k]) / d[k];
+      t0 = std::max(t0, std::min(a, c));
+      t1 = std::min(t1, std::max(a, c));
+    }
+    if (t0 <= t1) best = std::min(best, t0);
+  }
+  return best;
+}
+
 // Volume shared by two boxes (0 when they only touch).
 inline double overlapVolume(const AlignedBox& a, const AlignedBox& b) {
   double v = 1.0;
