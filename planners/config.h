@@ -141,9 +141,10 @@ struct PlannerConfig {
   double check_step_m = 0.05;      // Traversability check spacing along a segment.
   int yaw_directions = 12;         // Candidate yaws per viewpoint, evenly spaced (12 x 30 deg).
   // Keep this far from voxels labelled as objects of interest (vehicle centre to voxel centre; 0 =
-  // off): the 0.2 m map misses heads and arms (the default person's arms reach 0.55 m from its
-  // axis, its labelled torso voxels lie 0.15-0.25 m from it: 0.8 m keeps the collision sphere off
-  // the arms, and a person against a wall leaves a 2.3 m corridor passable).
+  // off): the 0.2 m map misses heads and arms (the default person's hands reach 0.57 m from its
+  // axis). From labels on the near side of the body 0.8 m keeps the collision sphere off them;
+  // labels at the axis (a thin figure seen all round) leave a hand in reach, which ours_tracked
+  // closes for localized objects (planner.ours_tracked.localized_clearance_m, docs/planners.md).
   double object_clearance_m = 0.8;
   // Only labels of at least this confidence are kept clear of: a stray false positive (the
   // ground-truth detector's score 0.25-0.5) labels a patch of wall or floor, which would otherwise

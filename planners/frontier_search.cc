@@ -374,9 +374,10 @@ bool FrontierSearch::searchReleasingKeepOut(const MapView& map, VisibilityCaster
   if (search(map, caster, *trav, from, beta, goal, stats, plan_stats, mode)) return true;
   if (!release_keep_out || !trav->hasKeepOut()) return false;
   const std::vector<Eigen::Vector3d> keep_out = trav->keepOut();
+  const std::vector<double> extra = trav->keepOutExtra();
   trav->setKeepOut({});
   const bool found = search(map, caster, *trav, from, beta, goal, stats, plan_stats, mode);
-  trav->setKeepOut(keep_out);
+  trav->setKeepOut(keep_out, extra);
   return found;
 }
 

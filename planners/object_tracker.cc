@@ -5,6 +5,7 @@
 
 #include "ooe/common/config.h"
 #include "ooe/common/geometry.h"
+#include "ooe/planners/planner_util.h"
 
 namespace ooe::planners {
 
@@ -18,6 +19,8 @@ bool ObjectTrackerConfig::isValid(std::string* why) const {
     return invalid(why, "dismiss_after_views", "must be >= 0 (0: never)");
   if (!(view_distance_m > 0 && view_distance_m <= 100))
     return invalid(why, "view_distance_m", "must be in (0, 100] m");
+  if (!(localized_clearance_m >= 0 && localized_clearance_m < 100))
+    return invalid(why, "localized_clearance_m", "must be in [0, 100) m");
   if (object_search != "off" && object_search != "frontier" && object_search != "all")
     return invalid(why, "object_search",
                    "must be off, frontier or all, got '" + object_search + "'");
@@ -55,6 +58,10 @@ Params objectTrackerParams() {
       .addString("object_search", d.object_search,
                  "open objects out of the tree's view flown to: frontier (seen beyond the map) | "
                  "all | off")
+      .addDouble("localized_clearance_m", d.localized_clearance_m,
+                 "distance kept from a localized object's labels, where more than "
+                 "planner.object_clearance_m [m]; 0 = that alone",
+                 0.0, 99.0)
       .addBool("label_in_region", true,
                "its map labels only inside the bounds, up to the camera's reach (mapper key)")
       .addInt("wavefront_seed_pixels", 5,
@@ -84,6 +91,7 @@ ObjectTrackerConfig objectTrackerConfig(const Params& p) {
   c.dismiss_after_views = p.getInt("dismiss_after_views");
   c.view_distance_m = p.getDouble("view_distance_m");
   c.object_search = p.getString("object_search");
+  c.localized_clearance_m = p.getDouble("localized_clearance_m");
   return c;
 }
 
@@ -106,6 +114,22 @@ ObjectTracker::ObjectTracker(const ObjectTrackerConfig& config, const PlannerCon
       region_(region_W) {
   region_.box.max.z() =
       std::min(region_.box.max.z(), planner.ceiling_m + planner.camera_range_m * tan_half_v_fov_);
+}
+
+void ObjectTracker::setKeepOut(const PlannerConfig& planner, const MapView& map,
+                               Traversability* trav) const {
+  const double extra = config_.localized_clearance_m - planner.object_clearance_m;
+  if (planner.object_clearance_m <= 0 || !(extra > 0) || localized_.empty()) {
+    setKeepOutFromMap(planner, map, trav);
+    return;
+  }
+  std::vector<Eigen::Vector3d> centres;
+  std::vector<double> extras;
+  for (const VoxelIndex& v : map.labelledSurfaceVoxels(planner.object_clearance_min_confidence)) {
+    centres.push_back(map.centerOf(v));
+    extras.push_back(localized_.count(OpenLabelView::key(v)) > 0 ? extra : 0.0);
+  }
+  trav->setKeepOut(std::move(centres), std::move(extras));
 }
 
 bool ObjectTracker::goodView(const MapView& map, const Viewpoint& from,
@@ -141,12 +165,15 @@ void ObjectTracker::update(const MapView& map, const Viewpoint& current) {
   view_.base = &map;
   view_.open.clear();
   search_voxels_.clear();
+  localized_.clear();
   stats_.hypotheses = static_cast<int>(hypotheses_.hypotheses.size());
   const double match2 =
       config_.hypotheses.cluster_distance_m * config_.hypotheses.cluster_distance_m;
   for (const mapping::ObjectHypothesis& h : hypotheses_.hypotheses) {
     if (h.localized) {
       ++stats_.localized;
+      for (int i : h.voxels)
+        if (!voxels[i].frontier) localized_.insert(OpenLabelView::key(voxels[i].index));
       continue;
     }
     if (h.unconfirmed) {

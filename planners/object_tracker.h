@@ -27,6 +27,7 @@
 #include "ooe/planners/config.h"
 #include "ooe/planners/map_view.h"
 #include "ooe/planners/planner.h"
+#include "ooe/planners/traversability.h"
 
 namespace ooe::planners {
 
@@ -40,6 +41,12 @@ struct ObjectTrackerConfig {
   // Which open objects out of the tree's view the planner flies to (RrtStarPlanner step 3b):
   // "frontier" (those seen only beyond the mapped space), "all", or "off".
   std::string object_search = "frontier";
+  // Keep this far (vehicle centre to voxel centre) from the labelled surface voxels of a localized
+  // object, where more than planner.object_clearance_m (0: that alone). The planner flies past
+  // people it found on its way to others, and the 0.2 m map puts a thin person's labels at its
+  // axis: the default figure's hands reach 0.57 m from it, 0.97 m with the 0.4 m collision
+  // sphere (docs/planners.md).
+  double localized_clearance_m = 1.0;
 
   bool isValid(std::string* why) const;
 };
@@ -70,6 +77,9 @@ class ObjectTracker {
   const std::vector<VoxelIndex>& searchVoxels() const { return search_voxels_; }
   uint64_t searchDigest() const { return search_digest_; }
   const ObjectTrackerStats& stats() const { return stats_; }
+  // The step's keep-out (planner_util.h's setKeepOutFromMap) with the extra clearance of the
+  // localized objects' labels (localized_clearance_m), as of the last update.
+  void setKeepOut(const PlannerConfig& planner, const MapView& map, Traversability* trav) const;
   const mapping::ObjectHypotheses& hypotheses() const { return hypotheses_; }
 
  private:
@@ -114,6 +124,7 @@ class ObjectTracker {
   OpenLabelView view_;
   std::vector<VoxelIndex> search_voxels_;
   uint64_t search_digest_ = 0;
+  std::unordered_set<uint64_t> localized_;  // Packed indices of localized objects' surface labels.
   ObjectTrackerStats stats_;
 };
 

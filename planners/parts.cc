@@ -194,9 +194,10 @@ class FrontierDeadEnd : public DeadEndPolicy {
       bool found = search(&s.frontier) || search(fine);
       if (!found && last_try && s.trav.hasKeepOut()) {
         const std::vector<Eigen::Vector3d> keep_out = s.trav.keepOut();
+        const std::vector<double> extra = s.trav.keepOutExtra();
         s.trav.setKeepOut({});
         found = search(&s.frontier) || search(fine);
-        s.trav.setKeepOut(keep_out);
+        s.trav.setKeepOut(keep_out, extra);
       }
       if (!found && last_try && s.frontier_stats.candidates > s.frontier_stats.evaluated) {
         // Candidates were left unevaluated (the budget spent on near ones that see too little):

@@ -267,6 +267,7 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
   if (tracker_) {
     // The step reads the map through the tracker's view: labels of open objects only.
     tracker_->update(*map_, input.current);
+    tracker_->setKeepOut(config_, *map_, &tools_.trav);
     map_ = &tracker_->view();
     tools_.cache.beginStep(map_);
     tools_.caster->setObjectTerm(ObjectTerm::kLabelled);

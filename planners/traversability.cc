@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -21,13 +22,25 @@ Traversability::Traversability(const PlannerConfig& config, const Region& bounds
       probe_below_(config.probe_unknown_below),
       object_clearance_(config.object_clearance_m) {}
 
-void Traversability::setKeepOut(std::vector<Eigen::Vector3d> centres_W) {
+void Traversability::setKeepOut(std::vector<Eigen::Vector3d> centres_W,
+                                std::vector<double> extra_m) {
+  assert(extra_m.empty() || extra_m.size() == centres_W.size());
   if (object_clearance_ <= 0) centres_W.clear();
-  if (centres_W == keep_out_) return;
+  if (centres_W.empty() ||
+      std::all_of(extra_m.begin(), extra_m.end(), [](double e) { return e == 0.0; }))
+    extra_m.clear();
+  if (centres_W == keep_out_ && extra_m == ko_extra_) return;
   keep_out_ = std::move(centres_W);
+  ko_extra_ = std::move(extra_m);
   ko_cells_.clear();
   if (keep_out_.empty()) return;
-  const double c = object_clearance_;
+  double max_extra = 0.0;
+  for (double e : ko_extra_) {
+    assert(e >= 0.0);
+    max_extra = std::max(max_extra, e);
+  }
+  const double c = object_clearance_ + max_extra;
+  ko_cell_ = c;
   ko_origin_ = bounds_.box.min - Eigen::Vector3d::Constant(c);
   ko_dims_ = ((bounds_.box.size() + Eigen::Vector3d::Constant(2 * c)) / c)
                  .array()
@@ -52,12 +65,17 @@ void Traversability::setKeepOut(std::vector<Eigen::Vector3d> centres_W) {
 double Traversability::keepOutDistance(const Eigen::Vector3d& p) const {
   double best = std::numeric_limits<double>::infinity();
   if (keep_out_.empty()) return best;
-  const Eigen::Vector3i k = ((p - ko_origin_) / object_clearance_).array().floor().cast<int>();
+  const Eigen::Vector3i k = ((p - ko_origin_) / ko_cell_).array().floor().cast<int>();
   if ((k.array() < 0).any() || (k.array() >= ko_dims_.array()).any()) return best;
-  // A cell lists every centre in its 27-neighbourhood: all centres within one cell side of p.
-  for (int i :
-       ko_cells_[(static_cast<size_t>(k.z()) * ko_dims_.y() + k.y()) * ko_dims_.x() + k.x()])
-    best = std::min(best, (keep_out_[i] - p).norm());
+  // A cell lists every centre in its 27-neighbourhood: all centres within one cell side of p,
+  // which is at least the clearance each centre asks for.
+  const std::vector<int>& cell =
+      ko_cells_[(static_cast<size_t>(k.z()) * ko_dims_.y() + k.y()) * ko_dims_.x() + k.x()];
+  if (ko_extra_.empty()) {
+    for (int i : cell) best = std::min(best, (keep_out_[i] - p).norm());
+  } else {
+    for (int i : cell) best = std::min(best, (keep_out_[i] - p).norm() - ko_extra_[i]);
+  }
   return best <= object_clearance_ ? best : std::numeric_limits<double>::infinity();
 }
 
@@ -197,7 +215,7 @@ double Traversability::firstBlocked(const MapView& map, const Eigen::Vector3d& a
       last_object = keepOutDistance(a);
       escaping = observed && last > bare_radius_ && !isTraversable(map, a);
       object_escape = !clearOfObjects(a);
-      if (object_escape) escape_length = std::max(radius_, object_clearance_);
+      if (object_escape) escape_length = std::max(radius_, ko_cell_);
     }
     if (escaping && f * length <= escape_length) {
       const double d = clearance(map, p, &observed);

@@ -36,12 +36,16 @@ class Traversability {
                       const Eigen::Vector3d& b_W) const;
   int checks() const { return checks_; }  // Point checks done so far (work measure).
   // Voxel centres of mapped objects of interest (labelled surface voxels); points closer than
-  // object_clearance_m to any are not traversable. Cheap when the set did not change.
-  void setKeepOut(std::vector<Eigen::Vector3d> centres_W);
-  // Distance from p to the nearest keep-out centre; infinity when there is none within
-  // object_clearance_m.
+  // object_clearance_m to any are not traversable, closer than object_clearance_m + extra_m[i] to
+  // centre i where extra_m is given (one entry per centre, each >= 0; a planner that knows which
+  // labels belong to an object it localized keeps more from those). Cheap when the set did not
+  // change.
+  void setKeepOut(std::vector<Eigen::Vector3d> centres_W, std::vector<double> extra_m = {});
+  // Distance from p to the nearest keep-out centre, less that centre's extra clearance: below
+  // object_clearance_m inside the keep-out; infinity when none is within object_clearance_m.
   double keepOutDistance(const Eigen::Vector3d& p_W) const;
   const std::vector<Eigen::Vector3d>& keepOut() const { return keep_out_; }
+  const std::vector<double>& keepOutExtra() const { return ko_extra_; }  // Empty: none.
   bool hasKeepOut() const { return !keep_out_.empty(); }
   // Whether p keeps object_clearance_m from every keep-out centre.
   bool clearOfObjects(const Eigen::Vector3d& p_W) const {
@@ -57,10 +61,12 @@ class Traversability {
   double radius_, bare_radius_, ceiling_, floor_, clearing_, step_;
   bool probe_below_;  // PlannerConfig::probe_unknown_below.
   mutable int checks_ = 0;
-  // Keep-out centres, bucketed on a dense grid of object_clearance_m cells over the bounds: each
-  // cell lists the centres within its 27-neighbourhood, so a query reads one cell.
+  // Keep-out centres, bucketed on a dense grid of cells of the largest clearance over the bounds:
+  // each cell lists the centres within its 27-neighbourhood, so a query reads one cell.
   double object_clearance_ = 0;
+  double ko_cell_ = 0;  // Cell edge: object_clearance_ + the largest extra.
   std::vector<Eigen::Vector3d> keep_out_;
+  std::vector<double> ko_extra_;
   Eigen::Vector3d ko_origin_ = Eigen::Vector3d::Zero();
   Eigen::Vector3i ko_dims_ = Eigen::Vector3i::Zero();
   std::vector<std::vector<int>> ko_cells_;

@@ -216,6 +216,36 @@ TEST(ObjectTracker, OursTrackedFliesToAnOpenObjectOutOfTheTreesView) {
   EXPECT_NE(v->plan(in).stats.action, "object");
 }
 
+// The keep-out: localized_clearance_m (1.0 m) from the labels of a localized object (A),
+// planner.object_clearance_m (0.8 m) from the others (B); 0 leaves the shared keep-out alone.
+TEST(ObjectTracker, KeepsMoreFromALocalizedObjectsLabels) {
+  Room room;
+  const PlannerConfig pc;
+  ObjectTracker tracker(Room::config(), pc, room.bounds);
+  tracker.update(room.map, Viewpoint{Eigen::Vector3d(1, 1, 1.2), 0.0});
+  ASSERT_EQ(tracker.stats().localized, 1);
+  Traversability t(pc, room.bounds, Eigen::Vector3d(1, 1, 1.2));
+  tracker.setKeepOut(pc, room.map, &t);
+  ASSERT_EQ(t.keepOut().size(), room.map.labelledSurfaceVoxels(0.5).size());
+  // 0.9 m beside A's +x face (its labels' centres at x <= 4.3) and B's -x face (x >= 2.1).
+  const Eigen::Vector3d by_a(4.3 + 0.9, 1.2, 1.1), by_b(2.1 - 0.9, 4.1, 1.1);
+  EXPECT_FALSE(t.isTraversable(room.map, by_a));
+  EXPECT_TRUE(t.isTraversable(room.map, by_b));
+  EXPECT_TRUE(t.isTraversable(room.map, by_a + Eigen::Vector3d(0.2, 0, 0)));  // 1.1 m.
+  ObjectTrackerConfig off = Room::config();
+  off.localized_clearance_m = 0.0;
+  ObjectTracker shared(off, pc, room.bounds);
+  shared.update(room.map, Viewpoint{Eigen::Vector3d(1, 1, 1.2), 0.0});
+  Traversability t0(pc, room.bounds, Eigen::Vector3d(1, 1, 1.2));
+  shared.setKeepOut(pc, room.map, &t0);
+  EXPECT_TRUE(t0.keepOutExtra().empty());
+  EXPECT_TRUE(t0.isTraversable(room.map, by_a));
+  std::string why;
+  off.localized_clearance_m = -0.1;
+  EXPECT_FALSE(off.isValid(&why));
+  EXPECT_NE(why.find("localized_clearance_m"), std::string::npos) << why;
+}
+
 TEST(ObjectTracker, RegisteredWithItsOwnSection) {
   const std::vector<std::string> names = plannerNames();
   EXPECT_NE(std::find(names.begin(), names.end(), "ours_tracked"), names.end());
@@ -224,6 +254,7 @@ TEST(ObjectTracker, RegisteredWithItsOwnSection) {
   const ObjectTrackerConfig tc = objectTrackerConfig(config.params.at("ours_tracked"));
   EXPECT_EQ(tc.dismiss_after_views, ObjectTrackerConfig{}.dismiss_after_views);
   EXPECT_EQ(tc.hypotheses.localized_min_voxels, 20);
+  EXPECT_DOUBLE_EQ(tc.localized_clearance_m, 1.0);
   std::string why;
   config.params.at("ours_tracked").set("view_distance_m", -1.0);
   EXPECT_FALSE(config.isValid(&why));

@@ -134,5 +134,37 @@ TEST(Traversability, KeepsClearOfLabelledObjects) {
   EXPECT_TRUE(t0.isSegmentTraversable(r.map, a, b));
 }
 
+// Per-centre extra clearance (a localized object's labels, object_tracker.h): 0.8 m from every
+// labelled voxel, 1.0 m from those given 0.2 m more. keepOutDistance() reads the distance less the
+// extra; a vehicle inside the larger keep-out may still move away, not closer; all-zero extras are
+// the shared keep-out.
+TEST(Traversability, KeepsMoreFromCentresGivenExtraClearance) {
+  Room r;
+  r.map.updateEsdf();
+  PlannerConfig c;  // object_clearance_m = 0.8.
+  Traversability t(c, r.bounds, Eigen::Vector3d(1, 1, 1));
+  const Eigen::Vector3d found(5.1, 5.1, 1.1), other(5.1, 8.1, 1.1);
+  t.setKeepOut({found, other}, {0.2, 0.0});
+  ASSERT_EQ(t.keepOutExtra().size(), 2u);
+  // 0.9 m from each: inside the found one's 1.0 m, outside the other's 0.8 m.
+  EXPECT_FALSE(t.isTraversable(r.map, found + Eigen::Vector3d(0.9, 0, 0)));
+  EXPECT_TRUE(t.isTraversable(r.map, other + Eigen::Vector3d(0.9, 0, 0)));
+  EXPECT_TRUE(t.isTraversable(r.map, found + Eigen::Vector3d(1.05, 0, 0)));
+  EXPECT_NEAR(t.keepOutDistance(found + Eigen::Vector3d(0.9, 0, 0)), 0.7, 1e-9);
+  EXPECT_TRUE(std::isinf(t.keepOutDistance(found + Eigen::Vector3d(1.05, 0, 0))));
+  // A segment 0.9 m from the found one's centre is blocked, from the other's not.
+  EXPECT_FALSE(t.isSegmentTraversable(r.map, {3.5, 6.0, 1.1}, {6.7, 6.0, 1.1}));
+  EXPECT_TRUE(t.isSegmentTraversable(r.map, {3.5, 7.2, 1.1}, {6.7, 7.2, 1.1}));
+  // Inside the larger keep-out: away is allowed (the escape reaches 1.0 m), closer is not.
+  const Eigen::Vector3d inside = found + Eigen::Vector3d(0.9, 0, 0);
+  EXPECT_TRUE(t.isSegmentTraversable(r.map, inside, inside + Eigen::Vector3d(0.6, 0, 0)));
+  EXPECT_FALSE(t.isSegmentTraversable(r.map, inside, inside + Eigen::Vector3d(-0.1, 0.3, 0)));
+  // All-zero extras: the shared keep-out, and none are kept.
+  t.setKeepOut({found, other}, {0.0, 0.0});
+  EXPECT_TRUE(t.keepOutExtra().empty());
+  EXPECT_TRUE(t.isTraversable(r.map, found + Eigen::Vector3d(0.9, 0, 0)));
+  EXPECT_NEAR(t.keepOutDistance(found + Eigen::Vector3d(0.7, 0, 0)), 0.7, 1e-9);
+}
+
 }  // namespace
 }  // namespace ooe::planners

@@ -16,12 +16,15 @@
 #include "ooe/mapping/semantic_map.h"
 #include "ooe/planners/object_tracker.h"
 #include "ooe/planners/planner.h"
+#include "ooe/planners/planner_util.h"
 #include "ooe/planners/rrt_star_planner.h"
 #include "ooe/planners/semantic_map_view.h"
+#include "ooe/planners/traversability.h"
 #include "ooe/planners/visibility.h"
 #include "ooe/runner/trial.h"
 #include "ooe/scenarios/scenario.h"
 #include "ooe/sim/renderer.h"
+#include "ooe/worlds/objects.h"
 
 namespace ooe::runner {
 namespace {
@@ -353,6 +356,62 @@ TEST(ObjectTerm, ADroneSentPastAMappedPersonKeepsItsDistance) {
   EXPECT_GE(CheckedOurs::min_distance, s.planner.object_clearance_m - 0.2);
   ASSERT_TRUE(r.found_s[0].has_value());
   EXPECT_GT(r.final_coverage, 0.8) << "it went past the person and explored the far end";
+}
+
+// The default figure's hands reach 0.57 m from its axis, beyond what the 0.2 m map resolves of
+// it: seen all round, its labelled voxels lie within a voxel or two of the axis. A point 0.8 m
+// from the nearest of them (planner.object_clearance_m) can put the 0.4 m collision sphere into
+// a hand; ours_tracked keeps localized_clearance_m (1.0 m) from a localized person's labels, and
+// no point it calls traversable meets the figure's triangles. A 6 m wide hall, the person in its
+// middle: the drone flies up to it, then round it at 2.4 m, facing it.
+TEST(ObjectTerm, ALocalizedPersonsHandsStayOutOfTheCollisionSphere) {
+  scenarios::Scenario s = farPersonCorridor();
+  s.world.maze.cell_m = 6.0;
+  s.world.maze.cols = 3;
+  s.bounds_max_m = {18.0, 6.0, 2.5};
+  s.objects[0].position_m = {9.0, 3.0, 0.0};
+  Pipeline p(s);
+  const Eigen::Vector3d axis(9.0, 3.0, 0.0);
+  double t = 0.0;
+  for (double x = 1.5; x <= 6.6; x += 0.2, t += 0.1) p.frame({x, 3.0, 1.2}, 0.0, t);
+  for (double a = 180.0; a < 540.0; a += 10.0, t += 0.1) {
+    const double r = a * M_PI / 180.0;
+    p.frame(axis + Eigen::Vector3d(2.4 * std::cos(r), 2.4 * std::sin(r), 1.2), r + M_PI, t);
+  }
+  p.map.updateEsdf();
+  const std::unique_ptr<planners::MapView> view = planners::makeSemanticMapView(p.map);
+  const planners::PlannerConfig& pc = s.planner;
+  const planners::Viewpoint here{axis + Eigen::Vector3d(-2.4, 0, 1.2), 0.0};
+  planners::ObjectTracker tracker(planners::ObjectTrackerConfig{}, pc, s.region());
+  tracker.update(*view, here);
+  ASSERT_EQ(tracker.stats().localized, 1);
+  planners::Traversability shared(pc, s.region(), here.position);
+  planners::setKeepOutFromMap(pc, *view, &shared);
+  planners::Traversability tracked(pc, s.region(), here.position);
+  tracker.setKeepOut(pc, *view, &tracked);
+  ASSERT_FALSE(shared.keepOut().empty());
+  ASSERT_EQ(tracked.keepOut(), shared.keepOut());
+  // Points all round the person from 0.6 to 1.6 m of its axis, from knee to head height.
+  const sim::TriangleMesh& body = p.world.objects[0].mesh_W;
+  int shared_hits = 0, tracked_free = 0, tracked_near = 0;
+  double closest_tracked = 1e9;
+  for (double z = 0.6; z <= 1.81; z += 0.2)
+    for (double r = 0.6; r <= 1.61; r += 0.05)
+      for (double a = 0.0; a < 360.0; a += 5.0) {
+        const Eigen::Vector3d q = axis + Eigen::Vector3d(r * std::cos(a * M_PI / 180.0),
+                                                         r * std::sin(a * M_PI / 180.0), z);
+        const double d = worlds::distanceToMesh(body, q);
+        if (shared.isTraversable(*view, q) && d < pc.collision_radius_m) ++shared_hits;
+        if (!tracked.isTraversable(*view, q)) continue;
+        ++tracked_free;
+        closest_tracked = std::min(closest_tracked, d);
+        if (r <= 1.3) ++tracked_near;
+      }
+  EXPECT_GT(shared_hits, 0) << "0.8 m from the labels alone lets the sphere into the figure";
+  EXPECT_GT(closest_tracked, pc.collision_radius_m);
+  EXPECT_GT(tracked_free, 1000);
+  // Still as close as the fairness checks need (0.9 m from the 1 m box: 1.4 m from the axis).
+  EXPECT_GT(tracked_near, 0);
 }
 
 }  // namespace
