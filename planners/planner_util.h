@@ -71,9 +71,10 @@ struct StepTools {
     int checks(const Traversability& trav) const { return trav.checks() - checks_before; }
   };
 
-  // The start of a step: the map, the casts' per-step set-up and the step's keep-out. False when
-  // the input has no map: then *result is the failed step to return.
-  bool begin(const PlannerInput& input, Step* step, PlanResult* result) {
+  // The start of a step: the map, the casts' per-step set-up and the step's keep-out (unless
+  // keep_out is false: a planner that sets its own, after it has read the map). False when the
+  // input has no map: then *result is the failed step to return.
+  bool begin(const PlannerInput& input, Step* step, PlanResult* result, bool keep_out = true) {
     step->map = resolveView(input, &step->holder);
     if (step->map == nullptr) {
       result->status = PlanStatus::kFailed;
@@ -81,7 +82,7 @@ struct StepTools {
       return false;
     }
     beginGainStep(config_, bounds_W_, step->map, &caster, &cache);
-    setKeepOutFromMap(config_, *step->map, &trav);
+    if (keep_out) setKeepOutFromMap(config_, *step->map, &trav);
     step->current = input.current;
     step->checks_before = trav.checks();
     return true;

@@ -262,7 +262,9 @@ PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
   PlanStats& stats = result.stats;
   ScopedTimer total(&stats.time_ms);
   StepTools::Step step;
-  if (!tools_.begin(input, &step, &result)) return result;
+  // With a tracker, the keep-out is the tracker's (localized objects kept farther from), set once
+  // it has read the map.
+  if (!tools_.begin(input, &step, &result, /*keep_out=*/!tracker_)) return result;
   map_ = step.map;
   if (tracker_) {
     // The step reads the map through the tracker's view: labels of open objects only.
