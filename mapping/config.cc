@@ -15,6 +15,8 @@ bool MapConfig::isValid(std::string* why) const {
   if (!(truncation_voxels >= 1 && truncation_voxels <= 20))
     return invalid(why, "truncation_voxels", "must be in [1, 20]");
   if (!(max_weight > 0)) return invalid(why, "max_weight", "must be > 0");
+  if (!(border_ray_max_offset_m >= 0 && border_ray_max_offset_m <= 10))
+    return invalid(why, "border_ray_max_offset_m", "must be in [0, 10] m");
   if (integrator != "projective" && integrator != "fast" && integrator != "merged")
     return invalid(why, "integrator",
                    "must be projective, fast or merged, got '" + integrator + "'");

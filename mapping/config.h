@@ -22,6 +22,12 @@ struct MapConfig {
   // without it corridors longer than the camera range are never carved and the planner sees no free
   // space.
   bool carve_no_return = true;
+  // Projective integrator: a voxel whose cube reaches into the frustum but whose centre does not
+  // reads the border pixel nearest its projection; that pixel's ray passes up to a voxel from the
+  // centre, and where it grazes a wall whose face halves the voxel it sees past the wall and
+  // carves it (docs/mapping.md). When > 0, such a voxel is updated only where the ray passes within
+  // this distance of its centre [m]; 0 = always (the default).
+  double border_ray_max_offset_m = 0.0;
   double esdf_max_distance_m = 2.0;          // ESDF propagation limit.
   double gradient_threshold = 0.4;           // g_TH of eq. (2) (Table II).
   double confidence_alpha = 0.4;             // Confidence update factor alpha (Table II).
@@ -67,6 +73,9 @@ struct MapConfig {
     v("max_weight", max_weight, "TSDF weight cap");
     v("integrator", integrator, "TSDF integrator: projective | fast | merged");
     v("carve_no_return", carve_no_return, "no-return pixels clear space up to range");
+    v("border_ray_max_offset_m", border_ray_max_offset_m,
+      "projective: a voxel off the image reads a border pixel whose ray passes this close [m]; "
+      "0 = any");
     v("esdf_max_distance_m", esdf_max_distance_m, "ESDF propagation limit [m]");
     v("gradient_threshold", gradient_threshold, "g_TH, eq. (2)");
     v("confidence_alpha", confidence_alpha, "confidence update factor alpha");

@@ -52,6 +52,7 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
   const double fx = cam.fx(), fy = cam.fy(), cx = cam.cx(), cy = cam.cy();
   const double range = cam.rangeM(), near = cam.nearM();
   const bool carve = config.carve_no_return;
+  const double max_offset2 = config.border_ray_max_offset_m * config.border_ray_max_offset_m;
   const bool constant = config.weighting == "constant";
   const float w_clear = constant ? 1.f : static_cast<float>(1.0 / (range * range));
   stats.pixel_stride = 1;
@@ -287,6 +288,13 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
             __attribute__((always_inline)) {
           const float z = depth[static_cast<size_t>(row) * stride_px + col];
           const double z_v = p_C.z();
+          if (!centred && max_offset2 > 0.0 && z_v > 0.0) {
+            // A border pixel: its ray must pass near the centre (border_ray_max_offset_m).
+            const double xn = (col + 0.5 - cx) / fx, yn = (row + 0.5 - cy) / fy;
+            const double along =
+                (p_C.x() * xn + p_C.y() * yn + z_v) / std::sqrt(xn * xn + yn * yn + 1.0);
+            if (p_C.squaredNorm() - along * along > max_offset2) return;
+          }
           float sdf, w;
           if (z >= near_f && z <= range_f) {
             // Beyond the band: the distance along the ray exceeds the one along the axis.

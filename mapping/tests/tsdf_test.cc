@@ -406,6 +406,10 @@ TEST(Tsdf, ConfigValidationNamesTheField) {
   c.gradient_test = "bogus";
   EXPECT_FALSE(c.isValid(&why));
   EXPECT_NE(why.find("gradient_test"), std::string::npos);
+  c = MapConfig{};
+  c.border_ray_max_offset_m = -0.01;
+  EXPECT_FALSE(c.isValid(&why));
+  EXPECT_NE(why.find("border_ray_max_offset_m"), std::string::npos);
 }
 
 }  // namespace
