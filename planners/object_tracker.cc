@@ -119,17 +119,13 @@ ObjectTracker::ObjectTracker(const ObjectTrackerConfig& config, const PlannerCon
 void ObjectTracker::setKeepOut(const PlannerConfig& planner, const MapView& map,
                                Traversability* trav) const {
   const double extra = config_.localized_clearance_m - planner.object_clearance_m;
-  if (planner.object_clearance_m <= 0 || !(extra > 0) || localized_.empty()) {
+  if (!(extra > 0) || localized_.empty()) {
     setKeepOutFromMap(planner, map, trav);
     return;
   }
-  std::vector<Eigen::Vector3d> centres;
-  std::vector<double> extras;
-  for (const VoxelIndex& v : map.labelledSurfaceVoxels(planner.object_clearance_min_confidence)) {
-    centres.push_back(map.centerOf(v));
-    extras.push_back(localized_.count(OpenLabelView::key(v)) > 0 ? extra : 0.0);
-  }
-  trav->setKeepOut(std::move(centres), std::move(extras));
+  setKeepOutFromMap(planner, map, trav, [&](const VoxelIndex& v) {
+    return localized_.count(OpenLabelView::key(v)) > 0 ? extra : 0.0;
+  });
 }
 
 bool ObjectTracker::goodView(const MapView& map, const Viewpoint& from,

@@ -1,6 +1,7 @@
 #pragma once
 // Small pieces shared by the planner implementations.
 
+#include <functional>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -41,14 +42,17 @@ inline void beginGainStep(const PlannerConfig& config, const Region& bounds_W, c
 }
 
 // The step's keep-out (PlannerConfig::object_clearance_m): centres of the map's labelled surface
-// voxels.
-inline void setKeepOutFromMap(const PlannerConfig& config, const MapView& map,
-                              Traversability* trav) {
+// voxels; `extra_m`, where given, the extra clearance of each (Traversability::setKeepOut).
+inline void setKeepOutFromMap(const PlannerConfig& config, const MapView& map, Traversability* trav,
+                              const std::function<double(const VoxelIndex&)>& extra_m = {}) {
   std::vector<Eigen::Vector3d> centres;
+  std::vector<double> extras;
   if (config.object_clearance_m > 0)
-    for (const VoxelIndex& v : map.labelledSurfaceVoxels(config.object_clearance_min_confidence))
+    for (const VoxelIndex& v : map.labelledSurfaceVoxels(config.object_clearance_min_confidence)) {
       centres.push_back(map.centerOf(v));
-  trav->setKeepOut(std::move(centres));
+      if (extra_m) extras.push_back(extra_m(v));
+    }
+  trav->setKeepOut(std::move(centres), std::move(extras));
 }
 
 // What a planner keeps from step to step for the steps' checks and casts, and the start of a step
