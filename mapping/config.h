@@ -28,6 +28,10 @@ struct MapConfig {
   // carves it (docs/mapping.md). When > 0, such a voxel is updated only where the ray passes within
   // this distance of its centre [m]; 0 = always (the default).
   double border_ray_max_offset_m = 0.0;
+  // Projective integrator: a border-pixel update that would clear space (sdf > r/2) leaves a
+  // voxel whose TSDF reads occupied as it is; only views of the voxel's centre clear it. The
+  // border ray may graze the surface the voxel holds (above); false: as before.
+  bool border_keeps_occupied = true;
   double esdf_max_distance_m = 2.0;          // ESDF propagation limit.
   double gradient_threshold = 0.4;           // g_TH of eq. (2) (Table II).
   double confidence_alpha = 0.4;             // Confidence update factor alpha (Table II).
@@ -76,6 +80,8 @@ struct MapConfig {
     v("border_ray_max_offset_m", border_ray_max_offset_m,
       "projective: a voxel off the image reads a border pixel whose ray passes this close [m]; "
       "0 = any");
+    v("border_keeps_occupied", border_keeps_occupied,
+      "projective: a border-pixel ray clears no voxel that reads occupied");
     v("esdf_max_distance_m", esdf_max_distance_m, "ESDF propagation limit [m]");
     v("gradient_threshold", gradient_threshold, "g_TH, eq. (2)");
     v("confidence_alpha", confidence_alpha, "confidence update factor alpha");

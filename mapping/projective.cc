@@ -54,6 +54,7 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
   const bool carve = config.carve_no_return;
   const double max_offset2 = config.border_ray_max_offset_m * config.border_ray_max_offset_m;
   const bool constant = config.weighting == "constant";
+  const bool keep_occupied = config.border_keeps_occupied;
   const float w_clear = constant ? 1.f : static_cast<float>(1.0 / (range * range));
   stats.pixel_stride = 1;
   ++scan;
@@ -338,7 +339,15 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
             }
           }
           if (b == nullptr) b = allocate(blockOf(vi));
-          updateTsdfIn(b, linearOf(vi), vi, sdf, w);
+          const int lin = linearOf(vi);
+          if (!centred && keep_occupied && sdf > half_voxel) {
+            // The border ray passes up to a voxel from the centre and may only graze the surface
+            // the voxel holds: it does not push a voxel that reads occupied towards free
+            // (border_keeps_occupied).
+            const TsdfVoxel& t = b->tsdf[lin];
+            if (t.weight > kWeightEpsilon && t.distance <= half_voxel) return;
+          }
+          updateTsdfIn(b, lin, vi, sdf, w);
         };
         // Sub-chunks of ss^3 voxels, culled against the side planes and the chunk's reach.
         for (int sz = 0; sz < cs; sz += ss)

@@ -378,6 +378,54 @@ TEST(Tsdf, NoReturnPixelsCarveOnlyWhenConfigured) {
   }
 }
 
+// A wall 0.2 m thick with its faces on voxel centres, mapped from the front, then passed along
+// with the camera 0.05 m off the plane of its face, the wall just beyond the image's edge: the
+// voxels on the face reach into the frustum, their centres do not, and the border pixel's ray runs
+// along the face through their free half and out of range. With border_keeps_occupied those rays
+// do not clear what the front view found occupied; they still map the space they pass through.
+TEST(Tsdf, ProjectiveBorderRaysAlongAFaceClearNoOccupiedVoxelWhenKept) {
+  Scene scene;
+  scene.boxes.push_back(
+      AlignedBox{Eigen::Vector3d(1.9, -3.0, 0.0), Eigen::Vector3d(2.1, 0.0, 3.0)});
+  const double half_fov = std::atan(paperCamera().cx() / paperCamera().fx());
+  // The wall's face voxels (x = 1.9) that the front views map occupied, and how many of them the
+  // pass leaves free.
+  const auto run = [&](bool keep, int* occupied, int* observed) {
+    MapConfig config;
+    config.border_keeps_occupied = keep;
+    SemanticMap map(config);
+    for (const double y : {-2.0, -1.0}) {
+      const Eigen::Vector3d cam(0.5, y, 1.1);
+      map.integrate(render(scene, paperCamera(), lookAt(cam, cam + Eigen::Vector3d::UnitX())));
+    }
+    std::vector<Eigen::Vector3d> face;
+    for (double y = -2.9; y < 0.0; y += 0.2)
+      for (double z = 0.5; z < 1.8; z += 0.2)
+        if (map.voxelClass(Eigen::Vector3d(1.9, y, z)) == VoxelClass::kOccupied)
+          face.emplace_back(1.9, y, z);
+    *occupied = static_cast<int>(face.size());
+    // Along the wall towards -y, turned by half the field of view away from it: the image's edge
+    // on the wall's side runs parallel to the face, 0.05 m from it.
+    const Eigen::Vector3d dir(-std::sin(half_fov), -std::cos(half_fov), 0.0);
+    for (int i = 0; i < 10; ++i) {
+      const Eigen::Vector3d cam(1.85, 1.0 - 0.05 * i, 1.13);
+      map.integrate(render(scene, paperCamera(), lookAt(cam, cam + dir)));
+    }
+    for (const Eigen::Vector3d& p : face)
+      if (map.voxelClass(p) == VoxelClass::kFree) --*occupied;
+    *observed = static_cast<int>(map.observedVoxels().size());
+    // The corridor beside the face stays free.
+    for (double y = -2.5; y < 0.0; y += 0.5)
+      EXPECT_EQ(map.voxelClass(Eigen::Vector3d(1.5, y, 1.1)), VoxelClass::kFree) << y;
+  };
+  int kept = 0, observed = 0, kept_k = 0, observed_k = 0;
+  run(false, &kept, &observed);
+  run(true, &kept_k, &observed_k);
+  EXPECT_GE(kept_k, 100);  // Of the 105 face voxels at 0.5 - 1.7 m: all the front views mapped.
+  EXPECT_LT(kept, kept_k / 2) << "the default border rays clear most of the face";
+  EXPECT_EQ(observed_k, observed);  // The border rays still map what they pass through.
+}
+
 TEST(Tsdf, WeightIsCappedAndConstantWeightingCounts) {
   MapConfig config;
   config.weighting = "constant";

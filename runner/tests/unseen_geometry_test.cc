@@ -76,7 +76,8 @@ TEST(UnseenGeometry, NoFlightOverABoxTopTheMapHasNotSeen) {
 // then flew to a goal 0.38 m from the face and touched it). Voxels beside the image read the
 // nearest border pixel, whose ray grazes the face on the voxel's free half and sees past the wall:
 // most of the wall's observed voxels read free. Updated only from border rays passing within
-// 0.02 m of their centre, none do.
+// 0.02 m of their centre, none do; and where the wall was mapped before, border rays that may not
+// clear a voxel that reads occupied (MapConfig::border_keeps_occupied) leave all of it.
 TEST(UnseenGeometry, APassAlongAWallsEndCarvesItFromBorderPixelsOnly) {
   const scenarios::Scenario s =
       scenarios::loadScenario(std::string(OOE_SOURCE_DIR) + "/scenarios/paper_maze.yaml");
@@ -91,10 +92,17 @@ TEST(UnseenGeometry, APassAlongAWallsEndCarvesItFromBorderPixelsOnly) {
                              {4.5902, 16.2425, 2.0003, -2.1447}, {4.5726, 16.2356, 2.0015, -2.1237},
                              {4.5642, 16.2324, 2.0020, -2.1028}, {4.5618, 16.2314, 2.0016, -2.1090},
                              {4.5520, 16.2274, 1.9990, -2.1334}};
-  const auto wallVoxels = [&](double max_offset_m, int* observed) {
+  const auto wallVoxels = [&](double max_offset_m, int* observed, bool keep_occupied = false,
+                              bool seen_before = false) {
     mapping::MapConfig config = s.mapper;
     config.border_ray_max_offset_m = max_offset_m;
+    config.border_keeps_occupied = keep_occupied;
     mapping::SemanticMap map(config);
+    if (seen_before) {
+      // The wall's face seen square from the corridor beside it first, 1.9 m away.
+      for (const double y : {13.0, 14.0})
+        map.integrate(renderer.render(poseFromXyzYaw(3.0, y, 1.5, 0.0) * s.camera.T_B_C()));
+    }
     for (const auto& p : poses)
       map.integrate(renderer.render(poseFromXyzYaw(p[0], p[1], p[2], p[3]) * s.camera.T_B_C()));
     int free = 0;
@@ -115,6 +123,12 @@ TEST(UnseenGeometry, APassAlongAWallsEndCarvesItFromBorderPixelsOnly) {
   EXPECT_GT(observed, 60);
   EXPECT_EQ(wallVoxels(0.02, &observed), 0);
   EXPECT_GT(observed, 40) << "the wall is still seen";
+  // The wall mapped before the pass: the border rays still carve a quarter of it, unless they may
+  // not clear what reads occupied.
+  EXPECT_GT(wallVoxels(0.0, &observed, false, true), observed / 5);
+  EXPECT_GT(observed, 150);
+  EXPECT_EQ(wallVoxels(0.0, &observed, true, true), 0);
+  EXPECT_GT(observed, 150);
 }
 
 }  // namespace
