@@ -289,10 +289,14 @@ struct SemanticMap::Impl {
     const Block* b = find(blockOf(v));
     return b ? &b->tsdf[linearOf(v)] : nullptr;
   }
+  // Unknown until observed; occupied within half a voxel of a surface or behind it.
+  VoxelClass classOf(const TsdfVoxel& t) const {
+    if (t.weight <= kWeightEpsilon) return VoxelClass::kUnknown;
+    return t.distance <= half_voxel ? VoxelClass::kOccupied : VoxelClass::kFree;
+  }
   VoxelClass classOf(const Eigen::Vector3i& v) const {
     const TsdfVoxel* t = tsdfAt(v);
-    if (t == nullptr || t->weight <= kWeightEpsilon) return VoxelClass::kUnknown;
-    return t->distance <= half_voxel ? VoxelClass::kOccupied : VoxelClass::kFree;
+    return t == nullptr ? VoxelClass::kUnknown : classOf(*t);
   }
   bool hasFreeNeighbour(const Eigen::Vector3i& v) const;
   bool isSurface(const Eigen::Vector3i& v) const {

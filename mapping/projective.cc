@@ -344,8 +344,7 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
             // The border ray passes up to a voxel from the centre and may only graze the surface
             // the voxel holds: it does not push a voxel that reads occupied towards free
             // (border_keeps_occupied).
-            const TsdfVoxel& t = b->tsdf[lin];
-            if (t.weight > kWeightEpsilon && t.distance <= half_voxel) return;
+            if (classOf(b->tsdf[lin]) == VoxelClass::kOccupied) return;
           }
           updateTsdfIn(b, lin, vi, sdf, w);
         };

@@ -417,10 +417,8 @@ void SemanticMap::voxelClasses(const VoxelIndex& lo, const Eigen::Vector3i& dims
             uint8_t* row =
                 out + (static_cast<size_t>(z - lo.z()) * dims.y() + (y - lo.y())) * dims.x();
             for (int x = v0.x(); x <= v1.x(); ++x) {
-              const TsdfVoxel& t = b->tsdf[m.linearOf(Eigen::Vector3i(x, y, z))];
-              if (t.weight <= Impl::kWeightEpsilon) continue;
-              row[x - lo.x()] = static_cast<uint8_t>(
-                  t.distance <= m.half_voxel ? VoxelClass::kOccupied : VoxelClass::kFree);
+              const VoxelClass c = m.classOf(b->tsdf[m.linearOf(Eigen::Vector3i(x, y, z))]);
+              if (c != VoxelClass::kUnknown) row[x - lo.x()] = static_cast<uint8_t>(c);
             }
           }
       }

@@ -422,7 +422,7 @@ TEST(Tsdf, ProjectiveBorderRaysAlongAFaceClearNoOccupiedVoxelWhenKept) {
   run(false, &kept, &observed);
   run(true, &kept_k, &observed_k);
   EXPECT_GE(kept_k, 100);  // Of the 105 face voxels at 0.5 - 1.7 m: all the front views mapped.
-  EXPECT_LT(kept, kept_k / 2) << "the default border rays clear most of the face";
+  EXPECT_LT(kept, kept_k / 2) << "without the rule border rays clear most of the face";
   EXPECT_EQ(observed_k, observed);  // The border rays still map what they pass through.
 }
 
