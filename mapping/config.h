@@ -30,8 +30,9 @@ struct MapConfig {
   double border_ray_max_offset_m = 0.0;
   // Projective integrator: a border-pixel update that would clear space (sdf > r/2) leaves a
   // voxel whose TSDF reads occupied as it is; only views of the voxel's centre clear it. The
-  // border ray may graze the surface the voxel holds (above); false: as before.
-  bool border_keeps_occupied = true;
+  // border ray may graze the surface the voxel holds (above), but it also corrects voxels beside a
+  // wall that a first view read occupied: with the rule walls map thicker (docs/mapping.md).
+  bool border_keeps_occupied = false;
   double esdf_max_distance_m = 2.0;          // ESDF propagation limit.
   double gradient_threshold = 0.4;           // g_TH of eq. (2) (Table II).
   double confidence_alpha = 0.4;             // Confidence update factor alpha (Table II).
