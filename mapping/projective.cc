@@ -289,11 +289,17 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
             __attribute__((always_inline)) {
           const float z = depth[static_cast<size_t>(row) * stride_px + col];
           const double z_v = p_C.z();
-          if (!centred && max_offset2 > 0.0 && z_v > 0.0) {
-            // A border pixel: its ray must pass near the centre (border_ray_max_offset_m).
+          // A border pixel's ray (non-centred updates): its length per unit depth and the
+          // voxel centre's distance along it; computed once, where first needed.
+          double ray_norm = 0.0, along = 0.0;
+          const auto borderRay = [&] {
             const double xn = (col + 0.5 - cx) / fx, yn = (row + 0.5 - cy) / fy;
-            const double along =
-                (p_C.x() * xn + p_C.y() * yn + z_v) / std::sqrt(xn * xn + yn * yn + 1.0);
+            ray_norm = std::sqrt(xn * xn + yn * yn + 1.0);
+            along = (p_C.x() * xn + p_C.y() * yn + z_v) / ray_norm;
+          };
+          if (!centred && max_offset2 > 0.0 && z_v > 0.0) {
+            // The ray must pass near the centre (border_ray_max_offset_m).
+            borderRay();
             if (p_C.squaredNorm() - along * along > max_offset2) return;
           }
           float sdf, w;
@@ -305,9 +311,8 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
               sdf = static_cast<float>(p_C.norm() * (z / z_v - 1.0));
             } else {
               // Along the pixel's ray, as a ray caster measures a voxel it crosses off-centre.
-              const double xn = (col + 0.5 - cx) / fx, yn = (row + 0.5 - cy) / fy;
-              const double norm = std::sqrt(xn * xn + yn * yn + 1.0);
-              sdf = static_cast<float>(z * norm - (p_C.x() * xn + p_C.y() * yn + z_v) / norm);
+              if (ray_norm == 0.0) borderRay();
+              sdf = static_cast<float>(z * ray_norm - along);
             }
             if (sdf < -trunc) return;
             w = dropoffWeight(sdf, constant ? 1.f : 1.f / (z * z));
