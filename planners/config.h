@@ -98,6 +98,11 @@ struct FrontierExplorerConfig {
   // instead of the wider one of its preset: a gap beside a person that the fairness checks pass
   // is narrower than the preset's margin lets its lattice thread [m].
   double last_try_esdf_margin_m = 0.2;
+  // The look around on arrival at a goal: "full" turns through the whole circle in quarter turns
+  // (Yamauchi's sensor sweep); "unknown" turns only to the quarters whose view still holds at
+  // least look_around_min_unknown unknown voxels (nearest first) and searches once none does.
+  std::string look_around = "full";
+  double look_around_min_unknown = 10.0;  // A quarter worth turning to [voxels, as eq. (3)].
 
   bool isValid(std::string* why) const;
   template <class V>
@@ -106,6 +111,10 @@ struct FrontierExplorerConfig {
       "smaller frontier clusters are ignored [voxels]");
     v("last_try_esdf_margin_m", last_try_esdf_margin_m,
       "ESDF margin of the last search before the mission ends [m]");
+    v("look_around", look_around,
+      "on arrival: full (every quarter) | unknown (quarters with some)");
+    v("look_around_min_unknown", look_around_min_unknown,
+      "look_around unknown: a quarter's view needs this many unknown voxels");
   }
 };
 

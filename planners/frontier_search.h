@@ -98,6 +98,7 @@ class FrontierSearch {
   // was reached and left the planner at a dead end again: its gain is not observable).
   void bar(const Eigen::Vector3d& p_W) { barred_.push_back(p_W); }
   int barredCount() const { return static_cast<int>(barred_.size()); }
+  const std::vector<Eigen::Vector3d>& barredPoints() const { return barred_; }
 
  private:
   int index(int x, int y, int z) const { return (z * dims_.y() + y) * dims_.x() + x; }

@@ -184,6 +184,10 @@ class FrontierDeadEnd : public DeadEndPolicy {
       FrontierSearch* fine = nullptr;
       if (last_try) {
         fine = s.fine_frontier();
+        if (fine != nullptr && !built_fine_) {
+          // Built now: the goals barred so far are barred on it too.
+          for (const Eigen::Vector3d& b : s.frontier.barredPoints()) fine->bar(b);
+        }
         built_fine_ = true;
       }
       FrontierSearchMode mode;
@@ -285,12 +289,16 @@ class NearestFrontierDeadEnd : public DeadEndPolicy {
     const Viewpoint& cur = s.current;
     // 3. Look around (at the start and at each goal reached).
     if (turns_left_ > 0) {
-      --turns_left_;
-      stats.action = "rotate";
-      result.segment = rotateSegment(s.config, cur, 0.5 * kPi);
-      result.status = PlanStatus::kOk;
-      result.message = "looking around";
-      return;
+      double dyaw = 0.5 * kPi;
+      if (own_.look_around == "unknown" && !nextQuarter(s, &dyaw)) turns_left_ = 0;
+      if (turns_left_ > 0) {
+        --turns_left_;
+        stats.action = "rotate";
+        result.segment = rotateSegment(s.config, cur, dyaw);
+        result.status = PlanStatus::kOk;
+        result.message = "looking around";
+        return;
+      }
     }
 
     // 1-2. The nearest reachable frontier cluster.
@@ -307,6 +315,10 @@ class NearestFrontierDeadEnd : public DeadEndPolicy {
       FrontierSearch* fine = nullptr;
       if (failures_ >= 1) {
         fine = s.fine_frontier();
+        if (fine != nullptr && !built_fine_) {
+          // Built now: the goals barred so far are barred on it too.
+          for (const Eigen::Vector3d& b : s.frontier.barredPoints()) fine->bar(b);
+        }
         built_fine_ = true;
       }
       for (FrontierSearch* search : {&s.frontier, fine}) {
@@ -347,10 +359,12 @@ class NearestFrontierDeadEnd : public DeadEndPolicy {
     }
     stats.collision_checks = s.trav.checks() - s.collision_checks_before;
     if (!found) {
-      goal_active_ = false;
+      // goal_active_ stays: the vehicle is still at the goal it flew to, and a goal there that the
+      // next search (on the finer lattice) offers is one it has looked around from already.
       if (++failures_ < 2) {
         // Once more after another look around: the map may still be catching up.
         turns_left_ = kQuarterTurns - 1;
+        look_started_ = false;
         stats.action = "rotate";
         result.segment = rotateSegment(s.config, cur, 0.5 * kPi);
         result.status = PlanStatus::kOk;
@@ -379,11 +393,51 @@ class NearestFrontierDeadEnd : public DeadEndPolicy {
     goal_active_ = true;
     goal_W_ = g.waypoints.back().position;
     turns_left_ = kQuarterTurns;
+    look_started_ = false;
     result.status = PlanStatus::kOk;
     result.message = "flying to the nearest frontier";
   }
 
  private:
+  // look_around "unknown": the turn to the nearest quarter of this look around (quarters of the
+  // yaw it began at; the first is its own view, seen) not yet turned to whose view holds at least
+  // look_around_min_unknown unknown voxels. False: none does, the look around is over.
+  bool nextQuarter(DeadEndStep& s, double* dyaw) {
+    if (s.caster == nullptr) return true;  // Nothing to count with: every quarter.
+    const Viewpoint& cur = s.current;
+    if (!look_started_) {
+      look_started_ = true;
+      look_yaw0_ = cur.yaw_rad;
+      quarters_done_ = 1;
+    }
+    {
+      ScopedTimer t(&s.result.stats.gain_ms);
+      if (!cache_ready_) {
+        cache_.reset(&s.map, s.context.bounds_W);
+        cache_ready_ = true;
+      }
+      cache_.beginStep(&s.map);
+      s.caster->castPanorama(cache_, cur.position);
+    }
+    int best = -1;
+    double best_turn = 0;
+    for (int k = 1; k < kQuarterTurns; ++k) {
+      if ((quarters_done_ >> k) & 1) continue;
+      const double yaw = look_yaw0_ + 0.5 * kPi * k;
+      if (s.caster->window(yaw).unknown < own_.look_around_min_unknown) continue;
+      const double turn = wrapAngle(yaw - cur.yaw_rad);
+      // Nearest first; of two equally near, the one counter-clockwise (as "full" turns).
+      if (best < 0 || std::abs(turn) < std::abs(best_turn) - 1e-9) {
+        best = k;
+        best_turn = turn;
+      }
+    }
+    if (best < 0) return false;
+    quarters_done_ |= 1 << best;
+    *dyaw = best_turn;
+    return true;
+  }
+
   static constexpr int kQuarterTurns = 4;   // One full circle on arrival.
   static constexpr int kMaxResearches = 4;  // Goals barred and searched again within one step.
   // Goals lie at the frontier, as Yamauchi's robot drives to it: within this distance of a kept
@@ -392,9 +446,14 @@ class NearestFrontierDeadEnd : public DeadEndPolicy {
 
   const FrontierExplorerConfig own_;  // planner.frontier.
   int turns_left_ = kQuarterTurns;    // The start is looked around from first.
-  int failures_ = 0;                  // Searches in a row without a goal.
-  bool goal_active_ = false;          // The last segment flew to a frontier goal.
-  bool built_fine_ = false;           // The fine search was asked for (its bars follow).
+  bool look_started_ = false;         // look_around unknown: this look around's first turn made.
+  double look_yaw0_ = 0;              // Its first yaw: the quarters are of it.
+  int quarters_done_ = 0;             // Bit k: quarter k seen (0: the view it began with).
+  CachedMapView cache_;               // For the quarters' counts.
+  bool cache_ready_ = false;
+  int failures_ = 0;          // Searches in a row without a goal.
+  bool goal_active_ = false;  // The last segment flew to a frontier goal.
+  bool built_fine_ = false;   // The fine search was asked for (its bars follow).
   Eigen::Vector3d goal_W_ = Eigen::Vector3d::Zero();
   std::unique_ptr<Traversability> narrow_;  // The last try's check (last_try_esdf_margin_m).
 };

@@ -6,7 +6,7 @@ on them, and lists every run that ended `exhausted` with a person unfound (a def
 fairness checks or of the planner) and every collision. Exit 1 when there is one.
 
   scripts/generated_world_check.py OUT_DIR [--ooe build/ooe] [--mazes 50] [--buildings 10]
-      [--planners ours,volumetric,frontier] [--jobs N]
+      [--planners ours,volumetric,frontier] [--jobs N] [--set KEY=VALUE ...]
 
 Mazes are seeds 100.. with 4 + seed % 3 people; building floors seeds 1.. likewise. Same
 arguments give the same scenarios and, the trials being deterministic, the same results."""
@@ -39,6 +39,8 @@ def main():
     ap.add_argument("--buildings", type=int, default=10)
     ap.add_argument("--planners", default="ours,volumetric,frontier")
     ap.add_argument("--jobs", type=int, default=0)
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="passed to ooe sweep: a variant to check (e.g. mapper.integrator=fast)")
     a = ap.parse_args()
     sc_dir = os.path.join(os.path.abspath(a.out), "scenarios")
     os.makedirs(sc_dir, exist_ok=True)
@@ -80,6 +82,8 @@ def main():
         cmd.append("--resume")
     if a.jobs > 0:
         cmd += ["--jobs", str(a.jobs)]
+    for kv in a.set:
+        cmd += ["--set", kv]
     r = subprocess.run(cmd)
     if r.returncode != 0:
         sys.exit(f"ooe sweep: exit {r.returncode}")

@@ -83,6 +83,61 @@ TEST(FrontierPlanner, LooksAroundThenFliesToTheNearestFrontier) {
   EXPECT_EQ(next.stats.action, "rotate");
 }
 
+// look_around "unknown": from x = 4 facing east, only the west quarter's view holds unknown
+// voxels (the west end 3.2 - 3.6 m away, within the view's 4 m; the east end 6 m away, the side
+// quarters face the corridor's walls 1 m off), so one half turn to it, then the goal, where "full"
+// makes four quarter turns. With a threshold above any quarter's count: no turn at all.
+TEST(FrontierPlanner, LooksOnlyWhereSomethingIsUnknownWhenAsked) {
+  Corridor w;
+  PlannerContext c = w.context();
+  c.config.params.at("frontier").set("look_around", std::string("unknown"));
+  const auto planner = makePlanner("frontier", c);
+  const PlanResult turn = step(*planner, w.map, w.from);
+  ASSERT_EQ(turn.status, PlanStatus::kOk) << turn.message;
+  EXPECT_EQ(turn.stats.action, "rotate");
+  EXPECT_EQ(turn.segment.waypoints.back().position, w.from.position);
+  EXPECT_NEAR(std::abs(wrapAngle(turn.segment.waypoints.back().yaw_rad - w.from.yaw_rad)), M_PI,
+              1e-9);
+  const PlanResult r = step(*planner, w.map, turn.segment.waypoints.back());
+  ASSERT_EQ(r.status, PlanStatus::kOk) << r.message;
+  EXPECT_EQ(r.stats.action, "frontier");
+  EXPECT_LT(r.segment.waypoints.back().position.x(), 0.8 + 1.0 + 0.2);
+
+  c.config.params.at("frontier").set("look_around_min_unknown", 1e8);
+  const auto blind = makePlanner("frontier", c);
+  const PlanResult at_once = step(*blind, w.map, w.from);
+  ASSERT_EQ(at_once.status, PlanStatus::kOk) << at_once.message;
+  EXPECT_EQ(at_once.stats.action, "frontier");
+  EXPECT_EQ(at_once.segment.waypoints.back().position, r.segment.waypoints.back().position);
+}
+
+// Unknown on every side (a cube of unknown space round the vehicle, beyond a shell seen free):
+// "unknown" turns to each of the three other quarters, nearest first (+90, then 90 more, then
+// the last), as "full" does, and then searches.
+TEST(FrontierPlanner, LooksEveryWayWhereEveryQuarterHoldsUnknown) {
+  DenseGridMap map(Eigen::Vector3d(-4.0, -4.0, -0.4), Eigen::Vector3i(40, 40, 16), 0.2);
+  map.fillBox({Eigen::Vector3d(-4.0, -4.0, -0.4), Eigen::Vector3d(4.0, 4.0, 2.8)},
+              VoxelClass::kUnknown);
+  map.fillBox({Eigen::Vector3d(-1.2, -1.2, 0.2), Eigen::Vector3d(1.2, 1.2, 2.4)},
+              VoxelClass::kFree);
+  map.updateEsdf();
+  PlannerContext c;
+  c.config.params.at("frontier").set("look_around", std::string("unknown"));
+  c.bounds_W = AlignedBox{Eigen::Vector3d(-4, -4, 0), Eigen::Vector3d(4, 4, 2.5)};
+  c.start_W = Eigen::Vector3d(0, 0, 1.2);
+  c.seed = 3;
+  const auto planner = makePlanner("frontier", c);
+  Viewpoint at{c.start_W, 0.0};
+  for (int i = 0; i < 3; ++i) {
+    const PlanResult r = step(*planner, map, at);
+    ASSERT_EQ(r.status, PlanStatus::kOk) << r.message;
+    ASSERT_EQ(r.stats.action, "rotate") << "turn " << i;
+    EXPECT_NEAR(wrapAngle(r.segment.waypoints.back().yaw_rad - at.yaw_rad), M_PI / 2, 1e-9);
+    at = r.segment.waypoints.back();
+  }
+  EXPECT_NE(step(*planner, map, at).stats.action, "rotate");
+}
+
 TEST(FrontierPlanner, IgnoresFrontierClustersBelowTheMinimumSize) {
   // A speck of 2 unknown voxels in the corridor's wall 1 m from the vehicle.
   Corridor w;
@@ -118,6 +173,32 @@ TEST(FrontierPlanner, EndsExhaustedWhenNoFrontierIsReachable) {
   ASSERT_EQ(r.status, PlanStatus::kExhausted);
   EXPECT_NE(r.message.find("no reachable frontier"), std::string::npos) << r.message;
   EXPECT_EQ(steps, 4 + 4);  // The first look around, one more, then the verdict.
+}
+
+// On a map that never changes, each frontier stays unknown from the goal that sees it: the west
+// goal, then the east one, are reached, chosen again at once and barred, and with nothing left on
+// its lattice the planner ends exhausted, the finer lattice of its last search keeping those bars
+// (a goal at the vehicle's own position, offered by a search after a look around there, is one
+// it has looked from). Both look-around modes; without the bars on the finer lattice it would fly
+// back and forth to the same goals for ever.
+TEST(FrontierPlanner, GoalsLookedAroundFromStayBarredOnTheFinerLattice) {
+  for (const char* look : {"full", "unknown"}) {
+    Corridor w;
+    PlannerContext c = w.context();
+    c.config.params.at("frontier").set("look_around", std::string(look));
+    const auto planner = makePlanner("frontier", c);
+    Viewpoint at = w.from;
+    PlanResult r;
+    int flights = 0, steps = 0;
+    for (; steps < 200; ++steps) {
+      r = step(*planner, w.map, at);
+      if (r.status != PlanStatus::kOk) break;
+      if (r.stats.action == "frontier") ++flights;
+      at = r.segment.waypoints.back();
+    }
+    EXPECT_EQ(r.status, PlanStatus::kExhausted) << look << ": " << steps << " steps";
+    EXPECT_EQ(flights, 2) << look << ": to the west end and the east end, once each";
+  }
 }
 
 // The corridor with its west end sealed and a wall across it at x = 7 with a gap of `gap_voxels`
