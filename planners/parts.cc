@@ -183,11 +183,10 @@ class FrontierDeadEnd : public DeadEndPolicy {
       const bool last_try = failures_ >= 1;
       FrontierSearch* fine = nullptr;
       if (last_try) {
+        // The goals barred before it was built are not barred on it (unlike nearest_frontier's):
+        // carrying them over sends more searches on to the one without the keep-out from labels,
+        // and so the vehicle closer to people (docs/planners.md).
         fine = s.fine_frontier();
-        if (fine != nullptr && !built_fine_) {
-          // Built now: the goals barred so far are barred on it too.
-          for (const Eigen::Vector3d& b : s.frontier.barredPoints()) fine->bar(b);
-        }
         built_fine_ = true;
       }
       FrontierSearchMode mode;
