@@ -289,7 +289,7 @@ class NearestFrontierDeadEnd : public DeadEndPolicy {
     // 3. Look around (at the start and at each goal reached).
     if (turns_left_ > 0) {
       double dyaw = 0.5 * kPi;
-      if (own_.look_around == "unknown" && !nextQuarter(s, &dyaw)) turns_left_ = 0;
+      if (look_unknown_ && !nextQuarter(s, &dyaw)) turns_left_ = 0;
       if (turns_left_ > 0) {
         --turns_left_;
         stats.action = "rotate";
@@ -443,12 +443,13 @@ class NearestFrontierDeadEnd : public DeadEndPolicy {
   // cluster through free space (the lattice is 0.4 m) [m].
   static constexpr double kGoalToFrontierM = 1.0;
 
-  const FrontierExplorerConfig own_;  // planner.frontier.
-  int turns_left_ = kQuarterTurns;    // The start is looked around from first.
-  bool look_started_ = false;         // look_around unknown: this look around's first turn made.
-  double look_yaw0_ = 0;              // Its first yaw: the quarters are of it.
-  int quarters_done_ = 0;             // Bit k: quarter k seen (0: the view it began with).
-  CachedMapView cache_;               // For the quarters' counts.
+  const FrontierExplorerConfig own_;                         // planner.frontier.
+  const bool look_unknown_ = own_.look_around == "unknown";  // Turn only where unknown is.
+  int turns_left_ = kQuarterTurns;  // The start is looked around from first.
+  bool look_started_ = false;       // look_around unknown: this look around's first turn made.
+  double look_yaw0_ = 0;            // Its first yaw: the quarters are of it.
+  int quarters_done_ = 0;           // Bit k: quarter k seen (0: the view it began with).
+  CachedMapView cache_;             // For the quarters' counts.
   bool cache_ready_ = false;
   int failures_ = 0;          // Searches in a row without a goal.
   bool goal_active_ = false;  // The last segment flew to a frontier goal.
