@@ -202,7 +202,6 @@ struct SemanticMap::Impl {
   std::vector<std::vector<float>> reach_levels;
   std::vector<Eigen::Vector2i> reach_dims;
   std::vector<float> reach_half, reach_quarter;  // Reach over 2 x 2 and 4 x 4 pixels.
-  std::vector<float> row_reach, row_near;        // Two rows' maximum reach and nearest return.
   // The nearest return over 2^l x 2^l pixels (level 0 unused: the depth image), and the sizes.
   std::vector<std::vector<float>> nearest_levels;
   std::vector<Eigen::Vector2i> nearest_dims;

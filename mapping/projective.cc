@@ -38,6 +38,46 @@ int clampedIndex(double c, int n) {
   return static_cast<int>(c);
 }
 
+// Four floats (GCC/Clang vector extension: SSE2 on x86-64).
+using Float4 = float __attribute__((vector_size(16)));
+
+// The larger (kMax) or smaller of two values or, lane by lane, of two vectors. The pyramids hold
+// no NaN, so the order of a reduction does not change its result.
+template <bool kMax, typename T>
+inline T pick(T a, T b) {
+  if constexpr (kMax)
+    return a > b ? a : b;
+  else
+    return a < b ? a : b;
+}
+
+// Columns 0..7 of a row (lo: 0..3, hi: 4..7) reduced in pairs (0, 1), (2, 3), ... to four cells.
+template <bool kMax>
+inline Float4 pairColumns(Float4 lo, Float4 hi) {
+  return pick<kMax>(__builtin_shufflevector(lo, hi, 0, 2, 4, 6),
+                    __builtin_shufflevector(lo, hi, 1, 3, 5, 7));
+}
+
+// One row of a 2 x 2 reduction: rows a and b of w_src cells into w_dst = ceil(w_src / 2) cells
+// (an odd last column pairs with itself); eight source columns at a time.
+template <bool kMax>
+void reduceRows(const float* a, const float* b, int w_src, int w_dst, float* out) {
+  const int groups = w_src / 8;
+  for (int g = 0; g < groups; ++g) {
+    Float4 a0, a1, b0, b1;
+    std::memcpy(&a0, a + 8 * g, sizeof(a0));
+    std::memcpy(&a1, a + 8 * g + 4, sizeof(a1));
+    std::memcpy(&b0, b + 8 * g, sizeof(b0));
+    std::memcpy(&b1, b + 8 * g + 4, sizeof(b1));
+    const Float4 o = pairColumns<kMax>(pick<kMax>(a0, b0), pick<kMax>(a1, b1));
+    std::memcpy(out + 4 * g, &o, sizeof(o));
+  }
+  for (int x = 4 * groups; x < w_dst; ++x) {
+    const int x0 = 2 * x, x1 = std::min(2 * x + 1, w_src - 1);
+    out[x] = pick<kMax>(pick<kMax>(a[x0], a[x1]), pick<kMax>(b[x0], b[x1]));
+  }
+}
+
 }  // namespace
 
 void SemanticMap::Impl::integrateProjective(const Frame& frame) {
@@ -59,8 +99,8 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
   stats.pixel_stride = 1;
   ++scan;
 
-  // Two pyramids of the depth image, from one pass over its pixels (four at a time: GCC/Clang
-  // vector extension, SSE2 on x86-64) into 2 x 2 cells, then 2 x 2 reductions:
+  // Two pyramids of the depth image, from one pass over its pixels (eight columns of two rows at
+  // a time) into 2 x 2 cells, then 2 x 2 reductions:
   // - reach: how deep along the optical axis a voxel can be and still be updated from a cell's
   //   pixels (a return at z updates up to z + trunc along its ray, so at most that in z; a pixel
   //   without a return clears up to the range); maxima, from 8 x 8-pixel tiles up;
@@ -81,52 +121,48 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
   near1.resize(static_cast<size_t>(d1.x()) * d1.y());
   reach1.resize(near1.size());
   {
-    using Float4 = float __attribute__((vector_size(16)));
     const Float4 v_near = near_f - Float4{}, v_range = range_f - Float4{}, v_inf = inf - Float4{},
                  v_trunc = trunc - Float4{}, v_clear = clear_reach - Float4{},
                  v_none = kNone - Float4{}, v_zero = Float4{};
-    const int groups = w_px / 4;  // Whole groups of four; the rest of a row goes pixel by pixel.
-    row_reach.resize(static_cast<size_t>(w_px));
-    row_near.resize(static_cast<size_t>(w_px));
+    // Four pixels' reach and nearest return.
+    const auto pixels = [&](const float* z_px, Float4* reach, Float4* nearest)
+        __attribute__((always_inline)) {
+      Float4 z;
+      std::memcpy(&z, z_px, sizeof(z));
+      const auto ret = (z >= v_near) & (z <= v_range);
+      *reach =
+          (z <= v_zero) | ((z > v_range) & (z < v_inf)) ? v_clear : (ret ? z + v_trunc : v_none);
+      *nearest = ret ? z : v_inf;
+    };
+    const int groups = w_px / 8;  // Whole groups of eight columns; the rest cell by cell.
     for (int y = 0; y < d1.y(); ++y) {
       const float* ra = depth + static_cast<size_t>(2 * y) * stride_px;
       const float* rb = depth + static_cast<size_t>(std::min(2 * y + 1, h_px - 1)) * stride_px;
-      // The two rows' maximum reach and nearest return per column.
+      float* out_r = reach1.data() + static_cast<size_t>(y) * d1.x();
+      float* out_n = near1.data() + static_cast<size_t>(y) * d1.x();
       for (int g = 0; g < groups; ++g) {
-        Float4 za, zb;
-        std::memcpy(&za, ra + 4 * g, sizeof(za));
-        std::memcpy(&zb, rb + 4 * g, sizeof(zb));
-        const auto ret_a = (za >= v_near) & (za <= v_range);
-        const auto ret_b = (zb >= v_near) & (zb <= v_range);
-        const Float4 reach_a = (za <= v_zero) | ((za > v_range) & (za < v_inf))
-                                   ? v_clear
-                                   : (ret_a ? za + v_trunc : v_none);
-        const Float4 reach_b = (zb <= v_zero) | ((zb > v_range) & (zb < v_inf))
-                                   ? v_clear
-                                   : (ret_b ? zb + v_trunc : v_none);
-        const Float4 near_a = ret_a ? za : v_inf, near_b = ret_b ? zb : v_inf;
-        const Float4 reach_ab = reach_a > reach_b ? reach_a : reach_b;
-        const Float4 near_ab = near_a < near_b ? near_a : near_b;
-        std::memcpy(row_reach.data() + 4 * g, &reach_ab, sizeof(reach_ab));
-        std::memcpy(row_near.data() + 4 * g, &near_ab, sizeof(near_ab));
+        // Eight columns of the two rows: the rows combined per column, then the columns paired.
+        Float4 r[4], m[4];
+        pixels(ra + 8 * g, &r[0], &m[0]);
+        pixels(ra + 8 * g + 4, &r[1], &m[1]);
+        pixels(rb + 8 * g, &r[2], &m[2]);
+        pixels(rb + 8 * g + 4, &r[3], &m[3]);
+        const Float4 reach4 = pairColumns<true>(pick<true>(r[0], r[2]), pick<true>(r[1], r[3]));
+        const Float4 near4 = pairColumns<false>(pick<false>(m[0], m[2]), pick<false>(m[1], m[3]));
+        std::memcpy(out_r + 4 * g, &reach4, sizeof(reach4));
+        std::memcpy(out_n + 4 * g, &near4, sizeof(near4));
       }
-      for (int x = 4 * groups; x < w_px; ++x) {
+      for (int x = 4 * groups; x < d1.x(); ++x) {
+        const int x0 = 2 * x, x1 = std::min(2 * x + 1, w_px - 1);
         float rr = kNone, nn = inf;
-        for (const float z : {ra[x], rb[x]}) {
+        for (const float z : {ra[x0], ra[x1], rb[x0], rb[x1]}) {
           const bool ret = z >= near_f && z <= range_f;
           const bool none = z <= 0.f || (z > range_f && z < inf);
           rr = std::max(rr, none ? clear_reach : (ret ? z + trunc : kNone));
           nn = std::min(nn, ret ? z : inf);
         }
-        row_reach[x] = rr;
-        row_near[x] = nn;
-      }
-      float* out_r = reach1.data() + static_cast<size_t>(y) * d1.x();
-      float* out_n = near1.data() + static_cast<size_t>(y) * d1.x();
-      for (int x = 0; x < d1.x(); ++x) {
-        const int x0 = 2 * x, x1 = std::min(2 * x + 1, w_px - 1);
-        out_r[x] = std::max(row_reach[x0], row_reach[x1]);
-        out_n[x] = std::min(row_near[x0], row_near[x1]);
+        out_r[x] = rr;
+        out_n[x] = nn;
       }
     }
   }
@@ -139,11 +175,10 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
       const float* a = src.data() + static_cast<size_t>(2 * y) * dp.x();
       const float* b = src.data() + static_cast<size_t>(std::min(2 * y + 1, dp.y() - 1)) * dp.x();
       float* out = dst->data() + static_cast<size_t>(y) * dn.x();
-      for (int x = 0; x < dn.x(); ++x) {
-        const int x0 = 2 * x, x1 = std::min(2 * x + 1, dp.x() - 1);
-        out[x] = take_max ? std::max(std::max(a[x0], a[x1]), std::max(b[x0], b[x1]))
-                          : std::min(std::min(a[x0], a[x1]), std::min(b[x0], b[x1]));
-      }
+      if (take_max)
+        reduceRows<true>(a, b, dp.x(), dn.x(), out);
+      else
+        reduceRows<false>(a, b, dp.x(), dn.x(), out);
     }
     return dn;
   };
@@ -250,6 +285,27 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
   const int ss = std::max(1, cs / 2);  // Sub-chunk edge in voxels.
   const double w_d = w_px, h_d = h_px;
 
+  // The reach over the image footprint of a sphere of radius rho_s around c_C whose nearest
+  // voxel lies at depth z_near: reach_all where the footprint is unbounded (the sphere reaches the
+  // camera's plane), -inf where it lies off the image.
+  const auto footprintReach = [&](const Eigen::Vector3d& c_C, double rho_s, double z_near) {
+    if (z_near <= 1e-3) return reach_all;
+    const double z_far = c_C.z() + rho_s;
+    const double z_n = c_C.z() - rho_s;
+    if (z_n <= 1e-3) return reach_all;
+    const double x_a = c_C.x() - rho_s, x_b = c_C.x() + rho_s;
+    const double y_a = c_C.y() - rho_s, y_b = c_C.y() + rho_s;
+    const double u0 = cx + fx * std::min(x_a / z_n, x_a / z_far);
+    const double u1 = cx + fx * std::max(x_b / z_n, x_b / z_far);
+    const double vv0 = cy + fy * std::min(y_a / z_n, y_a / z_far);
+    const double vv1 = cy + fy * std::max(y_b / z_n, y_b / z_far);
+    if (u1 < 0.0 || u0 >= w_d || vv1 < 0.0 || vv0 >= h_d) return kNone;
+    return reachOver(static_cast<int>(std::max(u0, 0.0)), static_cast<int>(std::min(u1, w_d - 1)),
+                     static_cast<int>(std::max(vv0, 0.0)),
+                     static_cast<int>(std::min(vv1, h_d - 1)));
+  };
+  const double rho_sub = 0.5 * std::sqrt(3.0) * (ss + 1) * r;  // The same for a sub-chunk.
+
   for (int chz = c_lo.z(); chz <= c_hi.z(); ++chz)
     for (int chy = c_lo.y(); chy <= c_hi.y(); ++chy)
       for (int chx = c_lo.x(); chx <= c_hi.x(); ++chx) {
@@ -262,24 +318,8 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
         if (((d_c + cs * sup_v).array() < 0.0).any()) continue;
         const double z_near = centre_C.z() - cs * sup_v_z;
         if (centre_C.z() + cs * sup_v_z <= 0.0 || z_near > reach_all) continue;
-        float chunk_reach = reach_all;
-        if (z_near > 1e-3) {
-          const double z_far = centre_C.z() + rho;
-          const double z_n = centre_C.z() - rho;
-          if (z_n > 1e-3) {
-            const double x_a = centre_C.x() - rho, x_b = centre_C.x() + rho;
-            const double y_a = centre_C.y() - rho, y_b = centre_C.y() + rho;
-            const double u0 = cx + fx * std::min(x_a / z_n, x_a / z_far);
-            const double u1 = cx + fx * std::max(x_b / z_n, x_b / z_far);
-            const double vv0 = cy + fy * std::min(y_a / z_n, y_a / z_far);
-            const double vv1 = cy + fy * std::max(y_b / z_n, y_b / z_far);
-            if (u1 < 0.0 || u0 >= w_d || vv1 < 0.0 || vv0 >= h_d) continue;
-            chunk_reach = reachOver(
-                static_cast<int>(std::max(u0, 0.0)), static_cast<int>(std::min(u1, w_d - 1)),
-                static_cast<int>(std::max(vv0, 0.0)), static_cast<int>(std::min(vv1, h_d - 1)));
-            if (z_near > chunk_reach) continue;
-          }
-        }
+        const float chunk_reach = footprintReach(centre_C, rho, z_near);
+        if (z_near > chunk_reach) continue;
         Block* b = nullptr;  // Allocated at the chunk's first update.
         // Updates voxel vi at p_C from pixel (col, row); `centred`: its centre projects there
         // (at image point (u, v)).
@@ -353,7 +393,8 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
           }
           updateTsdfIn(b, lin, vi, sdf, w);
         };
-        // Sub-chunks of ss^3 voxels, culled against the side planes and the chunk's reach.
+        // Sub-chunks of ss^3 voxels, culled against the side planes, the chunk's reach and their
+        // own.
         for (int sz = 0; sz < cs; sz += ss)
           for (int sy = 0; sy < cs; sy += ss)
             for (int sx = 0; sx < cs; sx += ss) {
@@ -361,7 +402,10 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
               const Eigen::Vector3d sc_C =
                   R_C_W * ((s0.cast<double>() + Eigen::Vector3d::Constant(0.5 * ss)) * r - o);
               if (((N * sc_C + ss * sup_v).array() < 0.0).any()) continue;
-              if (sc_C.z() - ss * sup_v_z > chunk_reach || sc_C.z() + ss * sup_v_z <= 0.0) continue;
+              const double sub_near = sc_C.z() - ss * sup_v_z;
+              if (sub_near > chunk_reach || sc_C.z() + ss * sup_v_z <= 0.0) continue;
+              // Its own footprint: behind a wall, most of a chunk that reaches past it.
+              if (sub_near > footprintReach(sc_C, rho_sub, sub_near)) continue;
               const Eigen::Vector3d p0_C =
                   R_C_W * ((s0.cast<double>() + Eigen::Vector3d::Constant(0.5)) * r - o);
               const Eigen::Vector4d d0 = N * p0_C;

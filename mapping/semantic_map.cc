@@ -559,9 +559,7 @@ size_t SemanticMap::memoryBytes() const {
   bytes += m.stamp.capacity();
   for (const auto& l : m.reach_levels) bytes += l.capacity() * sizeof(float);
   for (const auto& l : m.nearest_levels) bytes += l.capacity() * sizeof(float);
-  bytes += (m.reach_half.capacity() + m.reach_quarter.capacity() + m.row_reach.capacity() +
-            m.row_near.capacity()) *
-           sizeof(float);
+  bytes += (m.reach_half.capacity() + m.reach_quarter.capacity()) * sizeof(float);
   for (const auto& q : m.buckets) bytes += q.capacity() * sizeof(Eigen::Vector3i);
   bytes += m.raise.capacity() * sizeof(Eigen::Vector3i);
   bytes += m.esdf_pending.capacity() * sizeof(Eigen::Vector3i);

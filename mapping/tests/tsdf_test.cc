@@ -347,6 +347,43 @@ TEST_P(TsdfTest, NonFiniteAndTooNearPixelsSayNothing) {
   EXPECT_EQ(map.voxelClass(Eigen::Vector3d(3.1, -1.5, 1.0)), VoxelClass::kOccupied);
 }
 
+// An image whose size is no multiple of the pyramids' cells (163 x 101: odd, and a width that
+// leaves columns after the last group of eight): a board 1 m ahead hides the wall from all but
+// the image's last two columns, so only the pixel by pixel tail of the reach pyramid says that
+// the wall's voxels, 2 m ahead, can be updated (the projective integrator: the ray casters
+// sample pixels with a stride).
+TEST(Tsdf, ProjectiveOddImageSizeMapsWhatOnlyTheLastColumnsSee) {
+  MapConfig config;
+  config.integrator = "projective";
+  CameraConfig cc;
+  cc.width_px = 163;
+  cc.height_px = 101;
+  const PinholeCamera camera = PinholeCamera::fromConfig(cc);
+  Scene scene;
+  scene.planes.push_back({Eigen::Vector3d(-1, 0, 0), -2.05});  // Wall x = 2.05.
+  scene.boxes.push_back(AlignedBox{Eigen::Vector3d(1.0, -0.775, -5.0), Eigen::Vector3d(1.1, 5, 5)});
+  const Eigen::Vector3d cam(0.03, 0.01, 1.0);
+  const Transformation T_W_C = lookAt(cam, cam + Eigen::Vector3d::UnitX());
+  SemanticMap map(config);
+  map.integrate(render(scene, camera, T_W_C));
+  for (const auto& [col, row] : std::vector<std::pair<int, int>>{{162, 30}, {162, 50}, {162, 70}}) {
+    const Eigen::Vector3d d_W =
+        T_W_C.linear() * camera.rayDirection(Eigen::Vector2d(col + 0.5, row + 0.5));
+    const Eigen::Vector3d hit = cam + d_W * ((2.05 - cam.x()) / d_W.x());
+    // The ray passes beside the board's face (x = 1.0, y >= -0.775).
+    ASSERT_LT(cam.y() + (1.0 - cam.x()) / (2.05 - cam.x()) * (hit.y() - cam.y()), -0.775);
+    // Half a voxel in front of the wall along the ray: in the band on the camera's side.
+    const VoxelIndex v = map.indexOf(hit - 0.1 * d_W.normalized());
+    double d = 0;
+    ASSERT_TRUE(map.tsdf(v, &d, nullptr)) << col << "," << row;
+    // Up to 44 deg off the wall's normal at the corners: projective distances run long by 1/cos.
+    const double truth = scene.signedDistance(map.centerOf(v));
+    EXPECT_NEAR(d, truth, 0.5 * map.voxelSize() + 0.45 * std::abs(truth)) << col << "," << row;
+  }
+  // The board's own face, seen by every other column.
+  EXPECT_EQ(map.voxelClass(Eigen::Vector3d(1.05, 0.0, 1.0)), VoxelClass::kOccupied);
+}
+
 INSTANTIATE_TEST_SUITE_P(Integrators, TsdfTest, ::testing::Values("projective", "fast", "merged"));
 
 TEST(Tsdf, NoReturnPixelsCarveOnlyWhenConfigured) {
