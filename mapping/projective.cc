@@ -124,15 +124,33 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
     const Float4 v_near = near_f - Float4{}, v_range = range_f - Float4{}, v_inf = inf - Float4{},
                  v_trunc = trunc - Float4{}, v_clear = clear_reach - Float4{},
                  v_none = kNone - Float4{}, v_zero = Float4{};
-    // Four pixels' reach and nearest return.
-    const auto pixels = [&](const float* z_px, Float4* reach, Float4* nearest)
+    // Lanes as bits: the selections below are spelled as masks (and, and-not, or), which GCC
+    // turns into three instructions where a vector ?: costs it a mask inversion and copies.
+    using Int4 = int __attribute__((vector_size(16)));
+    const auto bits = [](Float4 f) {
+      Int4 i;
+      std::memcpy(&i, &f, sizeof(i));
+      return i;
+    };
+    const auto floats = [](Int4 i) {
+      Float4 f;
+      std::memcpy(&f, &i, sizeof(f));
+      return f;
+    };
+    const Int4 i_none = bits(v_none), i_inf = bits(v_inf), i_clear = bits(v_clear);
+    // Four pixels: their returns (-inf for the maximum, +inf for the minimum where none) and
+    // whether they clear up to the range (no return). A cell's reach is its farthest return plus
+    // the truncation distance (the same float as the farthest of the sums), or the clearing
+    // reach where that is farther.
+    const auto pixels = [&](const float* z_px, Float4* far, Float4* nearest, Int4* none)
         __attribute__((always_inline)) {
       Float4 z;
       std::memcpy(&z, z_px, sizeof(z));
-      const auto ret = (z >= v_near) & (z <= v_range);
-      *reach =
-          (z <= v_zero) | ((z > v_range) & (z < v_inf)) ? v_clear : (ret ? z + v_trunc : v_none);
-      *nearest = ret ? z : v_inf;
+      const Int4 ret = (z >= v_near) & (z <= v_range);
+      const Int4 z_ret = ret & bits(z);
+      *far = floats(z_ret | (~ret & i_none));
+      *nearest = floats(z_ret | (~ret & i_inf));
+      *none = (z <= v_zero) | ((z > v_range) & (z < v_inf));
     };
     const int groups = w_px / 8;  // Whole groups of eight columns; the rest cell by cell.
     for (int y = 0; y < d1.y(); ++y) {
@@ -142,13 +160,19 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
       float* out_n = near1.data() + static_cast<size_t>(y) * d1.x();
       for (int g = 0; g < groups; ++g) {
         // Eight columns of the two rows: the rows combined per column, then the columns paired.
-        Float4 r[4], m[4];
-        pixels(ra + 8 * g, &r[0], &m[0]);
-        pixels(ra + 8 * g + 4, &r[1], &m[1]);
-        pixels(rb + 8 * g, &r[2], &m[2]);
-        pixels(rb + 8 * g + 4, &r[3], &m[3]);
-        const Float4 reach4 = pairColumns<true>(pick<true>(r[0], r[2]), pick<true>(r[1], r[3]));
+        Float4 f[4], m[4];
+        Int4 c[4];
+        pixels(ra + 8 * g, &f[0], &m[0], &c[0]);
+        pixels(ra + 8 * g + 4, &f[1], &m[1], &c[1]);
+        pixels(rb + 8 * g, &f[2], &m[2], &c[2]);
+        pixels(rb + 8 * g + 4, &f[3], &m[3], &c[3]);
+        const Float4 far4 = pairColumns<true>(pick<true>(f[0], f[2]), pick<true>(f[1], f[3]));
         const Float4 near4 = pairColumns<false>(pick<false>(m[0], m[2]), pick<false>(m[1], m[3]));
+        const Int4 c_lo = c[0] | c[2], c_hi = c[1] | c[3];
+        const Int4 none4 = __builtin_shufflevector(c_lo, c_hi, 0, 2, 4, 6) |
+                           __builtin_shufflevector(c_lo, c_hi, 1, 3, 5, 7);
+        const Float4 reach4 =
+            pick<true>(far4 + v_trunc, floats((none4 & i_clear) | (~none4 & i_none)));
         std::memcpy(out_r + 4 * g, &reach4, sizeof(reach4));
         std::memcpy(out_n + 4 * g, &near4, sizeof(near4));
       }
