@@ -58,7 +58,7 @@ void SemanticMap::Impl::processRaise() {
   while (head < raise.size()) {
     const Eigen::Vector3i v = raise[head++];
     const bool interior = isInterior(v);
-    Block* bv = interior ? findW(blockOf(v)) : nullptr;
+    Block* bv = findW(blockOf(v));
     const int lin_v = linearOf(v);
     for (int k = 0; k < 26; ++k) {
       const Eigen::Vector3i u = v + nb.offset[k];
@@ -182,11 +182,12 @@ void SemanticMap::Impl::updateEsdf() {
       e.fixed = 0;
       e.distance = s;
       resetEsdf(&e);
+      const bool interior = isInterior(v);
       for (int k = 0; k < 26; ++k) {
         const Eigen::Vector3i u = v + nb.offset[k];
-        Block* bu = findW(blockOf(u));
-        if (bu == nullptr) continue;
-        const EsdfVoxel& n = bu->esdf[linearOf(u)];
+        const EsdfVoxel* pn = esdfNeighbour(b, lin, interior, u, k);
+        if (pn == nullptr) continue;
+        const EsdfVoxel& n = *pn;
         if (!n.observed || propValue(n) >= max_dist) continue;
         if (relax(n, step_m[25 - k], &e)) e.parent = static_cast<uint8_t>(k);
       }

@@ -256,11 +256,15 @@ struct SemanticMap::Impl {
     return x < lim && y < lim && z < lim;
   }
   // The ESDF voxel of u = v + offset[k]; bv and lin_v are v's block and linear index (bv may be
-  // null unless interior). nullptr where u's block does not exist.
+  // null unless interior). nullptr where u's block does not exist. A neighbour in v's own block
+  // needs no lookup: looking it up would also evict the other block from findW()'s cache, and a
+  // voxel on a block's face alternates between the two.
   EsdfVoxel* esdfNeighbour(Block* bv, int lin_v, bool interior, const Eigen::Vector3i& u,
                            int k) const {
     if (interior) return &bv->esdf[lin_v + linear_delta[k]];
-    Block* b = findW(blockOf(u));
+    const BlockIndex bu = blockOf(u);
+    if (bv != nullptr && bu == bv->index) return &bv->esdf[linearOf(u)];
+    Block* b = findW(bu);
     return b ? &b->esdf[linearOf(u)] : nullptr;
   }
   Eigen::Vector3i indexOf(const Eigen::Vector3d& p) const {
