@@ -329,30 +329,10 @@ struct SemanticMap::Impl {
   bool stampVoxel(const Eigen::Vector3i& v, bool* inside);
   void updateTsdf(const Eigen::Vector3i& v, float sdf, float w);
   // updateTsdf() on voxel v at linear index lin of its (existing) block b.
-  // Inline: the integrators call it once per voxel update.
-  void updateTsdfIn(Block* b, int lin, const Eigen::Vector3i& v, float sdf, float w) {
-    b->tsdf_scan = scan;
-    TsdfVoxel& t = b->tsdf[lin];
-    const float old_d = t.distance;
-    const bool was_observed = t.weight > kWeightEpsilon;
-    const float clamped = std::clamp(sdf, -trunc, trunc);
-    const float new_w = t.weight + w;
-    t.distance = std::clamp((t.distance * t.weight + clamped * w) / new_w, -trunc, trunc);
-    t.weight = std::min(new_w, static_cast<float>(config.max_weight));
-    ++stats.voxels_updated;
-    // Queue the voxel for the ESDF (once until the next ESDF update), unless the ESDF cannot see
-    // the change: an observed voxel outside the fixed band that stays outside it on the same side
-    // (updateEsdf() does nothing for it; most updates are free space carved again). That test
-    // comes first: it reads only the TSDF voxel, and most updates end there without touching the
-    // ESDF's memory.
-    if (was_observed && std::fabs(old_d) > band && std::fabs(t.distance) > band &&
-        (old_d >= 0.f) == (t.distance >= 0.f))
-      return;
-    EsdfVoxel& e = b->esdf[lin];
-    if (e.pending) return;
-    e.pending = 1;
-    esdf_pending.push_back(v);
-  }
+  // Out of line on purpose: inlined into the projective integrator's voxel loop it made the
+  // integration 8 % slower on bench_trial (fewer instructions, a worse loop).
+  void updateTsdfIn(Block* b, int lin, const Eigen::Vector3i& v, float sdf, float w);
+
   void integrateFast(const Frame& frame);
   void integrateProjective(const Frame& frame);  // mapping/projective.cc.
   void integrateMerged(const Frame& frame);

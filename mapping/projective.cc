@@ -328,7 +328,6 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
                      static_cast<int>(std::max(vv0, 0.0)),
                      static_cast<int>(std::min(vv1, h_d - 1)));
   };
-  const double rho_sub = 0.5 * std::sqrt(3.0) * (ss + 1) * r;  // The same for a sub-chunk.
 
   for (int chz = c_lo.z(); chz <= c_hi.z(); ++chz)
     for (int chy = c_lo.y(); chy <= c_hi.y(); ++chy)
@@ -417,8 +416,9 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
           }
           updateTsdfIn(b, lin, vi, sdf, w);
         };
-        // Sub-chunks of ss^3 voxels, culled against the side planes, the chunk's reach and their
-        // own.
+        // Sub-chunks of ss^3 voxels, culled against the side planes and the chunk's reach (culled
+        // by their own footprint's reach too, 10 % fewer voxels were projected, at a cost of more
+        // time than that saved: four divisions and a pyramid read per sub-chunk).
         for (int sz = 0; sz < cs; sz += ss)
           for (int sy = 0; sy < cs; sy += ss)
             for (int sx = 0; sx < cs; sx += ss) {
@@ -426,10 +426,7 @@ void SemanticMap::Impl::integrateProjective(const Frame& frame) {
               const Eigen::Vector3d sc_C =
                   R_C_W * ((s0.cast<double>() + Eigen::Vector3d::Constant(0.5 * ss)) * r - o);
               if (((N * sc_C + ss * sup_v).array() < 0.0).any()) continue;
-              const double sub_near = sc_C.z() - ss * sup_v_z;
-              if (sub_near > chunk_reach || sc_C.z() + ss * sup_v_z <= 0.0) continue;
-              // Its own footprint: behind a wall, most of a chunk that reaches past it.
-              if (sub_near > footprintReach(sc_C, rho_sub, sub_near)) continue;
+              if (sc_C.z() - ss * sup_v_z > chunk_reach || sc_C.z() + ss * sup_v_z <= 0.0) continue;
               const Eigen::Vector3d p0_C =
                   R_C_W * ((s0.cast<double>() + Eigen::Vector3d::Constant(0.5)) * r - o);
               const Eigen::Vector4d d0 = N * p0_C;

@@ -171,6 +171,30 @@ void SemanticMap::Impl::beginScan(const Eigen::Vector3i& origin, double range_m)
   return true;
 }
 
+void SemanticMap::Impl::updateTsdfIn(Block* b, int lin, const Eigen::Vector3i& v, float sdf,
+                                     float w) {
+  b->tsdf_scan = scan;
+  TsdfVoxel& t = b->tsdf[lin];
+  const float old_d = t.distance;
+  const bool was_observed = t.weight > kWeightEpsilon;
+  const float clamped = std::clamp(sdf, -trunc, trunc);
+  const float new_w = t.weight + w;
+  t.distance = std::clamp((t.distance * t.weight + clamped * w) / new_w, -trunc, trunc);
+  t.weight = std::min(new_w, static_cast<float>(config.max_weight));
+  ++stats.voxels_updated;
+  // Queue the voxel for the ESDF (once until the next ESDF update), unless the ESDF cannot see
+  // the change: an observed voxel outside the fixed band that stays outside it on the same side
+  // (updateEsdf() does nothing for it; most updates are free space carved again). That test
+  // comes first: it reads only the TSDF voxel, and most updates end there without touching the
+  // ESDF's memory.
+  if (was_observed && std::fabs(old_d) > band && std::fabs(t.distance) > band &&
+      (old_d >= 0.f) == (t.distance >= 0.f))
+    return;
+  EsdfVoxel& e = b->esdf[lin];
+  if (e.pending) return;
+  e.pending = 1;
+  esdf_pending.push_back(v);
+}
 void SemanticMap::Impl::updateTsdf(const Eigen::Vector3i& v, float sdf, float w) {
   if (w <= 0.f) return;
   const BlockIndex bi = blockOf(v);
