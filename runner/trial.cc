@@ -582,16 +582,23 @@ struct TrialEpisode::State {
       createDirectories(out_dir);
       if (options.write_checkpoints) createDirectories(out_dir + "/checkpoints");
     }
+    // The world mesh, and each object as a placed instance of its source mesh where it has one:
+    // people of one figure share one BVH (most of a trial's setup was building four copies).
     sim::TriangleMesh everything = world.world_mesh_W;
+    std::vector<sim::MeshInstance> instances;
     detection::DetectorContext dctx;
     dctx.classes = sc.classes;
     dctx.seed = deriveSeed(seed, "detector");
     for (const auto& o : world.objects) {
-      everything.append(o.mesh_W);
+      if (o.mesh_M != nullptr)
+        instances.push_back({o.mesh_M, o.mesh_scale, o.T_W_M});
+      else
+        everything.append(o.mesh_W);
       dctx.object_class_ids.push_back(o.class_id);
       dctx.object_bounds_W.push_back(o.mesh_W.bounds());
     }
-    collision = std::make_unique<sim::CollisionWorld>(everything, sc.vehicle.collision_radius_m);
+    collision =
+        std::make_unique<sim::CollisionWorld>(everything, instances, sc.vehicle.collision_radius_m);
     detector = detection::makeDetector(sc.detector, dctx);
     map = std::make_unique<mapping::SemanticMap>(sc.mapper);
     {

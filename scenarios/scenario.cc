@@ -476,6 +476,7 @@ LoadedWorld loadWorld(const Scenario& s) {
   LoadedWorld w;
   buildWorldMesh(s, &w.world_mesh_W, &w.wall_boxes_W, &w.notes);
   w.world_color = toRgb8(s.world.color_rgb);
+  std::shared_ptr<const sim::TriangleMesh> default_person;
   for (const auto& o : s.objects) {
     LoadedObject lo;
     lo.id = o.id;
@@ -487,8 +488,19 @@ LoadedWorld loadWorld(const Scenario& s) {
                        "' is not one of classes");
     }
     const Eigen::Vector3d foot(o.position_m[0], o.position_m[1], o.position_m[2]);
-    sim::TriangleMesh m = o.mesh.empty() ? defaultPersonMesh() : sim::loadMesh(o.mesh, o.import);
-    lo.mesh_W = standMesh(std::move(m), o.height_m, foot, o.yaw_deg * M_PI / 180.0);
+    // The default figure is one mesh for every person (its collision BVH built once).
+    std::shared_ptr<const sim::TriangleMesh> source;
+    if (o.mesh.empty()) {
+      if (default_person == nullptr)
+        default_person = std::make_shared<const sim::TriangleMesh>(defaultPersonMesh());
+      source = default_person;
+    } else {
+      source = std::make_shared<const sim::TriangleMesh>(sim::loadMesh(o.mesh, o.import));
+    }
+    const double yaw_rad = o.yaw_deg * M_PI / 180.0;
+    lo.mesh_W = standMesh(*source, o.height_m, foot, yaw_rad);
+    lo.T_W_M = worlds::standTransform(*source, o.height_m, foot, yaw_rad, &lo.mesh_scale);
+    lo.mesh_M = std::move(source);
     lo.color = toRgb8(o.color_rgb);
     const Eigen::Vector3d half(0.5 * o.gt_box_size_m[0], 0.5 * o.gt_box_size_m[1], 0.0);
     lo.gt_box_W.min = foot - half;

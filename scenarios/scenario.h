@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -215,6 +216,12 @@ struct LoadedObject {
   int class_id = 0;
   std::string class_name;
   sim::TriangleMesh mesh_W;
+  // mesh_W as a placement of its source mesh (mesh_W = T_W_M * (mesh_scale * mesh_M)), for a
+  // collision world that builds one BVH per source mesh (the people of the default figure share
+  // one mesh_M). Null: only mesh_W is known.
+  std::shared_ptr<const sim::TriangleMesh> mesh_M;
+  double mesh_scale = 1.0;
+  Transformation T_W_M = Transformation::Identity();
   Rgb8 color;
   AlignedBox gt_box_W;  // The enlarged ground-truth box used for scoring.
 };

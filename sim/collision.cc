@@ -29,12 +29,20 @@ struct PenetrationCallback : btCollisionWorld::ContactResultCallback {
 
 }  // namespace
 
-struct CollisionWorld::Impl {
+// One triangle mesh in Bullet's terms: its vertices and indices (kept alive for Bullet) and its
+// BVH.
+struct BulletMesh {
   std::vector<btVector3> vertices;
   std::vector<int> indices;
   std::unique_ptr<btTriangleIndexVertexArray> mesh_interface;
-  std::unique_ptr<btBvhTriangleMeshShape> mesh_shape;
-  std::unique_ptr<btCollisionObject> mesh_object;
+  std::unique_ptr<btBvhTriangleMeshShape> shape;
+};
+
+struct CollisionWorld::Impl {
+  std::vector<std::unique_ptr<BulletMesh>> meshes;
+  std::vector<std::unique_ptr<btScaledBvhTriangleMeshShape>> scaled;
+  std::vector<std::unique_ptr<btCollisionObject>> objects;  // In the world, tested in turn.
+  std::vector<std::pair<btVector3, btVector3>> aabbs;       // Each object's, in the world.
   std::unique_ptr<btSphereShape> sphere;
   std::unique_ptr<btDefaultCollisionConfiguration> configuration;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
@@ -45,7 +53,45 @@ struct CollisionWorld::Impl {
   bool empty = true;
 };
 
+namespace {
+
+// Bullet's copy of `mesh` and its BVH; nullptr for a mesh without triangles.
+std::unique_ptr<BulletMesh> bulletMesh(const TriangleMesh& mesh) {
+  const int nv = static_cast<int>(mesh.vertices.size());
+  for (const auto& t : mesh.triangles)
+    if (t.minCoeff() < 0 || t.maxCoeff() >= nv)
+      throw InputError("collision: world mesh has a triangle index out of range");
+  if (mesh.triangles.empty()) return nullptr;
+  auto m = std::make_unique<BulletMesh>();
+  m->vertices.reserve(mesh.vertices.size());
+  for (const auto& v : mesh.vertices) m->vertices.emplace_back(v.x(), v.y(), v.z());
+  m->indices.reserve(mesh.triangles.size() * 3);
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) m->indices.push_back(t[k]);
+  m->mesh_interface = std::make_unique<btTriangleIndexVertexArray>(
+      static_cast<int>(mesh.triangles.size()), m->indices.data(), 3 * sizeof(int), nv,
+      reinterpret_cast<btScalar*>(m->vertices.data()), sizeof(btVector3));
+  m->shape = std::make_unique<btBvhTriangleMeshShape>(m->mesh_interface.get(), true, true);
+  return m;
+}
+
+btTransform toBt(const Transformation& T) {
+  const Eigen::Matrix3d& R = T.linear();
+  btMatrix3x3 basis(static_cast<btScalar>(R(0, 0)), static_cast<btScalar>(R(0, 1)),
+                    static_cast<btScalar>(R(0, 2)), static_cast<btScalar>(R(1, 0)),
+                    static_cast<btScalar>(R(1, 1)), static_cast<btScalar>(R(1, 2)),
+                    static_cast<btScalar>(R(2, 0)), static_cast<btScalar>(R(2, 1)),
+                    static_cast<btScalar>(R(2, 2)));
+  return btTransform(basis, toBt(Eigen::Vector3d(T.translation())));
+}
+
+}  // namespace
+
 CollisionWorld::CollisionWorld(const TriangleMesh& world_W, double radius_m)
+    : CollisionWorld(world_W, {}, radius_m) {}
+
+CollisionWorld::CollisionWorld(const TriangleMesh& world_W,
+                               const std::vector<MeshInstance>& instances, double radius_m)
     : impl_(std::make_unique<Impl>()), radius_m_(radius_m) {
   if (!(radius_m > 0)) throw InputError("collision: radius_m must be > 0");
   Impl& I = *impl_;
@@ -58,29 +104,47 @@ CollisionWorld::CollisionWorld(const TriangleMesh& world_W, double radius_m)
   I.probe = std::make_unique<btCollisionObject>();
   I.probe->setCollisionShape(I.sphere.get());
 
-  const int nv = static_cast<int>(world_W.vertices.size());
-  for (const auto& t : world_W.triangles)
-    if (t.minCoeff() < 0 || t.maxCoeff() >= nv)
-      throw InputError("collision: world mesh has a triangle index out of range");
-  if (world_W.triangles.empty()) return;
-  I.empty = false;
-  I.vertices.reserve(world_W.vertices.size());
-  for (const auto& v : world_W.vertices) I.vertices.emplace_back(v.x(), v.y(), v.z());
-  I.indices.reserve(world_W.triangles.size() * 3);
-  for (const auto& t : world_W.triangles)
-    for (int k = 0; k < 3; ++k) I.indices.push_back(t[k]);
-  I.mesh_interface = std::make_unique<btTriangleIndexVertexArray>(
-      static_cast<int>(world_W.triangles.size()), I.indices.data(), 3 * sizeof(int), nv,
-      reinterpret_cast<btScalar*>(I.vertices.data()), sizeof(btVector3));
-  I.mesh_shape = std::make_unique<btBvhTriangleMeshShape>(I.mesh_interface.get(), true, true);
-  I.mesh_object = std::make_unique<btCollisionObject>();
-  I.mesh_object->setCollisionShape(I.mesh_shape.get());
-  I.world->addCollisionObject(I.mesh_object.get());
-  I.world->updateAabbs();
+  const auto addObject = [&I](btCollisionShape* shape, const btTransform& T) {
+    auto object = std::make_unique<btCollisionObject>();
+    object->setCollisionShape(shape);
+    object->setWorldTransform(T);
+    I.world->addCollisionObject(object.get());
+    btVector3 lo, hi;
+    shape->getAabb(T, lo, hi);
+    I.aabbs.emplace_back(lo, hi);
+    I.objects.push_back(std::move(object));
+    I.empty = false;
+  };
+  if (auto m = bulletMesh(world_W)) {
+    btTransform identity;
+    identity.setIdentity();
+    addObject(m->shape.get(), identity);
+    I.meshes.push_back(std::move(m));
+  }
+  std::vector<std::pair<const TriangleMesh*, BulletMesh*>> built;  // Shared BVHs by mesh.
+  for (const MeshInstance& inst : instances) {
+    if (inst.mesh_M == nullptr) throw InputError("collision: an instance without a mesh");
+    if (!(inst.scale_M > 0)) throw InputError("collision: an instance's scale_M must be > 0");
+    BulletMesh* bm = nullptr;
+    for (const auto& [mesh, b] : built)
+      if (mesh == inst.mesh_M.get()) bm = b;
+    if (bm == nullptr) {
+      auto m = bulletMesh(*inst.mesh_M);
+      if (m == nullptr) continue;
+      bm = m.get();
+      built.emplace_back(inst.mesh_M.get(), bm);
+      I.meshes.push_back(std::move(m));
+    }
+    const btScalar k = static_cast<btScalar>(inst.scale_M);
+    I.scaled.push_back(
+        std::make_unique<btScaledBvhTriangleMeshShape>(bm->shape.get(), btVector3(k, k, k)));
+    addObject(I.scaled.back().get(), toBt(inst.T_W_M));
+  }
 }
 
 CollisionWorld::~CollisionWorld() {
-  if (impl_ && impl_->mesh_object) impl_->world->removeCollisionObject(impl_->mesh_object.get());
+  if (impl_)
+    for (auto& object : impl_->objects) impl_->world->removeCollisionObject(object.get());
 }
 
 bool CollisionWorld::collides(const Eigen::Vector3d& p_W) const {
@@ -91,8 +155,16 @@ bool CollisionWorld::collides(const Eigen::Vector3d& p_W) const {
   T.setOrigin(toBt(p_W));
   I.probe->setWorldTransform(T);
   PenetrationCallback cb;
-  I.world->contactPairTest(I.probe.get(), I.mesh_object.get(), cb);
-  return cb.hit;
+  const btVector3 c = toBt(p_W),
+                  r(I.sphere->getRadius(), I.sphere->getRadius(), I.sphere->getRadius());
+  for (size_t i = 0; i < I.objects.size(); ++i) {
+    // Only the objects whose box the sphere's box meets (the people, beside the world's mesh).
+    const auto& [lo, hi] = I.aabbs[i];
+    if (!TestAabbAgainstAabb2(c - r, c + r, lo, hi)) continue;
+    I.world->contactPairTest(I.probe.get(), I.objects[i].get(), cb);
+    if (cb.hit) return true;
+  }
+  return false;
 }
 
 std::optional<double> CollisionWorld::sweepFraction(const Eigen::Vector3d& from_W,

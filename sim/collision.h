@@ -8,17 +8,30 @@
 #include <Eigen/Core>
 #include <memory>
 #include <optional>
+#include <vector>
 
+#include "ooe/common/geometry.h"
 #include "ooe/sim/mesh.h"
 
 namespace ooe::sim {
 
 class Trajectory;
 
+// A mesh placed in the world: p_W = T_W_M * (scale_M * p_M). Instances of one mesh_M (the same
+// pointer) share one BVH: four people of 28,796 triangles each build one tree, not four.
+struct MeshInstance {
+  std::shared_ptr<const TriangleMesh> mesh_M;
+  double scale_M = 1.0;                               // Uniform scale applied first.
+  Transformation T_W_M = Transformation::Identity();  // Rigid: rotation and translation.
+};
+
 class CollisionWorld {
  public:
   // Builds the BVH once. Throws ooe::InputError for radius <= 0 or bad triangle indices.
   CollisionWorld(const TriangleMesh& world_W, double radius_m);
+  // The world mesh and placed instances (a scale <= 0 or a null mesh throws InputError).
+  CollisionWorld(const TriangleMesh& world_W, const std::vector<MeshInstance>& instances,
+                 double radius_m);
   ~CollisionWorld();
   CollisionWorld(const CollisionWorld&) = delete;
   CollisionWorld& operator=(const CollisionWorld&) = delete;

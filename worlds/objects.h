@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "ooe/common/geometry.h"
 #include "ooe/sim/mesh.h"
 
 namespace ooe::worlds {
@@ -26,6 +27,10 @@ sim::TriangleMesh boxHumanoid();
 // point on z = 0, turns it by yaw about z and moves that foot point to foot_W.
 sim::TriangleMesh standMesh(sim::TriangleMesh mesh, double height_m, const Eigen::Vector3d& foot_W,
                             double yaw_rad);
+// standMesh() as a placement of the unchanged mesh: p_W = T_W_M * (*scale_M * p_M) (a collision
+// world instances one mesh so, sim::MeshInstance). Throws as standMesh() does.
+Transformation standTransform(const sim::TriangleMesh& mesh, double height_m,
+                              const Eigen::Vector3d& foot_W, double yaw_rad, double* scale_M);
 
 // Distance from a point to the closest triangle of a mesh (infinity for an empty mesh).
 double distanceToMesh(const sim::TriangleMesh& mesh, const Eigen::Vector3d& p);

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <random>
+
 #include "ooe/common/status.h"
 #include "ooe/sim/tests/test_meshes.h"
 #include "ooe/sim/trajectory.h"
@@ -14,6 +17,63 @@ TriangleMesh wallWorld() {
   TriangleMesh m = testing::makeBox({2, -5, 0}, {2.2, 5, 3});
   testing::appendMesh(&m, testing::makeBox({-5, -5, -0.2}, {5, 5, 0}));
   return m;
+}
+
+// Three placed copies of one figure (legs, body and arms of boxes, scaled and turned as a scenario
+// places a person) against the same figures baked into the world mesh: the same contacts, at the
+// same fractions to float precision, with one BVH for the three.
+TEST(Collision, InstancesOfOneMeshCollideAsTheMeshPlacedInTheWorld) {
+  auto figure =
+      std::make_shared<TriangleMesh>(testing::makeBox({-0.1, -0.15, 0}, {0.1, -0.03, 0.5}));
+  testing::appendMesh(figure.get(), testing::makeBox({-0.1, 0.03, 0}, {0.1, 0.15, 0.5}));
+  testing::appendMesh(figure.get(), testing::makeBox({-0.12, -0.2, 0.5}, {0.12, 0.2, 1.0}));
+  testing::appendMesh(figure.get(), testing::makeBox({-0.05, -0.3, 0.55}, {0.05, 0.3, 0.62}));
+  TriangleMesh baked = wallWorld();
+  std::vector<MeshInstance> instances;
+  const double scales[] = {1.75, 1.6, 1.9};
+  const double yaws[] = {0.0, 0.7, -2.2};
+  const Eigen::Vector3d feet[] = {{0.5, 1.0, 0.0}, {-1.5, -2.0, 0.0}, {0.8, -3.2, 0.0}};
+  for (int i = 0; i < 3; ++i) {
+    MeshInstance inst;
+    inst.mesh_M = figure;
+    inst.scale_M = scales[i];
+    inst.T_W_M = Transformation::Identity();
+    inst.T_W_M.linear() = Eigen::AngleAxisd(yaws[i], Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    inst.T_W_M.translation() = feet[i];
+    instances.push_back(inst);
+    Transformation T = inst.T_W_M;
+    T.linear() *= scales[i];
+    TriangleMesh placed = *figure;
+    placed.transform(T);
+    testing::appendMesh(&baked, placed);
+  }
+  const CollisionWorld a(baked, 0.4), b(wallWorld(), instances, 0.4), walls(wallWorld(), 0.4);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> xy(-4.0, 3.0), z(0.3, 2.2);
+  int hits = 0, contacts = 0, figure_hits = 0;
+  for (int n = 0; n < 400; ++n) {
+    const Eigen::Vector3d p(xy(rng), xy(rng), z(rng)), q(xy(rng), xy(rng), z(rng));
+    EXPECT_EQ(a.collides(p), b.collides(p)) << p.transpose();
+    contacts += a.collides(p);
+    const auto fa = a.sweepFraction(p, q), fb = b.sweepFraction(p, q);
+    ASSERT_EQ(fa.has_value(), fb.has_value()) << p.transpose() << " -> " << q.transpose();
+    if (fa) {
+      ++hits;
+      const auto fw = walls.sweepFraction(p, q);
+      if (!fw || *fw > *fa + 1e-6) ++figure_hits;  // A figure met first.
+      // Float precision over segments of up to 10 m.
+      EXPECT_NEAR(*fa, *fb, 1e-5) << p.transpose() << " -> " << q.transpose();
+    }
+  }
+  // Both kinds of outcome, many times.
+  EXPECT_GT(contacts, 20);
+  EXPECT_GT(hits, 100);
+  EXPECT_LT(hits, 390);
+  EXPECT_GT(figure_hits, 20);
+  // A segment that passes beside the second figure and one that runs into it.
+  EXPECT_FALSE(b.sweepFraction({-1.5, 0.5, 1.0}, {-1.5, 0.0, 1.0}).has_value());
+  EXPECT_TRUE(b.sweepFraction({-1.5, 0.0, 1.0}, {-1.5, -2.0, 1.0}).has_value());
+  EXPECT_THROW(CollisionWorld(wallWorld(), {MeshInstance{}}, 0.4), InputError);
 }
 
 TEST(Collision, SphereNearWallCollidesFartherDoesNot) {
