@@ -332,7 +332,6 @@ struct SemanticMap::Impl {
   // Out of line on purpose: inlined into the projective integrator's voxel loop it made the
   // integration 8 % slower on bench_trial (fewer instructions, a worse loop).
   void updateTsdfIn(Block* b, int lin, const Eigen::Vector3i& v, float sdf, float w);
-
   void integrateFast(const Frame& frame);
   void integrateProjective(const Frame& frame);  // mapping/projective.cc.
   void integrateMerged(const Frame& frame);

@@ -171,6 +171,14 @@ void SemanticMap::Impl::beginScan(const Eigen::Vector3i& origin, double range_m)
   return true;
 }
 
+void SemanticMap::Impl::updateTsdf(const Eigen::Vector3i& v, float sdf, float w) {
+  if (w <= 0.f) return;
+  const BlockIndex bi = blockOf(v);
+  Block* b = findW(bi);
+  if (b == nullptr) b = allocate(bi);
+  updateTsdfIn(b, linearOf(v), v, sdf, w);
+}
+
 void SemanticMap::Impl::updateTsdfIn(Block* b, int lin, const Eigen::Vector3i& v, float sdf,
                                      float w) {
   b->tsdf_scan = scan;
@@ -194,13 +202,6 @@ void SemanticMap::Impl::updateTsdfIn(Block* b, int lin, const Eigen::Vector3i& v
   if (e.pending) return;
   e.pending = 1;
   esdf_pending.push_back(v);
-}
-void SemanticMap::Impl::updateTsdf(const Eigen::Vector3i& v, float sdf, float w) {
-  if (w <= 0.f) return;
-  const BlockIndex bi = blockOf(v);
-  Block* b = findW(bi);
-  if (b == nullptr) b = allocate(bi);
-  updateTsdfIn(b, linearOf(v), v, sdf, w);
 }
 
 namespace {

@@ -140,6 +140,7 @@ CollisionWorld::CollisionWorld(const TriangleMesh& world_W,
         std::make_unique<btScaledBvhTriangleMeshShape>(bm->shape.get(), btVector3(k, k, k)));
     addObject(I.scaled.back().get(), toBt(inst.T_W_M));
   }
+  I.world->updateAabbs();
 }
 
 CollisionWorld::~CollisionWorld() {
