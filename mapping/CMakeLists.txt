@@ -9,6 +9,11 @@ add_library(ooe_mapping
   wavefront.cc)
 add_library(ooe::mapping ALIAS ooe_mapping)
 target_link_libraries(ooe_mapping PUBLIC ooe::common PRIVATE ZLIB::ZLIB)
+# The projective integrator's voxel loop at -O3: 4 % less integration time on bench_trial, the
+# same maps (no fast-math: IEEE results as at -O2). The sanitizer build keeps its own level.
+if(NOT OOE_SANITIZE)
+  set_source_files_properties(projective.cc PROPERTIES COMPILE_OPTIONS "-O3")
+endif()
 
 ooe_add_tests(mapping ooe::mapping
   tests/test_scenes.cc
