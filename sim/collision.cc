@@ -50,7 +50,6 @@ struct CollisionWorld::Impl {
   std::unique_ptr<btCollisionWorld> world;
   // Probe object for discrete tests (mutable state: Bullet is not const-correct).
   std::unique_ptr<btCollisionObject> probe;
-  bool empty = true;
 };
 
 namespace {
@@ -113,7 +112,6 @@ CollisionWorld::CollisionWorld(const TriangleMesh& world_W,
     shape->getAabb(T, lo, hi);
     I.aabbs.emplace_back(lo, hi);
     I.objects.push_back(std::move(object));
-    I.empty = false;
   };
   if (auto m = bulletMesh(world_W)) {
     btTransform identity;
@@ -150,7 +148,7 @@ CollisionWorld::~CollisionWorld() {
 
 bool CollisionWorld::collides(const Eigen::Vector3d& p_W) const {
   Impl& I = *impl_;
-  if (I.empty) return false;
+  if (I.objects.empty()) return false;
   btTransform T;
   T.setIdentity();
   T.setOrigin(toBt(p_W));
@@ -171,7 +169,7 @@ bool CollisionWorld::collides(const Eigen::Vector3d& p_W) const {
 std::optional<double> CollisionWorld::sweepFraction(const Eigen::Vector3d& from_W,
                                                     const Eigen::Vector3d& to_W) const {
   Impl& I = *impl_;
-  if (I.empty) return std::nullopt;
+  if (I.objects.empty()) return std::nullopt;
   if (collides(from_W)) return 0.0;
   if ((to_W - from_W).norm() < 1e-9) return std::nullopt;
   btTransform from, to;

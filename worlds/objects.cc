@@ -72,46 +72,30 @@ bool defaultPersonIsFallback(const std::string& path) {
   return it != c.meshes.end() && it->second.second;
 }
 
-namespace {
-
-// standMesh()'s scale k, rotation R and translation t: p_W = k R p + t.
-void standParts(const sim::TriangleMesh& mesh, double height_m, const Eigen::Vector3d& foot_W,
-                double yaw_rad, double* k, Eigen::Matrix3d* R, Eigen::Vector3d* t) {
+Transformation standTransform(const sim::TriangleMesh& mesh, double height_m,
+                              const Eigen::Vector3d& foot_W, double yaw_rad, double* scale_M) {
   const AlignedBox b = mesh.bounds();
   const double h = b.size().z();
   if (!(h > 0)) throw InputError("mesh has zero height; cannot scale it to height_m");
-  *k = height_m / h;
+  const double k = height_m / h;
   // Foot point of the source: centre of x, y extents, lowest z.
   const Eigen::Vector3d foot_src(b.center().x(), b.center().y(), b.min.z());
-  *R = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  *t = foot_W - *k * *R * foot_src;
+  // p_W = foot_W + k * Rz(yaw) * (p - foot_src).
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  Transformation T = Transformation::Identity();
+  T.linear() = R;
+  T.translation() = foot_W - k * R * foot_src;
+  *scale_M = k;
+  return T;
 }
-
-}  // namespace
 
 sim::TriangleMesh standMesh(sim::TriangleMesh mesh, double height_m, const Eigen::Vector3d& foot_W,
                             double yaw_rad) {
   double k = 1.0;
-  Eigen::Matrix3d R;
-  Eigen::Vector3d t;
-  standParts(mesh, height_m, foot_W, yaw_rad, &k, &R, &t);
-  // p_W = foot_W + k * Rz(yaw) * (p - foot_src). Uniform scale keeps the winding.
-  Transformation T = Transformation::Identity();
-  T.linear() = k * R;
-  T.translation() = t;
+  Transformation T = standTransform(mesh, height_m, foot_W, yaw_rad, &k);
+  T.linear() *= k;  // Uniform scale keeps the winding.
   mesh.transform(T);
   return mesh;
-}
-
-Transformation standTransform(const sim::TriangleMesh& mesh, double height_m,
-                              const Eigen::Vector3d& foot_W, double yaw_rad, double* scale_M) {
-  Eigen::Matrix3d R;
-  Eigen::Vector3d t;
-  standParts(mesh, height_m, foot_W, yaw_rad, scale_M, &R, &t);
-  Transformation T = Transformation::Identity();
-  T.linear() = R;
-  T.translation() = t;
-  return T;
 }
 
 double pointTriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
