@@ -213,10 +213,10 @@ ObjectHypotheses buildHypotheses(const std::vector<LabelledVoxel>& voxels,
   classes.erase(std::unique(classes.begin(), classes.end()), classes.end());
   const double r = config.attribution_radius_m;
   std::vector<int> frontier;  // Of the class at hand.
-  const auto localizedNow = [&](const ObjectHypothesis& h) {
-    return h.surface_voxels + static_cast<int>(frontier.size()) >= config.localized_min_voxels &&
-           densestBox(voxels, h, frontier, config.localized_box_xy_m, config.localized_box_z_m) >=
-               config.localized_min_voxels;
+  const auto localizedNow = [&](ObjectHypothesis& h) {
+    h.box_voxels =
+        densestBox(voxels, h, frontier, config.localized_box_xy_m, config.localized_box_z_m);
+    return h.box_voxels >= config.localized_min_voxels;
   };
 
   for (int class_id : classes) {

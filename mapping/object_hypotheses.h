@@ -72,6 +72,8 @@ struct ObjectHypothesis {
   int surface_voxels = 0;   // Labelled surface voxels.
   int frontier_voxels = 0;  // Labelled map-frontier voxels attributed to it (or its own).
   int shadow_voxels = 0;    // Labelled surface voxels of other clusters whose ray passes it.
+  int box_voxels = 0;       // Most labels in a localized_box_m box centred on one of its own
+                            // surface voxels (the localized test's count; 0 for frontier-only).
   AlignedBox extent_W;      // Of its own surface voxels' centres (frontier voxels' if none).
   Eigen::Vector3d centroid_W = Eigen::Vector3d::Zero();  // Likewise.
   int detections = 0;                                    // Most detections any of its voxels took.

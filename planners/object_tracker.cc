@@ -21,6 +21,7 @@ bool ObjectTrackerConfig::isValid(std::string* why) const {
     return invalid(why, "view_distance_m", "must be in (0, 100] m");
   if (!(localized_clearance_m >= 0 && localized_clearance_m < 100))
     return invalid(why, "localized_clearance_m", "must be in [0, 100) m");
+  if (clearance_min_voxels < 1) return invalid(why, "clearance_min_voxels", "must be >= 1");
   if (object_search != "off" && object_search != "frontier" && object_search != "all")
     return invalid(why, "object_search",
                    "must be off, frontier or all, got '" + object_search + "'");
@@ -62,6 +63,10 @@ Params objectTrackerParams() {
                  "distance kept from a localized object's labels, where more than "
                  "planner.object_clearance_m [m]; 0 = that alone",
                  0.0, 99.0)
+      .addInt("clearance_min_voxels", d.clearance_min_voxels,
+              "... also from an object not yet localized whose person-sized box holds this many "
+              "labels",
+              1, 1000000)
       .addBool("label_in_region", true,
                "its map labels only inside the bounds, up to the camera's reach (mapper key)")
       .addInt("wavefront_seed_pixels", 5,
@@ -92,6 +97,7 @@ ObjectTrackerConfig objectTrackerConfig(const Params& p) {
   c.view_distance_m = p.getDouble("view_distance_m");
   c.object_search = p.getString("object_search");
   c.localized_clearance_m = p.getDouble("localized_clearance_m");
+  c.clearance_min_voxels = p.getInt("clearance_min_voxels");
   return c;
 }
 
@@ -166,10 +172,11 @@ void ObjectTracker::update(const MapView& map, const Viewpoint& current) {
   const double match2 =
       config_.hypotheses.cluster_distance_m * config_.hypotheses.cluster_distance_m;
   for (const mapping::ObjectHypothesis& h : hypotheses_.hypotheses) {
-    if (h.localized) {
-      ++stats_.localized;
+    if (h.localized || h.box_voxels >= config_.clearance_min_voxels)
       for (int i : h.voxels)
         if (!voxels[i].frontier) localized_.insert(OpenLabelView::key(voxels[i].index));
+    if (h.localized) {
+      ++stats_.localized;
       continue;
     }
     if (h.unconfirmed) {

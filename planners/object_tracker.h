@@ -33,8 +33,12 @@ namespace ooe::planners {
 
 struct ObjectTrackerConfig {
   // The hypotheses' defaults, except that an object whose labels took a single detection (a ghost
-  // of the detector) does not count yet.
-  mapping::HypothesisConfig hypotheses{.confirmed_min_detections = 2};
+  // of the detector) does not count yet, and that it stays open until a person-sized box holds
+  // twice n_vox labels: the map's box may hold labels on the wall behind or beside a person, which
+  // the found test's box around the true position does not count, and labels at a thin body's
+  // edge flicker away as it is seen from other sides (docs/planners.md). With n_vox the vehicle
+  // left people whose found test then read 19 and did not pass for minutes.
+  mapping::HypothesisConfig hypotheses{.localized_min_voxels = 40, .confirmed_min_detections = 2};
   int dismiss_after_views = 3;   // Good views without growth before a hypothesis is dismissed
                                  // (0: never).
   double view_distance_m = 3.5;  // A good view is this close to the centroid [m].
@@ -47,6 +51,10 @@ struct ObjectTrackerConfig {
   // axis: the default figure's hands reach 0.57 m from it, 0.97 m with the 0.4 m collision
   // sphere (docs/planners.md).
   double localized_clearance_m = 1.0;
+  // ... kept also from the labels of an object not yet localized whose person-sized box holds this
+  // many (n_vox: a body the map resolves, as the shared hypotheses localize it), while the vehicle
+  // goes on looking at it.
+  int clearance_min_voxels = 20;
 
   bool isValid(std::string* why) const;
 };
@@ -124,7 +132,9 @@ class ObjectTracker {
   OpenLabelView view_;
   std::vector<VoxelIndex> search_voxels_;
   uint64_t search_digest_ = 0;
-  std::unordered_set<uint64_t> localized_;  // Packed indices of localized objects' surface labels.
+  // Packed indices of the surface labels kept localized_clearance_m from: localized objects' and
+  // those of objects with clearance_min_voxels in a box.
+  std::unordered_set<uint64_t> localized_;
   ObjectTrackerStats stats_;
 };
 

@@ -50,11 +50,13 @@ TEST(ObjectHypotheses, SurfaceClustersSplitByDistanceAndLocalizeAtNVox) {
   const ObjectHypotheses h = buildHypotheses(v, HypothesisConfig{});
   ASSERT_EQ(h.hypotheses.size(), 2u);
   EXPECT_EQ(h.hypotheses[0].surface_voxels, 24);
+  EXPECT_EQ(h.hypotheses[0].box_voxels, 24);  // All in one person-sized box.
   EXPECT_TRUE(h.hypotheses[0].localized);
   EXPECT_TRUE((h.hypotheses[0].centroid_W - Eigen::Vector3d(0.2, 0.2, 0.6)).norm() < 1e-9);
   EXPECT_DOUBLE_EQ(h.hypotheses[0].extent_W.min.z(), 0.1);
   EXPECT_DOUBLE_EQ(h.hypotheses[0].extent_W.max.z(), 1.1);
   EXPECT_EQ(h.hypotheses[1].surface_voxels, 8);
+  EXPECT_EQ(h.hypotheses[1].box_voxels, 8);
   EXPECT_FALSE(h.hypotheses[1].localized);
   EXPECT_TRUE(h.hypotheses[1].open());
   for (size_t i = 0; i < v.size(); ++i) EXPECT_EQ(h.of_voxel[i], i < 24 ? 0 : 1);
@@ -74,6 +76,8 @@ TEST(ObjectHypotheses, LabelsSpreadOverAWallAreNotLocalized) {
   const ObjectHypotheses h = buildHypotheses(wall, HypothesisConfig{});
   ASSERT_EQ(h.hypotheses.size(), 1u);
   EXPECT_EQ(h.hypotheses[0].surface_voxels, 30);
+  EXPECT_GT(h.hypotheses[0].box_voxels, 0);
+  EXPECT_LT(h.hypotheses[0].box_voxels, 20);
   EXPECT_FALSE(h.hypotheses[0].localized);
   // A person-sized column beside it: that part is enough.
   brick(&wall, 1, 0, 0, 2, 2, 5);

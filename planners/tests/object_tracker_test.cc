@@ -28,6 +28,7 @@ struct Room {
   static ObjectTrackerConfig config() {
     ObjectTrackerConfig c;
     c.hypotheses.confirmed_min_detections = 1;
+    c.hypotheses.localized_min_voxels = 20;  // Object A's 24 labels localize it.
     return c;
   }
   explicit Room(bool with_a = true, bool with_frontier = true) {
@@ -120,6 +121,36 @@ TEST(ObjectTracker, GoodViewsWithoutGrowthDismissAnObjectAndAnewLabelReopensIt) 
   EXPECT_EQ(never.view().label(room.b0), 1);
 }
 
+// The shared hypotheses call an object localized at n_vox (20) labels in a person-sized box;
+// ours_tracked's tracker keeps it open until the box holds twice that, since the map's box may
+// count labels the found test's box around the true position does not.
+TEST(ObjectTracker, StaysWithAnObjectUntilABoxHoldsTwiceNvoxLabels) {
+  Room room;  // A: 24 labels in a 0.4 x 0.4 x 1.2 m column.
+  ObjectTrackerConfig config;
+  config.hypotheses.confirmed_min_detections = 1;
+  EXPECT_EQ(config.hypotheses.localized_min_voxels,
+            2 * mapping::HypothesisConfig{}.localized_min_voxels);
+  const auto shared = mapping::buildHypotheses(room.map.labelledVoxels(), {});
+  ASSERT_FALSE(shared.hypotheses.empty());
+  EXPECT_TRUE(shared.hypotheses[0].localized);
+  ObjectTracker tracker(config, PlannerConfig{}, room.bounds);
+  const Viewpoint far{Eigen::Vector3d(1, 1, 1.2), kPi};  // A out of view: no dismissal.
+  tracker.update(room.map, far);
+  EXPECT_EQ(tracker.stats().localized, 0);
+  EXPECT_EQ(tracker.view().label(room.a0), 1) << "24 labels: still open for ours_tracked";
+  EXPECT_EQ(tracker.view().label(room.f1), 1) << "and so is the frontier label pointing at it";
+  // The column grows to 2 x 2 x 10 = 40 labels (0.4 to 2.4 m; a 2 m box holds all ten rows):
+  // localized.
+  const AlignedBox taller{Eigen::Vector3d(4.0, 1.0, 1.6), Eigen::Vector3d(4.4, 1.4, 2.4)};
+  room.map.fillBox(taller, VoxelClass::kOccupied);
+  room.labelBox(taller);
+  room.map.updateEsdf();
+  tracker.update(room.map, far);
+  EXPECT_EQ(tracker.stats().localized, 1);
+  EXPECT_EQ(tracker.view().label(room.a0), 0);
+  EXPECT_EQ(tracker.view().label(room.f1), 0);
+}
+
 TEST(ObjectTracker, UnconfirmedAfterDetections) {
   Room room;
   ObjectTrackerConfig config = Room::config();
@@ -130,7 +161,9 @@ TEST(ObjectTracker, UnconfirmedAfterDetections) {
   EXPECT_EQ(tracker.stats().open, 0);
   EXPECT_EQ(tracker.view().label(room.b0), 0);
   // The default: one detection is a ghost, not yet an object.
-  ObjectTracker ghosts(ObjectTrackerConfig{}, PlannerConfig{}, room.bounds);
+  ObjectTrackerConfig defaults;
+  defaults.hypotheses.localized_min_voxels = 20;  // A stays localized.
+  ObjectTracker ghosts(defaults, PlannerConfig{}, room.bounds);
   ghosts.update(room.map, Viewpoint{Eigen::Vector3d(1, 1, 1.2), 0.0});
   EXPECT_EQ(ghosts.stats().tentative, 2);
   EXPECT_EQ(ghosts.stats().open, 0);
@@ -253,7 +286,7 @@ TEST(ObjectTracker, RegisteredWithItsOwnSection) {
   ASSERT_TRUE(config.params.count("ours_tracked"));
   const ObjectTrackerConfig tc = objectTrackerConfig(config.params.at("ours_tracked"));
   EXPECT_EQ(tc.dismiss_after_views, ObjectTrackerConfig{}.dismiss_after_views);
-  EXPECT_EQ(tc.hypotheses.localized_min_voxels, 20);
+  EXPECT_EQ(tc.hypotheses.localized_min_voxels, 40);
   EXPECT_DOUBLE_EQ(tc.localized_clearance_m, 1.0);
   std::string why;
   config.params.at("ours_tracked").set("view_distance_m", -1.0);

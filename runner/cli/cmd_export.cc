@@ -36,6 +36,7 @@ ooe::runner::Json hypothesesJson(const std::string& map_file,
     e["state"] = x.localized ? "localized" : x.unconfirmed ? "unconfirmed" : "open";
     e["surface_voxels"] = x.surface_voxels;
     e["frontier_voxels"] = x.frontier_voxels;
+    e["box_voxels"] = x.box_voxels;
     e["centroid_m"] = vec(x.centroid_W);
     e["extent_min_m"] = vec(x.extent_W.min);
     e["extent_max_m"] = vec(x.extent_W.max);

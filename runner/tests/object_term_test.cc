@@ -361,9 +361,9 @@ TEST(ObjectTerm, ADroneSentPastAMappedPersonKeepsItsDistance) {
 // The default figure's hands reach 0.57 m from its axis, beyond what the 0.2 m map resolves of
 // it: seen all round, its labelled voxels lie within a voxel or two of the axis. A point 0.8 m
 // from the nearest of them (planner.object_clearance_m) can put the 0.4 m collision sphere into
-// a hand; ours_tracked keeps localized_clearance_m (1.0 m) from a localized person's labels, and
-// no point it calls traversable meets the figure's triangles. A 6 m wide hall, the person in its
-// middle: the drone flies up to it, then round it at 2.4 m, facing it.
+// a hand; ours_tracked keeps localized_clearance_m (1.0 m) from the labels of a person whose box
+// holds n_vox of them, and no point it calls traversable meets the figure's triangles. A 6 m wide
+// hall, the person in its middle: the drone flies up to it, then round it at 2.4 m, facing it.
 TEST(ObjectTerm, ALocalizedPersonsHandsStayOutOfTheCollisionSphere) {
   scenarios::Scenario s = farPersonCorridor();
   s.world.maze.cell_m = 6.0;
@@ -384,7 +384,12 @@ TEST(ObjectTerm, ALocalizedPersonsHandsStayOutOfTheCollisionSphere) {
   const planners::Viewpoint here{axis + Eigen::Vector3d(-2.4, 0, 1.2), 0.0};
   planners::ObjectTracker tracker(planners::ObjectTrackerConfig{}, pc, s.region());
   tracker.update(*view, here);
-  ASSERT_EQ(tracker.stats().localized, 1);
+  // Its box holds n_vox labels: the wider keep-out, localized or still looked at (ours_tracked
+  // localizes at twice n_vox).
+  int resolved = 0;
+  for (const mapping::ObjectHypothesis& h : tracker.hypotheses().hypotheses)
+    resolved += h.box_voxels >= planners::ObjectTrackerConfig{}.clearance_min_voxels;
+  ASSERT_EQ(resolved, 1);
   planners::Traversability shared(pc, s.region(), here.position);
   planners::setKeepOutFromMap(pc, *view, &shared);
   planners::Traversability tracked(pc, s.region(), here.position);
