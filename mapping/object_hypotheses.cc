@@ -197,6 +197,11 @@ void addGroups(const std::vector<LabelledVoxel>& voxels, const std::vector<int>&
 
 }  // namespace
 
+int densestSurfaceBox(const std::vector<LabelledVoxel>& voxels, const ObjectHypothesis& h,
+                      double xy_m, double z_m) {
+  return densestBox(voxels, h, {}, xy_m, z_m);
+}
+
 ObjectHypotheses buildHypotheses(const std::vector<LabelledVoxel>& voxels,
                                  const HypothesisConfig& config) {
   assert(config.isValid(nullptr));

@@ -93,6 +93,11 @@ struct ObjectHypotheses {
   std::vector<int> of_voxel;  // Per voxel given: its hypothesis index.
 };
 
+// Most of h's own labelled surface voxels (of `voxels`, as given to buildHypotheses) inside a box
+// xy_m x xy_m x z_m centred on one of them.
+int densestSurfaceBox(const std::vector<LabelledVoxel>& voxels, const ObjectHypothesis& h,
+                      double xy_m, double z_m);
+
 // Groups `voxels` (as SemanticMap::labelledVoxels() lists them) into hypotheses. config must be
 // valid (asserted).
 ObjectHypotheses buildHypotheses(const std::vector<LabelledVoxel>& voxels,

@@ -171,8 +171,12 @@ void ObjectTracker::update(const MapView& map, const Viewpoint& current) {
   stats_.hypotheses = static_cast<int>(hypotheses_.hypotheses.size());
   const double match2 =
       config_.hypotheses.cluster_distance_m * config_.hypotheses.cluster_distance_m;
+  const mapping::HypothesisConfig person;  // The found test's box.
   for (const mapping::ObjectHypothesis& h : hypotheses_.hypotheses) {
-    if (h.localized || h.box_voxels >= config_.clearance_min_voxels)
+    if (h.localized ||
+        (h.surface_voxels >= config_.clearance_min_voxels &&
+         mapping::densestSurfaceBox(voxels, h, person.localized_box_xy_m,
+                                    person.localized_box_z_m) >= config_.clearance_min_voxels))
       for (int i : h.voxels)
         if (!voxels[i].frontier) localized_.insert(OpenLabelView::key(voxels[i].index));
     if (h.localized) {

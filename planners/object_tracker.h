@@ -33,12 +33,12 @@ namespace ooe::planners {
 
 struct ObjectTrackerConfig {
   // The hypotheses' defaults, except that an object whose labels took a single detection (a ghost
-  // of the detector) does not count yet, and that it stays open until a person-sized box holds
-  // twice n_vox labels: the map's box may hold labels on the wall behind or beside a person, which
-  // the found test's box around the true position does not count, and labels at a thin body's
-  // edge flicker away as it is seen from other sides (docs/planners.md). With n_vox the vehicle
-  // left people whose found test then read 19 and did not pass for minutes.
-  mapping::HypothesisConfig hypotheses{.localized_min_voxels = 40, .confirmed_min_detections = 2};
+  // of the detector) does not count yet, and that n_vox labels must lie in a box 0.6 m wide, not
+  // the found test's 1.0 m: the map's box is centred where the labels are densest, the found
+  // test's on the person's true position, so a box at a body's edge held labels on the wall
+  // behind it that the found test does not count. 0.6 m is the found test's box less a voxel on
+  // each side: it holds what any box centred within a voxel of it holds (docs/planners.md).
+  mapping::HypothesisConfig hypotheses{.localized_box_xy_m = 0.6, .confirmed_min_detections = 2};
   int dismiss_after_views = 3;   // Good views without growth before a hypothesis is dismissed
                                  // (0: never).
   double view_distance_m = 3.5;  // A good view is this close to the centroid [m].
@@ -51,9 +51,9 @@ struct ObjectTrackerConfig {
   // axis: the default figure's hands reach 0.57 m from it, 0.97 m with the 0.4 m collision
   // sphere (docs/planners.md).
   double localized_clearance_m = 1.0;
-  // ... kept also from the labels of an object not yet localized whose person-sized box holds this
-  // many (n_vox: a body the map resolves, as the shared hypotheses localize it), while the vehicle
-  // goes on looking at it.
+  // ... kept also from the labels of an object not yet localized whose person-sized box (the found
+  // test's, 1.0 x 1.0 x 2.0 m) holds this many (n_vox: a body the map resolves, as the shared
+  // hypotheses localize it), while the vehicle goes on looking at it.
   int clearance_min_voxels = 20;
 
   bool isValid(std::string* why) const;

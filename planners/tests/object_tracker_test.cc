@@ -28,7 +28,6 @@ struct Room {
   static ObjectTrackerConfig config() {
     ObjectTrackerConfig c;
     c.hypotheses.confirmed_min_detections = 1;
-    c.hypotheses.localized_min_voxels = 20;  // Object A's 24 labels localize it.
     return c;
   }
   explicit Room(bool with_a = true, bool with_frontier = true) {
@@ -121,34 +120,47 @@ TEST(ObjectTracker, GoodViewsWithoutGrowthDismissAnObjectAndAnewLabelReopensIt) 
   EXPECT_EQ(never.view().label(room.b0), 1);
 }
 
-// The shared hypotheses call an object localized at n_vox (20) labels in a person-sized box;
-// ours_tracked's tracker keeps it open until the box holds twice that, since the map's box may
-// count labels the found test's box around the true position does not.
-TEST(ObjectTracker, StaysWithAnObjectUntilABoxHoldsTwiceNvoxLabels) {
-  Room room;  // A: 24 labels in a 0.4 x 0.4 x 1.2 m column.
+// A body's labels (2 x 6, x = 4.1) and those the same detections left on a wall 0.4 m behind it
+// (2 x 6, x = 4.5): the found test's 1.0 m box centred on the body holds all 24, so the shared
+// hypotheses call it localized; the found test's box around the person's true position would
+// not hold the wall's. ours_tracked needs n_vox in a box 0.6 m wide, which holds no more than a
+// box centred within a voxel of it: it goes on looking, and keeps localized_clearance_m from the
+// labels meanwhile. A second column of the body's labels localizes it.
+TEST(ObjectTracker, LocalizesWhereNVoxLabelsLieInABoxAVoxelNarrowerThanTheFoundTests) {
+  Room room(/*with_a=*/false, /*with_frontier=*/false);
+  const AlignedBox body{Eigen::Vector3d(4.0, 1.0, 0.4), Eigen::Vector3d(4.2, 1.4, 1.6)};
+  const AlignedBox wall{Eigen::Vector3d(4.4, 1.0, 0.4), Eigen::Vector3d(4.6, 1.4, 1.6)};
+  for (const AlignedBox& b : {body, wall}) {
+    room.map.fillBox(b, VoxelClass::kOccupied);
+    room.labelBox(b);
+  }
+  room.map.updateEsdf();
+  const VoxelIndex on_body = room.map.indexOf(Eigen::Vector3d(4.1, 1.1, 0.9));
+  const auto shared = mapping::buildHypotheses(room.map.labelledVoxels(), {});
+  ASSERT_EQ(shared.hypotheses.size(), 2u);  // Body and wall; B.
+  EXPECT_TRUE(shared.hypotheses[0].localized);
+  EXPECT_EQ(shared.hypotheses[0].box_voxels, 24);
   ObjectTrackerConfig config;
   config.hypotheses.confirmed_min_detections = 1;
-  EXPECT_EQ(config.hypotheses.localized_min_voxels,
-            2 * mapping::HypothesisConfig{}.localized_min_voxels);
-  const auto shared = mapping::buildHypotheses(room.map.labelledVoxels(), {});
-  ASSERT_FALSE(shared.hypotheses.empty());
-  EXPECT_TRUE(shared.hypotheses[0].localized);
-  ObjectTracker tracker(config, PlannerConfig{}, room.bounds);
-  const Viewpoint far{Eigen::Vector3d(1, 1, 1.2), kPi};  // A out of view: no dismissal.
-  tracker.update(room.map, far);
+  const PlannerConfig pc;
+  ObjectTracker tracker(config, pc, room.bounds);
+  const Viewpoint away{Eigen::Vector3d(1, 1, 1.2), kPi};  // Out of view: no dismissal.
+  tracker.update(room.map, away);
   EXPECT_EQ(tracker.stats().localized, 0);
-  EXPECT_EQ(tracker.view().label(room.a0), 1) << "24 labels: still open for ours_tracked";
-  EXPECT_EQ(tracker.view().label(room.f1), 1) << "and so is the frontier label pointing at it";
-  // The column grows to 2 x 2 x 10 = 40 labels (0.4 to 2.4 m; a 2 m box holds all ten rows):
-  // localized.
-  const AlignedBox taller{Eigen::Vector3d(4.0, 1.0, 1.6), Eigen::Vector3d(4.4, 1.4, 2.4)};
-  room.map.fillBox(taller, VoxelClass::kOccupied);
-  room.labelBox(taller);
+  EXPECT_EQ(tracker.hypotheses().hypotheses[0].box_voxels, 12);
+  EXPECT_EQ(tracker.view().label(on_body), 1) << "still open for ours_tracked";
+  Traversability t(pc, room.bounds, away.position);
+  tracker.setKeepOut(pc, room.map, &t);
+  const Eigen::Vector3d by_body(4.1 - 0.9, 1.2, 0.9);  // 0.9 m from the body's labels.
+  EXPECT_FALSE(t.isTraversable(room.map, by_body)) << "1.0 m from a body the map resolves";
+  EXPECT_TRUE(t.isTraversable(room.map, by_body - Eigen::Vector3d(0.2, 0, 0)));
+  const AlignedBox front{Eigen::Vector3d(3.8, 1.0, 0.4), Eigen::Vector3d(4.0, 1.4, 1.6)};
+  room.map.fillBox(front, VoxelClass::kOccupied);
+  room.labelBox(front);
   room.map.updateEsdf();
-  tracker.update(room.map, far);
+  tracker.update(room.map, away);
   EXPECT_EQ(tracker.stats().localized, 1);
-  EXPECT_EQ(tracker.view().label(room.a0), 0);
-  EXPECT_EQ(tracker.view().label(room.f1), 0);
+  EXPECT_EQ(tracker.view().label(on_body), 0);
 }
 
 TEST(ObjectTracker, UnconfirmedAfterDetections) {
@@ -161,9 +173,7 @@ TEST(ObjectTracker, UnconfirmedAfterDetections) {
   EXPECT_EQ(tracker.stats().open, 0);
   EXPECT_EQ(tracker.view().label(room.b0), 0);
   // The default: one detection is a ghost, not yet an object.
-  ObjectTrackerConfig defaults;
-  defaults.hypotheses.localized_min_voxels = 20;  // A stays localized.
-  ObjectTracker ghosts(defaults, PlannerConfig{}, room.bounds);
+  ObjectTracker ghosts(ObjectTrackerConfig{}, PlannerConfig{}, room.bounds);
   ghosts.update(room.map, Viewpoint{Eigen::Vector3d(1, 1, 1.2), 0.0});
   EXPECT_EQ(ghosts.stats().tentative, 2);
   EXPECT_EQ(ghosts.stats().open, 0);
@@ -286,7 +296,8 @@ TEST(ObjectTracker, RegisteredWithItsOwnSection) {
   ASSERT_TRUE(config.params.count("ours_tracked"));
   const ObjectTrackerConfig tc = objectTrackerConfig(config.params.at("ours_tracked"));
   EXPECT_EQ(tc.dismiss_after_views, ObjectTrackerConfig{}.dismiss_after_views);
-  EXPECT_EQ(tc.hypotheses.localized_min_voxels, 40);
+  EXPECT_EQ(tc.hypotheses.localized_min_voxels, 20);
+  EXPECT_DOUBLE_EQ(tc.hypotheses.localized_box_xy_m, 0.6);
   EXPECT_DOUBLE_EQ(tc.localized_clearance_m, 1.0);
   std::string why;
   config.params.at("ours_tracked").set("view_distance_m", -1.0);
