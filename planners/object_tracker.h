@@ -37,7 +37,8 @@ struct ObjectTrackerConfig {
   // the found test's 1.0 m: the map's box is centred where the labels are densest, the found
   // test's on the person's true position, so a box at a body's edge held labels on the wall
   // behind it that the found test does not count. 0.6 m is the found test's box less a voxel on
-  // each side: it holds what any box centred within a voxel of it holds (docs/planners.md).
+  // each side: a found-test box centred within a voxel of it holds all its labels
+  // (docs/planners.md).
   mapping::HypothesisConfig hypotheses{.localized_box_xy_m = 0.6, .confirmed_min_detections = 2};
   int dismiss_after_views = 3;   // Good views without growth before a hypothesis is dismissed
                                  // (0: never).
