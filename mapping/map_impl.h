@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <atomic>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -255,15 +256,16 @@ struct SemanticMap::Impl {
     const unsigned lim = static_cast<unsigned>(n - 2);
     return x < lim && y < lim && z < lim;
   }
-  // The ESDF voxel of u = v + offset[k]; bv and lin_v are v's block and linear index (bv may be
-  // null unless interior). nullptr where u's block does not exist. A neighbour in v's own block
+  // The ESDF voxel of u = v + offset[k]; bv and lin_v are v's (existing) block and linear index.
+  // nullptr where u's block does not exist. A neighbour in v's own block
   // needs no lookup: looking it up would also evict the other block from findW()'s cache, and a
   // voxel on a block's face alternates between the two.
   EsdfVoxel* esdfNeighbour(Block* bv, int lin_v, bool interior, const Eigen::Vector3i& u,
                            int k) const {
+    assert(bv != nullptr);
     if (interior) return &bv->esdf[lin_v + linear_delta[k]];
     const BlockIndex bu = blockOf(u);
-    if (bv != nullptr && bu == bv->index) return &bv->esdf[linearOf(u)];
+    if (bu == bv->index) return &bv->esdf[linearOf(u)];
     Block* b = findW(bu);
     return b ? &b->esdf[linearOf(u)] : nullptr;
   }
