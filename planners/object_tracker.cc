@@ -125,12 +125,12 @@ ObjectTracker::ObjectTracker(const ObjectTrackerConfig& config, const PlannerCon
 void ObjectTracker::setKeepOut(const PlannerConfig& planner, const MapView& map,
                                Traversability* trav) const {
   const double extra = config_.localized_clearance_m - planner.object_clearance_m;
-  if (!(extra > 0) || localized_.empty()) {
+  if (!(extra > 0) || wide_clearance_.empty()) {
     setKeepOutFromMap(planner, map, trav);
     return;
   }
   setKeepOutFromMap(planner, map, trav, [&](const VoxelIndex& v) {
-    return localized_.count(OpenLabelView::key(v)) > 0 ? extra : 0.0;
+    return wide_clearance_.count(OpenLabelView::key(v)) > 0 ? extra : 0.0;
   });
 }
 
@@ -167,7 +167,7 @@ void ObjectTracker::update(const MapView& map, const Viewpoint& current) {
   view_.base = &map;
   view_.open.clear();
   search_voxels_.clear();
-  localized_.clear();
+  wide_clearance_.clear();
   stats_.hypotheses = static_cast<int>(hypotheses_.hypotheses.size());
   const double match2 =
       config_.hypotheses.cluster_distance_m * config_.hypotheses.cluster_distance_m;
@@ -178,7 +178,7 @@ void ObjectTracker::update(const MapView& map, const Viewpoint& current) {
          mapping::densestSurfaceBox(voxels, h, person.localized_box_xy_m,
                                     person.localized_box_z_m) >= config_.clearance_min_voxels))
       for (int i : h.voxels)
-        if (!voxels[i].frontier) localized_.insert(OpenLabelView::key(voxels[i].index));
+        if (!voxels[i].frontier) wide_clearance_.insert(OpenLabelView::key(voxels[i].index));
     if (h.localized) {
       ++stats_.localized;
       continue;

@@ -135,7 +135,7 @@ class ObjectTracker {
   uint64_t search_digest_ = 0;
   // Packed indices of the surface labels kept localized_clearance_m from: localized objects' and
   // those of objects with clearance_min_voxels in a box.
-  std::unordered_set<uint64_t> localized_;
+  std::unordered_set<uint64_t> wide_clearance_;
   ObjectTrackerStats stats_;
 };
 
