@@ -3,7 +3,7 @@
 //
 // File layout (little-endian):
 //   char[8]  magic "OOEMAP\r\n"
-//   u32      format version (kVersion = 3; load() reads 1, 2 and 3)
+//   u32      format version (kVersion = 4; load() reads 1 to 4)
 //   f64      voxel size [m]
 //   u32      voxels per block side
 //   u64      payload size, uncompressed
@@ -22,7 +22,9 @@
 //     float exponents)
 //     u32 labelled voxel count, then per voxel (sorted): i32 x, y, z; u16 label; u8 frontier;
 //         f32 confidence; f32 direction x, y, z; version 3 adds u16 detections, f32 first and
-//         last labelling time [s] (-1: unknown; versions 1-2 load with 0 detections, times -1)
+//         last labelling time [s] (-1: unknown; versions 1-2 load with 0 detections, times -1);
+//         version 4 adds f32 x(t_det) x, y, z, the detection ray's start (versions 1-3 load
+//         c_m - direction)
 // The reader trusts no length (a corrupt or hostile file must fail fast and small): the payload
 // sizes are checked against the file's bytes, the declared uncompressed size against zlib's
 // 1032:1 ceiling and kMaxPayloadBytes, the stream is inflated into a buffer grown with the bytes
@@ -54,7 +56,7 @@ namespace ooe::mapping {
 namespace {
 
 constexpr char kMagic[8] = {'O', 'O', 'E', 'M', 'A', 'P', '\r', '\n'};
-constexpr uint32_t kVersion = 3;
+constexpr uint32_t kVersion = 4;
 constexpr size_t kHeaderBytes = 8 + 4 + 8 + 4 + 8 + 8 + 4;
 // Deflate codes at most 258 bytes in 2 bits: no stream expands more than this.
 constexpr uint64_t kMaxDeflateRatio = 1032;
@@ -63,9 +65,10 @@ constexpr uint64_t kMaxPayloadBytes = uint64_t{1} << 30;
 // Config field count, block count and label count: the smallest valid payload.
 constexpr uint64_t kMinPayloadBytes = 12;
 // Per labelled voxel: i32 x 3, u16 label, u8 frontier, f32 confidence, f32 direction x 3; version
-// 3: u16 detections, f32 first and last time.
+// 3: u16 detections, f32 first and last time; version 4: f32 origin x 3.
 constexpr size_t kLabelledVoxelBytesV2 = 12 + 2 + 1 + 4 + 12;
-constexpr size_t kLabelledVoxelBytes = kLabelledVoxelBytesV2 + 2 + 4 + 4;
+constexpr size_t kLabelledVoxelBytesV3 = kLabelledVoxelBytesV2 + 2 + 4 + 4;
+constexpr size_t kLabelledVoxelBytes = kLabelledVoxelBytesV3 + 12;
 
 class Writer {
  public:
@@ -438,6 +441,7 @@ Status SemanticMap::save(const std::string& path) const {
     w.put<uint16_t>(s->detections);
     w.put<float>(s->first_s);
     w.put<float>(s->last_s);
+    for (float o : s->origin) w.put<float>(o);
     if (w.buf.size() >= 64 * 1024) sink.add(&w.buf);
   }
   sink.add(&w.buf);
@@ -572,7 +576,9 @@ SemanticMap SemanticMap::read(const std::string& path, std::vector<LabelledVoxel
     }
   }
   const uint32_t num_labelled = r.get<uint32_t>("label count");
-  const size_t label_bytes = h.version >= 3 ? kLabelledVoxelBytes : kLabelledVoxelBytesV2;
+  const size_t label_bytes = h.version >= 4   ? kLabelledVoxelBytes
+                             : h.version == 3 ? kLabelledVoxelBytesV3
+                                              : kLabelledVoxelBytesV2;
   // The labels end the payload: their count must fill it exactly.
   if (static_cast<uint64_t>(num_labelled) * label_bytes != r.remaining())
     corrupt(path, "label count " + std::to_string(num_labelled) + " needs " +
@@ -600,10 +606,17 @@ SemanticMap SemanticMap::read(const std::string& path, std::vector<LabelledVoxel
       s.first_s = r.get<float>("labelled voxel");
       s.last_s = r.get<float>("labelled voxel");
     }
+    if (h.version >= 4) {
+      for (float& o : s.origin) o = r.get<float>("labelled voxel");
+    } else {
+      const Eigen::Vector3d c = m.centerOf(v);
+      for (int i = 0; i < 3; ++i) s.origin[i] = static_cast<float>(c[i]) - s.direction[i];
+    }
     if (s.label == 0) corrupt(path, "label 0 stored");
     if (!std::isfinite(s.confidence) || !std::isfinite(s.direction[0]) ||
         !std::isfinite(s.direction[1]) || !std::isfinite(s.direction[2]) ||
-        !std::isfinite(s.first_s) || !std::isfinite(s.last_s))
+        !std::isfinite(s.first_s) || !std::isfinite(s.last_s) || !std::isfinite(s.origin[0]) ||
+        !std::isfinite(s.origin[1]) || !std::isfinite(s.origin[2]))
       corrupt(path, "non-finite label value");
     // Unknown times are stored as -1; anything else below 0 is no time.
     if ((s.first_s < 0 && s.first_s != kNoTime) || (s.last_s < 0 && s.last_s != kNoTime))

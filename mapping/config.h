@@ -52,6 +52,12 @@ struct MapConfig {
   std::string esdf_update = "on_demand";
   std::string gradient_test = "similar";    // Eq. (2): similar (g_c.g_w >= g_TH) | as_written (<).
   double frontier_projection_max_m = 10.0;  // Fig. 2: how far a frontier label is projected [m].
+  // Fig. 2 moves a frontier label along its detection's own ray, from x(t_det) (true), or along a
+  // line through the voxel's centre with the ray's direction (false: the behaviour the paper's
+  // results here were made with). From a voxel's centre the first voxel crossed is the neighbour
+  // on the direction's largest axis, so a label the growing map moves voxel by voxel walks along
+  // that axis, away from the ray (docs/mapping.md, "Moving labels along their ray").
+  bool frontier_projection_along_ray = false;
   int wavefront_max_voxels = 20000;  // Safety cap on the voxels one detection's BFS may label.
   // Label hygiene (docs/mapping.md); the defaults are the paper's Algorithm 1.
   // Label only voxels inside the region the runner sets (SemanticMap::setLabelRegion: the bounds,
@@ -96,6 +102,8 @@ struct MapConfig {
     v("gradient_test", gradient_test, "eq. (2) test: similar | as_written");
     v("frontier_projection_max_m", frontier_projection_max_m,
       "max projection distance of frontier labels [m]");
+    v("frontier_projection_along_ray", frontier_projection_along_ray,
+      "move frontier labels along their detection ray, not a line through the voxel centre");
     v("wavefront_max_voxels", wavefront_max_voxels, "cap on voxels labelled per detection");
     v("label_in_region", label_in_region,
       "label only inside the bounds, floor to the camera's reach over the ceiling (false: paper)");

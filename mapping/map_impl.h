@@ -48,6 +48,9 @@ struct SemanticVoxel {
   float direction[3] = {0.f, 0.f, 0.f};
   float first_s = kNoTime;  // Simulated time of its first and last labelling (kNoTime: unknown,
   float last_s = kNoTime;   // e.g. a map read from a version 1-2 checkpoint).
+  // x(t_det): where the labelling detection was made from, kept when Fig. 2 moves the label
+  // (then c_m - direction is no longer on the ray). Version 1-3 checkpoints load c_m - direction.
+  float origin[3] = {0.f, 0.f, 0.f};
 };
 
 struct Block {
@@ -238,6 +241,7 @@ struct SemanticMap::Impl {
     lv.confidence = s.confidence;
     lv.frontier = s.frontier != 0;
     lv.direction_W = Eigen::Vector3d(s.direction[0], s.direction[1], s.direction[2]);
+    lv.origin_W = Eigen::Vector3d(s.origin[0], s.origin[1], s.origin[2]);
     lv.detections = s.detections;
     lv.first_s = s.first_s >= 0.f ? s.first_s : -1.0;
     lv.last_s = s.last_s >= 0.f ? s.last_s : -1.0;

@@ -144,12 +144,13 @@ bool indexLess(const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
   return a.x() < b.x();
 }
 
-// The detection ray of a label: from x(t_det) = c - direction through c; false without one.
+// The detection ray of a label: from x(t_det) along its direction (x(t_det) = c - direction
+// where the label was never moved); false without one.
 bool detectionRay(const LabelledVoxel& v, Eigen::Vector3d* origin, Eigen::Vector3d* dir) {
   const double len = v.direction_W.norm();
   if (!(len > 1e-9)) return false;
   *dir = v.direction_W / len;
-  *origin = v.center_W - v.direction_W;
+  *origin = v.origin_W.value_or(v.center_W - v.direction_W);
   return true;
 }
 

@@ -66,6 +66,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -89,6 +90,9 @@ struct LabelledVoxel {
   float confidence = 0;
   bool frontier = false;  // True: a labelled map-frontier voxel; false: a labelled surface voxel.
   Eigen::Vector3d direction_W = Eigen::Vector3d::Zero();  // c_m - x(t_det) (Fig. 2).
+  // x(t_det), the detection ray's start (Fig. 2 moves a label along the ray, so it may lie off
+  // center_W - direction_W); unset: center_W - direction_W.
+  std::optional<Eigen::Vector3d> origin_W;
   int detections = 0;  // Detections that labelled or updated it (0: not recorded, old file).
   double first_s = -1, last_s = -1;  // Simulated time of its first / last labelling; -1 unknown.
 };

@@ -17,7 +17,7 @@ enum class Kind { kSurface, kFrontier };
 
 // Label update of one voxel (one label per voxel; see semantic_map.h).
 void applyLabel(SemanticVoxel* s, Block* b, int label, float conf_det, float alpha,
-                const Eigen::Vector3d& dir, bool frontier, float t_s) {
+                const Eigen::Vector3d& x_W, const Eigen::Vector3d& dir, bool frontier, float t_s) {
   if (s->label == 0) {
     s->label = static_cast<uint16_t>(label);
     s->confidence = conf_det;
@@ -39,6 +39,7 @@ void applyLabel(SemanticVoxel* s, Block* b, int label, float conf_det, float alp
   s->direction[0] = static_cast<float>(dir.x());
   s->direction[1] = static_cast<float>(dir.y());
   s->direction[2] = static_cast<float>(dir.z());
+  for (int k = 0; k < 3; ++k) s->origin[k] = static_cast<float>(x_W[k]);
   s->frontier = frontier ? 1 : 0;
 }
 
@@ -150,7 +151,7 @@ LabelStats SemanticMap::label(const Detections& detections, const PinholeCamera&
     for (const Eigen::Vector3i& v : result) {
       SemanticVoxel* s = m.semanticW(v);
       Block* b = m.findW(m.blockOf(v));
-      applyLabel(s, b, det.class_id + 1, static_cast<float>(det.confidence), alpha,
+      applyLabel(s, b, det.class_id + 1, static_cast<float>(det.confidence), alpha, x_W,
                  m.centerOf(v) - x_W, kind == Kind::kFrontier, time_s);
       ++stats.voxels_labelled;
     }
@@ -201,7 +202,12 @@ void SemanticMap::Impl::updateLabelsAfterGrowth() {
     const double len = dir.norm();
     if (!(len > 1e-9) || config.frontier_projection_max_m <= 0) continue;
     dir /= len;
-    const Eigen::Vector3d start = centerOf(v);
+    Eigen::Vector3d start = centerOf(v);
+    if (config.frontier_projection_along_ray) {
+      // From the ray's point nearest v's centre: the ray itself, not a line through the centre.
+      const Eigen::Vector3d x(src.origin[0], src.origin[1], src.origin[2]);
+      start = x + dir * (start - x).dot(dir);
+    }
     const Eigen::Vector3d end = start + dir * config.frontier_projection_max_m;
     traverseVoxels(start, end, inv_r, [&](const Eigen::Vector3i& u) {
       if (u == v) return true;

@@ -74,6 +74,8 @@ Params objectTrackerParams() {
               mapping::kMaxWavefrontSeedPixels)
       .addBool("wavefront_depth_gate", true,
                "its map's seed rays skip voxels their pixel saw past (mapper key)")
+      .addBool("frontier_projection_along_ray", true,
+               "its map moves frontier labels along their detection ray (mapper key)")
       .addCheck([](const Params& q, std::string* why) {
         const std::string& v = q.getString("object_search");
         if (v == "off" || v == "frontier" || v == "all") return true;

@@ -476,6 +476,7 @@ std::vector<PlannerRegistration> rrtStarPlanners() {
                  m->label_in_region = p.getBool("label_in_region");
                  m->wavefront_seed_pixels = p.getInt("wavefront_seed_pixels");
                  m->wavefront_depth_gate = p.getBool("wavefront_depth_gate");
+                 m->frontier_projection_along_ray = p.getBool("frontier_projection_along_ray");
                }});
   return r;
 }

@@ -147,18 +147,21 @@ class Map {
   py::dict labelledVoxels() const {
     const std::vector<ooe::mapping::LabelledVoxel> v = map_->labelledVoxels();
     const auto n = static_cast<py::ssize_t>(v.size());
-    py::array_t<double> center({n, py::ssize_t{3}}), direction({n, py::ssize_t{3}});
+    py::array_t<double> center({n, py::ssize_t{3}}), direction({n, py::ssize_t{3}}),
+        origin({n, py::ssize_t{3}});
     py::array_t<int32_t> class_id(n), detections(n);
     py::array_t<float> confidence(n);
     py::array_t<bool> frontier(n);
     py::array_t<double> first_s(n), last_s(n);
     auto c = center.mutable_unchecked<2>();
     auto d = direction.mutable_unchecked<2>();
+    auto o = origin.mutable_unchecked<2>();
     for (py::ssize_t i = 0; i < n; ++i) {
       const auto& x = v[static_cast<size_t>(i)];
       for (int k = 0; k < 3; ++k) {
         c(i, k) = x.center_W[k];
         d(i, k) = x.direction_W[k];
+        o(i, k) = x.origin_W.value_or(x.center_W - x.direction_W)[k];
       }
       class_id.mutable_at(i) = x.class_id;
       detections.mutable_at(i) = x.detections;
@@ -173,6 +176,7 @@ class Map {
     out["confidence"] = confidence;
     out["frontier"] = frontier;
     out["direction"] = direction;
+    out["origin"] = origin;
     out["detections"] = detections;
     out["first_s"] = first_s;
     out["last_s"] = last_s;

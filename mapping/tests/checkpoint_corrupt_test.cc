@@ -87,7 +87,7 @@ void setAt(Bytes* b, size_t at, T v) {
 // Header offsets (mapping/checkpoint.cc): magic 0, version 8, voxel size 12, voxels per side 20,
 // uncompressed size 24, compressed size 32, CRC 40; the zlib stream from 44.
 constexpr size_t kVoxelsPerSideAt = 20, kRawAt = 24, kCompAt = 32, kCrcAt = 40, kHeader = 44;
-constexpr size_t kLabelBytes = 41;  // Version 3 (mapping/checkpoint.cc).
+constexpr size_t kLabelBytes = 53;  // Version 4 (mapping/checkpoint.cc).
 
 // A checkpoint split into header and payload, with where the payload's counts are.
 struct MapFile {
@@ -337,6 +337,15 @@ TEST_F(CorruptCheckpoint, BothReadersRefuseANonFiniteTsdfValue) {
   const uint8_t nan[4] = {0x00, 0x00, 0xC0, 0x7F};
   for (int k = 0; k < 4; ++k) f.payload[dist_at + k * observed] = nan[k];
   expectRefused(join(f), "non-finite TSDF value", "NaN distance");
+}
+
+// A label's stored ray start (version 4, the last 12 bytes of a labelled voxel) is checked too.
+TEST_F(CorruptCheckpoint, BothReadersRefuseANonFiniteRayOrigin) {
+  MapFile f = valid_;
+  const size_t origin_y_at = f.first_label_at + kLabelBytes - 8;
+  const uint8_t nan[4] = {0x00, 0x00, 0xC0, 0x7F};
+  for (int k = 0; k < 4; ++k) f.payload[origin_y_at + k] = nan[k];
+  expectRefused(join(f), "non-finite label value", "NaN origin");
 }
 
 }  // namespace

@@ -87,6 +87,7 @@ void expectSameStoredMap(const SemanticMap& a, const SemanticMap& b) {
     ASSERT_TRUE(a.voxelLabel(l0[i].index, &la));
     ASSERT_TRUE(b.voxelLabel(l1[i].index, &lb));
     EXPECT_EQ(la.direction_W, lb.direction_W);
+    EXPECT_EQ(l0[i].origin_W, l1[i].origin_W);
   }
 }
 
@@ -128,17 +129,22 @@ uint32_t fileVersion(const std::vector<char>& bytes) {
 
 // mapping/tests/data/checkpoint_v1.map: makeMap() saved by the version-1 writer (all n^3 voxels
 // of a block), before version 2 stored observed voxels only. Counts as printed when it was made.
-TEST(Checkpoint, ReadsVersion1FilesAndRewritesThemAsVersion3) {
+TEST(Checkpoint, ReadsVersion1FilesAndRewritesThemAsVersion4) {
   const std::string v1 = std::string(OOE_SOURCE_DIR) + "/mapping/tests/data/checkpoint_v1.map";
   ASSERT_EQ(fileVersion(readAll(v1)), 1u);
   const SemanticMap old_map = SemanticMap::load(v1);
   EXPECT_EQ(old_map.observedVoxels().size(), 3009u);
   EXPECT_EQ(old_map.labelledVoxels().size(), 18u);
   EXPECT_EQ(old_map.config().voxels_per_side, 8);
+  // Before version 4 a label's ray started at c_m - direction.
+  for (const LabelledVoxel& lv : old_map.labelledVoxels()) {
+    ASSERT_TRUE(lv.origin_W.has_value());
+    EXPECT_LT((*lv.origin_W - (lv.center_W - lv.direction_W)).norm(), 1e-5);
+  }
   const std::string path = tempPath("v2.map");
   ASSERT_TRUE(old_map.save(path).ok());
   const std::vector<char> v2_bytes = readAll(path);
-  EXPECT_EQ(fileVersion(v2_bytes), 3u);
+  EXPECT_EQ(fileVersion(v2_bytes), 4u);
   EXPECT_LT(v2_bytes.size(), readAll(v1).size());  // Unobserved voxels are not stored.
   expectSameStoredMap(old_map, SemanticMap::load(path));
   std::remove(path.c_str());

@@ -168,6 +168,29 @@ TEST(ObjectHypotheses, LabelsBehindALocalizedObjectAreItsShadow) {
   EXPECT_EQ(buildHypotheses(wall, HypothesisConfig{}).hypotheses.size(), 2u);
 }
 
+// Labels moved along their ray (Fig. 2) from the frontier at 4 m to a wall 10 m away, past the
+// person: each keeps the direction it was given at 4 m, so center - direction lies 6 m along the
+// ray, beyond the person; the stored ray start x(t_det) still puts the person on the ray.
+TEST(ObjectHypotheses, MovedLabelsBehindALocalizedObjectAreItsShadowByTheirStoredRayStart) {
+  std::vector<LabelledVoxel> v;
+  brick(&v, 20, 0, 0, 2, 2, 6);  // The person, centroid (4.2, 0.2, 0.6).
+  const Eigen::Vector3d camera(0.0, 0.2, 0.6);
+  for (int j = -1; j <= 2; ++j) {
+    LabelledVoxel w = voxel(50, j, 3);  // On the wall at x = 10.1.
+    w.direction_W = 4.0 * (w.center_W - camera).normalized();
+    w.origin_W = camera;
+    v.push_back(w);
+  }
+  const ObjectHypotheses h = buildHypotheses(v, HypothesisConfig{});
+  ASSERT_EQ(h.hypotheses.size(), 1u);
+  EXPECT_EQ(h.hypotheses[0].shadow_voxels, 4);
+  // Read from center - direction (x = 6.1, past the person) the rays miss it: a hypothesis.
+  for (size_t i = 24; i < v.size(); ++i) v[i].origin_W.reset();
+  const ObjectHypotheses unknown_start = buildHypotheses(v, HypothesisConfig{});
+  ASSERT_EQ(unknown_start.hypotheses.size(), 2u);
+  EXPECT_EQ(unknown_start.hypotheses[0].shadow_voxels, 0);
+}
+
 // Frontier labels just beside a localized person (surface labels that close would be in its
 // cluster already), their rays passing beside its centroid: its own by proximity
 // (proximity_radius_m), a frontier-only hypothesis without it.

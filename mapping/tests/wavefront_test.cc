@@ -234,6 +234,79 @@ TEST(Wavefront, ObjectBeyondTheMapLabelsFrontierThenMovesOntoTheSurface) {
     EXPECT_NE(map.voxelClass(lv.index), VoxelClass::kFree);
 }
 
+// Distance of p from the ray that starts at o with direction d.
+double distanceFromRay(const Eigen::Vector3d& p, const Eigen::Vector3d& o,
+                       const Eigen::Vector3d& d) {
+  const Eigen::Vector3d u = d.normalized();
+  const Eigen::Vector3d w = p - o;
+  return (w - u * std::max(0.0, w.dot(u))).norm();
+}
+
+// An object beyond the range at 35 degrees to the grid, approached in steps: the map's frontier
+// moves a voxel or two per frame, and each growth moves the frontier labels once.
+struct ObliqueApproach {
+  Scene scene;
+  AlignedBox object;
+  Eigen::Vector3d start{0.01, -0.03, 1.03}, target;
+  ObliqueApproach() {
+    const Eigen::Vector3d axis(std::cos(35 * M_PI / 180), std::sin(35 * M_PI / 180), 0);
+    target = start + 7.0 * axis;
+    scene.planes.push_back({Eigen::Vector3d::UnitZ(), 0.03});
+    object = {Eigen::Vector3d(target.x() - 0.3, target.y() - 0.3, 0.03),
+              Eigen::Vector3d(target.x() + 0.3, target.y() + 0.3, 2.03)};
+    scene.boxes.push_back(object);
+  }
+  // The labels after one detection from the start and a flight of `steps` 0.1 m steps.
+  std::vector<LabelledVoxel> fly(bool along_ray, int steps) const {
+    MapConfig config;
+    config.carve_no_return = true;
+    config.frontier_projection_along_ray = along_ray;
+    SemanticMap map(config);
+    const PinholeCamera cam = paperCamera();
+    const Transformation T0 = lookAt(start, target);
+    map.integrate(render(scene, cam, T0));
+    EXPECT_EQ(map.label({bboxOf(object, cam, T0, 0.0)}, cam, T0, start).detections_used, 1);
+    const Eigen::Vector3d axis = (target - start).normalized();
+    for (int i = 1; i <= steps; ++i)
+      map.integrate(render(scene, cam, lookAt(start + 0.1 * i * axis, target)));
+    return map.labelledVoxels();
+  }
+};
+
+TEST(Wavefront, FrontierLabelsMoveAlongTheirDetectionRay) {
+  const ObliqueApproach a;
+  const std::vector<LabelledVoxel> before = a.fly(true, 0);
+  ASSERT_GE(before.size(), 5u);
+  for (const LabelledVoxel& lv : before) {
+    ASSERT_TRUE(lv.origin_W.has_value());
+    EXPECT_LT((*lv.origin_W - a.start).norm(), 1e-5);  // x(t_det) is stored as it was.
+  }
+  // 30 steps of 0.1 m: the frontier labels are moved many times, voxel by voxel.
+  for (bool along_ray : {true, false}) {
+    const std::vector<LabelledVoxel> after = a.fly(along_ray, 30);
+    ASSERT_GE(after.size(), 5u);
+    double worst = 0;
+    int on_object = 0;
+    for (const LabelledVoxel& lv : after) {
+      ASSERT_TRUE(lv.origin_W.has_value());
+      EXPECT_LT((*lv.origin_W - a.start).norm(), 1e-5) << "the ray's start goes with the label";
+      worst = std::max(worst, distanceFromRay(lv.center_W, *lv.origin_W, lv.direction_W));
+      if (grown(a.object, 0.2).contains(lv.center_W)) ++on_object;
+    }
+    if (along_ray) {
+      // Every label is where its ray passes (within half a voxel's diagonal, 0.17 m), and the
+      // rays all end on the object.
+      EXPECT_LT(worst, 0.18);
+      EXPECT_EQ(on_object, static_cast<int>(after.size()));
+    } else {
+      // Moved from voxel centres, labels walk along the direction's largest axis (x), off the
+      // ray and past the object (measured: 1.98 m off, none of 12 on it).
+      EXPECT_GT(worst, 0.5);
+      EXPECT_LT(on_object, static_cast<int>(after.size()) / 2);
+    }
+  }
+}
+
 TEST(Wavefront, LabelledSurfaceVoxelThatBecomesFreeIsReset) {
   BoxOnFloor s;
   MapConfig config;

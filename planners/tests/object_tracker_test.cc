@@ -316,16 +316,20 @@ TEST(ObjectTracker, ItsMapPresetSetsTheLabelHygiene) {
   EXPECT_FALSE(ours.label_in_region);
   EXPECT_EQ(ours.wavefront_seed_pixels, 1);
   EXPECT_FALSE(ours.wavefront_depth_gate);
+  EXPECT_FALSE(ours.frontier_projection_along_ray);
   const mapping::MapConfig tracked = mapConfigFor("ours_tracked", config, paper);
   EXPECT_TRUE(tracked.label_in_region);
   EXPECT_EQ(tracked.wavefront_seed_pixels, 5);
   EXPECT_TRUE(tracked.wavefront_depth_gate);
+  EXPECT_TRUE(tracked.frontier_projection_along_ray);
   config.params.at("ours_tracked").set("label_in_region", false);
   config.params.at("ours_tracked").set("wavefront_seed_pixels", 1);
   config.params.at("ours_tracked").set("wavefront_depth_gate", false);
+  config.params.at("ours_tracked").set("frontier_projection_along_ray", false);
   EXPECT_FALSE(mapConfigFor("ours_tracked", config, paper).label_in_region);
   EXPECT_EQ(mapConfigFor("ours_tracked", config, paper).wavefront_seed_pixels, 1);
   EXPECT_FALSE(mapConfigFor("ours_tracked", config, paper).wavefront_depth_gate);
+  EXPECT_FALSE(mapConfigFor("ours_tracked", config, paper).frontier_projection_along_ray);
   EXPECT_THROW(mapConfigFor("no_such_planner", config, paper), InputError);
 }
 

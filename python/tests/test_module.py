@@ -110,8 +110,12 @@ def test_a_checkpoint_map_answers_many_points_at_once(trial):
     lab = m.labelled_voxels()
     n = len(lab["class_id"])
     assert lab["center"].shape == (n, 3) and lab["direction"].shape == (n, 3)
+    assert lab["origin"].shape == (n, 3)
     if n:
         assert np.all(m.labels(lab["center"]) == lab["class_id"] + 1)
+        # The ray of a label never moved starts at c - direction.
+        unmoved = np.linalg.norm(lab["center"] - lab["direction"] - lab["origin"], axis=1) < 1e-4
+        assert unmoved.any()
     # Out of the map: unknown, no distance; bad shapes are errors.
     far = np.array([[1e3, 1e3, 1e3]])
     assert m.occupancy(far)[0] == 0 and np.isnan(m.distance(far)[0])
