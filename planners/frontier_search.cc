@@ -260,6 +260,13 @@ bool FrontierSearch::search(const MapView& map, VisibilityCaster* caster,
   const int budget = mode.max_candidates == 0  ? config_.frontier_max_candidates
                      : mode.max_candidates < 0 ? std::numeric_limits<int>::max()
                                                : mode.max_candidates;
+  const double goal_clearance2 = config_.object_clearance_m * config_.object_clearance_m;
+  const auto goalClear = [&](const Eigen::Vector3d& p) {
+    if (mode.goals_clear_of == nullptr) return true;
+    for (const Eigen::Vector3d& c : *mode.goals_clear_of)
+      if ((c - p).squaredNorm() < goal_clearance2) return false;
+    return true;
+  };
   int best = -1;
   double best_score = 0, best_yaw = 0;
   std::vector<Eigen::Vector3d> evaluated_at;
@@ -271,7 +278,7 @@ bool FrontierSearch::search(const MapView& map, VisibilityCaster* caster,
     settled[i] = 1;
     ++stats->reached;
     const Eigen::Vector3d p = point(i);
-    if (nearFrontier(p) && !isBarred(p)) {
+    if (nearFrontier(p) && !isBarred(p) && goalClear(p)) {
       ++stats->candidates;
       // Candidates thinned to one per kThinM: small pockets of frontier near the vehicle must not
       // use up the evaluations a farther frontier needs.
@@ -375,8 +382,17 @@ bool FrontierSearch::searchReleasingKeepOut(const MapView& map, VisibilityCaster
   if (!release_keep_out || !trav->hasKeepOut()) return false;
   const std::vector<Eigen::Vector3d> keep_out = trav->keepOut();
   const std::vector<double> extra = trav->keepOutExtra();
-  trav->setKeepOut({});
-  const bool found = search(map, caster, *trav, from, beta, goal, stats, plan_stats, mode);
+  // Released step by step: clear of the localized objects' labels first; then a path may pass
+  // them, but its goal keeps clear of them.
+  const std::vector<Eigen::Vector3d> kept = trav->releasedKeepOut();
+  trav->setKeepOut(kept);
+  bool found = search(map, caster, *trav, from, beta, goal, stats, plan_stats, mode);
+  if (!found && !kept.empty()) {
+    trav->setKeepOut({});
+    FrontierSearchMode goals_clear = mode;
+    goals_clear.goals_clear_of = &kept;
+    found = search(map, caster, *trav, from, beta, goal, stats, plan_stats, goals_clear);
+  }
   trav->setKeepOut(keep_out, extra);
   return found;
 }

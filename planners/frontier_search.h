@@ -63,6 +63,9 @@ struct FrontierSearchMode {
   // Goal candidates evaluated at most; 0: the config's frontier_max_candidates, < 0: every one
   // (thinned to one per metre).
   int max_candidates = 0;
+  // When set: goals keep object_clearance_m from these centres, though a path may pass closer
+  // (a search that released the keep-out of the people a planner localized).
+  const std::vector<Eigen::Vector3d>* goals_clear_of = nullptr;
 };
 
 // reached and candidates stop counting once a goal is chosen (the evaluation budget spent); a
@@ -87,9 +90,9 @@ class FrontierSearch {
               const Viewpoint& from, double beta, FrontierGoal* goal, FrontierSearchStats* stats,
               PlanStats* plan_stats, const FrontierSearchMode& mode = {});
   // search(), and when it finds no goal, `release_keep_out` is set and `trav` keeps clear of
-  // labels, once more on the ESDF's clearance alone: labels on walls beside a person (where the
-  // detector's ray missed its thin body) can leave no way out clear of them. `trav`'s keep-out is
-  // restored after.
+  // labels, once more clear of trav->releasedKeepOut() alone, and then on the ESDF's clearance
+  // alone with its goal clear of those (labels on walls beside a person, where the detector's ray
+  // missed its thin body, can leave no way out clear of them). `trav`'s keep-out is restored after.
   bool searchReleasingKeepOut(const MapView& map, VisibilityCaster* caster, Traversability* trav,
                               const Viewpoint& from, double beta, bool release_keep_out,
                               FrontierGoal* goal, FrontierSearchStats* stats, PlanStats* plan_stats,

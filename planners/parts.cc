@@ -198,8 +198,17 @@ class FrontierDeadEnd : public DeadEndPolicy {
       if (!found && last_try && s.trav.hasKeepOut()) {
         const std::vector<Eigen::Vector3d> keep_out = s.trav.keepOut();
         const std::vector<double> extra = s.trav.keepOutExtra();
-        s.trav.setKeepOut({});
+        // Released step by step: clear of the localized objects' labels first; then a path may
+        // pass them, but its goal keeps clear of them.
+        const std::vector<Eigen::Vector3d> kept = s.trav.releasedKeepOut();
+        s.trav.setKeepOut(kept);
         found = search(&s.frontier) || search(fine);
+        if (!found && !kept.empty()) {
+          s.trav.setKeepOut({});
+          mode.goals_clear_of = &kept;
+          found = search(&s.frontier) || search(fine);
+          mode.goals_clear_of = nullptr;
+        }
         s.trav.setKeepOut(keep_out, extra);
       }
       if (!found && last_try && s.frontier_stats.candidates > s.frontier_stats.evaluated) {

@@ -62,6 +62,13 @@ void Traversability::setKeepOut(std::vector<Eigen::Vector3d> centres_W,
   }
 }
 
+std::vector<Eigen::Vector3d> Traversability::releasedKeepOut() const {
+  std::vector<Eigen::Vector3d> kept;
+  for (size_t i = 0; i < ko_extra_.size(); ++i)
+    if (ko_extra_[i] > 0) kept.push_back(keep_out_[i]);
+  return kept;
+}
+
 double Traversability::keepOutDistance(const Eigen::Vector3d& p) const {
   double best = std::numeric_limits<double>::infinity();
   if (keep_out_.empty()) return best;

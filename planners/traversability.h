@@ -47,6 +47,11 @@ class Traversability {
   const std::vector<Eigen::Vector3d>& keepOut() const { return keep_out_; }
   const std::vector<double>& keepOutExtra() const { return ko_extra_; }  // Empty: none.
   bool hasKeepOut() const { return !keep_out_.empty(); }
+  // What a search that found no goal clear of the keep-out keeps when it first releases it (and
+  // only then releases all): the centres given an extra clearance (labels of objects the planner
+  // localized: people, not the false label on a wall that boxes the vehicle in), at
+  // object_clearance_m alone. Empty without extras.
+  std::vector<Eigen::Vector3d> releasedKeepOut() const;
   // Whether p keeps object_clearance_m from every keep-out centre.
   bool clearOfObjects(const Eigen::Vector3d& p_W) const {
     return keep_out_.empty() || keepOutDistance(p_W) >= object_clearance_;

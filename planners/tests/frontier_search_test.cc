@@ -144,6 +144,31 @@ TEST(FrontierSearch, BarredGoalsAreNotChosenAgain) {
             PlannerConfig{}.frontier_blacklist_radius_m);
 }
 
+// A search whose goals must keep clear of some centres (a released keep-out: the labels of a
+// person the planner localized) picks another goal, though its path may pass them.
+TEST(FrontierSearch, GoalsKeepClearOfTheGivenCentresThoughPathsPass) {
+  Ell w;
+  Search s(w.context(0).config, w.bounds, w.map, w.start.position);
+  FrontierGoal g1, g2;
+  FrontierSearchStats st;
+  PlanStats ps;
+  ASSERT_TRUE(s.run(w.map, w.start, 0, &g1, &st));
+  const Eigen::Vector3d first = g1.waypoints.back().position;
+  // A "person" at the first goal: goals keep 0.8 m from it.
+  const std::vector<Eigen::Vector3d> person = {first};
+  FrontierSearchMode mode;
+  mode.goals_clear_of = &person;
+  ASSERT_TRUE(s.search.search(w.map, &s.caster, s.trav, w.start, 0, &g2, &st, &ps, mode));
+  EXPECT_GE((g2.waypoints.back().position - first).norm(), PlannerConfig{}.object_clearance_m);
+  // Every goal the frontier has lies within 0.8 m of one of these: none.
+  std::vector<Eigen::Vector3d> everywhere;
+  for (double x = 9.0; x <= 12.0; x += 0.4)
+    for (double y = 0.0; y <= 8.0; y += 0.4)
+      for (double z = 0.0; z <= 2.6; z += 0.4) everywhere.emplace_back(x, y, z);
+  mode.goals_clear_of = &everywhere;
+  EXPECT_FALSE(s.search.search(w.map, &s.caster, s.trav, w.start, 0, &g2, &st, &ps, mode));
+}
+
 // The planner at a dead end: the frontier is 12 m of travel away, out of the tree's sight (a small
 // sample budget keeps the tree from growing there by itself). With dead_end = frontier it turns
 // in place, then flies there through seen free space; dead_end = backtrack (the earlier

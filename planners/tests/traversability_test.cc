@@ -159,8 +159,19 @@ TEST(Traversability, KeepsMoreFromCentresGivenExtraClearance) {
   const Eigen::Vector3d inside = found + Eigen::Vector3d(0.9, 0, 0);
   EXPECT_TRUE(t.isSegmentTraversable(r.map, inside, inside + Eigen::Vector3d(0.6, 0, 0)));
   EXPECT_FALSE(t.isSegmentTraversable(r.map, inside, inside + Eigen::Vector3d(-0.1, 0.3, 0)));
+  // Released (a search that found no goal clear of the keep-out): the found one's centre stays,
+  // at the shared 0.8 m; the other (perhaps a false label on a wall) goes.
+  const std::vector<Eigen::Vector3d> released = t.releasedKeepOut();
+  ASSERT_EQ(released.size(), 1u);
+  EXPECT_EQ(released[0], found);
+  Traversability r2(c, r.bounds, Eigen::Vector3d(1, 1, 1));
+  r2.setKeepOut(released);
+  EXPECT_FALSE(r2.isTraversable(r.map, found + Eigen::Vector3d(0.7, 0, 0)));
+  EXPECT_TRUE(r2.isTraversable(r.map, found + Eigen::Vector3d(0.9, 0, 0)));
+  EXPECT_TRUE(r2.isTraversable(r.map, other + Eigen::Vector3d(0.3, 0, 0)));
   // All-zero extras: the shared keep-out, and none are kept.
   t.setKeepOut({found, other}, {0.0, 0.0});
+  EXPECT_TRUE(t.releasedKeepOut().empty());
   EXPECT_TRUE(t.keepOutExtra().empty());
   EXPECT_TRUE(t.isTraversable(r.map, found + Eigen::Vector3d(0.9, 0, 0)));
   EXPECT_NEAR(t.keepOutDistance(found + Eigen::Vector3d(0.7, 0, 0)), 0.7, 1e-9);
