@@ -380,21 +380,10 @@ bool FrontierSearch::searchReleasingKeepOut(const MapView& map, VisibilityCaster
                                             const FrontierSearchMode& mode) {
   if (search(map, caster, *trav, from, beta, goal, stats, plan_stats, mode)) return true;
   if (!release_keep_out || !trav->hasKeepOut()) return false;
-  const std::vector<Eigen::Vector3d> keep_out = trav->keepOut();
-  const std::vector<double> extra = trav->keepOutExtra();
-  // Released step by step: clear of the localized objects' labels first; then a path may pass
-  // them, but its goal keeps clear of them.
-  const std::vector<Eigen::Vector3d> kept = trav->releasedKeepOut();
-  trav->setKeepOut(kept);
-  bool found = search(map, caster, *trav, from, beta, goal, stats, plan_stats, mode);
-  if (!found && !kept.empty()) {
-    trav->setKeepOut({});
-    FrontierSearchMode goals_clear = mode;
-    goals_clear.goals_clear_of = &kept;
-    found = search(map, caster, *trav, from, beta, goal, stats, plan_stats, goals_clear);
-  }
-  trav->setKeepOut(keep_out, extra);
-  return found;
+  FrontierSearchMode released = mode;
+  return searchReleasingInSteps(trav, &released, [&] {
+    return search(map, caster, *trav, from, beta, goal, stats, plan_stats, released);
+  });
 }
 
 FrontierSearch* fineFrontierSearch(const PlannerConfig& config, const Region& bounds_W,

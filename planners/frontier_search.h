@@ -125,4 +125,27 @@ class FrontierSearch {
 FrontierSearch* fineFrontierSearch(const PlannerConfig& config, const Region& bounds_W,
                                    double voxel_size_m, std::unique_ptr<FrontierSearch>* fine);
 
+// A keep-out released in steps around `search` (searches with *trav and *mode): first clear of
+// trav->releasedKeepOut() alone (the people a planner localized), then with no keep-out for the
+// path but goals clear of those (mode->goals_clear_of). trav's keep-out is restored after; false
+// when neither step finds a goal. Without extras (every planner but ours_tracked) it is one
+// search on the ESDF's clearance alone.
+template <class Search>
+bool searchReleasingInSteps(Traversability* trav, FrontierSearchMode* mode, Search&& search) {
+  const std::vector<Eigen::Vector3d> keep_out = trav->keepOut();
+  const std::vector<double> extra = trav->keepOutExtra();
+  const std::vector<Eigen::Vector3d> kept = trav->releasedKeepOut();
+  trav->setKeepOut(kept);
+  bool found = search();
+  if (!found && !kept.empty()) {
+    trav->setKeepOut({});
+    const std::vector<Eigen::Vector3d>* before = mode->goals_clear_of;
+    mode->goals_clear_of = &kept;
+    found = search();
+    mode->goals_clear_of = before;
+  }
+  trav->setKeepOut(keep_out, extra);
+  return found;
+}
+
 }  // namespace ooe::planners

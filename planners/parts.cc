@@ -195,22 +195,9 @@ class FrontierDeadEnd : public DeadEndPolicy {
                                          &s.frontier_stats, &stats, mode);
       };
       bool found = search(&s.frontier) || search(fine);
-      if (!found && last_try && s.trav.hasKeepOut()) {
-        const std::vector<Eigen::Vector3d> keep_out = s.trav.keepOut();
-        const std::vector<double> extra = s.trav.keepOutExtra();
-        // Released step by step: clear of the localized objects' labels first; then a path may
-        // pass them, but its goal keeps clear of them.
-        const std::vector<Eigen::Vector3d> kept = s.trav.releasedKeepOut();
-        s.trav.setKeepOut(kept);
-        found = search(&s.frontier) || search(fine);
-        if (!found && !kept.empty()) {
-          s.trav.setKeepOut({});
-          mode.goals_clear_of = &kept;
-          found = search(&s.frontier) || search(fine);
-          mode.goals_clear_of = nullptr;
-        }
-        s.trav.setKeepOut(keep_out, extra);
-      }
+      if (!found && last_try && s.trav.hasKeepOut())
+        found = searchReleasingInSteps(&s.trav, &mode,
+                                       [&] { return search(&s.frontier) || search(fine); });
       if (!found && last_try && s.frontier_stats.candidates > s.frontier_stats.evaluated) {
         // Candidates were left unevaluated (the budget spent on near ones that see too little):
         // every one of them, thinned to one per metre, before the verdict.
