@@ -161,7 +161,7 @@ class Map {
       for (int k = 0; k < 3; ++k) {
         c(i, k) = x.center_W[k];
         d(i, k) = x.direction_W[k];
-        o(i, k) = x.origin_W.value_or(x.center_W - x.direction_W)[k];
+        o(i, k) = x.origin_W.value()[k];  // The map sets it (old files: c_m - direction).
       }
       class_id.mutable_at(i) = x.class_id;
       detections.mutable_at(i) = x.detections;
