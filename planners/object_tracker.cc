@@ -19,6 +19,8 @@ bool ObjectTrackerConfig::isValid(std::string* why) const {
     return invalid(why, "dismiss_after_views", "must be >= 0 (0: never)");
   if (!(view_distance_m > 0 && view_distance_m <= 100))
     return invalid(why, "view_distance_m", "must be in (0, 100] m");
+  if (!(min_gain_voxels >= 0 && min_gain_voxels < 1e9))
+    return invalid(why, "min_gain_voxels", "must be in [0, 1e9)");
   if (!(localized_clearance_m >= 0 && localized_clearance_m < 100))
     return invalid(why, "localized_clearance_m", "must be in [0, 100) m");
   if (clearance_min_voxels < 1) return invalid(why, "clearance_min_voxels", "must be >= 1");
@@ -67,6 +69,10 @@ Params objectTrackerParams() {
               "... also from an object not yet localized whose person-sized box holds this many "
               "labels",
               1, 1000000)
+      .addDouble("min_gain_voxels", d.min_gain_voxels,
+                 "a tree node that sees fewer voxels (eq. 5's gain) counts as none; 0 = the "
+                 "paper",
+                 0.0, 1e6)
       .addBool("label_in_region", true,
                "its map labels only inside the bounds, up to the camera's reach (mapper key)")
       .addInt("wavefront_seed_pixels", 5,
@@ -100,6 +106,7 @@ ObjectTrackerConfig objectTrackerConfig(const Params& p) {
   c.object_search = p.getString("object_search");
   c.localized_clearance_m = p.getDouble("localized_clearance_m");
   c.clearance_min_voxels = p.getInt("clearance_min_voxels");
+  c.min_gain_voxels = p.getDouble("min_gain_voxels");
   return c;
 }
 

@@ -56,6 +56,11 @@ struct ObjectTrackerConfig {
   // test's, 1.0 x 1.0 x 2.0 m) holds this many (n_vox: a body the map resolves, as the shared
   // hypotheses localize it), while the vehicle goes on looking at it.
   int clearance_min_voxels = 20;
+  // A tree node whose gain (eq. 5: unknown voxels seen plus beta times labelled ones) is below
+  // this counts as none (0: the paper). The receding horizon otherwise spends steps on the last
+  // few unknown voxels of a mapped area (values of 1e-3 and less, for minutes) before its
+  // dead-end policy's frontier search takes it to the unknown at large (docs/planners.md).
+  double min_gain_voxels = 20.0;
 
   bool isValid(std::string* why) const;
 };
@@ -90,6 +95,7 @@ class ObjectTracker {
   // localized objects' labels (localized_clearance_m), as of the last update.
   void setKeepOut(const PlannerConfig& planner, const MapView& map, Traversability* trav) const;
   const mapping::ObjectHypotheses& hypotheses() const { return hypotheses_; }
+  const ObjectTrackerConfig& config() const { return config_; }
 
  private:
   // A MapView that forwards everything to its base but shows only the open labels.

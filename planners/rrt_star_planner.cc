@@ -120,6 +120,7 @@ void RrtStarPlanner::evaluateGain(int id, PlanStats* stats) {
   n.gain_expl = g.gain_expl;
   n.gain_obj = g.gain_obj;
   n.gain = g.gain;
+  if (tracker_ && n.gain < tracker_->config().min_gain_voxels) n.gain = 0;
   ++stats->gain_evaluations;
 }
 

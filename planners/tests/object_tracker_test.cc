@@ -289,6 +289,40 @@ TEST(ObjectTracker, KeepsMoreFromALocalizedObjectsLabels) {
   EXPECT_NE(why.find("localized_clearance_m"), std::string::npos) << why;
 }
 
+// min_gain_voxels: a room mapped but for a pocket of 4 unknown voxels. The paper's tree (0) flies
+// to see them; with the default 20 no node is worth a step and the planner turns to its dead-end
+// policy (a rotation first), as it does in a room with nothing left.
+TEST(ObjectTracker, NodesSeeingFewerThanMinGainVoxelsAreWorthNothing) {
+  DenseGridMap map{Eigen::Vector3d(0, 0, 0), Eigen::Vector3i(50, 30, 15), 0.2};
+  map.fillBox({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(10, 6, 3)}, VoxelClass::kFree);
+  map.fillBox({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(10, 6, 0.2)}, VoxelClass::kOccupied);
+  const AlignedBox pocket{Eigen::Vector3d(5.0, 3.0, 1.0), Eigen::Vector3d(5.4, 3.4, 1.2)};
+  map.fillBox(pocket, VoxelClass::kUnknown);
+  map.updateEsdf();
+  PlannerContext c;
+  c.bounds_W = AlignedBox{Eigen::Vector3d(0.2, 0.2, 0.2), Eigen::Vector3d(9.8, 5.8, 2.8)};
+  c.start_W = Eigen::Vector3d(2.0, 1.5, 1.1);
+  c.seed = 5;
+  c.config.esdf_margin_m = 0.1;
+  const PlannerInput in{nullptr, &map, Viewpoint{c.start_W, 0.0}, 0.0};
+  EXPECT_DOUBLE_EQ(ObjectTrackerConfig{}.min_gain_voxels, 20.0);
+  c.config.params.at("ours_tracked").set("min_gain_voxels", 0.0);
+  const PlanResult paper = makePlanner("ours_tracked", c)->plan(in);
+  ASSERT_EQ(paper.status, PlanStatus::kOk) << paper.message;
+  EXPECT_EQ(paper.stats.action, "tree");
+  EXPECT_GT(paper.stats.best_gain_expl, 0.0);
+  EXPECT_LT(paper.stats.best_gain_expl, 20.0);  // The pocket, seen by sampled rays.
+  c.config.params.at("ours_tracked").set("min_gain_voxels", 20.0);
+  const PlanResult thresholded = makePlanner("ours_tracked", c)->plan(in);
+  ASSERT_EQ(thresholded.status, PlanStatus::kOk) << thresholded.message;
+  EXPECT_EQ(thresholded.stats.action, "rotate");
+  ObjectTrackerConfig bad;
+  bad.min_gain_voxels = -1.0;
+  std::string why;
+  EXPECT_FALSE(bad.isValid(&why));
+  EXPECT_NE(why.find("min_gain_voxels"), std::string::npos) << why;
+}
+
 TEST(ObjectTracker, RegisteredWithItsOwnSection) {
   const std::vector<std::string> names = plannerNames();
   EXPECT_NE(std::find(names.begin(), names.end(), "ours_tracked"), names.end());
