@@ -63,6 +63,8 @@ bool FrontierExplorerConfig::isValid(std::string* why) const {
     return invalid(why, "frontier_min_cluster_voxels", "must be in [1, 1000000]");
   if (!(last_try_esdf_margin_m >= 0 && last_try_esdf_margin_m <= 2))
     return invalid(why, "last_try_esdf_margin_m", "must be in [0, 2] m");
+  if (!(trail_esdf_margin_m <= 2))
+    return invalid(why, "trail_esdf_margin_m", "must be at most 2 m (negative: off)");
   if (look_around != "full" && look_around != "unknown")
     return invalid(why, "look_around", "must be full or unknown");
   if (!(look_around_min_unknown >= 0 && look_around_min_unknown <= 1e9))

@@ -98,6 +98,10 @@ struct FrontierExplorerConfig {
   // instead of the wider one of its preset: a gap beside a person that the fairness checks pass
   // is narrower than the preset's margin lets its lattice thread [m].
   double last_try_esdf_margin_m = 0.2;
+  // ... and within a voxel of the way the vehicle has flown, this margin alone (no unknown
+  // probes): a passage it came through can read a few centimetres narrower once the map has grown,
+  // and would shut it off from the frontier it left behind [m]. Negative: off.
+  double trail_esdf_margin_m = 0.05;
   // The look around on arrival at a goal: "full" turns through the whole circle in quarter turns
   // (Yamauchi's sensor sweep); "unknown" turns only to the quarters whose view still holds at
   // least look_around_min_unknown unknown voxels (nearest first) and searches once none does.
@@ -111,6 +115,8 @@ struct FrontierExplorerConfig {
       "smaller frontier clusters are ignored [voxels]");
     v("last_try_esdf_margin_m", last_try_esdf_margin_m,
       "ESDF margin of the last search before the mission ends [m]");
+    v("trail_esdf_margin_m", trail_esdf_margin_m,
+      "... within a voxel of the way flown, this margin (negative: off) [m]");
     v("look_around", look_around,
       "on arrival: full (every quarter) | unknown (quarters with some)");
     v("look_around_min_unknown", look_around_min_unknown,

@@ -62,6 +62,56 @@ void Traversability::setKeepOut(std::vector<Eigen::Vector3d> centres_W,
   }
 }
 
+void Traversability::setTrail(const std::vector<Eigen::Vector3d>& trail_W, double radius_m,
+                              double clearance_m) {
+  trail_.clear();
+  trail_cells_.clear();
+  trail_radius_ = radius_m;
+  trail_clearance_ = clearance_m;
+  if (trail_W.empty() || !(radius_m > 0)) return;
+  // Samples every half radius; a point counts within radius_m of a sample: every point within
+  // 3/4 radius_m of the polyline does, none farther than radius_m from it.
+  const double step = 0.5 * radius_m;
+  trail_.push_back(trail_W.front());
+  for (size_t i = 1; i < trail_W.size(); ++i) {
+    const Eigen::Vector3d a = trail_W[i - 1], d = trail_W[i] - a;
+    const int n = static_cast<int>(std::ceil(d.norm() / step));
+    for (int k = 1; k <= n; ++k) trail_.push_back(a + d * (static_cast<double>(k) / n));
+  }
+  const double c = radius_m;
+  trail_origin_ = bounds_.box.min - Eigen::Vector3d::Constant(c);
+  trail_dims_ = ((bounds_.box.size() + Eigen::Vector3d::Constant(2 * c)) / c)
+                    .array()
+                    .ceil()
+                    .cast<int>()
+                    .max(1)
+                    .matrix();
+  trail_cells_.assign(static_cast<size_t>(trail_dims_.x()) * trail_dims_.y() * trail_dims_.z(), {});
+  for (int i = 0; i < static_cast<int>(trail_.size()); ++i) {
+    const Eigen::Vector3i k = ((trail_[i] - trail_origin_) / c).array().floor().cast<int>();
+    if ((k.array() < 0).any() || (k.array() >= trail_dims_.array()).any()) continue;
+    trail_cells_[(static_cast<size_t>(k.z()) * trail_dims_.y() + k.y()) * trail_dims_.x() + k.x()]
+        .push_back(i);
+  }
+}
+
+bool Traversability::onTrail(const Eigen::Vector3d& p) const {
+  if (trail_cells_.empty()) return false;
+  const Eigen::Vector3i k = ((p - trail_origin_) / trail_radius_).array().floor().cast<int>();
+  const double r2 = trail_radius_ * trail_radius_;
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Eigen::Vector3i q = k + Eigen::Vector3i(dx, dy, dz);
+        if ((q.array() < 0).any() || (q.array() >= trail_dims_.array()).any()) continue;
+        for (int i :
+             trail_cells_[(static_cast<size_t>(q.z()) * trail_dims_.y() + q.y()) * trail_dims_.x() +
+                          q.x()])
+          if ((trail_[i] - p).squaredNorm() <= r2) return true;
+      }
+  return false;
+}
+
 std::vector<Eigen::Vector3d> Traversability::releasedKeepOut() const {
   std::vector<Eigen::Vector3d> kept;
   for (size_t i = 0; i < ko_extra_.size(); ++i)
@@ -166,9 +216,10 @@ bool Traversability::isTraversable(const MapView& map, const Eigen::Vector3d& p,
   const double d = clearance(map, p, &observed);
   if (clearance_m != nullptr && observed) *clearance_m = d;
   if (!observed) return clearing && clearOfObjects(p);  // Unobserved: only inside the clearing.
-  if (d <= radius_) return false;
+  if (d <= radius_) return d > trail_clearance_ && onTrail(p) && clearOfObjects(p);
   if (!clearOfObjects(p)) return false;
   if (clearing) return true;
+  if (onTrail(p)) return true;
   // The ESDF measures distance to observed surfaces only: an unseen wall behind unknown voxels is
   // not in it. Unknown or occupied space within the collision radius (probed along the 8
   // horizontal neighbour directions at half and full radius) makes the point non-traversable.

@@ -56,6 +56,14 @@ class Traversability {
   bool clearOfObjects(const Eigen::Vector3d& p_W) const {
     return keep_out_.empty() || keepOutDistance(p_W) >= object_clearance_;
   }
+  // The way the vehicle has flown, as a polyline: a point within radius_m of it is traversable
+  // where observed with ESDF clearance over clearance_m, inside the bounds and height band and
+  // clear of the keep-out, without the margin or the unknown probes (the vehicle was there; the
+  // map, grown since, may read the passage it came through a few centimetres narrower than the
+  // margin asks). Empty: none (the default).
+  void setTrail(const std::vector<Eigen::Vector3d>& trail_W, double radius_m, double clearance_m);
+  // Whether p lies within the trail's radius.
+  bool onTrail(const Eigen::Vector3d& p_W) const;
   // ESDF clearance at p: trilinear between voxel centres where all 8 are observed, else the
   // voxel's value minus |p - centre| (conservative). *observed is false where p is unobserved.
   double clearance(const MapView& map, const Eigen::Vector3d& p_W, bool* observed) const;
@@ -75,6 +83,12 @@ class Traversability {
   Eigen::Vector3d ko_origin_ = Eigen::Vector3d::Zero();
   Eigen::Vector3i ko_dims_ = Eigen::Vector3i::Zero();
   std::vector<std::vector<int>> ko_cells_;
+  // The trail, sampled every half radius and bucketed like the keep-out (cells of trail_radius_).
+  double trail_radius_ = 0, trail_clearance_ = 0;
+  std::vector<Eigen::Vector3d> trail_;
+  Eigen::Vector3d trail_origin_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3i trail_dims_ = Eigen::Vector3i::Zero();
+  std::vector<std::vector<int>> trail_cells_;
 };
 
 // Flight time [s] of a straight segment of length d under v_max / a_max (trapezoidal velocity

@@ -177,5 +177,50 @@ TEST(Traversability, KeepsMoreFromCentresGivenExtraClearance) {
   EXPECT_NEAR(t.keepOutDistance(found + Eigen::Vector3d(0.7, 0, 0)), 0.7, 1e-9);
 }
 
+// The way flown (setTrail): a 2 m passage along x whose walls' voxel centres lie at y = 6.3 and
+// 7.5, so its middle (y = 7.0) reads 0.5 m of clearance between the voxel centres at y = 6.9
+// (0.6 m) and 7.1 (0.4 m): over the 0.4 m collision radius, under the 0.6 m it needs with the
+// 0.2 m margin. On the trail it is traversable where it reads over the trail's clearance, only
+// within the trail's radius and only clear of the keep-out.
+TEST(Traversability, TrustsTheWayFlownThroughAPassageNarrowerThanTheMargin) {
+  Room r;
+  r.map.fillBox({Eigen::Vector3d(4.0, 6.2, 0), Eigen::Vector3d(6.0, 6.4, 3)},
+                VoxelClass::kOccupied);
+  r.map.fillBox({Eigen::Vector3d(4.0, 7.4, 0), Eigen::Vector3d(6.0, 7.6, 3)},
+                VoxelClass::kOccupied);
+  r.map.updateEsdf();
+  PlannerConfig c;
+  Traversability t(c, r.bounds, Eigen::Vector3d(1, 1, 1));
+  const Eigen::Vector3d mid(5.1, 7.0, 1.3);
+  bool observed = false;
+  EXPECT_NEAR(t.clearance(r.map, mid, &observed), 0.5, 1e-6);
+  EXPECT_FALSE(t.isTraversable(r.map, mid));
+  const Eigen::Vector3d a(3.0, 7.0, 1.3), b(7.0, 7.0, 1.3);
+  EXPECT_FALSE(t.isSegmentTraversable(r.map, a, b));
+  t.setTrail({Eigen::Vector3d(1.0, 7.0, 1.3), Eigen::Vector3d(9.0, 7.0, 1.3)}, 0.2,
+             c.collision_radius_m + 0.05);
+  EXPECT_TRUE(t.onTrail(mid));
+  EXPECT_TRUE(t.isTraversable(r.map, mid));
+  EXPECT_TRUE(t.isSegmentTraversable(r.map, a, b));
+  // Off the trail by 0.3 m (above it), as clear: not trusted.
+  EXPECT_FALSE(t.onTrail(mid + Eigen::Vector3d(0, 0, 0.3)));
+  EXPECT_FALSE(t.isTraversable(r.map, mid + Eigen::Vector3d(0, 0, 0.3)));
+  // On the trail, 0.1 m toward a wall: y = 7.1 reads 0.4 m, under the trail's 0.45 m.
+  EXPECT_TRUE(t.onTrail(Eigen::Vector3d(5.1, 7.1, 1.3)));
+  EXPECT_FALSE(t.isTraversable(r.map, Eigen::Vector3d(5.1, 7.1, 1.3)));
+  // A trail asking more clearance than the passage has.
+  t.setTrail({Eigen::Vector3d(1.0, 7.0, 1.3), Eigen::Vector3d(9.0, 7.0, 1.3)}, 0.2, 0.55);
+  EXPECT_FALSE(t.isTraversable(r.map, mid));
+  // The keep-out holds on the trail.
+  t.setTrail({Eigen::Vector3d(1.0, 7.0, 1.3), Eigen::Vector3d(9.0, 7.0, 1.3)}, 0.2, 0.45);
+  t.setKeepOut({Eigen::Vector3d(5.1, 7.0, 2.0)});
+  EXPECT_FALSE(t.isTraversable(r.map, mid));
+  EXPECT_TRUE(t.isTraversable(r.map, mid - Eigen::Vector3d(1.0, 0, 0)));
+  // No trail: as before.
+  t.setTrail({}, 0.2, 0.45);
+  EXPECT_FALSE(t.onTrail(mid - Eigen::Vector3d(1.0, 0, 0)));
+  EXPECT_FALSE(t.isTraversable(r.map, mid - Eigen::Vector3d(1.0, 0, 0)));
+}
+
 }  // namespace
 }  // namespace ooe::planners

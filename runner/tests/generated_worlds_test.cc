@@ -53,6 +53,25 @@ TEST_P(GeneratedWorlds, OursReachesEveryPersonValidationCallsReachable) {
   }
 }
 
+// frontier turning only to quarters with something unknown (look_around: unknown) in maze_100:
+// it braked twice on its way past person_5, and from where it stopped the way back read 0.54 m
+// from the walls in the grown map where its last search needed 0.6 m; with half the lattice cut
+// off it ended `exhausted` with person_1 unfound at 509 s (94.5 % observed). Its last search
+// trusts the way it flew (planner.frontier.trail_esdf_margin_m).
+TEST(GeneratedWorldsFrontier, TheWayFlownLeadsBackToTheFrontierLeftBehind) {
+  scenarios::Scenario s = generatedMaze(100, 5);
+  s.planner.params.at("frontier").set("look_around", std::string("unknown"));
+  testutil::TempDir dir("ooe_generated_worlds_test");
+  Trial trial(s, "frontier", 1);
+  const TrialResult r = trial.run(dir.str());
+  int found = 0;
+  for (const auto& t : r.found_s) found += t.has_value();
+  EXPECT_FALSE(r.collided);
+  if (r.status == TrialStatus::kExhausted) {
+    EXPECT_EQ(found, 5) << "exhausted with a person unfound: " << r.message;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Mazes, GeneratedWorlds,
                          ::testing::Values(std::pair<uint64_t, int>{100, 5},
                                            std::pair<uint64_t, int>{129, 4}),
