@@ -63,8 +63,6 @@ bool FrontierExplorerConfig::isValid(std::string* why) const {
     return invalid(why, "frontier_min_cluster_voxels", "must be in [1, 1000000]");
   if (!(last_try_esdf_margin_m >= 0 && last_try_esdf_margin_m <= 2))
     return invalid(why, "last_try_esdf_margin_m", "must be in [0, 2] m");
-  if (!(trail_esdf_margin_m <= 2))
-    return invalid(why, "trail_esdf_margin_m", "must be at most 2 m (negative: off)");
   if (look_around != "full" && look_around != "unknown")
     return invalid(why, "look_around", "must be full or unknown");
   if (!(look_around_min_unknown >= 0 && look_around_min_unknown <= 1e9))
@@ -78,6 +76,8 @@ bool PlannerConfig::isValid(std::string* why) const {
   if (!(yaw_rate_max_rad_s > 0)) return invalid(why, "yaw_rate_max_rad_s", "must be > 0");
   if (!(collision_radius_m > 0)) return invalid(why, "collision_radius_m", "must be > 0");
   if (!(esdf_margin_m >= 0)) return invalid(why, "esdf_margin_m", "must be >= 0");
+  if (!(trail_esdf_margin_m <= 2))
+    return invalid(why, "trail_esdf_margin_m", "must be at most 2 m (negative: off)");
   if (!(ceiling_m > floor_m)) return invalid(why, "ceiling_m", "must be above floor_m");
   if (!(clearing_radius_m >= 0 && clearing_radius_m <= 100))
     return invalid(why, "clearing_radius_m", "must be in [0, 100] m");

@@ -98,10 +98,6 @@ struct FrontierExplorerConfig {
   // instead of the wider one of its preset: a gap beside a person that the fairness checks pass
   // is narrower than the preset's margin lets its lattice thread [m].
   double last_try_esdf_margin_m = 0.2;
-  // ... and within a voxel of the way the vehicle has flown, this margin alone (no unknown
-  // probes): a passage it came through can read a few centimetres narrower once the map has grown,
-  // and would shut it off from the frontier it left behind [m]. Negative: off.
-  double trail_esdf_margin_m = 0.05;
   // The look around on arrival at a goal: "full" turns through the whole circle in quarter turns
   // (Yamauchi's sensor sweep); "unknown" turns only to the quarters whose view still holds at
   // least look_around_min_unknown unknown voxels (nearest first) and searches once none does.
@@ -115,8 +111,6 @@ struct FrontierExplorerConfig {
       "smaller frontier clusters are ignored [voxels]");
     v("last_try_esdf_margin_m", last_try_esdf_margin_m,
       "ESDF margin of the last search before the mission ends [m]");
-    v("trail_esdf_margin_m", trail_esdf_margin_m,
-      "... within a voxel of the way flown, this margin (negative: off) [m]");
     v("look_around", look_around,
       "on arrival: full (every quarter) | unknown (quarters with some)");
     v("look_around_min_unknown", look_around_min_unknown,
@@ -165,6 +159,11 @@ struct PlannerConfig {
   // ground-truth detector's score 0.25-0.5) labels a patch of wall or floor, which would otherwise
   // close a corridor; a person seen once scores 0.5-0.95 within the depth range.
   double object_clearance_min_confidence = 0.5;
+  // frontier's last search before the mission ends exhausted also takes points within a voxel of
+  // the way the vehicle has flown with this ESDF margin alone (no unknown probes; the keep-out
+  // holds): a passage it came through can read a few centimetres narrower once the map has seen
+  // it from the other side, and shut it off from the frontier it left [m]. Negative: off.
+  double trail_esdf_margin_m = 0.05;
   // The frontier search (frontier_search.h): the dead end of "ours" and the goals of "frontier".
   double frontier_lattice_m = 0.4;           // Spacing of the lattice searched for paths [m].
   double frontier_view_distance_m = 3.0;     // A lattice point this close to a frontier through
@@ -198,6 +197,8 @@ struct PlannerConfig {
       "distance kept from voxels labelled as objects [m]; 0 = off");
     v("object_clearance_min_confidence", object_clearance_min_confidence,
       "min. label confidence of the voxels kept clear of");
+    v("trail_esdf_margin_m", trail_esdf_margin_m,
+      "frontier's last search: this margin within a voxel of the way flown (< 0: off) [m]");
     v("frontier_lattice_m", frontier_lattice_m, "frontier search lattice spacing [m]");
     v("frontier_view_distance_m", frontier_view_distance_m,
       "lattice points this close to a frontier (through free space) are goal candidates [m]");

@@ -283,7 +283,6 @@ class NearestFrontierDeadEnd : public DeadEndPolicy {
     PlanResult& result = s.result;
     PlanStats& stats = result.stats;
     const Viewpoint& cur = s.current;
-    noteFlown(cur.position);
     // 3. Look around (at the start and at each goal reached).
     if (turns_left_ > 0) {
       double dyaw = 0.5 * kPi;
@@ -338,7 +337,7 @@ class NearestFrontierDeadEnd : public DeadEndPolicy {
         }
       }
     }
-    const bool trusts_trail = own_.trail_esdf_margin_m >= 0;
+    const bool trusts_trail = s.config.trail_esdf_margin_m >= 0;
     if (!found && failures_ >= 1 &&
         (own_.last_try_esdf_margin_m < s.config.esdf_margin_m || trusts_trail)) {
       // The last try: the lattice again with the shared margin (a gap the fairness checks pass
@@ -352,8 +351,8 @@ class NearestFrontierDeadEnd : public DeadEndPolicy {
       }
       narrow_->setKeepOut(s.trav.keepOut());
       if (trusts_trail)
-        narrow_->setTrail(trail_, s.map.voxelSize(),
-                          s.config.collision_radius_m + own_.trail_esdf_margin_m);
+        narrow_->setTrail(s.trail.points(), s.map.voxelSize(),
+                          s.config.collision_radius_m + s.config.trail_esdf_margin_m);
       for (FrontierSearch* search : {&s.frontier, s.fine_frontier()}) {
         if (search == nullptr || found) continue;
         found = search->searchReleasingKeepOut(s.map, s.caster, narrow_.get(), cur, 0.0, true, &g,
@@ -393,8 +392,6 @@ class NearestFrontierDeadEnd : public DeadEndPolicy {
     stats.best_gain_obj = 0.0;
     result.segment.waypoints = g.waypoints;
     result.segment.cost_s = g.travel_s;
-    last_path_.clear();
-    for (const Viewpoint& w : g.waypoints) last_path_.push_back(w.position);
     goal_active_ = true;
     goal_W_ = g.waypoints.back().position;
     turns_left_ = kQuarterTurns;
@@ -404,34 +401,6 @@ class NearestFrontierDeadEnd : public DeadEndPolicy {
   }
 
  private:
-  // Extends the trail by the last path flown, up to its point nearest to p (the vehicle may have
-  // braked short of the goal), then p. A turn in place adds nothing.
-  void noteFlown(const Eigen::Vector3d& p) {
-    if (!last_path_.empty()) {
-      // The path's point nearest to p: its segment and the fraction along it.
-      size_t best_seg = 0;
-      double best_d = std::numeric_limits<double>::infinity(), best_f = 0;
-      for (size_t i = 0; i + 1 < last_path_.size(); ++i) {
-        const Eigen::Vector3d a = last_path_[i], d = last_path_[i + 1] - a;
-        const double l2 = d.squaredNorm();
-        const double f = l2 > 0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
-        const double dist = (a + f * d - p).norm();
-        if (dist < best_d) {
-          best_d = dist;
-          best_seg = i;
-          best_f = f;
-        }
-      }
-      for (size_t i = 0; i <= best_seg && i < last_path_.size(); ++i)
-        trail_.push_back(last_path_[i]);
-      if (last_path_.size() > 1)
-        trail_.push_back(last_path_[best_seg] +
-                         best_f * (last_path_[best_seg + 1] - last_path_[best_seg]));
-      last_path_.clear();
-    }
-    if (trail_.empty() || (trail_.back() - p).norm() > 1e-6) trail_.push_back(p);
-  }
-
   // look_around "unknown": the turn to the nearest quarter of this look around (quarters of the
   // yaw it began at; the first is its own view, seen) not yet turned to whose view holds at least
   // look_around_min_unknown unknown voxels. False: none does, the look around is over.
@@ -490,8 +459,6 @@ class NearestFrontierDeadEnd : public DeadEndPolicy {
   bool built_fine_ = false;   // The fine search was asked for (its bars follow).
   Eigen::Vector3d goal_W_ = Eigen::Vector3d::Zero();
   std::unique_ptr<Traversability> narrow_;  // The last try's check (last_try_esdf_margin_m).
-  std::vector<Eigen::Vector3d> trail_;      // The way flown: positions at each step, paths between.
-  std::vector<Eigen::Vector3d> last_path_;  // The last frontier path handed out.
 };
 
 ComponentRegistry<PartFactory<TreeExpansion>>& expansions() {

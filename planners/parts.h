@@ -108,6 +108,7 @@ struct DeadEndStep {
   int& turns;                       // Turns in place since the last progress (< kTurnsBefore...).
   PlanResult& result;
   const PlannerContext& context;  // The planner's (bounds, start), for checks of a policy's own.
+  const FlownTrail& trail;        // The way flown so far, up to the current position.
 };
 
 // What the planner does when no node has positive value and it has turned in place

@@ -259,6 +259,13 @@ void RrtStarPlanner::changeRoot(int id) {
 }
 
 PlanResult RrtStarPlanner::plan(const PlannerInput& input) {
+  trail_.note(input.current.position);
+  PlanResult result = planStep(input);
+  trail_.setSegment(result.segment.waypoints);
+  return result;
+}
+
+PlanResult RrtStarPlanner::planStep(const PlannerInput& input) {
   PlanResult result;
   PlanStats& stats = result.stats;
   ScopedTimer total(&stats.time_ms);
@@ -404,7 +411,8 @@ void RrtStarPlanner::deadEnd(const Viewpoint& cur, int checks0, PlanResult* resu
                    history_,
                    rotations_,
                    *result,
-                   context_};
+                   context_,
+                   trail_};
   dead_end_->plan(step);
 }
 

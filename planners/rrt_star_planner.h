@@ -99,6 +99,7 @@ class RrtStarPlanner : public Planner {
   void changeRoot(int id);
   // The dead-end policy's step (planner.ours.dead_end); every step without a tree.
   void deadEnd(const Viewpoint& current, int checks_before, PlanResult* result);
+  PlanResult planStep(const PlannerInput& input);  // plan() but for the trail.
   int liveCount() const { return live_; }
 
   std::string name_;
@@ -122,6 +123,7 @@ class RrtStarPlanner : public Planner {
   int root_ = -1;
   int live_ = 0;
   std::vector<Viewpoint> history_;  // Executed path (segment starts), for back-tracking.
+  FlownTrail trail_;                // The way flown, for the dead end's last search.
   int rotations_ = 0;               // Rotations in place since the last progress.
   FrontierSearch frontier_;
   // The same search on a lattice of the map's voxel pitch, the last try before the mission ends

@@ -297,6 +297,34 @@ bool Traversability::isSegmentTraversable(const MapView& map, const Eigen::Vecto
   return firstBlocked(map, a, b) >= 1.0;
 }
 
+void FlownTrail::note(const Eigen::Vector3d& p) {
+  if (segment_.size() > 1) {
+    // The segment's point nearest to p: its leg and the fraction along it.
+    size_t best_leg = 0;
+    double best_d = std::numeric_limits<double>::infinity(), best_f = 0;
+    for (size_t i = 0; i + 1 < segment_.size(); ++i) {
+      const Eigen::Vector3d a = segment_[i], d = segment_[i + 1] - a;
+      const double l2 = d.squaredNorm();
+      const double f = l2 > 0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+      const double dist = (a + f * d - p).norm();
+      if (dist < best_d) {
+        best_d = dist;
+        best_leg = i;
+        best_f = f;
+      }
+    }
+    for (size_t i = 0; i <= best_leg; ++i) points_.push_back(segment_[i]);
+    points_.push_back(segment_[best_leg] + best_f * (segment_[best_leg + 1] - segment_[best_leg]));
+  }
+  segment_.clear();
+  if (points_.empty() || (points_.back() - p).norm() > 1e-6) points_.push_back(p);
+}
+
+void FlownTrail::setSegment(const std::vector<Viewpoint>& waypoints) {
+  segment_.clear();
+  for (const Viewpoint& w : waypoints) segment_.push_back(w.position);
+}
+
 double segmentTime(const PlannerConfig& c, double length_m, double dyaw_rad) {
   const double v = c.v_max_m_s, a = c.a_max_m_s2;
   double t_move = 0.0;

@@ -13,6 +13,7 @@
 #include "ooe/common/geometry.h"
 #include "ooe/planners/config.h"
 #include "ooe/planners/map_view.h"
+#include "ooe/planners/planner.h"
 
 namespace ooe::planners {
 
@@ -89,6 +90,22 @@ class Traversability {
   Eigen::Vector3d trail_origin_ = Eigen::Vector3d::Zero();
   Eigen::Vector3i trail_dims_ = Eigen::Vector3i::Zero();
   std::vector<std::vector<int>> trail_cells_;
+};
+
+// The way a vehicle has flown, from what its planner handed out and where it was at each step:
+// the segment of the last step, up to its point nearest to where the vehicle is now (a braked
+// segment ends early), then that position. A turn in place adds nothing.
+class FlownTrail {
+ public:
+  // At the start of a planning step, where the vehicle is.
+  void note(const Eigen::Vector3d& p_W);
+  // At the end of the step, the segment handed out (its first waypoint the vehicle's position).
+  void setSegment(const std::vector<Viewpoint>& waypoints);
+  const std::vector<Eigen::Vector3d>& points() const { return points_; }
+
+ private:
+  std::vector<Eigen::Vector3d> points_;
+  std::vector<Eigen::Vector3d> segment_;
 };
 
 // Flight time [s] of a straight segment of length d under v_max / a_max (trapezoidal velocity
