@@ -9,6 +9,24 @@
 
 namespace ooe::planners {
 
+namespace {
+
+// A grid of cells of edge cell_m over box grown by one cell on each side: its origin, dims and
+// cell count (the keep-out's and the trail's buckets).
+size_t cellGrid(const AlignedBox& box, double cell_m, Eigen::Vector3d* origin,
+                Eigen::Vector3i* dims) {
+  *origin = box.min - Eigen::Vector3d::Constant(cell_m);
+  *dims = ((box.size() + Eigen::Vector3d::Constant(2 * cell_m)) / cell_m)
+              .array()
+              .ceil()
+              .cast<int>()
+              .max(1)
+              .matrix();
+  return static_cast<size_t>(dims->x()) * dims->y() * dims->z();
+}
+
+}  // namespace
+
 Traversability::Traversability(const PlannerConfig& config, const Region& bounds_W,
                                const Eigen::Vector3d& start_W)
     : bounds_(bounds_W),
@@ -41,14 +59,7 @@ void Traversability::setKeepOut(std::vector<Eigen::Vector3d> centres_W,
   }
   const double c = object_clearance_ + max_extra;
   ko_cell_ = c;
-  ko_origin_ = bounds_.box.min - Eigen::Vector3d::Constant(c);
-  ko_dims_ = ((bounds_.box.size() + Eigen::Vector3d::Constant(2 * c)) / c)
-                 .array()
-                 .ceil()
-                 .cast<int>()
-                 .max(1)
-                 .matrix();
-  ko_cells_.assign(static_cast<size_t>(ko_dims_.x()) * ko_dims_.y() * ko_dims_.z(), {});
+  ko_cells_.assign(cellGrid(bounds_.box, c, &ko_origin_, &ko_dims_), {});
   for (int i = 0; i < static_cast<int>(keep_out_.size()); ++i) {
     const Eigen::Vector3i k = ((keep_out_[i] - ko_origin_) / c).array().floor().cast<int>();
     for (int dz = -1; dz <= 1; ++dz)
@@ -79,14 +90,7 @@ void Traversability::setTrail(const std::vector<Eigen::Vector3d>& trail_W, doubl
     for (int k = 1; k <= n; ++k) trail_.push_back(a + d * (static_cast<double>(k) / n));
   }
   const double c = radius_m;
-  trail_origin_ = bounds_.box.min - Eigen::Vector3d::Constant(c);
-  trail_dims_ = ((bounds_.box.size() + Eigen::Vector3d::Constant(2 * c)) / c)
-                    .array()
-                    .ceil()
-                    .cast<int>()
-                    .max(1)
-                    .matrix();
-  trail_cells_.assign(static_cast<size_t>(trail_dims_.x()) * trail_dims_.y() * trail_dims_.z(), {});
+  trail_cells_.assign(cellGrid(bounds_.box, c, &trail_origin_, &trail_dims_), {});
   for (int i = 0; i < static_cast<int>(trail_.size()); ++i) {
     const Eigen::Vector3i k = ((trail_[i] - trail_origin_) / c).array().floor().cast<int>();
     if ((k.array() < 0).any() || (k.array() >= trail_dims_.array()).any()) continue;
