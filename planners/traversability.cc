@@ -220,10 +220,12 @@ bool Traversability::isTraversable(const MapView& map, const Eigen::Vector3d& p,
   const double d = clearance(map, p, &observed);
   if (clearance_m != nullptr && observed) *clearance_m = d;
   if (!observed) return clearing && clearOfObjects(p);  // Unobserved: only inside the clearing.
-  if (d <= radius_) return d > trail_clearance_ && onTrail(p) && clearOfObjects(p);
+  // The trail's test only where one is set: this is every planner's hottest check.
+  const bool trail = !trail_cells_.empty();
+  if (d <= radius_) return trail && d > trail_clearance_ && onTrail(p) && clearOfObjects(p);
   if (!clearOfObjects(p)) return false;
   if (clearing) return true;
-  if (onTrail(p)) return true;
+  if (trail && onTrail(p)) return true;
   // The ESDF measures distance to observed surfaces only: an unseen wall behind unknown voxels is
   // not in it. Unknown or occupied space within the collision radius (probed along the 8
   // horizontal neighbour directions at half and full radius) makes the point non-traversable.
