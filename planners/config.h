@@ -98,10 +98,11 @@ struct FrontierExplorerConfig {
   // instead of the wider one of its preset: a gap beside a person that the fairness checks pass
   // is narrower than the preset's margin lets its lattice thread [m].
   double last_try_esdf_margin_m = 0.2;
-  // The look around on arrival at a goal: "full" turns through the whole circle in quarter turns
-  // (Yamauchi's sensor sweep); "unknown" turns only to the quarters whose view still holds at
-  // least look_around_min_unknown unknown voxels (nearest first) and searches once none does.
-  std::string look_around = "full";
+  // The look around on arrival at a goal: "unknown" turns only to the quarters whose view still
+  // holds at least look_around_min_unknown unknown voxels (nearest first) and searches once none
+  // does; "full" turns through the whole circle in quarter turns (Yamauchi's sensor sweep), which
+  // spends half a mission turning where goals are many and close.
+  std::string look_around = "unknown";
   double look_around_min_unknown = 10.0;  // A quarter worth turning to [voxels, as eq. (3)].
 
   bool isValid(std::string* why) const;

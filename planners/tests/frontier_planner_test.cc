@@ -36,9 +36,12 @@ struct Corridor {
     }
     map.updateEsdf();
   }
+  // look_around "full" (four quarter turns at every goal) unless a test asks for "unknown", the
+  // default: the turns these tests count do not depend on what the view holds.
   PlannerContext context(int min_cluster_voxels = 10) const {
     PlannerContext c;
     c.config.params.at("frontier").set("frontier_min_cluster_voxels", min_cluster_voxels);
+    c.config.params.at("frontier").set("look_around", std::string("full"));
     c.bounds_W = bounds;
     c.start_W = from.position;
     c.seed = 3;
