@@ -203,12 +203,6 @@ class FrontierDeadEnd : public DeadEndPolicy {
         // every one of them, thinned to one per metre, before the verdict.
         mode.max_candidates = -1;
         found = search(&s.frontier) || search(fine);
-        // And with the keep-out released as above: the candidates left were those of the
-        // released search, when the keep-out shuts the vehicle in (labels at the door it came in
-        // by).
-        if (!found && s.trav.hasKeepOut())
-          found = searchReleasingInSteps(&s.trav, &mode,
-                                         [&] { return search(&s.frontier) || search(fine); });
       }
       stats.collision_checks = s.trav.checks() - s.collision_checks_before;
       if (!found && ++failures_ < 2) {

@@ -237,40 +237,6 @@ TEST(Ours, BoxedInByKeepOutsItMovesOnTheEsdfClearance) {
   EXPECT_GT(in.current.position.x(), 3.1) << "past the labelled walls";
 }
 
-// Boxed in by keep-outs as above, with the released search's budget spent on a goal that sees too
-// little: a one-voxel speck of unknown in corridor A's wall past the labels is the nearest
-// frontier (frontier_min_gain 5, one candidate evaluated per search). The last try evaluates every
-// candidate with the keep-out released too, and flies on instead of ending the mission (traced
-// in an office floor: labels at the door a vehicle came in by shut it in a room, and the 40
-// nearest candidates past them saw nothing).
-TEST(Ours, EvaluatesEveryCandidateWithTheKeepOutReleasedBeforeTheVerdict) {
-  Ell w;
-  for (double z = 0.3; z < 2.4; z += 0.2)
-    for (const double y : {0.3, 2.5}) w.map.setLabel(w.map.indexOf({3.1, y, z}), 1, 0.9f);
-  const VoxelIndex speck = w.map.indexOf({5.1, 2.5, 1.3});
-  ASSERT_EQ(w.map.voxelClass(speck), VoxelClass::kOccupied);
-  w.map.setClass(speck, VoxelClass::kUnknown);
-  w.map.updateEsdf();
-  PlannerContext c = w.context(3000);
-  c.config.object_clearance_m = 1.2;
-  c.config.frontier_min_gain = 5.0;
-  c.config.frontier_max_candidates = 1;
-  c.config.params.at("ours").set("samples_per_step", 4);
-  RrtStarPlanner p("ours", c);
-  PlannerInput in;
-  in.view = &w.map;
-  in.current = w.start;
-  bool flew = false;
-  for (int i = 0; i < 12 && !flew; ++i) {
-    const PlanResult r = p.plan(in);
-    ASSERT_EQ(r.status, PlanStatus::kOk) << r.message;
-    flew = r.stats.action == "frontier";
-    in.current = r.segment.waypoints.back();
-  }
-  EXPECT_TRUE(flew);
-  EXPECT_GT(in.current.position.y(), 4.0) << "in corridor B, near its frontier";
-}
-
 TEST(Ours, ExhaustedOnlyWhenNoFrontierIsReachable) {
   Ell w(true);
   RrtStarPlanner p("ours", w.context(3000));
