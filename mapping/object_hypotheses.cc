@@ -20,6 +20,8 @@ bool HypothesisConfig::isValid(std::string* why) const {
   if (!(proximity_radius_m >= 0 && proximity_radius_m <= 10))
     return invalid(why, "proximity_radius_m", "must be in [0, 10] m");
   if (localized_min_voxels < 1) return invalid(why, "localized_min_voxels", "must be >= 1");
+  if (localized_min_surface_voxels < 0)
+    return invalid(why, "localized_min_surface_voxels", "must be >= 0");
   if (!(localized_box_xy_m > 0 && localized_box_xy_m <= 100))
     return invalid(why, "localized_box_xy_m", "must be in (0, 100] m");
   if (!(localized_box_z_m > 0 && localized_box_z_m <= 100))
@@ -222,7 +224,8 @@ ObjectHypotheses buildHypotheses(const std::vector<LabelledVoxel>& voxels,
   const auto localizedNow = [&](ObjectHypothesis& h) {
     h.box_voxels =
         densestBox(voxels, h, frontier, config.localized_box_xy_m, config.localized_box_z_m);
-    return h.box_voxels >= config.localized_min_voxels;
+    return h.box_voxels >= config.localized_min_voxels &&
+           h.surface_voxels >= config.localized_min_surface_voxels;
   };
 
   for (int class_id : classes) {

@@ -44,6 +44,8 @@ struct HypothesisConfig {
   int localized_min_voxels = 20;      // Labelled surface voxels of a localized object (n_vox).
   double localized_box_xy_m = 1.0;    // ... within a box this wide and deep [m]
   double localized_box_z_m = 2.0;     // ... and this tall, centred on one of them [m].
+  int localized_min_surface_voxels = 0;  // ... and at least this many labelled surface voxels of
+                                         // its own (0: frontier labels alone may localize it).
   int unconfirmed_after_detections = 0;  // Detections after which a hypothesis not localized is
                                          // unconfirmed (0: never).
   int confirmed_min_detections = 1;      // Fewer detections: tentative (1: every label counts).
@@ -60,6 +62,8 @@ struct HypothesisConfig {
       "labelled surface voxels of a localized object (n_vox)");
     v("localized_box_xy_m", localized_box_xy_m, "... within a box this wide and deep [m]");
     v("localized_box_z_m", localized_box_z_m, "... and this tall [m]");
+    v("localized_min_surface_voxels", localized_min_surface_voxels,
+      "labelled surface voxels of its own a localized object needs besides (0: any)");
     v("unconfirmed_after_detections", unconfirmed_after_detections,
       "detections after which an object not localized is unconfirmed (0: never)");
     v("confirmed_min_detections", confirmed_min_detections,

@@ -47,6 +47,9 @@ Params objectTrackerParams() {
                  "... within a box this wide and deep, centred on one of them [m]", 0.05, 100.0)
       .addDouble("localized_box_z_m", d.hypotheses.localized_box_z_m, "... and this tall [m]", 0.05,
                  100.0)
+      .addInt("localized_min_surface_voxels", d.hypotheses.localized_min_surface_voxels,
+              "labelled surface voxels of its own a localized object needs besides (0: any)", 0,
+              1000000)
       .addInt("unconfirmed_after_detections", d.hypotheses.unconfirmed_after_detections,
               "detections after which an object not localized stops counting (0: never)", 0,
               1000000)
@@ -99,6 +102,7 @@ ObjectTrackerConfig objectTrackerConfig(const Params& p) {
   c.hypotheses.localized_min_voxels = p.getInt("localized_min_voxels");
   c.hypotheses.localized_box_xy_m = p.getDouble("localized_box_xy_m");
   c.hypotheses.localized_box_z_m = p.getDouble("localized_box_z_m");
+  c.hypotheses.localized_min_surface_voxels = p.getInt("localized_min_surface_voxels");
   c.hypotheses.unconfirmed_after_detections = p.getInt("unconfirmed_after_detections");
   c.hypotheses.confirmed_min_detections = p.getInt("confirmed_min_detections");
   c.dismiss_after_views = p.getInt("dismiss_after_views");

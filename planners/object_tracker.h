@@ -39,7 +39,12 @@ struct ObjectTrackerConfig {
   // behind it that the found test does not count. 0.6 m is the found test's box less a voxel on
   // each side: a found-test box centred within a voxel of it holds all its labels
   // (docs/planners.md).
-  mapping::HypothesisConfig hypotheses{.localized_box_xy_m = 0.6, .confirmed_min_detections = 2};
+  // Half of those n_vox labels must be the object's own surface labels: labelled map-frontier
+  // voxels say that an object lies beyond the mapped space, not that the map resolved it (a
+  // person in a room seen through its door otherwise counts as localized from the frontier labels
+  // at the door, 1 m before it, and its labels stop leading there).
+  mapping::HypothesisConfig hypotheses{
+      .localized_box_xy_m = 0.6, .localized_min_surface_voxels = 10, .confirmed_min_detections = 2};
   int dismiss_after_views = 3;   // Good views without growth before a hypothesis is dismissed
                                  // (0: never).
   double view_distance_m = 3.5;  // A good view is this close to the centroid [m].

@@ -89,6 +89,41 @@ TEST(ObjectHypotheses, LabelsSpreadOverAWallAreNotLocalized) {
   EXPECT_TRUE(buildHypotheses(wall, wide).hypotheses[0].localized);
 }
 
+// A person in a room seen through its door: 3 surface labels on the jamb and 30 frontier labels
+// at the unknown room's edge, in one person-sized box. The found test's count localizes it; with
+// localized_min_surface_voxels it stays open, and the frontier labels stay its own.
+TEST(ObjectHypotheses, FrontierLabelsAloneLocalizeOnlyWithoutASurfaceMinimum) {
+  std::vector<LabelledVoxel> v;
+  brick(&v, 0, 0, 4, 1, 1, 3);  // 3 surface voxels at x = 0.1, z 0.9 - 1.3.
+  for (int k = 0; k < 6; ++k)
+    for (int j = 0; j < 5; ++j) {
+      LabelledVoxel f = voxel(1, j - 2, 3 + k, true);  // x = 0.3, beside them.
+      f.direction_W = Eigen::Vector3d(1, 0, 0);        // Seen along +x: toward the room.
+      v.push_back(f);
+    }
+  const ObjectHypotheses paper = buildHypotheses(v, HypothesisConfig{});
+  ASSERT_EQ(paper.hypotheses.size(), 1u);
+  EXPECT_EQ(paper.hypotheses[0].surface_voxels, 3);
+  EXPECT_EQ(paper.hypotheses[0].box_voxels, 33);
+  EXPECT_TRUE(paper.hypotheses[0].localized);
+
+  HypothesisConfig own;
+  own.localized_min_surface_voxels = 10;
+  const ObjectHypotheses open = buildHypotheses(v, own);
+  ASSERT_EQ(open.hypotheses.size(), 1u);
+  EXPECT_FALSE(open.hypotheses[0].localized);
+  EXPECT_TRUE(open.hypotheses[0].open());
+  EXPECT_EQ(open.hypotheses[0].surface_voxels, 3);
+  EXPECT_EQ(open.hypotheses[0].frontier_voxels, 30);  // Ahead along their rays: its own.
+  // Seven more surface labels of the body: localized again.
+  brick(&v, 0, 1, 2, 1, 1, 7);
+  EXPECT_TRUE(buildHypotheses(v, own).hypotheses[0].localized);
+  std::string why;
+  own.localized_min_surface_voxels = -1;
+  EXPECT_FALSE(own.isValid(&why));
+  EXPECT_NE(why.find("localized_min_surface_voxels"), std::string::npos);
+}
+
 TEST(ObjectHypotheses, ClassesNeverMerge) {
   std::vector<LabelledVoxel> v;
   brick(&v, 0, 0, 0, 1, 1, 3, 0);

@@ -332,6 +332,8 @@ TEST(ObjectTracker, RegisteredWithItsOwnSection) {
   EXPECT_EQ(tc.dismiss_after_views, ObjectTrackerConfig{}.dismiss_after_views);
   EXPECT_EQ(tc.hypotheses.localized_min_voxels, 20);
   EXPECT_DOUBLE_EQ(tc.hypotheses.localized_box_xy_m, 0.6);
+  EXPECT_EQ(tc.hypotheses.localized_min_surface_voxels, 10);
+  EXPECT_EQ(mapping::HypothesisConfig{}.localized_min_surface_voxels, 0);  // The found test's.
   EXPECT_DOUBLE_EQ(tc.localized_clearance_m, 1.0);
   std::string why;
   config.params.at("ours_tracked").set("view_distance_m", -1.0);
