@@ -8,7 +8,8 @@
 //      enlarged person size (localized_box_m, §IV-A) centred on one of its voxels holds
 //      localized_min_voxels (n_vox) labels: its own and labelled frontier voxels of its class, as
 //      the paper's found test counts every labelled voxel in the box, from the map instead of the
-//      ground truth.
+//      ground truth; and, with localized_min_surface_voxels, that many of its own surface labels
+//      besides (frontier labels say that an object lies beyond the map, not that it resolved it).
 //   2. Every label carries its detection ray, from x(t_det) = c_m - direction through c_m (paper
 //      Fig. 2; the re-projection keeps the ray). A label of another cluster, or a labelled
 //      map-frontier voxel, whose ray passes within attribution_radius_m of a localized object's

@@ -42,7 +42,7 @@ struct ObjectTrackerConfig {
   // Half of those n_vox labels must be the object's own surface labels: labelled map-frontier
   // voxels say that an object lies beyond the mapped space, not that the map resolved it (a
   // person in a room seen through its door otherwise counts as localized from the frontier labels
-  // at the door, 1 m before it, and its labels stop leading there).
+  // at the edge of the room's unknown part, 1.2 m before it, and its labels stop leading there).
   mapping::HypothesisConfig hypotheses{
       .localized_box_xy_m = 0.6, .localized_min_surface_voxels = 10, .confirmed_min_detections = 2};
   int dismiss_after_views = 3;   // Good views without growth before a hypothesis is dismissed
