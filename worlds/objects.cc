@@ -160,12 +160,38 @@ bool insideMesh(const sim::TriangleMesh& mesh, const Eigen::Vector3d& p) {
   return back >= 4;
 }
 
+namespace {
+inline float min3(float a, float b, float c) {
+  const float m = a < b ? a : b;
+  return m < c ? m : c;
+}
+}  // namespace
+
 double distanceToMesh(const sim::TriangleMesh& mesh, const Eigen::Vector3d& p) {
-  double best = std::numeric_limits<double>::infinity();
+  // A triangle whose bounding box lies no nearer than the best distance so far cannot be nearer
+  // itself: it is skipped before the exact test (the same minimum, a fraction of the work).
+  // The margin on the squares covers their rounding: a skipped triangle is farther than `best`.
+  double best = std::numeric_limits<double>::infinity(), best2 = best;
   for (const auto& t : mesh.triangles) {
-    best = std::min(best, pointTriangleDistance(p, mesh.vertices[t[0]].cast<double>(),
-                                                mesh.vertices[t[1]].cast<double>(),
-                                                mesh.vertices[t[2]].cast<double>()));
+    const Eigen::Vector3f& a = mesh.vertices[t[0]];
+    const Eigen::Vector3f& b = mesh.vertices[t[1]];
+    const Eigen::Vector3f& c = mesh.vertices[t[2]];
+    // Squared distance to the triangle's box, on plain scalars (the hot loop).
+    const float *pa = a.data(), *pb = b.data(), *pc = c.data();
+    const double* pp = p.data();
+    double gap2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const float lo = min3(pa[k], pb[k], pc[k]), hi = -min3(-pa[k], -pb[k], -pc[k]);
+      const double below = lo - pp[k], above = pp[k] - hi;
+      const double g = below > 0.0 ? below : (above > 0.0 ? above : 0.0);
+      gap2 += g * g;
+    }
+    if (gap2 > best2 * (1.0 + 1e-9)) continue;
+    const double d = pointTriangleDistance(p, a.cast<double>(), b.cast<double>(), c.cast<double>());
+    if (d < best) {
+      best = d;
+      best2 = d * d;
+    }
   }
   return best;
 }

@@ -31,12 +31,21 @@ scenarios::Scenario generatedMaze(uint64_t seed, int people) {
   return s;
 }
 
+// Under the sanitizers the trials fly the first 3 of their 15 simulated minutes: the same code,
+// at 7x the cost; the tests stage flies them whole, where the defects these guard against showed.
+void shortenUnderSanitizers([[maybe_unused]] scenarios::Scenario* s) {
+#if OOE_SANITIZED
+  s->mission_s = 180.0;
+#endif
+}
+
 // (maze seed, people): one test each, so that the two trials run in parallel.
 class GeneratedWorlds : public ::testing::TestWithParam<std::pair<uint64_t, int>> {};
 
 TEST_P(GeneratedWorlds, OursReachesEveryPersonValidationCallsReachable) {
   const auto [seed, people] = GetParam();
-  const scenarios::Scenario s = generatedMaze(seed, people);
+  scenarios::Scenario s = generatedMaze(seed, people);
+  shortenUnderSanitizers(&s);
   const scenarios::WorldSummary summary = scenarios::describeWorld(s, scenarios::loadWorld(s));
   for (const std::string& w : summary.warnings) ADD_FAILURE() << s.name << ": " << w;
   testutil::TempDir dir("ooe_generated_worlds_test");
@@ -61,6 +70,7 @@ TEST_P(GeneratedWorlds, OursReachesEveryPersonValidationCallsReachable) {
 TEST(GeneratedWorldsFrontier, TheWayFlownLeadsBackToTheFrontierLeftBehind) {
   scenarios::Scenario s = generatedMaze(100, 5);
   s.planner.params.at("frontier").set("look_around", std::string("unknown"));
+  shortenUnderSanitizers(&s);
   testutil::TempDir dir("ooe_generated_worlds_test");
   Trial trial(s, "frontier", 1);
   const TrialResult r = trial.run(dir.str());

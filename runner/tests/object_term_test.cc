@@ -405,9 +405,13 @@ TEST(ObjectTerm, ALocalizedPersonsHandsStayOutOfTheCollisionSphere) {
       for (double a = 0.0; a < 360.0; a += 5.0) {
         const Eigen::Vector3d q = axis + Eigen::Vector3d(r * std::cos(a * M_PI / 180.0),
                                                          r * std::sin(a * M_PI / 180.0), z);
+        // The distance to the body (its full mesh) only where a test needs it.
+        const bool shared_free = shared.isTraversable(*view, q);
+        const bool tracked_ok = tracked.isTraversable(*view, q);
+        if (!shared_free && !tracked_ok) continue;
         const double d = worlds::distanceToMesh(body, q);
-        if (shared.isTraversable(*view, q) && d < pc.collision_radius_m) ++shared_hits;
-        if (!tracked.isTraversable(*view, q)) continue;
+        if (shared_free && d < pc.collision_radius_m) ++shared_hits;
+        if (!tracked_ok) continue;
         ++tracked_free;
         closest_tracked = std::min(closest_tracked, d);
         if (r <= 1.3) ++tracked_near;

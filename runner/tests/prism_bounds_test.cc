@@ -88,8 +88,10 @@ TEST(PrismBounds, PlannersStayInTheBuildingAndCoverageCountsItsRoomsOnly) {
   const scenarios::Scenario prism = building(mesh, true);
   Region region = prism.region();
   ASSERT_EQ(region.polygon_W.size(), 6u);
+  TrialResult ours;
   for (const std::string planner : {"ours", "aeos"}) {
     const TrialResult r = Trial(prism, planner, 1).run(tmp / planner);
+    if (planner == "ours") ours = r;
     ASSERT_NE(r.status, TrialStatus::kFailed) << r.message;
     EXPECT_NE(r.status, TrialStatus::kCollided) << planner;
     const auto p = path(tmp / planner);
@@ -106,7 +108,6 @@ TEST(PrismBounds, PlannersStayInTheBuildingAndCoverageCountsItsRoomsOnly) {
   const TrialResult box = Trial(building(mesh, false), "ours", 1).run(tmp / "box");
   ASSERT_NE(box.status, TrialStatus::kFailed) << box.message;
   EXPECT_GT(samplesInYard(path(tmp / "box")), 0);
-  const TrialResult ours = Trial(prism, "ours", 1).run(tmp / "ours2");
   // Yard: 6.8 x 6.8 m of the 12 x 12 m box, a third of its floor.
   EXPECT_LT(ours.explorable_voxels, 0.75 * box.explorable_voxels);
   EXPECT_GT(ours.explorable_voxels, 0.5 * box.explorable_voxels);

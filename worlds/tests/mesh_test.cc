@@ -4,8 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <vector>
 
 #include "ooe/common/status.h"
 #include "ooe/worlds/objects.h"
@@ -185,6 +188,41 @@ TEST(Mesh, PointTriangleDistance) {
   EXPECT_NEAR(pointTriangleDistance({-1, -1, 0}, a, b, c), std::sqrt(2.0), 1e-12);  // Vertex a.
   EXPECT_NEAR(pointTriangleDistance({0.5, -2, 0}, a, b, c), 2.0, 1e-12);            // Edge ab.
   EXPECT_NEAR(pointTriangleDistance({1, 1, 0}, a, b, c), std::sqrt(0.5), 1e-12);    // Edge bc.
+}
+
+// The culled search returns the brute-force minimum over every triangle, bit for bit: at points
+// all round the person figure and far from it, and on a box at its true distance.
+TEST(Mesh, DistanceToMeshIsTheNearestTriangles) {
+  const sim::TriangleMesh person = standMesh(defaultPersonMesh(), 1.8, {2.0, 3.0, 0.0}, 0.7);
+  ASSERT_GT(person.triangles.size(), 100u);
+  int n = 0;
+  for (double x = -1.0; x <= 5.0; x += 0.9)
+    for (double y = 0.0; y <= 6.0; y += 0.9)
+      for (double z = -0.5; z <= 2.5; z += 0.55) {
+        const Eigen::Vector3d p(x, y, z);
+        double brute = std::numeric_limits<double>::infinity();
+        for (const auto& t : person.triangles)
+          brute = std::min(brute, pointTriangleDistance(p, person.vertices[t[0]].cast<double>(),
+                                                        person.vertices[t[1]].cast<double>(),
+                                                        person.vertices[t[2]].cast<double>()));
+        ASSERT_EQ(distanceToMesh(person, p), brute) << p.transpose();
+        ++n;
+      }
+  EXPECT_GT(n, 250);
+  // A unit cube at the origin: the distance to a face, an edge and a corner.
+  sim::TriangleMesh cube;
+  for (int k = 0; k < 8; ++k) cube.vertices.emplace_back(k & 1, (k >> 1) & 1, (k >> 2) & 1);
+  for (const auto& q : std::vector<std::array<int, 4>>{
+           {0, 1, 3, 2}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 3, 7, 5}}) {
+    cube.triangles.emplace_back(q[0], q[1], q[2]);
+    cube.triangles.emplace_back(q[0], q[2], q[3]);
+  }
+  EXPECT_NEAR(distanceToMesh(cube, {0.5, 0.5, -0.75}), 0.75, 1e-12);
+  EXPECT_NEAR(distanceToMesh(cube, {0.5, 2.0, 2.0}), std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(distanceToMesh(cube, {2.0, 2.0, 2.0}), std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(distanceToMesh(cube, {0.5, 0.5, 0.4}), 0.4, 1e-12);  // Inside: to the nearest face.
+  EXPECT_EQ(distanceToMesh(sim::TriangleMesh{}, {0, 0, 0}),
+            std::numeric_limits<double>::infinity());
 }
 
 }  // namespace
