@@ -15,6 +15,7 @@ option(OOE_BUILD_BENCH "Build the benchmarks" ON)
 option(OOE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OOE_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang; implies OOE_SANITIZE)" OFF)
 option(OOE_UNITY_TESTS "Compile each module's tests as one translation unit" ON)
+option(OOE_UNITY_CLI "Compile the ooe command's subcommands as one translation unit" ON)
 option(OOE_BUILD_PYTHON "Build the Python package ooe (python/: pybind11, numpy)" ON)
 
 add_compile_options(-Wall -Wextra)

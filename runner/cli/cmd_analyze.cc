@@ -12,6 +12,7 @@
 #include "ooe/runner/provenance.h"
 
 namespace {
+namespace cmd_analyze {
 
 // A median with `decimals` decimals, "-" when no value.
 std::string medianText(const ooe::analysis::BoxStats& b, int decimals) {
@@ -102,7 +103,8 @@ int runAnalyze(int argc, char** argv) {
   return 0;
 }
 
+}  // namespace cmd_analyze
 }  // namespace
 
 OOE_REGISTER_COMMAND(analyze, "found times from checkpoints, summary.csv and stats.json",
-                     runAnalyze);
+                     cmd_analyze::runAnalyze);

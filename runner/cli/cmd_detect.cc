@@ -22,6 +22,7 @@
 #include "ooe/sim/renderer.h"
 
 namespace {
+namespace cmd_detect {
 
 using ooe::runner::Json;
 
@@ -142,7 +143,8 @@ int runDetect(int argc, char** argv) {
   return 0;
 }
 
+}  // namespace cmd_detect
 }  // namespace
 
 OOE_REGISTER_COMMAND(detect, "render one view, run the detector, write boxes and an overlay",
-                     runDetect);
+                     cmd_detect::runDetect);

@@ -6,6 +6,7 @@
 #include "ooe/runner/sweep.h"
 
 namespace {
+namespace cmd_diff {
 
 constexpr const char* kUsage =
     "usage: ooe diff DIR_A DIR_B\n"
@@ -51,6 +52,8 @@ int runDiff(int argc, char** argv) {
   return r.identical() ? 0 : 1;
 }
 
+}  // namespace cmd_diff
 }  // namespace
 
-OOE_REGISTER_COMMAND(diff, "compare two results folders trial by trial (reproducibility)", runDiff);
+OOE_REGISTER_COMMAND(diff, "compare two results folders trial by trial (reproducibility)",
+                     cmd_diff::runDiff);

@@ -11,6 +11,7 @@
 #include "ooe/runner/io.h"
 
 namespace {
+namespace cmd_export {
 
 // The map's object hypotheses (mapping/object_hypotheses.h, default parameters) as JSON.
 ooe::runner::Json hypothesesJson(const std::string& map_file,
@@ -105,6 +106,7 @@ int runExport(int argc, char** argv) {
   return 0;
 }
 
+}  // namespace cmd_export
 }  // namespace
 
-OOE_REGISTER_COMMAND(export, "export a map checkpoint as a PLY voxel mesh", runExport);
+OOE_REGISTER_COMMAND(export, "export a map checkpoint as a PLY voxel mesh", cmd_export::runExport);

@@ -13,6 +13,7 @@
 #include "ooe/worlds/maze.h"
 
 namespace {
+namespace cmd_maze {
 
 namespace fs = std::filesystem;
 using ooe::createDirectories;
@@ -128,7 +129,8 @@ int runMaze(int argc, char** argv) {
   return 0;
 }
 
+}  // namespace cmd_maze
 }  // namespace
 
 OOE_REGISTER_COMMAND(maze, "generate a seeded maze mesh (and a scenario with people in it)",
-                     runMaze);
+                     cmd_maze::runMaze);

@@ -8,6 +8,7 @@
 #include "ooe/runner/sweep.h"
 
 namespace {
+namespace cmd_merge {
 
 constexpr const char* kUsage =
     "usage: ooe merge OUT DIR...\n"
@@ -57,6 +58,7 @@ int runMerge(int argc, char** argv) {
   return 3;
 }
 
+}  // namespace cmd_merge
 }  // namespace
 
-OOE_REGISTER_COMMAND(merge, "join the results folders of sweep shards", runMerge);
+OOE_REGISTER_COMMAND(merge, "join the results folders of sweep shards", cmd_merge::runMerge);

@@ -9,6 +9,7 @@
 #include "ooe/scenarios/migrate.h"
 
 namespace {
+namespace cmd_migrate {
 
 constexpr const char* kUsage =
     "usage: ooe migrate FILE.yaml... [--check | --out FILE]\n"
@@ -57,7 +58,8 @@ int runMigrate(int argc, char** argv) {
   return args.has("check") && old_keys ? 1 : 0;
 }
 
+}  // namespace cmd_migrate
 }  // namespace
 
 OOE_REGISTER_COMMAND(migrate, "rewrite scenario and sweep files written for an older ooe",
-                     runMigrate);
+                     cmd_migrate::runMigrate);

@@ -9,6 +9,7 @@
 #include "ooe/scenarios/scenario.h"
 
 namespace {
+namespace cmd_place {
 
 constexpr const char* kHelp =
     "usage: ooe place SCENARIO.yaml --people K --out FILE.yaml [--seed S]\n"
@@ -77,7 +78,8 @@ int runPlace(int argc, char** argv) {
   return 0;
 }
 
+}  // namespace cmd_place
 }  // namespace
 
 OOE_REGISTER_COMMAND(place, "place people fairly in any scenario's world (ooe place --help)",
-                     runPlace);
+                     cmd_place::runPlace);

@@ -9,6 +9,7 @@
 #include "ooe/runner/provenance.h"
 
 namespace {
+namespace cmd_regress {
 
 // "planner" or "variant/planner", as the trial folders name it.
 std::string label(const ooe::analysis::RegressRow& row) {
@@ -84,6 +85,8 @@ int runRegress(int argc, char** argv) {
   return 0;
 }
 
+}  // namespace cmd_regress
 }  // namespace
 
-OOE_REGISTER_COMMAND(regress, "compare time-to-find with a baseline; exit 1 if worse", runRegress);
+OOE_REGISTER_COMMAND(regress, "compare time-to-find with a baseline; exit 1 if worse",
+                     cmd_regress::runRegress);

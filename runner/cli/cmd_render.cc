@@ -25,6 +25,7 @@
 #include "ooe/sim/renderer.h"
 
 namespace {
+namespace cmd_render {
 
 namespace fs = std::filesystem;
 using namespace ooe;
@@ -183,6 +184,8 @@ int runRender(int argc, char** argv) {
   return 0;
 }
 
+}  // namespace cmd_render
 }  // namespace
 
-OOE_REGISTER_COMMAND(render, "render one camera frame (rgb, depth, ids) of a scenario", runRender);
+OOE_REGISTER_COMMAND(render, "render one camera frame (rgb, depth, ids) of a scenario",
+                     cmd_render::runRender);

@@ -7,6 +7,7 @@
 #include "ooe/runner/replay.h"
 
 namespace {
+namespace cmd_replay {
 
 constexpr const char* kUsage =
     "usage: ooe replay TRIAL_DIR --out FILE.mp4|FILE.avi [--speed X] [--fps N] [--m-per-px M]\n"
@@ -102,7 +103,8 @@ int runReplay(int argc, char** argv) {
   return 0;
 }
 
+}  // namespace cmd_replay
 }  // namespace
 
 OOE_REGISTER_COMMAND(replay, "a video of a recorded trial: map, path, camera (ooe replay --help)",
-                     runReplay);
+                     cmd_replay::runReplay);

@@ -11,6 +11,7 @@
 #include "ooe/runner/provenance.h"
 
 namespace {
+namespace cmd_report {
 
 int runReport(int argc, char** argv) {
   ooe::cli::Args args(argc, argv, {"help", "from-trial-json"});
@@ -53,6 +54,8 @@ int runReport(int argc, char** argv) {
   return 0;
 }
 
+}  // namespace cmd_report
 }  // namespace
 
-OOE_REGISTER_COMMAND(report, "HTML report with the paper's figures (PNG, SVG, PDF)", runReport);
+OOE_REGISTER_COMMAND(report, "HTML report with the paper's figures (PNG, SVG, PDF)",
+                     cmd_report::runReport);

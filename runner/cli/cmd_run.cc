@@ -10,6 +10,7 @@
 #include "ooe/scenarios/scenario.h"
 
 namespace {
+namespace cmd_run {
 
 constexpr const char* kUsage =
     "usage: ooe run SCENARIO.yaml --planner NAME [--seed N] [--out DIR] [--minutes M]\n"
@@ -92,6 +93,7 @@ int runRun(int argc, char** argv) {
   return status == "failed" ? 1 : 0;
 }
 
+}  // namespace cmd_run
 }  // namespace
 
-OOE_REGISTER_COMMAND(run, "run one trial (scenario, planner, seed)", runRun);
+OOE_REGISTER_COMMAND(run, "run one trial (scenario, planner, seed)", cmd_run::runRun);

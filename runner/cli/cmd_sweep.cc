@@ -16,6 +16,7 @@
 #include "ooe/scenarios/sweep.h"
 
 namespace {
+namespace cmd_sweep {
 
 // A sweep with `python:` files runs in ooe's Python package (python3 -m ooe sweep, the same
 // options): the folder holding the package `ooe` beside this executable (the build tree's
@@ -136,7 +137,8 @@ int runSweepCommand(int argc, char** argv) {
   return 0;
 }
 
+}  // namespace cmd_sweep
 }  // namespace
 
 OOE_REGISTER_COMMAND(sweep, "run a sweep (scenarios x planners x seeds) in parallel",
-                     runSweepCommand);
+                     cmd_sweep::runSweepCommand);

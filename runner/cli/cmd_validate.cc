@@ -7,6 +7,7 @@
 #include "ooe/scenarios/scenario.h"
 
 namespace {
+namespace cmd_validate {
 
 int runValidate(int argc, char** argv) {
   ooe::cli::Args args(argc, argv, {"help", "quiet"});
@@ -46,6 +47,8 @@ int runValidate(int argc, char** argv) {
   return 0;
 }
 
+}  // namespace cmd_validate
 }  // namespace
 
-OOE_REGISTER_COMMAND(validate, "check a scenario file and print it resolved", runValidate);
+OOE_REGISTER_COMMAND(validate, "check a scenario file and print it resolved",
+                     cmd_validate::runValidate);

@@ -5,6 +5,7 @@
 #include "ooe_version.h"
 
 namespace {
+namespace cmd_version {
 
 int runVersion(int argc, char** argv) {
   ooe::cli::Args args(argc, argv);
@@ -21,6 +22,7 @@ int runVersion(int argc, char** argv) {
   return 0;
 }
 
+}  // namespace cmd_version
 }  // namespace
 
-OOE_REGISTER_COMMAND(version, "print version, git hash and host", runVersion);
+OOE_REGISTER_COMMAND(version, "print version, git hash and host", cmd_version::runVersion);
