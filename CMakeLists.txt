@@ -15,7 +15,7 @@ option(OOE_BUILD_BENCH "Build the benchmarks" ON)
 option(OOE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OOE_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang; implies OOE_SANITIZE)" OFF)
 option(OOE_UNITY_TESTS "Compile each module's tests as one translation unit" ON)
-option(OOE_UNITY_CLI "Compile the ooe command's subcommands as one translation unit" ON)
+option(OOE_UNITY_SOURCES "Compile the ooe command and some libraries as one translation unit each" ON)
 option(OOE_BUILD_PYTHON "Build the Python package ooe (python/: pybind11, numpy)" ON)
 
 add_compile_options(-Wall -Wextra)
@@ -130,6 +130,21 @@ add_subdirectory(planners)
 add_subdirectory(scenarios)
 add_subdirectory(analysis)
 add_subdirectory(runner)
+# With OOE_UNITY_SOURCES (the default) these libraries compile as one translation unit each, as
+# the tests and the ooe command do: most of each file's time went to parsing the same headers
+# (Release, one core of the 2-core VM, separate -> one: analysis 102 -> 39 CPU s, detection 62 ->
+# 20, runner 155 -> 57, sim 87 -> 66; common gained nothing). Only libraries whose files share no
+# name outside a class are merged (worlds, planners and scenarios repeat small helpers; mapping
+# compiles projective.cc at -O3). -DOOE_UNITY_SOURCES=OFF: one object per file (quicker rebuilds
+# while editing one).
+if(OOE_UNITY_SOURCES)
+  foreach(_m sim detection analysis runner)
+    set_target_properties(ooe_${_m} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+    # GCC takes a .cc file included into the unity file for a header, where a class with a member
+    # from an anonymous namespace would be an error of linkage; here each class stays in its file.
+    target_compile_options(ooe_${_m} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-subobject-linkage>)
+  endforeach()
+endif()
 if(OOE_BUILD_PYTHON)
   add_subdirectory(python)
 endif()

@@ -515,9 +515,9 @@ void TrialReplay::writeFrame(double t_s, const std::string& png_path) {
 namespace {
 
 // Progress on stderr: a bar redrawn on a terminal, else a line per 10 %.
-class Progress {
+class ReplayProgress {
  public:
-  Progress(bool on, size_t total) : on_(on), total_(total), tty_(::isatty(2) != 0) {}
+  ReplayProgress(bool on, size_t total) : on_(on), total_(total), tty_(::isatty(2) != 0) {}
   void update(size_t done) {
     if (!on_ || total_ == 0) return;
     const int pct = static_cast<int>(100 * done / total_);
@@ -551,7 +551,7 @@ ReplayOutput TrialReplay::writeVideo(const std::string& out_path) {
     throw InputError("--out: '" + out_path + "': must end in .mp4 or .avi");
   if (!out.parent_path().empty()) createDirectories(out.parent_path().string());
   const std::vector<double> times = frameTimes();
-  Progress progress(impl_->config.progress, times.size());
+  ReplayProgress progress(impl_->config.progress, times.size());
   ReplayOutput result;
   cv::VideoWriter writer;
   if (!impl_->config.png_sequence) {
