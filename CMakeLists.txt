@@ -144,6 +144,13 @@ if(OOE_UNITY_SOURCES)
     # from an anonymous namespace would be an error of linkage; here each class stays in its file.
     target_compile_options(ooe_${_m} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-subobject-linkage>)
   endforeach()
+  # Files that alone need a heavy shared library (video, cairo) stay objects of their own: merged,
+  # every program linking the library would load them (bench_trial: 62 -> 274 shared libraries,
+  # peak RSS 146 -> 198 MiB).
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/runner/replay.cc TARGET_DIRECTORY ooe_runner
+                              PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/analysis/figures.cc TARGET_DIRECTORY
+                              ooe_analysis PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 if(OOE_BUILD_PYTHON)
   add_subdirectory(python)
