@@ -140,8 +140,8 @@ add_subdirectory(runner)
 if(OOE_UNITY_SOURCES)
   foreach(_m sim detection analysis runner)
     set_target_properties(ooe_${_m} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
-    # GCC takes a .cc file included into the unity file for a header, where a class with a member
-    # from an anonymous namespace would be an error of linkage; here each class stays in its file.
+    # GCC warns when a class defined in an included file has a member of an anonymous namespace's
+    # type, as it would be a linkage error in a header; a .cc file merged here is no header.
     target_compile_options(ooe_${_m} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-subobject-linkage>)
   endforeach()
   # Files that alone need a heavy shared library (video, cairo) stay objects of their own: merged,

@@ -22,10 +22,10 @@ add_dependencies(ooe_runner ooe_version_header)
 # The `ooe` command: one file per subcommand under cli/, each registering itself.
 file(GLOB OOE_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_*.cc)
 add_executable(ooe cli/main.cc ${OOE_COMMAND_SOURCES})
-# With OOE_UNITY_SOURCES (the default) the subcommands compile as one translation unit: each file alone
-# spent most of its time parsing the same headers (16 files: 153 CPU s in the Release tree, 37 s as
-# one; 256 and 42 s in the sanitizers' tree). Each file keeps its helpers in a namespace named after
-# it.
+# With OOE_UNITY_SOURCES (the default) the subcommands compile as one translation unit: each file
+# alone spent most of its time parsing the same headers (16 files: 153 CPU s in the Release tree,
+# 37 s as one; 256 and 42 s in the sanitizers' tree). Each file keeps its helpers in a namespace
+# named after it.
 if(OOE_UNITY_SOURCES)
   set_target_properties(ooe PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 endif()

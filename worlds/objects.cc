@@ -165,6 +165,10 @@ inline float min3(float a, float b, float c) {
   const float m = a < b ? a : b;
   return m < c ? m : c;
 }
+inline float max3(float a, float b, float c) {
+  const float m = a > b ? a : b;
+  return m > c ? m : c;
+}
 }  // namespace
 
 double distanceToMesh(const sim::TriangleMesh& mesh, const Eigen::Vector3d& p) {
@@ -181,7 +185,7 @@ double distanceToMesh(const sim::TriangleMesh& mesh, const Eigen::Vector3d& p) {
     const double* pp = p.data();
     double gap2 = 0.0;
     for (int k = 0; k < 3; ++k) {
-      const float lo = min3(pa[k], pb[k], pc[k]), hi = -min3(-pa[k], -pb[k], -pc[k]);
+      const float lo = min3(pa[k], pb[k], pc[k]), hi = max3(pa[k], pb[k], pc[k]);
       const double below = lo - pp[k], above = pp[k] - hi;
       const double g = below > 0.0 ? below : (above > 0.0 ? above : 0.0);
       gap2 += g * g;
